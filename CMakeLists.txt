@@ -1,0 +1,56 @@
+cmake_minimum_required(VERSION 3.20)
+project(catoptric VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(CATOPTRIC_TESTS "Build the test runner" ON)
+option(CATOPTRIC_BENCH "Build the benchmarks" ON)
+
+find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(glm REQUIRED)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# The engine: everything but the command-line front end.
+file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*")
+add_library(catoptric_core STATIC ${CORE_SOURCES})
+target_include_directories(catoptric_core PUBLIC src)
+target_link_libraries(catoptric_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG Threads::Threads)
+
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(catoptric ${CLI_SOURCES})
+target_link_libraries(catoptric PRIVATE catoptric_core CLI11::CLI11)
+
+if(CATOPTRIC_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp)
+  add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp)
+  target_include_directories(catoptric_tests PRIVATE tests)
+  target_link_libraries(catoptric_tests PRIVATE catoptric_core GTest::gtest_main GTest::gmock)
+  target_compile_definitions(catoptric_tests PRIVATE
+    CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
+  add_dependencies(catoptric_tests catoptric)
+  include(GoogleTest)
+  gtest_discover_tests(catoptric_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endif()
+
+if(CATOPTRIC_BENCH)
+  find_package(benchmark REQUIRED)
+  file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+  add_executable(catoptric_bench ${BENCH_SOURCES})
+  target_link_libraries(catoptric_bench PRIVATE catoptric_core benchmark::benchmark)
+  target_compile_definitions(catoptric_bench PRIVATE CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

@@ -1,0 +1,23 @@
+// The catoptric command line: one function per subcommand, registered in main.cpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace catoptric::cli {
+
+// Each subcommand adds itself to the app and returns the action to run when it was chosen.
+// Actions return the exit code; they throw InputError for bad input (exit 2).
+using Action = std::function<int()>;
+
+Action add_render(CLI::App& app);
+Action add_validate(CLI::App& app);
+
+// "WxH" -> (W, H); throws InputError naming the option.
+void parse_size(const std::string& text, const std::string& option, int& w, int& h);
+
+// Checks that W' x H' keeps the scene's aspect ratio within one pixel.
+void check_aspect(int scene_w, int scene_h, int w, int h, const std::string& option);
+
+}  // namespace catoptric::cli

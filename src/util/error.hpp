@@ -1,0 +1,20 @@
+// Error kinds and the exit codes they map to (docs/cli.md).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace catoptric {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitInternal = 1;  // a bug or a resource failure
+inline constexpr int kExitBadInput = 2;  // the user's scene, file or options are wrong
+
+// Bad input from the user: a scene, a forest file or a command-line option. The message is
+// complete ("file: place: reason") and is printed as it is.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+}  // namespace catoptric
