@@ -1,0 +1,77 @@
+// The driver interface. A driver turns a forest into one output file; it sees only the forest
+// and its options (never global state). The call protocol is written out in prose in
+// docs/driver-writers.md; in short:
+//
+//   1. The front end picks a DriverInfo from the registry (drivers/registry.cpp) by --driver
+//      or by the output's extension, and fills DriverOptions from the command line.
+//   2. It opens the output (OutputFile: a temporary renamed into place on success, or stdout)
+//      and calls info.draw(source, options, out) once.
+//   3. draw() reads the header, computes the page (forest/page_geometry.hpp), then emits
+//      the picture: vector drivers walk source.forest() patches; streaming raster drivers ask
+//      the source for the patches of one band of rows at a time.
+//   4. draw() returns normally only when everything was written; the front end then commits
+//      the file. On any error it throws (InputError for bad options) and the file vanishes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "forest/forest.hpp"
+#include "io/output_file.hpp"
+
+namespace catoptric::drivers {
+
+enum Capability : unsigned {
+  kVector = 1u << 0,     // resolution-independent output
+  kCurves = 1u << 1,     // native cubic Beziers (otherwise curves are flattened)
+  kFills = 1u << 2,      // filled regions
+  kPens = 1u << 3,       // strokes with numbered pens (plotters)
+  kRaster = 1u << 4,     // pixels
+  kStreaming = 1u << 5,  // band by band, bounded memory, each pixel written once
+  kColourMesh = 1u << 6, // phong colour fields as native smooth shading
+};
+
+// Where the picture goes on the device. Exactly one of size or page is set by the user;
+// drivers get both resolved by page_geometry.
+struct DriverOptions {
+  int width_px = 0, height_px = 0;  // --size WxH (0: derived from page and dpi, or the forest)
+  std::string page;                 // --page: "a4", "letter", "210x297mm", "8.5x11in", ""
+  double dpi = 0;                   // --dpi (0: driver's default)
+  double margin_mm = 0;             // --margin
+  bool fit = true;                  // scale the picture to fit the page (else 1 px = 1/dpi in)
+  bool outlines = false;            // outlines-only preview (PDF, SVG)
+  int bit_depth = 8;                // raster drivers
+  bool hpgl2 = false;               // HP-GL/2 (PE, BZ) instead of HP-GL/1
+  bool hatch = false;               // HP-GL hatch fills
+  std::string pnm_kind;             // "pbm", "pgm", "ppm" ("" = by extension, else ppm)
+  int threads = 0;                  // 0: all cores
+  bool progress = false;            // progress line on stderr
+};
+
+// What a driver reads. An in-memory forest, or a .cpf file read lazily by its y-index.
+class ForestSource {
+ public:
+  virtual ~ForestSource() = default;
+  // Everything but the patches' geometry may be read at once (header, nodes, names).
+  virtual const forest::Forest& header() const = 0;
+  // The whole forest, loaded (vector drivers). May be expensive for huge files.
+  virtual const forest::Forest& forest() = 0;
+  // Subdivision patches meeting image-plane rows y in [y_lo, y_hi], for streaming drivers.
+  virtual void subdivision_band(double y_lo, double y_hi, std::vector<forest::Patch>& out) = 0;
+};
+
+struct DriverInfo {
+  const char* name;         // --driver NAME
+  const char* extensions;   // space-separated, lower case: "pdf", "hpgl plt"
+  unsigned capabilities;    // Capability flags
+  const char* summary;      // one line for `catoptric drivers`
+  void (*draw)(ForestSource& source, const DriverOptions& options, OutputFile& out);
+};
+
+// The one registry table.
+const std::vector<DriverInfo>& driver_registry();
+const DriverInfo* find_driver(const std::string& name);
+// The default driver for an output path's extension, or nullptr.
+const DriverInfo* driver_for_path(const std::string& path);
+
+}  // namespace catoptric::drivers

@@ -1,0 +1,109 @@
+// The forest: the CTM's device- and resolution-independent result, and the only thing drivers
+// see. Plain types only (no GLM, no CGAL), so drivers and file readers depend on nothing else.
+//
+// Coordinates are the spec's image-plane coordinates: x in [-w, w] rightwards, y in [-h, h]
+// upwards (w = h * image_width / image_height). A driver maps them to its device with
+// forest/page_geometry.hpp, never distorting the picture.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace catoptric::forest {
+
+struct Point {
+  double x = 0, y = 0;
+};
+
+struct Colour {
+  double r = 0, g = 0, b = 0;  // linear, unclamped; drivers clamp to [0, 1] on output
+};
+
+// A cubic Bezier segment. Straight pieces (the vertical sides of trapezoids) are cubics with
+// control points on the chord at 1/3 and 2/3.
+struct Bezier {
+  Point p[4];
+};
+
+// A closed boundary curve: segments chained end to start, the last ending where the first
+// begins. Outer loops run counter-clockwise, holes clockwise; fill with the nonzero rule.
+struct Loop {
+  std::vector<Bezier> segments;
+};
+
+// The seed's curvilinear trapezoid: the set { (x, y) : x0 <= x <= x1, bottom(x) <= y <= top(x) }.
+// `bottom` and `top` are x-monotone chains of cubics running left to right from x0 to x1.
+// A side of zero height (a pointed end) is allowed; the chains never cross.
+struct Trapezoid {
+  double x0 = 0, x1 = 0;
+  std::vector<Bezier> bottom, top;
+};
+
+// Colour over a patch. Flat shading: one constant. Phong: a mesh of Coons patches whose
+// corner colours are exact samples of the shading along the patch's ray chain, subdivided
+// until bilinear interpolation is within Forest::colour_tolerance everywhere.
+struct CoonsPatch {
+  // Boundary in the order PDF shading type 6 uses: edges[0] from corner 0 to 1, edges[1]
+  // from 1 to 2, edges[2] from 2 to 3, edges[3] from 3 back to 0.
+  Bezier edges[4];
+  Colour corners[4];  // colour at corners 0, 1, 2, 3
+};
+
+struct ColourField {
+  Colour constant;                // used when mesh is empty
+  std::vector<CoonsPatch> mesh;   // covers the patch's region exactly when non-empty
+  bool is_constant() const { return mesh.empty(); }
+};
+
+// A visible region of one node.
+struct Patch {
+  uint32_t node = 0;              // index into Forest::nodes
+  std::vector<Loop> boundary;     // the region, as closed loops (nonzero rule)
+  std::vector<Trapezoid> trapezoids;  // the same region, decomposed
+  ColourField colour;             // additive view: the node's own contribution;
+                                  // subdivision view: the summed colour seen there
+  double y_min = 0, y_max = 0;    // bounding box, for the y-index and culling
+  double x_min = 0, x_max = 0;
+};
+
+// One reflection: `string` spells it with sphere indices, the reflected sphere first and
+// the one seen directly last (the seed's notation: "BA" is B seen in A).
+struct Node {
+  int32_t parent = -1;            // -1 for a base sphere (level 0)
+  uint32_t level = 0;             // string.size() - 1
+  std::vector<uint32_t> string;   // sphere indices
+  Colour own;                     // this node's own colour contribution (flat: product of
+                                  // reflectances of the mirrors times the sphere's colour)
+};
+
+enum class Projection : uint8_t { kPerspective = 0, kOrthographic = 1 };
+
+struct CameraFrame {
+  Projection projection = Projection::kPerspective;
+  double eye[3] = {0, 0, 0}, forward[3] = {0, 0, -1}, right[3] = {1, 0, 0}, up[3] = {0, 1, 0};
+  double half_width = 1, half_height = 1;  // w, h of the image plane
+};
+
+struct Forest {
+  CameraFrame camera;
+  uint32_t image_width = 512, image_height = 512;  // the scene's default raster, fixes aspect
+  double tolerance = 0;         // geometric error bound, in image-plane units
+  double colour_tolerance = 0;  // colour field error bound, per channel
+  uint32_t max_depth = 0;
+  Colour background;
+  std::vector<std::string> sphere_names;
+  std::vector<Node> nodes;
+  // Additive tree: patches[i].colour is node's own contribution, summed over all
+  // patches covering a point (plus background where the eye ray escapes).
+  std::vector<Patch> additive;
+  // Planar subdivision: every image point lies in exactly one patch (or in none, where the
+  // background shows), whose colour is the full colour seen there.
+  std::vector<Patch> subdivision;
+
+  // Spells node i's string with sphere names: single-character names concatenated ("BA"),
+  // otherwise dot-separated ("Mol12.Mol3").
+  std::string node_name(uint32_t node) const;
+};
+
+}  // namespace catoptric::forest
