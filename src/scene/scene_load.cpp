@@ -1,6 +1,8 @@
 #include "scene/scene_load.hpp"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -16,11 +18,14 @@ namespace {
 
 using nlohmann::json;
 
+// Shortest text that reads back as the same double, so messages show 1.9, not 1.8999999999999999.
 std::string fmt_num(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  char buf[32];
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
 }
 
 // Walks the document with the JSON path of the current value at hand, so every message can
@@ -319,6 +324,9 @@ LoadedScene parse_scene(const std::string& text, const std::string& source) {
     const auto colon = what.find(": ");
     throw InputError(source + ": malformed JSON at " + line_col(text, e.byte) + ": " +
                      (colon == std::string::npos ? what : what.substr(colon + 2)));
+  } catch (const json::out_of_range& e) {
+    // A literal such as 1e999 overflows a double; the guard knows where the parser was.
+    throw InputError(source + ": " + guard.path() + ": number is not finite (it overflows a double)");
   }
   if (!guard.duplicate_path.empty()) rd.fail(guard.duplicate_path, "duplicate key");
 
