@@ -3,6 +3,10 @@
 #include <sstream>
 
 #include "driver.hpp"
+#include "hpgl/driver_hpgl.hpp"
+#include "pdf/driver_pdf.hpp"
+#include "pdf_haru/driver_pdf_haru.hpp"
+#include "svg/driver_svg.hpp"
 #include "io/output_file.hpp"
 
 namespace catoptric::drivers {
@@ -10,6 +14,17 @@ namespace catoptric::drivers {
 const std::vector<DriverInfo>& driver_registry() {
   static const std::vector<DriverInfo> table = {
       // Rows are added by each driver's issue work; see docs/driver-writers.md.
+      {"pdf", "pdf", kVector | kCurves | kFills | kColourMesh,
+       "PDF via Cairo: exact curves, flat fills, phong as native mesh shading", draw_pdf_cairo},
+      {"pdf-haru", "pdf", kVector | kCurves | kFills,
+       "lean compressed PDF via libharu: exact curves, flat fills (phong as flat pieces)",
+       draw_pdf_haru},
+      {"svg", "svg", kVector | kCurves | kFills,
+       "SVG text: exact curves, flat fills, one group per reflection level, ids per node",
+       draw_svg},
+      {"hpgl", "hpgl plt hgl", kVector | kPens,
+       "HP-GL plotter outlines, hidden lines removed, one pen per level (HP-GL/2, hatch opt.)",
+       draw_hpgl},
   };
   return table;
 }

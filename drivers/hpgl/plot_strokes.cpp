@@ -1,0 +1,196 @@
+#include "hpgl/plot_strokes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <unordered_map>
+
+#include "raster/flatten.hpp"
+
+namespace catoptric::drivers {
+
+namespace {
+
+using forest::Bezier;
+using forest::Point;
+
+double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+double dist_to_segment(Point p, Point a, Point b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return dist(p, {a.x + t * dx, a.y + t * dy});
+}
+
+// Drawn segments in a uniform grid, for "is this point already inked?".
+class SegmentIndex {
+ public:
+  explicit SegmentIndex(double cell) : cell_(cell) {}
+
+  void add(Point a, Point b, double pad) {
+    const size_t id = segs_.size();
+    segs_.push_back({a, b});
+    const long x0 = key(std::min(a.x, b.x) - pad), x1 = key(std::max(a.x, b.x) + pad);
+    const long y0 = key(std::min(a.y, b.y) - pad), y1 = key(std::max(a.y, b.y) + pad);
+    for (long y = y0; y <= y1; ++y)
+      for (long x = x0; x <= x1; ++x) cells_[pack(x, y)].push_back(id);
+  }
+
+  bool near(Point p, double eps) const {
+    const auto it = cells_.find(pack(key(p.x), key(p.y)));
+    if (it == cells_.end()) return false;
+    for (size_t id : it->second)
+      if (dist_to_segment(p, segs_[id].first, segs_[id].second) <= eps) return true;
+    return false;
+  }
+
+ private:
+  long key(double v) const { return long(std::floor(v / cell_)); }
+  static uint64_t pack(long x, long y) { return (uint64_t(uint32_t(x)) << 32) | uint32_t(y); }
+  double cell_;
+  std::vector<std::pair<Point, Point>> segs_;
+  std::unordered_map<uint64_t, std::vector<size_t>> cells_;
+};
+
+// Collects the strokes of one loop: runs of consecutive undrawn pieces.
+class LoopWalker {
+ public:
+  LoopWalker(const StrokeOptions& o, const SegmentIndex& index, std::vector<Stroke>& out, int pen,
+             std::vector<std::pair<Point, Point>>& drawn)
+      : o_(o), index_(index), out_(out), pen_(pen), drawn_(drawn) {}
+
+  void cubic(const Bezier& b) {
+    std::vector<Point> pts = {b.p[0]};
+    flatten_cubic(b, o_.flatness, pts);
+    const int n = int(pts.size()) - 1;
+    auto covered = [&](Point a, Point c) {
+      const Point m{(a.x + c.x) / 2, (a.y + c.y) / 2};
+      return index_.near(a, o_.merge_distance) && index_.near(m, o_.merge_distance) &&
+             index_.near(c, o_.merge_distance);
+    };
+    if (o_.keep_curves) {
+      bool all = true;
+      for (int i = 0; i < n && all; ++i) all = covered(pts[i], pts[i + 1]);
+      if (all) return end_run();
+      for (int i = 0; i < n; ++i) drawn_.push_back({pts[i], pts[i + 1]});
+      extend(pts, &b);
+      return;
+    }
+    for (int i = 0; i < n; ++i) {
+      if (covered(pts[i], pts[i + 1])) {
+        end_run();
+        continue;
+      }
+      drawn_.push_back({pts[i], pts[i + 1]});
+      extend({pts[i], pts[i + 1]}, nullptr);
+    }
+  }
+
+  void end_run() { open_ = false; }
+
+ private:
+  void extend(const std::vector<Point>& pts, const Bezier* curve) {
+    if (!open_) {
+      out_.push_back({pen_, {pts.front()}, {}});
+      open_ = true;
+    }
+    Stroke& s = out_.back();
+    s.points.insert(s.points.end(), pts.begin() + 1, pts.end());
+    if (curve) s.curves.push_back(*curve);
+  }
+  const StrokeOptions& o_;
+  const SegmentIndex& index_;
+  std::vector<Stroke>& out_;
+  int pen_;
+  std::vector<std::pair<Point, Point>>& drawn_;  // this patch's pieces, indexed after it
+  bool open_ = false;
+};
+
+}  // namespace
+
+void Stroke::reverse() {
+  std::reverse(points.begin(), points.end());
+  std::reverse(curves.begin(), curves.end());
+  for (Bezier& b : curves) std::swap(b.p[0], b.p[3]), std::swap(b.p[1], b.p[2]);
+}
+
+std::vector<Stroke> boundary_strokes(const forest::Forest& f, const VectorPage& page,
+                                     const StrokeOptions& o) {
+  std::vector<size_t> order(f.subdivision.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto level = [&](size_t i) { return f.nodes.at(f.subdivision[i].node).level; };
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return level(a) > level(b); });
+  SegmentIndex index(std::max(16.0, 8 * o.merge_distance));
+  std::vector<Stroke> out;
+  for (size_t i : order) {
+    const int pen = 1 + int(level(i) % uint32_t(std::max(o.pens, 1)));
+    // A patch's own pieces join the index only after the patch: its consecutive short pieces
+    // must not hide each other (a patch never borders itself).
+    std::vector<std::pair<Point, Point>> drawn;
+    for (const forest::Loop& loop : f.subdivision[i].boundary) {
+      LoopWalker walker(o, index, out, pen, drawn);
+      const size_t first = out.size();
+      for (const Bezier& b : loop.segments) {
+        Bezier d;
+        for (int k = 0; k < 4; ++k) d.p[k] = page.map(b.p[k]);
+        walker.cubic(d);
+      }
+      // A loop drawn in several runs: join the last run to the first where they meet.
+      if (out.size() - first >= 2) {
+        Stroke& head = out[first];
+        Stroke& tail = out.back();
+        if (dist(tail.points.back(), head.points.front()) == 0 && head.pen == tail.pen) {
+          tail.points.insert(tail.points.end(), head.points.begin() + 1, head.points.end());
+          tail.curves.insert(tail.curves.end(), head.curves.begin(), head.curves.end());
+          out.erase(out.begin() + long(first));
+        }
+      }
+    }
+    for (const auto& [a, b] : drawn) index.add(a, b, o.merge_distance);
+  }
+  return out;
+}
+
+double pen_up_travel(const std::vector<Stroke>& strokes, Point home) {
+  double travel = 0;
+  Point at = home;
+  for (const Stroke& s : strokes) {
+    travel += dist(at, s.points.front());
+    at = s.points.back();
+  }
+  return travel + dist(at, home);
+}
+
+void order_strokes(std::vector<Stroke>& strokes, Point home) {
+  std::stable_sort(strokes.begin(), strokes.end(),
+                   [](const Stroke& a, const Stroke& b) { return a.pen < b.pen; });
+  std::vector<Stroke> ordered;
+  ordered.reserve(strokes.size());
+  std::vector<char> done(strokes.size(), 0);
+  Point at = home;
+  for (size_t begin = 0; begin < strokes.size();) {
+    size_t end = begin;
+    while (end < strokes.size() && strokes[end].pen == strokes[begin].pen) ++end;
+    for (size_t count = begin; count < end; ++count) {
+      size_t best = end;
+      bool flip = false;
+      double best_d = std::numeric_limits<double>::infinity();
+      for (size_t j = begin; j < end; ++j) {
+        if (done[j]) continue;
+        const double d0 = dist(at, strokes[j].points.front()), d1 = dist(at, strokes[j].points.back());
+        if (d0 < best_d) best_d = d0, best = j, flip = false;
+        if (d1 < best_d) best_d = d1, best = j, flip = true;
+        if (best_d == 0) break;
+      }
+      done[best] = 1;
+      if (flip) strokes[best].reverse();
+      at = strokes[best].points.back();
+      ordered.push_back(std::move(strokes[best]));
+    }
+    begin = end;
+  }
+  strokes = std::move(ordered);
+}
+
+}  // namespace catoptric::drivers

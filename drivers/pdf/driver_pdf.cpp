@@ -1,0 +1,125 @@
+#include "pdf/driver_pdf.hpp"
+
+#include <cairo-pdf.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "pdf/vector_page.hpp"
+
+namespace catoptric::drivers {
+
+namespace {
+
+using forest::Colour;
+using forest::Point;
+
+double clamp01(double v) { return v > 0 ? (v < 1 ? v : 1) : 0; }  // also maps NaN to 0
+
+cairo_status_t write_to_output(void* closure, const unsigned char* data, unsigned int length) {
+  try {
+    static_cast<OutputFile*>(closure)->write(data, length);
+    return CAIRO_STATUS_SUCCESS;
+  } catch (...) {
+    return CAIRO_STATUS_WRITE_ERROR;
+  }
+}
+
+void check(cairo_status_t status, const char* what) {
+  if (status != CAIRO_STATUS_SUCCESS)
+    throw std::runtime_error(std::string("pdf driver: ") + what + ": " +
+                             cairo_status_to_string(status));
+}
+
+void set_colour(cairo_t* cr, const Colour& c) {
+  cairo_set_source_rgb(cr, clamp01(c.r), clamp01(c.g), clamp01(c.b));
+}
+
+void add_loops(cairo_t* cr, const VectorPage& page, const std::vector<forest::Loop>& loops) {
+  for (const forest::Loop& loop : loops) {
+    if (loop.segments.empty()) continue;
+    const Point s = page.map(loop.segments.front().p[0]);
+    cairo_move_to(cr, s.x, s.y);
+    for (const forest::Bezier& b : loop.segments) {
+      const Point p1 = page.map(b.p[1]), p2 = page.map(b.p[2]), p3 = page.map(b.p[3]);
+      cairo_curve_to(cr, p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
+    }
+    cairo_close_path(cr);
+  }
+}
+
+// The patch's colour field as one Cairo mesh pattern: a Coons patch per mesh element.
+cairo_pattern_t* mesh_pattern(const VectorPage& page, const forest::ColourField& field) {
+  cairo_pattern_t* mesh = cairo_pattern_create_mesh();
+  for (const forest::CoonsPatch& cp : field.mesh) {
+    cairo_mesh_pattern_begin_patch(mesh);
+    const Point s = page.map(cp.edges[0].p[0]);
+    cairo_mesh_pattern_move_to(mesh, s.x, s.y);
+    for (int k = 0; k < 4; ++k) {
+      const Point p1 = page.map(cp.edges[k].p[1]), p2 = page.map(cp.edges[k].p[2]);
+      const Point p3 = page.map(cp.edges[(k + 1) % 4].p[0]);  // close exactly
+      cairo_mesh_pattern_curve_to(mesh, p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
+    }
+    for (int k = 0; k < 4; ++k)
+      cairo_mesh_pattern_set_corner_color_rgb(mesh, k, clamp01(cp.corners[k].r),
+                                              clamp01(cp.corners[k].g), clamp01(cp.corners[k].b));
+    cairo_mesh_pattern_end_patch(mesh);
+  }
+  return mesh;
+}
+
+}  // namespace
+
+void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFile& out) {
+  const forest::Forest& f = source.forest();
+  // PDF user space: points, y up in PDF but Cairo's device space has y down.
+  const VectorPage page = vector_page(f, options, {72.0, true, "", 72.0});
+  cairo_surface_t* surface =
+      cairo_pdf_surface_create_for_stream(write_to_output, &out, page.page_w, page.page_h);
+  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface_guard(
+      surface, cairo_surface_destroy);
+  check(cairo_surface_status(surface), "creating the surface");
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "catoptric");
+  cairo_t* cr = cairo_create(surface);
+  std::unique_ptr<cairo_t, void (*)(cairo_t*)> cr_guard(cr, cairo_destroy);
+
+  cairo_rectangle(cr, page.pic_x0, page.pic_y0, page.pic_x1 - page.pic_x0, page.pic_y1 - page.pic_y0);
+  cairo_clip_preserve(cr);  // nothing of the picture spills into the margins
+  if (options.outlines) {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_fill(cr);
+    // Hairlines of 1/4 pt: thin enough for dense forests, visible when zoomed.
+    cairo_set_line_width(cr, 0.25);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    for (const forest::Patch& patch : f.subdivision) {
+      add_loops(cr, page, patch.boundary);
+      cairo_stroke(cr);
+    }
+  } else {
+    set_colour(cr, f.background);
+    cairo_fill(cr);
+    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+    for (const forest::Patch& patch : f.subdivision) {
+      add_loops(cr, page, patch.boundary);
+      if (patch.colour.is_constant()) {
+        set_colour(cr, patch.colour.constant);
+        cairo_fill(cr);
+      } else {
+        cairo_pattern_t* mesh = mesh_pattern(page, patch.colour);
+        cairo_set_source(cr, mesh);
+        cairo_fill(cr);
+        cairo_pattern_destroy(mesh);
+      }
+    }
+  }
+  check(cairo_status(cr), "drawing");
+  cr_guard.reset();
+  cairo_surface_finish(surface);
+  check(cairo_surface_status(surface), "writing");
+}
+
+}  // namespace catoptric::drivers

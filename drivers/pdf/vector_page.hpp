@@ -1,0 +1,41 @@
+// Where a vector driver puts the picture: the page size in device units and the similarity
+// (uniform scale + translation, never a distortion) from image-plane coordinates to it.
+// Shared by the pdf, pdf-haru, svg and hpgl drivers.
+#pragma once
+
+#include "driver.hpp"
+
+namespace catoptric::drivers {
+
+struct VectorPage {
+  double page_w = 0, page_h = 0;    // device units
+  double scale = 1;                 // device units per image-plane unit
+  double origin_x = 0, origin_y = 0;  // device position of the image-plane origin
+  bool y_down = false;              // device y grows downwards (SVG)
+  double pic_x0 = 0, pic_y0 = 0, pic_x1 = 0, pic_y1 = 0;  // picture rectangle, device units
+
+  forest::Point map(forest::Point p) const {
+    return {origin_x + scale * p.x, y_down ? origin_y - scale * p.y : origin_y + scale * p.y};
+  }
+};
+
+// How a driver measures its page.
+struct DeviceUnits {
+  double per_inch;           // 72 for PDF points, 96 for SVG px, 1016 for HP-GL plotter units
+  bool y_down;
+  const char* default_page;  // page used when neither --size nor --page is given ("" = the
+                             // forest's own raster size in px at default_dpi)
+  double default_dpi;        // px per inch when sizes are given in pixels
+};
+
+// Resolves options.page / width_px x height_px / dpi / margin_mm / fit against the forest's
+// aspect ratio. Throws InputError ("--page: ...") for an unknown page or a margin that leaves
+// no room.
+VectorPage vector_page(const forest::Forest& forest, const DriverOptions& options,
+                       const DeviceUnits& units);
+
+// Page size in millimetres: "a4", "a3", "letter", "legal", "a4-landscape", "210x297mm",
+// "8.5x11in". Throws InputError for anything else.
+void page_size_mm(const std::string& page, double& w_mm, double& h_mm);
+
+}  // namespace catoptric::drivers

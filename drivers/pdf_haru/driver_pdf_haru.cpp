@@ -1,0 +1,120 @@
+#include "pdf_haru/driver_pdf_haru.hpp"
+
+#include <hpdf.h>
+
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "pdf/vector_page.hpp"
+#include "svg/coons_pieces.hpp"
+
+namespace catoptric::drivers {
+
+namespace {
+
+using forest::Colour;
+using forest::Point;
+
+double clamp01(double v) { return v > 0 ? (v < 1 ? v : 1) : 0; }
+
+// libharu reports errors through a callback; remember the first and fail after the call.
+struct HaruErrors {
+  HPDF_STATUS error = HPDF_OK, detail = 0;
+};
+
+void on_error(HPDF_STATUS error, HPDF_STATUS detail, void* user) {
+  auto* e = static_cast<HaruErrors*>(user);
+  if (e->error == HPDF_OK) e->error = error, e->detail = detail;
+}
+
+void check(const HaruErrors& e, const char* what) {
+  if (e.error == HPDF_OK) return;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "error 0x%04X, detail %u", unsigned(e.error), unsigned(e.detail));
+  throw std::runtime_error(std::string("pdf-haru driver: ") + what + ": " + buf);
+}
+
+void fill_colour(HPDF_Page page, const Colour& c) {
+  HPDF_Page_SetRGBFill(page, HPDF_REAL(clamp01(c.r)), HPDF_REAL(clamp01(c.g)), HPDF_REAL(clamp01(c.b)));
+}
+
+void add_beziers(HPDF_Page page, const VectorPage& vp, const forest::Bezier* b, size_t n) {
+  if (n == 0) return;
+  const Point s = vp.map(b[0].p[0]);
+  HPDF_Page_MoveTo(page, HPDF_REAL(s.x), HPDF_REAL(s.y));
+  for (size_t i = 0; i < n; ++i) {
+    const Point p1 = vp.map(b[i].p[1]), p2 = vp.map(b[i].p[2]), p3 = vp.map(b[i].p[3]);
+    HPDF_Page_CurveTo(page, HPDF_REAL(p1.x), HPDF_REAL(p1.y), HPDF_REAL(p2.x), HPDF_REAL(p2.y),
+                      HPDF_REAL(p3.x), HPDF_REAL(p3.y));
+  }
+  HPDF_Page_ClosePath(page);
+}
+
+void add_loops(HPDF_Page page, const VectorPage& vp, const std::vector<forest::Loop>& loops) {
+  for (const forest::Loop& loop : loops) add_beziers(page, vp, loop.segments.data(), loop.segments.size());
+}
+
+}  // namespace
+
+void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFile& out) {
+  const forest::Forest& f = source.forest();
+  const VectorPage vp = vector_page(f, options, {72.0, false, "", 72.0});
+  HaruErrors errors;
+  std::unique_ptr<std::remove_pointer_t<HPDF_Doc>, void (*)(HPDF_Doc)> doc(
+      HPDF_New(on_error, &errors), HPDF_Free);
+  if (!doc) throw std::runtime_error("pdf-haru driver: cannot create a document");
+  HPDF_Doc pdf = doc.get();
+  HPDF_SetCompressionMode(pdf, HPDF_COMP_ALL);
+  HPDF_SetInfoAttr(pdf, HPDF_INFO_CREATOR, "catoptric");
+  HPDF_Page page = HPDF_AddPage(pdf);
+  check(errors, "adding a page");
+  HPDF_Page_SetWidth(page, HPDF_REAL(vp.page_w));
+  HPDF_Page_SetHeight(page, HPDF_REAL(vp.page_h));
+  // Clip to the picture rectangle so nothing spills into the margins.
+  HPDF_Page_Rectangle(page, HPDF_REAL(vp.pic_x0), HPDF_REAL(vp.pic_y0),
+                      HPDF_REAL(vp.pic_x1 - vp.pic_x0), HPDF_REAL(vp.pic_y1 - vp.pic_y0));
+  HPDF_Page_Clip(page);
+  fill_colour(page, options.outlines ? Colour{1, 1, 1} : f.background);
+  HPDF_Page_Fill(page);  // the clip takes effect after this painting operator
+  if (options.outlines) {
+    HPDF_Page_SetLineWidth(page, 0.25);
+    HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
+    HPDF_Page_SetRGBStroke(page, 0, 0, 0);
+    for (const forest::Patch& patch : f.subdivision) {
+      add_loops(page, vp, patch.boundary);
+      HPDF_Page_Stroke(page);
+    }
+  } else {
+    std::vector<FlatPiece> pieces;
+    for (const forest::Patch& patch : f.subdivision) {
+      add_loops(page, vp, patch.boundary);
+      fill_colour(page, mean_colour(patch.colour));
+      HPDF_Page_Fill(page);
+      for (const forest::CoonsPatch& cp : patch.colour.mesh) {
+        pieces.clear();
+        coons_flat_pieces(cp, kPieceColourTolerance, pieces);
+        for (const FlatPiece& piece : pieces) {
+          add_beziers(page, vp, piece.edges, 4);
+          fill_colour(page, piece.colour);
+          HPDF_Page_Fill(page);
+        }
+      }
+    }
+  }
+  check(errors, "drawing");
+  HPDF_SaveToStream(pdf);
+  check(errors, "writing");
+  std::vector<HPDF_BYTE> buf(1 << 16);
+  for (;;) {
+    HPDF_UINT32 n = HPDF_UINT32(buf.size());
+    const HPDF_STATUS st = HPDF_ReadFromStream(pdf, buf.data(), &n);
+    if (n > 0) out.write(buf.data(), n);
+    if (st == HPDF_STREAM_EOF) break;
+    if (st != HPDF_OK) throw std::runtime_error("pdf-haru driver: reading the document stream");
+  }
+}
+
+}  // namespace catoptric::drivers

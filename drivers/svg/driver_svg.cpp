@@ -1,0 +1,156 @@
+#include "svg/driver_svg.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "pdf/vector_page.hpp"
+#include "svg/coons_pieces.hpp"
+
+namespace catoptric::drivers {
+
+namespace {
+
+using forest::Colour;
+using forest::Point;
+
+// Fixed two decimals with trailing zeros dropped: "12.5", "3", "-0.25".
+void append_number(std::string& s, double v) {
+  char buf[32];
+  double r = std::round(v * 100) / 100;
+  if (r == 0) r = 0;  // no "-0"
+  int n = std::snprintf(buf, sizeof buf, "%.2f", r);
+  while (n > 0 && buf[n - 1] == '0') --n;
+  if (n > 0 && buf[n - 1] == '.') --n;
+  s.append(buf, n);
+}
+
+void append_point(std::string& s, Point p) {
+  append_number(s, p.x);
+  s += ',';
+  append_number(s, p.y);
+}
+
+std::string hex_colour(const Colour& c) {
+  auto q = [](double v) { return v > 0 ? (v < 1 ? int(v * 255 + 0.5) : 255) : 0; };
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", q(c.r), q(c.g), q(c.b));
+  return buf;
+}
+
+void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n) {
+  if (n == 0) return;
+  d += 'M';
+  append_point(d, page.map(b[0].p[0]));
+  d += 'C';
+  for (size_t i = 0; i < n; ++i) {
+    if (i > 0) d += ' ';
+    append_point(d, page.map(b[i].p[1]));
+    d += ' ';
+    append_point(d, page.map(b[i].p[2]));
+    d += ' ';
+    append_point(d, page.map(b[i].p[3]));
+  }
+  d += 'Z';
+}
+
+std::string path_data(const VectorPage& page, const std::vector<forest::Loop>& loops) {
+  std::string d;
+  for (const forest::Loop& loop : loops)
+    append_beziers(d, page, loop.segments.data(), loop.segments.size());
+  return d;
+}
+
+}  // namespace
+
+std::string xml_id(const std::string& name, std::set<std::string>& used) {
+  std::string id;
+  for (unsigned char c : name)
+    id += (std::isalnum(c) || c == '_' || c == '-' || c == '.') ? char(c) : '_';
+  if (id.empty() || !(std::isalpha(static_cast<unsigned char>(id[0])) || id[0] == '_'))
+    id = "n" + id;
+  std::string unique = id;
+  for (int k = 2; used.count(unique); ++k) unique = id + "-" + std::to_string(k);
+  used.insert(unique);
+  return unique;
+}
+
+void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out) {
+  const forest::Forest& f = source.forest();
+  const VectorPage page = vector_page(f, options, {96.0, true, "", 96.0});
+  std::string s;
+  s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
+  append_number(s, page.page_w);
+  s += "px\" height=\"";
+  append_number(s, page.page_h);
+  s += "px\" viewBox=\"0 0 ";
+  append_number(s, page.page_w);
+  s += ' ';
+  append_number(s, page.page_h);
+  s += "\">\n<title>catoptric</title>\n";
+  // The picture rectangle: background, and the clip that keeps margins clean.
+  std::string rect = "x=\"";
+  append_number(rect, page.pic_x0);
+  rect += "\" y=\"";
+  append_number(rect, page.pic_y0);
+  rect += "\" width=\"";
+  append_number(rect, page.pic_x1 - page.pic_x0);
+  rect += "\" height=\"";
+  append_number(rect, page.pic_y1 - page.pic_y0);
+  rect += "\"";
+  s += "<defs><clipPath id=\"picture\"><rect " + rect + "/></clipPath></defs>\n";
+  s += "<rect id=\"background\" " + rect + " fill=\"" +
+       (options.outlines ? std::string("#ffffff") : hex_colour(f.background)) + "\"/>\n";
+  if (options.outlines)
+    s += "<g clip-path=\"url(#picture)\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.35\" "
+         "stroke-linejoin=\"round\">\n";
+  else
+    s += "<g clip-path=\"url(#picture)\" fill-rule=\"nonzero\" stroke=\"none\">\n";
+
+  // Patches by level, in the subdivision's order within a level.
+  std::map<uint32_t, std::vector<size_t>> by_level;
+  for (size_t i = 0; i < f.subdivision.size(); ++i)
+    by_level[f.nodes.at(f.subdivision[i].node).level].push_back(i);
+  std::set<std::string> used = {"picture", "background"};
+  std::vector<FlatPiece> pieces;
+  for (const auto& [level, indices] : by_level) {
+    s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
+    for (size_t i : indices) {
+      const forest::Patch& patch = f.subdivision[i];
+      const std::string id = xml_id(f.node_name(patch.node), used);
+      const std::string d = path_data(page, patch.boundary);
+      if (options.outlines || patch.colour.is_constant()) {
+        s += "<path id=\"" + id + "\"";
+        if (!options.outlines) s += " fill=\"" + hex_colour(patch.colour.constant) + "\"";
+        s += " d=\"" + d + "\"/>\n";
+        continue;
+      }
+      // Phong: the region in its mean colour (so seams between pieces show a near colour,
+      // not the background), then the flat pieces clipped to the region.
+      const std::string clip = xml_id(id + "-clip", used);
+      s += "<g id=\"" + id + "\">\n<clipPath id=\"" + clip + "\"><path d=\"" + d +
+           "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(patch.colour)) + "\" d=\"" +
+           d + "\"/>\n<g clip-path=\"url(#" + clip + ")\">\n";
+      for (const forest::CoonsPatch& cp : patch.colour.mesh) {
+        pieces.clear();
+        coons_flat_pieces(cp, kPieceColourTolerance, pieces);
+        for (const FlatPiece& piece : pieces) {
+          s += "<path fill=\"" + hex_colour(piece.colour) + "\" d=\"";
+          append_beziers(s, page, piece.edges, 4);
+          s += "\"/>\n";
+        }
+      }
+      s += "</g>\n</g>\n";
+      if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();
+    }
+    s += "</g>\n";
+  }
+  s += "</g>\n</svg>\n";
+  out.write(s.data(), s.size());
+}
+
+}  // namespace catoptric::drivers

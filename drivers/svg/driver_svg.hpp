@@ -1,0 +1,22 @@
+// SVG (`svg`), written as text: one <path> per subdivision patch with its flat fill (nonzero
+// rule), phong colour fields cut into flat-coloured Coons pieces (svg/coons_pieces.hpp, within
+// kPieceColourTolerance per channel, plus 8-bit colour rounding), grouped as one <g> per
+// reflection level with readable, XML-valid, unique ids per node (Forest::node_name).
+// Coordinates are px (96 per inch) with two decimals (error <= 0.005 px).
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "driver.hpp"
+
+namespace catoptric::drivers {
+
+void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out);
+
+// A node name as an XML id (NCName): invalid characters become '_', a name that cannot
+// start an NCName gets the prefix "n"; the result is made unique against `used` by
+// suffixes "-2", "-3", ... and inserted into it.
+std::string xml_id(const std::string& name, std::set<std::string>& used);
+
+}  // namespace catoptric::drivers
