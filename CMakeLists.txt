@@ -22,9 +22,18 @@ find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# Developer aid: leave out sources matching a regex (e.g. a module someone is rewriting).
+set(CATOPTRIC_SKIP "" CACHE STRING "Regex of source paths to leave out of the build")
+macro(catoptric_skip var)
+  if(CATOPTRIC_SKIP)
+    list(FILTER ${var} EXCLUDE REGEX "${CATOPTRIC_SKIP}")
+  endif()
+endmacro()
+
 # The engine: everything but the command-line front end.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|.*_test\\.cpp$")
+catoptric_skip(CORE_SOURCES)
 add_library(catoptric_core STATIC ${CORE_SOURCES})
 target_include_directories(catoptric_core PUBLIC src)
 target_link_libraries(catoptric_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG Threads::Threads)
@@ -35,11 +44,13 @@ find_library(HPDF_LIBRARY NAMES hpdf REQUIRED)
 find_path(HPDF_INCLUDE_DIR hpdf.h REQUIRED)
 file(GLOB_RECURSE DRIVER_SOURCES CONFIGURE_DEPENDS drivers/*.cpp)
 list(FILTER DRIVER_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
+catoptric_skip(DRIVER_SOURCES)
 add_library(catoptric_drivers STATIC ${DRIVER_SOURCES})
 target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR})
 target_link_libraries(catoptric_drivers PUBLIC catoptric_core PkgConfig::CAIRO ${HPDF_LIBRARY} ZLIB::ZLIB)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+catoptric_skip(CLI_SOURCES)
 add_executable(catoptric ${CLI_SOURCES})
 target_link_libraries(catoptric PRIVATE catoptric_core catoptric_drivers CLI11::CLI11)
 
@@ -47,6 +58,7 @@ if(CATOPTRIC_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp src/*_test.cpp drivers/*_test.cpp)
+  catoptric_skip(TEST_SOURCES)
   add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
     tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)

@@ -1,0 +1,115 @@
+// The command line as users meet it: exit codes, messages, no partial output after an error.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "test_support.hpp"
+
+namespace catoptric {
+namespace {
+
+using test::file_exists;
+using test::run_cli;
+using test::source_path;
+
+const std::string kTwo = source_path("samples/two-spheres.json");
+
+TEST(CliRender, HelpEverywhere) {
+  for (const char* cmd : {"--help", "render --help", "validate --help"}) {
+    const auto r = run_cli(cmd);
+    EXPECT_EQ(r.exit_code, 0) << cmd;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd << ": " << r.out;
+  }
+  EXPECT_NE(run_cli("render --help").out.find("--spp"), std::string::npos);
+}
+
+TEST(CliRender, RendersPngAndPpmAtTheRequestedSize) {
+  const std::string dir = test::temp_dir();
+  auto r = run_cli("render " + kTwo + " -o " + dir + "/a.png --size 128x96 --spp 2 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto check = test::run_shell("pngcheck " + dir + "/a.png");
+  EXPECT_EQ(check.exit_code, 0) << check.out;
+  EXPECT_NE(check.out.find("128x96, 24-bit RGB"), std::string::npos) << check.out;
+  r = run_cli("render " + kTwo + " -o " + dir + "/a.ppm --size 128x96 --bit-depth 16 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto info = test::run_shell("pamfile " + dir + "/a.ppm");
+  EXPECT_NE(info.out.find("128 by 96"), std::string::npos) << info.out;
+  EXPECT_NE(info.out.find("maxval 65535"), std::string::npos) << info.out;
+}
+
+TEST(CliRender, BadInputExitsTwoAndLeavesNoFile) {
+  const std::string dir = test::temp_dir();
+  const std::string out = dir + "/out.png";
+  test::write_file(dir + "/bad.json", R"({"camera": {"eye": [0,0,5], "look_at": [0,0,0]},
+    "spheres": [{"center": [0,0,0], "radious": 1, "color": [1,1,1]}]})");
+  auto r = run_cli("render " + dir + "/bad.json -o " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(dir + "/bad.json: $.spheres[0].radious: unknown field"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(out));
+  // A size that changes the aspect ratio by more than a pixel.
+  r = run_cli("render " + kTwo + " -o " + out + " --size 100x100");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("aspect"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(out));
+  // Within one pixel is fine: 1024x768 is 4:3, so 101x76 (101.33) passes, 103x76 does not.
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + out + " --size 101x76 -q").exit_code, 0);
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + dir + "/x.png --size 103x76").exit_code, 2);
+  EXPECT_FALSE(file_exists(dir + "/x.png"));
+  // Unknown extension, method, out-of-range option, missing file.
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + dir + "/x.tiff").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + dir + "/x.png --method magic").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + dir + "/x.png --spp 0").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + dir + "/x.png --depth 17").exit_code, 2);
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + dir + "/x.png --bit-depth 12").exit_code, 2);
+  r = run_cli("render " + dir + "/missing.json -o " + dir + "/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.json: cannot open"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir + "/x.png"));
+  // An unwritable destination is reported, not crashed on.
+  r = run_cli("render " + kTwo + " -o /nonexistent-dir/x.png -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent-dir/x.png"), std::string::npos) << r.err;
+  // No temporary files left beside the outputs either.
+  const auto ls = test::run_shell("ls " + dir);
+  EXPECT_EQ(ls.out.find("tmp"), std::string::npos) << ls.out;
+}
+
+TEST(CliRender, ExistingFileSurvivesAFailedRender) {
+  const std::string dir = test::temp_dir();
+  test::write_file(dir + "/keep.png", "precious");
+  EXPECT_EQ(run_cli("render " + kTwo + " -o " + dir + "/keep.png --size 7x7").exit_code, 2);
+  EXPECT_EQ(test::read_file(dir + "/keep.png"), "precious");
+}
+
+TEST(CliRender, StdinAndStdout) {
+  const auto r = test::run_shell("cat " + kTwo + " | " + std::string(CATOPTRIC_BINARY) +
+                                 " render - -o - --size 40x30 -q | pamfile");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("40 by 30"), std::string::npos) << r.out;
+}
+
+TEST(CliValidate, SummaryOrErrors) {
+  auto r = run_cli("validate " + kTwo);
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("ok: 2 spheres"), std::string::npos) << r.out;
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  const std::string dir = test::temp_dir();
+  test::write_file(dir + "/t.json", R"({"camera": {"eye": [0,0,5], "look_at": [0,0,0]},
+    "spheres": [{"name": "A", "center": [0,0,0], "radius": 1, "color": [1,1,1]},
+                {"name": "B", "center": [1.5,0,0], "radius": 1, "color": [1,1,1]}]})");
+  r = run_cli("validate " + dir + "/t.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("\"A\""), std::string::npos);
+  EXPECT_NE(r.err.find("intersect"), std::string::npos) << r.err;
+}
+
+TEST(CliValidate, EverySampleIsValid) {
+  for (const char* s : {"two-spheres", "five-balls", "kaleidoscope", "molecule", "orthographic", "phong-pair"}) {
+    const auto r = run_cli("validate " + source_path(std::string("samples/") + s + ".json"));
+    EXPECT_EQ(r.exit_code, 0) << s << ": " << r.err;
+    EXPECT_EQ(r.err, "") << s;  // no warnings either
+  }
+}
+
+}  // namespace
+}  // namespace catoptric
