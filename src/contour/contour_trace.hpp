@@ -1,0 +1,61 @@
+// The general image-plane contour tracer: every connected component of a reflection region
+// R(S0..Sn) (src/contour/reflection_field.hpp), traced and fitted with cubic Beziers.
+//
+// 1. Finding components: a quadtree over the field's window. A cell is dropped only when one
+//    of its five samples (centre, corners) certifies it: its deciding stage keeps its sign over
+//    the whole cell by a Lipschitz bound, |v| > kSafety * L * distance, with L the largest
+//    gradient norm sampled in the cell times kSafety. Cells crossed by a single smooth arc of one
+//    stage (gradients agree within 25 %) stop refining and give a seed; all other cells are
+//    refined down to `min_feature`, and leaves with inside and outside samples give a seed
+//    (a boundary point found by bisection). A component more than `min_feature` across is
+//    sampled by some leaf, so it cannot be lost unless the field varies faster than its
+//    sampled gradients say (a sub-cell well: documented in docs/contour-tracing.md).
+// 2. Tracing: predictor (tangent step) - corrector (Newton onto the active stage's zero set, to
+//    `newton_tol`), step halved when the tangent turns by more than `max_turn` radians and
+//    grown when it turns little. Where the step leaves the region through another stage (the
+//    contour meets the parent's outline, or the window), the corner is located by bisection
+//    on the step length and tracing continues along that stage: `touches_parent_boundary`.
+//    A loop closes when a step passes over its starting point. Seeds lying on a traced loop
+//    are dropped; every remaining seed starts a new component.
+// 3. Fitting: fit_cubic_chain (bezier_fit.hpp) within `eps`, corners kept where stages switch.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "contour/reflection_field.hpp"
+#include "reflect/contour_types.hpp"
+
+namespace catoptric {
+
+struct ContourOptions {
+  // All lengths in image-plane units (the CLI converts fractions of the image height).
+  double eps = 1e-4;          // Bezier tolerance
+  double min_feature = 0.0;   // quadtree leaf size; 0 means eps
+  double newton_tol = 0.0;    // corrector step tolerance; 0 means 1e-12 * field scale
+  double max_turn = 0.1;      // radians of tangent turn allowed per step
+  size_t max_points = 400000; // per component, a guard against a runaway trace
+  bool fit_beziers = true;
+};
+
+struct TracedContour {
+  ContourComponent component;
+  std::vector<size_t> corners;  // indices into component.points where the active stage changes
+  std::vector<int> stages;      // active stage of the piece starting at each point
+};
+
+struct ContourResult {
+  std::vector<TracedContour> contours;
+  std::vector<std::string> diagnostics;  // seeds that could not be traced, runaway traces
+  size_t quadtree_cells = 0;
+  size_t seeds = 0;
+};
+
+ContourResult trace_contours(const ReflectionField& field, const ContourOptions& options);
+
+// Nearest point of the region's outline to p among the stages in `stages` (Newton projection
+// onto each, keeping those that land on the outline), or p when none does.
+Vec2 project_to_outline(const ReflectionField& field, const std::vector<int>& stages, Vec2 p,
+                        double tol);
+
+}  // namespace catoptric
