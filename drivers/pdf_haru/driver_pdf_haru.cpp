@@ -73,12 +73,18 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
   check(errors, "adding a page");
   HPDF_Page_SetWidth(page, HPDF_REAL(vp.page_w));
   HPDF_Page_SetHeight(page, HPDF_REAL(vp.page_h));
-  // Clip to the picture rectangle so nothing spills into the margins.
-  HPDF_Page_Rectangle(page, HPDF_REAL(vp.pic_x0), HPDF_REAL(vp.pic_y0),
-                      HPDF_REAL(vp.pic_x1 - vp.pic_x0), HPDF_REAL(vp.pic_y1 - vp.pic_y0));
-  HPDF_Page_Clip(page);
+  // The picture's background, then a clip to it so nothing spills into the margins.
+  auto picture = [&]() {
+    HPDF_Page_Rectangle(page, HPDF_REAL(vp.pic_x0), HPDF_REAL(vp.pic_y0),
+                        HPDF_REAL(vp.pic_x1 - vp.pic_x0), HPDF_REAL(vp.pic_y1 - vp.pic_y0));
+  };
+  // (Colours are set outside path construction, as PDF requires.)
   fill_colour(page, options.outlines ? Colour{1, 1, 1} : f.background);
-  HPDF_Page_Fill(page);  // the clip takes effect after this painting operator
+  picture();
+  HPDF_Page_Fill(page);
+  picture();
+  HPDF_Page_Clip(page);
+  HPDF_Page_EndPath(page);  // "W n": the clip takes effect
   if (options.outlines) {
     HPDF_Page_SetLineWidth(page, 0.25);
     HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
@@ -90,15 +96,15 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
   } else {
     std::vector<FlatPiece> pieces;
     for (const forest::Patch& patch : f.subdivision) {
-      add_loops(page, vp, patch.boundary);
       fill_colour(page, mean_colour(patch.colour));
+      add_loops(page, vp, patch.boundary);
       HPDF_Page_Fill(page);
       for (const forest::CoonsPatch& cp : patch.colour.mesh) {
         pieces.clear();
         coons_flat_pieces(cp, kPieceColourTolerance, pieces);
         for (const FlatPiece& piece : pieces) {
-          add_beziers(page, vp, piece.edges, 4);
           fill_colour(page, piece.colour);
+          add_beziers(page, vp, piece.edges, 4);
           HPDF_Page_Fill(page);
         }
       }

@@ -1,0 +1,152 @@
+// Helpers for the vector driver tests: run a driver on an in-memory forest, read PNGs written
+// by third-party rasterisers (pdftoppm, rsvg-convert, hp2xx) through netpbm, and the
+// reference raster from the exact area-coverage rasteriser (drivers/raster/coverage_raster.hpp).
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "driver.hpp"
+#include "forest/forest.hpp"
+#include "io/output_file.hpp"
+#include "raster/coverage_raster.hpp"
+#include "test_support.hpp"
+
+namespace catoptric::test {
+
+
+class MemorySource : public drivers::ForestSource {
+ public:
+  explicit MemorySource(forest::Forest f) : f_(std::move(f)) {}
+  const forest::Forest& header() const override { return f_; }
+  const forest::Forest& forest() override { return f_; }
+  void subdivision_band(double y_lo, double y_hi, std::vector<forest::Patch>& out) override;
+
+ private:
+  forest::Forest f_;
+};
+
+struct Image {
+  int width = 0, height = 0, channels = 0;  // 1 (grey) or 3 (RGB)
+  std::vector<unsigned char> data;
+  double value(int x, int y, int c) const {
+    return data[(size_t(y) * width + x) * channels + (channels == 1 ? 0 : c)] / 255.0;
+  }
+};
+
+
+inline void MemorySource::subdivision_band(double y_lo, double y_hi, std::vector<forest::Patch>& out) {
+  for (const forest::Patch& p : f_.subdivision)
+    if (p.y_max >= y_lo && p.y_min <= y_hi) out.push_back(p);
+}
+
+inline void run_driver(const std::string& name, const forest::Forest& f,
+                const drivers::DriverOptions& options, const std::string& path) {
+  const drivers::DriverInfo* info = drivers::find_driver(name);
+  ASSERT_NE(info, nullptr) << name;
+  MemorySource source(f);
+  OutputFile out(path);
+  info->draw(source, options, out);
+  out.commit();
+}
+
+inline Image read_image(const std::string& path) {
+  std::string bytes;
+  if (path.size() > 4 && path.compare(path.size() - 4, 4, ".png") == 0) {
+    const RunResult r = run_shell("pngtopnm '" + path + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    bytes = r.out;
+  } else {
+    bytes = read_file(path);
+  }
+  Image img;
+  std::istringstream in(bytes);
+  std::string magic;
+  int maxval = 0;
+  in >> magic >> img.width >> img.height >> maxval;
+  in.get();  // the single whitespace before the raster
+  if ((magic != "P5" && magic != "P6") || maxval != 255 || img.width <= 0 || img.height <= 0) {
+    ADD_FAILURE() << path << ": not an 8-bit binary PNM (" << magic << ")";
+    return {};
+  }
+  img.channels = magic == "P5" ? 1 : 3;
+  img.data.resize(size_t(img.width) * img.height * img.channels);
+  in.read(reinterpret_cast<char*>(img.data.data()), std::streamsize(img.data.size()));
+  if (in.gcount() != std::streamsize(img.data.size())) {
+    ADD_FAILURE() << path << ": short raster";
+    return {};
+  }
+  return img;
+}
+
+namespace detail {
+inline drivers::DeviceMap device_map(const forest::Forest& f, int width, int height) {
+  drivers::DeviceMap m;
+  m.scale = height / (2 * f.camera.half_height);
+  m.ox = width / 2.0;
+  m.oy = height / 2.0;
+  return m;
+}
+}  // namespace detail
+
+inline std::vector<double> reference_raster(const forest::Forest& f, int width, int height) {
+  drivers::BandRaster band(width, height);
+  band.begin(0, height);
+  const drivers::DeviceMap map = detail::device_map(f, width, height);
+  for (const forest::Patch& p : f.subdivision) band.add_patch(p, map);
+  std::vector<double> rgb;
+  band.resolve(f.background, rgb);
+  return rgb;
+}
+
+inline double mean_abs_difference(const Image& image, const std::vector<double>& reference) {
+  if (image.data.empty() || reference.size() != size_t(image.width) * image.height * 3) {
+    ADD_FAILURE() << "size mismatch: image " << image.width << "x" << image.height << ", reference "
+                  << reference.size() / 3 << " pixels";
+    return 1;
+  }
+  double sum = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      for (int c = 0; c < 3; ++c) {
+        double ref = reference[(size_t(y) * image.width + x) * 3 + c];
+        ref = ref > 0 ? (ref < 1 ? ref : 1) : 0;
+        sum += std::abs(image.value(x, y, c) - ref);
+      }
+  return sum / (3.0 * image.width * image.height);
+}
+
+inline std::vector<forest::Point> boundary_samples(const forest::Forest& f, int width, int height,
+                                            double step_px) {
+  const drivers::DeviceMap map = detail::device_map(f, width, height);
+  std::vector<forest::Point> out;
+  for (const forest::Patch& p : f.subdivision)
+    for (const forest::Loop& loop : p.boundary)
+      for (const forest::Bezier& b : loop.segments) {
+        auto at = [&](double t) {
+          const double s = 1 - t;
+          forest::Point q;
+          q.x = s * s * s * b.p[0].x + 3 * s * s * t * b.p[1].x + 3 * s * t * t * b.p[2].x + t * t * t * b.p[3].x;
+          q.y = s * s * s * b.p[0].y + 3 * s * s * t * b.p[1].y + 3 * s * t * t * b.p[2].y + t * t * t * b.p[3].y;
+          return map.apply(q);
+        };
+        // Chord length at 64 steps is a good enough estimate for the sample count.
+        double len = 0;
+        forest::Point prev = at(0);
+        for (int i = 1; i <= 64; ++i) {
+          const forest::Point q = at(i / 64.0);
+          len += std::hypot(q.x - prev.x, q.y - prev.y);
+          prev = q;
+        }
+        const int n = std::max(1, int(std::ceil(len / step_px)));
+        for (int i = 0; i < n; ++i) out.push_back(at(double(i) / n));
+      }
+  return out;
+}
+
+}  // namespace catoptric::test
