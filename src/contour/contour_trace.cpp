@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 
 #include "contour/bezier_fit.hpp"
@@ -12,6 +13,7 @@ namespace {
 
 constexpr double kSafety = 2.0;
 constexpr int kMaxStages = 20;
+constexpr double kOnOutline = 1e-10;  // relative to the field scale
 
 struct Sample {
   Vec2 p;
@@ -153,7 +155,19 @@ class Tracer {
     seeds_.push_back({a, b, half});
   }
 
+  static bool near_polyline(const std::vector<Vec2>& pts, Vec2 p, double abs_tol) {
+    for (size_t i = 0; i + 1 < pts.size(); ++i) {
+      const Vec2 a = pts[i], ab = pts[i + 1] - a;
+      const double l2 = dot(ab, ab);
+      const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+      if (length(a + u * ab - p) <= 0.05 * std::sqrt(l2) + abs_tol) return true;
+    }
+    return false;
+  }
+
   bool covered(Vec2 p) const {
+    for (const auto& f : failed_)
+      if (near_polyline(f, p, 1e-7 * scale_)) return true;
     for (const auto& bb : boxes_) {
       if (p.x < bb.first.lo.x || p.x > bb.first.hi.x || p.y < bb.first.lo.y || p.y > bb.first.hi.y)
         continue;
@@ -187,12 +201,32 @@ class Tracer {
   }
 
   // First stage other than `a` that is >= 0 at q (q on stage a's zero set), or -1.
+  // Where q lands a hair outside stage a (v_a >= 0 by round-off) the later stages are not
+  // defined; they are then read a hair inside, at q - 1e-12 scale along a's normal.
   int violated(int a, Vec2 q) const {
     double vals[kMaxStages];
     Vec2 gr[kMaxStages];
-    const int n = field_.stages(q, vals, gr);
+    int n = field_.stages(q, vals, gr);
+    if (n == a + 1 && a + 1 < field_.stage_count() && vals[a] >= 0) {
+      const double l = length(gr[a]);
+      if (l > 0 && std::isfinite(l)) {
+        const Vec2 in = q - (1e-12 * scale_ / l) * gr[a];
+        double v2[kMaxStages];
+        Vec2 g2[kMaxStages];
+        const int n2 = field_.stages(in, v2, g2);
+        if (n2 > a + 1) {
+          for (int k = 0; k < n2; ++k) {
+            vals[k] = v2[k];
+            gr[k] = g2[k];
+          }
+          n = n2;
+        }
+      }
+    }
+    // A stage counts as violated only beyond kOnOutline of its zero set: where two outlines
+    // run closer than that (the tip of a cusp-shaped sliver) the trace does not ping-pong.
     for (int k = 0; k < n; ++k)
-      if (k != a && vals[k] >= 0) return k;
+      if (k != a && vals[k] > kOnOutline * scale_ * length(gr[k])) return k;
     if (n <= a) return n - 1;
     return -1;
   }
@@ -289,7 +323,7 @@ class Tracer {
           out.corners.push_back(pts.size() - 1);
           out.component.touches_parent_boundary = true;
           tiny_corners = length(best - p) < 1e-9 * scale_ ? tiny_corners + 1 : 0;
-          if (tiny_corners > 8) break;
+          if (tiny_corners > 8 || out.corners.size() > 64) break;
           a = viol;
           p = best;
           if (!tangent(a, p, t)) break;
@@ -317,7 +351,11 @@ class Tracer {
     if (!closed) {
       result_.diagnostics.push_back("component from (" + std::to_string(seed.p.x) + ", " +
                                     std::to_string(seed.p.y) + ") did not close after " +
-                                    std::to_string(pts.size()) + " points; dropped");
+                                    std::to_string(pts.size()) + " points (" +
+                                    std::to_string(out.corners.size()) +
+                                    " corners: outlines closer than the tracer resolves); dropped");
+      // Seeds along the failed path are not retried: each would fail the same way.
+      failed_.push_back(std::move(pts));
       return;
     }
     if (pts.size() < 3) return;
@@ -358,6 +396,7 @@ class Tracer {
   ContourOptions opt_;
   double scale_, min_feature_, tol_;
   std::vector<Seed> seeds_;
+  std::vector<std::vector<Vec2>> failed_;  // paths of traces that did not close
   std::vector<std::pair<Box2, size_t>> boxes_;
   ContourResult result_;
 };

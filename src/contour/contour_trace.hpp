@@ -34,7 +34,7 @@ struct ContourOptions {
   double min_feature = 0.0;   // quadtree leaf size; 0 means eps
   double newton_tol = 0.0;    // corrector step tolerance; 0 means 1e-12 * field scale
   double max_turn = 0.1;      // radians of tangent turn allowed per step
-  size_t max_points = 400000; // per component, a guard against a runaway trace
+  size_t max_points = 100000; // per component, a guard against a runaway trace
   bool fit_beziers = true;
 };
 

@@ -1,0 +1,116 @@
+// Independent oracle for the contour tests: the forced ray chain written again from the spec
+// (ray_sphere_front and reflect_dir of the geometry core, Camera::eye_ray), with no use of
+// src/contour. Membership, boundary location by bisection, connected pixel groups on a grid.
+#pragma once
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+#include "geometry/ray.hpp"
+#include "scene/camera.hpp"
+#include "scene/scene.hpp"
+
+namespace catoptric::test {
+
+// Eye ray through (x, y) forced to hit string[n], .., string[0] (string order, S0 first).
+inline bool forced_inside(const Scene& scene, const Camera& cam, const std::vector<int>& str,
+                          Vec2 p) {
+  Ray r = cam.eye_ray(p.x, p.y);
+  for (int k = int(str.size()) - 1; k >= 0; --k) {
+    const Sphere& s = scene.spheres[str[k]];
+    const double t = ray_sphere_front(r, s.center, s.radius);
+    if (t == kNoHit) return false;
+    const Vec3 hit = r.origin + t * r.dir;
+    const Vec3 n = (hit - s.center) / s.radius;
+    r = {hit, normalize(reflect_dir(r.dir, n))};
+  }
+  return true;
+}
+
+// Signed distance along unit direction n from p to the region's outline, found by bisection
+// on [-reach, reach]; NaN when membership does not change over that interval.
+inline double boundary_offset(const Scene& scene, const Camera& cam, const std::vector<int>& str,
+                              Vec2 p, Vec2 n, double reach) {
+  double lo = -reach, hi = reach;
+  const bool in_lo = forced_inside(scene, cam, str, p + lo * n);
+  if (in_lo == forced_inside(scene, cam, str, p + hi * n)) return NAN;
+  for (int i = 0; i < 200 && hi - lo > 1e-17 * (1 + std::abs(lo)); ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (forced_inside(scene, cam, str, p + mid * n) == in_lo) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+// Even-odd point-in-polygon.
+inline bool in_polygon(const std::vector<Vec2>& poly, Vec2 p) {
+  bool in = false;
+  for (size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++)
+    if ((poly[i].y > p.y) != (poly[j].y > p.y) &&
+        p.x < (poly[j].x - poly[i].x) * (p.y - poly[i].y) / (poly[j].y - poly[i].y) + poly[i].x)
+      in = !in;
+  return in;
+}
+
+// Connected groups (4-neighbour) of grid cells whose centre is inside; each group as the
+// list of its cell centres.
+inline std::vector<std::vector<Vec2>> inside_groups(const Scene& scene, const Camera& cam,
+                                                    const std::vector<int>& str, Vec2 lo, Vec2 hi,
+                                                    int n) {
+  std::vector<int> label(size_t(n) * n, -2);
+  auto centre = [&](int i, int j) {
+    return Vec2(lo.x + (i + 0.5) * (hi.x - lo.x) / n, lo.y + (j + 0.5) * (hi.y - lo.y) / n);
+  };
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      label[size_t(j) * n + i] = forced_inside(scene, cam, str, centre(i, j)) ? -1 : -2;
+  std::vector<std::vector<Vec2>> groups;
+  std::vector<std::pair<int, int>> stack;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      if (label[size_t(j) * n + i] != -1) continue;
+      const int g = int(groups.size());
+      groups.emplace_back();
+      stack.push_back({i, j});
+      label[size_t(j) * n + i] = g;
+      while (!stack.empty()) {
+        auto [a, b] = stack.back();
+        stack.pop_back();
+        groups[g].push_back(centre(a, b));
+        const int da[4] = {1, -1, 0, 0}, db[4] = {0, 0, 1, -1};
+        for (int k = 0; k < 4; ++k) {
+          const int x = a + da[k], y = b + db[k];
+          if (x < 0 || y < 0 || x >= n || y >= n || label[size_t(y) * n + x] != -1) continue;
+          label[size_t(y) * n + x] = g;
+          stack.push_back({x, y});
+        }
+      }
+    }
+  return groups;
+}
+
+// A scene of `count` disjoint spheres seen from (0, 0, 10), for randomized suites.
+inline Scene random_scene(std::mt19937_64& rng, int count) {
+  std::uniform_real_distribution<double> pos(-2.2, 2.2), rad(0.25, 1.2);
+  Scene s;
+  s.width = 640;
+  s.height = 480;
+  s.max_depth = 4;
+  while (int(s.spheres.size()) < count) {
+    Sphere sp;
+    sp.center = {pos(rng), pos(rng), pos(rng)};
+    sp.radius = rad(rng);
+    bool ok = true;
+    for (const Sphere& o : s.spheres)
+      ok = ok && length(o.center - sp.center) > o.radius + sp.radius + 0.02;
+    if (!ok) continue;
+    sp.name = std::string(1, char('A' + s.spheres.size()));
+    sp.reflectance = 0.5;
+    sp.color = {0.5, 0.5, 0.5};
+    s.spheres.push_back(sp);
+  }
+  return s;
+}
+
+}  // namespace catoptric::test
