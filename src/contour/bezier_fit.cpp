@@ -176,7 +176,21 @@ CubicChain fit_cubic_chain(const std::vector<Vec2>& pts, bool closed, double eps
     const double scale = length(at(long(i) + 1) - at(long(i) - 1));
     t_out[k] = tangent_out(i);
     t_in[k] = tangent_in(i);
-    if (!is_corner[i]) t_out[k] = t_in[k] = f.refine_tangent(pts[i], t_out[k], scale);
+    if (!is_corner[i]) {
+      t_out[k] = t_in[k] = f.refine_tangent(pts[i], t_out[k], scale);
+    } else {
+      // One-sided secants to projected points just beside the corner, each kept only if it
+      // agrees with the three-point estimate (a projection may jump to the other branch).
+      const double d = 1e-5 * scale;
+      auto one_sided = [&](const Vec2& guess, double sign) {
+        const Vec2 t = safe_normalize(sign * (project(pts[i] + sign * d * guess) - pts[i]), guess);
+        return dot(t, guess) > 0.9 ? t : guess;
+      };
+      if (scale > 0) {
+        t_out[k] = one_sided(t_out[k], 1.0);
+        t_in[k] = one_sided(t_in[k], -1.0);
+      }
+    }
   }
   for (size_t k = 0; k < spans; ++k) {
     const size_t i = nodes[k], kn = (k + 1) % nodes.size();
