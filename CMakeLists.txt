@@ -19,6 +19,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
+# Clipper (libpolyclipping): exact integer Boolean operations on polygons, used by the CTM.
+find_library(POLYCLIPPING_LIBRARY NAMES polyclipping REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -36,7 +38,8 @@ list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|.*_test\\.cpp$")
 catoptric_skip(CORE_SOURCES)
 add_library(catoptric_core STATIC ${CORE_SOURCES})
 target_include_directories(catoptric_core PUBLIC src)
-target_link_libraries(catoptric_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG Threads::Threads)
+target_link_libraries(catoptric_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG Threads::Threads
+                      ${POLYCLIPPING_LIBRARY})
 
 # Output drivers: they see only the forest (src/forest) and the output helpers (src/io).
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg)
@@ -57,12 +60,14 @@ target_link_libraries(catoptric PRIVATE catoptric_core catoptric_drivers CLI11::
 if(CATOPTRIC_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
+  # CGAL's exact Boolean operations are the oracle for the CTM's polygon clipping.
+  find_package(CGAL REQUIRED)
   file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp src/*_test.cpp drivers/*_test.cpp)
   catoptric_skip(TEST_SOURCES)
   add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
     tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
-  target_link_libraries(catoptric_tests PRIVATE catoptric_core catoptric_drivers GTest::gtest_main GTest::gmock)
+  target_link_libraries(catoptric_tests PRIVATE catoptric_core catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")

@@ -1,8 +1,10 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "cli/ctm_render.hpp"
 #include "io/raster_writer.hpp"
 #include "render/methods.hpp"
+#include "scene/camera.hpp"
 #include "scene/scene_load.hpp"
 #include "util/error.hpp"
 
@@ -11,6 +13,7 @@ namespace {
 struct RenderArgs {
   std::string scene, out, method = "rt", size;
   int spp = 1, depth = -1, threads = 0, bit_depth = 8;
+  double tol = 0;
   bool quiet = false;
 };
 }  // namespace
@@ -20,6 +23,7 @@ Action add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   std::string methods;
   for (const RenderMethod& m : render_methods()) methods += "\n  " + m.name + ": " + m.summary;
+  methods += "\n  ctm: curvilinear trapezoid method (seed ch. 8): forest of visible patches, exact area coverage";
   cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin")->required();
   cmd->add_option("-o,--output", a->out, "Output file; its extension picks the type (.png, .ppm), - for stdout (PPM)")->required();
   cmd->add_option("--method", a->method, "Rendering method:" + methods)->capture_default_str();
@@ -28,10 +32,11 @@ Action add_render(CLI::App& app) {
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides the scene's max_depth)")->check(CLI::Range(0, 16));
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->add_option("--bit-depth", a->bit_depth, "Bits per channel: 8 or 16")->check(CLI::IsMember({8, 16}))->capture_default_str();
+  cmd->add_option("--tol", a->tol, "ctm: geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image)")->check(CLI::PositiveNumber);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line on stderr");
   return [a]() {
     const RenderMethod* method = find_render_method(a->method);
-    if (!method) throw InputError("--method: unknown method \"" + a->method + "\" (see render --help)");
+    if (!method && a->method != "ctm") throw InputError("--method: unknown method \"" + a->method + "\" (see render --help)");
     const LoadedScene loaded = load_scene_file(a->scene);
     if (!a->quiet)
       for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -49,7 +54,13 @@ Action add_render(CLI::App& app) {
     req.progress = !a->quiet;
     const RasterFormat format = a->out == "-" ? RasterFormat::kPpm : raster_format_for(a->out);
     auto writer = RasterWriter::open(format, a->out, req.width, req.height, a->bit_depth);
-    method->render(scene, req, *writer);
+    if (method) {
+      method->render(scene, req, *writer);
+    } else {
+      CtmOptions opt;
+      if (a->tol > 0) opt.tol = a->tol * 2 * Camera(scene).half_height();
+      render_ctm(scene, req, opt, *writer);
+    }
     writer->finish();
     return 0;
   };

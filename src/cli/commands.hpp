@@ -13,6 +13,7 @@ using Action = std::function<int()>;
 
 Action add_render(CLI::App& app);
 Action add_validate(CLI::App& app);
+Action add_accuracy(CLI::App& app);
 Action add_contour(CLI::App& app);
 
 // "WxH" -> (W, H); throws InputError naming the option.

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   };
   add(cli::add_render);
   add(cli::add_validate);
+  add(cli::add_accuracy);
   add(cli::add_contour);
   try {
     app.parse(argc, argv);

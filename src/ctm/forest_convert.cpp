@@ -1,0 +1,80 @@
+#include "ctm/forest_convert.hpp"
+
+#include <algorithm>
+
+#include "ctm/trapezoid_decompose.hpp"
+#include "scene/camera.hpp"
+
+namespace catoptric {
+namespace {
+
+forest::Point fp(const Vec2& v) { return {v.x, v.y}; }
+forest::Colour fc(const Rgb& c) { return {c.x, c.y, c.z}; }
+
+forest::Bezier line(const Vec2& a, const Vec2& b) {
+  return {{fp(a), fp(a + (b - a) / 3.0), fp(a + 2.0 * (b - a) / 3.0), fp(b)}};
+}
+
+std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) {
+  std::vector<forest::Bezier> out;
+  const size_t n = pts.size();
+  for (size_t i = 0; i + 1 < n; ++i) out.push_back(line(pts[i], pts[i + 1]));
+  if (closed && n > 1) out.push_back(line(pts[n - 1], pts[0]));
+  return out;
+}
+
+forest::Patch make_patch(uint32_t node, const Region& region, const Rgb& colour) {
+  forest::Patch p;
+  p.node = node;
+  const std::vector<Polygon> loops = region.loops();
+  for (const Polygon& l : loops) p.boundary.push_back({polyline(l, true)});
+  std::vector<PolyTrapezoid> traps;
+  trapezoid_decompose(loops, traps);
+  for (const PolyTrapezoid& t : traps)
+    p.trapezoids.push_back({t.x0, t.x1, polyline(t.bottom, false), polyline(t.top, false)});
+  p.colour.constant = fc(colour);
+  const BBox2 b = region.bbox();
+  p.x_min = b.x0, p.x_max = b.x1, p.y_min = b.y0, p.y_max = b.y1;
+  return p;
+}
+
+}  // namespace
+
+forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
+  forest::Forest f;
+  const Camera cam(scene);
+  f.camera.projection = cam.projection() == Projection::kPerspective ? forest::Projection::kPerspective
+                                                                      : forest::Projection::kOrthographic;
+  for (int k = 0; k < 3; ++k) {
+    f.camera.eye[k] = cam.eye()[k];
+    f.camera.forward[k] = cam.forward()[k];
+    f.camera.right[k] = cam.right()[k];
+    f.camera.up[k] = cam.up()[k];
+  }
+  f.camera.half_width = cam.half_width();
+  f.camera.half_height = cam.half_height();
+  f.image_width = uint32_t(scene.width);
+  f.image_height = uint32_t(scene.height);
+  f.tolerance = ctm.tol;
+  f.max_depth = uint32_t(ctm.max_depth);
+  f.background = fc(scene.background);
+  for (const Sphere& s : scene.spheres) f.sphere_names.push_back(s.name);
+  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+    const CtmNode& n = ctm.nodes[i];
+    forest::Node fn;
+    fn.parent = n.parent;
+    fn.level = uint32_t(n.level);
+    for (int s : n.string) fn.string.push_back(uint32_t(s));
+    fn.own = fc(n.own);
+    f.nodes.push_back(fn);
+    // Additive view: background + the sum of these over all nodes covering a point gives the
+    // picture; the escape terms telescope so that a point shows its deepest node's escape.
+    const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
+    f.additive.push_back(make_patch(uint32_t(i), n.visible, n.own + n.escape - parent_escape));
+    for (const Region& piece : ctm.cells[i].components())
+      f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i]));
+  }
+  return f;
+}
+
+}  // namespace catoptric
