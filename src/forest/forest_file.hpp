@@ -1,0 +1,84 @@
+// The .cpf forest file: the CTM's result on disk, read back by drivers. Byte-level spec:
+// docs/forest-format.md. Little-endian, sections with CRC32s, each patch a self-checking record,
+// and a y-index of the subdivision patches so a scanline driver can read one band at a time.
+//
+// The reader treats every file as hostile: counts are checked against the bytes that hold them
+// before anything is allocated, offsets against the file size, floats for finiteness, parents
+// for order (a parent precedes its child, so there are no cycles). Every failure is an
+// InputError "FILE: section TAG at byte N: reason".
+#pragma once
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "forest/forest.hpp"
+
+namespace catoptric::forest {
+
+inline constexpr uint32_t kForestFileVersion = 1;
+
+// The whole file in memory.
+std::string encode_forest(const Forest& forest);
+// Writes encode_forest(forest) to `path` through OutputFile (no partial file on error).
+void write_forest_file(const Forest& forest, const std::string& path);
+
+// Where the reader's bytes come from.
+class ByteSource {
+ public:
+  virtual ~ByteSource() = default;
+  virtual uint64_t size() const = 0;
+  // Reads exactly `n` bytes at `offset` (the caller has checked the range).
+  virtual void read(uint64_t offset, size_t n, uint8_t* out) = 0;
+};
+std::unique_ptr<ByteSource> memory_bytes(std::string data);
+std::unique_ptr<ByteSource> file_bytes(const std::string& path);  // InputError if unreadable
+
+struct SectionInfo {
+  char tag[5] = {0};
+  uint32_t crc = 0;
+  uint64_t offset = 0, length = 0;
+};
+
+struct YIndexEntry {
+  double y_min = 0, y_max = 0;
+  uint64_t offset = 0;  // absolute offset of the patch record
+  uint32_t index = 0;   // the patch's position in the subdivision section
+};
+
+class ForestFileReader {
+ public:
+  // Reads and checks the header, the section table and the small sections (HEAD, NAME, NODE,
+  // YIDX). `name` is used in messages.
+  ForestFileReader(std::unique_ptr<ByteSource> bytes, std::string name);
+  // Everything but the patches (header fields, names, nodes).
+  const Forest& header() const { return header_; }
+  const std::vector<SectionInfo>& sections() const { return sections_; }
+  // Subdivision index, sorted by y_max descending (top of the picture first).
+  const std::vector<YIndexEntry>& y_index() const { return y_index_; }
+  // Loads and checks both patch sections (section CRCs too).
+  Forest read_all();
+  // Reads one subdivision patch record through the index (its record CRC is checked).
+  Patch read_subdivision_patch(const YIndexEntry& entry);
+  uint64_t file_size() const { return bytes_->size(); }
+  uint32_t additive_count() const { return additive_count_; }
+  uint32_t subdivision_count() const { return subdivision_count_; }
+
+ private:
+  std::string section_bytes(const SectionInfo& s);
+  const SectionInfo& section(const char* tag) const;
+  std::unique_ptr<ByteSource> bytes_;
+  std::string name_;
+  std::vector<SectionInfo> sections_;
+  Forest header_;
+  std::vector<YIndexEntry> y_index_;
+  uint32_t additive_count_ = 0, subdivision_count_ = 0;
+};
+
+// Convenience: the whole forest from a file or from bytes in memory (fuzzing, tests).
+Forest read_forest_file(const std::string& path);
+Forest decode_forest(const std::string& data, const std::string& name);
+
+}  // namespace catoptric::forest
