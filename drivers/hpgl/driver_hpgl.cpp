@@ -123,8 +123,8 @@ std::string hpgl_text(const forest::Forest& f, const DriverOptions& options_in, 
   // A plotter page: --page or A4 landscape; --size only sets the picture's aspect (the forest's).
   DriverOptions options = options_in;
   options.width_px = options.height_px = 0;
-  if (options.page.empty()) options.page = "a4-landscape";
-  const VectorPage page = vector_page(f, options, {kUnitsPerInch, false, "a4-landscape", 96});
+  options.dpi = 0;  // plotter units are the resolution
+  const VectorPage page = vector_page(f, options, {kUnitsPerInch, false, "297x210mm", 96});
   StrokeOptions so;
   so.flatness = 0.5;        // 0.0125 mm
   so.merge_distance = 1.0;  // 0.025 mm, one plotter step

@@ -1,6 +1,7 @@
 // Where a vector driver puts the picture: the page size in device units and the similarity
 // (uniform scale + translation, never a distortion) from image-plane coordinates to it.
-// Shared by the pdf, pdf-haru, svg and hpgl drivers.
+// Shared by the pdf, pdf-haru, svg and hpgl drivers; the rules (--size, --page, --dpi,
+// --margin, fit) are page_geometry.hpp's, re-expressed in the device's units.
 #pragma once
 
 #include "driver.hpp"
@@ -24,18 +25,14 @@ struct DeviceUnits {
   double per_inch;           // 72 for PDF points, 96 for SVG px, 1016 for HP-GL plotter units
   bool y_down;
   const char* default_page;  // page used when neither --size nor --page is given ("" = the
-                             // forest's own raster size in px at default_dpi)
+                             // forest's own raster size in px at default_dpi); a
+                             // page_geometry.hpp name such as "297x210mm"
   double default_dpi;        // px per inch when sizes are given in pixels
 };
 
-// Resolves options.page / width_px x height_px / dpi / margin_mm / fit against the forest's
-// aspect ratio. Throws InputError ("--page: ...") for an unknown page or a margin that leaves
-// no room.
+// Resolves options against the forest with resolve_page (page_geometry.hpp). Pages are exact
+// to 1/100 device unit (A4 in PDF is 595.28 x 841.89 pt). Throws InputError as resolve_page.
 VectorPage vector_page(const forest::Forest& forest, const DriverOptions& options,
                        const DeviceUnits& units);
-
-// Page size in millimetres: "a4", "a3", "letter", "legal", "a4-landscape", "210x297mm",
-// "8.5x11in". Throws InputError for anything else.
-void page_size_mm(const std::string& page, double& w_mm, double& h_mm);
 
 }  // namespace catoptric::drivers

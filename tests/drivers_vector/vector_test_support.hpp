@@ -1,4 +1,4 @@
-// Helpers for the vector driver tests: run a driver on an in-memory forest, read PNGs written
+// Helpers for the vector driver tests: run a driver on an in-memory forest (MemoryForestSource), read PNGs written
 // by third-party rasterisers (pdftoppm, rsvg-convert, hp2xx) through netpbm, and the
 // reference raster from the exact area-coverage rasteriser (drivers/raster/coverage_raster.hpp).
 #pragma once
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "driver.hpp"
+#include "forest_source.hpp"
 #include "forest/forest.hpp"
 #include "io/output_file.hpp"
 #include "raster/coverage_raster.hpp"
@@ -19,17 +20,6 @@
 
 namespace catoptric::test {
 
-
-class MemorySource : public drivers::ForestSource {
- public:
-  explicit MemorySource(forest::Forest f) : f_(std::move(f)) {}
-  const forest::Forest& header() const override { return f_; }
-  const forest::Forest& forest() override { return f_; }
-  void subdivision_band(double y_lo, double y_hi, std::vector<forest::Patch>& out) override;
-
- private:
-  forest::Forest f_;
-};
 
 struct Image {
   int width = 0, height = 0, channels = 0;  // 1 (grey) or 3 (RGB)
@@ -40,16 +30,11 @@ struct Image {
 };
 
 
-inline void MemorySource::subdivision_band(double y_lo, double y_hi, std::vector<forest::Patch>& out) {
-  for (const forest::Patch& p : f_.subdivision)
-    if (p.y_max >= y_lo && p.y_min <= y_hi) out.push_back(p);
-}
-
 inline void run_driver(const std::string& name, const forest::Forest& f,
                 const drivers::DriverOptions& options, const std::string& path) {
   const drivers::DriverInfo* info = drivers::find_driver(name);
   ASSERT_NE(info, nullptr) << name;
-  MemorySource source(f);
+  drivers::MemoryForestSource source(f);
   OutputFile out(path);
   info->draw(source, options, out);
   out.commit();
