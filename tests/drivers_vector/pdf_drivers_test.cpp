@@ -1,7 +1,7 @@
 // Both PDF drivers on every fixture: qpdf --check accepts the file, pdftoppm rasterises it,
-// and the raster is within 2/255 mean absolute difference of the exact area-coverage
-// reference. Cairo's phong fields must be native mesh shadings (no image), libharu's streams
-// must all be compressed.
+// and the raster is within 2/255 mean absolute difference of the PNG driver's picture (exact
+// area coverage) at the same size. Cairo's phong fields must be native mesh shadings (no
+// image), libharu's streams must all be compressed.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -57,7 +57,7 @@ void check_fills(const std::string& driver) {
     const Image img = rasterise_pdf(path, c);
     ASSERT_EQ(img.width, c.width);
     ASSERT_EQ(img.height, c.height);
-    const double mad = mean_abs_difference(img, reference_raster(c.make(), c.width, c.height));
+    const double mad = mean_abs_difference(img, reference_png(c.make(), c.width, c.height, path + ".ref.png"));
     EXPECT_LE(mad, 2.0 / 255) << "mean abs difference " << mad * 255 << "/255";
     std::printf("  %s %s: mean abs difference %.3f/255\n", driver.c_str(), c.name, mad * 255);
   }

@@ -1,6 +1,6 @@
 // The SVG driver: xmllint accepts every fixture's file, rsvg-convert rasterises it within
-// 2/255 mean absolute difference of the exact area-coverage reference, groups and ids follow
-// the reflection tree, and phong fields become flat pieces (no embedded bitmap).
+// 2/255 mean absolute difference of the PNG driver's picture (exact area coverage), groups
+// and ids follow the reflection tree, and phong fields become flat pieces (no bitmap).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -55,7 +55,7 @@ TEST(VectorSvg, FixturesAreValidXmlAndMatchReference) {
     const Image img = read_image(path + ".png");
     ASSERT_EQ(img.width, c.width);
     ASSERT_EQ(img.height, c.height);
-    const double mad = mean_abs_difference(img, reference_raster(c.make(), c.width, c.height));
+    const double mad = mean_abs_difference(img, reference_png(c.make(), c.width, c.height, path + ".ref.png"));
     EXPECT_LE(mad, 2.0 / 255) << "mean abs difference " << mad * 255 << "/255";
     std::printf("  svg %s: mean abs difference %.3f/255\n", c.name, mad * 255);
     const std::string text = read_file(path);

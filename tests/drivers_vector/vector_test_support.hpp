@@ -1,5 +1,5 @@
-// Helpers for the vector driver tests: run a driver on an in-memory forest (MemoryForestSource), read PNGs written
-// by third-party rasterisers (pdftoppm, rsvg-convert, hp2xx) through netpbm, and the
+// Helpers for the vector driver tests: run a driver on an in-memory forest
+// (MemoryForestSource), read PNGs written by third-party rasterisers (pdftoppm, rsvg-convert, hp2xx) through netpbm, and the
 // reference raster from the exact area-coverage rasteriser (drivers/raster/coverage_raster.hpp).
 #pragma once
 
@@ -87,6 +87,27 @@ inline std::vector<double> reference_raster(const forest::Forest& f, int width, 
   std::vector<double> rgb;
   band.resolve(f.background, rgb);
   return rgb;
+}
+
+// The reference picture: the PNG driver (exact area coverage, 8 bits) at W x H.
+inline Image reference_png(const forest::Forest& f, int width, int height, const std::string& path) {
+  drivers::DriverOptions o;
+  o.width_px = width, o.height_px = height;
+  run_driver("png", f, o, path);
+  return read_image(path);
+}
+
+// Mean over pixels and channels of |a - b| (values in [0, 1]).
+inline double mean_abs_difference(const Image& a, const Image& b) {
+  if (a.data.empty() || a.width != b.width || a.height != b.height) {
+    ADD_FAILURE() << "size mismatch: " << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
+    return 1;
+  }
+  double sum = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int c = 0; c < 3; ++c) sum += std::abs(a.value(x, y, c) - b.value(x, y, c));
+  return sum / (3.0 * a.width * a.height);
 }
 
 inline double mean_abs_difference(const Image& image, const std::vector<double>& reference) {
