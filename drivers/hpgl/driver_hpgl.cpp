@@ -23,7 +23,9 @@ struct IPoint {
   long x, y;
   bool operator==(const IPoint& o) const { return x == o.x && y == o.y; }
 };
-IPoint round_point(Point p) { return {std::lround(p.x), std::lround(p.y)}; }
+IPoint round_point(Point p) {
+  return {std::lround(p.x), std::lround(p.y)};
+}
 
 void append_pair(std::string& s, IPoint p) {
   s += std::to_string(p.x);

@@ -62,8 +62,7 @@ void hatch_patch(const forest::Patch& patch, const VectorPage& page, double spac
       const int before = w;
       w += x.winding;
       if (before == 0 && w != 0) start = x.x;
-      if (before != 0 && w == 0 && x.x > start)
-        out.push_back({unrot({start, y}), unrot({x.x, y})});
+      if (before != 0 && w == 0 && x.x > start) out.push_back({unrot({start, y}), unrot({x.x, y})});
     }
   }
 }

@@ -14,7 +14,9 @@ namespace {
 using forest::Bezier;
 using forest::Point;
 
-double dist(Point a, Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double dist(Point a, Point b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 double dist_to_segment(Point p, Point a, Point b) {
   const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
@@ -120,7 +122,8 @@ std::vector<Stroke> boundary_strokes(const forest::Forest& f, const VectorPage& 
   std::vector<size_t> order(f.subdivision.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
   auto level = [&](size_t i) { return f.nodes.at(f.subdivision[i].node).level; };
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return level(a) > level(b); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return level(a) > level(b); });
   SegmentIndex index(std::max(16.0, 8 * o.merge_distance));
   std::vector<Stroke> out;
   for (size_t i : order) {
@@ -178,7 +181,8 @@ void order_strokes(std::vector<Stroke>& strokes, Point home) {
       double best_d = std::numeric_limits<double>::infinity();
       for (size_t j = begin; j < end; ++j) {
         if (done[j]) continue;
-        const double d0 = dist(at, strokes[j].points.front()), d1 = dist(at, strokes[j].points.back());
+        const double d0 = dist(at, strokes[j].points.front()),
+                     d1 = dist(at, strokes[j].points.back());
         if (d0 < best_d) best_d = d0, best = j, flip = false;
         if (d1 < best_d) best_d = d1, best = j, flip = true;
         if (best_d == 0) break;

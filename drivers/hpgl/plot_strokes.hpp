@@ -4,9 +4,9 @@
 // Every visible edge borders at most two subdivision patches. Patches are walked deepest level
 // first, so an edge between a reflection region and its parent gets the deeper pen. Each
 // boundary cubic is flattened by raster/flatten.hpp (uniform parameter steps, so a curve and its
-// reverse give the same points) to within `flatness` device units; a flattened segment is skipped when its ends and
-// midpoint all lie within `merge_distance` of segments already drawn. This also removes a
-// shared edge that the two neighbours split at different points.
+// reverse give the same points) to within `flatness` device units; a flattened segment is skipped
+// when its ends and midpoint all lie within `merge_distance` of segments already drawn. This also
+// removes a shared edge that the two neighbours split at different points.
 #pragma once
 
 #include <cstdint>
@@ -36,7 +36,6 @@ struct StrokeOptions {
 // Visible edges as strokes, in patch order (deepest level first).
 std::vector<Stroke> boundary_strokes(const forest::Forest& forest, const VectorPage& page,
                                      const StrokeOptions& options);
-
 
 // Pen-up travel of drawing `strokes` in order, starting and ending at `home`.
 double pen_up_travel(const std::vector<Stroke>& strokes, forest::Point home);

@@ -17,7 +17,9 @@ namespace {
 using forest::Colour;
 using forest::Point;
 
-double clamp01(double v) { return v > 0 ? (v < 1 ? v : 1) : 0; }  // also maps NaN to 0
+double clamp01(double v) {
+  return v > 0 ? (v < 1 ? v : 1) : 0;
+}  // also maps NaN to 0
 
 cairo_status_t write_to_output(void* closure, const unsigned char* data, unsigned int length) {
   try {
@@ -79,14 +81,15 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
   const VectorPage page = vector_page(f, options, {72.0, true, "", 72.0});
   cairo_surface_t* surface =
       cairo_pdf_surface_create_for_stream(write_to_output, &out, page.page_w, page.page_h);
-  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface_guard(
-      surface, cairo_surface_destroy);
+  std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface_guard(surface,
+                                                                             cairo_surface_destroy);
   check(cairo_surface_status(surface), "creating the surface");
   cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "catoptric");
   cairo_t* cr = cairo_create(surface);
   std::unique_ptr<cairo_t, void (*)(cairo_t*)> cr_guard(cr, cairo_destroy);
 
-  cairo_rectangle(cr, page.pic_x0, page.pic_y0, page.pic_x1 - page.pic_x0, page.pic_y1 - page.pic_y0);
+  cairo_rectangle(cr, page.pic_x0, page.pic_y0, page.pic_x1 - page.pic_x0,
+                  page.pic_y1 - page.pic_y0);
   cairo_clip_preserve(cr);  // nothing of the picture spills into the margins
   if (options.outlines) {
     cairo_set_source_rgb(cr, 1, 1, 1);

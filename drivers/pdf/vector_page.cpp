@@ -7,7 +7,8 @@ namespace catoptric::drivers {
 VectorPage vector_page(const forest::Forest& f, const DriverOptions& o, const DeviceUnits& u) {
   DriverOptions opt = o;
   const bool size_given = o.width_px > 0 || o.height_px > 0;
-  if (!size_given && opt.page.empty() && u.default_page && *u.default_page) opt.page = u.default_page;
+  if (!size_given && opt.page.empty() && u.default_page && *u.default_page)
+    opt.page = u.default_page;
   // Sizes in px use the driver's px-per-inch; pages are resolved on a grid of 1/100 pt or px
   // (whole plotter units) so rounding to whole "pixels" does not move the page edge visibly.
   double default_dpi = u.default_dpi;

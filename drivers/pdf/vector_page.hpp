@@ -9,10 +9,10 @@
 namespace catoptric::drivers {
 
 struct VectorPage {
-  double page_w = 0, page_h = 0;    // device units
-  double scale = 1;                 // device units per image-plane unit
+  double page_w = 0, page_h = 0;      // device units
+  double scale = 1;                   // device units per image-plane unit
   double origin_x = 0, origin_y = 0;  // device position of the image-plane origin
-  bool y_down = false;              // device y grows downwards (SVG)
+  bool y_down = false;                // device y grows downwards (SVG)
   double pic_x0 = 0, pic_y0 = 0, pic_x1 = 0, pic_y1 = 0;  // picture rectangle, device units
 
   forest::Point map(forest::Point p) const {
@@ -22,7 +22,7 @@ struct VectorPage {
 
 // How a driver measures its page.
 struct DeviceUnits {
-  double per_inch;           // 72 for PDF points, 96 for SVG px, 1016 for HP-GL plotter units
+  double per_inch;  // 72 for PDF points, 96 for SVG px, 1016 for HP-GL plotter units
   bool y_down;
   const char* default_page;  // page used when neither --size nor --page is given ("" = the
                              // forest's own raster size in px at default_dpi); a

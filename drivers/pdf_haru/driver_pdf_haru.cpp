@@ -18,7 +18,9 @@ namespace {
 using forest::Colour;
 using forest::Point;
 
-double clamp01(double v) { return v > 0 ? (v < 1 ? v : 1) : 0; }
+double clamp01(double v) {
+  return v > 0 ? (v < 1 ? v : 1) : 0;
+}
 
 // libharu reports errors through a callback; remember the first and fail after the call.
 struct HaruErrors {
@@ -38,7 +40,8 @@ void check(const HaruErrors& e, const char* what) {
 }
 
 void fill_colour(HPDF_Page page, const Colour& c) {
-  HPDF_Page_SetRGBFill(page, HPDF_REAL(clamp01(c.r)), HPDF_REAL(clamp01(c.g)), HPDF_REAL(clamp01(c.b)));
+  HPDF_Page_SetRGBFill(page, HPDF_REAL(clamp01(c.r)), HPDF_REAL(clamp01(c.g)),
+                       HPDF_REAL(clamp01(c.b)));
 }
 
 void add_beziers(HPDF_Page page, const VectorPage& vp, const forest::Bezier* b, size_t n) {
@@ -54,7 +57,8 @@ void add_beziers(HPDF_Page page, const VectorPage& vp, const forest::Bezier* b, 
 }
 
 void add_loops(HPDF_Page page, const VectorPage& vp, const std::vector<forest::Loop>& loops) {
-  for (const forest::Loop& loop : loops) add_beziers(page, vp, loop.segments.data(), loop.segments.size());
+  for (const forest::Loop& loop : loops)
+    add_beziers(page, vp, loop.segments.data(), loop.segments.size());
 }
 
 }  // namespace

@@ -12,10 +12,18 @@ using forest::Colour;
 using forest::CoonsPatch;
 using forest::Point;
 
-Point lerp(Point a, Point b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}; }
-Point add(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
-Point sub(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
-Point mul(Point a, double k) { return {a.x * k, a.y * k}; }
+Point lerp(Point a, Point b, double t) {
+  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+}
+Point add(Point a, Point b) {
+  return {a.x + b.x, a.y + b.y};
+}
+Point sub(Point a, Point b) {
+  return {a.x - b.x, a.y - b.y};
+}
+Point mul(Point a, double k) {
+  return {a.x * k, a.y * k};
+}
 
 Point bezier_at(const Bezier& b, double t) {
   const double s = 1 - t;
@@ -23,20 +31,26 @@ Point bezier_at(const Bezier& b, double t) {
              add(mul(b.p[2], 3 * s * t * t), mul(b.p[3], t * t * t)));
 }
 
-Bezier reversed(const Bezier& b) { return {{b.p[3], b.p[2], b.p[1], b.p[0]}}; }
+Bezier reversed(const Bezier& b) {
+  return {{b.p[3], b.p[2], b.p[1], b.p[0]}};
+}
 
 // The cubic a straight segment is, in Bezier form.
-Bezier line_cubic(Point a, Point b) { return {{a, lerp(a, b, 1.0 / 3), lerp(a, b, 2.0 / 3), b}}; }
+Bezier line_cubic(Point a, Point b) {
+  return {{a, lerp(a, b, 1.0 / 3), lerp(a, b, 2.0 / 3), b}};
+}
 
 // The part of b over [t0, t1], by two de Casteljau splits.
 Bezier sub_curve(const Bezier& b, double t0, double t1) {
   auto split_left = [](const Bezier& c, double t) {
-    const Point a = lerp(c.p[0], c.p[1], t), m = lerp(c.p[1], c.p[2], t), e = lerp(c.p[2], c.p[3], t);
+    const Point a = lerp(c.p[0], c.p[1], t), m = lerp(c.p[1], c.p[2], t),
+                e = lerp(c.p[2], c.p[3], t);
     const Point d = lerp(a, m, t), f = lerp(m, e, t);
     return Bezier{{c.p[0], a, d, lerp(d, f, t)}};
   };
   auto split_right = [](const Bezier& c, double t) {
-    const Point a = lerp(c.p[0], c.p[1], t), m = lerp(c.p[1], c.p[2], t), e = lerp(c.p[2], c.p[3], t);
+    const Point a = lerp(c.p[0], c.p[1], t), m = lerp(c.p[1], c.p[2], t),
+                e = lerp(c.p[2], c.p[3], t);
     const Point d = lerp(a, m, t), f = lerp(m, e, t);
     return Bezier{{lerp(d, f, t), f, e, c.p[3]}};
   };
@@ -93,7 +107,9 @@ Colour bilinear(const CoonsPatch& p, double u, double v) {
           mix(c[0].b, c[1].b, c[2].b, c[3].b)};
 }
 
-double channel(const Colour& c, int k) { return k == 0 ? c.r : k == 1 ? c.g : c.b; }
+double channel(const Colour& c, int k) {
+  return k == 0 ? c.r : k == 1 ? c.g : c.b;
+}
 
 struct Splitter {
   const CoonsPatch& patch;
@@ -110,7 +126,8 @@ struct Splitter {
     Colour mid;
     for (int k = 0; k < 3; ++k) {
       double lo = channel(c[0], k), hi = lo;
-      for (int i = 1; i < 4; ++i) lo = std::min(lo, channel(c[i], k)), hi = std::max(hi, channel(c[i], k));
+      for (int i = 1; i < 4; ++i)
+        lo = std::min(lo, channel(c[i], k)), hi = std::max(hi, channel(c[i], k));
       range = std::max(range, hi - lo);
       along_u = std::max({along_u, std::abs(channel(c[1], k) - channel(c[0], k)),
                           std::abs(channel(c[2], k) - channel(c[3], k))});
@@ -157,7 +174,9 @@ Point coons_point(const CoonsPatch& patch, double u, double v) {
   return bezier_at(iso_v(sides_of(patch), v), u);
 }
 
-Colour coons_colour(const CoonsPatch& patch, double u, double v) { return bilinear(patch, u, v); }
+Colour coons_colour(const CoonsPatch& patch, double u, double v) {
+  return bilinear(patch, u, v);
+}
 
 void coons_flat_pieces(const CoonsPatch& patch, double tolerance, std::vector<FlatPiece>& out,
                        int max_depth) {

@@ -20,8 +20,10 @@ using forest::Point;
 
 Point bez(const Bezier& b, double t) {
   const double s = 1 - t;
-  return {s * s * s * b.p[0].x + 3 * s * s * t * b.p[1].x + 3 * s * t * t * b.p[2].x + t * t * t * b.p[3].x,
-          s * s * s * b.p[0].y + 3 * s * s * t * b.p[1].y + 3 * s * t * t * b.p[2].y + t * t * t * b.p[3].y};
+  return {s * s * s * b.p[0].x + 3 * s * s * t * b.p[1].x + 3 * s * t * t * b.p[2].x +
+              t * t * t * b.p[3].x,
+          s * s * s * b.p[0].y + 3 * s * s * t * b.p[1].y + 3 * s * t * t * b.p[2].y +
+              t * t * t * b.p[3].y};
 }
 
 // Signed area enclosed by a closed chain of cubics (Green: 1/2 \oint x dy - y dx). The
@@ -34,10 +36,12 @@ double exact_area(const Bezier* b, size_t n) {
     for (int k = 0; k < 3; ++k) {
       const double t = gx[k], s = 1 - t;
       const Point q = bez(b[i], t);
-      const double dx = 3 * (s * s * (b[i].p[1].x - b[i].p[0].x) + 2 * s * t * (b[i].p[2].x - b[i].p[1].x) +
-                             t * t * (b[i].p[3].x - b[i].p[2].x));
-      const double dy = 3 * (s * s * (b[i].p[1].y - b[i].p[0].y) + 2 * s * t * (b[i].p[2].y - b[i].p[1].y) +
-                             t * t * (b[i].p[3].y - b[i].p[2].y));
+      const double dx =
+          3 * (s * s * (b[i].p[1].x - b[i].p[0].x) + 2 * s * t * (b[i].p[2].x - b[i].p[1].x) +
+               t * t * (b[i].p[3].x - b[i].p[2].x));
+      const double dy =
+          3 * (s * s * (b[i].p[1].y - b[i].p[0].y) + 2 * s * t * (b[i].p[2].y - b[i].p[1].y) +
+               t * t * (b[i].p[3].y - b[i].p[2].y));
       a += gw[k] * 0.5 * (q.x * dy - q.y * dx);
     }
   return a;
@@ -52,7 +56,8 @@ CoonsPatch curved_patch() {
     const Point a = c[k], b = c[(k + 1) % 4];
     p.edges[k].p[0] = a;
     p.edges[k].p[1] = {a.x + (b.x - a.x) / 3 + bulge[k].x, a.y + (b.y - a.y) / 3 + bulge[k].y};
-    p.edges[k].p[2] = {a.x + 2 * (b.x - a.x) / 3 + bulge[k].x * 0.5, a.y + 2 * (b.y - a.y) / 3 + bulge[k].y * 0.5};
+    p.edges[k].p[2] = {a.x + 2 * (b.x - a.x) / 3 + bulge[k].x * 0.5,
+                       a.y + 2 * (b.y - a.y) / 3 + bulge[k].y * 0.5};
     p.edges[k].p[3] = b;
   }
   p.corners[0] = {0, 0, 0};
@@ -121,7 +126,8 @@ TEST(VectorCoonsPieces, PiecesTileThePatchWithinColourTolerance) {
     // coverage may differ by the flattening tolerance times the boundary length in the pixel.
     worst_cov = std::max(worst_cov, std::abs(cr - cg));
     if (cr > 0.999 && cg > 0.999)
-      for (int c = 0; c < 3; ++c) worst_colour = std::max(worst_colour, std::abs(ref_rgb[3 * i + c] - got_rgb[3 * i + c]));
+      for (int c = 0; c < 3; ++c)
+        worst_colour = std::max(worst_colour, std::abs(ref_rgb[3 * i + c] - got_rgb[3 * i + c]));
   }
   // Rasterised areas agree up to the flattening (1/64 px chords on a ~600 px outline lose up
   // to ~6 px² on the coarser outline); the exact areas of the pieces sum to the patch's.
@@ -138,7 +144,8 @@ TEST(VectorCoonsPieces, PiecesTileThePatchWithinColourTolerance) {
   // Interior pixels: both rasters average over the pixel, so the difference is the piece error
   // (tol) plus the reference's own leaf error (0.5 px leaves coloured at their centres:
   // <= 0.5 px * gradient, the gradient here <= ~1.5 per 140 px).
-  std::printf("  %zu pieces, worst interior colour difference %.3f/255\n", pieces.size(), worst_colour * 255);
+  std::printf("  %zu pieces, worst interior colour difference %.3f/255\n", pieces.size(),
+              worst_colour * 255);
   EXPECT_LE(worst_colour, tol + 0.5 * 1.5 / 140) << "worst " << worst_colour * 255 << "/255";
 }
 

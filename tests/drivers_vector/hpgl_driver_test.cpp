@@ -79,9 +79,18 @@ Plot parse_hpgl(const std::string& text) {
       bool up_next = false, abs_next = false;
       for (size_t i = 0; i < args.size();) {
         const char c = args[i];
-        if (c == '7') { ++i; continue; }
-        if (c == '<') { up_next = true, ++i; continue; }
-        if (c == '=') { abs_next = true, ++i; continue; }
+        if (c == '7') {
+          ++i;
+          continue;
+        }
+        if (c == '<') {
+          up_next = true, ++i;
+          continue;
+        }
+        if (c == '=') {
+          abs_next = true, ++i;
+          continue;
+        }
         const long dx = pe_number(args, i), dy = pe_number(args, i);
         move(abs_next ? dx : x + dx, abs_next ? dy : y + dy, !up_next);
         up_next = abs_next = false;
@@ -92,7 +101,8 @@ Plot parse_hpgl(const std::string& text) {
     std::vector<double> v;
     {
       std::string a = args;
-      for (char& ch : a) if (ch == ',') ch = ' ';
+      for (char& ch : a)
+        if (ch == ',') ch = ' ';
       std::istringstream in(a);
       for (double d; in >> d;) v.push_back(d);
     }
@@ -110,7 +120,8 @@ Plot parse_hpgl(const std::string& text) {
     } else if (cmd == "BZ") {
       EXPECT_EQ(v.size() % 6, 0u);
       for (size_t i = 0; i + 5 < v.size(); i += 6) {
-        const double px[4] = {x, v[i], v[i + 2], v[i + 4]}, py[4] = {y, v[i + 1], v[i + 3], v[i + 5]};
+        const double px[4] = {x, v[i], v[i + 2], v[i + 4]},
+                     py[4] = {y, v[i + 1], v[i + 3], v[i + 5]};
         for (int k = 1; k <= 64; ++k) {
           const double t = k / 64.0, s = 1 - t;
           const double b[4] = {s * s * s, 3 * s * s * t, 3 * s * t * t, t * t * t};
@@ -149,9 +160,11 @@ Hp2xx run_hp2xx(const std::string& path, int dpi) {
                                 path + ".png' '" + path + "'");
   Hp2xx h{r.exit_code, r.err};
   std::smatch m;
-  const std::regex range("Coordinate range: \\(([-0-9.]+), ([-0-9.]+)\\) \\.\\.\\. \\(([-0-9.]+), ([-0-9.]+)\\)");
+  const std::regex range(
+      "Coordinate range: \\(([-0-9.]+), ([-0-9.]+)\\) \\.\\.\\. \\(([-0-9.]+), ([-0-9.]+)\\)");
   if (std::regex_search(r.err, m, range))
-    h.x_min = std::stod(m[1]), h.y_min = std::stod(m[2]), h.x_max = std::stod(m[3]), h.y_max = std::stod(m[4]);
+    h.x_min = std::stod(m[1]), h.y_min = std::stod(m[2]), h.x_max = std::stod(m[3]),
+    h.y_max = std::stod(m[4]);
   else
     ADD_FAILURE() << "no coordinate range in hp2xx's report:\n" << r.err;
   h.image = read_image(path + ".png");
@@ -191,7 +204,8 @@ void expect_lines_cover_boundaries(const forest::Forest& f, const Hp2xx& h, int 
   for (const auto& [x, y] : px) {
     bool found = false;
     for (int dy = -2; dy <= 2 && !found; ++dy)
-      for (int dx = -2; dx <= 2 && !found; ++dx) found = inked(int(std::lround(x)) + dx, int(std::lround(y)) + dy);
+      for (int dx = -2; dx <= 2 && !found; ++dx)
+        found = inked(int(std::lround(x)) + dx, int(std::lround(y)) + dy);
     missed += !found;
   }
   EXPECT_EQ(missed, 0u) << "boundary samples without ink nearby, of " << px.size();
@@ -201,7 +215,8 @@ void expect_lines_cover_boundaries(const forest::Forest& f, const Hp2xx& h, int 
     for (int dy = -2; dy <= 2; ++dy)
       for (int dx = -2; dx <= 2; ++dx) {
         const int cx = int(std::lround(x)) + dx, cy = int(std::lround(y)) + dy;
-        if (cx >= 0 && cy >= 0 && cx < img.width && cy < img.height) near[size_t(cy) * img.width + cx] = 1;
+        if (cx >= 0 && cy >= 0 && cx < img.width && cy < img.height)
+          near[size_t(cy) * img.width + cx] = 1;
       }
   size_t stray = 0, ink = 0;
   for (int y = 0; y < img.height; ++y)
@@ -280,11 +295,11 @@ TEST(VectorHpgl, PeNumbersHandEncoded) {
     drivers::append_pe_number(s, v);
     return s;
   };
-  EXPECT_EQ(enc(0), "_");    // 0 -> terminal digit 0 = 95
-  EXPECT_EQ(enc(1), "a");    // 1 -> 2 -> 97
-  EXPECT_EQ(enc(-1), "b");   // -1 -> 3 -> 98
-  EXPECT_EQ(enc(15), "}");   // 30 -> 125
-  EXPECT_EQ(enc(16), "?`");  // 32 = 0 + 1 * 32: digit 0 (63), terminal 1 (96)
+  EXPECT_EQ(enc(0), "_");      // 0 -> terminal digit 0 = 95
+  EXPECT_EQ(enc(1), "a");      // 1 -> 2 -> 97
+  EXPECT_EQ(enc(-1), "b");     // -1 -> 3 -> 98
+  EXPECT_EQ(enc(15), "}");     // 30 -> 125
+  EXPECT_EQ(enc(16), "?`");    // 32 = 0 + 1 * 32: digit 0 (63), terminal 1 (96)
   EXPECT_EQ(enc(-100), "He");  // 201 = 9 + 6 * 32: digit 9 (63 + 9 = 'H'), terminal 6 ('e')
   // 11880 -> 23760 = 16 + 6 * 32 + 23 * 32^2: digits 'O' (63 + 16), 'E' (63 + 6), terminal 'v'.
   EXPECT_EQ(enc(11880), "OEv");
@@ -330,7 +345,8 @@ TEST(VectorHpgl, HatchLinesStayInsideTheirPatches) {
         if (std::hypot(x - c.cx, y - c.cy) <= c.r + 2.0 / kScale) return true;
       return false;
     };
-    inside += in_some(s.x0, s.y0) && in_some(s.x1, s.y1) && in_some((s.x0 + s.x1) / 2, (s.y0 + s.y1) / 2);
+    inside +=
+        in_some(s.x0, s.y0) && in_some(s.x1, s.y1) && in_some((s.x0 + s.x1) / 2, (s.y0 + s.y1) / 2);
   }
   EXPECT_GT(hatch, 20u);
   EXPECT_EQ(inside, hatch);

@@ -20,7 +20,9 @@ struct Case {
   int width, height;
 };
 
-forest::Forest many64() { return fixtures::fixture_many(64); }
+forest::Forest many64() {
+  return fixtures::fixture_many(64);
+}
 
 const Case kCases[] = {{"discs", fixtures::fixture_discs, 320, 240},
                        {"phong", fixtures::fixture_phong, 256, 256},
@@ -42,8 +44,9 @@ void expect_qpdf_ok(const std::string& path) {
 
 Image rasterise_pdf(const std::string& path, const Case& c) {
   const std::string stem = path + ".r";
-  const RunResult r = run_shell("pdftoppm -png -singlefile -r 72 -scale-to-x " + std::to_string(c.width) +
-                                " -scale-to-y " + std::to_string(c.height) + " '" + path + "' '" + stem + "'");
+  const RunResult r =
+      run_shell("pdftoppm -png -singlefile -r 72 -scale-to-x " + std::to_string(c.width) +
+                " -scale-to-y " + std::to_string(c.height) + " '" + path + "' '" + stem + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return read_image(stem + ".png");
 }
@@ -57,7 +60,8 @@ void check_fills(const std::string& driver) {
     const Image img = rasterise_pdf(path, c);
     ASSERT_EQ(img.width, c.width);
     ASSERT_EQ(img.height, c.height);
-    const double mad = mean_abs_difference(img, reference_png(c.make(), c.width, c.height, path + ".ref.png"));
+    const double mad =
+        mean_abs_difference(img, reference_png(c.make(), c.width, c.height, path + ".ref.png"));
     EXPECT_LE(mad, 2.0 / 255) << "mean abs difference " << mad * 255 << "/255";
     std::printf("  %s %s: mean abs difference %.3f/255\n", driver.c_str(), c.name, mad * 255);
   }
@@ -65,14 +69,19 @@ void check_fills(const std::string& driver) {
 
 // The QDF form: uncompressed streams, one object per block, so content is greppable.
 std::string qdf_text(const std::string& path) {
-  const RunResult r = run_shell("qpdf --qdf --object-streams=disable '" + path + "' '" + path + ".qdf'");
+  const RunResult r =
+      run_shell("qpdf --qdf --object-streams=disable '" + path + "' '" + path + ".qdf'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   return read_file(path + ".qdf");
 }
 
-TEST(VectorPdfCairo, FixturesPassQpdfAndMatchReference) { check_fills("pdf"); }
+TEST(VectorPdfCairo, FixturesPassQpdfAndMatchReference) {
+  check_fills("pdf");
+}
 
-TEST(VectorPdfHaru, FixturesPassQpdfAndMatchReference) { check_fills("pdf-haru"); }
+TEST(VectorPdfHaru, FixturesPassQpdfAndMatchReference) {
+  check_fills("pdf-haru");
+}
 
 TEST(VectorPdfCairo, PhongIsNativeMeshShadingWithoutImages) {
   const std::string dir = temp_dir();
@@ -131,8 +140,12 @@ void check_outlines(const std::string& driver) {
   EXPECT_LT(double(dark), 0.1 * img.width * img.height) << "outlines look filled";
 }
 
-TEST(VectorPdfCairo, OutlinesFollowBoundaries) { check_outlines("pdf"); }
-TEST(VectorPdfHaru, OutlinesFollowBoundaries) { check_outlines("pdf-haru"); }
+TEST(VectorPdfCairo, OutlinesFollowBoundaries) {
+  check_outlines("pdf");
+}
+TEST(VectorPdfHaru, OutlinesFollowBoundaries) {
+  check_outlines("pdf-haru");
+}
 
 TEST(VectorPdfCairo, PageSizeAndMargins) {
   const std::string dir = temp_dir();
@@ -144,7 +157,8 @@ TEST(VectorPdfCairo, PageSizeAndMargins) {
   const RunResult r = run_shell("pdfinfo '" + path + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // A4 is 210 x 297 mm = 595.276 x 841.89 pt; pdfinfo prints two decimals or fewer.
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("Page size:\\s+595\\.2\\d* x 841\\.89"))) << r.out;
+  EXPECT_TRUE(std::regex_search(r.out, std::regex("Page size:\\s+595\\.2\\d* x 841\\.89")))
+      << r.out;
 }
 
 }  // namespace

@@ -21,7 +21,9 @@ struct Case {
   int width, height;
 };
 
-forest::Forest many64() { return fixtures::fixture_many(64); }
+forest::Forest many64() {
+  return fixtures::fixture_many(64);
+}
 
 const Case kCases[] = {{"discs", fixtures::fixture_discs, 320, 240},
                        {"phong", fixtures::fixture_phong, 256, 256},
@@ -48,14 +50,16 @@ TEST(VectorSvg, FixturesAreValidXmlAndMatchReference) {
     const std::string path = svg_of(c, dir);
     const RunResult lint = run_shell("xmllint --noout '" + path + "'");
     EXPECT_EQ(lint.exit_code, 0) << lint.err;
-    const RunResult r = run_shell("rsvg-convert -w " + std::to_string(c.width) + " -h " +
-                                  std::to_string(c.height) + " -o '" + path + ".png' '" + path + "'");
+    const RunResult r =
+        run_shell("rsvg-convert -w " + std::to_string(c.width) + " -h " + std::to_string(c.height) +
+                  " -o '" + path + ".png' '" + path + "'");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     // rsvg writes RGBA; pngtopnm drops alpha (the picture is opaque: the background rect).
     const Image img = read_image(path + ".png");
     ASSERT_EQ(img.width, c.width);
     ASSERT_EQ(img.height, c.height);
-    const double mad = mean_abs_difference(img, reference_png(c.make(), c.width, c.height, path + ".ref.png"));
+    const double mad =
+        mean_abs_difference(img, reference_png(c.make(), c.width, c.height, path + ".ref.png"));
     EXPECT_LE(mad, 2.0 / 255) << "mean abs difference " << mad * 255 << "/255";
     std::printf("  svg %s: mean abs difference %.3f/255\n", c.name, mad * 255);
     const std::string text = read_file(path);
@@ -76,8 +80,9 @@ TEST(VectorSvg, OneGroupPerLevelAndIdsPerNode) {
   for (const forest::Patch& p : f.subdivision) {
     const std::string name = f.node_name(p.node);
     const std::string level = "level" + std::to_string(f.nodes[p.node].level);
-    const std::string n = xpath(path, "count(//*[@id='" + level + "']/*[local-name()='path'][@id='" +
-                                          name + "' or starts-with(@id,'" + name + "-')])");
+    const std::string n =
+        xpath(path, "count(//*[@id='" + level + "']/*[local-name()='path'][@id='" + name +
+                        "' or starts-with(@id,'" + name + "-')])");
     EXPECT_NE(n, "0") << name << " in " << level;
     EXPECT_NE(n, "") << name;
   }
@@ -89,7 +94,8 @@ TEST(VectorSvg, IdsAreUniqueInDenseForest) {
   std::set<std::string> ids;
   const std::regex id_re("id=\"([^\"]*)\"");
   size_t count = 0;
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), id_re); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), id_re);
+       it != std::sregex_iterator(); ++it) {
     ids.insert((*it)[1]);
     ++count;
   }

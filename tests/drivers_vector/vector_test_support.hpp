@@ -1,6 +1,7 @@
 // Helpers for the vector driver tests: run a driver on an in-memory forest
-// (MemoryForestSource), read PNGs written by third-party rasterisers (pdftoppm, rsvg-convert, hp2xx) through netpbm, and the
-// reference raster from the exact area-coverage rasteriser (drivers/raster/coverage_raster.hpp).
+// (MemoryForestSource), read PNGs written by third-party rasterisers (pdftoppm, rsvg-convert,
+// hp2xx) through netpbm, and the reference raster from the exact area-coverage rasteriser
+// (drivers/raster/coverage_raster.hpp).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,14 +13,13 @@
 #include <vector>
 
 #include "driver.hpp"
-#include "forest_source.hpp"
 #include "forest/forest.hpp"
+#include "forest_source.hpp"
 #include "io/output_file.hpp"
 #include "raster/coverage_raster.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::test {
-
 
 struct Image {
   int width = 0, height = 0, channels = 0;  // 1 (grey) or 3 (RGB)
@@ -29,9 +29,8 @@ struct Image {
   }
 };
 
-
 inline void run_driver(const std::string& name, const forest::Forest& f,
-                const drivers::DriverOptions& options, const std::string& path) {
+                       const drivers::DriverOptions& options, const std::string& path) {
   const drivers::DriverInfo* info = drivers::find_driver(name);
   ASSERT_NE(info, nullptr) << name;
   drivers::MemoryForestSource source(f);
@@ -90,7 +89,8 @@ inline std::vector<double> reference_raster(const forest::Forest& f, int width, 
 }
 
 // The reference picture: the PNG driver (exact area coverage, 8 bits) at W x H.
-inline Image reference_png(const forest::Forest& f, int width, int height, const std::string& path) {
+inline Image reference_png(const forest::Forest& f, int width, int height,
+                           const std::string& path) {
   drivers::DriverOptions o;
   o.width_px = width, o.height_px = height;
   run_driver("png", f, o, path);
@@ -100,7 +100,8 @@ inline Image reference_png(const forest::Forest& f, int width, int height, const
 // Mean over pixels and channels of |a - b| (values in [0, 1]).
 inline double mean_abs_difference(const Image& a, const Image& b) {
   if (a.data.empty() || a.width != b.width || a.height != b.height) {
-    ADD_FAILURE() << "size mismatch: " << a.width << "x" << a.height << " vs " << b.width << "x" << b.height;
+    ADD_FAILURE() << "size mismatch: " << a.width << "x" << a.height << " vs " << b.width << "x"
+                  << b.height;
     return 1;
   }
   double sum = 0;
@@ -128,7 +129,7 @@ inline double mean_abs_difference(const Image& image, const std::vector<double>&
 }
 
 inline std::vector<forest::Point> boundary_samples(const forest::Forest& f, int width, int height,
-                                            double step_px) {
+                                                   double step_px) {
   const drivers::DeviceMap map = detail::device_map(f, width, height);
   std::vector<forest::Point> out;
   for (const forest::Patch& p : f.subdivision)
@@ -137,8 +138,10 @@ inline std::vector<forest::Point> boundary_samples(const forest::Forest& f, int 
         auto at = [&](double t) {
           const double s = 1 - t;
           forest::Point q;
-          q.x = s * s * s * b.p[0].x + 3 * s * s * t * b.p[1].x + 3 * s * t * t * b.p[2].x + t * t * t * b.p[3].x;
-          q.y = s * s * s * b.p[0].y + 3 * s * s * t * b.p[1].y + 3 * s * t * t * b.p[2].y + t * t * t * b.p[3].y;
+          q.x = s * s * s * b.p[0].x + 3 * s * s * t * b.p[1].x + 3 * s * t * t * b.p[2].x +
+                t * t * t * b.p[3].x;
+          q.y = s * s * s * b.p[0].y + 3 * s * s * t * b.p[1].y + 3 * s * t * t * b.p[2].y +
+                t * t * t * b.p[3].y;
           return map.apply(q);
         };
         // Chord length at 64 steps is a good enough estimate for the sample count.
