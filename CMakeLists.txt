@@ -67,6 +67,9 @@ if(CATOPTRIC_TESTS)
   add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
     tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
+  # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
+  find_library(CUPS_LIBRARY NAMES cups REQUIRED)
+  target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
   target_link_libraries(catoptric_tests PRIVATE catoptric_core catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -8,12 +8,18 @@
 #include "pdf_haru/driver_pdf_haru.hpp"
 #include "svg/driver_svg.hpp"
 #include "io/output_file.hpp"
+#include "png/driver_png.hpp"
+#include "pnm/driver_pnm.hpp"
+#include "pwg/driver_pwg.hpp"
 
 namespace catoptric::drivers {
 
 const std::vector<DriverInfo>& driver_registry() {
   static const std::vector<DriverInfo> table = {
       // Rows are added by each driver's issue work; see docs/driver-writers.md.
+      {"png", "png", kRaster | kStreaming | kFills, "PNG, exact area-coverage anti-aliasing, 8/16-bit RGB, banded", draw_png},
+      {"pnm", "ppm pgm pbm pnm", kRaster | kStreaming | kFills, "Netpbm P4/P5/P6 (pbm, pgm, ppm), 8/16-bit, banded", draw_pnm},
+      {"pwg", "pwg", kRaster | kStreaming | kFills, "PWG Raster (IPP Everywhere / CUPS), sRGB 8/16-bit, 300 dpi default", draw_pwg},
       {"pdf", "pdf", kVector | kCurves | kFills | kColourMesh,
        "PDF via Cairo: exact curves, flat fills, phong as native mesh shading", draw_pdf_cairo},
       {"pdf-haru", "pdf", kVector | kCurves | kFills,

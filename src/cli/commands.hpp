@@ -13,6 +13,10 @@ using Action = std::function<int()>;
 
 Action add_render(CLI::App& app);
 Action add_validate(CLI::App& app);
+Action add_draw(CLI::App& app);     // forest file -> output driver
+Action add_drivers(CLI::App& app);
+Action add_info(CLI::App& app);
+Action add_dump(CLI::App& app);
 Action add_accuracy(CLI::App& app);
 Action add_contour(CLI::App& app);
 

@@ -22,6 +22,10 @@ int main(int argc, char** argv) {
   };
   add(cli::add_render);
   add(cli::add_validate);
+  add(cli::add_draw);
+  add(cli::add_drivers);
+  add(cli::add_info);
+  add(cli::add_dump);
   add(cli::add_accuracy);
   add(cli::add_contour);
   try {

@@ -1,0 +1,11 @@
+// PNG output: exact area-coverage anti-aliasing, RGB 8 or 16 bit, streamed band by band
+// through libpng (rows written as they are finished, so memory does not grow with height).
+#pragma once
+
+#include "driver.hpp"
+
+namespace catoptric::drivers {
+
+void draw_png(ForestSource& source, const DriverOptions& options, OutputFile& out);
+
+}  // namespace catoptric::drivers
