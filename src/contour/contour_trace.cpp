@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <set>
 
@@ -14,6 +15,7 @@ namespace {
 constexpr double kSafety = 2.0;
 constexpr int kMaxStages = 20;
 constexpr double kOnOutline = 1e-10;  // relative to the field scale
+constexpr double kTipGap = 1e-4;      // largest gap closed between two cusp tips, relative
 
 struct Sample {
   Vec2 p;
@@ -256,106 +258,286 @@ class Tracer {
     return viol < 0;
   }
 
-  void trace_from(const Seed& seed) {
-    double v0;
-    const int a0 = field_.first_failing(seed.outside, &v0);
-    if (a0 < 0) return;
-    Vec2 start = seed.p;
-    int viol;
-    Vec2 q;
-    if (!step_point(a0, start, q, viol)) {
-      result_.diagnostics.push_back("seed (" + std::to_string(seed.p.x) + ", " +
-                                    std::to_string(seed.p.y) + "): Newton did not settle");
-      return;
-    }
-    start = q;
-    TracedContour out;
-    auto& pts = out.component.points;
-    pts.push_back(start);
-    out.stages.push_back(a0);
-    int a = a0;
-    Vec2 p = start, t;
-    if (!tangent(a, p, t)) return;
-    double h = std::min(0.5 * seed.size, 0.01 * scale_);
-    const double h_min = 1e-10 * scale_, h_max = 0.05 * scale_;
-    double travelled = 0;
-    int tiny_corners = 0;
-    bool closed = false;
-    while (pts.size() < opt_.max_points) {
-      Vec2 np, nt;
-      const bool ok = step_point(a, p + h * t, np, viol) && tangent(a, np, nt);
-      double turn = ok ? std::acos(std::clamp(dot(t, nt), -1.0, 1.0)) : 0;
-      const double chord = ok ? length(np - p) : 0;
-      if (ok && (turn > opt_.max_turn || chord > 2 * h || dot(np - p, t) <= 0)) {
-        if (h > h_min) {
-          h *= 0.5;
-          continue;
-        }
-      }
-      if (!ok) {
-        if (viol >= 0 && viol != a) {
-          // Leaving through stage `viol`: find the corner by bisection on the step length.
-          double lo = 0, hi = h;
-          Vec2 best = p;
-          for (int it = 0; it < 60 && hi - lo > 1e-15 * scale_; ++it) {
-            const double mid = 0.5 * (lo + hi);
-            Vec2 m;
-            int vm;
-            if (step_point(a, p + mid * t, m, vm)) {
-              lo = mid;
-              best = m;
-            } else {
-              hi = mid;
-              if (vm >= 0) viol = vm;
-            }
-          }
-          if (closes(start, a0, a, p, best, travelled)) {
-            closed = true;
-            break;
-          }
-          if (length(best - p) > 0) {
-            travelled += length(best - p);
-            pts.push_back(best);
-            out.stages.push_back(viol);
-          } else {
-            out.stages.back() = viol;
-          }
-          out.corners.push_back(pts.size() - 1);
-          out.component.touches_parent_boundary = true;
-          tiny_corners = length(best - p) < 1e-9 * scale_ ? tiny_corners + 1 : 0;
-          if (tiny_corners > 8 || out.corners.size() > 64) break;
-          a = viol;
-          p = best;
-          if (!tangent(a, p, t)) break;
-          h = std::max(h, 1e-6 * scale_);
-          continue;
-        }
-        if (h > h_min) {
-          h *= 0.5;
-          continue;
-        }
-        break;  // cannot continue
-      }
-      if (closes(start, a0, a, p, np, travelled)) {
-        closed = true;
+  // Corrector: the outline crossing on the line through y along unit n (n points inwards),
+  // bracketed within |s| <= reach and bisected on membership to 1e-15 of the scale. `stage`
+  // receives the stage that fails just outside the crossing, `out` that outside point.
+  bool cross(Vec2 y, Vec2 n, double reach, Vec2& q, Vec2& out, int& stage) const {
+    const bool in0 = field_.inside(y);
+    double lo = 0, hi = 0;  // lo: outside parameter, hi: inside parameter
+    // Geometric search from far below the predictor's error, so a sliver narrower than the
+    // step is still met when the prediction lands just beside it.
+    double s = std::min(reach / 64, 1e-14 * scale_);
+    bool found = false;
+    for (; s <= reach * 1.0001; s *= 2) {
+      const double t = in0 ? -s : s;
+      if (field_.inside(y + t * n) != in0) {
+        (in0 ? lo : hi) = t;
+        (in0 ? hi : lo) = t / 2 == 0 ? 0 : t / 2;
+        found = true;
         break;
       }
-      travelled += chord;
-      pts.push_back(np);
-      out.stages.push_back(a);
-      p = np;
-      t = nt;
-      const double grow = turn > 1e-12 ? 0.7 * opt_.max_turn / turn : 2.0;
-      h = std::clamp(h * std::clamp(grow, 0.5, 2.0), h_min, h_max);
     }
+    if (!found) return false;
+    // Keep the bracket honest: lo outside, hi inside.
+    if (field_.inside(y + lo * n) || !field_.inside(y + hi * n)) {
+      lo = in0 ? -s : 0;
+      hi = in0 ? 0 : s;
+      if (field_.inside(y + lo * n) || !field_.inside(y + hi * n)) return false;
+    }
+    for (int it = 0; it < 200 && std::abs(hi - lo) > 1e-15 * scale_; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (field_.inside(y + mid * n) ? hi : lo) = mid;
+    }
+    q = y + hi * n;
+    out = y + lo * n;
+    stage = field_.first_failing(out);
+    return stage >= 0;
+  }
+
+  // Unit tangent (inside on the left) of stage k's outline, read at the outside point `out`
+  // where stage k is defined, nudged if needed.
+  bool tangent_at(int k, Vec2 out, Vec2& t) const {
+    double v;
+    Vec2 g;
+    if (!stage_at(k, out, v, g)) return false;
+    const double l = length(g);
+    if (!(l > 0) || !std::isfinite(l)) return false;
+    t = rot_ccw(g / l);
+    return true;
+  }
+
+  // The stage other than a whose outline is nearest to p (|v| / |grad|), read a hair inside.
+  bool nearest_other_stage(int a, Vec2 p, int& best) const {
+    double vals[kMaxStages];
+    Vec2 gr[kMaxStages];
+    int n = field_.stages(p, vals, gr);
+    if (n < field_.stage_count()) {
+      const int f = n - 1;
+      const double l = length(gr[f]);
+      if (l > 0) n = field_.stages(p - (1e-12 * scale_ / l) * gr[f], vals, gr);
+    }
+    double best_d = INFINITY;
+    best = -1;
+    for (int k = 0; k < n; ++k) {
+      if (k == a) continue;
+      const double d = std::abs(vals[k]) / length(gr[k]);
+      if (d < best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    return best >= 0 && best_d < 1e-6 * scale_;
+  }
+
+  // One walk along the outline from p (on stage a0), with the inside on the left (dir = +1)
+  // or on the right (dir = -1). Returns true when it came back over its start (closed).
+  // Stops where the region ends ahead closer than h_tip: the tip of a cusp-shaped sliver.
+  struct Walk {
+    std::vector<Vec2> pts;
+    std::vector<int> stages;
+    std::vector<size_t> corners;
+    bool closed = false;
+  };
+  Walk walk(Vec2 p, int a0, Vec2 t_left, double h, double dir) const {
+    Walk w;
+    const Vec2 start = p;
+    int a = a0;
+    Vec2 t = dir * t_left;
+    w.pts.push_back(p);
+    w.stages.push_back(a);
+    const double h_tip = 1e-11 * scale_, h_max = 0.05 * scale_, h_turn = 1e-7 * scale_;
+    double travelled = 0, kappa = 0;
+    while (w.pts.size() < opt_.max_points) {
+      Vec2 q, o, nt;
+      int st;
+      // Second-order predictor: the arc bends by the curvature of the last step.
+      const Vec2 y = p + h * t + (0.5 * h * h * kappa) * (dir * rot_ccw(t));
+      const bool ok = cross(y, dir * rot_ccw(t), 2 * h, q, o, st) && tangent_at(st, o, nt);
+      nt = dir * nt;
+      const double chord = ok ? length(q - p) : 0;
+      const double turn = ok ? std::acos(std::clamp(dot(t, nt), -1.0, 1.0)) : 0;
+      const bool corner = ok && st != a;
+      // Below h_turn the turn limit is waived: near a grazing rim the outline's tangent turns
+      // without bound (square-root singularity) and halving would creep towards it forever.
+      // A corner turns the tangent by design; there the chord direction is judged instead.
+      const bool check_turn = h > h_turn;
+      const bool bad = !ok || chord > 3 * h || dot(q - p, t) <= 0 ||
+                       (check_turn && !corner && turn > opt_.max_turn) ||
+                       (check_turn && corner &&
+                        std::acos(std::clamp(dot(t, normalize(q - p)), -1.0, 1.0)) > opt_.max_turn);
+      if (bad) {
+        if (h > h_tip) {
+          h *= 0.5;
+          continue;
+        }
+        return w;  // a tip (or a place the corrector cannot resolve)
+      }
+      if (closes(start, a0, st, p, q, travelled)) {
+        w.closed = true;
+        return w;
+      }
+      // Signed curvature of the accepted step (towards the inside positive).
+      if (!corner && chord > 0) {
+        const double cr = t.x * nt.y - t.y * nt.x;
+        kappa = dir * std::asin(std::clamp(cr, -1.0, 1.0)) / chord;
+      } else {
+        kappa = 0;
+      }
+      travelled += chord;
+      w.pts.push_back(q);
+      w.stages.push_back(st);
+      if (corner) {
+        w.corners.push_back(w.pts.size() - 1);
+        h = std::max(h * 0.25, 1e-9 * scale_);  // resolve the new piece from close by
+      } else {
+        const double grow = turn > 1e-12 ? 0.7 * opt_.max_turn / turn : 2.0;
+        h = std::clamp(h * std::clamp(grow, 0.5, 2.0), h_tip, h_max);
+      }
+      a = st;
+      p = q;
+      t = nt;
+      if (std::getenv("CONTOUR_DEBUG") && w.pts.size() % 100 == 0)
+        std::fprintf(stderr, "walk %zu p %.12g %.12g st %d h %g\n", w.pts.size(), p.x, p.y, st, h);
+    }
+    return w;
+  }
+
+  // A stretch of outline from one tip to another, inside on the left.
+  struct Piece {
+    std::vector<Vec2> pts;
+    std::vector<int> stages;
+    std::vector<size_t> corners;
+    bool ok = false;
+  };
+
+  // Joins a forward walk (already done) with a backward walk from the same start.
+  Piece piece_from(Vec2 p, int a0, Vec2 t_left, double h0, Walk fwd) const {
+    Piece pc;
+    Walk bwd = walk(p, a0, t_left, h0, -1.0);
+    if (bwd.closed || bwd.pts.size() >= opt_.max_points || fwd.pts.size() >= opt_.max_points)
+      return pc;
+    for (size_t i = bwd.pts.size(); i-- > 1;) {
+      pc.pts.push_back(bwd.pts[i]);
+      // Reversed, the stage of the piece leaving a point is the one that arrived at it.
+      pc.stages.push_back(bwd.stages[i - 1 < i ? i : i]);
+    }
+    for (size_t c : bwd.corners) pc.corners.push_back(bwd.pts.size() - 1 - c);
+    const size_t offset = pc.pts.size();
+    for (size_t i = 0; i < fwd.pts.size(); ++i) {
+      pc.pts.push_back(fwd.pts[i]);
+      pc.stages.push_back(fwd.stages[i]);
+    }
+    for (size_t c : fwd.corners) pc.corners.push_back(offset + c);
+    pc.ok = pc.pts.size() >= 2;
+    return pc;
+  }
+
+  // From the middle of `first`, go inwards across the region to the opposite outline and
+  // trace that as a piece.
+  bool opposite_piece(const Piece& first, Piece& second, double h0) const {
+    const size_t n = first.pts.size();
+    const size_t m = n / 2;
+    const Vec2 dir = first.pts[std::min(m + 1, n - 1)] - first.pts[m > 0 ? m - 1 : 0];
+    if (!(length(dir) > 0)) return false;
+    const Vec2 in = rot_ccw(normalize(dir));
+    // March inwards while inside, then bisect the exit.
+    const Vec2 base = first.pts[m];
+    double s = 1e-13 * scale_, last_in = -1;
+    for (; s < scale_; s *= 1.5) {
+      if (field_.inside(base + s * in)) last_in = s;
+      else if (last_in > 0) break;
+    }
+    if (std::getenv("CONTOUR_DEBUG")) std::fprintf(stderr, "opp: last_in %g s %g\n", last_in, s);
+    if (last_in < 0 || s >= scale_) return false;
+    double lo = last_in, hi = s;
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * scale_; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (field_.inside(base + mid * in) ? lo : hi) = mid;
+    }
+    const Vec2 q = base + lo * in, o = base + hi * in;
+    const int st = field_.first_failing(o);
+    Vec2 t;
+    if (st < 0 || !tangent_at(st, o, t)) return false;
+    const double h = std::min(h0, 0.25 * lo + 1e-10 * scale_);
+    Walk fwd = walk(q, st, t, h, +1.0);
+    if (std::getenv("CONTOUR_DEBUG")) std::fprintf(stderr, "opp: st %d fwd %zu closed %d\n", st, fwd.pts.size(), int(fwd.closed));
+    if (fwd.closed) return false;  // a separate closed outline, not the sliver's other side
+    second = piece_from(q, st, t, h, std::move(fwd));
+    return second.ok;
+  }
+
+  void trace_from(const Seed& seed) {
+    const int a0 = field_.first_failing(seed.outside);
+    if (a0 < 0) return;
+    TracedContour out;
+    auto& pts = out.component.points;
+    Vec2 p = seed.p, t;
+    if (!tangent_at(a0, seed.outside, t)) return;
+    // Re-seat the start with the corrector so every point has the same precision.
+    {
+      Vec2 q, o;
+      int st;
+      if (!cross(p, rot_ccw(t), 1e-9 * scale_ + 4 * length(seed.outside - seed.p), q, o, st) ||
+          st != a0 || !tangent_at(st, o, t)) {
+        result_.diagnostics.push_back("seed (" + std::to_string(seed.p.x) + ", " +
+                                      std::to_string(seed.p.y) + "): could not be re-seated");
+        return;
+      }
+      p = q;
+    }
+    const double h0 = std::min(0.5 * seed.size, 0.01 * scale_);
+    Walk fwd = walk(p, a0, t, h0, +1.0);
+    bool closed = fwd.closed;
+    std::string why;
+    if (closed) {
+      pts = std::move(fwd.pts);
+      out.stages = std::move(fwd.stages);
+      out.corners = std::move(fwd.corners);
+    } else if (fwd.pts.size() < opt_.max_points) {
+      // Stopped at a tip. Walk the other way to the other tip: that is one piece of the
+      // outline, tip to tip. Then cross the sliver from the middle of that piece to the
+      // opposite outline, walk it from tip to tip too, and join the two pieces across the
+      // tips (there the sliver is narrower than the corrector resolves, so the joins lie
+      // within it).
+      Piece first = piece_from(p, a0, t, h0, std::move(fwd));
+      Piece second;
+      if (first.ok && opposite_piece(first, second, h0)) {
+        const double g1 = length(first.pts.back() - second.pts.front());
+        const double g2 = length(second.pts.back() - first.pts.front());
+        if (g1 < kTipGap * scale_ && g2 < kTipGap * scale_) {
+          for (int k = 0; k < 2; ++k) {
+            const Piece& pc = k == 0 ? first : second;
+            const size_t offset = pts.size();
+            out.corners.push_back(offset);  // each tip is a corner
+            for (size_t i = 0; i < pc.pts.size(); ++i) {
+              pts.push_back(pc.pts[i]);
+              out.stages.push_back(pc.stages[i]);
+            }
+            for (size_t c : pc.corners) out.corners.push_back(offset + c);
+          }
+          std::sort(out.corners.begin(), out.corners.end());
+          out.corners.erase(std::unique(out.corners.begin(), out.corners.end()),
+                            out.corners.end());
+          closed = true;
+        } else {
+          char buf[160];
+          std::snprintf(buf, sizeof buf, "tip gaps %.3g and %.3g of the scale: ", g1 / scale_,
+                        g2 / scale_);
+          why = buf;
+        }
+      } else {
+        why = first.ok ? "no opposite outline across the sliver: " : "open piece: ";
+      }
+      if (!closed) fwd.pts = first.pts;
+    }
+    if (!out.corners.empty()) out.component.touches_parent_boundary = true;
     if (!closed) {
       result_.diagnostics.push_back("component from (" + std::to_string(seed.p.x) + ", " +
-                                    std::to_string(seed.p.y) + ") did not close after " +
-                                    std::to_string(pts.size()) + " points (" +
-                                    std::to_string(out.corners.size()) +
-                                    " corners: outlines closer than the tracer resolves); dropped");
+                                    std::to_string(seed.p.y) + ") did not close (" +
+                                    std::to_string(fwd.pts.size()) + " points); " + why +
+                                    "dropped");
       // Seeds along the failed path are not retried: each would fail the same way.
-      failed_.push_back(std::move(pts));
+      failed_.push_back(fwd.pts);
       return;
     }
     if (pts.size() < 3) return;
@@ -396,7 +578,8 @@ class Tracer {
   ContourOptions opt_;
   double scale_, min_feature_, tol_;
   std::vector<Seed> seeds_;
-  std::vector<std::vector<Vec2>> failed_;  // paths of traces that did not close
+  std::vector<std::vector<Vec2>> failed_;
+  bool tip_turned_ = false;  // paths of traces that did not close
   std::vector<std::pair<Box2, size_t>> boxes_;
   ContourResult result_;
 };
