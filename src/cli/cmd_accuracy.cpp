@@ -4,7 +4,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/ctm_render.hpp"
+#include "io/raster_writer.hpp"
 #include "render/image_compare.hpp"
+#include <algorithm>
+#include <cmath>
 #include "scene/camera.hpp"
 #include "scene/scene_load.hpp"
 #include "util/error.hpp"
@@ -12,7 +15,7 @@
 namespace catoptric::cli {
 namespace {
 struct AccuracyArgs {
-  std::string scene, method = "ctm", size = "512";
+  std::string scene, method = "ctm", size = "512", diff;
   int ref_spp = 16, spp = 4, depth = -1, threads = 0;
   double tol = 0;
   bool quiet = false;
@@ -45,6 +48,7 @@ Action add_accuracy(CLI::App& app) {
   cmd->add_option("--depth", a->depth, "Levels of reflection")->check(CLI::Range(0, 16));
   cmd->add_option("--tol", a->tol, "ctm tolerance, fraction of the image height")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--diff", a->diff, "Also write |method - reference| x 8 as an image (.png/.ppm)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
   return [a]() {
     const Scene scene = load_scene_file(a->scene).scene;
@@ -72,6 +76,14 @@ Action add_accuracy(CLI::App& app) {
     req.spp = a->spp;
     const Image img = render_in_memory(scene, a->method, req, a->tol);
     const ImageDiff d = compare_images(img, reference);
+    if (!a->diff.empty()) {
+      Image out(img.width, img.height);
+      for (size_t k = 0; k < out.rgb.size(); ++k)
+        out.rgb[k] = 8 * std::fabs(std::clamp(img.rgb[k], 0.0, 1.0) - std::clamp(reference.rgb[k], 0.0, 1.0));
+      auto w = RasterWriter::open(raster_format_for(a->diff), a->diff, out.width, out.height, 8);
+      w->rows(0, out.height, out.rgb.data());
+      w->finish();
+    }
     std::printf("%s: %s at %dx%d against rt --spp %d: %s: %s\n", a->scene.c_str(), a->method.c_str(), req.width,
                 req.height, a->ref_spp, d.summary().c_str(), d.meets_bar() ? "meets the bar" : "MISSES the bar");
     return 0;

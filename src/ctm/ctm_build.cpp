@@ -1,11 +1,14 @@
 #include "ctm/ctm_build.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <chrono>
 #include <cmath>
 
 #include "ctm/reflection_region.hpp"
 #include "geometry/ray.hpp"
+#include "render/pixel_render.hpp"
 #include "render/shading.hpp"
 #include "scene/camera.hpp"
 #include "util/progress.hpp"
@@ -76,10 +79,12 @@ class Builder {
     image_ = Region::rectangle(grid_, -cam_.half_width() - m, -cam_.half_height() - m,
                                cam_.half_width() + m, cam_.half_height() + m);
     build_base();
-    Progress progress("ctm", 1.0, opt_.progress);
-    for (size_t i = 0; i < result_.nodes.size(); ++i) {
-      if (result_.nodes[i].level < depth_) build_children(int(i));
-      progress.update(double(i + 1) / double(result_.nodes.size()));
+    Progress progress("ctm", double(depth_), opt_.progress);
+    for (size_t begin = 0, level = 0; begin < result_.nodes.size() && int(level) < depth_; ++level) {
+      const size_t end = result_.nodes.size();
+      build_level(begin, end);
+      begin = end;
+      progress.update(double(level + 1));
     }
     progress.finish();
     build_cells();
@@ -124,12 +129,22 @@ class Builder {
     }
   }
 
-  void build_children(int parent_index) {
-    const CtmNode parent = snapshot(parent_index);
+  // Children of one node, computed without touching result_ (so nodes of one level can be
+  // processed on several threads), then appended in node order (so the forest is the same for
+  // any thread count).
+  struct ChildBatch {
+    std::vector<std::pair<int, Region>> children;  // sphere, visible region
+    CtmLevelStats stats;
+    std::vector<std::string> diagnostics;
+    double trace_seconds = 0;
+  };
+
+  ChildBatch compute_children(const CtmNode& parent) const {
+    ChildBatch batch;
     const Sphere& mirror = scene_.spheres[parent.string[0]];
-    if (mirror.reflectance == 0) return;
+    if (mirror.reflectance == 0) return batch;
     const int level = parent.level + 1;
-    CtmLevelStats& st = result_.levels[level];
+    CtmLevelStats& st = batch.stats;
     st.possible += scene_.spheres.size() - 1;
     const double w = parent.weight * mirror.reflectance;
     const int remaining = depth_ - level;
@@ -144,9 +159,8 @@ class Builder {
     for (int x = 0; x < int(scene_.spheres.size()); ++x) {
       if (x == parent.string[0]) continue;
       const Sphere& s = scene_.spheres[x];
-      const Rgb bound = w * glm::max(max_surface_term(scene_, s) +
-                                         (remaining > 0 ? s.reflectance * glm::max(subtree_max_[remaining - 1], scene_.background) : Rgb(0.0)),
-                                     scene_.background);
+      const Rgb more = remaining > 0 ? s.reflectance * glm::max(subtree_max_[remaining - 1], scene_.background) : Rgb(0.0);
+      const Rgb bound = w * glm::max(max_surface_term(scene_, s) + more, scene_.background);
       if (max_channel(bound) < opt_.min_contribution) {
         ++st.pruned_contribution;
         continue;
@@ -155,8 +169,10 @@ class Builder {
       str.push_back(x);
       str.insert(str.end(), parent.string.begin(), parent.string.end());
       RegionStats rs;
+      const auto t0 = std::chrono::steady_clock::now();
       Region r = reflection_region(scene_, cam_, str, win, grid_, tol_, &rs);
-      collect(rs);
+      batch.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      for (const std::string& d : rs.diagnostics) batch.diagnostics.push_back(d);
       ++st.candidates;
       r = r.intersect(parent.visible);
       if (r.empty()) {
@@ -193,24 +209,45 @@ class Builder {
         ++st.pruned_area;
         continue;
       }
-      std::vector<int> str;
-      str.push_back(c.sphere);
-      str.insert(str.end(), parent.string.begin(), parent.string.end());
       ++st.built;
-      result_.nodes.push_back(make_node(std::move(str), parent_index, std::move(visible)));
+      batch.children.push_back({c.sphere, std::move(visible)});
+    }
+    return batch;
+  }
+
+  void append_children(int parent_index, ChildBatch& batch) {
+    const int level = result_.nodes[parent_index].level + 1;
+    CtmLevelStats& st = result_.levels[level];
+    st.possible += batch.stats.possible;
+    st.candidates += batch.stats.candidates;
+    st.built += batch.stats.built;
+    st.empty += batch.stats.empty;
+    st.pruned_area += batch.stats.pruned_area;
+    st.pruned_contribution += batch.stats.pruned_contribution;
+    for (std::string& d : batch.diagnostics) result_.diagnostics.push_back(std::move(d));
+    result_.trace_seconds += batch.trace_seconds;
+    for (auto& [sphere, region] : batch.children) {
+      std::vector<int> str{sphere};
+      const std::vector<int>& ps = result_.nodes[parent_index].string;
+      str.insert(str.end(), ps.begin(), ps.end());
+      result_.nodes.push_back(make_node(std::move(str), parent_index, std::move(region)));
       result_.nodes[parent_index].children.push_back(int(result_.nodes.size()) - 1);
     }
   }
 
-  // A copy of the fields build_children needs: result_.nodes grows while it runs.
-  CtmNode snapshot(int i) const {
-    CtmNode n;
-    const CtmNode& src = result_.nodes[i];
-    n.string = src.string;
-    n.level = src.level;
-    n.weight = src.weight;
-    n.visible = src.visible;
-    return n;
+  // Builds the children of nodes [begin, end) (one level) on the worker threads.
+  void build_level(size_t begin, size_t end) {
+    std::vector<ChildBatch> batches(end - begin);
+    std::atomic<size_t> next{begin};
+    auto work = [&]() {
+      for (size_t i; (i = next.fetch_add(1)) < end;) batches[i - begin] = compute_children(result_.nodes[i]);
+    };
+    const int threads = std::min<int>(resolve_threads(opt_.threads), int(end - begin));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    for (size_t i = begin; i < end; ++i) append_children(int(i), batches[i - begin]);
   }
 
   void build_cells() {

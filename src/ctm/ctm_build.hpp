@@ -26,6 +26,7 @@ struct CtmOptions {
   int max_depth = -1;       // -1: the scene's
   double min_area_px = 1.0; // prune visible regions smaller than this many output pixels
   double min_contribution = 0.5 / 255;  // prune subtrees that cannot change a channel by more
+  int threads = 0;          // 0: all cores; the result does not depend on it
   bool progress = false;
 };
 
@@ -60,6 +61,7 @@ struct CtmResult {
   std::vector<CtmLevelStats> levels; // index: level
   std::vector<std::string> diagnostics;
   double seconds = 0;
+  double trace_seconds = 0;  // of which: finding and tracing reflection contours
 };
 
 CtmResult ctm_build(const Scene& scene, const CtmOptions& options);

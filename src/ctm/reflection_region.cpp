@@ -89,9 +89,9 @@ Region reflection_region(const Scene& scene, const Camera& camera, const std::ve
   const ReflectionField field(scene, string, box);
   ContourOptions opt;
   opt.eps = tol / 4;
-  // Components smaller than a quarter of the tolerance cannot change a pixel at the output
-  // resolution the tolerance was chosen for.
-  opt.min_feature = tol;
+  // The CTM prunes visible regions smaller than its output pixel (4 tol), so the search for
+  // components need not resolve anything smaller either.
+  opt.min_feature = 4 * tol;
   opt.fit_beziers = false;
   const ContourResult result = trace_contours(field, opt);
   if (stats) {
