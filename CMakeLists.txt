@@ -11,6 +11,7 @@ endif()
 
 option(CATOPTRIC_TESTS "Build the test runner" ON)
 option(CATOPTRIC_BENCH "Build the benchmarks" ON)
+option(CATOPTRIC_FUZZ "Build the libFuzzer targets (clang only; see scripts/fuzz-smoke.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
@@ -75,6 +76,9 @@ if(CATOPTRIC_TESTS)
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
   add_dependencies(catoptric_tests catoptric)
+  # A short libFuzzer run of both targets (its own clang build in build-fuzz).
+  add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz-smoke.sh)
+  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
   include(GoogleTest)
   gtest_discover_tests(catoptric_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endif()
@@ -86,4 +90,23 @@ if(CATOPTRIC_BENCH)
   target_include_directories(catoptric_bench PRIVATE tests)
   target_link_libraries(catoptric_bench PRIVATE catoptric_core catoptric_drivers benchmark::benchmark)
   target_compile_definitions(catoptric_bench PRIVATE CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()
+
+# libFuzzer targets, each compiled from the few sources it needs (so a sanitizer build stays
+# fast): the .cpf reader and the scene parser. scripts/fuzz-smoke.sh builds and runs them.
+if(CATOPTRIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "CATOPTRIC_FUZZ needs clang (CXX=clang++)")
+  endif()
+  set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+  add_executable(forest_fuzz fuzz/forest_fuzz.cpp src/forest/forest_file.cpp src/forest/forest.cpp
+    src/io/output_file.cpp drivers/forest_source_file.cpp)
+  add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
+  foreach(t forest_fuzz scene_fuzz)
+    target_include_directories(${t} PRIVATE src drivers)
+    target_compile_options(${t} PRIVATE ${FUZZ_FLAGS})
+    target_link_options(${t} PRIVATE ${FUZZ_FLAGS})
+  endforeach()
+  target_link_libraries(forest_fuzz PRIVATE ZLIB::ZLIB)
+  target_link_libraries(scene_fuzz PRIVATE nlohmann_json::nlohmann_json glm::glm)
 endif()

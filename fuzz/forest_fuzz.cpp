@@ -1,0 +1,27 @@
+// libFuzzer target: arbitrary bytes through the .cpf reader, both the whole-file path and the
+// lazy y-index path drivers use. Anything but InputError (a crash, a sanitizer report, another
+// exception, a huge allocation) is a bug. Built with -DCATOPTRIC_FUZZ=ON and clang.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "forest/forest_file.hpp"
+#include "forest_source_file.hpp"
+#include "util/error.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  using namespace catoptric;
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  try {
+    (void)forest::decode_forest(bytes, "fuzz.cpf");
+  } catch (const InputError&) {
+  }
+  try {
+    drivers::FileForestSource src(forest::memory_bytes(bytes), "fuzz.cpf");
+    std::vector<forest::Patch> band;
+    const double h = src.header().camera.half_height;
+    for (int k = 0; k < 8; ++k) src.subdivision_band(h - (k + 1) * h / 4, h - k * h / 4, band);
+  } catch (const InputError&) {
+  }
+  return 0;
+}
