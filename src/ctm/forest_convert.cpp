@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ctm/chain_shading.hpp"
+#include "ctm/colour_mesh.hpp"
 #include "ctm/trapezoid_decompose.hpp"
 #include "scene/camera.hpp"
 
@@ -23,7 +25,9 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
   return out;
 }
 
-forest::Patch make_patch(uint32_t node, const Region& region, const Rgb& colour) {
+// `field`, when set, makes the patch's colour a Coons mesh of it (phong shading).
+forest::Patch make_patch(uint32_t node, const Region& region, const Rgb& colour, const ColourSample* field = nullptr,
+                         const MeshOptions* mesh = nullptr) {
   forest::Patch p;
   p.node = node;
   const std::vector<Polygon> loops = region.loops();
@@ -33,6 +37,7 @@ forest::Patch make_patch(uint32_t node, const Region& region, const Rgb& colour)
   for (const PolyTrapezoid& t : traps)
     p.trapezoids.push_back({t.x0, t.x1, polyline(t.bottom, false), polyline(t.top, false)});
   p.colour.constant = fc(colour);
+  if (field) colour_mesh(traps, *field, *mesh, p.colour.mesh);
   const BBox2 b = region.bbox();
   p.x_min = b.x0, p.x_max = b.x1, p.y_min = b.y0, p.y_max = b.y1;
   return p;
@@ -59,20 +64,42 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   f.max_depth = uint32_t(ctm.max_depth);
   f.background = fc(scene.background);
   for (const Sphere& s : scene.spheres) f.sphere_names.push_back(s.name);
+  const bool phong = scene.shading == Shading::kPhong;
+  MeshOptions mesh;
+  mesh.min_size = 2 * ctm.tol;
+  f.colour_tolerance = phong ? mesh.colour_tol : 0;
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];
+    const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
+    const ColourSample total = [&](Vec2 p, Rgb& c) {
+      ChainColour cc;
+      if (!chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) return false;
+      c = cc.total;
+      return true;
+    };
+    const ColourSample additive = [&](Vec2 p, Rgb& c) {
+      ChainColour cc;
+      if (!chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) return false;
+      c = cc.own + cc.escape - parent_escape;
+      return true;
+    };
     forest::Node fn;
     fn.parent = n.parent;
     fn.level = uint32_t(n.level);
     for (int s : n.string) fn.string.push_back(uint32_t(s));
     fn.own = fc(n.own);
+    if (phong) {  // representative value: the colour field varies over the node
+      ChainColour cc;
+      const Vec2 p = n.visible.interior_point();
+      if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) fn.own = fc(cc.own);
+    }
     f.nodes.push_back(fn);
     // Additive view: background + the sum of these over all nodes covering a point gives the
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
-    const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
-    f.additive.push_back(make_patch(uint32_t(i), n.visible, n.own + n.escape - parent_escape));
+    f.additive.push_back(make_patch(uint32_t(i), n.visible, n.own + n.escape - parent_escape,
+                                    phong ? &additive : nullptr, &mesh));
     for (const Region& piece : ctm.cells[i].components())
-      f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i]));
+      f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], phong ? &total : nullptr, &mesh));
   }
   return f;
 }
