@@ -41,17 +41,45 @@ std::string hex_colour(const Colour& c) {
   return buf;
 }
 
+// A cubic whose control points lie on its chord (within 1/100 device unit, the output's
+// precision) is written as a line: trapezoid sides and the pieces of straight Coons patches.
+bool is_straight(const VectorPage& page, const forest::Bezier& b) {
+  const Point a = page.map(b.p[0]), d = page.map(b.p[3]);
+  const double dx = d.x - a.x, dy = d.y - a.y, len = std::hypot(dx, dy);
+  for (int k = 1; k <= 2; ++k) {
+    const Point c = page.map(b.p[k]);
+    const double off = len > 0 ? std::abs((c.x - a.x) * dy - (c.y - a.y) * dx) / len
+                               : std::hypot(c.x - a.x, c.y - a.y);
+    if (off > 0.01) return false;
+    // Control points must also lie between the ends, or the "line" would be traversed twice.
+    const double t = len > 0 ? ((c.x - a.x) * dx + (c.y - a.y) * dy) / (len * len) : 0;
+    if (t < -1e-9 || t > 1 + 1e-9) return false;
+  }
+  return true;
+}
+
 void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n) {
   if (n == 0) return;
   d += 'M';
   append_point(d, page.map(b[0].p[0]));
-  d += 'C';
+  char last = 'M';
   for (size_t i = 0; i < n; ++i) {
-    if (i > 0) d += ' ';
-    append_point(d, page.map(b[i].p[1]));
-    d += ' ';
-    append_point(d, page.map(b[i].p[2]));
-    d += ' ';
+    const bool line = is_straight(page, b[i]);
+    // The closing segment of a loop is implied by Z when it is a line.
+    if (line && i + 1 == n && n > 1) break;
+    const char cmd = line ? 'L' : 'C';
+    if (cmd != last) {
+      d += cmd;
+    } else {
+      d += ' ';
+    }
+    last = cmd;
+    if (!line) {
+      append_point(d, page.map(b[i].p[1]));
+      d += ' ';
+      append_point(d, page.map(b[i].p[2]));
+      d += ' ';
+    }
     append_point(d, page.map(b[i].p[3]));
   }
   d += 'Z';
