@@ -18,6 +18,7 @@ Action add_drivers(CLI::App& app);
 Action add_info(CLI::App& app);
 Action add_dump(CLI::App& app);
 Action add_accuracy(CLI::App& app);
+Action add_build(CLI::App& app);
 Action add_contour(CLI::App& app);
 
 // "WxH" -> (W, H); throws InputError naming the option.

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   };
   add(cli::add_render);
   add(cli::add_validate);
+  add(cli::add_build);
   add(cli::add_draw);
   add(cli::add_drivers);
   add(cli::add_info);
