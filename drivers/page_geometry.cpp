@@ -50,6 +50,7 @@ void parse_page_size(const std::string& page, double& w_in, double& h_in) {
 
 PageGeometry resolve_page(const forest::Forest& header, const DriverOptions& opt, double default_dpi) {
   PageGeometry g;
+  if (!(opt.dpi >= 0)) throw InputError("--dpi: must be positive, got " + std::to_string(opt.dpi));
   g.dpi = opt.dpi > 0 ? opt.dpi : default_dpi;
   if (!(g.dpi > 0) || g.dpi > 1e5) throw InputError("--dpi: must be in (0, 100000]");
   if (opt.width_px > 0 || opt.height_px > 0) {

@@ -1,0 +1,97 @@
+// Page geometry: sizes from --size / --page / --dpi / --margin, uniform centred mapping, and
+// the scene spec's pixel grid when nothing is asked.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fixtures/forest_fixtures.hpp"
+#include "page_geometry.hpp"
+#include "util/error.hpp"
+
+namespace catoptric::drivers {
+namespace {
+
+const forest::Forest& header() {
+  static const forest::Forest f = fixtures::fixture_discs();  // 640 x 480, w = 1, h = 0.75
+  return f;
+}
+
+TEST(PageGeometry, DefaultIsTheSpecPixelGrid) {
+  const PageGeometry g = resolve_page(header(), DriverOptions{}, 96);
+  EXPECT_EQ(g.width_px, 640);
+  EXPECT_EQ(g.height_px, 480);
+  const double w = 1.0, h = 0.75;
+  for (int i : {0, 17, 639})
+    for (int j : {0, 250, 479}) {
+      // The spec: pixel (i, j) is centred at x = (2 (i + 0.5) / W - 1) w, y = (1 - 2 (j + 0.5) / H) h.
+      const forest::Point p = g.map.apply({(2 * (i + 0.5) / 640 - 1) * w, (1 - 2 * (j + 0.5) / 480) * h});
+      EXPECT_NEAR(p.x, i + 0.5, 1e-9);
+      EXPECT_NEAR(p.y, j + 0.5, 1e-9);
+    }
+}
+
+TEST(PageGeometry, SizeFitsAndCentresWithoutDistortion) {
+  DriverOptions o;
+  o.width_px = 1000, o.height_px = 1000;
+  const PageGeometry g = resolve_page(header(), o, 96);
+  EXPECT_DOUBLE_EQ(g.map.scale, 500);  // min(1000 / 2w, 1000 / 2h)
+  EXPECT_DOUBLE_EQ(g.pic_x0, 0);
+  EXPECT_DOUBLE_EQ(g.pic_x1, 1000);
+  EXPECT_DOUBLE_EQ(g.pic_y0, 125);
+  EXPECT_DOUBLE_EQ(g.pic_y1, 875);
+  EXPECT_NEAR((g.pic_x1 - g.pic_x0) / (g.pic_y1 - g.pic_y0), 4.0 / 3.0, 1e-12);  // aspect kept
+}
+
+TEST(PageGeometry, NamedAndCustomPages) {
+  DriverOptions o;
+  o.dpi = 300;
+  struct Case { const char* page; int w, h; } cases[] = {
+      {"a4", 2480, 3508}, {"A4", 2480, 3508}, {"21x29.7cm", 2480, 3508}, {"210x297mm", 2480, 3508},
+      {"letter", 2550, 3300}, {"8.5x11in", 2550, 3300}, {"a3", 3508, 4961}, {"legal", 2550, 4200}};
+  for (const Case& c : cases) {
+    o.page = c.page;
+    const PageGeometry g = resolve_page(header(), o, 96);
+    EXPECT_EQ(g.width_px, c.w) << c.page;
+    EXPECT_EQ(g.height_px, c.h) << c.page;
+    EXPECT_DOUBLE_EQ(g.map.scale, g.width_px / 2.0) << c.page;  // portrait page: width limits
+    EXPECT_DOUBLE_EQ(g.map.oy, g.height_px / 2.0);
+  }
+}
+
+TEST(PageGeometry, MarginsAndNativeSize) {
+  DriverOptions o;
+  o.page = "a4", o.dpi = 100, o.margin_mm = 25.4;  // one inch = 100 px each side
+  PageGeometry g = resolve_page(header(), o, 96);
+  EXPECT_NEAR(g.pic_x0, 100, 1e-9);
+  EXPECT_NEAR(g.pic_x1, g.width_px - 100, 1e-9);
+  o.fit = false;
+  o.margin_mm = 0;
+  g = resolve_page(header(), o, 96);
+  EXPECT_DOUBLE_EQ(g.map.scale, 320);  // the forest's raster: 480 px over 2h = 1.5
+  EXPECT_NEAR(g.pic_x1 - g.pic_x0, 640, 1e-9);
+  EXPECT_NEAR(g.pic_x0 + g.pic_x1, g.width_px, 1e-9);  // centred
+}
+
+TEST(PageGeometry, BadRequestsAreInputErrors) {
+  auto bad = [](DriverOptions o) { EXPECT_THROW(resolve_page(header(), o, 96), InputError); };
+  DriverOptions o;
+  for (const char* p : {"a9", "10x10", "0x10mm", "x10mm", "10xmm", "abcmm", "-5x10in", "1e9x1e9in", "nanxnanmm"}) {
+    o.page = p;
+    bad(o);
+  }
+  o = {};
+  o.page = "a4", o.margin_mm = 150;
+  bad(o);
+  o = {};
+  o.page = "a4", o.width_px = 10, o.height_px = 10;
+  bad(o);
+  o = {};
+  o.width_px = 1 << 21, o.height_px = 10;
+  bad(o);
+  o = {};
+  o.dpi = -3;
+  bad(o);
+}
+
+}  // namespace
+}  // namespace catoptric::drivers
