@@ -103,15 +103,29 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
       fill_colour(page, mean_colour(patch.colour));
       add_loops(page, vp, patch.boundary);
       HPDF_Page_Fill(page);
+      if (patch.colour.mesh.empty()) continue;
+      // The pieces, clipped to the patch and each also stroked 1 pt wide in its own colour:
+      // viewers anti-alias each piece alone and leave seams where pieces abut (conflation);
+      // the stroke covers them with a colour within the tolerance of the neighbour's.
+      HPDF_Page_GSave(page);
+      add_loops(page, vp, patch.boundary);
+      HPDF_Page_Clip(page);
+      HPDF_Page_EndPath(page);
+      HPDF_Page_SetLineWidth(page, 1);
+      HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
       for (const forest::CoonsPatch& cp : patch.colour.mesh) {
         pieces.clear();
         coons_flat_pieces(cp, kPieceColourTolerance, pieces);
         for (const FlatPiece& piece : pieces) {
           fill_colour(page, piece.colour);
+          HPDF_Page_SetRGBStroke(page, HPDF_REAL(clamp01(piece.colour.r)),
+                                 HPDF_REAL(clamp01(piece.colour.g)),
+                                 HPDF_REAL(clamp01(piece.colour.b)));
           add_beziers(page, vp, piece.edges, 4);
-          HPDF_Page_Fill(page);
+          HPDF_Page_FillStroke(page);
         }
       }
+      HPDF_Page_GRestore(page);
     }
   }
   check(errors, "drawing");

@@ -157,17 +157,20 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
         s += " d=\"" + d + "\"/>\n";
         continue;
       }
-      // Phong: the region in its mean colour (so seams between pieces show a near colour,
-      // not the background), then the flat pieces clipped to the region.
+      // Phong: the region in its mean colour, then the flat pieces clipped to the region. Each
+      // piece is also stroked in its own colour (1 px wide): anti-aliasing renderers leave
+      // seams where shapes abut (conflation), and the stroke covers them with a colour
+      // within the tolerance of the neighbour's; the clip keeps it inside the patch.
       const std::string clip = xml_id(id + "-clip", used);
       s += "<g id=\"" + id + "\">\n<clipPath id=\"" + clip + "\"><path d=\"" + d +
            "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(patch.colour)) + "\" d=\"" +
-           d + "\"/>\n<g clip-path=\"url(#" + clip + ")\">\n";
+           d + "\"/>\n<g clip-path=\"url(#" + clip + ")\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
       for (const forest::CoonsPatch& cp : patch.colour.mesh) {
         pieces.clear();
         coons_flat_pieces(cp, kPieceColourTolerance, pieces);
         for (const FlatPiece& piece : pieces) {
-          s += "<path fill=\"" + hex_colour(piece.colour) + "\" d=\"";
+          const std::string colour = hex_colour(piece.colour);
+          s += "<path fill=\"" + colour + "\" stroke=\"" + colour + "\" d=\"";
           append_beziers(s, page, piece.edges, 4);
           s += "\"/>\n";
         }

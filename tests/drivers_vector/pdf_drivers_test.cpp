@@ -25,7 +25,7 @@ forest::Forest many64() {
 }
 
 const Case kCases[] = {{"discs", fixtures::fixture_discs, 320, 240},
-                       {"phong", fixtures::fixture_phong, 256, 256},
+                       {"phong", fixtures::fixture_phong, 250, 250},
                        {"many", many64, 512, 384}};
 
 std::string pdf_of(const std::string& driver, const Case& c, const std::string& dir,
