@@ -60,14 +60,16 @@ double peak_rss_mib() {
 void BM_StreamPgm21600(benchmark::State& state) {
   for (auto _ : state) draw_to_null("pnm", 21600, 21600, 0);
   state.counters["peak_rss_MiB"] = peak_rss_mib();
-  state.counters["Mpixel_per_s"] = benchmark::Counter(21600.0 * 21600 / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mpixel_per_s"] =
+      benchmark::Counter(21600.0 * 21600 / 1e6, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_StreamPgm21600)->Unit(benchmark::kSecond)->Iterations(1)->UseRealTime();
 
 // Thread scaling at a moderate size: compare the 1- and 2-thread rows in one run.
 void BM_StreamPgm4096(benchmark::State& state) {
   for (auto _ : state) draw_to_null("pnm", 4096, 4096, int(state.range(0)));
-  state.counters["Mpixel_per_s"] = benchmark::Counter(4096.0 * 4096 / 1e6, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["Mpixel_per_s"] =
+      benchmark::Counter(4096.0 * 4096 / 1e6, benchmark::Counter::kIsIterationInvariantRate);
 }
 BENCHMARK(BM_StreamPgm4096)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -12,7 +12,8 @@ MemoryForestSource::MemoryForestSource(forest::Forest forest) : forest_(std::mov
   });
 }
 
-void MemoryForestSource::subdivision_band(double y_lo, double y_hi, std::vector<forest::Patch>& out) {
+void MemoryForestSource::subdivision_band(double y_lo, double y_hi,
+                                          std::vector<forest::Patch>& out) {
   if (!started_ || y_hi > last_hi_) {  // not moving down: start over
     next_ = 0;
     active_.clear();

@@ -13,7 +13,8 @@ std::unique_ptr<forest::ByteSource> open_bytes(const std::string& path) {
 
 FileForestSource::FileForestSource(const std::string& path) : reader_(open_bytes(path), path) {}
 
-FileForestSource::FileForestSource(std::unique_ptr<forest::ByteSource> bytes, const std::string& name)
+FileForestSource::FileForestSource(std::unique_ptr<forest::ByteSource> bytes,
+                                   const std::string& name)
     : reader_(std::move(bytes), name) {}
 
 const forest::Forest& FileForestSource::forest() {

@@ -9,7 +9,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
-    (void)catoptric::parse_scene(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
+    (void)catoptric::parse_scene(std::string(reinterpret_cast<const char*>(data), size),
+                                 "fuzz.json");
   } catch (const catoptric::InputError&) {
   }
   return 0;

@@ -52,8 +52,10 @@ void draw_png(ForestSource& source, const DriverOptions& options, OutputFile& ou
       const double* px = rgb + size_t(r) * w * 3;
       for (size_t k = 0; k < size_t(w) * 3; ++k) {
         const unsigned q = quantise_channel(px[k], maxval);
-        if (depth == 16) line[2 * k] = (unsigned char)(q >> 8), line[2 * k + 1] = (unsigned char)(q & 255);
-        else line[k] = (unsigned char)q;
+        if (depth == 16)
+          line[2 * k] = (unsigned char)(q >> 8), line[2 * k + 1] = (unsigned char)(q & 255);
+        else
+          line[k] = (unsigned char)q;
       }
       png_write_row(s.png, line.data());
     }

@@ -14,9 +14,19 @@ constexpr size_t kHeaderBytes = 1796;
 
 // Field offsets in the page header (cups_page_header2_t as PWG 5102.4 lays it out).
 enum : size_t {
-  kMediaClass = 0, kHWResolution = 276, kPageSize = 352, kWidth = 372, kHeight = 376,
-  kBitsPerColor = 384, kBitsPerPixel = 388, kBytesPerLine = 392, kColorOrder = 396,
-  kColorSpace = 400, kNumColors = 420, kInteger = 452, kPageSizeName = 1732,
+  kMediaClass = 0,
+  kHWResolution = 276,
+  kPageSize = 352,
+  kWidth = 372,
+  kHeight = 376,
+  kBitsPerColor = 384,
+  kBitsPerPixel = 388,
+  kBytesPerLine = 392,
+  kColorOrder = 396,
+  kColorSpace = 400,
+  kNumColors = 420,
+  kInteger = 452,
+  kPageSizeName = 1732,
 };
 
 void put_be32(std::string& h, size_t at, uint32_t v) {
@@ -37,7 +47,9 @@ std::string pwg_media_name(const std::string& page) {
 }  // namespace
 
 void pwg_encode_line(const unsigned char* line, int pixels, int bpp, std::string& out) {
-  auto same = [&](int a, int b) { return std::memcmp(line + size_t(a) * bpp, line + size_t(b) * bpp, bpp) == 0; };
+  auto same = [&](int a, int b) {
+    return std::memcmp(line + size_t(a) * bpp, line + size_t(b) * bpp, bpp) == 0;
+  };
   int i = 0;
   while (i < pixels) {
     int run = 1;
@@ -50,7 +62,8 @@ void pwg_encode_line(const unsigned char* line, int pixels, int bpp, std::string
     }
     // Literal pixels up to the next run of two (129..255: 257 - byte pixels follow).
     int lit = 1;
-    while (i + lit < pixels && lit < 128 && !(i + lit + 1 < pixels && same(i + lit, i + lit + 1))) ++lit;
+    while (i + lit < pixels && lit < 128 && !(i + lit + 1 < pixels && same(i + lit, i + lit + 1)))
+      ++lit;
     if (lit == 1) {
       out.push_back(char(0));
     } else {
@@ -74,14 +87,15 @@ void draw_pwg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   put_be32(head, kPageSize, uint32_t(std::lround(w * 72.0 / page.dpi)));
   put_be32(head, kPageSize + 4, uint32_t(std::lround(h * 72.0 / page.dpi)));
   put_be32(head, kWidth, uint32_t(w)), put_be32(head, kHeight, uint32_t(h));
-  put_be32(head, kBitsPerColor, uint32_t(depth)), put_be32(head, kBitsPerPixel, uint32_t(3 * depth));
+  put_be32(head, kBitsPerColor, uint32_t(depth)),
+      put_be32(head, kBitsPerPixel, uint32_t(3 * depth));
   put_be32(head, kBytesPerLine, uint32_t(w * bpp));
-  put_be32(head, kColorOrder, 0);    // chunky
-  put_be32(head, kColorSpace, 19);   // sRGB
+  put_be32(head, kColorOrder, 0);   // chunky
+  put_be32(head, kColorSpace, 19);  // sRGB
   put_be32(head, kNumColors, 3);
-  put_be32(head, kInteger + 0, 1);   // TotalPageCount
-  put_be32(head, kInteger + 4, 1);   // CrossFeedTransform
-  put_be32(head, kInteger + 8, 1);   // FeedTransform
+  put_be32(head, kInteger + 0, 1);             // TotalPageCount
+  put_be32(head, kInteger + 4, 1);             // CrossFeedTransform
+  put_be32(head, kInteger + 8, 1);             // FeedTransform
   put_be32(head, kInteger + 20, uint32_t(w));  // ImageBoxRight
   put_be32(head, kInteger + 24, uint32_t(h));  // ImageBoxBottom
   const std::string media = pwg_media_name(options.page);
@@ -107,8 +121,10 @@ void draw_pwg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       const double* px = rgb + size_t(r) * w * 3;
       for (size_t k = 0; k < size_t(w) * 3; ++k) {
         const unsigned q = quantise_channel(px[k], maxval);
-        if (depth == 16) line[2 * k] = (unsigned char)(q >> 8), line[2 * k + 1] = (unsigned char)(q & 255);
-        else line[k] = (unsigned char)q;
+        if (depth == 16)
+          line[2 * k] = (unsigned char)(q >> 8), line[2 * k + 1] = (unsigned char)(q & 255);
+        else
+          line[k] = (unsigned char)q;
       }
       if (repeat > 0 && repeat < 256 && line == pending) {
         ++repeat;

@@ -9,7 +9,7 @@
 namespace catoptric::drivers {
 
 int band_rows(int width) {
-  const long budget = 12L << 20, per_px = 64;  // accumulator, colour, coverage, output
+  const long budget = 8L << 20, per_px = 64;  // accumulator, colour, coverage, output
   return int(std::clamp(budget / (per_px * std::max(width, 1)), 1L, 64L));
 }
 
@@ -26,35 +26,62 @@ void render_bands(ForestSource& source, const RasterJob& job, const RowsOut& out
     std::vector<forest::Patch> patches;
     std::vector<double> rgb;
   };
-  std::vector<Slot> slots(threads);
-  for (Slot& s : slots) s.raster = std::make_unique<BandRaster>(job.width, rows);
-  for (int first = 0; first < bands; first += threads) {
-    const int group = std::min(threads, bands - first);
-    // The source is read on this thread only; rasterising runs in parallel.
-    for (int k = 0; k < group; ++k) {
-      const int row0 = (first + k) * rows;
+  // Two sets of `threads` bands: one is rasterised while the other is written out.
+  std::vector<Slot> sets[2];
+  for (auto& set : sets) {
+    set.resize(threads);
+    for (Slot& s : set) s.raster = std::make_unique<BandRaster>(job.width, rows);
+  }
+  auto group_size = [&](int first) { return std::min(threads, bands - first); };
+  // The source is read on this thread only.
+  auto fetch = [&](int first, std::vector<Slot>& set) {
+    for (int k = 0; k < group_size(first); ++k) {
       double y_lo = 0, y_hi = 0;
-      band_y_range(job.map, row0, rows, y_lo, y_hi);
-      slots[k].patches.clear();
-      source.subdivision_band(y_lo, y_hi, slots[k].patches);
+      band_y_range(job.map, (first + k) * rows, rows, y_lo, y_hi);
+      set[k].patches.clear();
+      source.subdivision_band(y_lo, y_hi, set[k].patches);
     }
-    auto work = [&](int k) {
-      Slot& s = slots[k];
-      const int row0 = (first + k) * rows;
-      s.raster->begin(row0, std::min(rows, job.height - row0));
-      for (const forest::Patch& p : s.patches) s.raster->add_patch(p, job.map);
-      s.raster->resolve(job.background, s.rgb);
-    };
+  };
+  auto start = [&](int first, std::vector<Slot>& set) {
     std::vector<std::thread> pool;
-    for (int k = 1; k < group; ++k) pool.emplace_back(work, k);
-    work(0);
+    for (int k = 0; k < group_size(first); ++k)
+      pool.emplace_back([&, first, k]() {
+        Slot& s = set[k];
+        const int row0 = (first + k) * rows;
+        s.raster->begin(row0, std::min(rows, job.height - row0));
+        for (const forest::Patch& p : s.patches) s.raster->add_patch(p, job.map);
+        s.raster->resolve(job.background, s.rgb);
+      });
+    return pool;
+  };
+  auto join = [](std::vector<std::thread>& pool) {
     for (std::thread& t : pool) t.join();
-    for (int k = 0; k < group; ++k) {
-      const int row0 = (first + k) * rows;
-      out(row0, slots[k].raster->rows(), slots[k].rgb.data());
+    pool.clear();
+  };
+  std::vector<std::thread> running;
+  struct Joiner {  // never leave threads running on an exception from the sink
+    std::vector<std::thread>& pool;
+    ~Joiner() {
+      for (std::thread& t : pool)
+        if (t.joinable()) t.join();
     }
+  } joiner{running};
+  if (bands > 0) {
+    fetch(0, sets[0]);
+    running = start(0, sets[0]);
+  }
+  for (int g = 0, first = 0; first < bands; ++g, first += threads) {
+    join(running);
+    std::vector<Slot>& done = sets[g % 2];
+    if (first + threads < bands) {
+      fetch(first + threads, sets[(g + 1) % 2]);
+      running = start(first + threads, sets[(g + 1) % 2]);
+    }
+    for (int k = 0; k < group_size(first); ++k)
+      out((first + k) * rows, done[k].raster->rows(), done[k].rgb.data());
     if (job.progress)
-      std::fprintf(stderr, "\rraster: %d / %d rows", std::min(job.height, (first + group) * rows), job.height);
+      std::fprintf(stderr, "\rraster: %d / %d rows", std::min(job.height, (first + threads) * rows),
+                   job.height);
   }
   if (job.progress) std::fprintf(stderr, "\n");
 }

@@ -2,7 +2,8 @@
 // asked for the patches of one band of rows at a time, bands are rasterised on several threads,
 // and finished rows are handed on in order. Memory is bounded by the band buffers (independent
 // of the height), and the result does not depend on the thread count: band boundaries depend
-// only on the width, and each band is computed by one thread alone.
+// only on the width, and each band is computed by one thread alone. Writing a finished group
+// of bands overlaps with rasterising the next group.
 #pragma once
 
 #include <functional>
@@ -23,7 +24,8 @@ struct RasterJob {
 // Receives rows [first_row, first_row + rows), rows * width * 3 linear doubles, top to bottom.
 using RowsOut = std::function<void(int first_row, int rows, const double* rgb)>;
 
-// Rows per band for a device `width` pixels wide (about 12 MiB of buffers per band).
+// Rows per band for a device `width` pixels wide (about 8 MiB of buffers per band; two sets
+// of one band per thread are live, one being rasterised while the other is written).
 int band_rows(int width);
 
 void render_bands(ForestSource& source, const RasterJob& job, const RowsOut& out);

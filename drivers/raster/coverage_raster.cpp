@@ -10,7 +10,13 @@ namespace catoptric::drivers {
 using forest::Point;
 
 CoverageAccumulator::CoverageAccumulator(int width, int rows)
-    : width_(width), rows_(rows), acc_(size_t(width + 2) * rows, 0.0), lo_(rows, width + 2), hi_(rows, -1), row_lo_(rows), row_hi_(-1) {}
+    : width_(width),
+      rows_(rows),
+      acc_(size_t(width + 2) * rows, 0.0),
+      lo_(rows, width + 2),
+      hi_(rows, -1),
+      row_lo_(rows),
+      row_hi_(-1) {}
 
 void CoverageAccumulator::touch(int row, int c0, int c1) {
   lo_[row] = std::min(lo_[row], c0);
@@ -58,7 +64,13 @@ void rows_of(Point a, Point b, int rows, RowCells&& cells) {
   const double ys = std::max(a.y, 0.0), ye = std::min(b.y, double(rows));
   if (!(ys < ye)) return;
   const double dxdy = (b.x - a.x) / (b.y - a.y);
-  auto x_at = [&](double y) { return y == b.y ? b.x : y == a.y ? a.x : a.x + (y - a.y) * dxdy; };
+  const double x_lo = std::min(a.x, b.x), x_hi = std::max(a.x, b.x);
+  auto x_at = [&](double y) {  // clamped: a near-horizontal line may overflow dxdy
+    if (y == b.y) return b.x;
+    if (y == a.y) return a.x;
+    const double x = a.x + (y - a.y) * dxdy;
+    return x < x_lo ? x_lo : x > x_hi ? x_hi : x != x ? x_lo : x;
+  };
   double x = x_at(ys);
   for (int r = int(std::floor(ys)); r < rows && r < ye; ++r) {
     const double yb = std::min(ye, double(r + 1)), ya = std::max(ys, double(r));
@@ -107,7 +119,10 @@ void CoverageAccumulator::polygon(const std::vector<Point>& pts) {
 }
 
 BandRaster::BandRaster(int width, int max_rows)
-    : width_(width), acc_(width, max_rows), rgb_(size_t(width) * max_rows * 3), cov_(size_t(width) * max_rows) {}
+    : width_(width),
+      acc_(width, max_rows),
+      rgb_(size_t(width) * max_rows * 3),
+      cov_(size_t(width) * max_rows) {}
 
 void BandRaster::begin(int first_row, int rows) {
   first_row_ = first_row;
@@ -179,8 +194,10 @@ namespace {
 forest::Loop trapezoid_loop(const forest::Trapezoid& t) {
   forest::Loop l;
   auto line = [](Point a, Point b) {
-    return forest::Bezier{{a, {a.x + (b.x - a.x) / 3, a.y + (b.y - a.y) / 3},
-                           {a.x + 2 * (b.x - a.x) / 3, a.y + 2 * (b.y - a.y) / 3}, b}};
+    return forest::Bezier{{a,
+                           {a.x + (b.x - a.x) / 3, a.y + (b.y - a.y) / 3},
+                           {a.x + 2 * (b.x - a.x) / 3, a.y + 2 * (b.y - a.y) / 3},
+                           b}};
   };
   if (t.bottom.empty() || t.top.empty()) return l;
   l.segments = t.bottom;
@@ -206,14 +223,38 @@ void coons_to_tensor(const forest::CoonsPatch& cp, Net& P) {
     for (auto& [w, p] : terms) r.x += w * p.x / 9, r.y += w * p.y / 9;
     return r;
   };
-  P[1][1] = comb({{-4, P[0][0]}, {6, P[0][1]}, {6, P[1][0]}, {-2, P[0][3]}, {-2, P[3][0]},
-                  {3, P[3][1]}, {3, P[1][3]}, {-1, P[3][3]}});
-  P[1][2] = comb({{-4, P[0][3]}, {6, P[0][2]}, {6, P[1][3]}, {-2, P[0][0]}, {-2, P[3][3]},
-                  {3, P[3][2]}, {3, P[1][0]}, {-1, P[3][0]}});
-  P[2][1] = comb({{-4, P[3][0]}, {6, P[3][1]}, {6, P[2][0]}, {-2, P[3][3]}, {-2, P[0][0]},
-                  {3, P[0][1]}, {3, P[2][3]}, {-1, P[0][3]}});
-  P[2][2] = comb({{-4, P[3][3]}, {6, P[3][2]}, {6, P[2][3]}, {-2, P[3][0]}, {-2, P[0][3]},
-                  {3, P[0][2]}, {3, P[2][0]}, {-1, P[0][0]}});
+  P[1][1] = comb({{-4, P[0][0]},
+                  {6, P[0][1]},
+                  {6, P[1][0]},
+                  {-2, P[0][3]},
+                  {-2, P[3][0]},
+                  {3, P[3][1]},
+                  {3, P[1][3]},
+                  {-1, P[3][3]}});
+  P[1][2] = comb({{-4, P[0][3]},
+                  {6, P[0][2]},
+                  {6, P[1][3]},
+                  {-2, P[0][0]},
+                  {-2, P[3][3]},
+                  {3, P[3][2]},
+                  {3, P[1][0]},
+                  {-1, P[3][0]}});
+  P[2][1] = comb({{-4, P[3][0]},
+                  {6, P[3][1]},
+                  {6, P[2][0]},
+                  {-2, P[3][3]},
+                  {-2, P[0][0]},
+                  {3, P[0][1]},
+                  {3, P[2][3]},
+                  {-1, P[0][3]}});
+  P[2][2] = comb({{-4, P[3][3]},
+                  {6, P[3][2]},
+                  {6, P[2][3]},
+                  {-2, P[3][0]},
+                  {-2, P[0][3]},
+                  {3, P[0][2]},
+                  {3, P[2][0]},
+                  {-1, P[0][0]}});
 }
 
 void split4(const Point in[4], Point lo[4], Point hi[4]) {
@@ -238,7 +279,11 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map) {
                           w0 * c[0].g + w1 * c[1].g + w2 * c[2].g + w3 * c[3].g,
                           w0 * c[0].b + w1 * c[1].b + w2 * c[2].b + w3 * c[3].b};
   };
-  struct Item { Net P; double u0, u1, v0, v1; int depth; };
+  struct Item {
+    Net P;
+    double u0, u1, v0, v1;
+    int depth;
+  };
   std::vector<Item> stack;
   stack.push_back({});
   std::copy(&root[0][0], &root[0][0] + 16, &stack.back().P[0][0]);
@@ -250,7 +295,8 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map) {
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) {
         const Point p = it.P[i][j];
-        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y), y1 = std::max(y1, p.y);
+        x0 = std::min(x0, p.x), x1 = std::max(x1, p.x), y0 = std::min(y0, p.y),
+        y1 = std::max(y1, p.y);
       }
     if (!(y1 > 0 && y0 < rows_ && x1 > 0 && x0 < width_)) continue;  // culled (also NaN)
     if ((x1 - x0 <= kMeshLeafPx && y1 - y0 <= kMeshLeafPx) || it.depth >= 30) {

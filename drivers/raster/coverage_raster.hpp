@@ -56,9 +56,9 @@ class CoverageAccumulator {
   void row_cells(int row, double xa, double xb, double d);
   void touch(int row, int c0, int c1);
   int width_, rows_;
-  std::vector<double> acc_;         // rows x (width + 2)
-  std::vector<int> lo_, hi_;        // touched columns per row, lo > hi when untouched
-  int row_lo_, row_hi_;             // touched rows
+  std::vector<double> acc_;   // rows x (width + 2)
+  std::vector<int> lo_, hi_;  // touched columns per row, lo > hi when untouched
+  int row_lo_, row_hi_;       // touched rows
 };
 
 // The colour of one band of rows: add patches, then resolve.
@@ -70,7 +70,8 @@ class BandRaster {
   // Adds a patch's coverage times its colour (flat or Coons mesh).
   void add_patch(const forest::Patch& patch, const DeviceMap& map);
   // Adds only coverage of the patch's boundary, times `colour` (tests, outlines of fields).
-  void add_region(const std::vector<forest::Loop>& loops, const DeviceMap& map, forest::Colour colour);
+  void add_region(const std::vector<forest::Loop>& loops, const DeviceMap& map,
+                  forest::Colour colour);
   // Linear RGB, rows * width * 3: background * (1 - sum cov) + sum cov * colour.
   void resolve(forest::Colour background, std::vector<double>& rgb) const;
   // Summed coverage of the band, rows * width (tests: 1 inside a tiling, no seams).

@@ -17,9 +17,11 @@ void render_page(ForestSource& source, const DriverOptions& options, const PageG
 }
 
 void check_bit_depth(const DriverOptions& options, const char* driver, bool allow_one) {
-  if (options.bit_depth == 8 || options.bit_depth == 16 || (allow_one && options.bit_depth == 1)) return;
+  if (options.bit_depth == 8 || options.bit_depth == 16 || (allow_one && options.bit_depth == 1))
+    return;
   throw InputError(std::string("--bit-depth: the ") + driver + " driver writes " +
-                   (allow_one ? "1 (pbm), 8 or 16" : "8 or 16") + " bits, got " + std::to_string(options.bit_depth));
+                   (allow_one ? "1 (pbm), 8 or 16" : "8 or 16") + " bits, got " +
+                   std::to_string(options.bit_depth));
 }
 
 }  // namespace catoptric::drivers

@@ -16,7 +16,9 @@ inline unsigned quantise_channel(double v, unsigned maxval) {
   return unsigned(v * maxval + 0.5);
 }
 
-inline double luminance(const double* rgb) { return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2]; }
+inline double luminance(const double* rgb) {
+  return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
+}
 
 // Renders the page band by band; `rows(first_row, count, rgb)` gets linear RGB rows in order.
 void render_page(ForestSource& source, const DriverOptions& options, const PageGeometry& page,

@@ -19,13 +19,15 @@ std::unique_ptr<drivers::FileForestSource> open_forest(const std::string& path) 
   if (path != "-") return std::make_unique<drivers::FileForestSource>(path);
   // stdin is not seekable: hold the file in memory.
   std::string data((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
-  return std::make_unique<drivers::FileForestSource>(forest::memory_bytes(std::move(data)), "<stdin>");
+  return std::make_unique<drivers::FileForestSource>(forest::memory_bytes(std::move(data)),
+                                                     "<stdin>");
 }
 
 }  // namespace
 
 Action add_draw(CLI::App& app) {
-  auto* cmd = app.add_subcommand("draw", "Draw a forest file (.cpf) with an output driver (see `catoptric drivers`)");
+  auto* cmd = app.add_subcommand(
+      "draw", "Draw a forest file (.cpf) with an output driver (see `catoptric drivers`)");
   struct Args {
     std::string input, output, driver, size;
     drivers::DriverOptions opt;
@@ -33,15 +35,21 @@ Action add_draw(CLI::App& app) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("FOREST", a->input, "Forest file (.cpf), or - for stdin")->required();
-  cmd->add_option("-o,--output", a->output, "Output file, or - for stdout (then --driver is required)")->required();
+  cmd->add_option("-o,--output", a->output,
+                  "Output file, or - for stdout (then --driver is required)")
+      ->required();
   cmd->add_option("--driver", a->driver, "Driver name (default: from the output's extension)");
   cmd->add_option("--size", a->size, "Device size WxH in pixels");
-  cmd->add_option("--page", a->opt.page, "Page: a3, a4, a5, letter, legal, or WxH with mm, cm or in");
-  cmd->add_option("--dpi", a->opt.dpi, "Device resolution for --page and print headers (default: the driver's)");
+  cmd->add_option("--page", a->opt.page,
+                  "Page: a3, a4, a5, letter, legal, or WxH with mm, cm or in");
+  cmd->add_option("--dpi", a->opt.dpi,
+                  "Device resolution for --page and print headers (default: the driver's)");
   cmd->add_option("--margin", a->opt.margin_mm, "Blank margin in millimetres");
-  cmd->add_flag("--no-fit", a->no_fit, "Keep the forest's native raster size, centred, instead of fitting the page");
+  cmd->add_flag("--no-fit", a->no_fit,
+                "Keep the forest's native raster size, centred, instead of fitting the page");
   cmd->add_option("--bit-depth", a->opt.bit_depth, "Raster bits per channel: 8 or 16 (pbm: 1)");
-  cmd->add_option("--pnm-kind", a->opt.pnm_kind, "pnm driver: pbm, pgm or ppm (default: by extension)");
+  cmd->add_option("--pnm-kind", a->opt.pnm_kind,
+                  "pnm driver: pbm, pgm or ppm (default: by extension)");
   cmd->add_option("--threads", a->opt.threads, "Rasteriser threads (0: all cores)");
   cmd->add_flag("--outlines", a->opt.outlines, "Outlines only (vector drivers that support it)");
   cmd->add_flag("--hpgl2", a->opt.hpgl2, "HP-GL/2 instead of HP-GL/1 (hpgl driver)");
@@ -51,7 +59,9 @@ Action add_draw(CLI::App& app) {
     const drivers::DriverInfo* info = nullptr;
     if (!a->driver.empty()) {
       info = drivers::find_driver(a->driver);
-      if (!info) throw InputError("--driver: unknown driver \"" + a->driver + "\" (see `catoptric drivers`)");
+      if (!info)
+        throw InputError("--driver: unknown driver \"" + a->driver +
+                         "\" (see `catoptric drivers`)");
     } else if (a->output == "-") {
       throw InputError("--driver: required when the output is stdout (-)");
     } else {

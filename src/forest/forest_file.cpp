@@ -63,7 +63,9 @@ void put_chain(Out& o, const std::vector<Bezier>& segs, bool closed) {
   }
 }
 
-void grow(double& lo, double& hi, double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+void grow(double& lo, double& hi, double v) {
+  lo = std::min(lo, v), hi = std::max(hi, v);
+}
 
 std::string patch_payload(const Patch& p) {
   // The stored box holds every control point, so a reader may trust it for culling.
@@ -120,7 +122,10 @@ void put_record(Out& o, const std::string& payload) {
 class In {
  public:
   In(const std::string& data, uint64_t base, std::string where)
-      : d_(reinterpret_cast<const uint8_t*>(data.data())), n_(data.size()), base_(base), where_(std::move(where)) {}
+      : d_(reinterpret_cast<const uint8_t*>(data.data())),
+        n_(data.size()),
+        base_(base),
+        where_(std::move(where)) {}
   [[noreturn]] void fail(const std::string& why) const {
     throw InputError(where_ + " at byte " + std::to_string(base_ + pos_) + ": " + why);
   }
@@ -292,9 +297,8 @@ std::string encode_forest(const Forest& f) {
     index.push_back(e);
     put_record(sub, payload);
   }
-  std::stable_sort(index.begin(), index.end(), [](const YIndexEntry& a, const YIndexEntry& b) {
-    return a.y_max > b.y_max;
-  });
+  std::stable_sort(index.begin(), index.end(),
+                   [](const YIndexEntry& a, const YIndexEntry& b) { return a.y_max > b.y_max; });
 
   const std::string* payloads[6] = {&head.b, &names.b, &nodes.b, &add.b, &sub.b, nullptr};
   const uint64_t table_end = 16 + 24 * 6 + 4;
@@ -304,7 +308,8 @@ std::string encode_forest(const Forest& f) {
   Out yidx;
   yidx.u32(uint32_t(index.size()));
   for (const YIndexEntry& e : index) {
-    yidx.f64(e.y_min), yidx.f64(e.y_max), yidx.u64(offsets[4] + e.offset), yidx.u32(e.index), yidx.u32(0);
+    yidx.f64(e.y_min), yidx.f64(e.y_max), yidx.u64(offsets[4] + e.offset), yidx.u32(e.index),
+        yidx.u32(0);
   }
   payloads[5] = &yidx.b;
 
@@ -369,8 +374,12 @@ class FileBytes : public ByteSource {
 
 }  // namespace
 
-std::unique_ptr<ByteSource> memory_bytes(std::string data) { return std::make_unique<MemoryBytes>(std::move(data)); }
-std::unique_ptr<ByteSource> file_bytes(const std::string& path) { return std::make_unique<FileBytes>(path); }
+std::unique_ptr<ByteSource> memory_bytes(std::string data) {
+  return std::make_unique<MemoryBytes>(std::move(data));
+}
+std::unique_ptr<ByteSource> file_bytes(const std::string& path) {
+  return std::make_unique<FileBytes>(path);
+}
 
 ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::string name)
     : bytes_(std::move(bytes)), name_(std::move(name)) {
@@ -402,7 +411,8 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     s.crc = t.u32(), s.offset = t.u64(), s.length = t.u64();
     if (s.offset < table_end || s.offset > size || s.length > size - s.offset)
       fail(16 + 24 * k, "section " + tag + " (offset " + std::to_string(s.offset) + ", length " +
-                            std::to_string(s.length) + ") lies outside the file of " + std::to_string(size) + " bytes");
+                            std::to_string(s.length) + ") lies outside the file of " +
+                            std::to_string(size) + " bytes");
     for (const SectionInfo& o : sections_)
       if (std::memcmp(o.tag, s.tag, 4) == 0) fail(16 + 24 * k, "duplicate section " + tag);
     sections_.push_back(s);
@@ -425,7 +435,8 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     for (double* v : {c.eye, c.forward, c.right, c.up})
       for (int k = 0; k < 3; ++k) v[k] = in.f64();
     c.half_width = in.f64(), c.half_height = in.f64();
-    if (!(c.half_width > 0) || !(c.half_height > 0)) in.fail("image plane half-size must be positive");
+    if (!(c.half_width > 0) || !(c.half_height > 0))
+      in.fail("image plane half-size must be positive");
     header_.image_width = in.u32(), header_.image_height = in.u32();
     if (header_.image_width < 1 || header_.image_height < 1 || header_.image_width > (1u << 20) ||
         header_.image_height > (1u << 20))
@@ -440,10 +451,12 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     const SectionInfo& sn = section("NAME");
     const std::string name_bytes = section_bytes(sn);
     In nm(name_bytes, sn.offset, name_ + ": section NAME");
-    if (spheres > sn.length / 5) nm.fail("sphere count " + std::to_string(spheres) + " exceeds the section");
+    if (spheres > sn.length / 5)
+      nm.fail("sphere count " + std::to_string(spheres) + " exceeds the section");
     for (uint32_t k = 0; k < spheres; ++k) {
       const uint32_t len = nm.u32();
-      if (len == 0 || len > kMaxNameBytes) nm.fail("sphere name length " + std::to_string(len) + " outside 1..255");
+      if (len == 0 || len > kMaxNameBytes)
+        nm.fail("sphere name length " + std::to_string(len) + " outside 1..255");
       std::string name = nm.bytes(len);
       if (name.find('\0') != std::string::npos) nm.fail("NUL in a sphere name");
       header_.sphere_names.push_back(std::move(name));
@@ -453,7 +466,8 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     const SectionInfo& sd = section("NODE");
     const std::string node_bytes = section_bytes(sd);
     In nd(node_bytes, sd.offset, name_ + ": section NODE");
-    if (nodes > sd.length / 36) nd.fail("node count " + std::to_string(nodes) + " exceeds the section");
+    if (nodes > sd.length / 36)
+      nd.fail("node count " + std::to_string(nodes) + " exceeds the section");
     header_.nodes.reserve(nodes);
     for (uint32_t k = 0; k < nodes; ++k) {
       Node node;
@@ -463,11 +477,14 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
         nd.fail("node " + std::to_string(k) + " has parent " + std::to_string(node.parent) +
                 " (a parent must come before its child)");
       const uint32_t want = node.parent < 0 ? 0 : header_.nodes[node.parent].level + 1;
-      if (node.level != want) nd.fail("node " + std::to_string(k) + " has level " + std::to_string(node.level) + ", expected " + std::to_string(want));
+      if (node.level != want)
+        nd.fail("node " + std::to_string(k) + " has level " + std::to_string(node.level) +
+                ", expected " + std::to_string(want));
       if (node.level >= nd.left() / 4) nd.fail("node string longer than the section");
       for (uint32_t j = 0; j <= node.level; ++j) {
         const uint32_t s = nd.u32();
-        if (s >= spheres) nd.fail("node " + std::to_string(k) + " names sphere " + std::to_string(s));
+        if (s >= spheres)
+          nd.fail("node " + std::to_string(k) + " names sphere " + std::to_string(s));
         node.string.push_back(s);
       }
       node.own = nd.colour();
@@ -478,8 +495,8 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     for (auto [tag, count] : {std::pair{"ADDP", add}, {"SUBP", sub}}) {
       const SectionInfo& sp = section(tag);
       if (count > sp.length / 48)
-        throw InputError(name_ + ": section " + tag + " at byte " + std::to_string(sp.offset) + ": patch count " +
-                         std::to_string(count) + " exceeds the section");
+        throw InputError(name_ + ": section " + tag + " at byte " + std::to_string(sp.offset) +
+                         ": patch count " + std::to_string(count) + " exceeds the section");
     }
     // YIDX
     const SectionInfo& sy = section("YIDX");
@@ -487,16 +504,21 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     const std::string index_bytes = section_bytes(sy);
     In yi(index_bytes, sy.offset, name_ + ": section YIDX");
     const uint32_t entries = yi.count(kYIndexEntryBytes, "index entries");
-    if (entries != sub) yi.fail("index has " + std::to_string(entries) + " entries for " + std::to_string(sub) + " patches");
+    if (entries != sub)
+      yi.fail("index has " + std::to_string(entries) + " entries for " + std::to_string(sub) +
+              " patches");
     std::vector<bool> seen(entries, false);
     for (uint32_t k = 0; k < entries; ++k) {
       YIndexEntry e;
       e.y_min = yi.f64(), e.y_max = yi.f64(), e.offset = yi.u64(), e.index = yi.u32();
       yi.u32();
       if (!(e.y_min <= e.y_max)) yi.fail("index entry with y_min > y_max");
-      if (e.offset < ss.offset || e.offset >= ss.offset + ss.length) yi.fail("index entry points outside section SUBP");
-      if (e.index >= entries || seen[e.index]) yi.fail("index entry with a bad or repeated patch number");
-      if (k > 0 && e.y_max > y_index_.back().y_max) yi.fail("index not sorted by y_max, highest first");
+      if (e.offset < ss.offset || e.offset >= ss.offset + ss.length)
+        yi.fail("index entry points outside section SUBP");
+      if (e.index >= entries || seen[e.index])
+        yi.fail("index entry with a bad or repeated patch number");
+      if (k > 0 && e.y_max > y_index_.back().y_max)
+        yi.fail("index not sorted by y_max, highest first");
       seen[e.index] = true;
       y_index_.push_back(e);
     }
@@ -516,7 +538,8 @@ std::string ForestFileReader::section_bytes(const SectionInfo& s) {
   std::string data(s.length, '\0');
   bytes_->read(s.offset, s.length, reinterpret_cast<uint8_t*>(data.data()));
   if (crc_of(data.data(), data.size()) != s.crc)
-    throw InputError(name_ + ": section " + std::string(s.tag) + " at byte " + std::to_string(s.offset) + ": CRC mismatch");
+    throw InputError(name_ + ": section " + std::string(s.tag) + " at byte " +
+                     std::to_string(s.offset) + ": CRC mismatch");
   return data;
 }
 
@@ -534,7 +557,8 @@ std::vector<Patch> get_records(const std::string& data, uint64_t base, const std
     if (len > in.left()) in.fail("patch record " + std::to_string(k) + " longer than the section");
     const uint64_t at = base + in.pos();
     const std::string payload = in.bytes(len);
-    if (crc_of(payload.data(), len) != crc) in.fail("patch record " + std::to_string(k) + " CRC mismatch");
+    if (crc_of(payload.data(), len) != crc)
+      in.fail("patch record " + std::to_string(k) + " CRC mismatch");
     In p(payload, at, where + " patch " + std::to_string(k));
     out.push_back(get_patch(p, nodes));
   }
@@ -551,13 +575,14 @@ Forest ForestFileReader::read_all() {
                            uint32_t(f.nodes.size()), nullptr);
   const SectionInfo& s = section("SUBP");
   std::vector<uint64_t> offsets;
-  f.subdivision = get_records(section_bytes(s), s.offset, name_ + ": section SUBP", subdivision_count_,
-                              uint32_t(f.nodes.size()), &offsets);
+  f.subdivision = get_records(section_bytes(s), s.offset, name_ + ": section SUBP",
+                              subdivision_count_, uint32_t(f.nodes.size()), &offsets);
   for (const YIndexEntry& e : y_index_) {
     const Patch& p = f.subdivision[e.index];
     if (e.offset != offsets[e.index] || e.y_min != p.y_min || e.y_max != p.y_max)
       throw InputError(name_ + ": section YIDX at byte " + std::to_string(section("YIDX").offset) +
-                       ": entry for patch " + std::to_string(e.index) + " does not match the patch");
+                       ": entry for patch " + std::to_string(e.index) +
+                       " does not match the patch");
   }
   return f;
 }
@@ -566,21 +591,26 @@ Patch ForestFileReader::read_subdivision_patch(const YIndexEntry& e) {
   const SectionInfo& s = section("SUBP");
   const std::string where = name_ + ": section SUBP";
   const uint64_t end = s.offset + s.length;
-  if (e.offset + 8 > end) throw InputError(where + " at byte " + std::to_string(e.offset) + ": truncated patch record");
+  if (e.offset + 8 > end)
+    throw InputError(where + " at byte " + std::to_string(e.offset) + ": truncated patch record");
   uint8_t head[8];
   bytes_->read(e.offset, 8, head);
   uint32_t len = 0, crc = 0;
-  for (int k = 0; k < 4; ++k) len |= uint32_t(head[k]) << (8 * k), crc |= uint32_t(head[4 + k]) << (8 * k);
+  for (int k = 0; k < 4; ++k)
+    len |= uint32_t(head[k]) << (8 * k), crc |= uint32_t(head[4 + k]) << (8 * k);
   if (len > end - e.offset - 8)
-    throw InputError(where + " at byte " + std::to_string(e.offset) + ": patch record longer than the section");
+    throw InputError(where + " at byte " + std::to_string(e.offset) +
+                     ": patch record longer than the section");
   std::string payload(len, '\0');
   bytes_->read(e.offset + 8, len, reinterpret_cast<uint8_t*>(payload.data()));
   if (crc_of(payload.data(), len) != crc)
-    throw InputError(where + " at byte " + std::to_string(e.offset) + ": patch record CRC mismatch");
+    throw InputError(where + " at byte " + std::to_string(e.offset) +
+                     ": patch record CRC mismatch");
   In in(payload, e.offset + 8, where + " patch " + std::to_string(e.index));
   Patch p = get_patch(in, uint32_t(header_.nodes.size()));
   if (p.y_min != e.y_min || p.y_max != e.y_max)
-    throw InputError(where + " at byte " + std::to_string(e.offset) + ": patch box differs from its index entry");
+    throw InputError(where + " at byte " + std::to_string(e.offset) +
+                     ": patch box differs from its index entry");
   return p;
 }
 

@@ -18,7 +18,9 @@ using fixtures::Circle;
 // Device coordinates = image-plane coordinates with y negated (scale 1, origin at the corner).
 const DeviceMap kIdentity{1, 0, 0};
 
-double overlap(double a0, double a1, double b0, double b1) { return std::max(0.0, std::min(a1, b1) - std::max(a0, b0)); }
+double overlap(double a0, double a1, double b0, double b1) {
+  return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
 
 TEST(CoverageRaster, FlattenStaysWithinTolerance) {
   const Circle c{0, 0, 100};
@@ -36,8 +38,11 @@ TEST(CoverageRaster, FlattenStaysWithinTolerance) {
 }
 
 TEST(CoverageRaster, SquaresAtSubpixelOffsetsAreExact) {
-  const double boxes[][4] = {{3.3, 2.15, 9.71, 11.9}, {0.5, 0.5, 1.25, 0.75}, {-4, -3, 5.5, 6.01},
-                             {7.999, 1e-3, 15.5, 20}, {2, 2, 3, 3}};
+  const double boxes[][4] = {{3.3, 2.15, 9.71, 11.9},
+                             {0.5, 0.5, 1.25, 0.75},
+                             {-4, -3, 5.5, 6.01},
+                             {7.999, 1e-3, 15.5, 20},
+                             {2, 2, 3, 3}};
   for (const auto& bx : boxes) {
     BandRaster band(16, 16);
     band.begin(0, 16);
@@ -59,7 +64,8 @@ TEST(CoverageRaster, BandsAgreeWithTheWholeRaster) {
   for (int row0 = 0; row0 < 20; row0 += 5) {
     band.begin(row0, 5);
     band.add_region({fixtures::circle_loop(c)}, kIdentity, {1, 1, 1});
-    for (int k = 0; k < 5 * 20; ++k) EXPECT_NEAR(band.coverage()[k], whole.coverage()[row0 * 20 + k], 1e-12);
+    for (int k = 0; k < 5 * 20; ++k)
+      EXPECT_NEAR(band.coverage()[k], whole.coverage()[row0 * 20 + k], 1e-12);
   }
 }
 
@@ -176,9 +182,11 @@ TEST(CoverageRaster, PhongMeshGivesTheBilinearColour) {
     band.resolve(f.background, rgb);
     for (int r = 0; r < band.rows(); ++r)
       for (int i = 0; i < n; ++i) {
-        const double x = (i + 0.5 - map.ox) / map.scale, y = (map.oy - (row0 + r + 0.5)) / map.scale;
+        const double x = (i + 0.5 - map.ox) / map.scale,
+                     y = (map.oy - (row0 + r + 0.5)) / map.scale;
         const double cov = band.coverage()[r * n + i];
-        const double ex = overlap(i, i + 1, n / 4.0, 3 * n / 4.0) * overlap(row0 + r, row0 + r + 1, n / 4.0, 3 * n / 4.0);
+        const double ex = overlap(i, i + 1, n / 4.0, 3 * n / 4.0) *
+                          overlap(row0 + r, row0 + r + 1, n / 4.0, 3 * n / 4.0);
         ASSERT_NEAR(cov, ex, 1e-9);
         if (ex < 1) continue;
         const forest::Colour c = fixtures::phong_colour_at(x, y);
@@ -213,7 +221,8 @@ TEST(CoverageRaster, StreamingIsDeterministicAcrossThreadCounts) {
   }
   for (size_t k = 1; k < results.size(); ++k) {
     ASSERT_EQ(results[k].size(), results[0].size());
-    EXPECT_EQ(0, std::memcmp(results[k].data(), results[0].data(), results[0].size() * sizeof(double)));
+    EXPECT_EQ(
+        0, std::memcmp(results[k].data(), results[0].data(), results[0].size() * sizeof(double)));
   }
 }
 
@@ -228,7 +237,9 @@ TEST(CoverageRaster, StreamedDiscsMatchTheirAreas) {
   const auto cs = fixtures::fixture_many_circles(n);
   // Summed red excess over each disc's grid cell = (own - background) * disc area in px².
   std::vector<double> img;
-  render_bands(src, job, [&](int, int rows, const double* rgb) { img.insert(img.end(), rgb, rgb + size_t(rows) * 1024 * 3); });
+  render_bands(src, job, [&](int, int rows, const double* rgb) {
+    img.insert(img.end(), rgb, rgb + size_t(rows) * 1024 * 3);
+  });
   for (int k = 0; k < n; ++k) {
     const Circle& c = cs[k];
     const double s = c.r / 0.4 * job.map.scale;  // cell size in px
@@ -236,9 +247,12 @@ TEST(CoverageRaster, StreamedDiscsMatchTheirAreas) {
     double red = 0;
     for (int j = int(py - s / 2); j < int(py + s / 2) + 1; ++j)
       for (int i = int(px - s / 2); i < int(px + s / 2) + 1; ++i)
-        if (i >= 0 && j >= 0 && i < 1024 && j < 768) red += img[3 * (size_t(j) * 1024 + i)] - f.background.r;
+        if (i >= 0 && j >= 0 && i < 1024 && j < 768)
+          red += img[3 * (size_t(j) * 1024 + i)] - f.background.r;
     const double area_px = M_PI * std::pow(c.r * job.map.scale, 2);
-    EXPECT_NEAR(red, (f.nodes[k].own.r - f.background.r) * area_px, 2 * M_PI * c.r * job.map.scale / 64 + 1e-6) << k;
+    EXPECT_NEAR(red, (f.nodes[k].own.r - f.background.r) * area_px,
+                2 * M_PI * c.r * job.map.scale / 64 + 1e-6)
+        << k;
   }
 }
 

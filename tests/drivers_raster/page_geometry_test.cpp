@@ -23,8 +23,10 @@ TEST(PageGeometry, DefaultIsTheSpecPixelGrid) {
   const double w = 1.0, h = 0.75;
   for (int i : {0, 17, 639})
     for (int j : {0, 250, 479}) {
-      // The spec: pixel (i, j) is centred at x = (2 (i + 0.5) / W - 1) w, y = (1 - 2 (j + 0.5) / H) h.
-      const forest::Point p = g.map.apply({(2 * (i + 0.5) / 640 - 1) * w, (1 - 2 * (j + 0.5) / 480) * h});
+      // The spec: pixel (i, j) is centred at x = (2 (i + 0.5) / W - 1) w, y = (1 - 2 (j + 0.5) / H)
+      // h.
+      const forest::Point p =
+          g.map.apply({(2 * (i + 0.5) / 640 - 1) * w, (1 - 2 * (j + 0.5) / 480) * h});
       EXPECT_NEAR(p.x, i + 0.5, 1e-9);
       EXPECT_NEAR(p.y, j + 0.5, 1e-9);
     }
@@ -45,9 +47,12 @@ TEST(PageGeometry, SizeFitsAndCentresWithoutDistortion) {
 TEST(PageGeometry, NamedAndCustomPages) {
   DriverOptions o;
   o.dpi = 300;
-  struct Case { const char* page; int w, h; } cases[] = {
-      {"a4", 2480, 3508}, {"A4", 2480, 3508}, {"21x29.7cm", 2480, 3508}, {"210x297mm", 2480, 3508},
-      {"letter", 2550, 3300}, {"8.5x11in", 2550, 3300}, {"a3", 3508, 4961}, {"legal", 2550, 4200}};
+  struct Case {
+    const char* page;
+    int w, h;
+  } cases[] = {{"a4", 2480, 3508},        {"A4", 2480, 3508},     {"21x29.7cm", 2480, 3508},
+               {"210x297mm", 2480, 3508}, {"letter", 2550, 3300}, {"8.5x11in", 2550, 3300},
+               {"a3", 3508, 4961},        {"legal", 2550, 4200}};
   for (const Case& c : cases) {
     o.page = c.page;
     const PageGeometry g = resolve_page(header(), o, 96);
@@ -75,7 +80,8 @@ TEST(PageGeometry, MarginsAndNativeSize) {
 TEST(PageGeometry, BadRequestsAreInputErrors) {
   auto bad = [](DriverOptions o) { EXPECT_THROW(resolve_page(header(), o, 96), InputError); };
   DriverOptions o;
-  for (const char* p : {"a9", "10x10", "0x10mm", "x10mm", "10xmm", "abcmm", "-5x10in", "1e9x1e9in", "nanxnanmm"}) {
+  for (const char* p :
+       {"a9", "10x10", "0x10mm", "x10mm", "10xmm", "abcmm", "-5x10in", "1e9x1e9in", "nanxnanmm"}) {
     o.page = p;
     bad(o);
   }

@@ -52,14 +52,19 @@ std::vector<double> reference(const forest::Forest& f, int w, int h) {
   MemoryForestSource src(f);
   RasterJob job;
   job.width = w, job.height = h;
-  job.map = {std::min(w / (2 * f.camera.half_width), h / (2 * f.camera.half_height)), w / 2.0, h / 2.0};
+  job.map = {std::min(w / (2 * f.camera.half_width), h / (2 * f.camera.half_height)), w / 2.0,
+             h / 2.0};
   job.background = f.background;
   std::vector<double> img;
-  render_bands(src, job, [&](int, int rows, const double* rgb) { img.insert(img.end(), rgb, rgb + size_t(rows) * w * 3); });
+  render_bands(src, job, [&](int, int rows, const double* rgb) {
+    img.insert(img.end(), rgb, rgb + size_t(rows) * w * 3);
+  });
   return img;
 }
 
-double clamp01(double v) { return std::min(1.0, std::max(0.0, v)); }
+double clamp01(double v) {
+  return std::min(1.0, std::max(0.0, v));
+}
 
 struct Files {
   std::string dir, cpf;
@@ -76,7 +81,8 @@ TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheRasteriser) {
   const Files f = discs_file();
   for (int depth : {8, 16}) {
     const std::string png = f.dir + "/d" + std::to_string(depth) + ".png";
-    const auto r = run_cli("draw " + f.cpf + " -o " + png + " --bit-depth " + std::to_string(depth));
+    const auto r =
+        run_cli("draw " + f.cpf + " -o " + png + " --bit-depth " + std::to_string(depth));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_EQ(run_shell("pngcheck -q " + png).exit_code, 0);
     const auto dec = run_shell("pngtopnm " + png);
@@ -87,7 +93,8 @@ TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheRasteriser) {
     EXPECT_EQ(p.maxval, depth == 16 ? 65535u : 255u);
     const auto ref = reference(fixtures::fixture_discs(), 640, 480);
     double worst = 0;
-    for (size_t k = 0; k < ref.size(); ++k) worst = std::max(worst, std::abs(p.v[k] - clamp01(ref[k])));
+    for (size_t k = 0; k < ref.size(); ++k)
+      worst = std::max(worst, std::abs(p.v[k] - clamp01(ref[k])));
     EXPECT_LE(worst, 0.5 / p.maxval + 1e-9);  // only rounding
   }
 }
@@ -103,7 +110,8 @@ TEST(RasterDrivers, PnmKindsReadByNetpbm) {
     ASSERT_EQ(info.exit_code, 0);
     EXPECT_NE(info.out.find("320 by 240"), std::string::npos) << info.out;
     // Convert everything to P6/P5 with netpbm itself, then compare.
-    const auto dec = run_shell(std::string(kind) == "pbm" ? "pbmtopgm 1 1 " + out + " | pamdepth 255" : "pamtopnm " + out);
+    const auto dec = run_shell(
+        std::string(kind) == "pbm" ? "pbmtopgm 1 1 " + out + " | pamdepth 255" : "pamtopnm " + out);
     ASSERT_EQ(dec.exit_code, 0);
     const Pnm p = parse_pnm(dec.out);
     ASSERT_EQ(p.w, 320);
@@ -113,7 +121,8 @@ TEST(RasterDrivers, PnmKindsReadByNetpbm) {
       const double* c = &ref[3 * i];
       const double lum = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
       if (std::string(kind) == "ppm")
-        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(p.v[3 * i + k] - clamp01(c[k])));
+        for (int k = 0; k < 3; ++k)
+          worst = std::max(worst, std::abs(p.v[3 * i + k] - clamp01(c[k])));
       else if (std::string(kind) == "pgm")
         worst = std::max(worst, std::abs(p.v[i] - clamp01(lum)));
       else
@@ -138,7 +147,8 @@ TEST(RasterDrivers, PwgLineEncodingDecodes) {
     const unsigned b = uint8_t(enc[at++]);
     ASSERT_NE(b, 128u);
     if (b < 128) {
-      for (unsigned k = 0; k <= b; ++k) dec.insert(dec.end(), enc.begin() + at, enc.begin() + at + 3);
+      for (unsigned k = 0; k <= b; ++k)
+        dec.insert(dec.end(), enc.begin() + at, enc.begin() + at + 3);
       at += 3;
     } else {
       dec.insert(dec.end(), enc.begin() + at, enc.begin() + at + 3 * (257 - b));
@@ -176,12 +186,15 @@ TEST(RasterDrivers, PwgReadByLibcups) {
   job.map = {std::min((w - 2 * margin) / 2.0, (ht - 2 * margin) / 1.5), w / 2.0, ht / 2.0};
   job.background = forest.background;
   std::vector<double> ref;
-  render_bands(src, job, [&](int, int rows, const double* rgb) { ref.insert(ref.end(), rgb, rgb + size_t(rows) * w * 3); });
+  render_bands(src, job, [&](int, int rows, const double* rgb) {
+    ref.insert(ref.end(), rgb, rgb + size_t(rows) * w * 3);
+  });
   std::vector<unsigned char> line(h.cupsBytesPerLine);
   double worst = 0;
   for (int j = 0; j < ht; ++j) {
     ASSERT_EQ(cupsRasterReadPixels(ras, line.data(), h.cupsBytesPerLine), h.cupsBytesPerLine);
-    for (int k = 0; k < 3 * w; ++k) worst = std::max(worst, std::abs(line[k] / 255.0 - clamp01(ref[size_t(j) * 3 * w + k])));
+    for (int k = 0; k < 3 * w; ++k)
+      worst = std::max(worst, std::abs(line[k] / 255.0 - clamp01(ref[size_t(j) * 3 * w + k])));
   }
   EXPECT_LE(worst, 0.5 / 255 + 1e-9);
   EXPECT_EQ(cupsRasterReadHeader2(ras, &h), 0u);  // one page
@@ -193,7 +206,8 @@ TEST(RasterDrivers, PwgThroughRastertopdfAndPdftoppm) {
   const Files f = discs_file();
   const std::string pwg = f.dir + "/d.pwg", pdf = f.dir + "/d.pdf";
   ASSERT_EQ(run_cli("draw " + f.cpf + " -o " + pwg + " --size 160x120 --dpi 72").exit_code, 0);
-  const auto conv = run_shell("(/usr/lib/cups/filter/rastertopdf 1 user title 1 '' " + pwg + " > " + pdf + ")");
+  const auto conv =
+      run_shell("(/usr/lib/cups/filter/rastertopdf 1 user title 1 '' " + pwg + " > " + pdf + ")");
   ASSERT_EQ(conv.exit_code, 0) << conv.err;
   const auto ppm = run_shell("pdftoppm -r 72 " + pdf);
   ASSERT_EQ(ppm.exit_code, 0) << ppm.err;
@@ -210,7 +224,8 @@ TEST(RasterDrivers, PwgThroughRastertopdfAndPdftoppm) {
 TEST(RasterDrivers, StdoutNeedsADriverAndStreams) {
   const Files f = discs_file();
   EXPECT_EQ(run_cli("draw " + f.cpf + " -o -").exit_code, 2);
-  const auto r = run_shell(std::string(CATOPTRIC_BINARY) + " draw " + f.cpf + " -o - --driver pnm --pnm-kind pgm --size 64x48 | pamfile -");
+  const auto r = run_shell(std::string(CATOPTRIC_BINARY) + " draw " + f.cpf +
+                           " -o - --driver pnm --pnm-kind pgm --size 64x48 | pamfile -");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("64 by 48"), std::string::npos) << r.out;
 }
@@ -219,7 +234,9 @@ TEST(RasterDrivers, BadInputExitsTwoAndLeavesNoFile) {
   const Files f = discs_file();
   std::string bytes = test::read_file(f.cpf);
   test::write_file(f.dir + "/trunc.cpf", bytes.substr(0, bytes.size() - 10));
-  struct Case { std::string args; } cases[] = {
+  struct Case {
+    std::string args;
+  } cases[] = {
       {"draw " + f.dir + "/trunc.cpf -o " + f.dir + "/o.png"},
       {"draw " + f.dir + "/missing.cpf -o " + f.dir + "/o.png"},
       {"draw " + f.cpf + " -o " + f.dir + "/o.png --bit-depth 12"},

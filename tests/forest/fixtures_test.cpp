@@ -12,14 +12,16 @@ namespace {
 
 // Signed area under the nonzero rule of closed loops: sum of 1/2 ∮ (x dy - y dx).
 double bezier_area(const forest::Bezier& b) {
-  const double g[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)}, w[3] = {5 / 18.0, 8 / 18.0, 5 / 18.0};
+  const double g[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)},
+               w[3] = {5 / 18.0, 8 / 18.0, 5 / 18.0};
   double a = 0;
   for (int k = 0; k < 3; ++k) {
     const double t = g[k], s = 1 - t;
     const double c[4] = {s * s * s, 3 * s * s * t, 3 * s * t * t, t * t * t};
     const double d[4] = {-3 * s * s, 3 * s * s - 6 * s * t, 6 * s * t - 3 * t * t, 3 * t * t};
     double x = 0, y = 0, dx = 0, dy = 0;
-    for (int i = 0; i < 4; ++i) x += c[i] * b.p[i].x, y += c[i] * b.p[i].y, dx += d[i] * b.p[i].x, dy += d[i] * b.p[i].y;
+    for (int i = 0; i < 4; ++i)
+      x += c[i] * b.p[i].x, y += c[i] * b.p[i].y, dx += d[i] * b.p[i].x, dy += d[i] * b.p[i].y;
     a += w[k] * 0.5 * (x * dy - y * dx);
   }
   return a;

@@ -19,7 +19,9 @@ uint32_t get_u32(const std::string& s, size_t at) {
   for (int k = 0; k < 4; ++k) v |= uint32_t(uint8_t(s[at + k])) << (8 * k);
   return v;
 }
-uint64_t get_u64(const std::string& s, size_t at) { return get_u32(s, at) | uint64_t(get_u32(s, at + 4)) << 32; }
+uint64_t get_u64(const std::string& s, size_t at) {
+  return get_u32(s, at) | uint64_t(get_u32(s, at + 4)) << 32;
+}
 void put_u32(std::string& s, size_t at, uint32_t v) {
   for (int k = 0; k < 4; ++k) s[at + k] = char((v >> (8 * k)) & 255);
 }
@@ -31,7 +33,11 @@ double get_f64(const std::string& s, size_t at) {
 }
 
 // Section table entry k, read by hand from the spec's layout.
-struct Entry { std::string tag; uint32_t crc; uint64_t offset, length; };
+struct Entry {
+  std::string tag;
+  uint32_t crc;
+  uint64_t offset, length;
+};
 Entry entry(const std::string& f, int k) {
   const size_t at = 16 + 24 * k;
   return {f.substr(at, 4), get_u32(f, at + 4), get_u64(f, at + 8), get_u64(f, at + 16)};
@@ -46,9 +52,12 @@ void fix_crcs(std::string& f) {
   const uint32_t n = get_u32(f, 12);
   for (uint32_t k = 0; k < n; ++k) {
     const Entry e = entry(f, k);
-    put_u32(f, 16 + 24 * k + 4, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data() + e.offset), uInt(e.length))));
+    put_u32(
+        f, 16 + 24 * k + 4,
+        uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data() + e.offset), uInt(e.length))));
   }
-  put_u32(f, 16 + 24 * n, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data()), uInt(16 + 24 * n))));
+  put_u32(f, 16 + 24 * n,
+          uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data()), uInt(16 + 24 * n))));
 }
 
 void expect_same_bezier(const Bezier& a, const Bezier& b) {
@@ -72,7 +81,8 @@ void expect_same_patch(const Patch& a, const Patch& b) {
     EXPECT_EQ(a.trapezoids[i].x1, b.trapezoids[i].x1);
     ASSERT_EQ(a.trapezoids[i].top.size(), b.trapezoids[i].top.size());
     ASSERT_EQ(a.trapezoids[i].bottom.size(), b.trapezoids[i].bottom.size());
-    for (size_t k = 0; k < a.trapezoids[i].top.size(); ++k) expect_same_bezier(a.trapezoids[i].top[k], b.trapezoids[i].top[k]);
+    for (size_t k = 0; k < a.trapezoids[i].top.size(); ++k)
+      expect_same_bezier(a.trapezoids[i].top[k], b.trapezoids[i].top[k]);
     for (size_t k = 0; k < a.trapezoids[i].bottom.size(); ++k)
       expect_same_bezier(a.trapezoids[i].bottom[k], b.trapezoids[i].bottom[k]);
   }
@@ -105,30 +115,35 @@ void expect_same_forest(const Forest& a, const Forest& b) {
   ASSERT_EQ(a.additive.size(), b.additive.size());
   for (size_t i = 0; i < a.additive.size(); ++i) expect_same_patch(a.additive[i], b.additive[i]);
   ASSERT_EQ(a.subdivision.size(), b.subdivision.size());
-  for (size_t i = 0; i < a.subdivision.size(); ++i) expect_same_patch(a.subdivision[i], b.subdivision[i]);
+  for (size_t i = 0; i < a.subdivision.size(); ++i)
+    expect_same_patch(a.subdivision[i], b.subdivision[i]);
 }
 
 TEST(ForestFile, LayoutFollowsTheSpec) {
   const Forest f = fixtures::fixture_discs();
   const std::string file = encode_forest(f);
-  EXPECT_EQ(file.substr(0, 8), std::string("\x89" "CPF\r\n\x1a\n", 8));
+  EXPECT_EQ(file.substr(0, 8), std::string("\x89"
+                                           "CPF\r\n\x1a\n",
+                                           8));
   EXPECT_EQ(get_u32(file, 8), 1u);
   const uint32_t n = get_u32(file, 12);
   EXPECT_EQ(n, 6u);
-  EXPECT_EQ(get_u32(file, 16 + 24 * n), uint32_t(crc32(0, reinterpret_cast<const Bytef*>(file.data()), 16 + 24 * n)));
+  EXPECT_EQ(get_u32(file, 16 + 24 * n),
+            uint32_t(crc32(0, reinterpret_cast<const Bytef*>(file.data()), 16 + 24 * n)));
   uint64_t end = 16 + 24 * n + 4;
   for (uint32_t k = 0; k < n; ++k) {
     const Entry e = entry(file, k);
     EXPECT_EQ(e.offset, end) << e.tag;  // sections back to back
     end += e.length;
-    EXPECT_EQ(e.crc, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(file.data() + e.offset), uInt(e.length))));
+    EXPECT_EQ(e.crc, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(file.data() + e.offset),
+                                    uInt(e.length))));
   }
   EXPECT_EQ(end, file.size());
   const Entry head = entry(file, find_section(file, "HEAD"));
   ASSERT_EQ(head.length, 184u);
-  EXPECT_EQ(uint8_t(file[head.offset]), 1);  // orthographic
-  EXPECT_EQ(get_f64(file, head.offset + 4 + 96), 1.0);      // half_width
-  EXPECT_EQ(get_f64(file, head.offset + 4 + 104), 0.75);    // half_height
+  EXPECT_EQ(uint8_t(file[head.offset]), 1);               // orthographic
+  EXPECT_EQ(get_f64(file, head.offset + 4 + 96), 1.0);    // half_width
+  EXPECT_EQ(get_f64(file, head.offset + 4 + 104), 0.75);  // half_height
   EXPECT_EQ(get_u32(file, head.offset + 116), 640u);
   EXPECT_EQ(get_u32(file, head.offset + 120), 480u);
   EXPECT_EQ(get_u32(file, head.offset + 168), 3u);  // spheres
@@ -136,7 +151,8 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
   EXPECT_EQ(get_u32(file, head.offset + 176), 4u);  // additive patches
   EXPECT_EQ(get_u32(file, head.offset + 180), 5u);  // subdivision patches
   // The y-index: sorted by y_max, highest first, pointing at records inside SUBP.
-  const Entry y = entry(file, find_section(file, "YIDX")), sub = entry(file, find_section(file, "SUBP"));
+  const Entry y = entry(file, find_section(file, "YIDX")),
+              sub = entry(file, find_section(file, "SUBP"));
   ASSERT_EQ(get_u32(file, y.offset), 5u);
   for (int k = 0; k < 5; ++k) {
     const size_t at = y.offset + 4 + 32 * k;
@@ -152,7 +168,8 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
 }
 
 TEST(ForestFile, RoundTripsEveryFixture) {
-  for (const Forest& f : {fixtures::fixture_discs(), fixtures::fixture_phong(), fixtures::fixture_many(50)}) {
+  for (const Forest& f :
+       {fixtures::fixture_discs(), fixtures::fixture_phong(), fixtures::fixture_many(50)}) {
     const std::string bytes = encode_forest(f);
     const Forest back = decode_forest(bytes, "mem.cpf");
     expect_same_forest(f, back);
@@ -171,7 +188,8 @@ TEST(ForestFile, LazyBandsReadEachPatchOnceAndMatchAFullScan) {
     src.subdivision_band(y_hi - step, y_hi, got);
     std::vector<uint32_t> want, have;
     for (uint32_t i = 0; i < f.subdivision.size(); ++i)
-      if (f.subdivision[i].y_max >= y_hi - step && f.subdivision[i].y_min <= y_hi) want.push_back(f.subdivision[i].node);
+      if (f.subdivision[i].y_max >= y_hi - step && f.subdivision[i].y_min <= y_hi)
+        want.push_back(f.subdivision[i].node);
     for (const Patch& p : got) have.push_back(p.node);
     ASSERT_EQ(have, want) << "band at " << y_hi;
   }
@@ -182,7 +200,8 @@ void expect_input_error(const std::string& bytes, const std::string& must_contai
   try {
     drivers::FileForestSource src(memory_bytes(bytes), "bad.cpf");
     (void)src.forest();
-    for (const YIndexEntry& e : src.reader().y_index()) (void)src.reader().read_subdivision_patch(e);
+    for (const YIndexEntry& e : src.reader().y_index())
+      (void)src.reader().read_subdivision_patch(e);
     ADD_FAILURE() << "accepted a bad file";
   } catch (const InputError& e) {
     const std::string msg = e.what();
@@ -245,8 +264,11 @@ TEST(ForestFile, HostileFilesWithValidCrcsAreRefused) {
     const Entry sub = entry(f, find_section(f, "SUBP"));
     const size_t rec = sub.offset, payload = rec + 8;
     const uint64_t nan = 0x7FF8000000000000ull;
-    for (int k = 0; k < 8; ++k) f[payload + 4 + 32 + 4 + 4 + k] = char((nan >> (8 * k)) & 255);  // first point x
-    put_u32(f, rec + 4, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data() + payload), get_u32(f, rec))));
+    for (int k = 0; k < 8; ++k)
+      f[payload + 4 + 32 + 4 + 4 + k] = char((nan >> (8 * k)) & 255);  // first point x
+    put_u32(
+        f, rec + 4,
+        uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data() + payload), get_u32(f, rec))));
     fix_crcs(f);
     expect_input_error(f, "not finite");
   }
