@@ -1,0 +1,83 @@
+// End to end: forests built by the CTM from the sample scenes, drawn by the png/pnm drivers,
+// against the reference ray tracer with 8 x 8 samples per pixel; and the streaming drivers'
+// memory staying flat as the page gets taller (peak RSS of the child process via wait4).
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cmath>
+
+#include "fixtures/forest_fixtures.hpp"
+#include "forest/forest_file.hpp"
+#include "test_support.hpp"
+
+extern char** environ;
+
+namespace catoptric::drivers {
+namespace {
+
+std::string ppm_pixels(const std::string& data) {
+  // "P6\nW H\n255\n" as both writers emit it.
+  size_t at = 0;
+  for (int lines = 0; lines < 3; ++lines) at = data.find('\n', at) + 1;
+  return data.substr(at);
+}
+
+TEST(RasterStream, CtmForestMatchesTheRayTracer) {
+  const std::string dir = test::temp_dir();
+  for (const char* scene : {"two-spheres", "phong-pair"}) {
+    const std::string json = test::source_path(std::string("samples/") + scene + ".json");
+    const std::string cpf = dir + "/" + scene + ".cpf";
+    ASSERT_EQ(test::run_cli("build " + json + " -o " + cpf + " -q").exit_code, 0) << scene;
+    const auto drawn = test::run_cli("draw " + cpf + " -o " + dir + "/a.ppm --size 256x192");
+    ASSERT_EQ(drawn.exit_code, 0) << drawn.err;
+    const auto rt = test::run_cli("render " + json + " -o " + dir + "/b.ppm --size 256x192 --spp 8 -q");
+    ASSERT_EQ(rt.exit_code, 0) << rt.err;
+    const std::string a = ppm_pixels(test::read_file(dir + "/a.ppm")), b = ppm_pixels(test::read_file(dir + "/b.ppm"));
+    ASSERT_EQ(a.size(), size_t(256 * 192 * 3));
+    ASSERT_EQ(a.size(), b.size());
+    double sum = 0;
+    int worst = 0;
+    for (size_t k = 0; k < a.size(); ++k) {
+      const int d = std::abs(int(uint8_t(a[k])) - int(uint8_t(b[k])));
+      sum += d, worst = std::max(worst, d);
+    }
+    // Exact coverage against a 64-sample box filter: they differ only at edges, by the
+    // ray tracer's sampling error (at most 1/64 of an edge's contrast per sample row).
+    EXPECT_LT(sum / a.size(), 0.5) << scene;  // in 8-bit levels
+    EXPECT_LE(worst, 32) << scene;
+  }
+}
+
+// Peak resident memory (KiB) of one catoptric run with stdout to /dev/null.
+long child_peak_kib(const std::vector<std::string>& args) {
+  std::vector<char*> argv{const_cast<char*>(CATOPTRIC_BINARY)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  pid_t pid = 0;
+  EXPECT_EQ(posix_spawn(&pid, CATOPTRIC_BINARY, &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  int status = 0;
+  rusage ru{};
+  wait4(pid, &status, 0, &ru);
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  return ru.ru_maxrss;
+}
+
+TEST(RasterStream, MemoryDoesNotGrowWithHeight) {
+  const std::string dir = test::temp_dir(), cpf = dir + "/many.cpf";
+  forest::write_forest_file(fixtures::fixture_many(400), cpf);
+  const long small = child_peak_kib({"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x300"});
+  const long tall = child_peak_kib({"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x12000"});
+  // 40x the rows (18 MB of output) for at most 4 MiB more memory: bands, not pages.
+  EXPECT_LT(tall - small, 4 * 1024) << small << " KiB vs " << tall << " KiB";
+}
+
+}  // namespace
+}  // namespace catoptric::drivers
