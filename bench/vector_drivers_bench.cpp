@@ -72,6 +72,9 @@ void BM_VectorDriver(benchmark::State& state, const char* forest_name, const cha
   ::stat(path.c_str(), &st);
   state.counters["bytes"] = double(st.st_size);
   state.counters["patches"] = double(f.subdivision.size());
+  size_t mesh = 0;
+  for (const forest::Patch& p : f.subdivision) mesh += p.colour.mesh.size();
+  state.counters["coons"] = double(mesh);
   if (std::string(driver) == "hpgl") {
     drivers::HpglPlan plan;
     drivers::hpgl_text(f, o, &plan);

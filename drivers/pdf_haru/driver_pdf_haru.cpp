@@ -99,6 +99,8 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     }
   } else {
     std::vector<FlatPiece> pieces;
+    // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
+    const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
     for (const forest::Patch& patch : f.subdivision) {
       fill_colour(page, mean_colour(patch.colour));
       add_loops(page, vp, patch.boundary);
@@ -115,7 +117,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
       HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
       for (const forest::CoonsPatch& cp : patch.colour.mesh) {
         pieces.clear();
-        coons_flat_pieces(cp, kPieceColourTolerance, pieces);
+        coons_flat_pieces(cp, tolerance, pieces, min_size);
         for (const FlatPiece& piece : pieces) {
           fill_colour(page, piece.colour);
           HPDF_Page_SetRGBStroke(page, HPDF_REAL(clamp01(piece.colour.r)),

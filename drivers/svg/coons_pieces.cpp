@@ -115,7 +115,21 @@ struct Splitter {
   const CoonsPatch& patch;
   Sides sides;
   double tolerance;
+  double min_size;
   std::vector<FlatPiece>& out;
+
+  // Extent of the sub-patch's corners and edge midpoints, a cheap size estimate.
+  bool small(double u0, double u1, double v0, double v1) const {
+    if (!(min_size > 0)) return false;
+    double x_lo = 1e300, x_hi = -1e300, y_lo = 1e300, y_hi = -1e300;
+    for (double u : {u0, (u0 + u1) / 2, u1})
+      for (double v : {v0, (v0 + v1) / 2, v1}) {
+        const Point q = bezier_at(iso_v(sides, v), u);
+        x_lo = std::min(x_lo, q.x), x_hi = std::max(x_hi, q.x);
+        y_lo = std::min(y_lo, q.y), y_hi = std::max(y_hi, q.y);
+      }
+    return x_hi - x_lo < min_size && y_hi - y_lo < min_size;
+  }
 
   void run(double u0, double u1, double v0, double v1, int depth_u, int depth_v) {
     const Colour c[4] = {bilinear(patch, u0, v0), bilinear(patch, u1, v0), bilinear(patch, u1, v1),
@@ -136,7 +150,7 @@ struct Splitter {
       (k == 0 ? mid.r : k == 1 ? mid.g : mid.b) = (lo + hi) / 2;
     }
     const bool can_u = depth_u > 0, can_v = depth_v > 0;
-    if (range / 2 <= tolerance || (!can_u && !can_v)) {
+    if (range / 2 <= tolerance || (!can_u && !can_v) || small(u0, u1, v0, v1)) {
       emit(u0, u1, v0, v1, mid);
       return;
     }
@@ -179,9 +193,13 @@ Colour coons_colour(const CoonsPatch& patch, double u, double v) {
 }
 
 void coons_flat_pieces(const CoonsPatch& patch, double tolerance, std::vector<FlatPiece>& out,
-                       int max_depth) {
-  Splitter s{patch, sides_of(patch), tolerance, out};
+                       double min_size, int max_depth) {
+  Splitter s{patch, sides_of(patch), tolerance, min_size, out};
   s.run(0, 1, 0, 1, max_depth, max_depth);
+}
+
+double piece_tolerance(const forest::Forest& forest) {
+  return std::max(kPieceColourTolerance, forest.colour_tolerance);
 }
 
 Colour mean_colour(const forest::ColourField& field) {

@@ -26,10 +26,16 @@ inline constexpr double kPieceColourTolerance = 1.0 / 255.0;
 forest::Point coons_point(const forest::CoonsPatch& patch, double u, double v);
 forest::Colour coons_colour(const forest::CoonsPatch& patch, double u, double v);
 
-// Appends the pieces of `patch` to `out`. max_depth bounds the number of halvings in each
-// direction (so at most 4^max_depth pieces) for pathological colour ranges.
+// Appends the pieces of `patch` to `out`. A piece whose control points span less than
+// `min_size` (image-plane units; drivers pass one device unit) in x and y is not split further:
+// there the colour error is at most the field's change over min_size instead of `tolerance`.
+// max_depth bounds the number of halvings in each direction (at most 4^max_depth pieces).
 void coons_flat_pieces(const forest::CoonsPatch& patch, double tolerance,
-                       std::vector<FlatPiece>& out, int max_depth = 10);
+                       std::vector<FlatPiece>& out, double min_size = 0, int max_depth = 10);
+
+// The tolerance drivers use: kPieceColourTolerance, or the forest's own colour tolerance when
+// that is coarser (splitting finer than the mesh's own accuracy buys nothing).
+double piece_tolerance(const forest::Forest& forest);
 
 // The mean of the corner colours of a colour field's mesh (its constant when flat).
 forest::Colour mean_colour(const forest::ColourField& field);

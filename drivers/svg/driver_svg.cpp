@@ -145,6 +145,8 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     by_level[f.nodes.at(f.subdivision[i].node).level].push_back(i);
   std::set<std::string> used = {"picture", "background"};
   std::vector<FlatPiece> pieces;
+  // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
+  const double tolerance = piece_tolerance(f), min_size = 1.0 / page.scale;
   for (const auto& [level, indices] : by_level) {
     s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     for (size_t i : indices) {
@@ -164,10 +166,11 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       const std::string clip = xml_id(id + "-clip", used);
       s += "<g id=\"" + id + "\">\n<clipPath id=\"" + clip + "\"><path d=\"" + d +
            "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(patch.colour)) + "\" d=\"" +
-           d + "\"/>\n<g clip-path=\"url(#" + clip + ")\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
+           d + "\"/>\n<g clip-path=\"url(#" + clip +
+           ")\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
       for (const forest::CoonsPatch& cp : patch.colour.mesh) {
         pieces.clear();
-        coons_flat_pieces(cp, kPieceColourTolerance, pieces);
+        coons_flat_pieces(cp, tolerance, pieces, min_size);
         for (const FlatPiece& piece : pieces) {
           const std::string colour = hex_colour(piece.colour);
           s += "<path fill=\"" + colour + "\" stroke=\"" + colour + "\" d=\"";
