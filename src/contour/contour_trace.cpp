@@ -137,6 +137,7 @@ class Tracer {
     }
     if (2 * half <= min_feature_) {
       if (any_in && any_out) add_seed(s, half);
+      else if (!any_in) probe_minimum(s, c, half);
       return;
     }
     const double q = 0.5 * half;
@@ -144,6 +145,58 @@ class Tracer {
     refine(c + Vec2(q, -q), q);
     refine(c + Vec2(q, q), q);
     refine(c + Vec2(-q, q), q);
+  }
+
+  // An uncertified leaf with every sample outside may still hold a sliver narrower than the
+  // leaf (a shallow valley of its failing stage). Newton steps towards the failing stage's
+  // zero from the sample nearest to it (|v| / |grad|), kept within the leaf's neighbourhood,
+  // find a point inside if the valley dips below zero there.
+  void probe_minimum(const Sample* s, Vec2 c, double half) {
+    int best = -1;
+    double best_d = INFINITY;
+    for (int i = 0; i < 5; ++i) {
+      const int f = s[i].fail;
+      const double l = length(s[i].g[f]);
+      if (!(l > 0)) continue;
+      const double d = s[i].v[f] / l;
+      if (d < best_d) {
+        best_d = d;
+        best = i;
+      }
+    }
+    if (best < 0 || best_d > 4 * half) return;
+    Vec2 p = s[best].p;
+    for (int it = 0; it < 12; ++it) {
+      double vals[kMaxStages];
+      Vec2 gr[kMaxStages];
+      const int n = field_.stages(p, vals, gr);
+      int f = -1;
+      for (int k = 0; k < n; ++k)
+        if (vals[k] >= 0) {
+          f = k;
+          break;
+        }
+      if (f < 0) {
+        add_seed_between(p, s[best].p, half);
+        return;
+      }
+      const double g2 = dot(gr[f], gr[f]);
+      if (!(g2 > 0) || !std::isfinite(g2)) return;
+      Vec2 step = -(vals[f] / g2) * gr[f];
+      const double l = length(step);
+      if (l > half) step *= half / l;
+      // Overshoot a little so that a point exactly on the zero set lands inside.
+      p += 1.05 * step;
+      if (std::max(std::abs(p.x - c.x), std::abs(p.y - c.y)) > 3 * half) return;
+    }
+  }
+
+  void add_seed_between(Vec2 a, Vec2 b, double half) {
+    for (int it = 0; it < 200 && length(b - a) > 1e-14 * scale_; ++it) {
+      const Vec2 m = 0.5 * (a + b);
+      (field_.inside(m) ? a : b) = m;
+    }
+    seeds_.push_back({a, b, half});
   }
 
   void add_seed(const Sample* s, double half) {
@@ -396,8 +449,6 @@ class Tracer {
       a = st;
       p = q;
       t = nt;
-      if (std::getenv("CONTOUR_DEBUG") && w.pts.size() % 100 == 0)
-        std::fprintf(stderr, "walk %zu p %.12g %.12g st %d h %g\n", w.pts.size(), p.x, p.y, st, h);
     }
     return w;
   }
@@ -447,7 +498,6 @@ class Tracer {
       if (field_.inside(base + s * in)) last_in = s;
       else if (last_in > 0) break;
     }
-    if (std::getenv("CONTOUR_DEBUG")) std::fprintf(stderr, "opp: last_in %g s %g\n", last_in, s);
     if (last_in < 0 || s >= scale_) return false;
     double lo = last_in, hi = s;
     for (int it = 0; it < 200 && hi - lo > 1e-15 * scale_; ++it) {
@@ -460,7 +510,6 @@ class Tracer {
     if (st < 0 || !tangent_at(st, o, t)) return false;
     const double h = std::min(h0, 0.25 * lo + 1e-10 * scale_);
     Walk fwd = walk(q, st, t, h, +1.0);
-    if (std::getenv("CONTOUR_DEBUG")) std::fprintf(stderr, "opp: st %d fwd %zu closed %d\n", st, fwd.pts.size(), int(fwd.closed));
     if (fwd.closed) return false;  // a separate closed outline, not the sliver's other side
     second = piece_from(q, st, t, h, std::move(fwd));
     return second.ok;

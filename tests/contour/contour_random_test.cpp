@@ -3,6 +3,7 @@
 // in a traced component unless the oracle measures that component smaller than eps across.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "contour/contour_trace.hpp"
@@ -23,6 +24,19 @@ double oracle_extent(const Scene& scene, const Camera& cam, const std::vector<in
     far = std::max(far, r);
   }
   return 2 * far;  // upper bound within a factor 2
+}
+
+bool near_traced_outline(const ContourResult& r, Vec2 p) {
+  for (const TracedContour& c : r.contours) {
+    const auto& P = c.component.points;
+    for (size_t i = 0; i < P.size(); ++i) {
+      const Vec2 a = P[i], ab = P[(i + 1) % P.size()] - a;
+      const double l2 = dot(ab, ab);
+      const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+      if (length(a + u * ab - p) <= 0.1 / 8 * std::sqrt(l2)) return true;
+    }
+  }
+  return false;
 }
 
 TEST(ContourRandom, NoComponentLargerThanEpsIsMissed) {
@@ -56,7 +70,9 @@ TEST(ContourRandom, NoComponentLargerThanEpsIsMissed) {
       for (const Vec2& p : g) {
         int parity = 0;
         for (const TracedContour& c : r.contours) parity ^= test::in_polygon(c.component.points, p);
-        if (parity) {
+        // A cell centre between a chord of the traced polygon and the true outline (within the
+        // chord's sagitta, <= length * max_turn / 8) belongs to that component too.
+        if (parity || near_traced_outline(r, p)) {
           found = true;
           break;
         }

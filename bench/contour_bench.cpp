@@ -1,0 +1,279 @@
+// Contour tracing: time per contour and Bezier segments per contour against eps for levels
+// 1-3 (BM_ContourTrace), and the stability report docs/stability.md (BM_StabilityReport).
+//
+//   ./build-contour/catoptric_bench --benchmark_filter=ContourTrace --benchmark_format=csv
+//   ./build-contour/catoptric_bench --benchmark_filter=StabilityReport   (rewrites docs/stability.md)
+//
+// Achieved error is measured against the independent forced-chain oracle of the tests
+// (tests/contour/contour_oracle.hpp): every cubic sampled at 65 parameters, each sample's
+// distance to the true outline found by bisection along the cubic's normal.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "../tests/contour/contour_oracle.hpp"
+#include "contour/contour_trace.hpp"
+#include "scene/scene_load.hpp"
+
+namespace catoptric {
+namespace {
+
+Scene sample_scene(const std::string& name) {
+  return load_scene_file(std::string(CATOPTRIC_SOURCE_DIR) + "/samples/" + name).scene;
+}
+
+struct Accuracy {
+  double points = 0, beziers = 0;  // largest offsets, fractions of the image height
+  int unresolved = 0;
+};
+
+double oracle_offset(const Scene& scene, const Camera& cam, const std::vector<int>& str, Vec2 p,
+                     Vec2 n, double H, double max_reach) {
+  double off = NAN;
+  for (double reach = 1e-13 * H; reach < max_reach && std::isnan(off); reach *= 4)
+    off = test::boundary_offset(scene, cam, str, p, n, reach);
+  return off;
+}
+
+Accuracy measure(const Scene& scene, const std::vector<int>& str, const ContourResult& r,
+                 double eps_abs) {
+  const Camera cam(scene);
+  const double H = 2 * cam.half_height();
+  Accuracy a;
+  for (const TracedContour& tc : r.contours) {
+    const auto& pts = tc.component.points;
+    for (size_t i = 0; i < pts.size(); ++i) {
+      const Vec2 d = pts[(i + 1) % pts.size()] - pts[(i + pts.size() - 1) % pts.size()];
+      if (!(length(d) > 0)) continue;
+      const double off = oracle_offset(scene, cam, str, pts[i], normalize(Vec2(d.y, -d.x)), H, 1e-3 * H);
+      if (std::isnan(off)) ++a.unresolved;
+      else a.points = std::max(a.points, std::abs(off) / H);
+    }
+    for (const Cubic& c : tc.component.beziers)
+      for (int i = 0; i <= 64; ++i) {
+        const Vec2 d = c.derivative(i / 64.0);
+        if (!(length(d) > 0)) continue;
+        const double off = oracle_offset(scene, cam, str, c.eval(i / 64.0),
+                                         normalize(Vec2(d.y, -d.x)), H, 40 * eps_abs);
+        if (std::isnan(off)) ++a.unresolved;
+        else a.beziers = std::max(a.beziers, std::abs(off) / H);
+      }
+  }
+  return a;
+}
+
+const char* kLevelStrings[] = {"A", "BA", "ABA", "BABA"};
+
+void BM_ContourTrace(benchmark::State& state) {
+  const int level = int(state.range(0));
+  const double eps_rel = std::pow(10.0, -double(state.range(1)));
+  const Scene scene = sample_scene("two-spheres.json");
+  const std::vector<int> str = parse_reflection_string(scene, kLevelStrings[level]);
+  const ReflectionField field(scene, str);
+  ContourOptions opt;
+  opt.eps = eps_rel * 2 * field.camera().half_height();
+  opt.min_feature = 1e-3 * 2 * field.camera().half_height();  // finding at a fixed resolution
+  ContourResult r;
+  for (auto _ : state) {
+    r = trace_contours(field, opt);
+    benchmark::DoNotOptimize(r.contours.data());
+  }
+  size_t segments = 0, points = 0;
+  for (const TracedContour& c : r.contours) {
+    segments += c.component.beziers.size();
+    points += c.component.points.size();
+  }
+  const Accuracy acc = measure(scene, str, r, opt.eps);
+  state.counters["eps"] = eps_rel;
+  state.counters["segments"] = double(segments);
+  state.counters["points"] = double(points);
+  state.counters["components"] = double(r.contours.size());
+  state.counters["achieved_error"] = acc.beziers;
+  state.counters["point_error"] = acc.points;
+  state.SetLabel(std::string("trace ") + kLevelStrings[level]);
+}
+BENCHMARK(BM_ContourTrace)
+    ->ArgsProduct({{1, 2, 3}, {3, 4, 5, 6}})
+    ->Unit(benchmark::kMillisecond);
+
+// ---- Stability report -------------------------------------------------------------------
+
+Sphere ball(const char* name, Vec3 c, double r) {
+  Sphere s;
+  s.name = name;
+  s.center = c;
+  s.radius = r;
+  s.color = {0.5, 0.5, 0.5};
+  s.reflectance = 0.5;
+  return s;
+}
+
+Scene base_scene() {
+  Scene s;
+  s.width = 640;
+  s.height = 480;
+  s.max_depth = 8;
+  return s;
+}
+
+struct StabilityCase {
+  std::string name, what, string;
+  Scene scene;
+};
+
+std::vector<StabilityCase> stability_cases() {
+  std::vector<StabilityCase> v;
+  const Scene two = sample_scene("two-spheres.json");
+  {
+    Scene s = base_scene();
+    s.spheres = {ball("A", {-1.0000005, 0, 0}, 1), ball("B", {1.0000005, 0, 0}, 1)};
+    v.push_back({"near-touching", "gap 1e-6 between unit spheres", "BA", s});
+  }
+  {
+    Scene s = base_scene();
+    s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {0.3, 0, -4}, 1.5)};
+    v.push_back({"grazing rim", "B behind A: crescent along A's rim with cusp tips", "BA", s});
+  }
+  {
+    Scene s = base_scene();
+    s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {0, 0, -4}, 1.5)};
+    v.push_back({"S on line EO, behind", "B's centre on the eye-axis of A: full annulus at the rim", "BA", s});
+  }
+  {
+    Scene s = base_scene();
+    s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {0, 0, 4}, 0.5)};
+    v.push_back({"S on line EO, in front", "B between eye and A: concentric disc", "BA", s});
+  }
+  {
+    Scene s = base_scene();
+    s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {6, 3, -2}, 0.01)};
+    v.push_back({"sub-pixel", "tiny far B: reflection below one pixel", "BA", s});
+  }
+  {
+    StabilityCase c{"scale 1e-6", "two-spheres sample scaled by 1e-6", "BA", scaled_scene(two, 1e-6)};
+    v.push_back(c);
+    v.push_back({"scale 1e6", "two-spheres sample scaled by 1e6", "BA", scaled_scene(two, 1e6)});
+  }
+  {
+    Scene s = two;
+    s.camera.eye = {0, 0, 1e4};
+    s.camera.fov_deg = 40.0 * 10 / 1e4;
+    v.push_back({"far eye", "eye at 1e4, fov 0.04 deg (near orthographic)", "BA", s});
+  }
+  {
+    Scene s = sample_scene("orthographic.json");
+    v.push_back({"orthographic", "orthographic sample", s.spheres[1].name + s.spheres[0].name, s});
+  }
+  {
+    Scene s = base_scene();
+    s.camera.eye = {0, 0, 1.001};
+    s.camera.look_at = {0, 0, 0};
+    s.camera.fov_deg = 120;
+    s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {1.5, 0.5, 0.5}, 0.4)};
+    v.push_back({"eye near sphere", "eye 1e-3 above A's surface, fov 120", "BA", s});
+  }
+  for (int level : {4, 6, 8}) {
+    Scene s = base_scene();
+    s.spheres = {ball("A", {-1.05, 0, 0}, 1), ball("B", {1.05, 0, 0}, 1)};
+    std::string str;
+    for (int i = 0; i <= level; ++i) str += (i % 2 == level % 2) ? "A" : "B";
+    str.back() = 'A';
+    if (str[str.size() - 2] == 'A') str[str.size() - 2] = 'B';
+    // Alternate strictly, ending with A (seen directly).
+    str.clear();
+    for (int i = 0; i <= level; ++i) str += ((level - i) % 2 == 0) ? "A" : "B";
+    v.push_back({"level " + std::to_string(level), "close pair, gap 0.1", str, s});
+  }
+  return v;
+}
+
+void BM_StabilityReport(benchmark::State& state) {
+  std::ostringstream md;
+  md << "# Stability of the contour algorithms\n\n"
+     << "Generated by `./build-contour/catoptric_bench --benchmark_filter=StabilityReport` "
+        "(bench/contour_bench.cpp); do not edit by hand.\n\n"
+     << "Each configuration is traced at eps = 1e-4 of the image height (quadtree leaf "
+        "min_feature = eps). Errors are measured against the independent forced-chain oracle "
+        "(tests/contour/contour_oracle.hpp): point error = largest offset of a traced point "
+        "from the true outline along the local normal; Bezier error = the same for 65 samples "
+        "of every cubic; both as fractions of the image height. `grid` = connected groups of "
+        "inside samples on a 300 x 300 grid over the search window (the oracle's count of "
+        "components it can see at that resolution).\n\n"
+     << "Verdicts: **accurate** = points within 1e-9 and cubics within eps, every grid group "
+        "inside a traced component, no diagnostic; **degraded** = traced but a measured error "
+        "above those bounds (given); **failed** = an oracle component without a traced one, "
+        "with the tracer's diagnostic.\n\n"
+     << "| configuration | what | string | algorithm | verdict | comps / grid | points | point err | Bezier err | ms | diagnostic / fallback |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (auto _ : state) {
+    for (const StabilityCase& c : stability_cases()) {
+      const std::vector<int> str = parse_reflection_string(c.scene, c.string);
+      const ReflectionField field(c.scene, str);
+      const Camera cam(c.scene);
+      const double H = 2 * cam.half_height();
+      ContourOptions opt;
+      opt.eps = 1e-4 * H;
+      const auto t0 = std::chrono::steady_clock::now();
+      const ContourResult r = trace_contours(field, opt);
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      const Accuracy acc = measure(c.scene, str, r, opt.eps);
+      const Box2 w = field.window();
+      const auto groups = test::inside_groups(c.scene, cam, str, w.lo, w.hi, 300);
+      int missing = 0;
+      for (const auto& g : groups) {
+        bool found = false;
+        for (size_t k = 0; k < g.size() && !found; k += std::max<size_t>(1, g.size() / 50)) {
+          int parity = 0;
+          for (const TracedContour& tc : r.contours)
+            parity ^= test::in_polygon(tc.component.points, g[k]);
+          found = parity;
+        }
+        // Thin slivers along an outline: a sample between a chord and the arc counts.
+        if (!found)
+          for (const TracedContour& tc : r.contours)
+            for (const Vec2& p : tc.component.points)
+              found = found || length(p - g[0]) < 2 * (w.hi.y - w.lo.y) / 300;
+        missing += !found;
+      }
+      size_t points = 0;
+      for (const TracedContour& tc : r.contours) points += tc.component.points.size();
+      std::string verdict;
+      if (missing > 0 || (!groups.empty() && r.contours.empty()))
+        verdict = "failed";
+      else if (acc.points > 1e-9 || acc.beziers > 1.02e-4 || acc.unresolved > 0 ||
+               !r.diagnostics.empty())
+        verdict = "degraded";
+      else
+        verdict = "accurate";
+      std::string diag = r.diagnostics.empty() ? "" : r.diagnostics[0];
+      if (r.diagnostics.size() > 1) diag += " (+" + std::to_string(r.diagnostics.size() - 1) + " more)";
+      if (acc.unresolved) diag += (diag.empty() ? "" : "; ") + std::to_string(acc.unresolved) +
+                                  " samples the oracle could not bracket";
+      if (missing) diag += (diag.empty() ? "" : "; ") + std::to_string(missing) + " grid groups untraced";
+      if (verdict == "failed") diag += "; fallback: none in the tracer (report the diagnostic)";
+      for (char& ch : diag)
+        if (ch == '|') ch = '/';
+      char row[1024];
+      std::snprintf(row, sizeof row,
+                    "| %s | %s | %s | trace | %s | %zu / %zu | %zu | %.1e | %.1e | %.1f | %s |\n",
+                    c.name.c_str(), c.what.c_str(), c.string.c_str(), verdict.c_str(),
+                    r.contours.size(), groups.size(), points, acc.points, acc.beziers, ms,
+                    diag.c_str());
+      md << row;
+    }
+  }
+  md << "\nThe numerical (seed 4.3.2) and spline (4.3.3) level-1 algorithms of src/reflect/ "
+        "are not in this table: they were not available to `catoptric contour` when it was "
+        "generated.\n";
+  const char* env = std::getenv("CATOPTRIC_STABILITY_MD");
+  const std::string path = env ? env : std::string(CATOPTRIC_SOURCE_DIR) + "/docs/stability.md";
+  std::ofstream(path) << md.str();
+}
+BENCHMARK(BM_StabilityReport)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace catoptric
