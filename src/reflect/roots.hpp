@@ -7,6 +7,7 @@
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
 #include <cstdint>
+#include <utility>
 
 namespace catoptric::roots {
 
@@ -18,6 +19,10 @@ double bracketed(const F& f, double a, double b, double fa, double fb) {
   if (fa == 0) return a;
   if (fb == 0) return b;
   if ((fa < 0) == (fb < 0)) return std::fabs(fa) < std::fabs(fb) ? a : b;
+  if (a > b) {  // TOMS 748 wants a < b
+    std::swap(a, b);
+    std::swap(fa, fb);
+  }
   using namespace boost::math::policies;
   using NoThrow = policy<evaluation_error<ignore_error>, domain_error<ignore_error>>;
   std::uintmax_t iterations = 200;
