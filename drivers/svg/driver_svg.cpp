@@ -58,16 +58,45 @@ bool is_straight(const VectorPage& page, const forest::Bezier& b) {
   return true;
 }
 
+// Path coordinates in whole hundredths of a device unit. After the absolute moveto, segments
+// are relative ("c", "l") to the quantised current point, so the file is shorter and no
+// rounding error accumulates along a loop.
+struct Fixed {
+  long x, y;
+};
+Fixed fixed(Point p) {
+  return {std::lround(p.x * 100), std::lround(p.y * 100)};
+}
+
+void append_hundredths(std::string& s, long v) {
+  if (v < 0) s += '-', v = -v;
+  s += std::to_string(v / 100);
+  const long frac = v % 100;
+  if (frac == 0) return;
+  s += '.';
+  s += char('0' + frac / 10);
+  if (frac % 10) s += char('0' + frac % 10);
+}
+
+void append_delta(std::string& s, Fixed to, Fixed from) {
+  append_hundredths(s, to.x - from.x);
+  s += ',';
+  append_hundredths(s, to.y - from.y);
+}
+
 void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n) {
   if (n == 0) return;
+  Fixed at = fixed(page.map(b[0].p[0]));
   d += 'M';
-  append_point(d, page.map(b[0].p[0]));
+  append_hundredths(d, at.x);
+  d += ',';
+  append_hundredths(d, at.y);
   char last = 'M';
   for (size_t i = 0; i < n; ++i) {
     const bool line = is_straight(page, b[i]);
     // The closing segment of a loop is implied by Z when it is a line.
     if (line && i + 1 == n && n > 1) break;
-    const char cmd = line ? 'L' : 'C';
+    const char cmd = line ? 'l' : 'c';
     if (cmd != last) {
       d += cmd;
     } else {
@@ -75,12 +104,14 @@ void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier
     }
     last = cmd;
     if (!line) {
-      append_point(d, page.map(b[i].p[1]));
+      append_delta(d, fixed(page.map(b[i].p[1])), at);
       d += ' ';
-      append_point(d, page.map(b[i].p[2]));
+      append_delta(d, fixed(page.map(b[i].p[2])), at);
       d += ' ';
     }
-    append_point(d, page.map(b[i].p[3]));
+    const Fixed end = fixed(page.map(b[i].p[3]));
+    append_delta(d, end, at);
+    at = end;
   }
   d += 'Z';
 }

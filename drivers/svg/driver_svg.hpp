@@ -2,7 +2,7 @@
 // rule), phong colour fields cut into flat-coloured Coons pieces (svg/coons_pieces.hpp, within
 // kPieceColourTolerance per channel, plus 8-bit colour rounding), grouped as one <g> per
 // reflection level with readable, XML-valid, unique ids per node (Forest::node_name).
-// Coordinates are px (96 per inch) with two decimals (error <= 0.005 px).
+// Coordinates are px (96 per inch) in hundredths (error <= 0.005 px), relative after each M.
 #pragma once
 
 #include <set>
