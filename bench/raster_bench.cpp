@@ -3,7 +3,7 @@
 // the process's peak resident memory (getrusage ru_maxrss; target < 64 MiB). Run alone so the
 // peak is this benchmark's:
 //   ./build-raster/catoptric_bench --benchmark_filter=StreamPgm21600
-// The fixture forest (2000 discs) stands in until the CTM's five-ball forest exists.
+// CATOPTRIC_BENCH_FOREST=five.cpf runs it on the CTM's five-ball forest instead of the fixture.
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
 #include <sys/resource.h>
@@ -23,8 +23,11 @@ namespace {
 
 using namespace catoptric;
 
+// CATOPTRIC_BENCH_FOREST=F.cpf benchmarks that forest (e.g. `catoptric build
+// samples/five-balls.json -o five.cpf`); otherwise a 2000-disc fixture written to /tmp.
 const std::string& bench_forest_file() {
   static const std::string path = [] {
+    if (const char* given = std::getenv("CATOPTRIC_BENCH_FOREST")) return std::string(given);
     const std::string p = "/tmp/catoptric-raster-bench-" + std::to_string(getpid()) + ".cpf";
     forest::write_forest_file(fixtures::fixture_many(2000), p);
     std::atexit([] { std::remove(bench_forest_file().c_str()); });
