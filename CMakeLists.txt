@@ -35,7 +35,7 @@ endmacro()
 
 # The engine: everything but the command-line front end.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|.*_test\\.cpp$")
+list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|src/pipeline/.*|.*_test\\.cpp$")
 catoptric_skip(CORE_SOURCES)
 add_library(catoptric_core STATIC ${CORE_SOURCES})
 target_include_directories(catoptric_core PUBLIC src)
@@ -53,10 +53,15 @@ add_library(catoptric_drivers STATIC ${DRIVER_SOURCES})
 target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR})
 target_link_libraries(catoptric_drivers PUBLIC catoptric_core PkgConfig::CAIRO ${HPDF_LIBRARY} ZLIB::ZLIB)
 
+# Glue that joins the engine to the drivers (render --method ctm), for the CLI and the tests.
+file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS src/pipeline/*.cpp)
+add_library(catoptric_pipeline STATIC ${PIPELINE_SOURCES})
+target_link_libraries(catoptric_pipeline PUBLIC catoptric_core catoptric_drivers)
+
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 catoptric_skip(CLI_SOURCES)
 add_executable(catoptric ${CLI_SOURCES})
-target_link_libraries(catoptric PRIVATE catoptric_core catoptric_drivers CLI11::CLI11)
+target_link_libraries(catoptric PRIVATE catoptric_pipeline CLI11::CLI11)
 
 if(CATOPTRIC_TESTS)
   enable_testing()
@@ -71,7 +76,7 @@ if(CATOPTRIC_TESTS)
   # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
   find_library(CUPS_LIBRARY NAMES cups REQUIRED)
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
-  target_link_libraries(catoptric_tests PRIVATE catoptric_core catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
+  target_link_libraries(catoptric_tests PRIVATE catoptric_pipeline GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
@@ -88,7 +93,7 @@ if(CATOPTRIC_BENCH)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
   add_executable(catoptric_bench ${BENCH_SOURCES} tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_bench PRIVATE tests)
-  target_link_libraries(catoptric_bench PRIVATE catoptric_core catoptric_drivers benchmark::benchmark)
+  target_link_libraries(catoptric_bench PRIVATE catoptric_pipeline benchmark::benchmark)
   target_compile_definitions(catoptric_bench PRIVATE CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
@@ -100,7 +105,8 @@ if(CATOPTRIC_FUZZ)
   endif()
   set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
   add_executable(forest_fuzz fuzz/forest_fuzz.cpp src/forest/forest_file.cpp src/forest/forest.cpp
-    src/io/output_file.cpp drivers/forest_source_file.cpp)
+    src/io/output_file.cpp drivers/forest_source_file.cpp drivers/raster/coverage_raster.cpp
+    drivers/raster/flatten.cpp)
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
   foreach(t forest_fuzz scene_fuzz)
     target_include_directories(${t} PRIVATE src drivers)

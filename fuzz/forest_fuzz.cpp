@@ -1,19 +1,31 @@
 // libFuzzer target: arbitrary bytes through the .cpf reader, both the whole-file path and the
 // lazy y-index path drivers use. Anything but InputError (a crash, a sanitizer report, another
-// exception, a huge allocation) is a bug. Built with -DCATOPTRIC_FUZZ=ON and clang.
+// exception, a huge allocation) is a bug. Accepted forests are also rasterised. Built with
+// -DCATOPTRIC_FUZZ=ON and clang.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 
 #include "forest/forest_file.hpp"
 #include "forest_source_file.hpp"
+#include "raster/coverage_raster.hpp"
 #include "util/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace catoptric;
   const std::string bytes(reinterpret_cast<const char*>(data), size);
   try {
-    (void)forest::decode_forest(bytes, "fuzz.cpf");
+    // Whatever the reader accepts must rasterise without undefined behaviour.
+    const forest::Forest f = forest::decode_forest(bytes, "fuzz.cpf");
+    const drivers::DeviceMap map{24 / f.camera.half_height, 32, 24};
+    drivers::BandRaster band(64, 16);
+    std::vector<double> rgb;
+    for (int row0 : {0, 16, 32}) {
+      band.begin(row0, 16);
+      for (const forest::Patch& p : f.subdivision) band.add_patch(p, map);
+      for (const forest::Patch& p : f.additive) band.add_patch(p, map);
+      band.resolve(f.background, rgb);
+    }
   } catch (const InputError&) {
   }
   try {

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # A short fuzz run: builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz, then
-# runs each for FUZZ_SECONDS (default 20) from the seed corpora (fuzz/corpus/forest and
+# runs each for FUZZ_SECONDS (default 15; the whole test, build included, stays under 90 s) from the seed corpora (fuzz/corpus/forest and
 # samples/*.json). Registered as the ctest test fuzz_smoke. Exit 77 (skipped) without clang.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-secs=${FUZZ_SECONDS:-20}
+secs=${FUZZ_SECONDS:-15}
 command -v clang++ >/dev/null || { echo "fuzz_smoke: clang++ not found, skipped"; exit 77; }
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 if [ ! -f build-fuzz/CMakeCache.txt ]; then
