@@ -1,4 +1,5 @@
-// Output sizes and speed of the vector drivers against the PNG driver at 2048 x 2048, on the
+// Output sizes and speed of the vector drivers against the PNG driver at 2048 x 2048 (hpgl:
+// A4 landscape, its resolution is the plotter unit), on the
 // test fixtures and on the samples (forests from the CTM at a quarter-pixel tolerance for
 // 2048 rows). Counters: bytes of the file; for hpgl also pen-up travel before/after ordering
 // (plotter units). docs/driver-sizes.md is this output:
@@ -58,7 +59,8 @@ void BM_VectorDriver(benchmark::State& state, const char* forest_name, const cha
     return;
   }
   drivers::DriverOptions o;
-  o.width_px = o.height_px = kSize;
+  // Plotters draw on a page (A4 landscape), everything else on a 2048 x 2048 device.
+  if (std::string(driver) != "hpgl") o.width_px = o.height_px = kSize;
   o.hatch = hatch;
   const std::string path = std::string("/tmp/catoptric-bench-") + forest_name + "." + driver +
                            (hatch ? ".hatch" : "") + ".out";

@@ -8,6 +8,7 @@
 #include "hpgl/plot_strokes.hpp"
 #include "pdf/vector_page.hpp"
 #include "svg/coons_pieces.hpp"
+#include "util/error.hpp"
 
 namespace catoptric::drivers {
 
@@ -122,9 +123,10 @@ void append_pe_number(std::string& s, long value) {
 }
 
 std::string hpgl_text(const forest::Forest& f, const DriverOptions& options_in, HpglPlan* plan) {
-  // A plotter page: --page or A4 landscape; --size only sets the picture's aspect (the forest's).
+  // A plotter draws on a physical page: --page or A4 landscape, never a pixel size.
+  if (options_in.width_px > 0 || options_in.height_px > 0)
+    throw InputError("--size: the hpgl driver plots on a page; give --page (default A4 landscape)");
   DriverOptions options = options_in;
-  options.width_px = options.height_px = 0;
   options.dpi = 0;  // plotter units are the resolution
   const VectorPage page = vector_page(f, options, {kUnitsPerInch, false, "297x210mm", 96});
   StrokeOptions so;

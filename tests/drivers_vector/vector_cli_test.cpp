@@ -49,5 +49,15 @@ TEST(VectorCli, BadPageIsInputErrorAndLeavesNoFile) {
   }
 }
 
+TEST(VectorCli, HpglRefusesPixelSize) {
+  const std::string dir = temp_dir();
+  const std::string cpf = dir + "/discs.cpf";
+  forest::write_forest_file(fixtures::fixture_discs(), cpf);
+  const RunResult r = run_cli("draw '" + cpf + "' -o '" + dir + "/x.plt' --size 640x480");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--size"), std::string::npos) << r.err;
+  EXPECT_FALSE(file_exists(dir + "/x.plt"));
+}
+
 }  // namespace
 }  // namespace catoptric::test
