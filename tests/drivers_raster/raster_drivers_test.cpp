@@ -202,6 +202,35 @@ TEST(RasterDrivers, PwgReadByLibcups) {
   close(fd);
 }
 
+TEST(RasterDrivers, Pwg16BitReadByLibcups) {
+  const Files f = discs_file();
+  const std::string out = f.dir + "/d16.pwg";
+  const auto r = run_cli("draw " + f.cpf + " -o " + out + " --size 200x150 --bit-depth 16");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const int fd = open(out.c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  cups_raster_t* ras = cupsRasterOpen(fd, CUPS_RASTER_READ);
+  cups_page_header2_t h;
+  ASSERT_EQ(cupsRasterReadHeader2(ras, &h), 1u);
+  EXPECT_EQ(h.cupsBitsPerColor, 16u);
+  EXPECT_EQ(h.cupsBitsPerPixel, 48u);
+  EXPECT_EQ(h.HWResolution[0], 300u);  // the driver's default
+  const auto ref = reference(fixtures::fixture_discs(), 200, 150);
+  std::vector<unsigned char> line(h.cupsBytesPerLine);
+  double worst = 0;
+  for (int j = 0; j < 150; ++j) {
+    ASSERT_EQ(cupsRasterReadPixels(ras, line.data(), h.cupsBytesPerLine), h.cupsBytesPerLine);
+    for (int k = 0; k < 600; ++k) {
+      uint16_t v;  // libcups hands 16-bit samples over in host byte order
+      std::memcpy(&v, &line[2 * k], 2);
+      worst = std::max(worst, std::abs(v / 65535.0 - clamp01(ref[size_t(j) * 600 + k])));
+    }
+  }
+  EXPECT_LE(worst, 0.5 / 65535 + 1e-9);
+  cupsRasterClose(ras);
+  close(fd);
+}
+
 TEST(RasterDrivers, PwgThroughRastertopdfAndPdftoppm) {
   const Files f = discs_file();
   const std::string pwg = f.dir + "/d.pwg", pdf = f.dir + "/d.pdf";

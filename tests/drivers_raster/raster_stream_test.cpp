@@ -1,11 +1,11 @@
 // End to end: forests built by the CTM from the sample scenes, drawn by the png/pnm drivers,
 // against the reference ray tracer with 8 x 8 samples per pixel; and the streaming drivers'
 // memory staying flat as the page gets taller (peak RSS of the child process via wait4).
+#include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -34,9 +34,11 @@ TEST(RasterStream, CtmForestMatchesTheRayTracer) {
     ASSERT_EQ(test::run_cli("build " + json + " -o " + cpf + " -q").exit_code, 0) << scene;
     const auto drawn = test::run_cli("draw " + cpf + " -o " + dir + "/a.ppm --size 256x192");
     ASSERT_EQ(drawn.exit_code, 0) << drawn.err;
-    const auto rt = test::run_cli("render " + json + " -o " + dir + "/b.ppm --size 256x192 --spp 8 -q");
+    const auto rt =
+        test::run_cli("render " + json + " -o " + dir + "/b.ppm --size 256x192 --spp 8 -q");
     ASSERT_EQ(rt.exit_code, 0) << rt.err;
-    const std::string a = ppm_pixels(test::read_file(dir + "/a.ppm")), b = ppm_pixels(test::read_file(dir + "/b.ppm"));
+    const std::string a = ppm_pixels(test::read_file(dir + "/a.ppm")),
+                      b = ppm_pixels(test::read_file(dir + "/b.ppm"));
     ASSERT_EQ(a.size(), size_t(256 * 192 * 3));
     ASSERT_EQ(a.size(), b.size());
     double sum = 0;
@@ -73,8 +75,10 @@ long child_peak_kib(const std::vector<std::string>& args) {
 TEST(RasterStream, MemoryDoesNotGrowWithHeight) {
   const std::string dir = test::temp_dir(), cpf = dir + "/many.cpf";
   forest::write_forest_file(fixtures::fixture_many(400), cpf);
-  const long small = child_peak_kib({"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x300"});
-  const long tall = child_peak_kib({"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x12000"});
+  const long small = child_peak_kib(
+      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x300"});
+  const long tall = child_peak_kib(
+      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x12000"});
   // 40x the rows (18 MB of output) for at most 4 MiB more memory: bands, not pages.
   EXPECT_LT(tall - small, 4 * 1024) << small << " KiB vs " << tall << " KiB";
 }
