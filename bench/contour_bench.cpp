@@ -9,6 +9,7 @@
 // distance to the true outline found by bisection along the cubic's normal.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -32,10 +33,8 @@ struct Accuracy {
 
 double oracle_offset(const Scene& scene, const Camera& cam, const std::vector<int>& str, Vec2 p,
                      Vec2 n, double H, double max_reach) {
-  double off = NAN;
-  for (double reach = 1e-13 * H; reach < max_reach && std::isnan(off); reach *= 4)
-    off = test::boundary_offset(scene, cam, str, p, n, reach);
-  return off;
+  // Linear steps of 1e-3 of the reach first, so slivers along a rim are not jumped over.
+  return test::nearest_crossing(scene, cam, str, p, n, H, max_reach, 1e-3 * max_reach / 40);
 }
 
 Accuracy measure(const Scene& scene, const std::vector<int>& str, const ContourResult& r,
@@ -172,18 +171,14 @@ std::vector<StabilityCase> stability_cases() {
     s.camera.eye = {0, 0, 1.001};
     s.camera.look_at = {0, 0, 0};
     s.camera.fov_deg = 120;
-    s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {1.5, 0.5, 0.5}, 0.4)};
+    s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {0.8, 0, 1.6}, 0.3)};
     v.push_back({"eye near sphere", "eye 1e-3 above A's surface, fov 120", "BA", s});
   }
   for (int level : {4, 6, 8}) {
     Scene s = base_scene();
     s.spheres = {ball("A", {-1.05, 0, 0}, 1), ball("B", {1.05, 0, 0}, 1)};
+    // Alternating strictly, ending with A (seen directly).
     std::string str;
-    for (int i = 0; i <= level; ++i) str += (i % 2 == level % 2) ? "A" : "B";
-    str.back() = 'A';
-    if (str[str.size() - 2] == 'A') str[str.size() - 2] = 'B';
-    // Alternate strictly, ending with A (seen directly).
-    str.clear();
     for (int i = 0; i <= level; ++i) str += ((level - i) % 2 == 0) ? "A" : "B";
     v.push_back({"level " + std::to_string(level), "close pair, gap 0.1", str, s});
   }
@@ -232,11 +227,18 @@ void BM_StabilityReport(benchmark::State& state) {
             parity ^= test::in_polygon(tc.component.points, g[k]);
           found = parity;
         }
-        // Thin slivers along an outline: a sample between a chord and the arc counts.
-        if (!found)
-          for (const TracedContour& tc : r.contours)
-            for (const Vec2& p : tc.component.points)
-              found = found || length(p - g[0]) < 2 * (w.hi.y - w.lo.y) / 300;
+        // Thin slivers along an outline: a sample between a chord of the traced polygon
+        // and the arc (within the chord's sagitta, <= length * max_turn / 8) counts.
+        for (size_t k = 0; k < g.size() && !found; ++k)
+          for (const TracedContour& tc : r.contours) {
+            const auto& P = tc.component.points;
+            for (size_t i = 0; i < P.size() && !found; ++i) {
+              const Vec2 a = P[i], ab = P[(i + 1) % P.size()] - a;
+              const double l2 = dot(ab, ab);
+              const double u = l2 > 0 ? std::clamp(dot(g[k] - a, ab) / l2, 0.0, 1.0) : 0.0;
+              found = length(a + u * ab - g[k]) <= 0.1 / 8 * std::sqrt(l2);
+            }
+          }
         missing += !found;
       }
       size_t points = 0;

@@ -453,6 +453,38 @@ class Tracer {
     return w;
   }
 
+  // Drops points within 1e-9 of the scale of the previous kept one (the creep of a walk into
+  // a tip), keeping corners, so the fitter never sees zero-length spans.
+  void dedupe(TracedContour& c) const {
+    auto& P = c.component.points;
+    std::vector<bool> corner(P.size(), false);
+    for (size_t k : c.corners) corner[k] = true;
+    std::vector<Vec2> pts;
+    std::vector<int> st;
+    std::vector<size_t> cs;
+    for (size_t i = 0; i < P.size(); ++i) {
+      if (!pts.empty() && length(P[i] - pts.back()) < 1e-9 * scale_) {
+        if (corner[i] && (cs.empty() || cs.back() != pts.size() - 1)) cs.push_back(pts.size() - 1);
+        st.back() = c.stages[i];
+        continue;
+      }
+      if (corner[i]) cs.push_back(pts.size());
+      pts.push_back(P[i]);
+      st.push_back(c.stages[i]);
+    }
+    while (pts.size() > 1 && length(pts.back() - pts.front()) < 1e-9 * scale_) {
+      if (!cs.empty() && cs.back() == pts.size() - 1) {
+        cs.pop_back();
+        if (cs.empty() || cs.front() != 0) cs.insert(cs.begin(), 0);
+      }
+      pts.pop_back();
+      st.pop_back();
+    }
+    P = std::move(pts);
+    c.stages = std::move(st);
+    c.corners = std::move(cs);
+  }
+
   // A stretch of outline from one tip to another, inside on the left.
   struct Piece {
     std::vector<Vec2> pts;
@@ -580,6 +612,7 @@ class Tracer {
       if (!closed) fwd.pts = first.pts;
     }
     if (!out.corners.empty()) out.component.touches_parent_boundary = true;
+    if (closed) dedupe(out);
     if (!closed) {
       result_.diagnostics.push_back("component from (" + std::to_string(seed.p.x) + ", " +
                                     std::to_string(seed.p.y) + ") did not close (" +
@@ -639,10 +672,54 @@ ContourResult trace_contours(const ReflectionField& field, const ContourOptions&
   return Tracer(field, options).run();
 }
 
+namespace {
+// Nearest membership change from p along +-n (geometric search from 1e-13 of the scale, then
+// bisection): a projection that needs no gradient, for where Newton fails (grazing rims).
+bool crossing_along(const ReflectionField& field, Vec2 p, Vec2 n, double max_reach, Vec2& q) {
+  const bool m0 = field.inside(p);
+  double prev = 0;
+  for (double s = 1e-13 * field.scale(); s <= max_reach; prev = s, s *= 2)
+    for (double sign : {1.0, -1.0}) {
+      if (field.inside(p + sign * s * n) == m0) continue;
+      double lo = prev, hi = s;
+      for (int i = 0; i < 200 && hi - lo > 1e-16 * field.scale(); ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (field.inside(p + sign * mid * n) == m0 ? lo : hi) = mid;
+      }
+      q = p + sign * (m0 ? lo : hi) * n;  // the inside end
+      return true;
+    }
+  return false;
+}
+}  // namespace
+
 Vec2 project_to_outline(const ReflectionField& field, const std::vector<int>& stages, Vec2 p,
                         double tol) {
   Vec2 best = p;
   double best_d = INFINITY;
+  // Gradient-free candidate: along the normal of the stage whose outline looks nearest.
+  {
+    double vals[kMaxStages];
+    Vec2 gr[kMaxStages];
+    const int n = field.stages(p, vals, gr);
+    int k_best = -1;
+    double d_best = INFINITY;
+    for (int k = 0; k < n; ++k) {
+      const double l = length(gr[k]);
+      if (!(l > 0) || !std::isfinite(l)) continue;
+      const double d = std::abs(vals[k]) / l;
+      if (d < d_best) {
+        d_best = d;
+        k_best = k;
+      }
+    }
+    Vec2 q;
+    if (k_best >= 0 &&
+        crossing_along(field, p, normalize(gr[k_best]), 0.05 * field.scale(), q)) {
+      best = q;
+      best_d = length(q - p);
+    }
+  }
   for (int k : stages) {
     Vec2 q = p;
     if (!field.project_to_stage(k, q, tol)) continue;

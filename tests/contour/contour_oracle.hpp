@@ -43,6 +43,34 @@ inline double boundary_offset(const Scene& scene, const Camera& cam, const std::
   return 0.5 * (lo + hi);
 }
 
+// Signed offset along unit n from p to the NEAREST outline crossing on that line (either
+// side), up to max_reach: geometric search from 1e-13 * scale outwards on both sides, then
+// bisection. Unlike a symmetric bracket this also works across slivers thinner than the
+// offset. NaN when membership does not change within max_reach.
+// A geometric search skips slivers narrower than the current step, so with fine_step > 0 the
+// first 4000 steps are linear (fine_step apart): slivers down to that width are seen.
+inline double nearest_crossing(const Scene& scene, const Camera& cam, const std::vector<int>& str,
+                               Vec2 p, Vec2 n, double scale, double max_reach,
+                               double fine_step = 0) {
+  const bool m0 = forced_inside(scene, cam, str, p);
+  double prev = 0;
+  int linear = fine_step > 0 ? 4000 : 0;
+  auto next = [&](double s) { return linear-- > 0 ? s + fine_step : s * 2; };
+  for (double s = fine_step > 0 ? std::min(fine_step, 1e-13 * scale) : 1e-13 * scale; s <= max_reach;
+       prev = s, s = next(s)) {
+    for (double sign : {1.0, -1.0}) {
+      if (forced_inside(scene, cam, str, p + sign * s * n) == m0) continue;
+      double lo = prev, hi = s;  // m0 at lo, not m0 at hi
+      for (int i = 0; i < 200 && hi - lo > 1e-17 * (1 + hi); ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (forced_inside(scene, cam, str, p + sign * mid * n) == m0 ? lo : hi) = mid;
+      }
+      return sign * 0.5 * (lo + hi);
+    }
+  }
+  return NAN;
+}
+
 // Even-odd point-in-polygon.
 inline bool in_polygon(const std::vector<Vec2>& poly, Vec2 p) {
   bool in = false;
