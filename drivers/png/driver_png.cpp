@@ -43,6 +43,7 @@ void draw_png(ForestSource& source, const DriverOptions& options, OutputFile& ou
   const png_uint_32 ppm = png_uint_32(page.dpi / 0.0254 + 0.5);
   png_set_pHYs(s.png, s.info, ppm, ppm, PNG_RESOLUTION_METER);
   png_set_compression_level(s.png, 6);
+  png_set_filter(s.png, 0, PNG_FILTER_UP);  // cheap, and the pictures are smooth between edges
   png_write_info(s.png, s.info);
   std::vector<unsigned char> line(size_t(w) * 3 * (depth / 8));
   const unsigned maxval = depth == 16 ? 65535 : 255;
