@@ -8,6 +8,8 @@
 #include "cli/commands.hpp"
 #include "contour/contour_trace.hpp"
 #include "io/output_file.hpp"
+#include "reflect/level1.hpp"
+#include "reflect/spline.hpp"
 #include "scene/scene_load.hpp"
 #include "util/error.hpp"
 
@@ -66,8 +68,9 @@ Action add_contour(CLI::App& app) {
                   "default 1e-4; the JSON's coordinates are image-plane units")
       ->capture_default_str();
   cmd->add_option("--algorithm", a->algorithm,
-                  "trace (general contour tracer, default), numerical (seed 4.3.2, level 1) or "
-                  "spline (seed 4.3.3, level 1)")
+                  "trace (general contour tracer, any level, default), numerical (rotating "
+                  "planes, seed 4.3.2, level 1 only) or spline (reflected control points, seed "
+                  "4.3.3, level 1 only, not for reflections reaching the mirror's outline)")
       ->check(CLI::IsMember({"trace", "numerical", "spline"}))
       ->capture_default_str();
   cmd->add_option("-o,--output", a->out, "Output JSON file, - for stdout (default)");
@@ -84,18 +87,31 @@ Action add_contour(CLI::App& app) {
     } catch (const InputError& e) {
       throw InputError(a->scene + ": " + e.what());
     }
-    if (a->algorithm != "trace")
-      throw InputError("--algorithm " + a->algorithm +
-                       ": not available in this build (the level-1 methods of src/reflect/ are "
-                       "not there yet); use --algorithm trace");
-    const ReflectionField field(scene, string);
-    ContourOptions opt;
-    const double image_height = 2.0 * field.camera().half_height();
-    opt.eps = a->eps * image_height;
-    const ContourResult res = trace_contours(field, opt);
-    for (const std::string& d : res.diagnostics) std::fprintf(stderr, "warning: %s\n", d.c_str());
+    const double image_height = 2.0 * Camera(scene).half_height();
     std::vector<ContourComponent> comps;
-    for (const TracedContour& t : res.contours) comps.push_back(t.component);
+    if (a->algorithm == "trace") {
+      const ReflectionField field(scene, string);
+      ContourOptions opt;
+      opt.eps = a->eps * image_height;
+      const ContourResult res = trace_contours(field, opt);
+      for (const std::string& d : res.diagnostics) std::fprintf(stderr, "warning: %s\n", d.c_str());
+      for (const TracedContour& t : res.contours) comps.push_back(t.component);
+    } else {
+      // The level-1 methods of src/reflect/ (seed 4.3.2 and 4.3.3).
+      if (string.size() != 2)
+        throw InputError(a->scene + ": string \"" + a->string + "\": --algorithm " + a->algorithm +
+                         " handles level 1 only (two spheres); use --algorithm trace");
+      const double eps = a->eps * image_height;
+      if (a->algorithm == "numerical") {
+        comps = level1_contour_numerical(scene, string[0], string[1], eps);
+      } else {
+        comps = level1_contour_spline(scene, string[0], string[1], eps);
+        if (comps.empty() && !level1_contour_numerical(scene, string[0], string[1], eps).empty())
+          throw InputError(a->scene + ": string \"" + a->string +
+                           "\": --algorithm spline does not apply here (the reflection reaches "
+                           "the mirror's outline or its shadow); use numerical or trace");
+      }
+    }
     OutputFile out(a->out);
     const std::string text = contour_json(a->string, a->eps, comps);
     out.write(text.data(), text.size());
