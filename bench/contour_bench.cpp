@@ -17,6 +17,8 @@
 
 #include "../tests/contour/contour_oracle.hpp"
 #include "contour/contour_trace.hpp"
+#include "reflect/level1.hpp"
+#include "reflect/spline.hpp"
 #include "scene/scene_load.hpp"
 
 namespace catoptric {
@@ -37,13 +39,13 @@ double oracle_offset(const Scene& scene, const Camera& cam, const std::vector<in
   return test::nearest_crossing(scene, cam, str, p, n, H, max_reach, 1e-3 * max_reach / 40);
 }
 
-Accuracy measure(const Scene& scene, const std::vector<int>& str, const ContourResult& r,
-                 double eps_abs) {
+Accuracy measure(const Scene& scene, const std::vector<int>& str,
+                 const std::vector<ContourComponent>& comps, double eps_abs) {
   const Camera cam(scene);
   const double H = 2 * cam.half_height();
   Accuracy a;
-  for (const TracedContour& tc : r.contours) {
-    const auto& pts = tc.component.points;
+  for (const ContourComponent& comp : comps) {
+    const auto& pts = comp.points;
     for (size_t i = 0; i < pts.size(); ++i) {
       const Vec2 d = pts[(i + 1) % pts.size()] - pts[(i + pts.size() - 1) % pts.size()];
       if (!(length(d) > 0)) continue;
@@ -51,7 +53,7 @@ Accuracy measure(const Scene& scene, const std::vector<int>& str, const ContourR
       if (std::isnan(off)) ++a.unresolved;
       else a.points = std::max(a.points, std::abs(off) / H);
     }
-    for (const Cubic& c : tc.component.beziers)
+    for (const Cubic& c : comp.beziers)
       for (int i = 0; i <= 64; ++i) {
         const Vec2 d = c.derivative(i / 64.0);
         if (!(length(d) > 0)) continue;
@@ -62,6 +64,12 @@ Accuracy measure(const Scene& scene, const std::vector<int>& str, const ContourR
       }
   }
   return a;
+}
+
+std::vector<ContourComponent> components(const ContourResult& r) {
+  std::vector<ContourComponent> v;
+  for (const TracedContour& c : r.contours) v.push_back(c.component);
+  return v;
 }
 
 const char* kLevelStrings[] = {"A", "BA", "ABA", "BABA"};
@@ -85,7 +93,7 @@ void BM_ContourTrace(benchmark::State& state) {
     segments += c.component.beziers.size();
     points += c.component.points.size();
   }
-  const Accuracy acc = measure(scene, str, r, opt.eps);
+  const Accuracy acc = measure(scene, str, components(r), opt.eps);
   state.counters["eps"] = eps_rel;
   state.counters["segments"] = double(segments);
   state.counters["points"] = double(points);
@@ -97,6 +105,37 @@ void BM_ContourTrace(benchmark::State& state) {
 BENCHMARK(BM_ContourTrace)
     ->ArgsProduct({{1, 2, 3}, {3, 4, 5, 6}})
     ->Unit(benchmark::kMillisecond);
+
+// The level-1 methods of src/reflect/ on the same string, for the chart's other lines.
+void level1_bench(benchmark::State& state, bool spline) {
+  const double eps_rel = std::pow(10.0, -double(state.range(0)));
+  const Scene scene = sample_scene("two-spheres.json");
+  const std::vector<int> str = parse_reflection_string(scene, "BA");
+  const double eps = eps_rel * 2 * Camera(scene).half_height();
+  std::vector<ContourComponent> comps;
+  for (auto _ : state) {
+    comps = spline ? level1_contour_spline(scene, str[0], str[1], eps)
+                   : level1_contour_numerical(scene, str[0], str[1], eps);
+    benchmark::DoNotOptimize(comps.data());
+  }
+  size_t segments = 0, points = 0;
+  for (const ContourComponent& c : comps) {
+    segments += c.beziers.size();
+    points += c.points.size();
+  }
+  const Accuracy acc = measure(scene, str, comps, eps);
+  state.counters["eps"] = eps_rel;
+  state.counters["segments"] = double(segments);
+  state.counters["points"] = double(points);
+  state.counters["components"] = double(comps.size());
+  state.counters["achieved_error"] = acc.beziers;
+  state.counters["point_error"] = acc.points;
+  state.SetLabel(spline ? "spline BA" : "numerical BA");
+}
+void BM_ContourNumerical(benchmark::State& state) { level1_bench(state, false); }
+void BM_ContourSpline(benchmark::State& state) { level1_bench(state, true); }
+BENCHMARK(BM_ContourNumerical)->DenseRange(3, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContourSpline)->DenseRange(3, 6)->Unit(benchmark::kMillisecond);
 
 // ---- Stability report -------------------------------------------------------------------
 
@@ -209,68 +248,88 @@ void BM_StabilityReport(benchmark::State& state) {
       const ReflectionField field(c.scene, str);
       const Camera cam(c.scene);
       const double H = 2 * cam.half_height();
-      ContourOptions opt;
-      opt.eps = 1e-4 * H;
-      const auto t0 = std::chrono::steady_clock::now();
-      const ContourResult r = trace_contours(field, opt);
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-      const Accuracy acc = measure(c.scene, str, r, opt.eps);
       const Box2 w = field.window();
       const auto groups = test::inside_groups(c.scene, cam, str, w.lo, w.hi, 300);
-      int missing = 0;
-      for (const auto& g : groups) {
-        bool found = false;
-        for (size_t k = 0; k < g.size() && !found; k += std::max<size_t>(1, g.size() / 50)) {
-          int parity = 0;
-          for (const TracedContour& tc : r.contours)
-            parity ^= test::in_polygon(tc.component.points, g[k]);
-          found = parity;
-        }
-        // Thin slivers along an outline: a sample between a chord of the traced polygon
-        // and the arc (within the chord's sagitta, <= length * max_turn / 8) counts.
-        for (size_t k = 0; k < g.size() && !found; ++k)
-          for (const TracedContour& tc : r.contours) {
-            const auto& P = tc.component.points;
-            for (size_t i = 0; i < P.size() && !found; ++i) {
-              const Vec2 a = P[i], ab = P[(i + 1) % P.size()] - a;
-              const double l2 = dot(ab, ab);
-              const double u = l2 > 0 ? std::clamp(dot(g[k] - a, ab) / l2, 0.0, 1.0) : 0.0;
-              found = length(a + u * ab - g[k]) <= 0.1 / 8 * std::sqrt(l2);
-            }
+      auto report = [&](const std::string& algorithm, const std::vector<ContourComponent>& comps,
+                        const std::vector<std::string>& diagnostics, double ms,
+                        const std::string& fallback) {
+        const double eps = 1e-4 * H;
+        const Accuracy acc = measure(c.scene, str, comps, eps);
+        int missing = 0;
+        for (const auto& g : groups) {
+          bool found = false;
+          for (size_t k = 0; k < g.size() && !found; k += std::max<size_t>(1, g.size() / 50)) {
+            int parity = 0;
+            for (const ContourComponent& tc : comps) parity ^= test::in_polygon(tc.points, g[k]);
+            found = parity;
           }
-        missing += !found;
+          // Thin slivers along an outline: a sample between a chord of the polygon and the
+          // arc (within the chord's sagitta, <= length * max_turn / 8) counts.
+          for (size_t k = 0; k < g.size() && !found; ++k)
+            for (const ContourComponent& tc : comps) {
+              const auto& P = tc.points;
+              for (size_t i = 0; i < P.size() && !found; ++i) {
+                const Vec2 a = P[i], ab = P[(i + 1) % P.size()] - a;
+                const double l2 = dot(ab, ab);
+                const double u = l2 > 0 ? std::clamp(dot(g[k] - a, ab) / l2, 0.0, 1.0) : 0.0;
+                found = length(a + u * ab - g[k]) <= 0.1 / 8 * std::sqrt(l2);
+              }
+            }
+          missing += !found;
+        }
+        size_t points = 0;
+        for (const ContourComponent& tc : comps) points += tc.points.size();
+        std::string verdict;
+        if (missing > 0 || (!groups.empty() && comps.empty()))
+          verdict = "failed";
+        else if (acc.points > 1e-9 || acc.beziers > 1.02e-4 || acc.unresolved > 0 ||
+                 !diagnostics.empty())
+          verdict = "degraded";
+        else
+          verdict = "accurate";
+        std::string diag = diagnostics.empty() ? "" : diagnostics[0];
+        if (diagnostics.size() > 1) diag += " (+" + std::to_string(diagnostics.size() - 1) + " more)";
+        if (acc.unresolved) diag += (diag.empty() ? "" : "; ") + std::to_string(acc.unresolved) +
+                                    " samples the oracle could not bracket (sliver below 1e-7 of the reach)";
+        if (missing) diag += (diag.empty() ? "" : "; ") + std::to_string(missing) + " grid groups untraced";
+        if (comps.empty() && !groups.empty()) diag += (diag.empty() ? "" : "; ") + std::string("no output");
+        if (verdict != "accurate") diag += "; fallback: " + fallback;
+        for (char& ch : diag)
+          if (ch == '|') ch = '/';
+        char row[1200];
+        std::snprintf(row, sizeof row,
+                      "| %s | %s | %s | %s | %s | %zu / %zu | %zu | %.1e | %.1e | %.1f | %s |\n",
+                      c.name.c_str(), c.what.c_str(), c.string.c_str(), algorithm.c_str(),
+                      verdict.c_str(), comps.size(), groups.size(), points, acc.points,
+                      acc.beziers, ms, diag.c_str());
+        md << row;
+      };
+      using clock = std::chrono::steady_clock;
+      auto since = [](clock::time_point t0) {
+        return std::chrono::duration<double, std::milli>(clock::now() - t0).count();
+      };
+      {
+        ContourOptions opt;
+        opt.eps = 1e-4 * H;
+        const auto t0 = clock::now();
+        const ContourResult r = trace_contours(field, opt);
+        report("trace", components(r), r.diagnostics, since(t0),
+               "none inside the tracer (its diagnostic names the component)");
       }
-      size_t points = 0;
-      for (const TracedContour& tc : r.contours) points += tc.component.points.size();
-      std::string verdict;
-      if (missing > 0 || (!groups.empty() && r.contours.empty()))
-        verdict = "failed";
-      else if (acc.points > 1e-9 || acc.beziers > 1.02e-4 || acc.unresolved > 0 ||
-               !r.diagnostics.empty())
-        verdict = "degraded";
-      else
-        verdict = "accurate";
-      std::string diag = r.diagnostics.empty() ? "" : r.diagnostics[0];
-      if (r.diagnostics.size() > 1) diag += " (+" + std::to_string(r.diagnostics.size() - 1) + " more)";
-      if (acc.unresolved) diag += (diag.empty() ? "" : "; ") + std::to_string(acc.unresolved) +
-                                  " samples the oracle could not bracket";
-      if (missing) diag += (diag.empty() ? "" : "; ") + std::to_string(missing) + " grid groups untraced";
-      if (verdict == "failed") diag += "; fallback: none in the tracer (report the diagnostic)";
-      for (char& ch : diag)
-        if (ch == '|') ch = '/';
-      char row[1024];
-      std::snprintf(row, sizeof row,
-                    "| %s | %s | %s | trace | %s | %zu / %zu | %zu | %.1e | %.1e | %.1f | %s |\n",
-                    c.name.c_str(), c.what.c_str(), c.string.c_str(), verdict.c_str(),
-                    r.contours.size(), groups.size(), points, acc.points, acc.beziers, ms,
-                    diag.c_str());
-      md << row;
+      if (str.size() == 2) {
+        auto t0 = clock::now();
+        const auto num = level1_contour_numerical(c.scene, str[0], str[1], 1e-4 * H);
+        report("numerical", num, {}, since(t0), "trace");
+        t0 = clock::now();
+        const auto spl = level1_contour_spline(c.scene, str[0], str[1], 1e-4 * H);
+        report("spline", spl, {}, since(t0),
+               "numerical (catoptric contour --algorithm spline exits 2 and names it)");
+      }
     }
   }
-  md << "\nThe numerical (seed 4.3.2) and spline (4.3.3) level-1 algorithms of src/reflect/ "
-        "are not in this table: they were not available to `catoptric contour` when it was "
-        "generated.\n";
+  md << "\n`numerical` (rotating planes, seed 4.3.2) and `spline` (reflected control points, "
+        "seed 4.3.3) are the level-1 methods of src/reflect/ (their own engineer's code, measured "
+        "here by the same oracle); they do not apply to levels above 1.\n";
   const char* env = std::getenv("CATOPTRIC_STABILITY_MD");
   const std::string path = env ? env : std::string(CATOPTRIC_SOURCE_DIR) + "/docs/stability.md";
   std::ofstream(path) << md.str();
