@@ -88,12 +88,18 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
   cairo_t* cr = cairo_create(surface);
   std::unique_ptr<cairo_t, void (*)(cairo_t*)> cr_guard(cr, cairo_destroy);
 
+  // The background fills the whole page, as the raster drivers fill their whole device;
+  // the picture is clipped to its rectangle.
+  cairo_rectangle(cr, 0, 0, page.page_w, page.page_h);
+  if (options.outlines)
+    cairo_set_source_rgb(cr, 1, 1, 1);
+  else
+    set_colour(cr, f.background);
+  cairo_fill(cr);
   cairo_rectangle(cr, page.pic_x0, page.pic_y0, page.pic_x1 - page.pic_x0,
                   page.pic_y1 - page.pic_y0);
-  cairo_clip_preserve(cr);  // nothing of the picture spills into the margins
+  cairo_clip(cr);
   if (options.outlines) {
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_fill(cr);
     // Hairlines of 1/4 pt: thin enough for dense forests, visible when zoomed.
     cairo_set_line_width(cr, 0.25);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
@@ -103,8 +109,6 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
       cairo_stroke(cr);
     }
   } else {
-    set_colour(cr, f.background);
-    cairo_fill(cr);
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
     for (const forest::Patch& patch : f.subdivision) {
       add_loops(cr, page, patch.boundary);

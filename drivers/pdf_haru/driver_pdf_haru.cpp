@@ -77,16 +77,14 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
   check(errors, "adding a page");
   HPDF_Page_SetWidth(page, HPDF_REAL(vp.page_w));
   HPDF_Page_SetHeight(page, HPDF_REAL(vp.page_h));
-  // The picture's background, then a clip to it so nothing spills into the margins.
-  auto picture = [&]() {
-    HPDF_Page_Rectangle(page, HPDF_REAL(vp.pic_x0), HPDF_REAL(vp.pic_y0),
-                        HPDF_REAL(vp.pic_x1 - vp.pic_x0), HPDF_REAL(vp.pic_y1 - vp.pic_y0));
-  };
-  // (Colours are set outside path construction, as PDF requires.)
+  // The background fills the whole page, as the raster drivers fill their whole device; the
+  // picture is clipped to its rectangle. (Colours are set outside path construction, as PDF
+  // requires.)
   fill_colour(page, options.outlines ? Colour{1, 1, 1} : f.background);
-  picture();
+  HPDF_Page_Rectangle(page, 0, 0, HPDF_REAL(vp.page_w), HPDF_REAL(vp.page_h));
   HPDF_Page_Fill(page);
-  picture();
+  HPDF_Page_Rectangle(page, HPDF_REAL(vp.pic_x0), HPDF_REAL(vp.pic_y0),
+                      HPDF_REAL(vp.pic_x1 - vp.pic_x0), HPDF_REAL(vp.pic_y1 - vp.pic_y0));
   HPDF_Page_Clip(page);
   HPDF_Page_EndPath(page);  // "W n": the clip takes effect
   if (options.outlines) {

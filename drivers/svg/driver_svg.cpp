@@ -151,7 +151,7 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   s += ' ';
   append_number(s, page.page_h);
   s += "\">\n<title>catoptric</title>\n";
-  // The picture rectangle: background, and the clip that keeps margins clean.
+  // The picture rectangle: the clip that keeps the page outside it background only.
   std::string rect = "x=\"";
   append_number(rect, page.pic_x0);
   rect += "\" y=\"";
@@ -162,7 +162,8 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   append_number(rect, page.pic_y1 - page.pic_y0);
   rect += "\"";
   s += "<defs><clipPath id=\"picture\"><rect " + rect + "/></clipPath></defs>\n";
-  s += "<rect id=\"background\" " + rect + " fill=\"" +
+  // The background fills the whole page, as the raster drivers fill their whole device.
+  s += "<rect id=\"background\" width=\"100%\" height=\"100%\" fill=\"" +
        (options.outlines ? std::string("#ffffff") : hex_colour(f.background)) + "\"/>\n";
   if (options.outlines)
     s += "<g clip-path=\"url(#picture)\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.35\" "

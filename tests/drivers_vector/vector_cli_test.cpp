@@ -2,6 +2,9 @@
 // plt, hgl) or by --driver, each output accepted by its third-party checker.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include "drivers_vector/vector_test_support.hpp"
 #include "fixtures/forest_fixtures.hpp"
 #include "forest/forest_file.hpp"
 #include "test_support.hpp"
@@ -16,8 +19,8 @@ TEST(VectorCli, DrawPicksVectorDriversByExtension) {
   struct Want {
     const char* out;
     const char* extra;
-    const char* check;  // shell command on the output; must exit 0
-    const char* marker; // text the file must contain
+    const char* check;   // shell command on the output; must exit 0
+    const char* marker;  // text the file must contain
   };
   const Want wants[] = {
       {"a.pdf", "", "qpdf --check", "cairo"},  // Cairo's producer string: the default driver
@@ -46,6 +49,52 @@ TEST(VectorCli, BadPageIsInputErrorAndLeavesNoFile) {
     EXPECT_EQ(r.exit_code, 2) << out << ": " << r.err;
     EXPECT_NE(r.err.find("--page"), std::string::npos) << r.err;
     EXPECT_FALSE(file_exists(dir + "/" + out));
+  }
+}
+
+// Real forests from the CTM (flat; phong with 61k Coons patches), 4:3 pictures fitted into a
+// square device (so the page outside the picture is tested too): each vector file passes its
+// checker and its raster is within 2/255 of the PNG driver's; hp2xx reads every command.
+TEST(VectorCli, CtmSamplesMatchThePngDriver) {
+  const std::string dir = temp_dir();
+  for (const char* scene : {"two-spheres", "phong-pair"}) {
+    SCOPED_TRACE(scene);
+    const std::string cpf = dir + "/" + scene + ".cpf";
+    ASSERT_EQ(run_cli("build '" + source_path(std::string("samples/") + scene + ".json") +
+                      "' -o '" + cpf + "' -q")
+                  .exit_code,
+              0);
+    auto draw = [&](const std::string& out, const std::string& extra) {
+      const RunResult r = run_cli("draw '" + cpf + "' -o '" + dir + "/" + out + "' " + extra);
+      EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
+      return dir + "/" + out;
+    };
+    const Image ref = read_image(draw("ref.png", "--size 256x256"));
+    for (const char* driver : {"pdf", "pdf-haru"}) {
+      // libharu's phong pieces are the svg driver's code; skip its slow 61k-patch run.
+      if (std::string(driver) == "pdf-haru" && std::string(scene) == "phong-pair") continue;
+      const std::string pdf =
+          draw(std::string(driver) + ".pdf", std::string("--size 256x256 --driver ") + driver);
+      EXPECT_EQ(run_shell("qpdf --check '" + pdf + "'").exit_code, 0) << driver;
+      ASSERT_EQ(run_shell("pdftoppm -png -singlefile -r 72 -scale-to-x 256 -scale-to-y 256 '" +
+                          pdf + "' '" + pdf + "'")
+                    .exit_code,
+                0);
+      const double mad = mean_abs_difference(read_image(pdf + ".png"), ref);
+      EXPECT_LE(mad, 2.0 / 255) << driver << ": " << mad * 255 << "/255";
+      std::printf("  %s %s: mean abs difference %.3f/255\n", scene, driver, mad * 255);
+    }
+    const std::string svg = draw("x.svg", "--size 256x256");
+    EXPECT_EQ(run_shell("xmllint --noout '" + svg + "'").exit_code, 0);
+    ASSERT_EQ(run_shell("rsvg-convert -w 256 -h 256 -o '" + svg + ".png' '" + svg + "'").exit_code,
+              0);
+    const double mad = mean_abs_difference(read_image(svg + ".png"), ref);
+    EXPECT_LE(mad, 2.0 / 255) << "svg: " << mad * 255 << "/255";
+    std::printf("  %s svg: mean abs difference %.3f/255\n", scene, mad * 255);
+    const std::string plt = draw("x.plt", "");
+    const RunResult h = run_shell("hp2xx -m png -f '" + plt + ".png' '" + plt + "'");
+    EXPECT_EQ(h.exit_code, 0);
+    EXPECT_NE(h.err.find("HPGL command(s) ignored: 0"), std::string::npos) << h.err;
   }
 }
 
