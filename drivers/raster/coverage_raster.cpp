@@ -257,6 +257,22 @@ void coons_to_tensor(const forest::CoonsPatch& cp, Net& P) {
                   {-1, P[0][0]}});
 }
 
+// Largest distance (max norm) of the net's points from the bilinear patch of its corners at
+// the same parameters: the surface lies within it of that bilinear patch, whose edges are the
+// straight sides a piece is drawn with.
+double bilinear_deviation(const Net& P) {
+  double worst = 0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) {
+      const double s = i / 3.0, t = j / 3.0;
+      const double w00 = (1 - s) * (1 - t), w10 = s * (1 - t), w11 = s * t, w01 = (1 - s) * t;
+      const double qx = w00 * P[0][0].x + w10 * P[3][0].x + w11 * P[3][3].x + w01 * P[0][3].x;
+      const double qy = w00 * P[0][0].y + w10 * P[3][0].y + w11 * P[3][3].y + w01 * P[0][3].y;
+      worst = std::max({worst, std::abs(P[i][j].x - qx), std::abs(P[i][j].y - qy)});
+    }
+  return worst;
+}
+
 void split4(const Point in[4], Point lo[4], Point hi[4]) {
   auto mid = [](Point a, Point b) { return Point{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; };
   const Point a = mid(in[0], in[1]), b = mid(in[1], in[2]), c = mid(in[2], in[3]);
@@ -299,13 +315,31 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map) {
         y1 = std::max(y1, p.y);
       }
     if (!(y1 > 0 && y0 < rows_ && x1 > 0 && x0 < width_)) continue;  // culled (also NaN)
-    if ((x1 - x0 <= kMeshLeafPx && y1 - y0 <= kMeshLeafPx) || it.depth >= 30) {
-      acc_.line(it.P[0][0], it.P[3][0]);
-      acc_.line(it.P[3][0], it.P[3][3]);
-      acc_.line(it.P[3][3], it.P[0][3]);
-      acc_.line(it.P[0][3], it.P[0][0]);
-      const forest::Colour col = colour_at(0.5 * (it.u0 + it.u1), 0.5 * (it.v0 + it.v1));
-      deposit([&](int, int) { return col; });
+    if ((x1 - x0 <= kMeshLeafPx && y1 - y0 <= kMeshLeafPx) || it.depth >= 30 ||
+        bilinear_deviation(it.P) <= kMeshFlatPx) {
+      const Point q00 = it.P[0][0], q10 = it.P[3][0], q11 = it.P[3][3], q01 = it.P[0][3];
+      acc_.line(q00, q10);
+      acc_.line(q10, q11);
+      acc_.line(q11, q01);
+      acc_.line(q01, q00);
+      // Each pixel gets the field at its centre: invert the piece's bilinear map (Newton from
+      // the middle, clamped to the piece), then the Coons patch's bilinear colour there.
+      const Point e{q10.x - q00.x, q10.y - q00.y}, f{q01.x - q00.x, q01.y - q00.y};
+      const Point g{q00.x - q10.x + q11.x - q01.x, q00.y - q10.y + q11.y - q01.y};
+      deposit([&](int r, int col) {
+        const double px = col + 0.5 - q00.x, py = r + 0.5 - q00.y;
+        double s = 0.5, t = 0.5;
+        for (int k = 0; k < 4; ++k) {
+          const double fx = e.x * s + f.x * t + g.x * s * t - px,
+                       fy = e.y * s + f.y * t + g.y * s * t - py;
+          const double a = e.x + g.x * t, b = f.x + g.x * s, c2 = e.y + g.y * t, d = f.y + g.y * s;
+          const double det = a * d - b * c2;
+          if (!(std::abs(det) > 1e-300)) break;
+          s = std::clamp(s - (d * fx - b * fy) / det, 0.0, 1.0);
+          t = std::clamp(t - (a * fy - c2 * fx) / det, 0.0, 1.0);
+        }
+        return colour_at(it.u0 + s * (it.u1 - it.u0), it.v0 + t * (it.v1 - it.v0));
+      });
       continue;
     }
     // Split both directions: four children.

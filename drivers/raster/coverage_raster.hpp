@@ -15,10 +15,15 @@
 // diagonally), and in practice much less: the chord error has a mean of 2/3 of the maximum.
 //
 // Colour: pixel = background * (1 - sum cov) + sum cov_i * colour_i, summed over patches.
-// Phong fields (Coons meshes) are split by de Casteljau into bicubic pieces at most
-// kMeshLeafPx (0.5 px) wide, each drawn as a quad with the bilinear colour at its parameter
-// centre; the colour of a pixel is then within 0.5 px * |colour gradient per px| of the area
-// mean of the bilinear field, on top of the forest's own colour_tolerance.
+// Phong fields (Coons meshes): each Coons patch is converted to its bicubic Bezier form and
+// split by de Casteljau until a piece is within kMeshFlatPx (1/256 px) of the bilinear patch
+// of its corners (or is at most kMeshLeafPx = 0.5 px wide); the piece is drawn as that
+// straight-sided quad, and each pixel it covers gets the Coons patch's bilinear colour at the
+// pixel centre (the centre's parameters found by inverting the piece's bilinear map). So the
+// colour is the field point-sampled at pixel centres (for a linear field: the pixel's area
+// mean) with exact area coverage, on top of the forest's colour_tolerance. Pieces of different
+// depths meet at T-junctions whose gaps are at most 1/256 px wide (< 1/255 of a level of
+// contrast per pixel).
 #pragma once
 
 #include <vector>
@@ -29,6 +34,7 @@ namespace catoptric::drivers {
 
 inline constexpr double kFlattenTolerancePx = 1.0 / 64;
 inline constexpr double kMeshLeafPx = 0.5;
+inline constexpr double kMeshFlatPx = 1.0 / 256;
 
 // Image plane to device pixels: px = ox + scale * x, py = oy - scale * y (rows grow downwards).
 // A uniform scale: the picture is never distorted.

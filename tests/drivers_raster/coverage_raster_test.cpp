@@ -175,7 +175,6 @@ TEST(CoverageRaster, PhongMeshGivesTheBilinearColour) {
   const DeviceMap map{n / 2.0, n / 2.0, n / 2.0};
   BandRaster band(n, 64);
   std::vector<double> rgb;
-  const double grad = 1.0 / map.scale;  // colour change per pixel (r and g channels)
   for (int row0 = 0; row0 < n; row0 += 64) {
     band.begin(row0, 64);
     for (const auto& p : f.subdivision) band.add_patch(p, map);
@@ -191,12 +190,57 @@ TEST(CoverageRaster, PhongMeshGivesTheBilinearColour) {
         if (ex < 1) continue;
         const forest::Colour c = fixtures::phong_colour_at(x, y);
         const double* got = &rgb[3 * (r * n + i)];
-        // Leaves are <= 0.5 px: their centre colour is within 0.5 px * gradient of the mean.
-        EXPECT_NEAR(got[0], c.r, 0.5 * grad + 1e-9);
-        EXPECT_NEAR(got[1], c.g, 0.5 * grad + 1e-9);
-        EXPECT_NEAR(got[2], c.b, 0.5 * grad + 1e-9);
+        // Each pixel gets the bilinear field at its centre; the field is linear here, so that
+        // is the pixel's area mean.
+        EXPECT_NEAR(got[0], c.r, 1e-9);
+        EXPECT_NEAR(got[1], c.g, 1e-9);
+        EXPECT_NEAR(got[2], c.b, 1e-9);
       }
   }
+}
+
+TEST(CoverageRaster, CurvedCoonsMeshCoversItsRegion) {
+  // One Coons patch bounded by four single-cubic quarter arcs of a circle (r = 40 px): its
+  // pieces must cover the region bounded by those cubics (area by Green's theorem, exact for
+  // cubics with 3-point Gauss-Legendre), with T-junction gaps of at most 1/256 px.
+  const double cx = 50.3, cy = -49.6, r = 40, k = 0.5522847498 * r;
+  const forest::Point c0{cx + r, cy}, c1{cx, cy + r}, c2{cx - r, cy}, c3{cx, cy - r};
+  forest::CoonsPatch cp;
+  cp.edges[0] = {{c0, {c0.x, c0.y + k}, {c1.x + k, c1.y}, c1}};
+  cp.edges[1] = {{c1, {c1.x - k, c1.y}, {c2.x, c2.y + k}, c2}};
+  cp.edges[2] = {{c2, {c2.x, c2.y - k}, {c3.x - k, c3.y}, c3}};
+  cp.edges[3] = {{c3, {c3.x + k, c3.y}, {c0.x, c0.y - k}, c0}};
+  const forest::Colour corners[4] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  for (int i = 0; i < 4; ++i) cp.corners[i] = corners[i];
+  forest::Patch patch;
+  patch.colour.mesh.push_back(cp);
+  BandRaster band(100, 100);
+  band.begin(0, 100);
+  band.add_patch(patch, kIdentity);
+  double green = 0;
+  const double g[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)},
+               w[3] = {5 / 18.0, 8 / 18.0, 5 / 18.0};
+  for (const forest::Bezier& b : cp.edges)
+    for (int q = 0; q < 3; ++q) {
+      const double t = g[q], u = 1 - t;
+      const double c[4] = {u * u * u, 3 * u * u * t, 3 * u * t * t, t * t * t};
+      const double d[4] = {-3 * u * u, 3 * u * u - 6 * u * t, 6 * u * t - 3 * t * t, 3 * t * t};
+      double x = 0, y = 0, dx = 0, dy = 0;
+      for (int i = 0; i < 4; ++i)
+        x += c[i] * b.p[i].x, y += c[i] * b.p[i].y, dx += d[i] * b.p[i].x, dy += d[i] * b.p[i].y;
+      green += w[q] * 0.5 * (x * dy - y * dx);
+    }
+  double total = 0;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i) {
+      const double cov = band.coverage()[j * 100 + i];
+      total += cov;
+      EXPECT_LE(cov, 1 + 1e-9);
+      if (std::hypot(i + 0.5 - cx, j + 0.5 + cy) < r - 2) {
+        EXPECT_NEAR(cov, 1.0, std::sqrt(2.0) / 256) << i << "," << j;
+      }
+    }
+  EXPECT_NEAR(total, std::abs(green), 2 * M_PI * r / 256 + 1e-6);
 }
 
 TEST(CoverageRaster, StreamingIsDeterministicAcrossThreadCounts) {
