@@ -3,7 +3,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
-#include "cli/ctm_render.hpp"
+#include "pipeline/ctm_render.hpp"
 #include "io/raster_writer.hpp"
 #include "render/image_compare.hpp"
 #include <algorithm>

@@ -1,10 +1,10 @@
-#include "cli/ctm_render.hpp"
+#include "pipeline/ctm_render.hpp"
 
 #include "ctm/forest_convert.hpp"
 #include "forest_source.hpp"
 #include "raster/band_render.hpp"
 
-namespace catoptric::cli {
+namespace catoptric {
 
 void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& options, RowSink& sink,
                 CtmResult* stats) {
@@ -27,4 +27,4 @@ void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& 
   if (stats) *stats = std::move(ctm);
 }
 
-}  // namespace catoptric::cli
+}  // namespace catoptric

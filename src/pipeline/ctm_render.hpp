@@ -5,10 +5,10 @@
 #include "ctm/ctm_build.hpp"
 #include "render/methods.hpp"
 
-namespace catoptric::cli {
+namespace catoptric {
 
 // Renders through the CTM; `ctm` receives the build's statistics if given.
 void render_ctm(const Scene& scene, const RenderRequest& request, const CtmOptions& options,
                 RowSink& sink, CtmResult* stats = nullptr);
 
-}  // namespace catoptric::cli
+}  // namespace catoptric

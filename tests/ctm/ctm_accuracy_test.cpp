@@ -1,0 +1,76 @@
+// The CTM's picture (its forest rasterised with exact area coverage) against the reference ray
+// tracer with 16 x 16 samples per pixel, at 512 pixels: mean absolute difference at most
+// 1/255 per channel and 99% of pixels within 4/255, on the samples and on random scenes.
+#include <gtest/gtest.h>
+
+#include "pipeline/ctm_render.hpp"
+#include "ctm/ctm_build.hpp"
+#include "render/image_compare.hpp"
+#include "render/methods.hpp"
+#include "scene/random_scene.hpp"
+#include "scene/scene_load.hpp"
+#include "test_support.hpp"
+
+namespace catoptric {
+namespace {
+
+ImageDiff ctm_against_rt(const Scene& scene, int size, int depth = -1, CtmResult* stats = nullptr) {
+  RenderRequest req;
+  req.width = scene.width >= scene.height ? size : size * scene.width / scene.height;
+  req.height = scene.width >= scene.height ? size * scene.height / scene.width : size;
+  req.max_depth = depth;
+  Image reference(req.width, req.height), ctm(req.width, req.height);
+  RenderRequest ref = req;
+  ref.spp = 16;
+  render_raytrace(scene, ref, reference);
+  render_ctm(scene, req, CtmOptions{}, ctm, stats);
+  return compare_images(ctm, reference);
+}
+
+void expect_bar(const std::string& name, const ImageDiff& d) {
+  EXPECT_LE(d.mean_abs, 1.0 / 255) << name << ": " << d.summary();
+  EXPECT_GE(d.within_4, 0.99) << name << ": " << d.summary();
+  std::cout << "[ accuracy ] " << name << ": " << d.summary() << "\n";
+}
+
+Scene sample(const char* name) { return load_scene_file(test::source_path(std::string("samples/") + name)).scene; }
+
+TEST(CtmAccuracy, TwoSpheres) { expect_bar("two-spheres", ctm_against_rt(sample("two-spheres.json"), 512)); }
+TEST(CtmAccuracy, FiveBalls) { expect_bar("five-balls", ctm_against_rt(sample("five-balls.json"), 512)); }
+TEST(CtmAccuracy, Orthographic) { expect_bar("orthographic", ctm_against_rt(sample("orthographic.json"), 512)); }
+TEST(CtmAccuracy, PhongColourFields) { expect_bar("phong-pair", ctm_against_rt(sample("phong-pair.json"), 512)); }
+// The molecule meets the bar too (docs/ctm.md: `catoptric accuracy samples/molecule.json`), but
+// its CTM build traces ~80 000 candidate reflections and takes minutes on 2 cores: too slow
+// for the test suite until candidates are culled before tracing.
+
+TEST(CtmAccuracy, RandomScenes) {
+  // 2..12 spheres at depths 1..4, a fixed set.
+  const int configs[][2] = {{2, 1}, {3, 4}, {5, 2}, {7, 3}, {12, 1}, {4, 3}};
+  for (int k = 0; k < 6; ++k) {
+    RandomSceneOptions opt;
+    opt.spheres = configs[k][0];
+    opt.max_depth = configs[k][1];
+    const Scene s = random_scene(1000 + k, opt);
+    expect_bar("random " + std::to_string(k) + " (" + std::to_string(s.spheres.size()) + " spheres, depth " +
+                   std::to_string(opt.max_depth) + ")",
+               ctm_against_rt(s, 512));
+  }
+}
+
+TEST(CtmPruning, DepthEightFiveBallsBuildsASmallFractionAndStaysAccurate) {
+  CtmResult stats;
+  const ImageDiff d = ctm_against_rt(sample("five-balls.json"), 512, 8, &stats);
+  expect_bar("five-balls depth 8", d);
+  double possible = 0;
+  for (int l = 0; l <= 8; ++l) possible += 5 * std::pow(4.0, l);
+  std::cout << "[ pruning ] " << stats.nodes.size() << " nodes built of " << possible << " possible\n";
+  EXPECT_LT(double(stats.nodes.size()), 0.01 * possible);
+  // Pruning, not emptiness, is what stops the tree: nodes were cut for size or contribution.
+  ASSERT_EQ(stats.levels.size(), 9u);
+  size_t pruned = 0;
+  for (const CtmLevelStats& l : stats.levels) pruned += l.pruned_area + l.pruned_contribution;
+  EXPECT_GT(pruned, 100u);
+}
+
+}  // namespace
+}  // namespace catoptric

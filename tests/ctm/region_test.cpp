@@ -1,0 +1,137 @@
+// The CTM's polygon Boolean operations (Clipper on a 2^-40 grid) against CGAL's exact ones,
+// on random and adversarial polygons; trapezoid decomposition against polygon areas and
+// point location.
+#include <gtest/gtest.h>
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
+
+#include <cmath>
+#include <random>
+
+#include "ctm/region.hpp"
+#include "ctm/trapezoid_decompose.hpp"
+
+namespace catoptric {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using CgalPolygon = CGAL::Polygon_2<K>;
+using CgalSet = CGAL::Polygon_set_2<K>;
+
+// A star-shaped random polygon (simple by construction) around c.
+Polygon star(std::mt19937_64& rng, Vec2 c, double r, int n) {
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  Polygon p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::acos(-1.0) * i / n;
+    p.push_back(c + r * u(rng) * Vec2(std::cos(a), std::sin(a)));
+  }
+  return p;
+}
+
+// CGAL polygon from the same grid-snapped points the Region sees.
+CgalPolygon to_cgal(const Grid& g, const Polygon& p) {
+  CgalPolygon out;
+  for (const Vec2& v : p) out.push_back(K::Point_2(g.to_plane(g.to_fixed(v.x)), g.to_plane(g.to_fixed(v.y))));
+  if (out.orientation() == CGAL::CLOCKWISE) out.reverse_orientation();
+  return out;
+}
+
+double cgal_area(const CgalSet& s) {
+  std::vector<CGAL::Polygon_with_holes_2<K>> pwh;
+  s.polygons_with_holes(std::back_inserter(pwh));
+  double a = 0;
+  for (const auto& p : pwh) {
+    a += CGAL::to_double(p.outer_boundary().area());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a -= std::fabs(CGAL::to_double(h->area()));
+  }
+  return a;
+}
+
+TEST(Region, BooleanOperationsMatchCgal) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Grid g(1.0);
+  for (int trial = 0; trial < 150; ++trial) {
+    const Polygon a = star(rng, {u(rng) * 0.3, u(rng) * 0.3}, 0.5 + 0.3 * u(rng), 5 + trial % 40);
+    Polygon b = star(rng, {u(rng) * 0.3, u(rng) * 0.3}, 0.5 + 0.3 * u(rng), 5 + trial % 23);
+    if (trial % 10 == 0) b = a;  // identical polygons: the degenerate case
+    if (trial % 10 == 1) {       // shared vertices and collinear edges
+      b = a;
+      for (Vec2& v : b) v = 1.5 * v;
+    }
+    const Region ra = Region::from_loops(g, {a}), rb = Region::from_loops(g, {b});
+    const CgalSet ca(to_cgal(g, a)), cb(to_cgal(g, b));
+    CgalSet ci = ca, cd = ca, cu = ca;
+    ci.intersection(cb);
+    cd.difference(cb);
+    cu.join(cb);
+    // Clipper rounds new intersection vertices to the grid: a relative 1e-9 of area is ample.
+    EXPECT_NEAR(ra.intersect(rb).area(), cgal_area(ci), 1e-9) << trial;
+    EXPECT_NEAR(ra.subtract(rb).area(), cgal_area(cd), 1e-9) << trial;
+    EXPECT_NEAR(ra.unite(rb).area(), cgal_area(cu), 1e-9) << trial;
+  }
+}
+
+TEST(Region, ComponentsAndInteriorPoints) {
+  const Grid g(1.0);
+  // A square with a square hole and an island in the hole: two components.
+  const Region r = Region::from_loops(g, {{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}},
+                                          {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}},
+                                          {{-0.2, -0.2}, {0.2, -0.2}, {0.2, 0.2}, {-0.2, 0.2}}});
+  // Vertices snap to the grid (1.8e-12 here): area error <= perimeter * grid step.
+  EXPECT_NEAR(r.area(), 4 - 1 + 0.16, 1e-10);
+  const auto comps = r.components();
+  ASSERT_EQ(comps.size(), 2u);
+  double total = 0;
+  for (const Region& c : comps) {
+    total += c.area();
+    const Vec2 p = c.interior_point();
+    // Inside c and not near its boundary.
+    const Region probe = Region::rectangle(g, p.x - 1e-6, p.y - 1e-6, p.x + 1e-6, p.y + 1e-6);
+    EXPECT_NEAR(probe.intersect(c).area(), 4e-12, 1e-15);
+  }
+  EXPECT_NEAR(total, r.area(), 1e-10);
+}
+
+// Point-in-trapezoid test for chains that are x-monotone polylines.
+double y_on(const std::vector<Vec2>& c, double x) {
+  for (size_t i = 0; i + 1 < c.size(); ++i)
+    if (x >= c[i].x && x <= c[i + 1].x) return c[i].y + (c[i + 1].y - c[i].y) * (x - c[i].x) / (c[i + 1].x - c[i].x);
+  return NAN;
+}
+
+TEST(TrapezoidDecompose, AreaAndPointLocationMatchThePolygons) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Grid g(1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    Region r = Region::from_loops(g, {star(rng, {0, 0}, 0.9, 7 + trial)});
+    r = r.subtract(Region::from_loops(g, {star(rng, {u(rng) * 0.2, u(rng) * 0.2}, 0.3, 9)}));  // a hole
+    r = r.unite(Region::from_loops(g, {star(rng, {u(rng), u(rng)}, 0.4, 5 + trial % 7)}));
+    std::vector<PolyTrapezoid> traps;
+    EXPECT_TRUE(trapezoid_decompose(r.loops(), traps)) << trial;
+    EXPECT_NEAR(trapezoids_area(traps), r.area(), 1e-12) << trial;
+    for (const PolyTrapezoid& t : traps) {
+      ASSERT_LT(t.x0, t.x1);
+      for (size_t i = 0; i + 1 < t.bottom.size(); ++i) EXPECT_LT(t.bottom[i].x, t.bottom[i + 1].x);
+      for (size_t i = 0; i + 1 < t.top.size(); ++i) EXPECT_LT(t.top[i].x, t.top[i + 1].x);
+    }
+    // Random points: inside the region iff inside exactly one trapezoid.
+    for (int k = 0; k < 300; ++k) {
+      const Vec2 p(u(rng), u(rng));
+      int in_traps = 0;
+      for (const PolyTrapezoid& t : traps)
+        if (p.x > t.x0 && p.x < t.x1 && p.y > y_on(t.bottom, p.x) && p.y < y_on(t.top, p.x)) ++in_traps;
+      const Region probe = Region::rectangle(g, p.x - 1e-9, p.y - 1e-9, p.x + 1e-9, p.y + 1e-9);
+      const double cover = probe.intersect(r).area() / 4e-18;
+      if (cover > 0.999) EXPECT_EQ(in_traps, 1) << trial;
+      if (cover < 0.001) EXPECT_EQ(in_traps, 0) << trial;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace catoptric
