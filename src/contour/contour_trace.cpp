@@ -14,7 +14,6 @@ namespace {
 
 constexpr double kSafety = 2.0;
 constexpr int kMaxStages = 20;
-constexpr double kOnOutline = 1e-10;  // relative to the field scale
 constexpr double kTipGap = 1e-4;      // largest gap closed between two cusp tips, relative
 
 struct Sample {
@@ -255,62 +254,6 @@ class Tracer {
     return false;
   }
 
-  // First stage other than `a` that is >= 0 at q (q on stage a's zero set), or -1.
-  // Where q lands a hair outside stage a (v_a >= 0 by round-off) the later stages are not
-  // defined; they are then read a hair inside, at q - 1e-12 scale along a's normal.
-  int violated(int a, Vec2 q) const {
-    double vals[kMaxStages];
-    Vec2 gr[kMaxStages];
-    int n = field_.stages(q, vals, gr);
-    if (n == a + 1 && a + 1 < field_.stage_count() && vals[a] >= 0) {
-      const double l = length(gr[a]);
-      if (l > 0 && std::isfinite(l)) {
-        const Vec2 in = q - (1e-12 * scale_ / l) * gr[a];
-        double v2[kMaxStages];
-        Vec2 g2[kMaxStages];
-        const int n2 = field_.stages(in, v2, g2);
-        if (n2 > a + 1) {
-          for (int k = 0; k < n2; ++k) {
-            vals[k] = v2[k];
-            gr[k] = g2[k];
-          }
-          n = n2;
-        }
-      }
-    }
-    // A stage counts as violated only beyond kOnOutline of its zero set: where two outlines
-    // run closer than that (the tip of a cusp-shaped sliver) the trace does not ping-pong.
-    for (int k = 0; k < n; ++k)
-      if (k != a && vals[k] > kOnOutline * scale_ * length(gr[k])) return k;
-    if (n <= a) return n - 1;
-    return -1;
-  }
-
-  bool tangent(int a, Vec2 p, Vec2& t) const {
-    double v;
-    Vec2 g;
-    if (!stage_at(a, p, v, g)) return false;
-    const double l = length(g);
-    if (!(l > 0) || !std::isfinite(l)) return false;
-    t = rot_ccw(g / l);
-    return true;
-  }
-
-  // Projection onto stage a's zero set, accepted only if it stays on the region's outline.
-  bool step_point(int a, Vec2 p, Vec2& q, int& viol) const {
-    q = p;
-    viol = -1;
-    if (!field_.project_to_stage(a, q, tol_)) {
-      double vals[kMaxStages];
-      Vec2 gr[kMaxStages];
-      const int n = field_.stages(p, vals, gr);
-      if (n <= a) viol = n - 1;  // an earlier stage fails here: the outline turns a corner
-      return false;
-    }
-    viol = violated(a, q);
-    return viol < 0;
-  }
-
   // Corrector: the outline crossing on the line through y along unit n (n points inwards),
   // bracketed within |s| <= reach and bisected on membership to 1e-15 of the scale. `stage`
   // receives the stage that fails just outside the crossing, `out` that outside point.
@@ -357,29 +300,6 @@ class Tracer {
     if (!(l > 0) || !std::isfinite(l)) return false;
     t = rot_ccw(g / l);
     return true;
-  }
-
-  // The stage other than a whose outline is nearest to p (|v| / |grad|), read a hair inside.
-  bool nearest_other_stage(int a, Vec2 p, int& best) const {
-    double vals[kMaxStages];
-    Vec2 gr[kMaxStages];
-    int n = field_.stages(p, vals, gr);
-    if (n < field_.stage_count()) {
-      const int f = n - 1;
-      const double l = length(gr[f]);
-      if (l > 0) n = field_.stages(p - (1e-12 * scale_ / l) * gr[f], vals, gr);
-    }
-    double best_d = INFINITY;
-    best = -1;
-    for (int k = 0; k < n; ++k) {
-      if (k == a) continue;
-      const double d = std::abs(vals[k]) / length(gr[k]);
-      if (d < best_d) {
-        best_d = d;
-        best = k;
-      }
-    }
-    return best >= 0 && best_d < 1e-6 * scale_;
   }
 
   // One walk along the outline from p (on stage a0), with the inside on the left (dir = +1)
@@ -660,8 +580,7 @@ class Tracer {
   ContourOptions opt_;
   double scale_, min_feature_, tol_;
   std::vector<Seed> seeds_;
-  std::vector<std::vector<Vec2>> failed_;
-  bool tip_turned_ = false;  // paths of traces that did not close
+  std::vector<std::vector<Vec2>> failed_;  // paths of traces that did not close
   std::vector<std::pair<Box2, size_t>> boxes_;
   ContourResult result_;
 };

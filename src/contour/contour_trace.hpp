@@ -10,13 +10,16 @@
 //    (a boundary point found by bisection). A component more than `min_feature` across is
 //    sampled by some leaf, so it cannot be lost unless the field varies faster than its
 //    sampled gradients say (a sub-cell well: documented in docs/contour-tracing.md).
-// 2. Tracing: predictor (tangent step) - corrector (Newton onto the active stage's zero set, to
-//    `newton_tol`), step halved when the tangent turns by more than `max_turn` radians and
-//    grown when it turns little. Where the step leaves the region through another stage (the
-//    contour meets the parent's outline, or the window), the corner is located by bisection
-//    on the step length and tracing continues along that stage: `touches_parent_boundary`.
-//    A loop closes when a step passes over its starting point. Seeds lying on a traced loop
-//    are dropped; every remaining seed starts a new component.
+// 2. Tracing: predictor (tangent step bent by the last step's curvature) - corrector (the
+//    nearest membership change along the normal line, geometric search then bisection to
+//    1e-15 of the window scale: no gradient, so grazing rims with their square-root gradient
+//    cost nothing special). The step is halved when the tangent turns by more than
+//    `max_turn` radians and grown when it turns little. Where the stage failing just outside
+//    changes, the outline turns a corner onto the parent's outline (or the window):
+//    `touches_parent_boundary`. A loop closes when a step passes over its starting point.
+//    A walk that cannot progress (a cusp tip of a sliver along a rim) is completed tip to tip:
+//    the other way from the seed, then across the sliver to its opposite outline.
+//    Seeds lying on a traced loop are dropped; every remaining seed starts a new component.
 // 3. Fitting: fit_cubic_chain (bezier_fit.hpp) within `eps`, corners kept where stages switch.
 #pragma once
 
@@ -32,7 +35,7 @@ struct ContourOptions {
   // All lengths in image-plane units (the CLI converts fractions of the image height).
   double eps = 1e-4;          // Bezier tolerance
   double min_feature = 0.0;   // quadtree leaf size; 0 means eps
-  double newton_tol = 0.0;    // corrector step tolerance; 0 means 1e-12 * field scale
+  double newton_tol = 0.0;    // Newton tolerance of the fitter's projection; 0: 1e-12 * scale
   double max_turn = 0.1;      // radians of tangent turn allowed per step
   size_t max_points = 100000; // per component, a guard against a runaway trace
   bool fit_beziers = true;
