@@ -257,6 +257,10 @@ TEST(RasterDrivers, StdoutNeedsADriverAndStreams) {
                            " -o - --driver pnm --pnm-kind pgm --size 64x48 | pamfile -");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("64 by 48"), std::string::npos) << r.out;
+  // The forest from stdin (held in memory: stdin cannot seek), the picture to stdout.
+  const auto piped = run_shell("cat " + f.cpf + " | " + std::string(CATOPTRIC_BINARY) +
+                               " draw - -o - --driver png --size 64x48 | pngcheck -q -");
+  EXPECT_EQ(piped.exit_code, 0) << piped.out << piped.err;
 }
 
 TEST(RasterDrivers, BadInputExitsTwoAndLeavesNoFile) {
