@@ -26,8 +26,10 @@ TEST(VectorCli, DrawPicksVectorDriversByExtension) {
       {"a.pdf", "", "qpdf --check", "cairo"},  // Cairo's producer string: the default driver
       {"b.pdf", "--driver pdf-haru", "qpdf --check", "Haru"},
       {"c.svg", "--outlines", "xmllint --noout", "stroke=\"#000000\""},
-      {"d.plt", "", "hp2xx -q -m png -f /dev/null", "SP2;"},
-      {"e.hgl", "--hpgl2 --hatch", "hp2xx -q -m png -f /dev/null", "BZ"},
+      {"d.plt", "", "sh -c \"hp2xx -m png -f /dev/null \\\"\\$0\\\" 2>&1 | grep -q 'ignored: 0'\"",
+       "SP2;"},
+      {"e.hgl", "--hpgl2 --hatch",
+       "sh -c \"hp2xx -m png -f /dev/null \\\"\\$0\\\" 2>&1 | grep -q 'ignored: 0'\"", "BZ"},
   };
   for (const Want& w : wants) {
     SCOPED_TRACE(w.out);
