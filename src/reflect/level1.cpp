@@ -175,7 +175,9 @@ bool Level1Reflection::project_along(Vec2 p, Vec2 dir, double reach, Vec2& out) 
     out = p;
     return true;
   }
-  for (double h = reach / 1024; h <= reach * (1 + 1e-12); h *= 2) {
+  // From a step at rounding level, doubling: the first sign change is the nearest crossing
+  // (a coarser first step could jump over a thin sliver and settle on a farther crossing).
+  for (double h = reach * 1e-12; h <= reach * (1 + 1e-12); h *= 2) {
     for (double sgn : {1.0, -1.0}) {
       const double fs = f(sgn * h);
       if ((fs < 0) != (f0 < 0) || fs == 0) {
@@ -296,7 +298,48 @@ struct Level1Assembler {
   }
 };
 
+// Break points for fit_cubic_chain: the corners, plus extra nodes wherever the stretch
+// between two consecutive ones is nearly closed (its chord under half its length), as when
+// the two cusps of a small contact with O's outline nearly coincide. The fitter bounds a
+// cubic's arms by its chord and measures only cubic-to-curve distances, so such a stretch
+// would come back as one tiny cubic beside the cusps. An extra node at a smooth point gets
+// one-sided tangents from both sides that agree to the projection's precision (G1 there).
+std::vector<size_t> fit_nodes(const std::vector<Vec2>& pts, const std::vector<size_t>& corners) {
+  const size_t n = pts.size();
+  if (corners.empty() || n < 8) return corners;
+  std::vector<size_t> nodes = corners;
+  for (int pass = 0; pass < 8; ++pass) {
+    std::vector<size_t> next;
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      const size_t i = nodes[k], j = nodes[(k + 1) % nodes.size()];
+      next.push_back(i);
+      const size_t span = (j + n - i) % n == 0 ? n : (j + n - i) % n;
+      double path = 0;
+      for (size_t m = 0; m < span; ++m) path += length(pts[(i + m + 1) % n] - pts[(i + m) % n]);
+      if (span >= 4 && length(pts[j] - pts[i]) < 0.5 * path) next.push_back((i + span / 2) % n);
+    }
+    std::sort(next.begin(), next.end());
+    next.erase(std::unique(next.begin(), next.end()), next.end());
+    if (next.size() == nodes.size()) break;
+    nodes = next;
+  }
+  return nodes;
+}
+
 }  // namespace
+
+const char* level1_case_name(Level1Case c) {
+  switch (c) {
+    case Level1Case::kClear: return "clear of O's outline";
+    case Level1Case::kReachesOutline: return "reaches O's outline";
+    case Level1Case::kContainsAxis: return "contains the axis image";
+    case Level1Case::kInShadow: return "in O's shadow (on the axis)";
+    case Level1Case::kCrescent: return "crescent along O's outline";
+    case Level1Case::kAnnulus: return "annulus along O's outline";
+    case Level1Case::kUnreachable: return "in O's shadow";
+  }
+  return "?";
+}
 
 Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& opt) {
   Level1Result res;
@@ -342,14 +385,15 @@ Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& op
     const bool covered_hi = !g.interval_at_psi(kPi / 2).empty;
     const double rc = g.rim_clearance(g.phi_of_reflected_center());
     if (!(rc < 0)) {
-      res.configuration = "axis misses S, no contact with O's outline";
+      res.configuration = Level1Case::kClear;
+      if (!covered_lo && !covered_hi) res.configuration = Level1Case::kUnreachable;
       if (covered_lo || covered_hi) {
         if (covered_lo != covered_hi)
           res.diagnostics.push_back("end planes disagree about reachability (grazing end point)");
         loops.push_back(as.loop({{PieceKind::kTangency, 0.0, kTwoPi, tangency}}, false));
       }
     } else {
-      res.configuration = "axis misses S, reflection reaches O's outline";
+      res.configuration = Level1Case::kReachesOutline;
       const auto rim = [&](double phi) { return g.rim_clearance(phi); };
       const double pa = roots::bracketed(rim, g.phi_of_reflected_center() - alpha, g.phi_of_reflected_center());
       const double pb = roots::bracketed(rim, g.phi_of_reflected_center(), g.phi_of_reflected_center() + alpha);
@@ -373,18 +417,18 @@ Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& op
     const bool axis_hit = (t > 0 ? length(v - t * g.axis_to_eye()) : length(v)) < g.reflected_radius();
     const double p0 = g.phi_of_reflected_center();
     if (axis_hit) {
-      res.configuration = "S on the reflected axis ray: the region contains the axis";
+      res.configuration = Level1Case::kContainsAxis;
       loops.push_back(as.loop({{PieceKind::kTangency, p0, p0 + kTwoPi, hi_at_phi}}, false));
     } else {
       const double rc0 = g.rim_clearance(p0), rcpi = g.rim_clearance(p0 + kPi);
       if (!(rc0 < 0)) {
-        res.configuration = "S on the axis behind O, entirely in its shadow";
+        res.configuration = Level1Case::kInShadow;
       } else if (rcpi < 0 || g.axis_distance() == 0) {
-        res.configuration = "S behind O, wider than its shadow: annulus along O's outline";
+        res.configuration = Level1Case::kAnnulus;
         loops.push_back(as.loop({{PieceKind::kRim, p0, p0 + kTwoPi, rim_at_phi}}, false));
         loops.push_back(as.loop({{PieceKind::kTangency, p0, p0 + kTwoPi, lo_at_phi}}, true));
       } else {
-        res.configuration = "S behind O, partly in its shadow: crescent along O's outline";
+        res.configuration = Level1Case::kCrescent;
         const auto rim = [&](double phi) { return g.rim_clearance(phi); };
         const double pa = roots::bracketed(rim, p0 - kPi, p0);
         const double pb = roots::bracketed(rim, p0, p0 + kPi);
@@ -403,9 +447,12 @@ Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& op
     }
     if (opt.fit_beziers) {
       const std::vector<Vec2>& pts = lp.component.points;
+      // The fitter holds eps at 33 samples per cubic; between them a cubic may bulge a few
+      // per cent further, so it is asked for 0.9 eps (checked by tests with 40 samples and
+      // from the curve's side, tests/reflect/level1_test.cpp).
       lp.component.beziers = fit_cubic_chain(
-          pts, true, eps, [&](Vec2 p) { return project_to_level1_outline(g, pts, p); },
-          lp.corners);
+          pts, true, 0.9 * eps, [&](Vec2 p) { return project_to_level1_outline(g, pts, p); },
+          fit_nodes(pts, lp.corners));
     }
     res.loops.push_back(std::move(lp));
   }
@@ -455,12 +502,20 @@ Vec2 project_to_level1_outline(const Level1Reflection& g, const std::vector<Vec2
   }
   const Vec2 a = pts[best], b = pts[(best + 1) % n];
   const double len = length(b - a);
-  if (len == 0) return p;
-  const Vec2 t = (b - a) / len;
-  const Vec2 nrm(-t.y, t.x);
+  const double t = len > 0 ? std::clamp(dot(p - a, b - a) / (len * len), 0.0, 1.0) : 0.0;
+  const Vec2 nearest = a + t * (b - a);  // on the polyline
   Vec2 out;
-  if (g.project_along(p, nrm, 4 * (len + bd), out)) return out;
-  return p;
+  // The root along the segment's normal, unless it is not near (beyond a cusp, or on another
+  // branch): then the polyline point refined onto the contour in its plane. Either way the
+  // result is a true contour point, so |result - p| never understates the distance.
+  if (len > 0) {
+    const Vec2 dir = (b - a) / len;
+    if (g.project_along(p, Vec2(-dir.y, dir.x), 4 * (len + bd), out) &&
+        length(out - p) <= bd + len)
+      return out;
+  }
+  const Vec2 r = refine_level1_contour_point(g, nearest);
+  return r == nearest ? (t < 0.5 ? a : b) : r;
 }
 
 }  // namespace catoptric

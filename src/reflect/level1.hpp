@@ -63,7 +63,8 @@ class Level1Reflection {
   double region_function(Vec2 p) const;
   bool inside(Vec2 p) const { return region_function(p) < 0; }
   // The outline point on the line p + s dir (unit dir) nearest to p, with |s| <= reach
-  // (found by expanding a bracket from p, then TOMS 748); false when none is found.
+  // (a bracket expanded from 1e-12 reach by doubling, then TOMS 748); false when none is
+  // found.
   bool project_along(Vec2 p, Vec2 dir, double reach, Vec2& out) const;
 
   // ---- the rotating-plane machinery ----
@@ -128,9 +129,21 @@ struct Level1Loop {
   bool hole = false;            // the inner boundary of an annulus (clockwise)
 };
 
+// Which case of the analysis applied (docs/reflect-primitives.md).
+enum class Level1Case {
+  kClear,           // S misses the axis; the contour is one tangency loop inside R(O)
+  kReachesOutline,  // S misses the axis; the loop runs along O's outline for a while
+  kContainsAxis,    // S meets the reflected axis ray: one tangency loop around the axis image
+  kInShadow,        // S meets the axis only behind O and stays in O's shadow: empty
+  kCrescent,        // S straddles the shadow boundary: tangency piece + arc of O's outline
+  kAnnulus,         // S covers the shadow all round: O's outline + an inner tangency loop
+  kUnreachable,     // S misses the axis and is entirely in O's shadow: empty
+};
+const char* level1_case_name(Level1Case c);
+
 struct Level1Result {
   std::vector<Level1Loop> loops;
-  std::string configuration;        // which case of the analysis applied, for diagnostics
+  Level1Case configuration = Level1Case::kUnreachable;
   std::vector<std::string> diagnostics;
   size_t half_plane_solves = 0;
 };

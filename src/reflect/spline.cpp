@@ -128,7 +128,8 @@ struct SplineBuilder {
       cb = {{a.y, y1, y2, b.y}};
     }
     const double err = ok ? cubic_error(cb) : INFINITY;
-    if (ok && (err <= opt.eps || depth >= opt.max_depth)) {
+    // 0.9 eps at the samples leaves room for the bulge between them (as in level1.cpp).
+    if (ok && (err <= 0.9 * opt.eps || depth >= opt.max_depth)) {
       res.max_error = std::max(res.max_error, err);
       chain.push_back(cb);
       points.push_back(a.y);
