@@ -39,7 +39,9 @@ struct Fitter {
     for (int i = 1; i < kErrorSamples - 1; ++i) {
       const Vec2 s = c.eval(double(i) / (kErrorSamples - 1));
       const Vec2 q = project(s);
-      worst = std::max(worst, length(q - s));
+      const double d = length(q - s);
+      if (!std::isfinite(d)) return INFINITY;  // no projection: not known to be within eps
+      worst = std::max(worst, d);
     }
     return worst;
   }
@@ -49,7 +51,7 @@ struct Fitter {
   Vec2 refine_tangent(const Vec2& m, const Vec2& guess, double scale) const {
     const double d = 1e-4 * scale;
     if (!(d > 0.0)) return guess;
-    const Vec2 t = safe_normalize(project(m + d * guess) - project(m - d * guess), guess);
+    const Vec2 t = safe_normalize(project(m + d * guess) - project(m - d * guess), guess);  // NaN-safe
     return dot(t, guess) > 0.5 ? t : guess;  // a jump to another branch: keep the guess
   }
 
@@ -118,6 +120,7 @@ struct Fitter {
       right.assign(inner.begin() + k + 1, inner.end());
     } else {
       m = project(c.eval(0.5));
+      if (!std::isfinite(m.x) || !std::isfinite(m.y)) m = c.eval(0.5);
       tm = tangent_mid(a, m, b);
     }
     tm = refine_tangent(m, tm, chord);
@@ -209,7 +212,8 @@ double chain_error(const CubicChain& chain, const ProjectToCurve& project, int s
   for (const Cubic& c : chain)
     for (int i = 0; i < samples; ++i) {
       const Vec2 s = c.eval(double(i) / (samples - 1));
-      worst = std::max(worst, length(project(s) - s));
+      const double d = length(project(s) - s);
+      worst = std::isfinite(d) ? std::max(worst, d) : INFINITY;
     }
   return worst;
 }

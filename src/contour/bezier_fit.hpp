@@ -12,7 +12,9 @@
 namespace catoptric {
 
 // Maps a point near the curve to the nearest point on it (e.g. a Newton projection onto the
-// zero set of a field). It may return its argument unchanged when it cannot project.
+// zero set of a field). When it cannot project it should return a non-finite point (NaN):
+// the fitter then counts that sample as out of tolerance and splits (returning the argument
+// unchanged would count as zero error).
 using ProjectToCurve = std::function<Vec2(Vec2)>;
 
 // Fits cubics through `points_on_curve` (ordered along the curve; for a closed curve the last

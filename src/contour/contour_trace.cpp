@@ -594,7 +594,8 @@ ContourResult trace_contours(const ReflectionField& field, const ContourOptions&
 namespace {
 // Nearest membership change from p along +-n (geometric search from 1e-13 of the scale, then
 // bisection): a projection that needs no gradient, for where Newton fails (grazing rims).
-bool crossing_along(const ReflectionField& field, Vec2 p, Vec2 n, double max_reach, Vec2& q) {
+bool crossing_along(const ReflectionField& field, Vec2 p, Vec2 n, double max_reach, Vec2& q,
+                    int& stage) {
   const bool m0 = field.inside(p);
   double prev = 0;
   for (double s = 1e-13 * field.scale(); s <= max_reach; prev = s, s *= 2)
@@ -606,6 +607,7 @@ bool crossing_along(const ReflectionField& field, Vec2 p, Vec2 n, double max_rea
         (field.inside(p + sign * mid * n) == m0 ? lo : hi) = mid;
       }
       q = p + sign * (m0 ? lo : hi) * n;  // the inside end
+      stage = field.first_failing(p + sign * (m0 ? hi : lo) * n);
       return true;
     }
   return false;
@@ -614,7 +616,7 @@ bool crossing_along(const ReflectionField& field, Vec2 p, Vec2 n, double max_rea
 
 Vec2 project_to_outline(const ReflectionField& field, const std::vector<int>& stages, Vec2 p,
                         double tol) {
-  Vec2 best = p;
+  Vec2 best(NAN, NAN);
   double best_d = INFINITY;
   // Gradient-free candidate: along the normal of the stage whose outline looks nearest.
   {
@@ -633,8 +635,12 @@ Vec2 project_to_outline(const ReflectionField& field, const std::vector<int>& st
       }
     }
     Vec2 q;
+    int st = -1;
+    // Only a crossing of one of the component's own stages counts: across a thin annulus the
+    // nearest crossing may be the other outline, which would hide the fitter's error.
     if (k_best >= 0 &&
-        crossing_along(field, p, normalize(gr[k_best]), 0.05 * field.scale(), q)) {
+        crossing_along(field, p, normalize(gr[k_best]), 0.05 * field.scale(), q, st) &&
+        std::find(stages.begin(), stages.end(), st) != stages.end()) {
       best = q;
       best_d = length(q - p);
     }

@@ -57,7 +57,8 @@ struct ContourResult {
 ContourResult trace_contours(const ReflectionField& field, const ContourOptions& options);
 
 // Nearest point of the region's outline to p among the stages in `stages` (Newton projection
-// onto each, keeping those that land on the outline), or p when none does.
+// onto each, keeping those that land on the outline, and the nearest crossing of one of those
+// stages along the normal), or (NaN, NaN) when none does.
 Vec2 project_to_outline(const ReflectionField& field, const std::vector<int>& stages, Vec2 p,
                         double tol);
 
