@@ -3,22 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ctm/forest_values.hpp"
+
 namespace catoptric {
 namespace {
-
-forest::Point fp(const Vec2& v) { return {v.x, v.y}; }
-forest::Colour fc(const Rgb& c) { return {c.x, c.y, c.z}; }
-forest::Bezier line(const Vec2& a, const Vec2& b) {
-  return {{fp(a), fp(a + (b - a) / 3.0), fp(a + 2.0 * (b - a) / 3.0), fp(b)}};
-}
-
-double y_on(const std::vector<Vec2>& chain, double x) {
-  auto it = std::lower_bound(chain.begin(), chain.end(), x, [](const Vec2& p, double v) { return p.x < v; });
-  if (it == chain.begin()) return chain.front().y;
-  if (it == chain.end()) return chain.back().y;
-  const Vec2 a = *(it - 1), b = *it;
-  return b.x > a.x ? a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x) : a.y;
-}
 
 class Mesher {
  public:
@@ -80,14 +68,14 @@ class Mesher {
       return;
     }
     forest::CoonsPatch cp;
-    cp.edges[0] = line(p0, p1);
-    cp.edges[1] = line(p1, p2);
-    cp.edges[2] = line(p2, p3);
-    cp.edges[3] = line(p3, p0);
-    cp.corners[0] = fc(c0);
-    cp.corners[1] = fc(c1);
-    cp.corners[2] = fc(c2);
-    cp.corners[3] = fc(c3);
+    cp.edges[0] = straight_cubic(p0, p1);
+    cp.edges[1] = straight_cubic(p1, p2);
+    cp.edges[2] = straight_cubic(p2, p3);
+    cp.edges[3] = straight_cubic(p3, p0);
+    cp.corners[0] = to_colour(c0);
+    cp.corners[1] = to_colour(c1);
+    cp.corners[2] = to_colour(c2);
+    cp.corners[3] = to_colour(c3);
     out_.push_back(cp);
   }
 
@@ -110,7 +98,7 @@ void colour_mesh(const std::vector<PolyTrapezoid>& traps, const ColourSample& co
     for (size_t i = 0; i + 1 < xs.size(); ++i) {
       const double xa = xs[i], xb = xs[i + 1];
       if (!(xb > xa)) continue;
-      m.column(xa, xb, y_on(t.bottom, xa), y_on(t.bottom, xb), y_on(t.top, xa), y_on(t.top, xb));
+      m.column(xa, xb, polyline_y_at(t.bottom, xa), polyline_y_at(t.bottom, xb), polyline_y_at(t.top, xa), polyline_y_at(t.top, xb));
     }
   }
 }

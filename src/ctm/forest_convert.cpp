@@ -4,24 +4,18 @@
 
 #include "ctm/chain_shading.hpp"
 #include "ctm/colour_mesh.hpp"
+#include "ctm/forest_values.hpp"
 #include "ctm/trapezoid_decompose.hpp"
 #include "scene/camera.hpp"
 
 namespace catoptric {
 namespace {
 
-forest::Point fp(const Vec2& v) { return {v.x, v.y}; }
-forest::Colour fc(const Rgb& c) { return {c.x, c.y, c.z}; }
-
-forest::Bezier line(const Vec2& a, const Vec2& b) {
-  return {{fp(a), fp(a + (b - a) / 3.0), fp(a + 2.0 * (b - a) / 3.0), fp(b)}};
-}
-
 std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) {
   std::vector<forest::Bezier> out;
   const size_t n = pts.size();
-  for (size_t i = 0; i + 1 < n; ++i) out.push_back(line(pts[i], pts[i + 1]));
-  if (closed && n > 1) out.push_back(line(pts[n - 1], pts[0]));
+  for (size_t i = 0; i + 1 < n; ++i) out.push_back(straight_cubic(pts[i], pts[i + 1]));
+  if (closed && n > 1) out.push_back(straight_cubic(pts[n - 1], pts[0]));
   return out;
 }
 
@@ -36,7 +30,7 @@ forest::Patch make_patch(uint32_t node, const Region& region, const Rgb& colour,
   trapezoid_decompose(loops, traps);
   for (const PolyTrapezoid& t : traps)
     p.trapezoids.push_back({t.x0, t.x1, polyline(t.bottom, false), polyline(t.top, false)});
-  p.colour.constant = fc(colour);
+  p.colour.constant = to_colour(colour);
   if (field) colour_mesh(traps, *field, *mesh, p.colour.mesh);
   const BBox2 b = region.bbox();
   p.x_min = b.x0, p.x_max = b.x1, p.y_min = b.y0, p.y_max = b.y1;
@@ -62,7 +56,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   f.image_height = uint32_t(scene.height);
   f.tolerance = ctm.tol;
   f.max_depth = uint32_t(ctm.max_depth);
-  f.background = fc(scene.background);
+  f.background = to_colour(scene.background);
   for (const Sphere& s : scene.spheres) f.sphere_names.push_back(s.name);
   const bool phong = scene.shading == Shading::kPhong;
   MeshOptions mesh;
@@ -87,11 +81,11 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     fn.parent = n.parent;
     fn.level = uint32_t(n.level);
     for (int s : n.string) fn.string.push_back(uint32_t(s));
-    fn.own = fc(n.own);
+    fn.own = to_colour(n.own);
     if (phong) {  // representative value: the colour field varies over the node
       ChainColour cc;
       const Vec2 p = n.visible.interior_point();
-      if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) fn.own = fc(cc.own);
+      if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) fn.own = to_colour(cc.own);
     }
     f.nodes.push_back(fn);
     // Additive view: background + the sum of these over all nodes covering a point gives the

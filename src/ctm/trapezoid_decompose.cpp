@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "ctm/forest_values.hpp"
+
 namespace catoptric {
 namespace {
 
@@ -11,13 +13,7 @@ struct Chain {
   double xa() const { return pts.front().x; }
   double xb() const { return pts.back().x; }
   // Height at x inside [xa, xb] (linear interpolation on the segment holding x).
-  double y_at(double x) const {
-    auto it = std::lower_bound(pts.begin(), pts.end(), x, [](const Vec2& p, double v) { return p.x < v; });
-    if (it == pts.begin()) return pts.front().y;
-    if (it == pts.end()) return pts.back().y;
-    const Vec2 a = *(it - 1), b = *it;
-    return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
-  }
+  double y_at(double x) const { return polyline_y_at(pts, x); }
   // The piece over [x0, x1], with interpolated ends.
   std::vector<Vec2> piece(double x0, double x1) const {
     std::vector<Vec2> out{{x0, y_at(x0)}};
