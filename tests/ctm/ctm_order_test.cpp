@@ -39,7 +39,9 @@ TEST(CtmOrder, PowerOrderAgreesWithRayCasting) {
         ++checked;
       }
     }
-    if (seed < 4) EXPECT_GT(checked, 0);
+    if (seed < 4) {
+      EXPECT_GT(checked, 0);
+    }
   }
 }
 
