@@ -1,15 +1,8 @@
 // The general image-plane contour tracer: every connected component of a reflection region
 // R(S0..Sn) (src/contour/reflection_field.hpp), traced and fitted with cubic Beziers.
 //
-// 1. Finding components: a quadtree over the field's window. A cell is dropped only when one
-//    of its five samples (centre, corners) certifies it: its deciding stage keeps its sign over
-//    the whole cell by a Lipschitz bound, |v| > kSafety * L * distance, with L the largest
-//    gradient norm sampled in the cell times kSafety. Cells crossed by a single smooth arc of one
-//    stage (gradients agree within 25 %) stop refining and give a seed; all other cells are
-//    refined down to `min_feature`, and leaves with inside and outside samples give a seed
-//    (a boundary point found by bisection). A component more than `min_feature` across is
-//    sampled by some leaf, so it cannot be lost unless the field varies faster than its
-//    sampled gradients say (a sub-cell well: documented in docs/contour-tracing.md).
+// 1. Finding components: seeds on every component's outline from a certified quadtree with
+//    valley probes (src/contour/component_search.hpp).
 // 2. Tracing: predictor (tangent step bent by the last step's curvature) - corrector (the
 //    nearest membership change along the normal line, geometric search then bisection to
 //    1e-15 of the window scale: no gradient, so grazing rims with their square-root gradient
