@@ -34,7 +34,9 @@ TEST(SphereBvh, MatchesBruteForceOnTheMolecule) {
     }
     const Hit a = bvh.nearest(ray, exclude), b = bvh.nearest_brute_force(ray, exclude);
     ASSERT_EQ(a.sphere, b.sphere) << "ray " << k;
-    if (a.sphere >= 0) EXPECT_EQ(a.t, b.t);
+    if (a.sphere >= 0) {
+      EXPECT_EQ(a.t, b.t);
+    }
     hits += a.sphere >= 0;
   }
   EXPECT_GT(hits, 5000);
