@@ -175,14 +175,15 @@ bool Level1Reflection::project_along(Vec2 p, Vec2 dir, double reach, Vec2& out) 
     out = p;
     return true;
   }
-  // From a step at rounding level, doubling: the first sign change is the nearest crossing
-  // (a coarser first step could jump over a thin sliver and settle on a farther crossing).
-  for (double h = reach * 1e-12; h <= reach * (1 + 1e-12); h *= 2) {
+  // Steps from rounding level growing 4 times: the first sign change is the nearest crossing
+  // unless two crossings lie within a factor 4 of distance from p (a coarse first step would
+  // jump over thin slivers and settle on a farther crossing).
+  double prev = 0;
+  for (double h = reach * 1e-12; prev < reach; prev = h, h = std::min(4 * h, reach)) {
     for (double sgn : {1.0, -1.0}) {
       const double fs = f(sgn * h);
       if ((fs < 0) != (f0 < 0) || fs == 0) {
-        const double s = roots::bracketed(f, 0.0, sgn * h, f0, fs);
-        out = p + s * dir;
+        out = p + roots::bracketed(f, sgn * prev, sgn * h, prev > 0 ? f(sgn * prev) : f0, fs) * dir;
         return true;
       }
     }

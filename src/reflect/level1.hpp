@@ -63,7 +63,7 @@ class Level1Reflection {
   double region_function(Vec2 p) const;
   bool inside(Vec2 p) const { return region_function(p) < 0; }
   // The outline point on the line p + s dir (unit dir) nearest to p, with |s| <= reach
-  // (a bracket expanded from 1e-12 reach by doubling, then TOMS 748); false when none is
+  // (a bracket expanded from 1e-12 reach by factors of 4, then TOMS 748); false when none is
   // found.
   bool project_along(Vec2 p, Vec2 dir, double reach, Vec2& out) const;
 

@@ -56,6 +56,17 @@ inline int poly_roots_in(const double* c, int n, double lo, double hi, double* o
     if (x >= lo && x <= hi) { out[0] = x; return 1; }
     return 0;
   }
+  if (n == 2) {  // closed form without cancellation
+    const double disc = c[1] * c[1] - 4 * c[2] * c[0];
+    if (disc < 0) return 0;
+    const double q = -0.5 * (c[1] + std::copysign(std::sqrt(disc), c[1]));
+    double r[2] = {q / c[2], q != 0 ? c[0] / q : q / c[2]};
+    if (r[0] > r[1]) std::swap(r[0], r[1]);
+    int k = 0;
+    for (int i = 0; i < 2; ++i)
+      if (r[i] >= lo && r[i] <= hi && (k == 0 || out[k - 1] != r[i])) out[k++] = r[i];
+    return k;
+  }
   double d[4];
   for (int i = 1; i <= n; ++i) d[i - 1] = i * c[i];
   double crit[6];
