@@ -2,7 +2,8 @@
 // 1-3 (BM_ContourTrace), and the stability report docs/stability.md (BM_StabilityReport).
 //
 //   ./build-contour/catoptric_bench --benchmark_filter=ContourTrace --benchmark_format=csv
-//   ./build-contour/catoptric_bench --benchmark_filter=StabilityReport   (rewrites docs/stability.md)
+//   ./build-contour/catoptric_bench --benchmark_filter=StabilityReport   (rewrites
+//   docs/stability.md)
 //
 // Achieved error is measured against the independent forced-chain oracle of the tests
 // (tests/contour/contour_oracle.hpp): every cubic sampled at 65 parameters, each sample's
@@ -49,9 +50,12 @@ Accuracy measure(const Scene& scene, const std::vector<int>& str,
     for (size_t i = 0; i < pts.size(); ++i) {
       const Vec2 d = pts[(i + 1) % pts.size()] - pts[(i + pts.size() - 1) % pts.size()];
       if (!(length(d) > 0)) continue;
-      const double off = oracle_offset(scene, cam, str, pts[i], normalize(Vec2(d.y, -d.x)), H, 1e-3 * H);
-      if (std::isnan(off)) ++a.unresolved;
-      else a.points = std::max(a.points, std::abs(off) / H);
+      const double off =
+          oracle_offset(scene, cam, str, pts[i], normalize(Vec2(d.y, -d.x)), H, 1e-3 * H);
+      if (std::isnan(off))
+        ++a.unresolved;
+      else
+        a.points = std::max(a.points, std::abs(off) / H);
     }
     for (const Cubic& c : comp.beziers)
       for (int i = 0; i <= 64; ++i) {
@@ -59,8 +63,10 @@ Accuracy measure(const Scene& scene, const std::vector<int>& str,
         if (!(length(d) > 0)) continue;
         const double off = oracle_offset(scene, cam, str, c.eval(i / 64.0),
                                          normalize(Vec2(d.y, -d.x)), H, 40 * eps_abs);
-        if (std::isnan(off)) ++a.unresolved;
-        else a.beziers = std::max(a.beziers, std::abs(off) / H);
+        if (std::isnan(off))
+          ++a.unresolved;
+        else
+          a.beziers = std::max(a.beziers, std::abs(off) / H);
       }
   }
   return a;
@@ -102,9 +108,7 @@ void BM_ContourTrace(benchmark::State& state) {
   state.counters["point_error"] = acc.points;
   state.SetLabel(std::string("trace ") + kLevelStrings[level]);
 }
-BENCHMARK(BM_ContourTrace)
-    ->ArgsProduct({{1, 2, 3}, {3, 4, 5, 6}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContourTrace)->ArgsProduct({{1, 2, 3}, {3, 4, 5, 6}})->Unit(benchmark::kMillisecond);
 
 // The level-1 methods of src/reflect/ on the same string, for the chart's other lines.
 void level1_bench(benchmark::State& state, bool spline) {
@@ -132,8 +136,12 @@ void level1_bench(benchmark::State& state, bool spline) {
   state.counters["point_error"] = acc.points;
   state.SetLabel(spline ? "spline BA" : "numerical BA");
 }
-void BM_ContourNumerical(benchmark::State& state) { level1_bench(state, false); }
-void BM_ContourSpline(benchmark::State& state) { level1_bench(state, true); }
+void BM_ContourNumerical(benchmark::State& state) {
+  level1_bench(state, false);
+}
+void BM_ContourSpline(benchmark::State& state) {
+  level1_bench(state, true);
+}
 BENCHMARK(BM_ContourNumerical)->DenseRange(3, 6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ContourSpline)->DenseRange(3, 6)->Unit(benchmark::kMillisecond);
 
@@ -178,7 +186,8 @@ std::vector<StabilityCase> stability_cases() {
   {
     Scene s = base_scene();
     s.spheres = {ball("A", {0, 0, 0}, 1), ball("B", {0, 0, -4}, 1.5)};
-    v.push_back({"S on line EO, behind", "B's centre on the eye-axis of A: full annulus at the rim", "BA", s});
+    v.push_back({"S on line EO, behind", "B's centre on the eye-axis of A: full annulus at the rim",
+                 "BA", s});
   }
   {
     Scene s = base_scene();
@@ -191,7 +200,8 @@ std::vector<StabilityCase> stability_cases() {
     v.push_back({"sub-pixel", "tiny far B: reflection below one pixel", "BA", s});
   }
   {
-    StabilityCase c{"scale 1e-6", "two-spheres sample scaled by 1e-6", "BA", scaled_scene(two, 1e-6)};
+    StabilityCase c{"scale 1e-6", "two-spheres sample scaled by 1e-6", "BA",
+                    scaled_scene(two, 1e-6)};
     v.push_back(c);
     v.push_back({"scale 1e6", "two-spheres sample scaled by 1e6", "BA", scaled_scene(two, 1e6)});
   }
@@ -240,7 +250,8 @@ void BM_StabilityReport(benchmark::State& state) {
         "inside a traced component, no diagnostic; **degraded** = traced but a measured error "
         "above those bounds (given); **failed** = an oracle component without a traced one, "
         "with the tracer's diagnostic.\n\n"
-     << "| configuration | what | string | algorithm | verdict | comps / grid | points | point err | Bezier err | ms | diagnostic / fallback |\n"
+     << "| configuration | what | string | algorithm | verdict | comps / grid | points | point err "
+        "| Bezier err | ms | diagnostic / fallback |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (auto _ : state) {
     for (const StabilityCase& c : stability_cases()) {
@@ -288,11 +299,15 @@ void BM_StabilityReport(benchmark::State& state) {
         else
           verdict = "accurate";
         std::string diag = diagnostics.empty() ? "" : diagnostics[0];
-        if (diagnostics.size() > 1) diag += " (+" + std::to_string(diagnostics.size() - 1) + " more)";
-        if (acc.unresolved) diag += (diag.empty() ? "" : "; ") + std::to_string(acc.unresolved) +
-                                    " samples the oracle could not bracket (sliver below 1e-7 of the reach)";
-        if (missing) diag += (diag.empty() ? "" : "; ") + std::to_string(missing) + " grid groups untraced";
-        if (comps.empty() && !groups.empty()) diag += (diag.empty() ? "" : "; ") + std::string("no output");
+        if (diagnostics.size() > 1)
+          diag += " (+" + std::to_string(diagnostics.size() - 1) + " more)";
+        if (acc.unresolved)
+          diag += (diag.empty() ? "" : "; ") + std::to_string(acc.unresolved) +
+                  " samples the oracle could not bracket (sliver below 1e-7 of the reach)";
+        if (missing)
+          diag += (diag.empty() ? "" : "; ") + std::to_string(missing) + " grid groups untraced";
+        if (comps.empty() && !groups.empty())
+          diag += (diag.empty() ? "" : "; ") + std::string("no output");
         if (verdict != "accurate") diag += "; fallback: " + fallback;
         for (char& ch : diag)
           if (ch == '|') ch = '/';
@@ -300,8 +315,8 @@ void BM_StabilityReport(benchmark::State& state) {
         std::snprintf(row, sizeof row,
                       "| %s | %s | %s | %s | %s | %zu / %zu | %zu | %.1e | %.1e | %.1f | %s |\n",
                       c.name.c_str(), c.what.c_str(), c.string.c_str(), algorithm.c_str(),
-                      verdict.c_str(), comps.size(), groups.size(), points, acc.points,
-                      acc.beziers, ms, diag.c_str());
+                      verdict.c_str(), comps.size(), groups.size(), points, acc.points, acc.beziers,
+                      ms, diag.c_str());
         md << row;
       };
       using clock = std::chrono::steady_clock;

@@ -31,8 +31,9 @@ std::string contour_json(const std::string& string, double eps,
      << ", \"components\": [";
   for (size_t c = 0; c < comps.size(); ++c) {
     const ContourComponent& k = comps[c];
-    os << (c ? ",\n  " : "\n  ") << "{\"touches_parent_boundary\": "
-       << (k.touches_parent_boundary ? "true" : "false") << ", \"points\": [";
+    os << (c ? ",\n  " : "\n  ")
+       << "{\"touches_parent_boundary\": " << (k.touches_parent_boundary ? "true" : "false")
+       << ", \"points\": [";
     for (size_t i = 0; i < k.points.size(); ++i)
       os << (i ? ", " : "") << "[" << k.points[i].x << ", " << k.points[i].y << "]";
     os << "],\n   \"beziers\": [";

@@ -24,8 +24,8 @@ Vec2 tangent_mid(const Vec2& a, const Vec2& b, const Vec2& c) {
 // Derivative at the first node of the quadratic through a, b, c (one-sided, for corners).
 Vec2 tangent_start(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double s1 = std::max(length(b - a), 1e-300), s2 = s1 + length(c - b);
-  const Vec2 d = a * (-(s1 + s2) / (s1 * s2)) + b * (s2 / (s1 * (s2 - s1))) -
-                 c * (s1 / (s2 * (s2 - s1)));
+  const Vec2 d =
+      a * (-(s1 + s2) / (s1 * s2)) + b * (s2 / (s1 * (s2 - s1))) - c * (s1 / (s2 * (s2 - s1)));
   return safe_normalize(d, b - a);
 }
 
@@ -51,7 +51,8 @@ struct Fitter {
   Vec2 refine_tangent(const Vec2& m, const Vec2& guess, double scale) const {
     const double d = 1e-4 * scale;
     if (!(d > 0.0)) return guess;
-    const Vec2 t = safe_normalize(project(m + d * guess) - project(m - d * guess), guess);  // NaN-safe
+    const Vec2 t =
+        safe_normalize(project(m + d * guess) - project(m - d * guess), guess);  // NaN-safe
     return dot(t, guess) > 0.5 ? t : guess;  // a jump to another branch: keep the guess
   }
 

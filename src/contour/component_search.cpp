@@ -63,7 +63,8 @@ class SeedFinder {
     for (int i = 0; i < n; ++i) {
       if (k >= smp[i].count) continue;
       const double v = positive ? smp[i].v[k] : -smp[i].v[k];
-      // Farthest cell point from the sample: the diagonal from a corner, half of it from the centre.
+      // Farthest cell point from the sample: the diagonal from a corner, half of it from the
+      // centre.
       const double reach = (i == 0 ? 1.0 : 2.0) * half * std::sqrt(2.0);
       if (v > kSafety * lip * reach) return true;
     }
@@ -103,16 +104,17 @@ class SeedFinder {
           simple = m > 0 && certified(in, m, k, false, half);
         }
       const Vec2 g0 = s[0].g[f];
-      for (int i = 1; i < 5 && simple; ++i)
-        simple = length(s[i].g[f] - g0) < 0.25 * length(g0);
+      for (int i = 1; i < 5 && simple; ++i) simple = length(s[i].g[f] - g0) < 0.25 * length(g0);
       if (simple && half < 0.02 * scale_) {
         add_seed(s, half);
         return;
       }
     }
     if (2 * half <= min_feature_) {
-      if (any_in && any_out) add_seed(s, half);
-      else if (!any_in) probe_minimum(s, c, half);
+      if (any_in && any_out)
+        add_seed(s, half);
+      else if (!any_in)
+        probe_minimum(s, c, half);
       return;
     }
     const double q = 0.5 * half;

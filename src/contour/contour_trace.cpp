@@ -13,11 +13,13 @@ namespace catoptric {
 namespace {
 
 constexpr int kMaxStages = 20;
-constexpr double kTipGap = 1e-4;      // largest gap closed between two cusp tips, relative
+constexpr double kTipGap = 1e-4;  // largest gap closed between two cusp tips, relative
 
 using Seed = OutlineSeed;
 
-Vec2 rot_ccw(const Vec2& v) { return {-v.y, v.x}; }
+Vec2 rot_ccw(const Vec2& v) {
+  return {-v.y, v.x};
+}
 
 class Tracer {
  public:
@@ -281,8 +283,10 @@ class Tracer {
     const Vec2 base = first.pts[m];
     double s = 1e-13 * scale_, last_in = -1;
     for (; s < scale_; s *= 1.5) {
-      if (field_.inside(base + s * in)) last_in = s;
-      else if (last_in > 0) break;
+      if (field_.inside(base + s * in))
+        last_in = s;
+      else if (last_in > 0)
+        break;
     }
     if (last_in < 0 || s >= scale_) return false;
     double lo = last_in, hi = s;
@@ -351,8 +355,7 @@ class Tracer {
             for (size_t c : pc.corners) out.corners.push_back(offset + c);
           }
           std::sort(out.corners.begin(), out.corners.end());
-          out.corners.erase(std::unique(out.corners.begin(), out.corners.end()),
-                            out.corners.end());
+          out.corners.erase(std::unique(out.corners.begin(), out.corners.end()), out.corners.end());
           closed = true;
         } else {
           char buf[160];
@@ -368,10 +371,9 @@ class Tracer {
     if (!out.corners.empty()) out.component.touches_parent_boundary = true;
     if (closed) dedupe(out);
     if (!closed) {
-      result_.diagnostics.push_back("component from (" + std::to_string(seed.p.x) + ", " +
-                                    std::to_string(seed.p.y) + ") did not close (" +
-                                    std::to_string(fwd.pts.size()) + " points); " + why +
-                                    "dropped");
+      result_.diagnostics.push_back(
+          "component from (" + std::to_string(seed.p.x) + ", " + std::to_string(seed.p.y) +
+          ") did not close (" + std::to_string(fwd.pts.size()) + " points); " + why + "dropped");
       // Seeds along the failed path are not retried: each would fail the same way.
       failed_.push_back(fwd.pts);
       return;
@@ -384,8 +386,8 @@ class Tracer {
       const ReflectionField& f = field_;
       const double tol = tol_;
       out.component.beziers = fit_cubic_chain(
-          pts, true, opt_.eps, [&f, used, tol](Vec2 x) { return project_to_outline(f, used, x, tol); },
-          out.corners);
+          pts, true, opt_.eps,
+          [&f, used, tol](Vec2 x) { return project_to_outline(f, used, x, tol); }, out.corners);
     }
     Box2 bb{pts[0], pts[0]};
     for (const Vec2& x : pts) {

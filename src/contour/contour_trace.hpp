@@ -26,11 +26,11 @@ namespace catoptric {
 
 struct ContourOptions {
   // All lengths in image-plane units (the CLI converts fractions of the image height).
-  double eps = 1e-4;          // Bezier tolerance
-  double min_feature = 0.0;   // quadtree leaf size; 0 means eps
-  double newton_tol = 0.0;    // Newton tolerance of the fitter's projection; 0: 1e-12 * scale
-  double max_turn = 0.1;      // radians of tangent turn allowed per step
-  size_t max_points = 100000; // per component, a guard against a runaway trace
+  double eps = 1e-4;           // Bezier tolerance
+  double min_feature = 0.0;    // quadtree leaf size; 0 means eps
+  double newton_tol = 0.0;     // Newton tolerance of the fitter's projection; 0: 1e-12 * scale
+  double max_turn = 0.1;       // radians of tangent turn allowed per step
+  size_t max_points = 100000;  // per component, a guard against a runaway trace
   bool fit_beziers = true;
 };
 

@@ -14,9 +14,15 @@ struct Dual2 {
   Dual2(double value, double gx, double gy) : v(value), dx(gx), dy(gy) {}
 };
 
-inline Dual2 operator+(Dual2 a, Dual2 b) { return {a.v + b.v, a.dx + b.dx, a.dy + b.dy}; }
-inline Dual2 operator-(Dual2 a, Dual2 b) { return {a.v - b.v, a.dx - b.dx, a.dy - b.dy}; }
-inline Dual2 operator-(Dual2 a) { return {-a.v, -a.dx, -a.dy}; }
+inline Dual2 operator+(Dual2 a, Dual2 b) {
+  return {a.v + b.v, a.dx + b.dx, a.dy + b.dy};
+}
+inline Dual2 operator-(Dual2 a, Dual2 b) {
+  return {a.v - b.v, a.dx - b.dx, a.dy - b.dy};
+}
+inline Dual2 operator-(Dual2 a) {
+  return {-a.v, -a.dx, -a.dy};
+}
 inline Dual2 operator*(Dual2 a, Dual2 b) {
   return {a.v * b.v, a.dx * b.v + a.v * b.dx, a.dy * b.v + a.v * b.dy};
 }
@@ -28,18 +34,36 @@ inline Dual2 sqrt(Dual2 a) {
   const double s = std::sqrt(a.v), k = s > 0 ? 0.5 / s : 0.0;
   return {s, a.dx * k, a.dy * k};
 }
-inline double sqrt(double a) { return std::sqrt(a); }  // so templates find both
-inline double value_of(double a) { return a; }
-inline double value_of(const Dual2& a) { return a.v; }
+inline double sqrt(double a) {
+  return std::sqrt(a);
+}  // so templates find both
+inline double value_of(double a) {
+  return a;
+}
+inline double value_of(const Dual2& a) {
+  return a.v;
+}
 
 // A 3-vector over double or Dual2.
 template <class T>
 struct V3 {
   T x, y, z;
 };
-template <class T> V3<T> operator+(const V3<T>& a, const V3<T>& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-template <class T> V3<T> operator-(const V3<T>& a, const V3<T>& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-template <class T> V3<T> operator*(const T& s, const V3<T>& a) { return {s * a.x, s * a.y, s * a.z}; }
-template <class T> T dot3(const V3<T>& a, const V3<T>& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class T>
+V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+  return {a.x + b.x, a.y + b.y, a.z + b.z};
+}
+template <class T>
+V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
+template <class T>
+V3<T> operator*(const T& s, const V3<T>& a) {
+  return {s * a.x, s * a.y, s * a.z};
+}
+template <class T>
+T dot3(const V3<T>& a, const V3<T>& b) {
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
 
 }  // namespace catoptric

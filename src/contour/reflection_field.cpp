@@ -9,9 +9,7 @@
 namespace catoptric {
 
 std::vector<int> parse_reflection_string(const Scene& scene, const std::string& text) {
-  auto fail = [&](const std::string& why) {
-    throw InputError("string \"" + text + "\": " + why);
-  };
+  auto fail = [&](const std::string& why) { throw InputError("string \"" + text + "\": " + why); };
   bool single = true;
   for (const Sphere& s : scene.spheres) single = single && s.name.size() == 1;
   std::vector<std::string> names;
@@ -22,7 +20,8 @@ std::vector<int> parse_reflection_string(const Scene& scene, const std::string& 
     size_t start = 0;
     for (;;) {
       const size_t dot = text.find('.', start);
-      names.push_back(text.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+      names.push_back(
+          text.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
       if (dot == std::string::npos) break;
       start = dot + 1;
     }
@@ -56,8 +55,7 @@ Box2 projected_sphere_box(const Camera& cam, const Sphere& s, bool& bounded) {
   const double cx = dot(v, cam.right()), cy = dot(v, cam.up()), cz = dot(v, cam.forward());
   const double r = s.radius;
   bounded = true;
-  if (cam.projection() == Projection::kOrthographic)
-    return {{cx - r, cy - r}, {cx + r, cy + r}};
+  if (cam.projection() == Projection::kOrthographic) return {{cx - r, cy - r}, {cx + r, cy + r}};
   const double a = cz * cz - r * r;
   if (!(cz > r) || !(a > 1e-12 * cz * cz)) {
     bounded = false;

@@ -8,11 +8,14 @@
 namespace catoptric {
 namespace {
 
-std::string sample(const std::string& name) { return test::source_path("samples/" + name); }
+std::string sample(const std::string& name) {
+  return test::source_path("samples/" + name);
+}
 
 TEST(ContourCli, WritesComponentsWithPointsAndBeziers) {
   const std::string out = test::temp_dir() + "/ba.json";
-  const auto r = test::run_cli("contour '" + sample("two-spheres.json") + "' BA --eps 1e-4 -o '" + out + "'");
+  const auto r =
+      test::run_cli("contour '" + sample("two-spheres.json") + "' BA --eps 1e-4 -o '" + out + "'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(test::read_file(out));
   EXPECT_EQ(j["string"], "BA");

@@ -28,8 +28,8 @@ double distance_to_chain(const std::vector<ContourComponent>& comps, Vec2 p) {
 }
 
 TEST(ContourCrossCheck, TraceAgreesWithRotatingPlanesAtLevel1) {
-  for (const char* sample : {"two-spheres.json", "five-balls.json", "kaleidoscope.json",
-                             "orthographic.json"}) {
+  for (const char* sample :
+       {"two-spheres.json", "five-balls.json", "kaleidoscope.json", "orthographic.json"}) {
     const Scene scene = load_scene_file(test::source_path(std::string("samples/") + sample)).scene;
     const double H = 2 * Camera(scene).half_height();
     const double eps = 1e-4 * H;
@@ -37,7 +37,8 @@ TEST(ContourCrossCheck, TraceAgreesWithRotatingPlanesAtLevel1) {
     for (int s = 0; s < m; ++s)
       for (int o = 0; o < m; ++o) {
         if (s == o) continue;
-        SCOPED_TRACE(std::string(sample) + " " + scene.spheres[s].name + " in " + scene.spheres[o].name);
+        SCOPED_TRACE(std::string(sample) + " " + scene.spheres[s].name + " in " +
+                     scene.spheres[o].name);
         const ReflectionField field(scene, {s, o});
         ContourOptions opt;
         opt.eps = eps;
@@ -46,7 +47,8 @@ TEST(ContourCrossCheck, TraceAgreesWithRotatingPlanesAtLevel1) {
         ASSERT_EQ(r.contours.size(), other.size());
         double worst = 0;
         for (const TracedContour& c : r.contours)
-          for (const Vec2& p : c.component.points) worst = std::max(worst, distance_to_chain(other, p));
+          for (const Vec2& p : c.component.points)
+            worst = std::max(worst, distance_to_chain(other, p));
         EXPECT_LE(worst, 1.01 * eps) << "worst " << worst / H << " of the image height";
       }
   }

@@ -42,8 +42,10 @@ TEST(ContourFit, CubicsWithinEpsOfTheOracleOutline) {
           double off = NAN;
           for (double reach = 1e-12 * H; reach < 20 * opt.eps && std::isnan(off); reach *= 4)
             off = test::boundary_offset(scene, cam, str, c.eval(t), n, reach);
-          if (std::isnan(off)) ++unresolved;
-          else worst = std::max(worst, std::abs(off));
+          if (std::isnan(off))
+            ++unresolved;
+          else
+            worst = std::max(worst, std::abs(off));
         }
       // Distance along the normal exceeds the nearest distance only to second order: 2 %.
       EXPECT_LE(worst, 1.02 * opt.eps);
@@ -77,13 +79,15 @@ TEST(ContourFit, CircleAndHalfDiscWithExactProjection) {
     const CubicChain c = fit_cubic_chain(pts, true, eps, on_circle);
     double worst = 0;  // exact distance to the circle, not through the callback
     for (const Cubic& q : c)
-      for (int i = 0; i <= 100; ++i) worst = std::max(worst, std::abs(length(q.eval(i / 100.0)) - R));
+      for (int i = 0; i <= 100; ++i)
+        worst = std::max(worst, std::abs(length(q.eval(i / 100.0)) - R));
     EXPECT_LE(worst, eps * 1.001) << eps;
     EXPECT_LT(length(c.back().p[3] - c.front().p[0]), 1e-12);
   }
   // Half disc y >= 0: arc from (R,0) to (-R,0), then the diameter back; corners at both ends.
   std::vector<Vec2> half;
-  for (int i = 0; i <= 8; ++i) half.push_back(R * Vec2(std::cos(M_PI * i / 8), std::sin(M_PI * i / 8)));
+  for (int i = 0; i <= 8; ++i)
+    half.push_back(R * Vec2(std::cos(M_PI * i / 8), std::sin(M_PI * i / 8)));
   for (int i = 1; i < 4; ++i) half.push_back(Vec2(-R + 2 * R * i / 4, 0));
   auto on_half = [&](Vec2 p) {
     const Vec2 a = R * normalize(p), b(std::clamp(p.x, -R, R), 0);
@@ -98,7 +102,8 @@ TEST(ContourFit, CircleAndHalfDiscWithExactProjection) {
     }
   EXPECT_LE(worst, 1e-6);
   // The corner at (R, 0) is kept: the tangents either side are perpendicular.
-  const Vec2 in = normalize(c.back().p[3] - c.back().p[2]), out = normalize(c.front().p[1] - c.front().p[0]);
+  const Vec2 in = normalize(c.back().p[3] - c.back().p[2]),
+             out = normalize(c.front().p[1] - c.front().p[0]);
   EXPECT_NEAR(dot(in, out), 0.0, 1e-3);
 }
 

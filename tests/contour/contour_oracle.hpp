@@ -37,8 +37,10 @@ inline double boundary_offset(const Scene& scene, const Camera& cam, const std::
   if (in_lo == forced_inside(scene, cam, str, p + hi * n)) return NAN;
   for (int i = 0; i < 200 && hi - lo > 1e-17 * (1 + std::abs(lo)); ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (forced_inside(scene, cam, str, p + mid * n) == in_lo) lo = mid;
-    else hi = mid;
+    if (forced_inside(scene, cam, str, p + mid * n) == in_lo)
+      lo = mid;
+    else
+      hi = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -56,8 +58,8 @@ inline double nearest_crossing(const Scene& scene, const Camera& cam, const std:
   double prev = 0;
   int linear = fine_step > 0 ? 4000 : 0;
   auto next = [&](double s) { return linear-- > 0 ? s + fine_step : s * 2; };
-  for (double s = fine_step > 0 ? std::min(fine_step, 1e-13 * scale) : 1e-13 * scale; s <= max_reach;
-       prev = s, s = next(s)) {
+  for (double s = fine_step > 0 ? std::min(fine_step, 1e-13 * scale) : 1e-13 * scale;
+       s <= max_reach; prev = s, s = next(s)) {
     for (double sign : {1.0, -1.0}) {
       if (forced_inside(scene, cam, str, p + sign * s * n) == m0) continue;
       double lo = prev, hi = s;  // m0 at lo, not m0 at hi

@@ -90,10 +90,10 @@ TEST(ContourRandom, NoComponentLargerThanEpsIsMissed) {
       }
     }
   }
-  std::printf("configs %d (levels 1/2/3: %d/%d/%d), nonempty %d, oracle groups %d, missed %d, "
-              "missed below eps %d\n",
-              configs, by_level[1], by_level[2], by_level[3], nonempty, groups_total, missed,
-              tiny_missed);
+  std::printf(
+      "configs %d (levels 1/2/3: %d/%d/%d), nonempty %d, oracle groups %d, missed %d, "
+      "missed below eps %d\n",
+      configs, by_level[1], by_level[2], by_level[3], nonempty, groups_total, missed, tiny_missed);
   EXPECT_EQ(missed, 0);
   EXPECT_GT(nonempty, 300);  // the suite is not vacuous
 }

@@ -45,8 +45,8 @@ ContourResult trace_checked(const Scene& scene, const std::string& string, doubl
     const auto& P = tc.component.points;
     for (size_t i = 0; i < P.size(); ++i) {
       const Vec2 d = P[(i + 1) % P.size()] - P[(i + P.size() - 1) % P.size()];
-      const double off = test::nearest_crossing(scene, cam, str, P[i], normalize(Vec2(d.y, -d.x)),
-                                                H, 1e-4 * H);
+      const double off =
+          test::nearest_crossing(scene, cam, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
       EXPECT_FALSE(std::isnan(off)) << "point " << i;
       if (!std::isnan(off)) worst = std::max(worst, std::abs(off) / H);
     }
@@ -108,7 +108,8 @@ TEST(ContourStability, ScaleInvariance) {
     const auto& P = r.contours[0].component.points;
     for (size_t i = 0; i < P.size(); ++i) {
       const Vec2 d = P[(i + 1) % P.size()] - P[(i + P.size() - 1) % P.size()];
-      const double off = test::nearest_crossing(base, cam, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
+      const double off =
+          test::nearest_crossing(base, cam, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
       ASSERT_FALSE(std::isnan(off));
       EXPECT_LT(std::abs(off) / H, 1e-9);
     }

@@ -79,8 +79,8 @@ TEST(ContourTrace, PointsLieOnTheOracleOutline) {
       const ContourResult r = trace_contours(field, opt);
       EXPECT_TRUE(r.diagnostics.empty()) << (r.diagnostics.empty() ? "" : r.diagnostics[0]);
       const PointCheck pc = check_points(scene, str, r);
-      std::printf("%-18s %-10s comps %zu points %d worst %.2e corner %.2e unresolved %d\n",
-                  sample, s.c_str(), r.contours.size(), pc.points, pc.worst, pc.worst_corner,
+      std::printf("%-18s %-10s comps %zu points %d worst %.2e corner %.2e unresolved %d\n", sample,
+                  s.c_str(), r.contours.size(), pc.points, pc.worst, pc.worst_corner,
                   pc.unresolved);
       EXPECT_LT(pc.worst, 1e-9);
       EXPECT_EQ(pc.unresolved, 0);
