@@ -114,9 +114,7 @@ void ReflectLevel1Numerical(benchmark::State& state) {
   state.counters["points"] = double(points);
   state.counters["plane_solves"] = double(solves);
 }
-BENCHMARK(ReflectLevel1Numerical)
-    ->ArgsProduct({{0, 1}, {3, 4, 5}})
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(ReflectLevel1Numerical)->ArgsProduct({{0, 1}, {3, 4, 5}})->Unit(benchmark::kMillisecond);
 
 // The points alone (no Bezier fit): the rotating-plane solves and sampling.
 void ReflectLevel1NumericalPointsOnly(benchmark::State& state) {

@@ -13,19 +13,24 @@ namespace catoptric {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2 * kPi;
+
+// Distance from x to the half-line from `origin` along the unit `dir`.
+double half_line_distance(const Vec3& x, const Vec3& origin, const Vec3& dir) {
+  const Vec3 v = x - origin;
+  const double t = dot(v, dir);
+  return t > 0 ? length(v - t * dir) : length(v);
+}
 }  // namespace
 
 // S cut by the plane through the axis and half-plane direction w(phi): in that plane's frame
 // (x along the axis towards the eye, y along w(phi)), scaled so that O is the unit circle.
 struct Level1Reflection::Section {
-  double phi;
-  Vec2 cp;        // centre of S's section circle
-  double rp;      // its radius (0 when the plane touches S)
-  bool cuts;      // the plane meets S
+  Vec2 cp;    // centre of S's section circle
+  double rp;  // its radius (0 when the plane touches S)
+  bool cuts;  // the plane meets S
 };
 
-Level1Reflection::Level1Reflection(const Scene& scene, int reflected, int mirror)
-    : camera_(scene) {
+Level1Reflection::Level1Reflection(const Scene& scene, int reflected, int mirror) : camera_(scene) {
   init(scene.spheres.at(reflected), scene.spheres.at(mirror));
 }
 
@@ -41,15 +46,8 @@ void Level1Reflection::init(const Sphere& reflected, const Sphere& mirror) {
   r_ = mirror.radius;
   s_center_ = reflected.center;
   rho_ = reflected.radius;
-  if (eye_.at_infinity) {
-    a_eye_ = eye_.toward_eye;
-    inv_eye_ = 0;
-  } else {
-    const Vec3 e = eye_.point - c_;
-    const double d = length(e);
-    a_eye_ = e / d;
-    inv_eye_ = r_ / d;
-  }
+  a_eye_ = -eye_.ray_direction_to(c_);
+  inv_eye_ = r_ * eye_.inverse_distance(c_);
   theta_rim_ = std::atan2(std::sqrt((1 - inv_eye_) * (1 + inv_eye_)), inv_eye_);
   Vec3 w = camera_.right() - dot(camera_.right(), a_eye_) * a_eye_;
   if (length(w) < 1e-6) w = camera_.up() - dot(camera_.up(), a_eye_) * a_eye_;
@@ -89,14 +87,14 @@ Level1Reflection::Section Level1Reflection::section_at_psi(double psi) const {
   const double q = std::clamp(rho_ / delta_ * std::sin(psi), -1.0, 1.0);
   const double cos_d = std::sqrt((1 - q) * (1 + q));  // cos(phi_c - phi) > 0
   const double rp = std::fabs(psi) >= kPi / 2 ? 0.0 : rho_ * std::cos(psi) / r_;
-  return {phi_c_ - std::asin(q), Vec2(s_c_, delta_ * cos_d) / r_, rp, true};
+  return {Vec2(s_c_, delta_ * cos_d) / r_, rp, true};
 }
 
 Level1Reflection::Section Level1Reflection::section_at_phi(double phi) const {
   const double dist = std::fabs(delta_ * std::sin(phi_c_ - phi));
   const Vec2 cp = Vec2(s_c_, delta_ * std::cos(phi_c_ - phi)) / r_;
-  if (dist >= rho_) return {phi, cp, 0.0, false};
-  return {phi, cp, std::sqrt((rho_ - dist) * (rho_ + dist)) / r_, true};
+  if (dist >= rho_) return {cp, 0.0, false};
+  return {cp, std::sqrt((rho_ - dist) * (rho_ + dist)) / r_, true};
 }
 
 HalfPlaneInterval Level1Reflection::solve(const Section& s) const {
@@ -146,26 +144,18 @@ HalfPlaneInterval Level1Reflection::interval_at_psi(double psi) const {
 
 double Level1Reflection::rim_clearance(double phi) const {
   const Vec3 m = mirror_point_at(phi, theta_rim_);
-  const Vec3 d = eye_.ray_direction_to(m);
-  const Vec3 v = s_center_ - m;
-  const double t = dot(v, d);
-  return (t > 0 ? length(v - t * d) : length(v)) - rho_;
+  return half_line_distance(s_center_, m, eye_.ray_direction_to(m)) - rho_;
 }
 
 double Level1Reflection::region_function(Vec2 p) const {
   const Ray ray = camera_.eye_ray(p.x, p.y);
-  const Vec3 oc = c_ - ray.origin;
-  const double b = dot(oc, ray.dir);
-  const double outline = (b > 0 ? length(oc - b * ray.dir) : length(oc)) - r_;
+  const double outline = half_line_distance(c_, ray.origin, ray.dir) - r_;
   if (outline >= 0) return outline;
   const double t = ray_sphere_front(ray, c_, r_);
   if (t == kNoHit) return r_;  // the ray starts inside O (orthographic near plane)
   const Vec3 m = ray.origin + t * ray.dir;
   const Vec3 rd = normalize(reflect_dir(ray.dir, (m - c_) / r_));
-  const Vec3 v = s_center_ - m;
-  const double tt = dot(v, rd);
-  const double g = (tt > 0 ? length(v - tt * rd) : length(v)) - rho_;
-  return std::max(outline, g);
+  return std::max(outline, half_line_distance(s_center_, m, rd) - rho_);
 }
 
 bool Level1Reflection::project_along(Vec2 p, Vec2 dir, double reach, Vec2& out) const {
@@ -236,8 +226,7 @@ struct Level1Assembler {
     const double tm = 0.5 * (ta + tb);
     const Vec2 pm = pc.eval(tm);
     const bool finite = std::isfinite(pm.x) && std::isfinite(pm.y);
-    if (finite && depth < 26 &&
-        (segment_distance(pm, pa, pb) > tol || length(pb - pa) > max_len)) {
+    if (finite && depth < 26 && (segment_distance(pm, pa, pb) > tol || length(pb - pa) > max_len)) {
       subdivide(pc, ta, pa, tm, pm, depth + 1, out);
       subdivide(pc, tm, pm, tb, pb, depth + 1, out);
       return;
@@ -331,13 +320,20 @@ std::vector<size_t> fit_nodes(const std::vector<Vec2>& pts, const std::vector<si
 
 const char* level1_case_name(Level1Case c) {
   switch (c) {
-    case Level1Case::kClear: return "clear of O's outline";
-    case Level1Case::kReachesOutline: return "reaches O's outline";
-    case Level1Case::kContainsAxis: return "contains the axis image";
-    case Level1Case::kInShadow: return "in O's shadow (on the axis)";
-    case Level1Case::kCrescent: return "crescent along O's outline";
-    case Level1Case::kAnnulus: return "annulus along O's outline";
-    case Level1Case::kUnreachable: return "in O's shadow";
+    case Level1Case::kClear:
+      return "clear of O's outline";
+    case Level1Case::kReachesOutline:
+      return "reaches O's outline";
+    case Level1Case::kContainsAxis:
+      return "contains the axis image";
+    case Level1Case::kInShadow:
+      return "in O's shadow (on the axis)";
+    case Level1Case::kCrescent:
+      return "crescent along O's outline";
+    case Level1Case::kAnnulus:
+      return "annulus along O's outline";
+    case Level1Case::kUnreachable:
+      return "in O's shadow";
   }
   return "?";
 }
@@ -381,41 +377,41 @@ Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& op
       if (iv.empty) return nan2;
       return g.image_at(g.phi_of_psi(psi), lo_branch ? iv.lo : iv.hi);
     };
-    const double alpha = std::asin(std::min(1.0, g.reflected_radius() / g.axis_distance()));
+    const double pc = g.phi_of_reflected_center();
+    const double delta = g.axis_distance(), rho = g.reflected_radius();
+    const double alpha = std::asin(std::min(1.0, rho / delta));  // planes cut S within pc +- alpha
     const bool covered_lo = !g.interval_at_psi(-kPi / 2).empty;
     const bool covered_hi = !g.interval_at_psi(kPi / 2).empty;
-    const double rc = g.rim_clearance(g.phi_of_reflected_center());
-    if (!(rc < 0)) {
-      res.configuration = Level1Case::kClear;
-      if (!covered_lo && !covered_hi) res.configuration = Level1Case::kUnreachable;
-      if (covered_lo || covered_hi) {
-        if (covered_lo != covered_hi)
-          res.diagnostics.push_back("end planes disagree about reachability (grazing end point)");
+    if (!(g.rim_clearance(pc) < 0)) {
+      // No rim ray meets S: either every section is reachable or none is.
+      res.configuration = covered_lo || covered_hi ? Level1Case::kClear : Level1Case::kUnreachable;
+      if (covered_lo != covered_hi)
+        res.diagnostics.push_back("end planes disagree about reachability (grazing end point)");
+      if (covered_lo || covered_hi)
         loops.push_back(as.loop({{PieceKind::kTangency, 0.0, kTwoPi, tangency}}, false));
-      }
     } else {
       res.configuration = Level1Case::kReachesOutline;
       const auto rim = [&](double phi) { return g.rim_clearance(phi); };
-      const double pa = roots::bracketed(rim, g.phi_of_reflected_center() - alpha, g.phi_of_reflected_center());
-      const double pb = roots::bracketed(rim, g.phi_of_reflected_center(), g.phi_of_reflected_center() + alpha);
+      const double pa = roots::bracketed(rim, pc - alpha, pc);
+      const double pb = roots::bracketed(rim, pc, pc + alpha);
       const auto psi_of = [&](double phi) {
-        return std::asin(std::clamp(g.axis_distance() / g.reflected_radius() * std::sin(g.phi_of_reflected_center() - phi), -1.0, 1.0));
+        return std::asin(std::clamp(delta / rho * std::sin(pc - phi), -1.0, 1.0));
       };
       const double psi1 = std::min(psi_of(pa), psi_of(pb)), psi2 = std::max(psi_of(pa), psi_of(pb));
       const double tau0 = covered_lo ? -kPi / 2 - psi1 : psi1 + kPi / 2;
       const double tau1 = covered_hi ? 1.5 * kPi - psi2 : psi2 + kPi / 2;
       const auto rim_psi = [&](double psi) { return g.image_at(g.phi_of_psi(psi), tr); };
-      pieces.push_back({PieceKind::kTangency, tau0, tau1, tangency, true, rim_psi(psi1),
-                        rim_psi(psi2)});
+      pieces.push_back(
+          {PieceKind::kTangency, tau0, tau1, tangency, true, rim_psi(psi1), rim_psi(psi2)});
       pieces.push_back({PieceKind::kRim, psi2, psi1, rim_psi});
       loops.push_back(as.loop(pieces, false));
     }
   } else {
     // Case B: S meets the axis line; every plane cuts it; planes by phi.
-    const Vec3 f0 = g.mirror_center() + g.mirror_radius() * g.axis_to_eye();  // the reflected axis ray: from f0 along a_eye
-    const Vec3 v = g.reflected_center() - f0;
-    const double t = dot(v, g.axis_to_eye());
-    const bool axis_hit = (t > 0 ? length(v - t * g.axis_to_eye()) : length(v)) < g.reflected_radius();
+    // The reflected axis ray: from the point facing the eye, back along the axis.
+    const Vec3 facing = g.mirror_center() + g.mirror_radius() * g.axis_to_eye();
+    const bool axis_hit =
+        half_line_distance(g.reflected_center(), facing, g.axis_to_eye()) < g.reflected_radius();
     const double p0 = g.phi_of_reflected_center();
     if (axis_hit) {
       res.configuration = Level1Case::kContainsAxis;
@@ -511,8 +507,7 @@ Vec2 project_to_level1_outline(const Level1Reflection& g, const std::vector<Vec2
   // result is a true contour point, so |result - p| never understates the distance.
   if (len > 0) {
     const Vec2 dir = (b - a) / len;
-    if (g.project_along(p, Vec2(-dir.y, dir.x), 4 * (len + bd), out) &&
-        length(out - p) <= bd + len)
+    if (g.project_along(p, Vec2(-dir.y, dir.x), 4 * (len + bd), out) && length(out - p) <= bd + len)
       return out;
   }
   const Vec2 r = refine_level1_contour_point(g, nearest);

@@ -42,9 +42,9 @@ namespace catoptric {
 // The interval of mirror-point angles of one half-plane that belong to the region.
 struct HalfPlaneInterval {
   bool empty = true;
-  double lo = 0, hi = 0;   // theta, 0 <= lo <= hi <= theta_rim
-  bool lo_axis = false;    // lo is the axis (theta = 0), not a tangency
-  bool hi_rim = false;     // hi is the rim (O's outline), not a tangency
+  double lo = 0, hi = 0;  // theta, 0 <= lo <= hi <= theta_rim
+  bool lo_axis = false;   // lo is the axis (theta = 0), not a tangency
+  bool hi_rim = false;    // hi is the rim (O's outline), not a tangency
 };
 
 class Level1Reflection {
@@ -84,7 +84,9 @@ class Level1Reflection {
   HalfPlaneInterval interval_at_psi(double psi) const;
   // Point of O at angle theta in half-plane phi, and its image.
   Vec3 mirror_point_at(double phi, double theta) const;
-  Vec2 image_at(double phi, double theta) const { return camera_.project(mirror_point_at(phi, theta)); }
+  Vec2 image_at(double phi, double theta) const {
+    return camera_.project(mirror_point_at(phi, theta));
+  }
   // Half-plane angle of the eye ray through image point p.
   double phi_of_image(Vec2 p) const;
 
@@ -101,7 +103,6 @@ class Level1Reflection {
   double rim_clearance(double phi) const;
 
  private:
-
   Camera camera_;
   Viewpoint eye_;
   Vec3 c_;          // O's centre
@@ -112,14 +113,14 @@ class Level1Reflection {
   Vec3 w1_, w2_;    // orthonormal, perpendicular to the axis; w1 x w2 = a_eye
   double inv_eye_;  // r / |eye - c| (0 for an orthographic eye)
   double theta_rim_;
-  double s_c_;      // S's centre along the axis (from c)
-  double delta_;    // S's centre's distance from the axis
-  double phi_c_;    // half-plane angle of S's centre (0 when delta == 0)
+  double s_c_;    // S's centre along the axis (from c)
+  double delta_;  // S's centre's distance from the axis
+  double phi_c_;  // half-plane angle of S's centre (0 when delta == 0)
 };
 
 struct Level1Options {
-  double eps = 1e-4;        // Bezier tolerance, image-plane units
-  double point_tol = 0.0;   // chord tolerance of the point sampling; 0 means eps
+  double eps = 1e-4;       // Bezier tolerance, image-plane units
+  double point_tol = 0.0;  // chord tolerance of the point sampling; 0 means eps
   bool fit_beziers = true;
 };
 

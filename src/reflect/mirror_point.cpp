@@ -91,17 +91,8 @@ double reflection_tolerance(const Vec3& center, double radius, const Viewpoint& 
 MirrorSolutions mirror_point(const Vec3& center, double radius, const Viewpoint& eye,
                              const Vec3& target) {
   MirrorSolutions out;
-  Vec3 u;
-  double a;
-  if (eye.at_infinity) {
-    u = eye.toward_eye;
-    a = 0;
-  } else {
-    const Vec3 e = eye.point - center;
-    const double de = length(e);
-    u = e / de;
-    a = radius / de;
-  }
+  const Vec3 u = -eye.ray_direction_to(center);  // from the centre towards the eye
+  const double a = radius * eye.inverse_distance(center);
   const Vec3 p = target - center;
   const double dp = length(p);
   const double b = radius / dp;
@@ -225,8 +216,8 @@ ChainSolution mirror_chain(const Viewpoint& eye, const std::vector<MirrorSphere>
   std::vector<Vec3> trial(n);
   const auto place = [&](const std::vector<double>& x, double scale, std::vector<Vec3>& out) {
     for (int i = 0; i < n; ++i)
-      out[i] = sp[i].center +
-               sp[i].radius * charts[i].normal(scale * x[2 * i], scale * x[2 * i + 1]);
+      out[i] =
+          sp[i].center + sp[i].radius * charts[i].normal(scale * x[2 * i], scale * x[2 * i + 1]);
   };
   std::vector<double> zero(dim, 0.0), x(dim);
   for (int it = 0; it < 60; ++it) {

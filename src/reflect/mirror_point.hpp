@@ -16,8 +16,8 @@ class Camera;
 
 // The eye: a point (perspective) or a direction to infinity (orthographic projection).
 struct Viewpoint {
-  Vec3 point{0.0};         // the eye, when !at_infinity
-  Vec3 toward_eye{0.0};    // unit direction from the scene to the eye, when at_infinity
+  Vec3 point{0.0};       // the eye, when !at_infinity
+  Vec3 toward_eye{0.0};  // unit direction from the scene to the eye, when at_infinity
   bool at_infinity = false;
 
   static Viewpoint at(const Vec3& eye) { return {eye, Vec3(0.0), false}; }
@@ -31,6 +31,8 @@ struct Viewpoint {
   Vec3 ray_direction_to(const Vec3& x) const {
     return at_infinity ? -toward_eye : normalize(x - point);
   }
+  // 1 / distance from x to the eye (0 at infinity).
+  double inverse_distance(const Vec3& x) const { return at_infinity ? 0.0 : 1 / length(point - x); }
 };
 
 struct MirrorSolution {

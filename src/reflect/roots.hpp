@@ -53,7 +53,10 @@ inline int poly_roots_in(const double* c, int n, double lo, double hi, double* o
   if (n == 0) return 0;
   if (n == 1) {
     const double x = -c[0] / c[1];
-    if (x >= lo && x <= hi) { out[0] = x; return 1; }
+    if (x >= lo && x <= hi) {
+      out[0] = x;
+      return 1;
+    }
     return 0;
   }
   if (n == 2) {  // closed form without cancellation

@@ -13,15 +13,15 @@ constexpr double kPi = 3.14159265358979323846;
 
 struct KeyPoint {
   double tau;
-  Vec3 t, dt;   // silhouette point and d/dtau
-  Vec2 y, dy;   // its reflection in the image and d/dtau
+  Vec3 t, dt;  // silhouette point and d/dtau
+  Vec2 y, dy;  // its reflection in the image and d/dtau
 };
 
 struct SplineBuilder {
   const Level1Reflection& g;
   const SplineOptions& opt;
   SplineResult& res;
-  Vec3 c;        // S's centre
+  Vec3 c;  // S's centre
   double rho;
   Vec3 w, e1, e2;  // w: direction of the reflected ray reaching C; e1, e2 around it
   double lambda0;  // tangent-cone angle from the mirror point of C
@@ -31,8 +31,7 @@ struct SplineBuilder {
 
   bool image_of(const Vec3& x, Vec2& y) {
     ++res.mirror_point_calls;
-    const MirrorSolutions s =
-        mirror_point(g.mirror_center(), g.mirror_radius(), g.viewpoint(), x);
+    const MirrorSolutions s = mirror_point(g.mirror_center(), g.mirror_radius(), g.viewpoint(), x);
     if (s.empty()) return false;
     y = g.camera().project(s[0].point);
     return true;
@@ -43,7 +42,9 @@ struct SplineBuilder {
   bool silhouette(double tau, Vec3& out) {
     const Vec3 e = std::cos(tau) * e1 + std::sin(tau) * e2;
     bool ok = true;
-    const auto point = [&](double lambda) { return c + rho * (-std::cos(lambda) * w + std::sin(lambda) * e); };
+    const auto point = [&](double lambda) {
+      return c + rho * (-std::cos(lambda) * w + std::sin(lambda) * e);
+    };
     const auto sigma = [&](double lambda) {
       const Vec3 t = point(lambda);
       ++res.mirror_point_calls;
@@ -171,7 +172,14 @@ SplineResult level1_spline(const Level1Reflection& g, const SplineOptions& opt) 
   const Vec3 w = normalize(c - mc[0].point);
   const Vec3 any = std::fabs(w.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0);
   const Vec3 e1 = normalize(cross(w, any));
-  SplineBuilder b{g, opt, res, c, g.reflected_radius(), w, e1, cross(w, e1),
+  SplineBuilder b{g,
+                  opt,
+                  res,
+                  c,
+                  g.reflected_radius(),
+                  w,
+                  e1,
+                  cross(w, e1),
                   std::acos(std::min(1.0, g.reflected_radius() / length(c - mc[0].point)))};
   const int n = std::max(3, opt.initial_segments);
   std::vector<KeyPoint> keys(n + 1);

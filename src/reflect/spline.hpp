@@ -32,16 +32,16 @@
 namespace catoptric {
 
 struct SplineOptions {
-  double eps = 1e-4;             // image-plane units
+  double eps = 1e-4;              // image-plane units
   bool reflect_tangents = false;  // false: the seed's reflected control points
   int initial_segments = 4;
-  int max_depth = 18;             // subdivision levels per initial segment
-  int error_samples = 17;         // per cubic, projected onto the true contour
+  int max_depth = 18;      // subdivision levels per initial segment
+  int error_samples = 17;  // per cubic, projected onto the true contour
 };
 
 struct SplineResult {
   bool ok = false;
-  std::string diagnostic;     // why not ok
+  std::string diagnostic;      // why not ok
   ContourComponent component;  // points: the reflected key points (on the true contour)
   double max_error = 0;        // largest sampled distance of the chain to the true contour
   size_t mirror_point_calls = 0;

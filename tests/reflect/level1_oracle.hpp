@@ -33,7 +33,9 @@ inline Scene two_sphere_scene(const Scene& base, const Sphere& mirror, const Sph
 class Level1Oracle {
  public:
   explicit Level1Oracle(const Scene& two_spheres)
-      : scene_(two_spheres), mirror_only_(mirror_only(two_spheres)), rt_(scene_, 1),
+      : scene_(two_spheres),
+        mirror_only_(mirror_only(two_spheres)),
+        rt_(scene_, 1),
         rt_mirror_(mirror_only_, 0) {}
   const Scene& scene() const { return scene_; }
 
@@ -108,9 +110,9 @@ class Level1Oracle {
 };
 
 struct OracleError {
-  double max = 0;    // largest distance to the oracle's boundary
-  int checked = 0;   // points measured
-  int skipped = 0;   // points with no boundary crossing within reach along the normal
+  double max = 0;   // largest distance to the oracle's boundary
+  int checked = 0;  // points measured
+  int skipped = 0;  // points with no boundary crossing within reach along the normal
 };
 
 // Contour points against the oracle, along the normals of the closed polyline (at a cusp,
@@ -121,8 +123,8 @@ inline OracleError point_error(const Level1Oracle& oracle, const std::vector<Vec
   const size_t n = pts.size();
   for (size_t i = 0; i < n; ++i) {
     const Vec2 t = pts[(i + 1) % n] - pts[(i + n - 1) % n];
-    double d = length(t) > 0 ? oracle.distance_along(pts[i], Vec2(-t.y, t.x) / length(t), reach)
-                             : -1.0;
+    double d =
+        length(t) > 0 ? oracle.distance_along(pts[i], Vec2(-t.y, t.x) / length(t), reach) : -1.0;
     if (d < 0) d = oracle.distance_to_boundary(pts[i], reach);
     if (d < 0) {
       ++e.skipped;

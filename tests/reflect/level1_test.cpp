@@ -48,7 +48,9 @@ Scene orthographic(Vec3 eye, double height) {
 }
 
 // O = sphere 0 (the mirror), S = sphere 1.
-Scene pair(const Scene& cam, Sphere o, Sphere s) { return test::two_sphere_scene(cam, o, s); }
+Scene pair(const Scene& cam, Sphere o, Sphere s) {
+  return test::two_sphere_scene(cam, o, s);
+}
 
 const Scene kCam = camera({0, 0, 10});
 const Sphere kO = sphere({0, 0, 0}, 1);
@@ -83,7 +85,8 @@ Measure measure_numerical(const Scene& two, double eps_frac) {
     m.corners += lp.corners.size();
     m.touches |= lp.component.touches_parent_boundary;
     const auto pe = test::point_error(oracle, lp.component.points, 1e-3 * h2);
-    const auto ce = test::chain_error(oracle, lp.component.beziers, 40, 20 * opt.eps, 0.5 * opt.eps);
+    const auto ce =
+        test::chain_error(oracle, lp.component.beziers, 40, 20 * opt.eps, 0.5 * opt.eps);
     m.point_err = std::max(m.point_err, pe.max / h2);
     m.chain_err = std::max(m.chain_err, ce.max / opt.eps);
     m.coverage = std::max(
@@ -142,17 +145,18 @@ std::string verdict(const Measure& m) {
 }
 
 void report(const char* name, const Measure& m, const SplineMeasure* sp = nullptr) {
-  std::printf("[%s] %s: %s, %zu loop(s), %zu points, %zu cubics, %zu corners; points %.2g h "
-              "(%d unchecked), chain %.2g eps (%d unchecked), coverage %.2g eps\n",
-              name, verdict(m).c_str(), level1_case_name(m.configuration), m.loops, m.points,
-              m.cubics, m.corners, m.point_err, m.unchecked_points, m.chain_err,
-              m.unchecked_samples, m.coverage);
+  std::printf(
+      "[%s] %s: %s, %zu loop(s), %zu points, %zu cubics, %zu corners; points %.2g h "
+      "(%d unchecked), chain %.2g eps (%d unchecked), coverage %.2g eps\n",
+      name, verdict(m).c_str(), level1_case_name(m.configuration), m.loops, m.points, m.cubics,
+      m.corners, m.point_err, m.unchecked_points, m.chain_err, m.unchecked_samples, m.coverage);
   for (const std::string& d : m.diagnostics) std::printf("    diagnostic: %s\n", d.c_str());
   if (sp) {
     if (sp->ok)
-      std::printf("    spline: %zu cubics, chain %.2g eps (%d unchecked), coverage %.2g eps, %zu "
-                  "mirror points\n",
-                  sp->cubics, sp->chain_err, sp->unchecked, sp->coverage, sp->mirror_points);
+      std::printf(
+          "    spline: %zu cubics, chain %.2g eps (%d unchecked), coverage %.2g eps, %zu "
+          "mirror points\n",
+          sp->cubics, sp->chain_err, sp->unchecked, sp->coverage, sp->mirror_points);
     else
       std::printf("    spline: fails: %s\n", sp->diagnostic.c_str());
   }
@@ -180,8 +184,8 @@ struct CaseRow {
 std::vector<CaseRow> case_table() {
   return {
       {"clear", pair(kCam, kO, sphere({2.2, 0.6, 1.0}, 0.7)), Level1Case::kClear, 1, false},
-      {"reaches outline", pair(kCam, kO, sphere({1.3, 0.3, -2.5}, 0.8)), Level1Case::kReachesOutline,
-       1, true},
+      {"reaches outline", pair(kCam, kO, sphere({1.3, 0.3, -2.5}, 0.8)),
+       Level1Case::kReachesOutline, 1, true},
       {"contains axis (S behind the eye)", pair(kCam, kO, sphere({0.4, 0.3, 14}, 1.0)),
        Level1Case::kContainsAxis, 1, false},
       {"contains axis (S between eye and O)", pair(kCam, kO, sphere({0.3, -0.2, 5}, 1.0)),
@@ -252,14 +256,16 @@ TEST(Level1Spline, BeziersWithinEps) {
           // Not handled: a clear diagnostic instead of a wrong contour.
           EXPECT_FALSE(m.ok);
           EXPECT_NE(m.diagnostic.find("outline"), std::string::npos);
-          if (e == 1e-3 && !tangents) std::printf("  %-38s fails: %s\n", row.name, m.diagnostic.c_str());
+          if (e == 1e-3 && !tangents)
+            std::printf("  %-38s fails: %s\n", row.name, m.diagnostic.c_str());
           continue;
         }
         ASSERT_TRUE(m.ok) << m.diagnostic;
-        std::printf("  %-38s %-14s eps %.0e: %3zu cubics, chain error %.3f eps, coverage "
-                    "%.3f eps, %5zu mirror points\n",
-                    row.name, tangents ? "tangents" : "control points", e, m.cubics, m.chain_err,
-                    m.coverage, m.mirror_points);
+        std::printf(
+            "  %-38s %-14s eps %.0e: %3zu cubics, chain error %.3f eps, coverage "
+            "%.3f eps, %5zu mirror points\n",
+            row.name, tangents ? "tangents" : "control points", e, m.cubics, m.chain_err,
+            m.coverage, m.mirror_points);
         EXPECT_LE(m.chain_err, 1.0);
         EXPECT_LE(m.coverage, 1.0);
         EXPECT_EQ(m.unchecked, 0);
@@ -334,8 +340,8 @@ TEST(Level1Numerical, SharedInterface) {
   ASSERT_FALSE(cs[0].beziers.empty());
   // A closed chain: every cubic starts where the previous one ended.
   for (size_t i = 0; i < cs[0].beziers.size(); ++i)
-    EXPECT_EQ(cs[0].beziers[i].p[0], cs[0].beziers[(i + cs[0].beziers.size() - 1) %
-                                                   cs[0].beziers.size()].p[3]);
+    EXPECT_EQ(cs[0].beziers[i].p[0],
+              cs[0].beziers[(i + cs[0].beziers.size() - 1) % cs[0].beziers.size()].p[3]);
   const std::vector<ContourComponent> sp = level1_contour_spline(case_table()[0].scene, 1, 0, eps);
   ASSERT_EQ(sp.size(), 1u);
   EXPECT_FALSE(sp[0].touches_parent_boundary);
@@ -344,15 +350,27 @@ TEST(Level1Numerical, SharedInterface) {
 // ---------------------------------------------------------------------------------------
 // Stability configurations (geometry-notes section 5): one named test each.
 
+// One stability configuration: the numerical algorithm must give `expected` accurately; the
+// spline method (reflected tangents) must be within eps where it applies and refuse otherwise.
+Measure stability(const char* name, const Scene& two, Level1Case expected, bool spline_applies,
+                  double eps_frac = 1e-4) {
+  const Measure m = measure_numerical(two, eps_frac);
+  const SplineMeasure sp = measure_spline(two, eps_frac, true);
+  report(name, m, &sp);
+  EXPECT_EQ(m.configuration, expected);
+  expect_accurate(m);
+  EXPECT_EQ(sp.ok, spline_applies) << sp.diagnostic;
+  if (sp.ok) {
+    EXPECT_LE(sp.chain_err, 1.0);
+    EXPECT_LE(sp.coverage, 1.0);
+  }
+  return m;
+}
+
 TEST(Level1Stability, NearTouchingSpheres) {
   const Vec3 dir = normalize(Vec3(1, 0.4, 0.6));
-  const Scene two = pair(kCam, kO, sphere(dir * (1.5 + 1e-6), 0.5));
-  const Measure m = measure_numerical(two, 1e-4);
-  const SplineMeasure sp = measure_spline(two, 1e-4, true);
-  report("near-touching spheres (gap 1e-6)", m, &sp);
-  expect_accurate(m);
-  EXPECT_TRUE(sp.ok);
-  EXPECT_LE(sp.chain_err, 1.0);
+  stability("near-touching spheres (gap 1e-6)", pair(kCam, kO, sphere(dir * (1.5 + 1e-6), 0.5)),
+            Level1Case::kClear, true);
 }
 
 // S placed next to the rim ray of the half-plane phi = 0: the ray grazing O's outline there
@@ -366,97 +384,56 @@ Scene grazing_scene(double gap) {
 }
 
 TEST(Level1Stability, GrazingRaysAtTheRimJustMissing) {
-  const Scene two = grazing_scene(1e-9);
-  const Measure m = measure_numerical(two, 1e-4);
-  const SplineMeasure sp = measure_spline(two, 1e-4, true);
-  report("grazing rim ray, misses S by 1e-9", m, &sp);
-  EXPECT_EQ(m.configuration, Level1Case::kClear);
-  expect_accurate(m);
+  stability("grazing rim ray, misses S by 1e-9", grazing_scene(1e-9), Level1Case::kClear, true);
 }
 
 TEST(Level1Stability, GrazingRaysAtTheRimJustHitting) {
-  const Scene two = grazing_scene(-1e-9);
-  const Measure m = measure_numerical(two, 1e-4);
-  const SplineMeasure sp = measure_spline(two, 1e-4, true);
-  report("grazing rim ray, enters S by 1e-9", m, &sp);
-  EXPECT_EQ(m.configuration, Level1Case::kReachesOutline);
-  expect_accurate(m);
-  EXPECT_FALSE(sp.ok);  // the spline method refuses outline contact
+  // The spline method refuses outline contact.
+  stability("grazing rim ray, enters S by 1e-9", grazing_scene(-1e-9), Level1Case::kReachesOutline,
+            false);
 }
 
 TEST(Level1Stability, CentreOnTheAxisBehindTheEye) {
-  const Scene two = pair(kCam, kO, sphere({0, 0, 14}, 1.0));
-  const Measure m = measure_numerical(two, 1e-4);
-  const SplineMeasure sp = measure_spline(two, 1e-4, true);
-  report("S's centre on the axis, behind the eye", m, &sp);
-  EXPECT_EQ(m.configuration, Level1Case::kContainsAxis);
-  expect_accurate(m);
-  EXPECT_TRUE(sp.ok);
-  EXPECT_LE(sp.chain_err, 1.0);
+  stability("S's centre on the axis, behind the eye", pair(kCam, kO, sphere({0, 0, 14}, 1.0)),
+            Level1Case::kContainsAxis, true);
 }
 
 TEST(Level1Stability, CentreOnTheAxisBetweenEyeAndMirror) {
-  const Scene two = pair(kCam, kO, sphere({0, 0, 5}, 1.0));
-  const Measure m = measure_numerical(two, 1e-4);
-  const SplineMeasure sp = measure_spline(two, 1e-4, true);
-  report("S's centre on the axis, between eye and O", m, &sp);
-  EXPECT_EQ(m.configuration, Level1Case::kContainsAxis);
-  expect_accurate(m);
-  EXPECT_TRUE(sp.ok);
-  EXPECT_LE(sp.chain_err, 1.0);
+  stability("S's centre on the axis, between eye and O", pair(kCam, kO, sphere({0, 0, 5}, 1.0)),
+            Level1Case::kContainsAxis, true);
 }
 
 TEST(Level1Stability, CentreOnTheAxisBehindTheMirror) {
-  const Scene two = pair(kCam, kO, sphere({0, 0, -4}, 2.0));
-  const Measure m = measure_numerical(two, 1e-4);
-  report("S's centre on the axis, behind O (annulus)", m);
-  EXPECT_EQ(m.configuration, Level1Case::kAnnulus);
+  const Measure m = stability("S's centre on the axis, behind O (annulus)",
+                              pair(kCam, kO, sphere({0, 0, -4}, 2.0)), Level1Case::kAnnulus, false);
   EXPECT_EQ(m.loops, 2u);
-  expect_accurate(m);
 }
 
 TEST(Level1Stability, CentreNearTheAxis) {
   // delta = 1e-9: planes by phi, nothing special.
-  const Scene two = pair(kCam, kO, sphere({1e-9, 0, 14}, 1.0));
-  const Measure m = measure_numerical(two, 1e-4);
-  report("S's centre 1e-9 off the axis", m);
-  EXPECT_EQ(m.configuration, Level1Case::kContainsAxis);
-  expect_accurate(m);
+  stability("S's centre 1e-9 off the axis", pair(kCam, kO, sphere({1e-9, 0, 14}, 1.0)),
+            Level1Case::kContainsAxis, true);
 }
 
 TEST(Level1Stability, AxisTangentToS) {
   // delta = rho (1 +- 1e-9): the switch between the two parameterisations.
-  for (double k : {1 + 1e-9, 1 - 1e-9}) {
-    const Scene two = pair(kCam, kO, sphere({k * 1.0, 0, 5}, 1.0));
-    const Measure m = measure_numerical(two, 1e-4);
-    report(k > 1 ? "axis passes 1e-9 outside S" : "axis passes 1e-9 inside S", m);
-    expect_accurate(m);
-  }
+  stability("axis passes 1e-9 outside S", pair(kCam, kO, sphere({1 + 1e-9, 0, 5}, 1.0)),
+            Level1Case::kClear, true);
+  stability("axis passes 1e-9 inside S", pair(kCam, kO, sphere({1 - 1e-9, 0, 5}, 1.0)),
+            Level1Case::kContainsAxis, true);
 }
 
 TEST(Level1Stability, SubPixelReflection) {
   // S of radius 1e-3 far to the side: its reflection is about 1e-5 of the image height.
-  const Scene two = pair(kCam, kO, sphere({15, 4, 2}, 1e-3));
-  const Measure m = measure_numerical(two, 1e-6);
-  const SplineMeasure sp = measure_spline(two, 1e-6, true);
-  report("sub-pixel reflection (eps 1e-6 h)", m, &sp);
-  expect_accurate(m);
-  EXPECT_TRUE(sp.ok);
-  EXPECT_LE(sp.chain_err, 1.0);
+  stability("sub-pixel reflection (eps 1e-6 h)", pair(kCam, kO, sphere({15, 4, 2}, 1e-3)),
+            Level1Case::kClear, true, 1e-6);
 }
 
 void scale_test(double s, const char* name) {
-  const Scene two = scaled_scene(case_table()[4].scene, s);  // crescent: every piece kind
-  const Measure m = measure_numerical(two, 1e-4);
-  report(name, m);
-  expect_accurate(m);
+  // The crescent has every piece kind; the clear case is where the spline method applies.
+  stability(name, scaled_scene(case_table()[4].scene, s), Level1Case::kCrescent, false);
   const Scene clear = scaled_scene(case_table()[0].scene, s);
-  const Measure mc = measure_numerical(clear, 1e-4);
-  const SplineMeasure sp = measure_spline(clear, 1e-4, true);
-  report(name, mc, &sp);
-  expect_accurate(mc);
-  EXPECT_TRUE(sp.ok);
-  EXPECT_LE(sp.chain_err, 1.0);
+  stability(name, clear, Level1Case::kClear, true);
   // The picture must not change with the scale: same contour points.
   const Level1Reflection g1(case_table()[0].scene, 1, 0), gs(clear, 1, 0);
   Level1Options opt;
@@ -467,65 +444,50 @@ void scale_test(double s, const char* name) {
   ASSERT_EQ(r1.loops[0].component.points.size(), rs.loops[0].component.points.size());
   double worst = 0;
   for (size_t i = 0; i < r1.loops[0].component.points.size(); ++i)
-    worst = std::max(worst, length(r1.loops[0].component.points[i] - rs.loops[0].component.points[i]));
+    worst =
+        std::max(worst, length(r1.loops[0].component.points[i] - rs.loops[0].component.points[i]));
   std::printf("    largest point difference from scale 1: %.2g of the image height\n",
               worst / (2 * g1.camera().half_height()));
   EXPECT_LT(worst, 1e-12);
 }
 
-TEST(Level1Stability, Scale1e_6) { scale_test(1e-6, "scale 1e-6"); }
-TEST(Level1Stability, Scale1e6) { scale_test(1e6, "scale 1e6"); }
+TEST(Level1Stability, Scale1e_6) {
+  scale_test(1e-6, "scale 1e-6");
+}
+TEST(Level1Stability, Scale1e6) {
+  scale_test(1e6, "scale 1e6");
+}
 
 TEST(Level1Stability, FarEye) {
   const double dist = 1e6;
   const Scene cam = camera({0, 0, dist}, {0, 0, 0}, 2 * std::atan(3.0 / dist) * 180 / M_PI);
-  for (const char* which : {"clear", "crescent"}) {
-    const Sphere s = std::string(which) == "clear" ? sphere({2.2, 0.6, 1.0}, 0.7)
-                                                   : sphere({0.6, 0.2, -4}, 1.5);
-    const Scene two = pair(cam, kO, s);
-    const Measure m = measure_numerical(two, 1e-4);
-    const SplineMeasure sp = measure_spline(two, 1e-4, true);
-    report(std::string("far eye (1e6), ").append(which).c_str(), m, &sp);
-    expect_accurate(m);
-  }
+  stability("far eye (1e6), clear", pair(cam, kO, sphere({2.2, 0.6, 1.0}, 0.7)), Level1Case::kClear,
+            true);
+  stability("far eye (1e6), crescent", pair(cam, kO, sphere({0.6, 0.2, -4}, 1.5)),
+            Level1Case::kCrescent, false);
 }
 
 TEST(Level1Stability, Orthographic) {
   const Scene cam = orthographic({0, 0, 10}, 6.0);
-  for (const char* which : {"clear", "crescent", "annulus"}) {
-    const std::string w = which;
-    const Sphere s = w == "clear"      ? sphere({2.2, 0.6, 1.0}, 0.7)
-                     : w == "crescent" ? sphere({0.6, 0.2, -4}, 1.5)
-                                       : sphere({0.1, 0.05, -4}, 2.0);
-    const Scene two = pair(cam, kO, s);
-    const Measure m = measure_numerical(two, 1e-4);
-    const SplineMeasure sp = measure_spline(two, 1e-4, true);
-    report(std::string("orthographic, ").append(which).c_str(), m, &sp);
-    expect_accurate(m);
-    if (w == "clear") {
-      EXPECT_TRUE(sp.ok);
-      EXPECT_LE(sp.chain_err, 1.0);
-    }
-  }
+  stability("orthographic, clear", pair(cam, kO, sphere({2.2, 0.6, 1.0}, 0.7)), Level1Case::kClear,
+            true);
+  stability("orthographic, crescent", pair(cam, kO, sphere({0.6, 0.2, -4}, 1.5)),
+            Level1Case::kCrescent, false);
+  stability("orthographic, annulus", pair(cam, kO, sphere({0.1, 0.05, -4}, 2.0)),
+            Level1Case::kAnnulus, false);
 }
 
 TEST(Level1Stability, EyeNearTheMirror) {
   // The eye 0.02 radii from O's surface: the visible cap is 11 degrees wide.
-  const Scene cam = camera({0, 0, 1.02}, {0, 0, 0}, 170);
-  const Scene two = pair(cam, kO, sphere({2.0, 0.5, 1.5}, 0.6));
-  const Measure m = measure_numerical(two, 1e-4);
-  const SplineMeasure sp = measure_spline(two, 1e-4, true);
-  report("eye near the mirror", m, &sp);
-  expect_accurate(m);
+  stability("eye near the mirror",
+            pair(camera({0, 0, 1.02}, {0, 0, 0}, 170), kO, sphere({2.0, 0.5, 1.5}, 0.6)),
+            Level1Case::kClear, true);
 }
 
 TEST(Level1Stability, EyeNearTheReflectedSphere) {
   // The eye 0.05 from S's surface (S beside the line of sight to O).
-  const Scene two = pair(kCam, kO, sphere({0.9, 0.0, 9.6}, 0.85));
-  const Measure m = measure_numerical(two, 1e-4);
-  const SplineMeasure sp = measure_spline(two, 1e-4, true);
-  report("eye near the reflected sphere", m, &sp);
-  expect_accurate(m);
+  stability("eye near the reflected sphere", pair(kCam, kO, sphere({0.9, 0.0, 9.6}, 0.85)),
+            Level1Case::kClear, true);
 }
 
 }  // namespace

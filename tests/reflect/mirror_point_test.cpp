@@ -240,7 +240,8 @@ struct Brute {
       const double rad = std::min(M_PI / 2, 2 * std::sqrt(2 * w) + w);
       cmin_start = std::cos(rad);
     }
-    const Vec3 a1 = normalize(cross(axis_start, std::fabs(axis_start.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
+    const Vec3 a1 =
+        normalize(cross(axis_start, std::fabs(axis_start.x) < 0.9 ? Vec3(1, 0, 0) : Vec3(0, 1, 0)));
     const Vec3 a2 = cross(axis_start, a1);
     struct Sample {
       double res;
@@ -410,10 +411,13 @@ TEST(MirrorPoint, BruteForceComparison2000) {
   for (const auto& [kind, st] : stats)
     std::printf("  %-20s %7d %8d %10d %10d %12d\n", kind.c_str(), st.runs, st.with_solution,
                 st.mismatches, st.borderline, st.unresolved);
-  std::printf("  borderline: target within 1e-9 r of the shadow boundary; unresolved: the\n"
-              "  solution is within 1e-7 rad of grazing, finer than sampling can resolve\n");
-  std::printf("  largest |n_quartic - n_bruteforce| / allowed = %.3g"
-              " (allowed = 1e-9 + 1e-15 / cos of the incidence angle)\n", worst_distance);
+  std::printf(
+      "  borderline: target within 1e-9 r of the shadow boundary; unresolved: the\n"
+      "  solution is within 1e-7 rad of grazing, finer than sampling can resolve\n");
+  std::printf(
+      "  largest |n_quartic - n_bruteforce| / allowed = %.3g"
+      " (allowed = 1e-9 + 1e-15 / cos of the incidence angle)\n",
+      worst_distance);
   EXPECT_LT(worst_distance, 1.0);
 }
 
@@ -456,8 +460,8 @@ TEST(MirrorPoint, PlanarAnglesMatchThe3dSolver) {
   const double a = 0.3, b = 0.45, beta = 2.0;
   double t[4];
   ASSERT_EQ(planar_mirror_angles(a, b, beta, t), 1);
-  const MirrorSolutions s =
-      mirror_point({0, 0, 0}, 1.0, Vec3(1 / a, 0, 0), Vec3(std::cos(beta) / b, std::sin(beta) / b, 0));
+  const MirrorSolutions s = mirror_point({0, 0, 0}, 1.0, Vec3(1 / a, 0, 0),
+                                         Vec3(std::cos(beta) / b, std::sin(beta) / b, 0));
   ASSERT_EQ(s.count, 1);
   EXPECT_NEAR(std::atan2(s[0].point.y, s[0].point.x), t[0], 1e-15);
 }
@@ -473,7 +477,8 @@ TEST(MirrorChain, TwoAndThreeMirrorsSatisfyTheLawAtEveryPoint) {
   const ChainSolution s3 = mirror_chain(eye, three, {-3.0, -1.0, 2.0});
   EXPECT_TRUE(s3.ok) << s3.max_residual;
   // Orthographic eye.
-  const ChainSolution so = mirror_chain(Viewpoint::from_direction({0, 0, 1}), two, {-1.0, 3.0, 4.0});
+  const ChainSolution so =
+      mirror_chain(Viewpoint::from_direction({0, 0, 1}), two, {-1.0, 3.0, 4.0});
   EXPECT_TRUE(so.ok) << so.max_residual;
   // One mirror: the same point as mirror_point.
   const ChainSolution s1 = mirror_chain(eye, {two[0]}, {3.0, 1.0, 2.0});
