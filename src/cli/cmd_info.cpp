@@ -98,6 +98,15 @@ Action add_info(CLI::App& app) {
     for (const forest::Node& n : f.nodes) ++per_level[n.level];
     std::printf("nodes: %zu\n", f.nodes.size());
     for (auto [level, count] : per_level) std::printf("  level %u: %zu\n", level, count);
+    if (!f.build_stats.empty()) {
+      std::printf("build, per level: possible, traced, built, empty, pruned (area), pruned (contribution)\n");
+      for (size_t l = 0; l < f.build_stats.size(); ++l) {
+        const forest::BuildLevelStats& b = f.build_stats[l];
+        std::printf("  level %zu: %llu %llu %llu %llu %llu %llu\n", l, (unsigned long long)b.possible,
+                    (unsigned long long)b.traced, (unsigned long long)b.built, (unsigned long long)b.empty,
+                    (unsigned long long)b.pruned_area, (unsigned long long)b.pruned_contribution);
+      }
+    }
     for (const forest::SectionInfo& s : r.sections()) {
       const std::string tag = s.tag;
       const uint32_t count = tag == "ADDP"   ? r.additive_count()

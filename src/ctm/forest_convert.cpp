@@ -58,6 +58,8 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   f.max_depth = uint32_t(ctm.max_depth);
   f.background = to_colour(scene.background);
   for (const Sphere& s : scene.spheres) f.sphere_names.push_back(s.name);
+  for (const CtmLevelStats& l : ctm.levels)
+    f.build_stats.push_back({l.possible, l.candidates, l.built, l.empty, l.pruned_area, l.pruned_contribution});
   const bool phong = scene.shading == Shading::kPhong;
   MeshOptions mesh;
   mesh.min_size = 2 * ctm.tol;

@@ -85,6 +85,16 @@ struct CameraFrame {
   double half_width = 1, half_height = 1;  // w, h of the image plane
 };
 
+// What the build considered at one level of the tree (optional STAT section of the file).
+struct BuildLevelStats {
+  uint64_t possible = 0;             // n (n - 1)^level reflections
+  uint64_t traced = 0;               // candidates whose region was traced
+  uint64_t built = 0;                // nodes in the forest
+  uint64_t empty = 0;                // region empty or hidden
+  uint64_t pruned_area = 0;          // visible, but smaller than an output pixel
+  uint64_t pruned_contribution = 0;  // could change no channel by half a grey level
+};
+
 struct Forest {
   CameraFrame camera;
   uint32_t image_width = 512, image_height = 512;  // the scene's default raster, fixes aspect
@@ -100,6 +110,8 @@ struct Forest {
   // Planar subdivision: every image point lies in exactly one patch (or in none, where the
   // background shows), whose colour is the full colour seen there.
   std::vector<Patch> subdivision;
+  // Per level, index = level; empty when the file has no STAT section.
+  std::vector<BuildLevelStats> build_stats;
 
   // Spells node i's string with sphere names: single-character names concatenated ("BA"),
   // otherwise dot-separated ("Mol12.Mol3").

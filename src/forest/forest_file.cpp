@@ -300,9 +300,19 @@ std::string encode_forest(const Forest& f) {
   std::stable_sort(index.begin(), index.end(),
                    [](const YIndexEntry& a, const YIndexEntry& b) { return a.y_max > b.y_max; });
 
-  const std::string* payloads[6] = {&head.b, &names.b, &nodes.b, &add.b, &sub.b, nullptr};
-  const uint64_t table_end = 16 + 24 * 6 + 4;
-  uint64_t offsets[6], at = table_end;
+  // Optional STAT: per-level build statistics.
+  Out stat;
+  const bool has_stat = !f.build_stats.empty();
+  if (has_stat) {
+    stat.u32(uint32_t(f.build_stats.size()));
+    for (const BuildLevelStats& l : f.build_stats)
+      for (uint64_t v : {l.possible, l.traced, l.built, l.empty, l.pruned_area, l.pruned_contribution}) stat.u64(v);
+  }
+  const int count = has_stat ? 7 : 6;
+  const char* tags[7] = {kRequired[0], kRequired[1], kRequired[2], kRequired[3], kRequired[4], kRequired[5], "STAT"};
+  const std::string* payloads[7] = {&head.b, &names.b, &nodes.b, &add.b, &sub.b, nullptr, &stat.b};
+  const uint64_t table_end = 16 + 24 * uint64_t(count) + 4;
+  uint64_t offsets[7], at = table_end;
   for (int k = 0; k < 5; ++k) offsets[k] = at, at += payloads[k]->size();
   offsets[5] = at;
   Out yidx;
@@ -312,19 +322,20 @@ std::string encode_forest(const Forest& f) {
         yidx.u32(0);
   }
   payloads[5] = &yidx.b;
+  offsets[6] = offsets[5] + yidx.b.size();
 
   Out file;
   file.b.append(kMagic, 8);
   file.u32(kForestFileVersion);
-  file.u32(6);
-  for (int k = 0; k < 6; ++k) {
-    file.b.append(kRequired[k], 4);
+  file.u32(uint32_t(count));
+  for (int k = 0; k < count; ++k) {
+    file.b.append(tags[k], 4);
     file.u32(crc_of(payloads[k]->data(), payloads[k]->size()));
     file.u64(offsets[k]);
     file.u64(payloads[k]->size());
   }
   file.u32(crc_of(file.b.data(), file.b.size()));
-  for (int k = 0; k < 6; ++k) file.b += *payloads[k];
+  for (int k = 0; k < count; ++k) file.b += *payloads[k];
   return file.b;
 }
 
@@ -491,6 +502,23 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
       header_.nodes.push_back(std::move(node));
     }
     nd.end();
+    // STAT (optional)
+    for (const SectionInfo& ss : sections_) {
+      if (std::memcmp(ss.tag, "STAT", 4) != 0) continue;
+      const std::string stat_bytes = section_bytes(ss);
+      In st(stat_bytes, ss.offset, name_ + ": section STAT");
+      const uint32_t levels = st.u32();
+      if (levels > 17 || ss.length != 4 + 48ull * levels)
+        st.fail("level count " + std::to_string(levels) + " does not match the section's " +
+                std::to_string(ss.length) + " bytes (at most 17 levels of 48 bytes)");
+      for (uint32_t l = 0; l < levels; ++l) {
+        BuildLevelStats b;
+        b.possible = st.u64(), b.traced = st.u64(), b.built = st.u64(), b.empty = st.u64();
+        b.pruned_area = st.u64(), b.pruned_contribution = st.u64();
+        header_.build_stats.push_back(b);
+      }
+      st.end();
+    }
     // Patch counts against their sections (8-byte record header + at least 40 bytes each).
     for (auto [tag, count] : {std::pair{"ADDP", add}, {"SUBP", sub}}) {
       const SectionInfo& sp = section(tag);
