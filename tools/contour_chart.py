@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Chart of contour time against achieved error from bench/contour_bench.cpp's CSV.
 
-  ./build-contour/catoptric_bench --benchmark_filter=ContourTrace --benchmark_format=csv \
+  build/catoptric_bench --benchmark_filter=ContourTrace --benchmark_format=csv \
       > docs/contour-bench.csv
   python3 tools/contour_chart.py docs/contour-bench.csv docs/contour-bench.svg
 

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Regenerates the tables of docs/driver-sizes.md from the vector driver benchmark.
 
-    build-vector/catoptric_bench --benchmark_filter=VectorDriver --benchmark_format=json > sizes.json
+    build/catoptric_bench --benchmark_filter=VectorDriver --benchmark_format=json > sizes.json
     python3 tests/drivers_vector/driver_sizes.py sizes.json
 """
 import json
