@@ -1,4 +1,5 @@
 #include "raster/band_render.hpp"
+#include "util/progress.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -58,6 +59,7 @@ void render_bands(ForestSource& source, const RasterJob& job, const RowsOut& out
     for (std::thread& t : pool) t.join();
     pool.clear();
   };
+  Progress progress("raster", double(job.height), job.progress);
   std::vector<std::thread> running;
   struct Joiner {  // never leave threads running on an exception from the sink
     std::vector<std::thread>& pool;
@@ -79,11 +81,9 @@ void render_bands(ForestSource& source, const RasterJob& job, const RowsOut& out
     }
     for (int k = 0; k < group_size(first); ++k)
       out((first + k) * rows, done[k].raster->rows(), done[k].rgb.data());
-    if (job.progress)
-      std::fprintf(stderr, "\rraster: %d / %d rows", std::min(job.height, (first + threads) * rows),
-                   job.height);
+    progress.update(double(std::min(job.height, (first + threads) * rows)));
   }
-  if (job.progress) std::fprintf(stderr, "\n");
+  progress.finish();
 }
 
 }  // namespace catoptric::drivers
