@@ -113,3 +113,29 @@ TEST(CliValidate, EverySampleIsValid) {
 
 }  // namespace
 }  // namespace catoptric
+
+namespace catoptric {
+namespace {
+
+// `render` straight to a driver's format: the CTM's forest drawn in one go, read back by
+// third-party tools.
+TEST(CliRender, BuildsAndDrawsThroughDriversInOneGo) {
+  const std::string dir = test::temp_dir();
+  const std::string scene = test::source_path("samples/two-spheres.json");
+  ASSERT_EQ(run_cli("render " + scene + " -o " + dir + "/a.pdf -q").exit_code, 0);
+  EXPECT_EQ(test::run_shell("qpdf --check " + dir + "/a.pdf").exit_code, 0);
+  ASSERT_EQ(run_cli("render " + scene + " -o " + dir + "/a.svg -q").exit_code, 0);
+  EXPECT_EQ(test::run_shell("xmllint --noout " + dir + "/a.svg").exit_code, 0);
+  ASSERT_EQ(run_cli("render " + scene + " -o " + dir + "/a.pgm --size 64x48 -q").exit_code, 0);
+  EXPECT_NE(test::run_shell("pamfile " + dir + "/a.pgm").out.find("64 by 48"), std::string::npos);
+  // The ray tracer cannot make a vector file; stdout needs a driver name.
+  const auto r = run_cli("render " + scene + " -o " + dir + "/b.pdf --method rt");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--method ctm"), std::string::npos) << r.err;
+  EXPECT_FALSE(test::file_exists(dir + "/b.pdf"));
+  EXPECT_EQ(run_cli("render " + scene + " -o " + dir + "/c.xyz").exit_code, 2);
+  EXPECT_FALSE(test::file_exists(dir + "/c.xyz"));
+}
+
+}  // namespace
+}  // namespace catoptric
