@@ -46,18 +46,10 @@ void draw_png(ForestSource& source, const DriverOptions& options, OutputFile& ou
   png_set_filter(s.png, 0, PNG_FILTER_UP);  // cheap, and the pictures are smooth between edges
   png_write_info(s.png, s.info);
   std::vector<unsigned char> line(size_t(w) * 3 * (depth / 8));
-  const unsigned maxval = depth == 16 ? 65535 : 255;
   render_page(source, options, page, [&](int, int count, const double* rgb) {
     if (setjmp(png_jmpbuf(s.png))) throw std::runtime_error(out.path() + ": libpng: " + s.error);
     for (int r = 0; r < count; ++r) {
-      const double* px = rgb + size_t(r) * w * 3;
-      for (size_t k = 0; k < size_t(w) * 3; ++k) {
-        const unsigned q = quantise_channel(px[k], maxval);
-        if (depth == 16)
-          line[2 * k] = (unsigned char)(q >> 8), line[2 * k + 1] = (unsigned char)(q & 255);
-        else
-          line[k] = (unsigned char)q;
-      }
+      quantise_row(rgb + size_t(r) * w * 3, size_t(w) * 3, depth, line);
       png_write_row(s.png, line.data());
     }
   });

@@ -104,7 +104,6 @@ void draw_pwg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   out.write(head.data(), head.size());
 
   // Identical consecutive lines share one encoding: a repeat byte (count - 1, up to 256).
-  const unsigned maxval = depth == 16 ? 65535 : 255;
   std::vector<unsigned char> line(size_t(w) * bpp), pending(line.size());
   int repeat = 0;  // lines held in `pending`
   std::string enc;
@@ -118,14 +117,7 @@ void draw_pwg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   };
   render_page(source, options, page, [&](int, int count, const double* rgb) {
     for (int r = 0; r < count; ++r) {
-      const double* px = rgb + size_t(r) * w * 3;
-      for (size_t k = 0; k < size_t(w) * 3; ++k) {
-        const unsigned q = quantise_channel(px[k], maxval);
-        if (depth == 16)
-          line[2 * k] = (unsigned char)(q >> 8), line[2 * k + 1] = (unsigned char)(q & 255);
-        else
-          line[k] = (unsigned char)q;
-      }
+      quantise_row(rgb + size_t(r) * w * 3, size_t(w) * 3, depth, line);
       if (repeat > 0 && repeat < 256 && line == pending) {
         ++repeat;
         continue;

@@ -3,6 +3,8 @@
 // (the scene spec); grey is the Rec. 709 luminance of the linear values.
 #pragma once
 
+#include "io/raster_writer.hpp"
+
 #include <functional>
 
 #include "driver.hpp"
@@ -10,11 +12,8 @@
 
 namespace catoptric::drivers {
 
-inline unsigned quantise_channel(double v, unsigned maxval) {
-  if (!(v > 0.0)) return 0;  // also NaN
-  if (v >= 1.0) return maxval;
-  return unsigned(v * maxval + 0.5);
-}
+// One quantiser for every raster output (src/io/raster_writer.hpp): clamp, round, no gamma.
+inline unsigned quantise_channel(double v, unsigned maxval) { return quantise(v, maxval); }
 
 inline double luminance(const double* rgb) {
   return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];

@@ -8,11 +8,8 @@
 #include "util/error.hpp"
 
 namespace catoptric {
-namespace {
-
-void quantise_row(const double* rgb, int width, int bit_depth, std::vector<unsigned char>& out) {
+void quantise_row(const double* rgb, size_t n, int bit_depth, std::vector<unsigned char>& out) {
   const unsigned maxval = bit_depth == 16 ? 65535u : 255u;
-  const size_t n = size_t(width) * 3;
   out.resize(bit_depth == 16 ? 2 * n : n);
   for (size_t k = 0; k < n; ++k) {
     const unsigned q = quantise(rgb[k], maxval);
@@ -25,6 +22,8 @@ void quantise_row(const double* rgb, int width, int bit_depth, std::vector<unsig
   }
 }
 
+namespace {
+
 class PpmWriter : public RasterWriter {
  public:
   PpmWriter(const std::string& path, int w, int h, int depth) : file_(path), w_(w), depth_(depth) {
@@ -34,7 +33,7 @@ class PpmWriter : public RasterWriter {
   }
   void rows(int, int count, const double* rgb) override {
     for (int r = 0; r < count; ++r) {
-      quantise_row(rgb + size_t(r) * w_ * 3, w_, depth_, line_);
+      quantise_row(rgb + size_t(r) * w_ * 3, size_t(w_) * 3, depth_, line_);
       file_.write(line_.data(), line_.size());
     }
   }
@@ -63,7 +62,7 @@ class PngWriter : public RasterWriter {
   void rows(int, int count, const double* rgb) override {
     if (setjmp(png_jmpbuf(png_))) throw std::runtime_error(file_.path() + ": libpng: " + error_);
     for (int r = 0; r < count; ++r) {
-      quantise_row(rgb + size_t(r) * w_ * 3, w_, depth_, line_);
+      quantise_row(rgb + size_t(r) * w_ * 3, size_t(w_) * 3, depth_, line_);
       png_write_row(png_, line_.data());
     }
   }

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "io/output_file.hpp"
 #include "render/pixel_render.hpp"
@@ -22,6 +23,10 @@ inline unsigned quantise(double v, unsigned maxval) {
   if (v >= 1.0) return maxval;
   return unsigned(v * maxval + 0.5);
 }
+
+// Quantises `count` linear values into bytes: one each at 8 bits, two (big-endian, as PNG, PPM
+// and PWG store them) at 16. `out` is resized to fit.
+void quantise_row(const double* values, size_t count, int bit_depth, std::vector<unsigned char>& out);
 
 class RasterWriter : public RowSink {
  public:
