@@ -99,7 +99,7 @@ struct SplineBuilder {
 
   // Distance from q to the true contour along n (unit), or infinity if not found.
   double distance(Vec2 q, Vec2 n, double reach) const {
-    Vec2 x;
+    Vec2 x(0.0);
     return g.project_along(q, n, reach, x) ? length(x - q) : INFINITY;
   }
 
@@ -180,7 +180,10 @@ SplineResult level1_spline(const Level1Reflection& g, const SplineOptions& opt) 
                   w,
                   e1,
                   cross(w, e1),
-                  std::acos(std::min(1.0, g.reflected_radius() / length(c - mc[0].point)))};
+                  std::acos(std::min(1.0, g.reflected_radius() / length(c - mc[0].point))),
+                  {},
+                  {},
+                  false};
   const int n = std::max(3, opt.initial_segments);
   std::vector<KeyPoint> keys(n + 1);
   for (int i = 0; i <= n; ++i) {

@@ -90,7 +90,7 @@ class Level1Oracle {
         if (one_sided && sgn < 0) continue;
         const Vec2 q = p + sgn * h * n;
         if (classify(q) != c0) {
-          Vec2 x;
+          Vec2 x(0.0);
           bisect(p, q, x);
           return length(x - p);
         }
