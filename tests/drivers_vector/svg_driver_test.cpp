@@ -15,20 +15,6 @@
 namespace catoptric::test {
 namespace {
 
-struct Case {
-  const char* name;
-  forest::Forest (*make)();
-  int width, height;
-};
-
-forest::Forest many64() {
-  return fixtures::fixture_many(64);
-}
-
-const Case kCases[] = {{"discs", fixtures::fixture_discs, 320, 240},
-                       {"phong", fixtures::fixture_phong, 250, 250},
-                       {"many", many64, 512, 384}};
-
 std::string svg_of(const Case& c, const std::string& dir, drivers::DriverOptions o = {}) {
   o.width_px = c.width, o.height_px = c.height;
   const std::string path = dir + "/" + c.name + ".svg";

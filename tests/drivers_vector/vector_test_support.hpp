@@ -17,9 +17,23 @@
 #include "forest_source.hpp"
 #include "io/output_file.hpp"
 #include "raster/coverage_raster.hpp"
+#include "fixtures/forest_fixtures.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::test {
+
+// The fixture forests every vector driver test draws, with the device size for each.
+struct Case {
+  const char* name;
+  forest::Forest (*make)();
+  int width, height;
+};
+
+inline forest::Forest many64() { return fixtures::fixture_many(64); }
+
+inline const Case kCases[] = {{"discs", fixtures::fixture_discs, 320, 240},
+                              {"phong", fixtures::fixture_phong, 250, 250},
+                              {"many", many64, 512, 384}};
 
 struct Image {
   int width = 0, height = 0, channels = 0;  // 1 (grey) or 3 (RGB)
