@@ -35,7 +35,7 @@ endmacro()
 
 # The engine: everything but the command-line front end.
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|src/pipeline/.*|.*_test\\.cpp$")
+list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|src/pipeline/.*|src/methods/.*|.*_test\\.cpp$")
 catoptric_skip(CORE_SOURCES)
 add_library(catoptric_core STATIC ${CORE_SOURCES})
 target_include_directories(catoptric_core PUBLIC src)
@@ -53,8 +53,11 @@ add_library(catoptric_drivers STATIC ${DRIVER_SOURCES})
 target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR})
 target_link_libraries(catoptric_drivers PUBLIC catoptric_core PkgConfig::CAIRO ${HPDF_LIBRARY} ZLIB::ZLIB)
 
-# Glue that joins the engine to the drivers (render --method ctm), for the CLI and the tests.
-file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS src/pipeline/*.cpp)
+# Glue that joins the engine to the drivers (render --method ctm), and the methods that share the
+# drivers' area-coverage rasteriser (src/methods: mpa, mzm, spa), for the CLI and the tests.
+file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS src/pipeline/*.cpp src/methods/*.cpp)
+list(FILTER PIPELINE_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
+catoptric_skip(PIPELINE_SOURCES)
 add_library(catoptric_pipeline STATIC ${PIPELINE_SOURCES})
 target_link_libraries(catoptric_pipeline PUBLIC catoptric_core catoptric_drivers)
 

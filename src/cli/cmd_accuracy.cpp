@@ -15,7 +15,7 @@
 namespace catoptric::cli {
 namespace {
 struct AccuracyArgs {
-  std::string scene, method = "ctm", size = "512", diff;
+  std::string scene, method = "ctm", size = "512", diff, order = "exact", z = "ray";
   int ref_spp = 16, spp = 4, depth = -1, threads = 0;
   double tol = 0;
   bool quiet = false;
@@ -25,15 +25,11 @@ struct AccuracyArgs {
 // Renders `method` of the scene into an in-memory image (shared with the bench command).
 Image render_in_memory(const Scene& scene, const std::string& method, const RenderRequest& req, double tol) {
   Image img(req.width, req.height);
-  if (method == "ctm") {
-    CtmOptions opt;
-    if (tol > 0) opt.tol = tol * 2 * Camera(scene).half_height();
-    render_ctm(scene, req, opt, img);
-    return img;
-  }
   const RenderMethod* m = find_render_method(method);
   if (!m) throw InputError("--method: unknown method \"" + method + "\"");
-  m->render(scene, req, img);
+  RenderRequest r = req;
+  if (tol > 0) r.tol = tol * 2 * Camera(scene).half_height();
+  m->render(scene, r, img);
   return img;
 }
 
@@ -46,8 +42,10 @@ Action add_accuracy(CLI::App& app) {
   cmd->add_option("--ref-spp", a->ref_spp, "Reference samples: N x N per pixel")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--spp", a->spp, "Samples of the checked method when it samples (rt)")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--depth", a->depth, "Levels of reflection")->check(CLI::Range(0, 16));
-  cmd->add_option("--tol", a->tol, "ctm tolerance, fraction of the image height")->check(CLI::PositiveNumber);
+  cmd->add_option("--tol", a->tol, "ctm/mpa/spa tolerance, fraction of the image height")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--order", a->order, "mpa: exact or seed painter's order")->check(CLI::IsMember({"exact", "seed"}))->capture_default_str();
+  cmd->add_option("--z", a->z, "mzm: ray or seed depth")->check(CLI::IsMember({"ray", "seed"}))->capture_default_str();
   cmd->add_option("--diff", a->diff, "Also write |method - reference| x 8 as an image (.png/.ppm)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
   return [a]() {
@@ -69,6 +67,8 @@ Action add_accuracy(CLI::App& app) {
     }
     req.max_depth = a->depth;
     req.threads = a->threads;
+    req.order = a->order;
+    req.z = a->z;
     req.progress = !a->quiet;
     RenderRequest ref = req;
     ref.spp = a->ref_spp;

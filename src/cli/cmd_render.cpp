@@ -14,7 +14,7 @@
 namespace catoptric::cli {
 namespace {
 struct RenderArgs {
-  std::string scene, out, method, size;
+  std::string scene, out, method, size, order = "exact", z = "ray";
   DriverArgs drv;
   int spp = 1, depth = -1, threads = 0, bit_depth = 8;
   double tol = 0;
@@ -55,7 +55,6 @@ Action add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   std::string methods;
   for (const RenderMethod& m : render_methods()) methods += "\n  " + m.name + ": " + m.summary;
-  methods += "\n  ctm: curvilinear trapezoid method (seed ch. 8): forest of visible patches, exact area coverage";
   cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin")->required();
   cmd->add_option("-o,--output", a->out, "Output file; its extension picks the type: .png and .ppm directly, any other through a driver (.pdf .svg .hpgl .pwg .pgm ...; `catoptric drivers`); - for stdout (PPM unless --driver)")->required();
   cmd->add_option("--method", a->method, "Rendering method (default: rt for .png/.ppm, ctm for every other driver):" + methods);
@@ -64,7 +63,9 @@ Action add_render(CLI::App& app) {
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides the scene's max_depth)")->check(CLI::Range(0, 16));
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->add_option("--bit-depth", a->bit_depth, "Bits per channel: 8 or 16")->check(CLI::IsMember({8, 16}))->capture_default_str();
-  cmd->add_option("--tol", a->tol, "ctm: geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image)")->check(CLI::PositiveNumber);
+  cmd->add_option("--tol", a->tol, "ctm, mpa, spa: geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image)")->check(CLI::PositiveNumber);
+  cmd->add_option("--order", a->order, "mpa: painter's order within a mirror: exact (per overlap piece) or seed (distance from the mirror's centre, ch. 5)")->check(CLI::IsMember({"exact", "seed"}))->capture_default_str();
+  cmd->add_option("--z", a->z, "mzm: depth for the z-test: ray (along the mirror ray) or seed (from the mirror's centre, ch. 6)")->check(CLI::IsMember({"ray", "seed"}))->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line on stderr");
   add_driver_options(cmd, a->drv);
   return [a]() {
@@ -74,7 +75,7 @@ Action add_render(CLI::App& app) {
     if (a->method.empty()) a->method = direct ? "rt" : "ctm";
     if (!direct) return render_through_driver(*a);
     const RenderMethod* method = find_render_method(a->method);
-    if (!method && a->method != "ctm") throw InputError("--method: unknown method \"" + a->method + "\" (see render --help)");
+    if (!method) throw InputError("--method: unknown method \"" + a->method + "\" (see render --help)");
     const LoadedScene loaded = load_scene_file(a->scene);
     if (!a->quiet)
       for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -92,13 +93,10 @@ Action add_render(CLI::App& app) {
     req.progress = !a->quiet;
     const RasterFormat format = a->out == "-" ? RasterFormat::kPpm : raster_format_for(a->out);
     auto writer = RasterWriter::open(format, a->out, req.width, req.height, a->bit_depth);
-    if (method) {
-      method->render(scene, req, *writer);
-    } else {
-      CtmOptions opt;
-      if (a->tol > 0) opt.tol = a->tol * 2 * Camera(scene).half_height();
-      render_ctm(scene, req, opt, *writer);
-    }
+    if (a->tol > 0) req.tol = a->tol * 2 * Camera(scene).half_height();
+    req.order = a->order;
+    req.z = a->z;
+    method->render(scene, req, *writer);
     writer->finish();
     return 0;
   };

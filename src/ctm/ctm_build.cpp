@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "ctm/reflection_children.hpp"
 #include "ctm/reflection_region.hpp"
 #include "geometry/ray.hpp"
 #include "render/pixel_render.hpp"
@@ -32,41 +33,16 @@ std::vector<int> base_sphere_order(const Scene& scene) {
 
 namespace {
 
-// The mirror ray leaving S0 of `string` for the eye ray through p, with the chain forced
-// through Sn .. S0 and every other sphere ignored. False where the chain misses.
-bool forced_mirror_ray(const Scene& scene, const Camera& cam, const std::vector<int>& string, Vec2 p,
-                       Ray& out) {
-  Ray ray = cam.eye_ray(p.x, p.y);
-  for (auto it = string.rbegin(); it != string.rend(); ++it) {
-    const Sphere& s = scene.spheres[*it];
-    const double t = ray_sphere_front(ray, s.center, s.radius);
-    if (t == kNoHit) return false;
-    const Vec3 hit = ray.origin + t * ray.dir;
-    const Vec3 n = (hit - s.center) / s.radius;
-    ray = {hit, normalize(reflect_dir(ray.dir, n))};
-  }
-  out = ray;
-  return true;
-}
-
-double max_channel(const Rgb& c) { return std::max(c.x, std::max(c.y, c.z)); }
-
 class Builder {
  public:
   Builder(const Scene& scene, const CtmOptions& opt)
-      : scene_(scene), cam_(scene), grid_(cam_.half_height()) {
+      : scene_(scene), cam_(scene), grid_(cam_.half_height()),
+        bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
     pixel_ = 2 * cam_.half_height() / scene.height;
     tol_ = opt.tol > 0 ? opt.tol : 0.25 * pixel_;
     out_pixel_ = 4 * tol_;
     depth_ = opt.max_depth >= 0 ? opt.max_depth : scene.max_depth;
     opt_ = opt;
-    // subtree_max_[L]: the largest colour any chain of L more levels can add, per channel.
-    subtree_max_.assign(depth_ + 1, Rgb(0.0));
-    for (int L = 0; L <= depth_; ++L)
-      for (const Sphere& s : scene.spheres) {
-        const Rgb more = L > 0 ? s.reflectance * glm::max(subtree_max_[L - 1], scene.background) : Rgb(0.0);
-        subtree_max_[L] = glm::max(subtree_max_[L], max_surface_term(scene, s) + more);
-      }
   }
 
   CtmResult run() {
@@ -141,66 +117,20 @@ class Builder {
 
   ChildBatch compute_children(const CtmNode& parent) const {
     ChildBatch batch;
-    const Sphere& mirror = scene_.spheres[parent.string[0]];
-    if (mirror.reflectance == 0) return batch;
-    const int level = parent.level + 1;
+    ChildRegionStats cs;
+    const std::vector<ChildRegion> cands =
+        child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
+                      bounds_, opt_.min_contribution, tol_, &cs);
     CtmLevelStats& st = batch.stats;
-    st.possible += scene_.spheres.size() - 1;
-    const double w = parent.weight * mirror.reflectance;
-    const int remaining = depth_ - level;
-    const BBox2 pb = parent.visible.bbox();
-    const BBox2 win{pb.x0 - 2 * tol_, pb.y0 - 2 * tol_, pb.x1 + 2 * tol_, pb.y1 + 2 * tol_};
-    struct Candidate {
-      int sphere;
-      Region region;
-      Region hidden;
-    };
-    std::vector<Candidate> cands;
-    for (int x = 0; x < int(scene_.spheres.size()); ++x) {
-      if (x == parent.string[0]) continue;
-      const Sphere& s = scene_.spheres[x];
-      const Rgb more = remaining > 0 ? s.reflectance * glm::max(subtree_max_[remaining - 1], scene_.background) : Rgb(0.0);
-      const Rgb bound = w * glm::max(max_surface_term(scene_, s) + more, scene_.background);
-      if (max_channel(bound) < opt_.min_contribution) {
-        ++st.pruned_contribution;
-        continue;
-      }
-      std::vector<int> str;
-      str.push_back(x);
-      str.insert(str.end(), parent.string.begin(), parent.string.end());
-      RegionStats rs;
-      const auto t0 = std::chrono::steady_clock::now();
-      Region r = reflection_region(scene_, cam_, str, win, grid_, tol_, &rs);
-      batch.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      for (const std::string& d : rs.diagnostics) batch.diagnostics.push_back(d);
-      ++st.candidates;
-      r = r.intersect(parent.visible);
-      if (r.empty()) {
-        ++st.empty;
-        continue;
-      }
-      cands.push_back({x, std::move(r), Region(grid_)});
-    }
-    // Exact front-to-back decision on each connected piece of each pairwise overlap.
-    for (size_t a = 0; a < cands.size(); ++a)
-      for (size_t b = a + 1; b < cands.size(); ++b) {
-        if (!cands[a].region.bbox().overlaps(cands[b].region.bbox())) continue;
-        const Region overlap = cands[a].region.intersect(cands[b].region);
-        for (const Region& piece : overlap.components()) {
-          Ray ray;
-          const Vec2 p = piece.interior_point();
-          if (!forced_mirror_ray(scene_, cam_, parent.string, p, ray)) continue;
-          const Sphere& sa = scene_.spheres[cands[a].sphere];
-          const Sphere& sb = scene_.spheres[cands[b].sphere];
-          const double ta = ray_sphere_front(ray, sa.center, sa.radius);
-          const double tb = ray_sphere_front(ray, sb.center, sb.radius);
-          if (ta == kNoHit && tb == kNoHit) continue;
-          Candidate& back = ta <= tb ? cands[b] : cands[a];
-          back.hidden = back.hidden.unite(piece);
-        }
-      }
-    for (Candidate& c : cands) {
-      Region visible = c.region.subtract(c.hidden);
+    st.possible = cs.possible;
+    st.candidates = cs.candidates;
+    st.empty = cs.empty;
+    st.pruned_contribution = cs.pruned_contribution;
+    batch.trace_seconds = cs.trace_seconds;
+    batch.diagnostics = std::move(cs.diagnostics);
+    const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, parent.string, cands);
+    for (size_t i = 0; i < cands.size(); ++i) {
+      Region visible = cands[i].region.subtract(hidden[i]);
       if (visible.empty()) {
         ++st.empty;
         continue;
@@ -210,7 +140,7 @@ class Builder {
         continue;
       }
       ++st.built;
-      batch.children.push_back({c.sphere, std::move(visible)});
+      batch.children.push_back({cands[i].sphere, std::move(visible)});
     }
     return batch;
   }
@@ -273,7 +203,7 @@ class Builder {
   CtmOptions opt_;
   double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
   int depth_ = 0;
-  std::vector<Rgb> subtree_max_;
+  ContributionBounds bounds_;
   Region image_;
   CtmResult result_;
 };

@@ -18,17 +18,4 @@ void render_raytrace(const Scene& scene, const RenderRequest& req, RowSink& sink
   sample_image(grid, opt, [&](double x, double y) { return tracer.shade_point(x, y); }, sink);
 }
 
-const std::vector<RenderMethod>& render_methods() {
-  static const std::vector<RenderMethod> methods = {
-      {"rt", "reference mirror ray tracer (seed 2.2.2), N x N stratified samples with --spp", render_raytrace},
-  };
-  return methods;
-}
-
-const RenderMethod* find_render_method(const std::string& name) {
-  for (const RenderMethod& m : render_methods())
-    if (m.name == name) return &m;
-  return nullptr;
-}
-
 }  // namespace catoptric

@@ -1,5 +1,7 @@
-// The registry of rendering methods selectable with `render --method`. Each renders a scene
-// to a raster, row by row, into a RowSink.
+// Rendering methods selectable with `render --method`. Each renders a scene to a raster, row by
+// row, into a RowSink. The registry itself (render_methods) is defined in the pipeline library
+// (src/pipeline/method_registry.cpp), because methods such as ctm draw through the drivers'
+// shared rasteriser.
 #pragma once
 
 #include <string>
@@ -16,6 +18,11 @@ struct RenderRequest {
   int max_depth = -1;         // -1: the scene's
   int threads = 0;
   bool progress = false;
+  double tol = 0;             // geometric tolerance in image-plane units; 0: the method's default
+                              // (a quarter pixel of the output)
+  std::string order = "exact";  // mpa: "exact" (radical-plane / per-piece) or "seed" (ch. 5 sort)
+  std::string z = "ray";        // mzm: "ray" (distance along the mirror ray) or "seed" (from the
+                                // mirror's centre, ch. 6)
 };
 
 struct RenderMethod {
@@ -24,6 +31,7 @@ struct RenderMethod {
   void (*render)(const Scene& scene, const RenderRequest& request, RowSink& sink);
 };
 
+// Every method, rt first (src/pipeline/method_registry.cpp).
 const std::vector<RenderMethod>& render_methods();
 const RenderMethod* find_render_method(const std::string& name);
 

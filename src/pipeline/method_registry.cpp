@@ -1,0 +1,33 @@
+// The one table of rendering methods. Add a method here: name, one-line summary, function.
+#include "pipeline/ctm_render.hpp"
+#include "render/methods.hpp"
+
+namespace catoptric {
+namespace {
+
+void render_ctm_method(const Scene& scene, const RenderRequest& req, RowSink& sink) {
+  CtmOptions opt;
+  opt.tol = req.tol;
+  opt.threads = req.threads;
+  render_ctm(scene, req, opt, sink);
+}
+
+}  // namespace
+
+const std::vector<RenderMethod>& render_methods() {
+  static const std::vector<RenderMethod> methods = {
+      {"rt", "reference mirror ray tracer (seed 2.2.2), N x N stratified samples with --spp",
+       render_raytrace},
+      {"ctm", "curvilinear trapezoid method (seed ch. 8): forest of visible patches, exact area coverage",
+       render_ctm_method},
+  };
+  return methods;
+}
+
+const RenderMethod* find_render_method(const std::string& name) {
+  for (const RenderMethod& m : render_methods())
+    if (m.name == name) return &m;
+  return nullptr;
+}
+
+}  // namespace catoptric
