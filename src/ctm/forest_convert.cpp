@@ -5,6 +5,7 @@
 #include "ctm/chain_shading.hpp"
 #include "ctm/colour_mesh.hpp"
 #include "ctm/forest_values.hpp"
+#include "ctm/shared_chains.hpp"
 #include "ctm/trapezoid_decompose.hpp"
 #include "scene/camera.hpp"
 
@@ -19,21 +20,47 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
   return out;
 }
 
-// `field`, when set, makes the patch's colour a Coons mesh of it (phong shading).
-forest::Patch make_patch(uint32_t node, const Region& region, const Rgb& colour, const ColourSample* field = nullptr,
+// `field`, when set, makes the patch's colour a Coons mesh of it (phong shading). Boundaries
+// and trapezoid sides come from the forest's shared chains where they can (always, for the
+// CTM's own polygons), else from the polygon itself.
+forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const BBox2& b, const Rgb& colour,
+                         const SharedChains& shared, const ColourSample* field = nullptr,
                          const MeshOptions* mesh = nullptr) {
   forest::Patch p;
   p.node = node;
-  const std::vector<Polygon> loops = region.loops();
-  for (const Polygon& l : loops) p.boundary.push_back({polyline(l, true)});
+  const auto& chains = shared.chains();
+  std::vector<forest::ChainRef> along;
+  for (const Polygon& l : loops) {
+    forest::Loop loop;
+    loop.chains = shared.loop_refs(l);
+    if (loop.chains.empty())
+      loop.segments = polyline(l, true);
+    else
+      loop.segments = forest::assemble_loop(chains, loop.chains);
+    along.insert(along.end(), loop.chains.begin(), loop.chains.end());
+    p.boundary.push_back(std::move(loop));
+  }
   std::vector<PolyTrapezoid> traps;
   trapezoid_decompose(loops, traps);
-  for (const PolyTrapezoid& t : traps)
-    p.trapezoids.push_back({t.x0, t.x1, polyline(t.bottom, false), polyline(t.top, false)});
+  for (const PolyTrapezoid& t : traps) {
+    forest::Trapezoid ft{t.x0, t.x1, {}, {}, shared.side_refs(t.bottom, along), shared.side_refs(t.top, along)};
+    if (!ft.bottom_chains.empty()) ft.bottom = forest::restrict_to_slab(chains, ft.bottom_chains, t.x0, t.x1);
+    if (!ft.top_chains.empty()) ft.top = forest::restrict_to_slab(chains, ft.top_chains, t.x0, t.x1);
+    if (ft.bottom.empty() || ft.top.empty()) {  // fall back to the polygon's own sides
+      ft.bottom = polyline(t.bottom, false), ft.top = polyline(t.top, false);
+      ft.bottom_chains.clear(), ft.top_chains.clear();
+    }
+    p.trapezoids.push_back(std::move(ft));
+  }
   p.colour.constant = to_colour(colour);
   if (field) colour_mesh(traps, *field, *mesh, p.colour.mesh);
-  const BBox2 b = region.bbox();
   p.x_min = b.x0, p.x_max = b.x1, p.y_min = b.y0, p.y_max = b.y1;
+  // Fitted cubics may bulge past the polygon's box by up to the fit tolerance.
+  for (const forest::Loop& l : p.boundary)
+    for (const forest::Bezier& c : l.segments)
+      for (const forest::Point& q : c.p)
+        p.x_min = std::min(p.x_min, q.x), p.x_max = std::max(p.x_max, q.x), p.y_min = std::min(p.y_min, q.y),
+        p.y_max = std::max(p.y_max, q.y);
   return p;
 }
 
@@ -64,6 +91,24 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   MeshOptions mesh;
   mesh.min_size = 2 * ctm.tol;
   f.colour_tolerance = phong ? mesh.colour_tol : 0;
+  // Every patch's polygons first, so that the shared chains see all of them.
+  struct Piece {
+    std::vector<Polygon> loops;
+    BBox2 box;
+  };
+  std::vector<Piece> node_piece(ctm.nodes.size());
+  std::vector<std::vector<Piece>> cell_pieces(ctm.nodes.size());
+  SharedChains shared(ctm.grid, 0.5 * ctm.tol);
+  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+    node_piece[i] = {ctm.nodes[i].visible.loops(), ctm.nodes[i].visible.bbox()};
+    shared.add_loops(node_piece[i].loops);
+    for (const Region& piece : ctm.cells[i].components()) {
+      cell_pieces[i].push_back({piece.loops(), piece.bbox()});
+      shared.add_loops(cell_pieces[i].back().loops);
+    }
+  }
+  shared.build();
+  f.chains = shared.chains();
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];
     const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
@@ -92,10 +137,12 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     f.nodes.push_back(fn);
     // Additive view: background + the sum of these over all nodes covering a point gives the
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
-    f.additive.push_back(make_patch(uint32_t(i), n.visible, n.own + n.escape - parent_escape,
-                                    phong ? &additive : nullptr, &mesh));
-    for (const Region& piece : ctm.cells[i].components())
-      f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], phong ? &total : nullptr, &mesh));
+    f.additive.push_back(make_patch(uint32_t(i), node_piece[i].loops, node_piece[i].box,
+                                    n.own + n.escape - parent_escape, shared, phong ? &additive : nullptr,
+                                    &mesh));
+    for (const Piece& piece : cell_pieces[i])
+      f.subdivision.push_back(make_patch(uint32_t(i), piece.loops, piece.box, ctm.cell_colour[i], shared,
+                                         phong ? &total : nullptr, &mesh));
   }
   return f;
 }

@@ -1,5 +1,7 @@
 #include "forest/forest.hpp"
 
+#include <algorithm>
+
 namespace catoptric::forest {
 
 std::string Forest::node_name(uint32_t node) const {
@@ -11,6 +13,81 @@ std::string Forest::node_name(uint32_t node) const {
     if (!single && k > 0) out += '.';
     out += sphere_names.at(n.string[k]);
   }
+  return out;
+}
+
+}  // namespace catoptric::forest
+
+namespace catoptric::forest {
+namespace {
+
+Point lerp(const Point& a, const Point& b, double t) {
+  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+}
+
+void split(const Bezier& c, double t, Bezier& left, Bezier& right) {
+  const Point a = lerp(c.p[0], c.p[1], t), b = lerp(c.p[1], c.p[2], t), d = lerp(c.p[2], c.p[3], t);
+  const Point e = lerp(a, b, t), f = lerp(b, d, t), g = lerp(e, f, t);
+  left = {{c.p[0], a, e, g}};
+  right = {{g, f, d, c.p[3]}};
+}
+
+double x_at(const Bezier& c, double t) {
+  const double s = 1 - t;
+  return s * s * s * c.p[0].x + 3 * s * s * t * c.p[1].x + 3 * s * t * t * c.p[2].x + t * t * t * c.p[3].x;
+}
+
+// The parameter where an x-increasing segment reaches x (bisection: robust on any input).
+double t_at_x(const Bezier& c, double x) {
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 60; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (x_at(c, mid) < x ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+}  // namespace
+
+std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref) {
+  std::vector<Bezier> out = chains.at(ref.chain);
+  if (ref.reversed) {
+    std::reverse(out.begin(), out.end());
+    for (Bezier& b : out) std::swap(b.p[0], b.p[3]), std::swap(b.p[1], b.p[2]);
+  }
+  return out;
+}
+
+std::vector<Bezier> assemble_loop(const std::vector<std::vector<Bezier>>& chains,
+                                  const std::vector<ChainRef>& refs) {
+  std::vector<Bezier> out;
+  for (const ChainRef& r : refs) {
+    const std::vector<Bezier> c = oriented_chain(chains, r);
+    out.insert(out.end(), c.begin(), c.end());
+  }
+  return out;
+}
+
+std::vector<Bezier> restrict_to_slab(const std::vector<std::vector<Bezier>>& chains,
+                                     const std::vector<ChainRef>& refs, double x0, double x1) {
+  std::vector<Bezier> out;
+  for (const ChainRef& r : refs)
+    for (Bezier b : oriented_chain(chains, r)) {
+      const double a = b.p[0].x, e = b.p[3].x;
+      if (e <= x0 || a >= x1) continue;
+      Bezier left, right;
+      if (a < x0) {
+        split(b, t_at_x(b, x0), left, right);
+        b = right;
+        b.p[0].x = x0;
+      }
+      if (b.p[3].x > x1) {
+        split(b, t_at_x(b, x1), left, right);
+        b = left;
+        b.p[3].x = x1;
+      }
+      out.push_back(b);
+    }
   return out;
 }
 

@@ -26,18 +26,30 @@ struct Bezier {
   Point p[4];
 };
 
+// A reference to one of Forest::chains, walked backwards when `reversed`.
+struct ChainRef {
+  uint32_t chain = 0;
+  bool reversed = false;
+};
+
 // A closed boundary curve: segments chained end to start, the last ending where the first
 // begins. Outer loops run counter-clockwise, holes clockwise; fill with the nonzero rule.
+// `chains`, when set, says which shared chains the segments were assembled from (in order):
+// the file stores each chain once, so neighbouring patches share their boundary exactly.
 struct Loop {
   std::vector<Bezier> segments;
+  std::vector<ChainRef> chains;
 };
 
 // The seed's curvilinear trapezoid: the set { (x, y) : x0 <= x <= x1, bottom(x) <= y <= top(x) }.
 // `bottom` and `top` are x-monotone chains of cubics running left to right from x0 to x1.
 // A side of zero height (a pointed end) is allowed; the chains never cross.
+// `bottom_chains` / `top_chains`, when set, are the shared chains the sides were cut from:
+// each side is those chains, oriented left to right, restricted to x0 <= x <= x1.
 struct Trapezoid {
   double x0 = 0, x1 = 0;
   std::vector<Bezier> bottom, top;
+  std::vector<ChainRef> bottom_chains, top_chains;
 };
 
 // Colour over a patch. Flat shading: one constant. Phong: a mesh of Coons patches whose
@@ -104,6 +116,10 @@ struct Forest {
   Colour background;
   std::vector<std::string> sphere_names;
   std::vector<Node> nodes;
+  // Shared boundary geometry: chains of cubics, each x-monotone (every segment's control
+  // points have non-decreasing or non-increasing x along the chain), that the patches' loops
+  // and trapezoid sides reference. Empty when the patches carry only their own segments.
+  std::vector<std::vector<Bezier>> chains;
   // Additive tree: patches[i].colour is node's own contribution, summed over all
   // patches covering a point (plus background where the eye ray escapes).
   std::vector<Patch> additive;
@@ -117,5 +133,15 @@ struct Forest {
   // otherwise dot-separated ("Mol12.Mol3").
   std::string node_name(uint32_t node) const;
 };
+
+// The chain walked in the reference's direction.
+std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref);
+// A loop's segments: its chains concatenated.
+std::vector<Bezier> assemble_loop(const std::vector<std::vector<Bezier>>& chains,
+                                  const std::vector<ChainRef>& refs);
+// A trapezoid side: the chains, oriented (they must run left to right), cut to [x0, x1] by
+// de Casteljau splits at the parameters where x = x0 and x = x1. Segments outside are dropped.
+std::vector<Bezier> restrict_to_slab(const std::vector<std::vector<Bezier>>& chains,
+                                     const std::vector<ChainRef>& refs, double x0, double x1);
 
 }  // namespace catoptric::forest
