@@ -1,0 +1,73 @@
+// The node walk shared by the painter's (mpa) and z-buffer (mzm) methods: every reflection of
+// every base sphere down to max_depth, as polygon regions, computed once before any pixel is
+// touched. The seed recurses over reflections while it paints; here the recursion is split in
+// two so that the contours (the expensive part) are traced once while the pixels are painted
+// band by band (bounded memory at any raster size, bands on several threads).
+//
+// Regions come from the contour primitives (reflection_region for the base spheres,
+// child_regions for the rest) with the CTM's pruning: a child whose largest possible
+// contribution is under min_contribution is not traced, a child whose painted region is
+// smaller than one output pixel is dropped (its area keeps the parent's escape colour, within
+// the same bound).
+#pragma once
+
+#include <vector>
+
+#include "ctm/region.hpp"
+#include "render/methods.hpp"
+#include "scene/camera.hpp"
+#include "scene/scene.hpp"
+
+namespace catoptric {
+
+struct TreeOptions {
+  double tol = 0;  // image-plane units, > 0
+  int max_depth = 0;
+  double min_area = 0;  // image-plane units squared: one output pixel
+  double min_contribution = 0.5 / 255;
+  // true: each child's painted region is its region minus the overlap pieces where a sibling
+  // hides it (hidden_by_siblings, exact), so siblings are disjoint. false: the whole region,
+  // for methods that resolve siblings themselves (painter's seed order, z-buffer).
+  bool exact_siblings = true;
+  int threads = 0;
+  bool progress = false;
+  const char* label = "tree";
+};
+
+struct TreeNode {
+  std::vector<int> string;  // S0 first, the directly seen sphere last
+  int level = 0;
+  double weight = 1;          // product of the mirrors' reflectances (S1 .. Sn)
+  Rgb own{0.0};               // flat shading's own term: weight * C(S0)
+  Rgb escape{0.0};            // weight * K(S0) * background where S0's mirror ray escapes, below
+                              // max_depth (the ray tracer's escape term)
+  Region paint;               // the region the method paints: base sphere: its whole outline
+                              // (hidden parts are painted over); child: see exact_siblings
+  std::vector<int> children;  // indices into the same subtree, in sphere index order
+};
+
+// One base sphere's reflections; nodes[0] is the base sphere, children after their parents.
+struct Subtree {
+  int sphere = -1;
+  std::vector<TreeNode> nodes;
+};
+
+struct ReflectionTree {
+  Grid grid{1.0};
+  std::vector<Subtree> bases;  // in scene order; empty subtrees for spheres outside the image
+  size_t node_count() const;
+};
+
+// The settings every region method shares: the output pixel grid, tol (RenderRequest::tol, or a
+// quarter of an output pixel), max_depth (the request's or the scene's), the area of a pixel.
+struct MethodSetup {
+  PixelGrid pixels{1, 1, 1, 1};
+  double tol = 0;
+  int max_depth = 0;
+  double pixel_area = 0;
+};
+MethodSetup method_setup(const Scene& scene, const RenderRequest& request);
+
+ReflectionTree build_reflection_tree(const Scene& scene, const TreeOptions& options);
+
+}  // namespace catoptric
