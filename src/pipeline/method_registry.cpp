@@ -2,8 +2,6 @@
 #include "methods/spa.hpp"
 #include "methods/mpa.hpp"
 #include "methods/mzm.hpp"
-#include "methods/mpa.hpp"
-#include "methods/mzm.hpp"
 #include "pipeline/ctm_render.hpp"
 #include "render/methods.hpp"
 
@@ -25,8 +23,6 @@ const std::vector<RenderMethod>& render_methods() {
        render_raytrace},
       {"ctm", "curvilinear trapezoid method (seed ch. 8): forest of visible patches, exact area coverage",
        render_ctm_method},
-      {"mpa", "modified painter's algorithm (seed ch. 5): clear, reflections back to front, add; --order", render_mpa},
-      {"mzm", "modified z-buffer (seed ch. 6): nested frame/z-buffer pairs per mirror; --z, --spp", render_mzm},
       {"mpa", "modified painter's algorithm (seed ch. 5): clear, reflections back to front, add; --order", render_mpa},
       {"mzm", "modified z-buffer (seed ch. 6): nested frame/z-buffer pairs per mirror; --z, --spp", render_mzm},
       {"spa", "scan-plane algorithm (seed ch. 7): Y-buckets, lazy reflections, exact coverage, streamed rows",
