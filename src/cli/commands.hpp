@@ -20,6 +20,8 @@ Action add_dump(CLI::App& app);
 Action add_accuracy(CLI::App& app);
 Action add_build(CLI::App& app);
 Action add_contour(CLI::App& app);
+Action add_export_pov(CLI::App& app);  // scene -> POV-Ray file
+Action add_bench(CLI::App& app);       // docs/bench/ report
 
 // "WxH" -> (W, H); throws InputError naming the option.
 void parse_size(const std::string& text, const std::string& option, int& w, int& h);

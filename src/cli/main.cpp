@@ -29,6 +29,8 @@ int main(int argc, char** argv) {
   add(cli::add_dump);
   add(cli::add_accuracy);
   add(cli::add_contour);
+  add(cli::add_export_pov);
+  add(cli::add_bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
