@@ -243,44 +243,39 @@ class Report {
     if (has("d")) {
       md << "- **Cost against d** (five-balls, n = 5): measured growth of the time per extra level "
             "from d = "
-         << int(xs("d").front()) << " to " << int(xs("d").back()) << ": ";
-      bool first = true;
-      for (const std::string& c : curves("d")) {
-        const double g = growth_per_level(c);
-        md << (first ? "" : ", ") << "`" << c << "` "
-           << (std::isfinite(g) ? "x" + f("%.2f", g) : std::string("n/a"));
-        first = false;
-      }
-      md << ". The seed's bounds count every reflection string: O(n^d) grows x5 per level here "
+         << int(xs("d").front()) << " to " << int(xs("d").back()) << ": "
+         << per_curve(
+                "d", [this](const std::string& c) { return growth_per_level(c); }, "x")
+         << ". The seed's bounds count every reflection string: O(n^d) grows x5 per level here "
             "(MZM, RT), O(d n^(d+2)) about x5-6 (CTM). The measured growth is far below: a ray "
             "tracer follows one mirror ray per level, and the CTM prunes reflections below half a "
             "grey level or a pixel, so the number of visible patches, not n^d, sets its cost.\n";
     }
-    if (has("n")) {
-      md << "- **Cost against n** (random scenes, d = 2): log-log slope of time against n: ";
-      bool first = true;
-      for (const std::string& c : curves("n")) {
-        const double s = loglog_slope("n", c);
-        md << (first ? "" : ", ") << "`" << c << "` "
-           << (std::isfinite(s) ? f("%.2f", s) : std::string("n/a"));
-        first = false;
-      }
-      md << " (the seed: n^(d+1) log n = n^3 log n for MPA, n^d = n^2 for MZM and RT, n^(d+2) = "
+    if (has("n"))
+      md << "- **Cost against n** (random scenes, d = 2): log-log slope of time against n: "
+         << per_curve(
+                "n", [this](const std::string& c) { return loglog_slope("n", c); }, "")
+         << " (the seed: n^(d+1) log n = n^3 log n for MPA, n^d = n^2 for MZM and RT, n^(d+2) = "
             "n^4 for CTM, at d = 2).\n";
-    }
-    if (has("R")) {
-      md << "- **Cost against R** (five-balls): log-log slope of time against R: ";
-      bool first = true;
-      for (const std::string& c : curves("R")) {
-        const double s = loglog_slope("R", c);
-        md << (first ? "" : ", ") << "`" << c << "` "
-           << (std::isfinite(s) ? f("%.2f", s) : std::string("n/a"));
-        first = false;
-      }
-      md << " (2 = proportional to the pixel count; the CTM's forest does not depend on R, only "
+    if (has("R"))
+      md << "- **Cost against R** (five-balls): log-log slope of time against R: "
+         << per_curve(
+                "R", [this](const std::string& c) { return loglog_slope("R", c); }, "")
+         << " (2 = proportional to the pixel count; the CTM's forest does not depend on R, only "
             "its rasteriser does).\n";
-    }
     md << "\n";
+  }
+
+  // "`rt` 1.23, `ctm` n/a, ..." over the curves of a section.
+  template <class Fn>
+  std::string per_curve(const std::string& section, Fn value, const char* prefix) const {
+    std::string out;
+    for (const std::string& c : curves(section)) {
+      const double v = value(c);
+      out += (out.empty() ? "`" : ", `") + c + "` " +
+             (std::isfinite(v) ? prefix + f("%.2f", v) : std::string("n/a"));
+    }
+    return out;
   }
 
   double loglog_slope(const std::string& section, const std::string& curve) const {
@@ -476,8 +471,9 @@ class Report {
   void stability(std::ostringstream& md) const {
     md << "## 3. Stability: whole scenes of the weak configurations\n\nThe configurations of "
           "docs/stability.md (which checks the contour primitives alone) as whole scenes, each "
-          "method at its default accurate setting (rt and mzm --spp 4, ctm/mpa/spa the default "
-          "tolerance, POV-Ray +AM1 +A0 +R3), against rt --spp 16. **accurate** = meets the bar; "
+          "method at an anti-aliased setting (rt and mzm --spp 8, ctm/mpa/spa the default "
+          "quarter-pixel tolerance, POV-Ray +AM2 +A0 +R3), against rt --spp 16. **accurate** = "
+          "meets the bar; "
           "**wrong** = mean above 4/255 or more than 10% of pixels over 4/255; **degraded** = in "
           "between; **failed** / **timeout** = no picture (exit code, signal, or the time "
           "limit). Cells: verdict, mean /255, pixels over 4/255.\n\n| case | scene |";
@@ -541,13 +537,26 @@ class Report {
           "ray returns black, so the last level shows C alone as the spec says); `adc_bailout 0` "
           "(no early cut-off of weak rays);\n"
           "- **phong**: `ambient` = the scene's, `diffuse`, `phong` = specular, `phong_size` = "
-          "shininess, with `parallel shadowless` lights along each light direction: POV-Ray's "
-          "Phong highlight is (r . l)^size with r the mirrored eye ray, as the spec's;\n"
+          "shininess, `parallel` lights along each light direction and `no_shadow` spheres (a "
+          "`shadowless` light would also drop its highlights, measured: up to 137/255 off on "
+          "phong-pair): POV-Ray's Phong highlight is (r . l)^size with r the mirrored eye ray, "
+          "as the spec's;\n"
           "- **output**: `assumed_gamma 1.0`, `File_Gamma=1.0`, 16-bit PNG (+FN16), no alpha "
           "(-UA), `Dither=off`, no jitter (-J).\n\n"
-          "tests/pov/pov_export_test.cpp renders two-spheres, five-balls and phong-pair through "
-          "POV-Ray (when installed) and compares with rt --spp 16; the accuracy tables above show "
-          "the same comparison at full size.\n\n";
+          "tests/pov/pov_export_test.cpp renders the four samples through POV-Ray (when "
+          "installed): one ray per pixel must give rt --spp 1's picture within 2/255, and +AM2 "
+          "+R3 must meet the mean bar against rt --spp 16. Measured here, POV-Ray -A against rt "
+          "--spp 1 at the accuracy size:\n\n";
+    if (in_.pov_point.empty()) md << "(POV-Ray not run.)\n";
+    for (const auto& [scene, d] : in_.pov_point)
+      md << "- " << scene << ": mean " << f("%.4f", 255 * d.mean_abs) << "/255, max "
+         << f("%.2f", 255 * d.max_abs) << "/255, " << f("%.3f%%", 100 * d.within_4)
+         << " of pixels within 4/255\n";
+    md << "\nThe anti-aliased settings differ from rt's box filter by POV-Ray's own sample "
+          "patterns (+AM1 averages the centre ray with the n x n grid), which the accuracy "
+          "tables measure. Tiny scenes (the stability suite's scale 1e-6) are below POV-Ray's "
+          "fixed intersection tolerances; the converter writes the scene's own coordinates "
+          "rather than rescaling them, so the table shows POV-Ray as it is.\n\n";
   }
 
   void method_notes(std::ostringstream& md) const {

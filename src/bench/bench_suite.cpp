@@ -102,20 +102,21 @@ std::vector<StabilityScene> stability_scenes(const std::string& samples) {
   }
   {
     // The seed's painter's order (ch. 5) sorts the reflections in a mirror by the distance of
-    // their spheres' centres from the mirror's centre. Here big B's centre is farther from A's
-    // than small C's, but B's near surface is closer: where their reflections in A overlap, B
-    // is in front, and the centre-distance order paints C over it.
-    const double deg = std::acos(-1.0) / 180;
-    const Vec3 vb{std::sin(30 * deg), 0, std::cos(30 * deg)};
-    const Vec3 vc{std::sin(-6 * deg), std::sin(4 * deg), std::cos(6 * deg)};
-    Scene s = framed({make_ball("A", {0, 0, 0}, 1, {0.2, 0.2, 0.2}, 0.8),
-                      make_ball("B", 4.0 * vb, 2.0, green, 0.3),
-                      make_ball("C", 3.0 * normalize(vc), 0.25, red, 0.3)},
+    // their spheres' centres from the mirror's centre. Built around one mirror ray of A: it
+    // enters the huge B (radius 10) at t = 3 and meets the small C at t = 8.3, so B is in front
+    // there, while C's centre (9.5 from A's) is nearer than B's (11.5): the centre order paints
+    // C over B. Such overlaps are rare and small for mirrors (a few pixels here).
+    const Vec3 eye{0, 0, 10}, p = normalize(Vec3(0.3, 0, 1));
+    const Vec3 d = normalize(p - eye);
+    const Vec3 m = d - 2 * dot(d, p) * p;  // the mirror ray at p
+    Scene s = framed({make_ball("A", {0, 0, 0}, 1, {0.15, 0.15, 0.15}, 0.85),
+                      make_ball("B", p + 5.0 * m + Vec3(0, 9.8, 0), 10, green, 0.2),
+                      make_ball("C", p + 8.5 * m, 0.3, red, 0.2)},
                      2);
-    s.camera.eye = {-3, 1, 9};
-    s.camera.fov_deg = 22;
-    v.push_back(
-        {"seed painter's order", "B nearer the mirror A than C by surface, farther by centre", s});
+    s.camera.eye = eye;
+    s.camera.fov_deg = 12;
+    v.push_back({"seed painter's order",
+                 "C nearer A than B by centre, behind B along some mirror rays, d = 2", s});
   }
   return v;
 }
@@ -187,12 +188,9 @@ class Planner {
     return path;
   }
 
-  // A run of a catoptric method. `image`: write a 16-bit PNG (for comparison) or not.
-  BenchRun& add_method(const std::string& section, const std::string& id, const Scene& s,
-                       const std::string& method, const std::string& curve,
-                       std::vector<std::string> extra, const std::string& knob, double x, int w,
-                       int h, int depth, bool image) {
-    const std::string json = scene_file(id, s);
+  static BenchRun new_run(const std::string& section, const std::string& id,
+                          const std::string& method, const std::string& curve,
+                          const std::string& knob, double x, int w, int h, int depth) {
     BenchRun r;
     r.section = section;
     r.scene = id;
@@ -203,6 +201,16 @@ class Planner {
     r.width = w;
     r.height = h;
     r.depth = depth;
+    return r;
+  }
+
+  // A run of a catoptric method. `image`: write a 16-bit PNG (for comparison) or not.
+  BenchRun& add_method(const std::string& section, const std::string& id, const Scene& s,
+                       const std::string& method, const std::string& curve,
+                       std::vector<std::string> extra, const std::string& knob, double x, int w,
+                       int h, int depth, bool image) {
+    const std::string json = scene_file(id, s);
+    BenchRun r = new_run(section, id, method, curve, knob, x, w, h, depth);
     const std::string base = tmp_ + "/run" + std::to_string(runs.size());
     r.spec.argv = {c_.catoptric,
                    "render",
@@ -232,16 +240,7 @@ class Planner {
   BenchRun& add_pov(const std::string& section, const std::string& id, const Scene& s,
                     const PovAntialias& aa, double x, int w, int h, int depth, bool image) {
     scene_file(id, s);
-    BenchRun r;
-    r.section = section;
-    r.scene = id;
-    r.method = "pov";
-    r.curve = "POV-Ray";
-    r.knob = aa.label();
-    r.x = x;
-    r.width = w;
-    r.height = h;
-    r.depth = depth;
+    BenchRun r = new_run(section, id, "pov", "POV-Ray", aa.label(), x, w, h, depth);
     const std::string base = tmp_ + "/run" + std::to_string(runs.size());
     r.image = image ? base + ".png" : "";
     r.spec.argv = {"povray"};
@@ -375,14 +374,14 @@ class Planner {
           std::vector<std::string> e = extra;
           std::string knob = "default";
           if (knob_kind(m) == KnobKind::kSpp) {
-            e.insert(e.end(), {"--spp", "4"});
-            knob = "spp 4";
+            e.insert(e.end(), {"--spp", "8"});
+            knob = "spp 8";
           }
           add_method("stability", st.name, st.scene, m, curve, e, knob, 0, w, h, d, true)
               .reference = ref;
         }
       if (pov_)
-        add_pov("stability", st.name, st.scene, {1, 3, 0.0}, 0, w, h, d, true).reference = ref;
+        add_pov("stability", st.name, st.scene, {2, 3, 0.0}, 0, w, h, d, true).reference = ref;
     }
   }
 
@@ -562,6 +561,19 @@ int run_bench(const BenchConfig& config) {
     } catch (const std::exception& e) {
       r.note = e.what();
     }
+  }
+  // POV-Ray's one ray per pixel against rt's: the converter's exactness, scene by scene.
+  for (const BenchRun& p : in.runs) {
+    if (p.section != "accuracy" || p.method != "pov" || p.knob != "none" || !p.result.ok())
+      continue;
+    for (const BenchRun& r : in.runs)
+      if (r.section == "accuracy" && r.scene == p.scene && r.curve == "rt" && r.knob == "spp 1" &&
+          r.result.ok()) {
+        try {
+          in.pov_point[p.scene] = compare_images(read_png(p.image), read_png(r.image));
+        } catch (const std::exception&) {
+        }
+      }
   }
   for (const BenchRun& r : in.runs)
     if (std::find(in.curves.begin(), in.curves.end(), r.curve) == in.curves.end() &&

@@ -67,6 +67,7 @@ struct BenchReportInput {
   std::vector<std::string> curves;  // every curve name in order of first appearance
   std::string pov_version;          // "" when POV-Ray was not run
   std::map<std::string, std::string> stability_what;  // case -> description
+  std::map<std::string, ImageDiff> pov_point;         // scene -> POV-Ray -A against rt --spp 1
   std::string started, machine;                       // date, "2 cores, load ..."
   double total_wall_s = 0;
 };
