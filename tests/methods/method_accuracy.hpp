@@ -1,0 +1,109 @@
+// Shared by the mpa and mzm tests: a method's picture against the reference ray tracer with
+// 16 x 16 samples, each reference rendered once per test process (the two methods are checked
+// on the same scenes), and the scenes: the samples, CtmAccuracy's random scenes, and the scene
+// where the seed's centre-distance order is wrong.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "render/image_compare.hpp"
+#include "render/methods.hpp"
+#include "scene/random_scene.hpp"
+#include "scene/scene_load.hpp"
+#include "test_support.hpp"
+
+namespace catoptric::test {
+
+using MethodFn = void (*)(const Scene&, const RenderRequest&, RowSink&);
+
+// Sizes: the larger side in pixels, the other by the scene's aspect.
+inline RenderRequest sized_request(const Scene& scene, int size) {
+  RenderRequest req;
+  req.width = scene.width >= scene.height ? size : size * scene.width / scene.height;
+  req.height = scene.width >= scene.height ? size * scene.height / scene.width : size;
+  return req;
+}
+
+// rt --spp 16, cached by key (scene name and size).
+inline const Image& reference_image(const std::string& key, const Scene& scene, int size) {
+  static std::map<std::string, Image> cache;
+  const std::string k = key + "@" + std::to_string(size);
+  auto it = cache.find(k);
+  if (it != cache.end()) return it->second;
+  RenderRequest ref = sized_request(scene, size);
+  ref.spp = 16;
+  Image img(ref.width, ref.height);
+  render_raytrace(scene, ref, img);
+  return cache.emplace(k, std::move(img)).first->second;
+}
+
+inline ImageDiff method_against_rt(const std::string& key, const Scene& scene, int size,
+                                   MethodFn render, RenderRequest tweak) {
+  RenderRequest req = sized_request(scene, size);
+  req.spp = tweak.spp;
+  req.order = tweak.order;
+  req.z = tweak.z;
+  req.threads = tweak.threads;
+  Image img(req.width, req.height);
+  render(scene, req, img);
+  return compare_images(img, reference_image(key, scene, size));
+}
+
+inline void expect_bar(const std::string& name, const ImageDiff& d) {
+  EXPECT_LE(d.mean_abs, 1.0 / 255) << name << ": " << d.summary();
+  EXPECT_GE(d.within_4, 0.99) << name << ": " << d.summary();
+  std::cout << "[ accuracy ] " << name << ": " << d.summary() << "\n";
+}
+
+inline Scene sample_scene(const std::string& name) {
+  return load_scene_file(source_path("samples/" + name + ".json")).scene;
+}
+
+// CtmAccuracy.RandomScenes' set: 2..12 spheres at depths 1..4.
+inline std::vector<std::pair<std::string, Scene>> accuracy_random_scenes() {
+  const int configs[][2] = {{2, 1}, {3, 4}, {5, 2}, {7, 3}, {12, 1}, {4, 3}};
+  std::vector<std::pair<std::string, Scene>> out;
+  for (int k = 0; k < 6; ++k) {
+    RandomSceneOptions opt;
+    opt.spheres = configs[k][0];
+    opt.max_depth = configs[k][1];
+    out.push_back({"random " + std::to_string(k) + " (" + std::to_string(opt.spheres) +
+                       " spheres, depth " + std::to_string(opt.max_depth) + ")",
+                   random_scene(1000 + k, opt)});
+  }
+  return out;
+}
+
+// A big, nearly flat mirror M; above it a big sphere Q and, behind Q as the mirror sees it, a
+// smaller sphere P whose centre is nevertheless nearer M's centre (22.85 against 23.39): Q's
+// bottom almost touches the mirror while P sits higher on its own. In M, Q's reflection hides
+// most of P's; the seed's order (and its z) puts P's in front.
+inline Scene farther_centre_in_front_scene() {
+  Scene s;
+  s.camera.eye = {0, 2, 8};
+  s.camera.look_at = {0, 0, -24};
+  s.camera.fov_deg = 16;
+  s.width = s.height = 256;
+  s.max_depth = 1;
+  auto sphere = [](const char* name, Vec3 c, double r, Rgb colour, double k) {
+    Sphere sp;
+    sp.name = name;
+    sp.center = c;
+    sp.radius = r;
+    sp.color = colour;
+    sp.reflectance = k;
+    return sp;
+  };
+  s.spheres = {sphere("M", {0, -20, -25}, 20, {0.05, 0.05, 0.05}, 0.9),
+               sphere("Q", {0, 3.2, -22}, 3, {0.9, 0.25, 0.1}, 0),
+               sphere("P", {0, 2.5, -29}, 2.5, {0.1, 0.5, 0.95}, 0)};
+  return s;
+}
+
+}  // namespace catoptric::test

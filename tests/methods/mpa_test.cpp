@@ -1,0 +1,97 @@
+// The modified painter's algorithm (src/methods/mpa.hpp) against the reference ray tracer with
+// 16 x 16 samples: the accuracy bar (mean <= 1/255, 99% of pixels within 4/255) in the exact
+// order on the samples and random scenes, and the seed's order failing where it is wrong.
+#include <gtest/gtest.h>
+
+#include "method_accuracy.hpp"
+#include "methods/mpa.hpp"
+
+namespace catoptric {
+namespace {
+
+using test::expect_bar;
+using test::method_against_rt;
+using test::sample_scene;
+
+// The samples at the bar's 512 pixels; the random scenes and the failure scene at 256 to keep
+// both methods' suites near a minute on 2 cores (the references are shared with mzm_test.cpp).
+ImageDiff mpa(const std::string& key, const Scene& scene, int size,
+              const std::string& order = "exact") {
+  RenderRequest t;
+  t.order = order;
+  return method_against_rt(key, scene, size, render_mpa, t);
+}
+
+TEST(MpaAccuracy, TwoSpheres) {
+  expect_bar("two-spheres", mpa("two-spheres", sample_scene("two-spheres"), 512));
+}
+TEST(MpaAccuracy, FiveBalls) {
+  expect_bar("five-balls", mpa("five-balls", sample_scene("five-balls"), 512));
+}
+TEST(MpaAccuracy, Orthographic) {
+  expect_bar("orthographic", mpa("orthographic", sample_scene("orthographic"), 512));
+}
+TEST(MpaAccuracy, PhongPair) {
+  expect_bar("phong-pair", mpa("phong-pair", sample_scene("phong-pair"), 512));
+}
+
+TEST(MpaAccuracy, RandomScenes) {
+  for (const auto& [name, scene] : test::accuracy_random_scenes())
+    expect_bar(name, mpa(name, scene, 256));
+}
+
+TEST(MpaLookupTable, OtherSpheresByDistanceFromTheCentreNearestFirst) {
+  Scene s;
+  for (double x : {0.0, 10.0, 3.0, -5.0}) {
+    Sphere sp;
+    sp.center = {x, 0, 0};
+    sp.radius = 1;
+    s.spheres.push_back(sp);
+  }
+  const auto table = painter_lookup_table(s);
+  ASSERT_EQ(table.size(), 4u);
+  EXPECT_EQ(table[0], (std::vector<int>{2, 3, 1}));
+  EXPECT_EQ(table[1], (std::vector<int>{2, 0, 3}));
+  EXPECT_EQ(table[3], (std::vector<int>{0, 2, 1}));
+}
+
+// Q (big, centre farther from the mirror's centre) hides most of P's reflection in the mirror;
+// the seed's sort paints P's reflection last, over Q's.
+TEST(MpaSeedOrder, FailsWhereTheFartherCentredSphereIsInFront) {
+  const Scene s = test::farther_centre_in_front_scene();
+  const auto table = painter_lookup_table(s);
+  ASSERT_EQ(table[0].front(), 2) << "premise: P's centre is the nearer to M's";
+  const ImageDiff seed = mpa("farther-centre", s, 256, "seed");
+  const ImageDiff exact = mpa("farther-centre", s, 256, "exact");
+  std::cout << "[ accuracy ] seed order: " << seed.summary() << "\n";
+  EXPECT_FALSE(seed.meets_bar()) << seed.summary();
+  EXPECT_GT(seed.mean_abs, 1.5 / 255) << seed.summary();
+  EXPECT_GT(seed.max_abs, 150.0 / 255) << seed.summary();
+  expect_bar("exact order, same scene", exact);
+}
+
+TEST(MpaThreads, PictureDoesNotDependOnTheThreadCount) {
+  const Scene s = sample_scene("five-balls");
+  RenderRequest req = test::sized_request(s, 96);
+  Image one(req.width, req.height), two(req.width, req.height);
+  req.threads = 1;
+  render_mpa(s, req, one);
+  req.threads = 3;
+  render_mpa(s, req, two);
+  EXPECT_EQ(one.rgb, two.rgb);
+}
+
+TEST(MpaCli, RenderWritesThePicture) {
+  const std::string dir = test::temp_dir();
+  const auto r = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
+                               " --method mpa -o " + dir + "/x.png -q --size 128x96");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test::file_exists(dir + "/x.png"));
+  const auto seed =
+      test::run_cli("render " + test::source_path("samples/two-spheres.json") +
+                    " --method mpa --order seed -o " + dir + "/y.png -q --size 128x96");
+  EXPECT_EQ(seed.exit_code, 0) << seed.err;
+}
+
+}  // namespace
+}  // namespace catoptric

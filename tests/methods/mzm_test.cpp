@@ -1,0 +1,121 @@
+// The modified z-buffer (src/methods/mzm.hpp) against the reference ray tracer with 16 x 16
+// samples: the accuracy bar with 4 x 4 samples per pixel in the exact (ray) depth, the seed's
+// depth failing where it is wrong, and the point-sample spans it rasterises regions with.
+#include <gtest/gtest.h>
+
+#include "method_accuracy.hpp"
+#include "methods/mzm.hpp"
+#include "methods/region_samples.hpp"
+
+namespace catoptric {
+namespace {
+
+using test::expect_bar;
+using test::method_against_rt;
+using test::sample_scene;
+
+// Sizes as in mpa_test.cpp (the references are shared). The z-buffer is point sampled: 4 x 4
+// samples meet the bar at 512 pixels; at 256 a pixel is twice as large on the scene and the
+// edges need 8 x 8 (rt --spp 4 itself only just meets it there: 99.0% on five-balls).
+ImageDiff mzm(const std::string& key, const Scene& scene, int size, int spp = 4,
+              const std::string& z = "ray") {
+  RenderRequest t;
+  t.spp = spp;
+  t.z = z;
+  return method_against_rt(key, scene, size, render_mzm, t);
+}
+
+TEST(MzmAccuracy, TwoSpheres) {
+  expect_bar("two-spheres", mzm("two-spheres", sample_scene("two-spheres"), 512));
+}
+TEST(MzmAccuracy, FiveBalls) {
+  expect_bar("five-balls", mzm("five-balls", sample_scene("five-balls"), 512));
+}
+TEST(MzmAccuracy, Orthographic) {
+  expect_bar("orthographic", mzm("orthographic", sample_scene("orthographic"), 512));
+}
+TEST(MzmAccuracy, PhongPair) {
+  expect_bar("phong-pair", mzm("phong-pair", sample_scene("phong-pair"), 512));
+}
+
+TEST(MzmAccuracy, RandomScenes) {
+  for (const auto& [name, scene] : test::accuracy_random_scenes())
+    expect_bar(name, mzm(name, scene, 256, 8));
+}
+
+// A z-buffer is point sampled: one sample a pixel leaves staircase edges that sampling 4 x 4
+// smooths; the error must fall with the samples.
+TEST(MzmSampling, MoreSamplesPerPixelAreMoreAccurate) {
+  const Scene s = sample_scene("two-spheres");
+  const ImageDiff one = mzm("two-spheres", s, 512, 1), four = mzm("two-spheres", s, 512, 4);
+  std::cout << "[ accuracy ] spp 1: " << one.summary() << "\n[ accuracy ] spp 4: " << four.summary()
+            << "\n";
+  EXPECT_GT(one.mean_abs, 2 * four.mean_abs);
+  EXPECT_LT(one.within_4, four.within_4);
+}
+
+TEST(MzmSeedDepth, FailsWhereTheFartherCentredSphereIsInFront) {
+  const Scene s = test::farther_centre_in_front_scene();
+  const ImageDiff seed = mzm("farther-centre", s, 256, 4, "seed");
+  const ImageDiff ray = mzm("farther-centre", s, 256, 8, "ray");
+  std::cout << "[ accuracy ] seed z: " << seed.summary() << "\n";
+  EXPECT_FALSE(seed.meets_bar()) << seed.summary();
+  EXPECT_GT(seed.mean_abs, 1.5 / 255) << seed.summary();
+  EXPECT_GT(seed.max_abs, 150.0 / 255) << seed.summary();
+  expect_bar("ray z, same scene", ray);
+}
+
+TEST(MzmThreads, PictureDoesNotDependOnTheThreadCount) {
+  const Scene s = sample_scene("five-balls");
+  RenderRequest req = test::sized_request(s, 96);
+  req.spp = 2;
+  Image one(req.width, req.height), two(req.width, req.height);
+  req.threads = 1;
+  render_mzm(s, req, one);
+  req.threads = 3;
+  render_mzm(s, req, two);
+  EXPECT_EQ(one.rgb, two.rgb);
+}
+
+// Two rectangles sharing an edge, one with a hole: every sample centre belongs to exactly the
+// regions it lies in, none on a shared edge to both.
+TEST(RegionSamples, SpansCountTheCentresInsideAndShareEdgesWithoutOverlap) {
+  const Grid grid(1.0);
+  const PixelGrid px(40, 40, 1.0, 1.0);  // pixel 0.05
+  const Region left = Region::rectangle(grid, -0.5, -0.5, 0.0, 0.5);
+  const Region right = Region::rectangle(grid, 0.0, -0.5, 0.5, 0.5)
+                           .subtract(Region::rectangle(grid, 0.1, -0.1, 0.3, 0.1));
+  const PixelBox all{0, 0, 40, 40};
+  SampleSpans a, b;
+  region_sample_spans(left, px, all, a);
+  region_sample_spans(right, px, all, b);
+  std::vector<int> hits(1600, 0);
+  for (const SampleSpans* s : {&a, &b})
+    for (int r = 0; r < 40; ++r)
+      for (auto [c0, c1] : (*s)[r])
+        for (int c = c0; c < c1; ++c) ++hits[r * 40 + c];
+  int inside = 0;
+  for (int r = 0; r < 40; ++r)
+    for (int c = 0; c < 40; ++c) {
+      const double x = px.x_at(c), y = px.y_at(r);
+      const bool in =
+          std::abs(x) < 0.5 && std::abs(y) < 0.5 && !(x > 0.1 && x < 0.3 && std::abs(y) < 0.1);
+      EXPECT_EQ(hits[r * 40 + c], in ? 1 : 0) << r << "," << c;
+      inside += in;
+    }
+  EXPECT_EQ(inside, 20 * 20 - 4 * 4);
+}
+
+TEST(MzmCli, RenderWithTheSeedDepth) {
+  const std::string dir = test::temp_dir();
+  const auto r = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
+                               " --method mzm --z seed -o " + dir + "/x.png -q --size 128x96");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(test::file_exists(dir + "/x.png"));
+  const auto ray = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
+                                 " --method mzm --spp 2 -o " + dir + "/y.png -q --size 128x96");
+  EXPECT_EQ(ray.exit_code, 0) << ray.err;
+}
+
+}  // namespace
+}  // namespace catoptric
