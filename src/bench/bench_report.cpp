@@ -121,6 +121,11 @@ class Report {
     return v;
   }
 
+  std::string colour_of(const std::string& curve) const {
+    const auto it = std::find(in_.curves.begin(), in_.curves.end(), curve);
+    return chart_colour(size_t(it - in_.curves.begin()));
+  }
+
   bool registered(const std::string& m) const {
     return std::find(c_.methods.begin(), c_.methods.end(), m) != c_.methods.end();
   }
@@ -190,30 +195,30 @@ class Report {
       if (pov && pov->result.ok())
         md << "; POV-Ray with one ray per pixel " << secs(pov->result.cpu_s) << " s";
       md << ".";
-      // Scale the aliased ray tracers to the sampling that meets the bar at the accuracy size.
-      const BenchRun* rt_bar = cheapest_meeting_bar("five-balls", "rt");
-      const BenchRun* pov_bar = cheapest_meeting_bar("five-balls", "POV-Ray");
+      // The ray tracers at R need the sampling that meets the bar: its cost over one ray per
+      // pixel is measured at the accuracy size and applied to the one-ray time at R.
       const BenchRun* ctm_bar = cheapest_meeting_bar("five-balls", "ctm");
-      if (rt && rt->result.ok() && rt_bar && ctm && ctm->result.ok()) {
-        const double spp = rt_bar->x;
-        const double est = rt->result.cpu_s * spp * spp;
-        md << " To meet the bar, rt needs --spp " << int(spp) << " on five-balls (measured at "
-           << rt_bar->width << " px: " << secs(rt_bar->result.cpu_s) << " s against ctm's "
-           << (ctm_bar ? secs(ctm_bar->result.cpu_s) + " s" : std::string("(ctm missed it)"))
-           << "), i.e. about " << secs(est) << " s at " << int(R) << " px (" << int(spp * spp)
-           << " x the one-ray time): **" << f("%.1f", est / ctm->result.cpu_s)
-           << " x ctm's time**.";
-      }
-      if (pov && pov->result.ok() && pov_bar && ctm && ctm->result.ok()) {
-        // AM1 Rn traces one ray plus n x n more per pixel.
-        const double rays = pov_bar->knob == "none" ? 1 : 1 + pov_bar->x * pov_bar->x;
-        const double est = pov->result.cpu_s * rays;
-        md << " POV-Ray meets it with " << pov_bar->knob << " (" << int(rays)
-           << " rays per pixel), about " << secs(est) << " s at " << int(R) << " px: **"
-           << f("%.1f", est / ctm->result.cpu_s) << " x ctm's time**.";
-      } else if (pov && pov->result.ok() && !in_.pov_version.empty()) {
-        md << " POV-Ray met the bar at none of its anti-aliasing settings on five-balls (see "
-              "below).";
+      if (ctm_bar)
+        md << " At the accuracy size (" << ctm_bar->width << " px) ctm meets the bar with "
+           << ctm_bar->knob << " in " << secs(ctm_bar->result.cpu_s) << " s.";
+      for (const BenchRun* one : {rt, pov}) {
+        if (!one || !one->result.ok() || !ctm || !ctm->result.ok()) continue;
+        const std::string& curve = one->curve;
+        const BenchRun* bar = cheapest_meeting_bar("five-balls", curve);
+        const BenchRun* base = nullptr;
+        for (const BenchRun* r : select("accuracy", "five-balls", curve))
+          if (r->result.ok() && (r->knob == "spp 1" || r->knob == "none")) base = r;
+        if (!base) continue;
+        if (!bar) {
+          md << " " << curve << " meets the bar at none of its settings on five-balls.";
+          continue;
+        }
+        const double ratio = bar->result.cpu_s / std::max(base->result.cpu_s, 1e-3);
+        const double est = one->result.cpu_s * ratio;
+        md << " " << curve << " meets it with " << bar->knob << ", " << f("%.1f", ratio)
+           << " x its one-ray time there (" << secs(bar->result.cpu_s) << " s against "
+           << secs(base->result.cpu_s) << " s), so about " << secs(est) << " s at " << int(R)
+           << " px: **" << f("%.1f", est / ctm->result.cpu_s) << " x ctm's time** (an estimate).";
       }
       md << "\n";
       // Scan plane against z-buffer memory.
@@ -238,6 +243,23 @@ class Report {
         md << "not measured yet; the seed expects O(n^d) for the scan plane against "
               "O(n + d + R^2) for the z-buffer.\n";
       }
+    }
+    if (!rs.empty() && rs.size() > 1) {
+      md << "- **Memory against R** (five-balls, peak MB at R = " << int(rs.front()) << " and "
+         << int(rs.back()) << "): ";
+      bool first = true;
+      for (const std::string& c : curves("R")) {
+        const BenchRun* lo = point("R", c, rs.front());
+        const BenchRun* hi = point("R", c, rs.back());
+        md << (first ? "" : ", ") << "`" << c << "` ";
+        first = false;
+        if (lo && hi && lo->result.ok() && hi->result.ok())
+          md << mb(lo->result.max_rss_kb) << " -> " << mb(hi->result.max_rss_kb);
+        else
+          md << "n/a";
+      }
+      md << " (the seed: RT O(n + d), MZM O(n + d + R^2), SPA O(n^d), CTM O(d n^(d+2)), MPA "
+            "O(n d); every process also holds its own code and libraries, a few MB).\n";
     }
     // Growth with d.
     if (has("d")) {
@@ -364,6 +386,7 @@ class Report {
       for (const std::string& c : cs) {
         ChartSeries s;
         s.name = c;
+        s.colour = colour_of(c);
         for (const BenchRun* r : select(sec, "", c))
           if (r->result.ok()) {
             s.x.push_back(r->x);
@@ -427,6 +450,7 @@ class Report {
         for (const std::string& c : cs) {
           ChartSeries s;
           s.name = c;
+          s.colour = colour_of(c);
           s.dashed = c.find("seed") != std::string::npos;
           for (const BenchRun* r : select("accuracy", sc, c))
             if (r->result.ok() && r->has_diff) {

@@ -67,11 +67,11 @@ std::vector<StabilityScene> stability_scenes(const std::string& samples) {
                        make_ball("B", {0.3, 0, -4}, 1.5, blue, 0.6)},
                       3)});
   v.push_back(
-      {"EO line, behind", "B's centre on the eye-mirror axis behind A: annulus, d = 3",
+      {"EO line behind", "B's centre on the eye-mirror axis behind A: annulus, d = 3",
        framed({make_ball("A", {0, 0, 0}, 1, red, 0.7), make_ball("B", {0, 0, -4}, 1.5, blue, 0.6)},
               3)});
   v.push_back(
-      {"EO line, in front", "B between the eye and A on the axis: concentric disc, d = 3",
+      {"EO line in front", "B between the eye and A on the axis: concentric disc, d = 3",
        framed({make_ball("A", {0, 0, 0}, 1, red, 0.7), make_ball("B", {0, 0, 4}, 0.5, blue, 0.6)},
               3)});
   v.push_back(
@@ -101,11 +101,11 @@ std::vector<StabilityScene> stability_scenes(const std::string& samples) {
                         d)});
   }
   {
-    // The seed's painter's order (ch. 5) sorts the reflections in a mirror by the distance of
-    // their spheres' centres from the mirror's centre. Built around one mirror ray of A: it
-    // enters the huge B (radius 10) at t = 3 and meets the small C at t = 8.3, so B is in front
-    // there, while C's centre (9.5 from A's) is nearer than B's (11.5): the centre order paints
-    // C over B. Such overlaps are rare and small for mirrors (a few pixels here).
+    // Two weak points in one scene, built around one mirror ray of A: it enters the huge B
+    // (radius 10, beside the eye) at t = 3 and meets the small C at t = 8.3, so B is in front
+    // there while C's centre (9.5 from A's) is nearer than B's (11.5): the seed's painter's
+    // order (ch. 5: by centre distance from the mirror) paints C over B, on a few pixels. And
+    // B's outline in the image is a hyperbola, not an ellipse (the eye sees B over 120 deg).
     const Vec3 eye{0, 0, 10}, p = normalize(Vec3(0.3, 0, 1));
     const Vec3 d = normalize(p - eye);
     const Vec3 m = d - 2 * dot(d, p) * p;  // the mirror ray at p
@@ -115,8 +115,10 @@ std::vector<StabilityScene> stability_scenes(const std::string& samples) {
                      2);
     s.camera.eye = eye;
     s.camera.fov_deg = 12;
-    v.push_back({"seed painter's order",
-                 "C nearer A than B by centre, behind B along some mirror rays, d = 2", s});
+    v.push_back({"huge sphere by the eye",
+                 "B (r = 10) beside the eye, outline a hyperbola; C nearer A than B by centre "
+                 "but behind B along some mirror rays (the seed's painter's order), d = 2",
+                 s});
   }
   return v;
 }
@@ -465,12 +467,6 @@ std::string pov_version_text() {
 
 }  // namespace
 
-std::vector<std::string> stability_case_names() {
-  return {"near-touching",   "grazing rim", "EO line, behind", "EO line, in front",
-          "sub-pixel",       "scale 1e-6",  "scale 1e6",       "far eye",
-          "eye near sphere", "level 8",     "level 12",        "seed painter's order"};
-}
-
 std::string stability_verdict(const BenchRun& r) {
   if (!r.result.ok()) return r.result.timed_out ? "timeout" : "failed (" + r.result.status() + ")";
   if (!r.has_diff) return "failed (" + (r.note.empty() ? std::string("no image") : r.note) + ")";
@@ -484,14 +480,20 @@ int run_bench(const BenchConfig& config) {
   for (const std::string& s : c.sections)
     if (std::find(kSections.begin(), kSections.end(), s) == kSections.end())
       throw InputError("--only: unknown section \"" + s + "\" (n, d, R, accuracy, stability)");
-  for (const std::string& s : c.stability_cases) {
-    const auto names = stability_case_names();
-    if (std::find(names.begin(), names.end(), s) == names.end())
-      throw InputError("--cases: unknown stability case \"" + s + "\"");
-  }
   if (!fs::exists(c.samples_dir + "/five-balls.json"))
     throw InputError("--samples: " + c.samples_dir +
                      ": no five-balls.json there (run from the source tree or pass --samples DIR)");
+  if (!c.stability_cases.empty()) {
+    std::vector<std::string> names;
+    std::string known;
+    for (const StabilityScene& st : stability_scenes(c.samples_dir)) {
+      names.push_back(st.name);
+      known += (known.empty() ? "" : ", ") + st.name;
+    }
+    for (const std::string& name : c.stability_cases)
+      if (std::find(names.begin(), names.end(), name) == names.end())
+        throw InputError("--cases: unknown stability case \"" + name + "\" (" + known + ")");
+  }
   if (c.catoptric.empty()) c.catoptric = self_executable();
   const auto t0 = std::chrono::steady_clock::now();
   const bool pov = c.pov && program_available("povray");

@@ -28,16 +28,13 @@ struct BenchConfig {
   double timeout_s = 0;             // per child; 0: 300 s, quick 60 s
   std::set<std::string> sections;   // of kSections; empty: all
   std::vector<std::string> scenes;  // accuracy scenes (sample names); empty: the default four
-  std::vector<std::string> stability_cases;  // names (see stability_case_names); empty: all
+  std::vector<std::string> stability_cases;  // case names (the report's); empty: all
   bool progress = true;
   bool keep_temp = false;
   std::string command_line;  // as typed, for the report
 };
 
 inline const std::vector<std::string> kSections = {"n", "d", "R", "accuracy", "stability"};
-
-// Names of the whole-scene stability configurations.
-std::vector<std::string> stability_case_names();
 
 // Runs everything and writes the report; returns the exit code (0 also when some runs failed:
 // failures are results). Throws InputError for bad configuration.

@@ -179,7 +179,7 @@ std::string svg_chart(const Chart& c) {
   }
   for (size_t i = 0; i < c.series.size(); ++i) {
     const ChartSeries& s = c.series[i];
-    const char* col = chart_colour(i);
+    const std::string col = s.colour.empty() ? chart_colour(i) : s.colour;
     std::ostringstream pts;
     int n = 0;
     for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {

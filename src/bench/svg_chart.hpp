@@ -12,6 +12,7 @@ struct ChartSeries {
   std::vector<double> x, y;         // points in order; non-finite or (log axis) <= 0 are skipped
   std::vector<std::string> labels;  // optional, one per point, drawn beside it
   bool dashed = false;
+  std::string colour;  // "" : chart_colour(index of the series)
 };
 
 struct ChartLine {  // a horizontal reference line, e.g. the accuracy bar
