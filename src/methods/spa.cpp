@@ -1,16 +1,19 @@
 #include "methods/spa.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "ctm/chain_shading.hpp"
 #include "ctm/ctm_build.hpp"
 #include "ctm/reflection_children.hpp"
 #include "ctm/reflection_region.hpp"
 #include "methods/spa_edges.hpp"
+#include "render/pixel_render.hpp"
 #include "util/progress.hpp"
 
 namespace catoptric {
@@ -50,6 +53,7 @@ class Sweep {
         bounds_(scene, depth_),
         phong_(scene.shading == Shading::kPhong),
         progress_(req.progress),
+        threads_(resolve_threads(req.threads)),
         acc_(req.width, kBandRows) {
     tol_ = req.tol > 0 ? req.tol : 0.25 * pix_.pixel_size();
     st_ = SpaStats{};
@@ -65,14 +69,15 @@ class Sweep {
     for (int r0 = 0; r0 < pix_.height; r0 += kBandRows) {
       const int rows = std::min(kBandRows, pix_.height - r0);
       band_first_ = r0;
+      std::vector<NodePtr> starting;
       while (!buckets_.empty() && buckets_.begin()->first < r0 + rows) {
-        std::vector<NodePtr> starting = std::move(buckets_.begin()->second);
-        buckets_.erase(buckets_.begin());
-        for (NodePtr& n : starting) {
+        for (NodePtr& n : buckets_.begin()->second) {
           pending_vertices_ -= n->vertices;
-          activate(std::move(n), r0 + rows);
+          starting.push_back(std::move(n));
         }
+        buckets_.erase(buckets_.begin());
       }
+      activate(std::move(starting), r0 + rows);
       note_peaks();
       render_band(r0, rows);
       retire(r0 + rows);
@@ -96,7 +101,11 @@ class Sweep {
       st_.diagnostics += rs.diagnostics.size();
       Region visible = r.subtract(covered);
       covered = covered.unite(r);
-      if (!visible.empty()) place(make_node({s}, nullptr, std::move(visible)), 0);
+      if (visible.empty()) continue;
+      NodePtr n = make_node({s}, nullptr, std::move(visible));
+      if (!on_raster(*n)) continue;
+      ++st_.nodes_created;
+      to_bucket(std::move(n));
     }
   }
 
@@ -121,55 +130,102 @@ class Sweep {
     return n;
   }
 
-  // A new node waits in the bucket of its top row, or becomes active at once when that row is
-  // in the band being processed (rows before `band_end`).
-  void place(NodePtr n, int band_end) {
-    if (n->top_row >= pix_.height || n->bottom_row < 0) return;  // off the raster, children too
-    ++st_.nodes_created;
-    if (n->top_row < band_end) return activate(std::move(n), band_end);
+  // A new node waits in the bucket of its top row. False for a node off the raster (its
+  // children would be too).
+  bool on_raster(const Node& n) const { return n.top_row < pix_.height && n.bottom_row >= 0; }
+  void to_bucket(NodePtr n) {
     pending_vertices_ += n->vertices;
     buckets_[n->top_row].push_back(std::move(n));
   }
 
-  void activate(NodePtr n, int band_end) {
-    ++st_.nodes_activated;
-    st_.last_activation_row = band_first_;
-    if (phong_) {  // a first colour for pixels where the chain misses before it ever hits
-      ChainColour cc;
-      const Vec2 p = n->visible.interior_point();
-      if (chain_colour(scene_, cam_, n->string, depth_, p.x, p.y, cc))
-        n->last = cc.own + cc.escape - n->parent_escape;
-    }
-    if (n->level < depth_) add_children(*n, band_end);
-    n->edges = RowEdges(n->visible, pix_);
-    n->visible = Region();  // the polygon is now only its edge table
-    active_.push_back(std::move(n));
-  }
-
-  // The node's children, traced only now that it is active: regions clipped to its visible
-  // region, minus the overlap pieces where a sibling in front hides them (exact per piece).
-  void add_children(const Node& n, int band_end) {
+  // The visible regions of a node's children, traced only now that it is active: clipped to
+  // its visible region, minus the overlap pieces where a sibling in front hides them (exact per
+  // piece). Reads only the node and the scene, so the nodes of one wave run on worker threads.
+  struct Children {
+    std::vector<std::pair<int, Region>> visible;  // sphere, visible region
     ChildRegionStats cs;
+    size_t hidden = 0, pruned_area = 0;
+  };
+  Children trace_children(const Node& n) const {
+    Children out;
     const std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
-                      kMinContribution, tol_, &cs);
-    st_.candidates_traced += cs.candidates;
-    st_.pruned_contribution += cs.pruned_contribution;
-    st_.hidden += cs.empty;
-    st_.diagnostics += cs.diagnostics.size();
-    st_.trace_seconds += cs.trace_seconds;
+                      kMinContribution, tol_, &out.cs);
     const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, n.string, cands);
     const double min_area = pix_.pixel_size() * pix_.pixel_size();
     for (size_t i = 0; i < cands.size(); ++i) {
       Region visible = cands[i].region.subtract(hidden[i]);
-      if (visible.empty()) {
-        ++st_.hidden;
-      } else if (visible.area() < min_area) {
-        ++st_.pruned_area;  // its parent's escape colour stands in, within a grey level
-      } else {
-        place(make_node(child_string(cands[i].sphere, n.string), &n, std::move(visible)), band_end);
-      }
+      if (visible.empty())
+        ++out.hidden;
+      else if (visible.area() < min_area)
+        ++out.pruned_area;  // its parent's escape colour stands in, within a grey level
+      else
+        out.visible.push_back({cands[i].sphere, std::move(visible)});
     }
+    return out;
+  }
+
+  // Activates the nodes starting in the band that ends before `band_end`. Their children are
+  // traced (one wave of nodes at a time, in parallel); a child that starts in this band too
+  // joins the next wave, recursively down to the maximum depth (seed 7.3). Results are taken
+  // in node order, so the picture does not depend on the thread count.
+  void activate(std::vector<NodePtr> wave, int band_end) {
+    while (!wave.empty()) {
+      std::vector<Children> children(wave.size());
+      parallel(wave.size(), [&](size_t i) {
+        if (wave[i]->level < depth_) children[i] = trace_children(*wave[i]);
+      });
+      std::vector<NodePtr> next;
+      for (size_t i = 0; i < wave.size(); ++i) {
+        Node& n = *wave[i];
+        Children& ch = children[i];
+        ++st_.nodes_activated;
+        st_.last_activation_row = band_first_;
+        st_.candidates_traced += ch.cs.candidates;
+        st_.pruned_contribution += ch.cs.pruned_contribution;
+        st_.hidden += ch.cs.empty + ch.hidden;
+        st_.pruned_area += ch.pruned_area;
+        st_.diagnostics += ch.cs.diagnostics.size();
+        st_.trace_seconds += ch.cs.trace_seconds;
+        for (auto& [sphere, region] : ch.visible) {
+          NodePtr c = make_node(child_string(sphere, n.string), &n, std::move(region));
+          if (!on_raster(*c)) continue;
+          ++st_.nodes_created;
+          if (c->top_row < band_end)
+            next.push_back(std::move(c));
+          else
+            to_bucket(std::move(c));
+        }
+        if (phong_) {  // a first colour for pixels where the chain misses before it ever hits
+          ChainColour cc;
+          const Vec2 p = n.visible.interior_point();
+          if (chain_colour(scene_, cam_, n.string, depth_, p.x, p.y, cc))
+            n.last = cc.own + cc.escape - n.parent_escape;
+        }
+        n.edges = RowEdges(n.visible, pix_);
+        n.visible = Region();  // the polygon is now only its edge table
+        active_.push_back(std::move(wave[i]));
+      }
+      wave = std::move(next);
+    }
+  }
+
+  // f(0) .. f(count - 1) on up to threads_ threads.
+  template <class F>
+  void parallel(size_t count, F&& f) {
+    const size_t threads = std::min<size_t>(threads_, count);
+    if (threads <= 1) {
+      for (size_t i = 0; i < count; ++i) f(i);
+      return;
+    }
+    std::atomic<size_t> next{0};
+    auto work = [&]() {
+      for (size_t i; (i = next.fetch_add(1)) < count;) f(i);
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
   }
 
   // Background plus, from each active node, coverage times its additive colour. Each pixel of
@@ -234,6 +290,7 @@ class Sweep {
   ContributionBounds bounds_;
   bool phong_;
   bool progress_;
+  int threads_;
   double tol_ = 0;
   int band_first_ = 0;
   std::map<int, std::vector<NodePtr>> buckets_;  // the Y-buckets: top row -> nodes starting there

@@ -4,75 +4,52 @@
 // and an active set far smaller than the tree on a tall render.
 #include <gtest/gtest.h>
 
-#include <chrono>
-
+#include "method_accuracy.hpp"
 #include "methods/spa.hpp"
-#include "render/image_compare.hpp"
-#include "render/methods.hpp"
-#include "scene/random_scene.hpp"
-#include "scene/scene_load.hpp"
-#include "test_support.hpp"
 
 namespace catoptric {
 namespace {
 
-RenderRequest request_at(const Scene& scene, int size) {
-  RenderRequest req;
-  req.width = scene.width >= scene.height ? size : size * scene.width / scene.height;
-  req.height = scene.width >= scene.height ? size * scene.height / scene.width : size;
-  return req;
-}
+using test::expect_bar;
+using test::sample_scene;
+using test::sized_request;
 
-ImageDiff spa_against_rt(const Scene& scene, int size) {
-  const RenderRequest req = request_at(scene, size);
-  Image reference(req.width, req.height), spa(req.width, req.height);
-  RenderRequest ref = req;
-  ref.spp = 16;
-  const auto t0 = std::chrono::steady_clock::now();
-  render_raytrace(scene, ref, reference);
-  const auto t1 = std::chrono::steady_clock::now();
-  render_spa(scene, req, spa);
-  const auto t2 = std::chrono::steady_clock::now();
-  std::cout << "[ time ] rt --spp 16 " << std::chrono::duration<double>(t1 - t0).count() << " s, spa "
-            << std::chrono::duration<double>(t2 - t1).count() << " s\n";
-  return compare_images(spa, reference);
-}
+// 512 pixels, as CtmAccuracy: the references are rendered once per process (method_accuracy.hpp).
+constexpr int kSize = 512;
 
-void expect_bar(const std::string& name, const ImageDiff& d) {
-  EXPECT_LE(d.mean_abs, 1.0 / 255) << name << ": " << d.summary();
-  EXPECT_GE(d.within_4, 0.99) << name << ": " << d.summary();
-  std::cout << "[ accuracy ] spa " << name << ": " << d.summary() << "\n";
-}
-
-Scene sample(const char* name) {
-  return load_scene_file(test::source_path(std::string("samples/") + name)).scene;
+ImageDiff spa(const std::string& key, const Scene& scene) {
+  return test::method_against_rt(key, scene, kSize, render_spa, RenderRequest{});
 }
 
 TEST(SpaAccuracy, TwoSpheres) {
-  expect_bar("two-spheres", spa_against_rt(sample("two-spheres.json"), 512));
+  expect_bar("spa two-spheres", spa("two-spheres", sample_scene("two-spheres")));
 }
 TEST(SpaAccuracy, FiveBalls) {
-  expect_bar("five-balls", spa_against_rt(sample("five-balls.json"), 512));
+  expect_bar("spa five-balls", spa("five-balls", sample_scene("five-balls")));
 }
 TEST(SpaAccuracy, Orthographic) {
-  expect_bar("orthographic", spa_against_rt(sample("orthographic.json"), 512));
+  expect_bar("spa orthographic", spa("orthographic", sample_scene("orthographic")));
 }
 TEST(SpaAccuracy, PhongPair) {
-  expect_bar("phong-pair", spa_against_rt(sample("phong-pair.json"), 512));
+  expect_bar("spa phong-pair", spa("phong-pair", sample_scene("phong-pair")));
 }
 
 TEST(SpaAccuracy, RandomScenes) {
-  // The CTM's set (CtmAccuracy.RandomScenes): 2..12 spheres at depths 1..4.
-  const int configs[][2] = {{2, 1}, {3, 4}, {5, 2}, {7, 3}, {12, 1}, {4, 3}};
-  for (int k = 0; k < 6; ++k) {
-    RandomSceneOptions opt;
-    opt.spheres = configs[k][0];
-    opt.max_depth = configs[k][1];
-    const Scene s = random_scene(1000 + k, opt);
-    expect_bar("random " + std::to_string(k) + " (" + std::to_string(s.spheres.size()) +
-                   " spheres, depth " + std::to_string(opt.max_depth) + ")",
-               spa_against_rt(s, 512));
-  }
+  for (const auto& [name, scene] : test::accuracy_random_scenes())
+    expect_bar("spa " + name, spa(name, scene));
+}
+
+// Children of the nodes activated together are traced on worker threads and taken in node
+// order: the picture is the same for any thread count.
+TEST(SpaThreads, PictureDoesNotDependOnThreadCount) {
+  const Scene scene = sample_scene("five-balls");
+  RenderRequest one = sized_request(scene, 256), two = one;
+  one.threads = 1;
+  two.threads = 2;
+  Image a(one.width, one.height), b(two.width, two.height);
+  render_spa(scene, one, a);
+  render_spa(scene, two, b);
+  EXPECT_EQ(a.rgb, b.rgb);
 }
 
 // Records the bands as they arrive and, with each, how many nodes had been activated by then.
@@ -90,8 +67,8 @@ struct RecordingSink : RowSink {
 };
 
 TEST(SpaStream, RowsArriveOnceInOrderBeforeTheLastNodeIsActivated) {
-  const Scene scene = sample("five-balls.json");
-  const RenderRequest req = request_at(scene, 1024);
+  const Scene scene = sample_scene("five-balls");
+  const RenderRequest req = sized_request(scene, 1024);
   SpaStats stats;
   RecordingSink sink;
   sink.stats = &stats;
