@@ -6,7 +6,7 @@
 #include "ctm/colour_mesh.hpp"
 #include "ctm/forest_values.hpp"
 #include "ctm/shared_chains.hpp"
-#include "ctm/trapezoid_decompose.hpp"
+#include "forest/trapezoids.hpp"
 #include "scene/camera.hpp"
 
 namespace catoptric {
@@ -21,15 +21,15 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
 }
 
 // `field`, when set, makes the patch's colour a Coons mesh of it (phong shading). Boundaries
-// and trapezoid sides come from the forest's shared chains where they can (always, for the
-// CTM's own polygons), else from the polygon itself.
+// come from the forest's shared chains (always, for the CTM's own polygons; the polygon itself
+// is the fallback), and the trapezoids are the canonical decomposition of those chains, the
+// same a file reader derives (src/forest/trapezoids.hpp).
 forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const BBox2& b, const Rgb& colour,
                          const SharedChains& shared, const ColourSample* field = nullptr,
                          const MeshOptions* mesh = nullptr) {
   forest::Patch p;
   p.node = node;
   const auto& chains = shared.chains();
-  std::vector<forest::ChainRef> along;
   for (const Polygon& l : loops) {
     forest::Loop loop;
     loop.chains = shared.loop_refs(l);
@@ -37,23 +37,11 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
       loop.segments = polyline(l, true);
     else
       loop.segments = forest::assemble_loop(chains, loop.chains);
-    along.insert(along.end(), loop.chains.begin(), loop.chains.end());
     p.boundary.push_back(std::move(loop));
   }
-  std::vector<PolyTrapezoid> traps;
-  trapezoid_decompose(loops, traps);
-  for (const PolyTrapezoid& t : traps) {
-    forest::Trapezoid ft{t.x0, t.x1, {}, {}, shared.side_refs(t.bottom, along), shared.side_refs(t.top, along)};
-    if (!ft.bottom_chains.empty()) ft.bottom = forest::restrict_to_slab(chains, ft.bottom_chains, t.x0, t.x1);
-    if (!ft.top_chains.empty()) ft.top = forest::restrict_to_slab(chains, ft.top_chains, t.x0, t.x1);
-    if (ft.bottom.empty() || ft.top.empty()) {  // fall back to the polygon's own sides
-      ft.bottom = polyline(t.bottom, false), ft.top = polyline(t.top, false);
-      ft.bottom_chains.clear(), ft.top_chains.clear();
-    }
-    p.trapezoids.push_back(std::move(ft));
-  }
+  p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
   p.colour.constant = to_colour(colour);
-  if (field) colour_mesh(traps, *field, *mesh, p.colour.mesh);
+  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour.mesh);
   p.x_min = b.x0, p.x_max = b.x1, p.y_min = b.y0, p.y_max = b.y1;
   // Fitted cubics may bulge past the polygon's box by up to the fit tolerance.
   for (const forest::Loop& l : p.boundary)
@@ -89,7 +77,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     f.build_stats.push_back({l.possible, l.candidates, l.built, l.empty, l.pruned_area, l.pruned_contribution});
   const bool phong = scene.shading == Shading::kPhong;
   MeshOptions mesh;
-  mesh.min_size = 2 * ctm.tol;
+  mesh.min_size = 4 * ctm.tol;  // one output pixel: finer pieces change no pixel
   f.colour_tolerance = phong ? mesh.colour_tol : 0;
   // Every patch's polygons first, so that the shared chains see all of them.
   struct Piece {

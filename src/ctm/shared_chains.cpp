@@ -108,9 +108,6 @@ void SharedChains::build() {
 void SharedChains::fit_chain(const std::vector<int>& verts) {
   std::vector<Vec2> pts;
   for (int v : verts) pts.push_back(pos_[v]);
-  decreasing_.push_back(pts.back().x < pts.front().x);
-  polylines_.push_back(pts);
-  if (decreasing_.back()) std::reverse(polylines_.back().begin(), polylines_.back().end());
   auto straight = [&]() {
     std::vector<forest::Bezier> out;
     for (size_t i = 0; i + 1 < pts.size(); ++i) out.push_back(straight_cubic(pts[i], pts[i + 1]));
@@ -169,26 +166,6 @@ std::vector<forest::ChainRef> SharedChains::loop_refs(const Polygon& loop) const
     walked += it->second.edges;
   }
   return refs;
-}
-
-std::vector<forest::ChainRef> SharedChains::side_refs(const std::vector<Vec2>& side,
-                                                      const std::vector<forest::ChainRef>& along) const {
-  std::vector<forest::ChainRef> out;
-  for (size_t i = 0; i + 1 < side.size(); ++i) {
-    const Vec2 m = 0.5 * (side[i] + side[i + 1]);
-    if (!(side[i + 1].x > side[i].x)) continue;
-    double best = std::numeric_limits<double>::infinity();
-    forest::ChainRef pick{};
-    for (const forest::ChainRef& r : along) {
-      const std::vector<Vec2>& pl = polylines_[r.chain];
-      if (!(pl.back().x > pl.front().x) || m.x < pl.front().x || m.x > pl.back().x) continue;
-      const double d = std::abs(polyline_y_at(pl, m.x) - m.y);
-      if (d < best) best = d, pick = {r.chain, bool(decreasing_[r.chain])};
-    }
-    if (!(best < std::numeric_limits<double>::infinity())) continue;
-    if (out.empty() || out.back().chain != pick.chain) out.push_back(pick);
-  }
-  return out;
 }
 
 }  // namespace catoptric

@@ -35,10 +35,6 @@ class SharedChains {
   void build();
   // The chains a registered loop runs along, in its order.
   std::vector<forest::ChainRef> loop_refs(const Polygon& loop) const;
-  // The chains, oriented left to right, that an x-monotone polyline running left to right
-  // along the given chains follows (a trapezoid side; its ends may lie inside edges).
-  std::vector<forest::ChainRef> side_refs(const std::vector<Vec2>& side,
-                                          const std::vector<forest::ChainRef>& along) const;
   const std::vector<std::vector<forest::Bezier>>& chains() const { return fitted_; }
   size_t vertex_count() const { return pos_.size(); }
 
@@ -60,8 +56,6 @@ class SharedChains {
     uint32_t edges;  // edges in the chain
   };
   std::unordered_map<uint64_t, EdgeChain> edge_chain_;  // directed edge (a, b) -> its chain
-  std::vector<std::vector<Vec2>> polylines_;  // each chain's polygon vertices, by increasing x
-  std::vector<char> decreasing_;              // the chain's stored order runs right to left
   std::vector<std::vector<forest::Bezier>> fitted_;
 };
 

@@ -7,337 +7,321 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 #include "io/output_file.hpp"
+#include "forest/forest_codec.hpp"
+#include "forest/trapezoids.hpp"
 #include "util/error.hpp"
 
 namespace catoptric::forest {
+
+using codec::crc_of;
+using codec::In;
+using codec::Out;
 
 namespace {
 
 constexpr char kMagic[8] = {'\x89', 'C', 'P', 'F', '\r', '\n', '\x1a', '\n'};
 constexpr uint32_t kMaxSections = 16;
-constexpr size_t kHeadBytes = 184;
+constexpr size_t kHeadBytes = 192;
 constexpr uint32_t kMaxNameBytes = 255;
-constexpr size_t kYIndexEntryBytes = 32;
-const char* const kRequired[] = {"HEAD", "NAME", "NODE", "ADDP", "SUBP", "YIDX"};
+const char* const kRequired[] = {"HEAD", "NAME", "NODE", "CHNS", "ADDP", "SUBP", "YIDX"};
+// Bounds on assembled geometry: a small hostile file cannot make the reader build a huge one.
+constexpr uint64_t kMaxSegmentsPerPatch = 1u << 22;
+constexpr uint64_t kMaxSegmentsTotal = 1u << 26;
+constexpr size_t kBlockPatches = 16;  // subdivision patches per compressed SUBP block
 
-uint32_t crc_of(const void* data, size_t n) {
-  uLong c = crc32(0L, Z_NULL, 0);
-  const auto* p = static_cast<const Bytef*>(data);
-  while (n > 0) {  // zlib takes uInt lengths
-    const uInt chunk = uInt(std::min<size_t>(n, 1u << 30));
-    c = crc32(c, p, chunk);
-    p += chunk, n -= chunk;
-  }
-  return uint32_t(c);
+// The grid: q = 2h / 2^k with k the smallest in 8..48 giving q <= tolerance / 4 (so rounding
+// to it moves a point by at most tolerance / 8).
+uint32_t quant_bits_for(const Forest& f) {
+  if (!(f.tolerance > 0)) return 48;
+  const double k = std::ceil(std::log2(2 * f.camera.half_height * 4 / f.tolerance));
+  return uint32_t(std::clamp(k, 8.0, 48.0));
 }
 
-// ---- writing ----------------------------------------------------------------------------
-
-struct Out {
-  std::string b;
-  void u8(uint8_t v) { b.push_back(char(v)); }
-  void u32(uint32_t v) {
-    for (int k = 0; k < 4; ++k) b.push_back(char((v >> (8 * k)) & 255));
+struct Quantizer {
+  double q;
+  int64_t grid(double v) const { return int64_t(std::llround(v / q)); }
+  double plane(int64_t g) const { return double(g) * q; }
+  Point snap(const Point& p) const { return {plane(grid(p.x)), plane(grid(p.y))}; }
+  // Grid bounds holding [lo, hi] (so that plane(lo_g) <= lo and plane(hi_g) >= hi exactly).
+  int64_t floor_grid(double v) const {
+    int64_t g = int64_t(std::floor(v / q));
+    while (plane(g) > v) --g;
+    return g;
   }
-  void i32(int32_t v) { u32(uint32_t(v)); }
-  void u64(uint64_t v) {
-    for (int k = 0; k < 8; ++k) b.push_back(char((v >> (8 * k)) & 255));
+  int64_t ceil_grid(double v) const {
+    int64_t g = int64_t(std::ceil(v / q));
+    while (plane(g) < v) ++g;
+    return g;
   }
-  void f64(double v) {
-    uint64_t u;
-    std::memcpy(&u, &v, 8);
-    u64(u);
-  }
-  void point(const Point& p) { f64(p.x), f64(p.y); }
-  void colour(const Colour& c) { f64(c.r), f64(c.g), f64(c.b); }
 };
 
-// A chain: its first point, then p1 p2 p3 of every segment (the last p3 omitted when closed).
-void put_chain(Out& o, const std::vector<Bezier>& segs, bool closed) {
-  o.point(segs.front().p[0]);
-  for (size_t k = 0; k < segs.size(); ++k) {
-    o.point(segs[k].p[1]), o.point(segs[k].p[2]);
-    if (!closed || k + 1 < segs.size()) o.point(segs[k].p[3]);
-  }
-}
+// ---- geometry shared by writer and reader -----------------------------------------------
 
-void grow(double& lo, double& hi, double v) {
-  lo = std::min(lo, v), hi = std::max(hi, v);
-}
-
-std::string patch_payload(const Patch& p) {
-  // The stored box holds every control point, so a reader may trust it for culling.
-  double x0 = p.x_min, x1 = p.x_max, y0 = p.y_min, y1 = p.y_max;
-  auto hull = [&](const Bezier& b) {
-    for (const Point& q : b.p) grow(x0, x1, q.x), grow(y0, y1, q.y);
-  };
-  for (const Loop& l : p.boundary)
-    for (const Bezier& b : l.segments) hull(b);
-  for (const Trapezoid& t : p.trapezoids) {
-    for (const Bezier& b : t.bottom) hull(b);
-    for (const Bezier& b : t.top) hull(b);
-  }
-  for (const CoonsPatch& c : p.colour.mesh)
-    for (const Bezier& b : c.edges) hull(b);
-  Out o;
-  o.u32(p.node);
-  o.f64(x0), o.f64(x1), o.f64(y0), o.f64(y1);
-  uint32_t loops = 0;
-  for (const Loop& l : p.boundary) loops += !l.segments.empty();
-  o.u32(loops);
-  for (const Loop& l : p.boundary) {
-    if (l.segments.empty()) continue;
-    o.u32(uint32_t(l.segments.size()));
-    put_chain(o, l.segments, true);
-  }
-  uint32_t traps = 0;
-  for (const Trapezoid& t : p.trapezoids) traps += !t.bottom.empty() && !t.top.empty();
-  o.u32(traps);
-  for (const Trapezoid& t : p.trapezoids) {
-    if (t.bottom.empty() || t.top.empty()) continue;
-    o.f64(t.x0), o.f64(t.x1);
-    o.u32(uint32_t(t.bottom.size())), o.u32(uint32_t(t.top.size()));
-    put_chain(o, t.bottom, false);
-    put_chain(o, t.top, false);
-  }
-  o.colour(p.colour.constant);
-  o.u32(uint32_t(p.colour.mesh.size()));
-  for (const CoonsPatch& c : p.colour.mesh) {
-    put_chain(o, {c.edges[0], c.edges[1], c.edges[2], c.edges[3]}, true);
-    for (const Colour& k : c.corners) o.colour(k);
-  }
-  return o.b;
-}
-
-void put_record(Out& o, const std::string& payload) {
-  o.u32(uint32_t(payload.size()));
-  o.u32(crc_of(payload.data(), payload.size()));
-  o.b += payload;
-}
-
-// ---- reading ----------------------------------------------------------------------------
-
-class In {
- public:
-  In(const std::string& data, uint64_t base, std::string where)
-      : d_(reinterpret_cast<const uint8_t*>(data.data())),
-        n_(data.size()),
-        base_(base),
-        where_(std::move(where)) {}
-  [[noreturn]] void fail(const std::string& why) const {
-    throw InputError(where_ + " at byte " + std::to_string(base_ + pos_) + ": " + why);
-  }
-  size_t left() const { return n_ - pos_; }
-  size_t pos() const { return pos_; }
-  void need(size_t k, const char* what) const {
-    if (k > left()) fail(std::string("truncated ") + what);
-  }
-  uint8_t u8() {
-    need(1, "byte");
-    return d_[pos_++];
-  }
-  uint32_t u32() {
-    need(4, "integer");
-    uint32_t v = 0;
-    for (int k = 0; k < 4; ++k) v |= uint32_t(d_[pos_ + k]) << (8 * k);
-    pos_ += 4;
-    return v;
-  }
-  uint64_t u64() {
-    need(8, "integer");
-    uint64_t v = 0;
-    for (int k = 0; k < 8; ++k) v |= uint64_t(d_[pos_ + k]) << (8 * k);
-    pos_ += 8;
-    return v;
-  }
-  double f64() {
-    const size_t at = pos_;
-    const uint64_t u = u64();
-    double v;
-    std::memcpy(&v, &u, 8);
-    if (!std::isfinite(v)) {
-      pos_ = at;
-      fail("number is not finite");
-    }
-    return v;
-  }
-  Point point() {
-    const double x = f64();
-    return {x, f64()};
-  }
-  Colour colour() {
-    const double r = f64(), g = f64();
-    return {r, g, f64()};
-  }
-  // A count of items of at least `min_bytes` each, checked against what is left.
-  uint32_t count(size_t min_bytes, const char* what) {
-    const size_t at = pos_;
-    const uint32_t c = u32();
-    if (min_bytes > 0 && c > left() / min_bytes) {
-      pos_ = at;
-      fail(std::string("count of ") + what + " (" + std::to_string(c) + ") exceeds the bytes left");
-    }
-    return c;
-  }
-  std::string bytes(size_t k) {
-    need(k, "bytes");
-    std::string s(reinterpret_cast<const char*>(d_ + pos_), k);
-    pos_ += k;
-    return s;
-  }
-  void end() const {
-    if (left() != 0) fail(std::to_string(left()) + " unexpected bytes after the data");
-  }
-
- private:
-  const uint8_t* d_;
-  size_t n_, pos_ = 0;
-  uint64_t base_;
-  std::string where_;
+// The patch geometry rebuilt from chain references, exactly as a reader rebuilds it.
+struct PatchRefs {
+  std::vector<std::vector<ChainRef>> loops;
 };
 
-std::vector<Bezier> get_chain(In& in, uint32_t segs, bool closed) {
-  std::vector<Bezier> out(segs);
-  Point prev = in.point();
-  const Point first = prev;
-  for (uint32_t k = 0; k < segs; ++k) {
-    out[k].p[0] = prev;
-    out[k].p[1] = in.point(), out[k].p[2] = in.point();
-    out[k].p[3] = closed && k + 1 == segs ? first : in.point();
-    prev = out[k].p[3];
+double dx_at(const Bezier& c, double t) {
+  const double s = 1 - t;
+  return 3 * s * s * (c.p[1].x - c.p[0].x) + 6 * s * t * (c.p[2].x - c.p[1].x) + 3 * t * t * (c.p[3].x - c.p[2].x);
+}
+
+// A closed loop of arbitrary cubics as x-monotone chains (split at x-extrema, cut where the
+// x direction turns), for patches that come without shared chains (hand-built forests).
+std::vector<std::vector<Bezier>> monotone_chains(const std::vector<Bezier>& loop) {
+  std::vector<Bezier> pieces;
+  for (const Bezier& c : loop) {
+    // dx/dt = A t^2 + B t + C
+    const double a = c.p[1].x - c.p[0].x, b = c.p[2].x - c.p[1].x, d = c.p[3].x - c.p[2].x;
+    const double A = 3 * (a - 2 * b + d), B = 6 * (b - a), C = 3 * a;
+    std::vector<double> ts;
+    if (std::abs(A) > 1e-300) {
+      const double disc = B * B - 4 * A * C;
+      if (disc >= 0) {
+        const double r = std::sqrt(disc);
+        ts = {(-B - r) / (2 * A), (-B + r) / (2 * A)};
+      }
+    } else if (std::abs(B) > 1e-300) {
+      ts = {-C / B};
+    }
+    std::sort(ts.begin(), ts.end());
+    Bezier rest = c;
+    double done = 0;
+    for (double t : ts) {
+      if (!(t > 1e-9 && t < 1 - 1e-9)) continue;
+      const double u = (t - done) / (1 - done);
+      Bezier left, right;
+      const auto lerp = [](const Point& p, const Point& q, double w) {
+        return Point{p.x + (q.x - p.x) * w, p.y + (q.y - p.y) * w};
+      };
+      const Point e = lerp(rest.p[0], rest.p[1], u), f = lerp(rest.p[1], rest.p[2], u), g = lerp(rest.p[2], rest.p[3], u);
+      const Point h = lerp(e, f, u), k = lerp(f, g, u), m = lerp(h, k, u);
+      left = {{rest.p[0], e, h, m}};
+      right = {{m, k, g, rest.p[3]}};
+      pieces.push_back(left);
+      rest = right;
+      done = t;
+    }
+    pieces.push_back(rest);
+  }
+  auto dir = [](const Bezier& b) { return b.p[3].x > b.p[0].x ? 1 : b.p[3].x < b.p[0].x ? -1 : 0; };
+  std::vector<std::vector<Bezier>> out;
+  for (const Bezier& b : pieces) {
+    if (out.empty() || dir(out.back().back()) != dir(b) || dir(b) == 0) out.emplace_back();
+    out.back().push_back(b);
   }
   return out;
 }
 
-Patch get_patch(In& in, uint32_t node_count) {
-  Patch p;
-  p.node = in.u32();
-  if (p.node >= node_count) {
-    in.fail("patch names node " + std::to_string(p.node) + " of " + std::to_string(node_count));
-  }
-  p.x_min = in.f64(), p.x_max = in.f64(), p.y_min = in.f64(), p.y_max = in.f64();
-  if (!(p.x_min <= p.x_max) || !(p.y_min <= p.y_max)) in.fail("patch bounding box is empty");
-  auto inside = [&](const Bezier& b) {
-    for (const Point& q : b.p)
-      if (q.x < p.x_min || q.x > p.x_max || q.y < p.y_min || q.y > p.y_max)
-        in.fail("control point outside the patch's bounding box");
-  };
-  const uint32_t loops = in.count(4 + 3 * 16, "loops");
-  for (uint32_t k = 0; k < loops; ++k) {
-    const uint32_t segs = in.count(48, "loop segments");
-    if (segs == 0) in.fail("empty loop");
-    Loop l{get_chain(in, segs, true)};
-    for (const Bezier& b : l.segments) inside(b);
-    p.boundary.push_back(std::move(l));
-  }
-  const uint32_t traps = in.count(16 + 8 + 2 * 64, "trapezoids");
-  for (uint32_t k = 0; k < traps; ++k) {
-    Trapezoid t;
-    t.x0 = in.f64(), t.x1 = in.f64();
-    if (!(t.x0 <= t.x1)) in.fail("trapezoid with x0 > x1");
-    const uint32_t nb = in.count(48, "trapezoid segments");
-    const uint32_t nt = in.u32();
-    if (nb == 0 || nt == 0) in.fail("trapezoid with an empty side");
-    if (nt > in.left() / 48) in.fail("count of trapezoid segments exceeds the bytes left");
-    t.bottom = get_chain(in, nb, false);
-    t.top = get_chain(in, nt, false);
-    for (const Bezier& b : t.bottom) inside(b);
-    for (const Bezier& b : t.top) inside(b);
-    p.trapezoids.push_back(std::move(t));
-  }
-  p.colour.constant = in.colour();
-  const uint32_t mesh = in.count(12 * 16 + 4 * 24, "Coons patches");
-  for (uint32_t k = 0; k < mesh; ++k) {
-    CoonsPatch c;
-    const std::vector<Bezier> e = get_chain(in, 4, true);
-    for (int j = 0; j < 4; ++j) c.edges[j] = e[j], inside(e[j]);
-    for (Colour& col : c.corners) col = in.colour();
-    p.colour.mesh.push_back(c);
-  }
-  in.end();
-  return p;
+void grow(double& lo, double& hi, double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+
+// ---- writing ----------------------------------------------------------------------------
+
+void put_refs(Out& o, const std::vector<ChainRef>& refs) {
+  o.var(refs.size());
+  for (const ChainRef& r : refs) o.var(uint64_t(r.chain) * 2 + (r.reversed ? 1 : 0));
 }
+
+void put_point(Out& o, const Quantizer& Q, const Point& p, int64_t& px, int64_t& py) {
+  const int64_t x = Q.grid(p.x), y = Q.grid(p.y);
+  o.zig(x - px), o.zig(y - py);
+  px = x, py = y;
+}
+
+class Writer {
+ public:
+  explicit Writer(const Forest& f) : f_(f), Q_{2 * f.camera.half_height / std::ldexp(1.0, int(quant_bits_for(f)))} {
+    chains_ = f.chains;
+  }
+
+  // Chain references for every patch; patches without them get chains of their own.
+  PatchRefs refs_of(const Patch& p) {
+    PatchRefs r;
+    auto valid = [&](const std::vector<ChainRef>& refs) {
+      if (refs.empty()) return false;
+      for (const ChainRef& c : refs)
+        if (c.chain >= f_.chains.size()) return false;
+      return true;
+    };
+    for (const Loop& l : p.boundary) {
+      if (valid(l.chains)) {
+        r.loops.push_back(l.chains);
+      } else if (!l.segments.empty()) {
+        std::vector<Bezier> segs = l.segments;
+        segs.back().p[3] = segs.front().p[0];  // closed by construction
+        std::vector<ChainRef> refs;
+        for (std::vector<Bezier>& c : monotone_chains(segs)) {
+          chains_.push_back(std::move(c));
+          refs.push_back({uint32_t(chains_.size() - 1), false});
+        }
+        r.loops.push_back(std::move(refs));
+      }
+    }
+    return r;
+  }
+
+  std::string encode() {
+    std::vector<PatchRefs> add_refs, sub_refs;
+    for (const Patch& p : f_.additive) add_refs.push_back(refs_of(p));
+    for (const Patch& p : f_.subdivision) sub_refs.push_back(refs_of(p));
+    // Snap the chains to the grid; the patches are rebuilt from the snapped chains.
+    for (auto& c : chains_)
+      for (size_t k = 0; k < c.size(); ++k) {
+        for (Point& q : c[k].p) q = Q_.snap(q);
+        if (k > 0) c[k].p[0] = c[k - 1].p[3];
+      }
+
+    Out head;
+    const CameraFrame& c = f_.camera;
+    head.u8(uint8_t(c.projection)), head.u8(0), head.u8(0), head.u8(0);
+    for (const double* v : {c.eye, c.forward, c.right, c.up})
+      for (int k = 0; k < 3; ++k) head.f64(v[k]);
+    head.f64(c.half_width), head.f64(c.half_height);
+    head.u32(f_.image_width), head.u32(f_.image_height);
+    head.f64(f_.tolerance), head.f64(f_.colour_tolerance);
+    head.u32(f_.max_depth);
+    head.colour64(f_.background);
+    head.u32(uint32_t(f_.sphere_names.size())), head.u32(uint32_t(f_.nodes.size()));
+    head.u32(uint32_t(f_.additive.size())), head.u32(uint32_t(f_.subdivision.size()));
+    head.u32(quant_bits_for(f_)), head.u32(0);
+
+    Out names;
+    for (const std::string& s : f_.sphere_names) names.var(s.size()), names.b += s;
+    Out nodes;
+    for (const Node& n : f_.nodes) {
+      nodes.var(uint64_t(int64_t(n.parent) + 1));
+      for (size_t k = 0; k <= n.level; ++k) nodes.var(k < n.string.size() ? n.string[k] : 0);
+      nodes.colour32(n.own);
+    }
+    Out chains;
+    chains.var(chains_.size());
+    int64_t px = 0, py = 0;  // each chain starts relative to where the previous one ended
+    for (const auto& ch : chains_) {
+      chains.var(ch.size());
+      put_point(chains, Q_, ch.front().p[0], px, py);
+      for (const Bezier& b : ch)
+        for (int k = 1; k < 4; ++k) put_point(chains, Q_, b.p[k], px, py);
+    }
+    Out add, sub;
+    for (size_t i = 0; i < f_.additive.size(); ++i) put_record(add, payload(f_.additive[i], add_refs[i]));
+    // SUBP: the patches top of the page first, in compressed blocks of kBlockPatches, so a
+    // streaming reader inflates one block at a time as it moves down the page.
+    struct Entry {
+      int64_t y0, y1;
+      uint64_t block;
+      uint32_t slot, index;
+    };
+    std::vector<Entry> index;
+    std::vector<std::string> payloads;
+    for (size_t i = 0; i < f_.subdivision.size(); ++i) {
+      int64_t y0, y1;
+      payloads.push_back(payload(f_.subdivision[i], sub_refs[i], &y0, &y1));
+      index.push_back({y0, y1, 0, 0, uint32_t(i)});
+    }
+    std::stable_sort(index.begin(), index.end(), [](const Entry& a, const Entry& b) { return a.y1 > b.y1; });
+    for (size_t k = 0; k < index.size(); k += kBlockPatches) {
+      Out raw;
+      for (size_t j = k; j < std::min(index.size(), k + kBlockPatches); ++j) {
+        index[j].block = sub.b.size();
+        index[j].slot = uint32_t(j - k);
+        const std::string& pl = payloads[index[j].index];
+        raw.var(pl.size());
+        raw.b += pl;
+      }
+      const std::string z = codec::deflate_payload(raw.b);
+      sub.u32(uint32_t(z.size()));
+      sub.u32(crc_of(z.data(), z.size()));
+      sub.b += z;
+    }
+    Out yidx;
+    yidx.var(index.size());
+    for (const Entry& e : index) yidx.zig(e.y0), yidx.zig(e.y1), yidx.var(e.block), yidx.var(e.slot), yidx.var(e.index);
+    Out stat;
+    const bool has_stat = !f_.build_stats.empty();
+    if (has_stat) {
+      stat.u32(uint32_t(f_.build_stats.size()));
+      for (const BuildLevelStats& l : f_.build_stats)
+        for (uint64_t v : {l.possible, l.traced, l.built, l.empty, l.pruned_area, l.pruned_contribution})
+          stat.u64(v);
+    }
+    std::vector<std::pair<const char*, std::string>> sections = {
+        {"HEAD", head.b},
+        {"NAME", codec::deflate_payload(names.b)},
+        {"NODE", codec::deflate_payload(nodes.b)},
+        {"CHNS", codec::deflate_payload(chains.b)},
+        {"ADDP", codec::deflate_payload(add.b)},
+        {"SUBP", sub.b},
+        {"YIDX", codec::deflate_payload(yidx.b)}};
+    if (has_stat) sections.push_back({"STAT", stat.b});
+    Out file;
+    file.b.append(kMagic, 8);
+    file.u32(kForestFileVersion);
+    file.u32(uint32_t(sections.size()));
+    uint64_t at = 16 + 24 * sections.size() + 4;
+    for (const auto& [tag, data] : sections) {
+      file.b.append(tag, 4);
+      file.u32(crc_of(data.data(), data.size()));
+      file.u64(at);
+      file.u64(data.size());
+      at += data.size();
+    }
+    file.u32(crc_of(file.b.data(), file.b.size()));
+    for (const auto& s : sections) file.b += s.second;
+    return file.b;
+  }
+
+ private:
+  static void put_record(Out& o, const std::string& payload) {
+    o.var(payload.size());
+    o.b += payload;
+  }
+
+  std::string payload(const Patch& p, const PatchRefs& r, int64_t* y0_out = nullptr, int64_t* y1_out = nullptr) {
+    // The box holds every control point of the geometry as the reader rebuilds it.
+    double x0 = p.x_min, x1 = p.x_max, y0 = p.y_min, y1 = p.y_max;
+    auto hull = [&](const std::vector<Bezier>& segs) {
+      for (const Bezier& b : segs)
+        for (const Point& q : b.p) grow(x0, x1, q.x), grow(y0, y1, q.y);
+    };
+    // (Trapezoids are cut from the same chains, so their control points lie in this hull.)
+    for (const auto& l : r.loops) hull(assemble_loop(chains_, l));
+    for (const CoonsPatch& c : p.colour.mesh)
+      for (const Bezier& b : c.edges)
+        for (const Point& q : b.p) {
+          const Point s = Q_.snap(q);
+          grow(x0, x1, s.x), grow(y0, y1, s.y);
+        }
+    const int64_t gx0 = Q_.floor_grid(x0), gx1 = Q_.ceil_grid(x1), gy0 = Q_.floor_grid(y0), gy1 = Q_.ceil_grid(y1);
+    if (y0_out) *y0_out = gy0, *y1_out = gy1;
+    Out o;
+    o.var(p.node);
+    o.zig(gx0), o.var(uint64_t(gx1 - gx0)), o.zig(gy0), o.var(uint64_t(gy1 - gy0));
+    o.var(r.loops.size());
+    for (const auto& l : r.loops) put_refs(o, l);
+    o.colour32(p.colour.constant);
+    o.var(p.colour.mesh.size());
+    int64_t px = gx0, py = gy0;
+    for (const CoonsPatch& c : p.colour.mesh) {
+      put_point(o, Q_, c.edges[0].p[0], px, py);
+      for (int e = 0; e < 4; ++e)
+        for (int k = 1; k < (e == 3 ? 3 : 4); ++k) put_point(o, Q_, c.edges[e].p[k], px, py);
+      for (const Colour& k : c.corners) o.colour32(k);
+    }
+    return o.b;
+  }
+
+  const Forest& f_;
+  Quantizer Q_;
+  std::vector<std::vector<Bezier>> chains_;
+};
 
 }  // namespace
 
-std::string encode_forest(const Forest& f) {
-  Out head;
-  const CameraFrame& c = f.camera;
-  head.u8(uint8_t(c.projection)), head.u8(0), head.u8(0), head.u8(0);
-  for (const double* v : {c.eye, c.forward, c.right, c.up})
-    for (int k = 0; k < 3; ++k) head.f64(v[k]);
-  head.f64(c.half_width), head.f64(c.half_height);
-  head.u32(f.image_width), head.u32(f.image_height);
-  head.f64(f.tolerance), head.f64(f.colour_tolerance);
-  head.u32(f.max_depth);
-  head.colour(f.background);
-  head.u32(uint32_t(f.sphere_names.size())), head.u32(uint32_t(f.nodes.size()));
-  head.u32(uint32_t(f.additive.size())), head.u32(uint32_t(f.subdivision.size()));
-
-  Out names;
-  for (const std::string& s : f.sphere_names) names.u32(uint32_t(s.size())), names.b += s;
-  Out nodes;
-  for (const Node& n : f.nodes) {
-    nodes.i32(n.parent), nodes.u32(n.level);
-    for (size_t k = 0; k <= n.level; ++k) nodes.u32(k < n.string.size() ? n.string[k] : 0);
-    nodes.colour(n.own);
-  }
-  Out add, sub;
-  for (const Patch& p : f.additive) put_record(add, patch_payload(p));
-  std::vector<YIndexEntry> index;
-  for (uint32_t i = 0; i < f.subdivision.size(); ++i) {
-    const std::string payload = patch_payload(f.subdivision[i]);
-    YIndexEntry e;
-    std::memcpy(&e.y_min, payload.data() + 4 + 16, 8);  // the stored (grown) box
-    std::memcpy(&e.y_max, payload.data() + 4 + 24, 8);
-    e.offset = sub.b.size();  // relative for now
-    e.index = i;
-    index.push_back(e);
-    put_record(sub, payload);
-  }
-  std::stable_sort(index.begin(), index.end(),
-                   [](const YIndexEntry& a, const YIndexEntry& b) { return a.y_max > b.y_max; });
-
-  // Optional STAT: per-level build statistics.
-  Out stat;
-  const bool has_stat = !f.build_stats.empty();
-  if (has_stat) {
-    stat.u32(uint32_t(f.build_stats.size()));
-    for (const BuildLevelStats& l : f.build_stats)
-      for (uint64_t v : {l.possible, l.traced, l.built, l.empty, l.pruned_area, l.pruned_contribution}) stat.u64(v);
-  }
-  const int count = has_stat ? 7 : 6;
-  const char* tags[7] = {kRequired[0], kRequired[1], kRequired[2], kRequired[3], kRequired[4], kRequired[5], "STAT"};
-  const std::string* payloads[7] = {&head.b, &names.b, &nodes.b, &add.b, &sub.b, nullptr, &stat.b};
-  const uint64_t table_end = 16 + 24 * uint64_t(count) + 4;
-  uint64_t offsets[7], at = table_end;
-  for (int k = 0; k < 5; ++k) offsets[k] = at, at += payloads[k]->size();
-  offsets[5] = at;
-  Out yidx;
-  yidx.u32(uint32_t(index.size()));
-  for (const YIndexEntry& e : index) {
-    yidx.f64(e.y_min), yidx.f64(e.y_max), yidx.u64(offsets[4] + e.offset), yidx.u32(e.index),
-        yidx.u32(0);
-  }
-  payloads[5] = &yidx.b;
-  offsets[6] = offsets[5] + yidx.b.size();
-
-  Out file;
-  file.b.append(kMagic, 8);
-  file.u32(kForestFileVersion);
-  file.u32(uint32_t(count));
-  for (int k = 0; k < count; ++k) {
-    file.b.append(tags[k], 4);
-    file.u32(crc_of(payloads[k]->data(), payloads[k]->size()));
-    file.u64(offsets[k]);
-    file.u64(payloads[k]->size());
-  }
-  file.u32(crc_of(file.b.data(), file.b.size()));
-  for (int k = 0; k < count; ++k) file.b += *payloads[k];
-  return file.b;
-}
+std::string encode_forest(const Forest& f) { return Writer(f).encode(); }
 
 void write_forest_file(const Forest& forest, const std::string& path) {
   const std::string data = encode_forest(forest);
@@ -406,7 +390,8 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
   h.bytes(8);
   const uint32_t version = h.u32();
   if (version != kForestFileVersion)
-    fail(8, "unsupported version " + std::to_string(version) + " (this reader knows version 1)");
+    fail(8, "unsupported version " + std::to_string(version) + " (this reader knows version " +
+                std::to_string(kForestFileVersion) + "; rebuild the forest with `catoptric build`)");
   const uint32_t n = h.u32();
   if (n == 0 || n > kMaxSections) fail(12, "section count " + std::to_string(n) + " outside 1..16");
   const uint64_t table_end = 16 + 24ull * n + 4;
@@ -433,127 +418,158 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
   for (const char* tag : kRequired) (void)section(tag);
 
   // HEAD
+  const SectionInfo& sh = section("HEAD");
+  const std::string head_bytes = section_bytes(sh);
+  In in(head_bytes, sh.offset, name_ + ": section HEAD");
+  if (sh.length != kHeadBytes)
+    in.fail("length " + std::to_string(sh.length) + ", expected " + std::to_string(kHeadBytes));
+  CameraFrame& c = header_.camera;
+  const uint8_t proj = in.u8();
+  if (proj > 1) in.fail("unknown projection " + std::to_string(proj));
+  c.projection = Projection(proj);
+  in.bytes(3);
+  for (double* v : {c.eye, c.forward, c.right, c.up})
+    for (int k = 0; k < 3; ++k) v[k] = in.f64();
+  c.half_width = in.f64(), c.half_height = in.f64();
+  if (!(c.half_width > 0) || !(c.half_height > 0) || c.half_width > 1e300 || c.half_height > 1e300)
+    in.fail("image plane half-size must be positive and finite");
+  header_.image_width = in.u32(), header_.image_height = in.u32();
+  if (header_.image_width < 1 || header_.image_height < 1 || header_.image_width > (1u << 20) ||
+      header_.image_height > (1u << 20))
+    in.fail("image size outside 1..1048576");
+  header_.tolerance = in.f64(), header_.colour_tolerance = in.f64();
+  if (header_.tolerance < 0 || header_.colour_tolerance < 0) in.fail("negative tolerance");
+  header_.max_depth = in.u32();
+  header_.background = in.colour64();
+  const uint32_t spheres = in.u32(), nodes = in.u32(), add = in.u32(), sub = in.u32();
+  const uint32_t bits = in.u32();
+  if (bits < 8 || bits > 48) in.fail("grid bits " + std::to_string(bits) + " outside 8..48");
+  if (in.u32() != 0) in.fail("reserved field is not zero");
+  in.end();
+  quantum_ = 2 * c.half_height / std::ldexp(1.0, int(bits));
+
+  // NAME
   {
-    const SectionInfo& s = section("HEAD");
-    const std::string head_bytes = section_bytes(s);
-    In in(head_bytes, s.offset, name_ + ": section HEAD");
-    if (s.length != kHeadBytes) in.fail("length " + std::to_string(s.length) + ", expected 184");
-    CameraFrame& c = header_.camera;
-    const uint8_t proj = in.u8();
-    if (proj > 1) in.fail("unknown projection " + std::to_string(proj));
-    c.projection = Projection(proj);
-    in.bytes(3);
-    for (double* v : {c.eye, c.forward, c.right, c.up})
-      for (int k = 0; k < 3; ++k) v[k] = in.f64();
-    c.half_width = in.f64(), c.half_height = in.f64();
-    if (!(c.half_width > 0) || !(c.half_height > 0))
-      in.fail("image plane half-size must be positive");
-    header_.image_width = in.u32(), header_.image_height = in.u32();
-    if (header_.image_width < 1 || header_.image_height < 1 || header_.image_width > (1u << 20) ||
-        header_.image_height > (1u << 20))
-      in.fail("image size outside 1..1048576");
-    header_.tolerance = in.f64(), header_.colour_tolerance = in.f64();
-    if (header_.tolerance < 0 || header_.colour_tolerance < 0) in.fail("negative tolerance");
-    header_.max_depth = in.u32();
-    header_.background = in.colour();
-    const uint32_t spheres = in.u32(), nodes = in.u32(), add = in.u32(), sub = in.u32();
-    in.end();
-    // NAME
-    const SectionInfo& sn = section("NAME");
-    const std::string name_bytes = section_bytes(sn);
-    In nm(name_bytes, sn.offset, name_ + ": section NAME");
-    if (spheres > sn.length / 5)
-      nm.fail("sphere count " + std::to_string(spheres) + " exceeds the section");
+    const SectionInfo& s = section("NAME");
+    const std::string data = inflated_section("NAME");
+    In nm(data, s.offset, name_ + ": section NAME (inflated)");
+    if (spheres > data.size() / 2) nm.fail("sphere count " + std::to_string(spheres) + " exceeds the section");
     for (uint32_t k = 0; k < spheres; ++k) {
-      const uint32_t len = nm.u32();
-      if (len == 0 || len > kMaxNameBytes)
-        nm.fail("sphere name length " + std::to_string(len) + " outside 1..255");
-      std::string name = nm.bytes(len);
-      if (name.find('\0') != std::string::npos) nm.fail("NUL in a sphere name");
-      header_.sphere_names.push_back(std::move(name));
+      const uint64_t len = nm.var();
+      if (len == 0 || len > kMaxNameBytes) nm.fail("sphere name length " + std::to_string(len) + " outside 1..255");
+      std::string nmv = nm.bytes(size_t(len));
+      if (nmv.find('\0') != std::string::npos) nm.fail("NUL in a sphere name");
+      header_.sphere_names.push_back(std::move(nmv));
     }
     nm.end();
-    // NODE
-    const SectionInfo& sd = section("NODE");
-    const std::string node_bytes = section_bytes(sd);
-    In nd(node_bytes, sd.offset, name_ + ": section NODE");
-    if (nodes > sd.length / 36)
-      nd.fail("node count " + std::to_string(nodes) + " exceeds the section");
+  }
+  // NODE
+  {
+    const SectionInfo& s = section("NODE");
+    const std::string data = inflated_section("NODE");
+    In nd(data, s.offset, name_ + ": section NODE (inflated)");
+    if (nodes > data.size() / 14) nd.fail("node count " + std::to_string(nodes) + " exceeds the section");
     header_.nodes.reserve(nodes);
     for (uint32_t k = 0; k < nodes; ++k) {
       Node node;
-      node.parent = int32_t(nd.u32());
-      node.level = nd.u32();
-      if (node.parent < -1 || node.parent >= int64_t(k))
-        nd.fail("node " + std::to_string(k) + " has parent " + std::to_string(node.parent) +
+      const uint64_t p1 = nd.var();
+      if (p1 > k)
+        nd.fail("node " + std::to_string(k) + " has parent " + std::to_string(int64_t(p1) - 1) +
                 " (a parent must come before its child)");
-      const uint32_t want = node.parent < 0 ? 0 : header_.nodes[node.parent].level + 1;
-      if (node.level != want)
-        nd.fail("node " + std::to_string(k) + " has level " + std::to_string(node.level) +
-                ", expected " + std::to_string(want));
-      if (node.level >= nd.left() / 4) nd.fail("node string longer than the section");
+      node.parent = int32_t(int64_t(p1) - 1);
+      node.level = node.parent < 0 ? 0 : header_.nodes[node.parent].level + 1;
+      if (node.level >= nd.left()) nd.fail("node string longer than the section");
       for (uint32_t j = 0; j <= node.level; ++j) {
-        const uint32_t s = nd.u32();
-        if (s >= spheres)
-          nd.fail("node " + std::to_string(k) + " names sphere " + std::to_string(s));
-        node.string.push_back(s);
+        const uint64_t sp = nd.var();
+        if (sp >= spheres) nd.fail("node " + std::to_string(k) + " names sphere " + std::to_string(sp));
+        node.string.push_back(uint32_t(sp));
       }
-      node.own = nd.colour();
+      node.own = nd.colour32();
       header_.nodes.push_back(std::move(node));
     }
     nd.end();
-    // STAT (optional)
-    for (const SectionInfo& ss : sections_) {
-      if (std::memcmp(ss.tag, "STAT", 4) != 0) continue;
-      const std::string stat_bytes = section_bytes(ss);
-      In st(stat_bytes, ss.offset, name_ + ": section STAT");
-      const uint32_t levels = st.u32();
-      if (levels > 17 || ss.length != 4 + 48ull * levels)
-        st.fail("level count " + std::to_string(levels) + " does not match the section's " +
-                std::to_string(ss.length) + " bytes (at most 17 levels of 48 bytes)");
-      for (uint32_t l = 0; l < levels; ++l) {
-        BuildLevelStats b;
-        b.possible = st.u64(), b.traced = st.u64(), b.built = st.u64(), b.empty = st.u64();
-        b.pruned_area = st.u64(), b.pruned_contribution = st.u64();
-        header_.build_stats.push_back(b);
+  }
+  // CHNS
+  {
+    const SectionInfo& s = section("CHNS");
+    const std::string data = inflated_section("CHNS");
+    In ch(data, s.offset, name_ + ": section CHNS (inflated)");
+    const uint64_t count = ch.count(3, "chains");
+    chains_.reserve(count);
+    int64_t px = 0, py = 0;
+    for (uint64_t k = 0; k < count; ++k) {
+      const uint64_t segs = ch.count(6, "chain segments");
+      if (segs == 0) ch.fail("empty chain");
+      std::vector<Bezier> chain(segs);
+      auto next = [&]() {
+        px += ch.coordinate(), py += ch.coordinate();
+        if (px > codec::kMaxGridCoordinate || px < -codec::kMaxGridCoordinate ||
+            py > codec::kMaxGridCoordinate || py < -codec::kMaxGridCoordinate)
+          ch.fail("coordinate out of range");
+        return Point{px * quantum_, py * quantum_};
+      };
+      Point prev = next();
+      for (Bezier& b : chain) {
+        b.p[0] = prev;
+        b.p[1] = next(), b.p[2] = next(), b.p[3] = next();
+        prev = b.p[3];
       }
-      st.end();
+      chains_.push_back(std::move(chain));
     }
-    // Patch counts against their sections (8-byte record header + at least 40 bytes each).
-    for (auto [tag, count] : {std::pair{"ADDP", add}, {"SUBP", sub}}) {
-      const SectionInfo& sp = section(tag);
-      if (count > sp.length / 48)
-        throw InputError(name_ + ": section " + tag + " at byte " + std::to_string(sp.offset) +
-                         ": patch count " + std::to_string(count) + " exceeds the section");
+    ch.end();
+  }
+  header_.chains = chains_;
+  // STAT (optional)
+  for (const SectionInfo& ss : sections_) {
+    if (std::memcmp(ss.tag, "STAT", 4) != 0) continue;
+    const std::string stat_bytes = section_bytes(ss);
+    In st(stat_bytes, ss.offset, name_ + ": section STAT");
+    const uint32_t levels = st.u32();
+    if (levels > 17 || ss.length != 4 + 48ull * levels)
+      st.fail("level count " + std::to_string(levels) + " does not match the section's " +
+              std::to_string(ss.length) + " bytes (at most 17 levels of 48 bytes)");
+    for (uint32_t l = 0; l < levels; ++l) {
+      BuildLevelStats b;
+      b.possible = st.u64(), b.traced = st.u64(), b.built = st.u64(), b.empty = st.u64();
+      b.pruned_area = st.u64(), b.pruned_contribution = st.u64();
+      header_.build_stats.push_back(b);
     }
-    // YIDX
+    st.end();
+  }
+  // SUBP holds blocks of at least 8 + 4 + 8 bytes, each with up to kBlockPatches patches.
+  const SectionInfo& ss = section("SUBP");
+  if (sub > ss.length / 20 * kBlockPatches)
+    throw InputError(name_ + ": section SUBP at byte " + std::to_string(ss.offset) + ": patch count " +
+                     std::to_string(sub) + " exceeds the section");
+  // YIDX
+  {
     const SectionInfo& sy = section("YIDX");
-    const SectionInfo& ss = section("SUBP");
-    const std::string index_bytes = section_bytes(sy);
-    In yi(index_bytes, sy.offset, name_ + ": section YIDX");
-    const uint32_t entries = yi.count(kYIndexEntryBytes, "index entries");
+    const std::string data = inflated_section("YIDX");
+    In yi(data, sy.offset, name_ + ": section YIDX (inflated)");
+    const uint64_t entries = yi.count(4, "index entries");
     if (entries != sub)
-      yi.fail("index has " + std::to_string(entries) + " entries for " + std::to_string(sub) +
-              " patches");
+      yi.fail("index has " + std::to_string(entries) + " entries for " + std::to_string(sub) + " patches");
     std::vector<bool> seen(entries, false);
-    for (uint32_t k = 0; k < entries; ++k) {
+    int64_t last_y1 = 0;
+    for (uint64_t k = 0; k < entries; ++k) {
       YIndexEntry e;
-      e.y_min = yi.f64(), e.y_max = yi.f64(), e.offset = yi.u64(), e.index = yi.u32();
-      yi.u32();
-      if (!(e.y_min <= e.y_max)) yi.fail("index entry with y_min > y_max");
-      if (e.offset < ss.offset || e.offset >= ss.offset + ss.length)
-        yi.fail("index entry points outside section SUBP");
-      if (e.index >= entries || seen[e.index])
-        yi.fail("index entry with a bad or repeated patch number");
-      if (k > 0 && e.y_max > y_index_.back().y_max)
-        yi.fail("index not sorted by y_max, highest first");
-      seen[e.index] = true;
+      const int64_t y0 = yi.coordinate(), y1 = yi.coordinate();
+      const uint64_t rel = yi.var(), slot = yi.var(), idx = yi.var();
+      if (y0 > y1) yi.fail("index entry with y_min > y_max");
+      if (rel >= ss.length) yi.fail("index entry points outside section SUBP");
+      if (slot >= kBlockPatches) yi.fail("index entry with a slot beyond a block");
+      if (idx >= entries || seen[idx]) yi.fail("index entry with a bad or repeated patch number");
+      if (k > 0 && y1 > last_y1) yi.fail("index not sorted by y_max, highest first");
+      last_y1 = y1;
+      seen[idx] = true;
+      e.y_min = y0 * quantum_, e.y_max = y1 * quantum_, e.offset = ss.offset + rel, e.index = uint32_t(idx);
+      e.slot = uint32_t(slot);
       y_index_.push_back(e);
     }
     yi.end();
-    subdivision_count_ = sub;
-    additive_count_ = add;
   }
+  subdivision_count_ = sub;
+  additive_count_ = add;
 }
 
 const SectionInfo& ForestFileReader::section(const char* tag) const {
@@ -566,29 +582,107 @@ std::string ForestFileReader::section_bytes(const SectionInfo& s) {
   std::string data(s.length, '\0');
   bytes_->read(s.offset, s.length, reinterpret_cast<uint8_t*>(data.data()));
   if (crc_of(data.data(), data.size()) != s.crc)
-    throw InputError(name_ + ": section " + std::string(s.tag) + " at byte " +
-                     std::to_string(s.offset) + ": CRC mismatch");
+    throw InputError(name_ + ": section " + std::string(s.tag) + " at byte " + std::to_string(s.offset) +
+                     ": CRC mismatch");
   return data;
+}
+
+std::string ForestFileReader::inflated_section(const char* tag) {
+  const SectionInfo& s = section(tag);
+  return codec::inflate_payload(section_bytes(s), s.offset, name_ + ": section " + tag);
+}
+
+Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, const std::string& where) {
+  In in(payload, at, where);
+  Patch p;
+  const uint64_t node = in.var();
+  if (node >= header_.nodes.size())
+    in.fail("patch names node " + std::to_string(node) + " of " + std::to_string(header_.nodes.size()));
+  p.node = uint32_t(node);
+  const int64_t gx0 = in.coordinate();
+  const uint64_t gw = in.var();
+  const int64_t gy0 = in.coordinate();
+  const uint64_t gh = in.var();
+  if (gw > uint64_t(codec::kMaxGridCoordinate) || gh > uint64_t(codec::kMaxGridCoordinate))
+    in.fail("patch bounding box too large");
+  const int64_t gx1 = gx0 + int64_t(gw), gy1 = gy0 + int64_t(gh);
+  const double q = quantum_;
+  p.x_min = gx0 * q, p.x_max = gx1 * q, p.y_min = gy0 * q, p.y_max = gy1 * q;
+  uint64_t segments = 0;
+  auto take = [&](const std::vector<Bezier>& segs) {
+    for (const Bezier& b : segs)
+      for (const Point& pt : b.p)
+        if (pt.x < p.x_min || pt.x > p.x_max || pt.y < p.y_min || pt.y > p.y_max)
+          in.fail("control point outside the patch's bounding box");
+  };
+  auto refs = [&]() {
+    const uint64_t nref = in.count(1, "chain references");
+    if (nref == 0) in.fail("empty list of chain references");
+    std::vector<ChainRef> out;
+    for (uint64_t k = 0; k < nref; ++k) {
+      const uint64_t v = in.var();
+      if (v / 2 >= chains_.size()) in.fail("reference to chain " + std::to_string(v / 2) + " of " + std::to_string(chains_.size()));
+      out.push_back({uint32_t(v / 2), (v & 1) != 0});
+      segments += chains_[v / 2].size();
+    }
+    if (segments > kMaxSegmentsPerPatch || segments_built_ + segments > kMaxSegmentsTotal)
+      in.fail("patch assembles more segments than a forest may hold");
+    return out;
+  };
+  const uint64_t loops = in.count(2, "loops");
+  for (uint64_t k = 0; k < loops; ++k) {
+    Loop l;
+    l.chains = refs();
+    l.segments = assemble_loop(chains_, l.chains);
+    for (size_t s = 0; s < l.segments.size(); ++s) {
+      const Point& a = l.segments[s].p[3];
+      const Point& b = l.segments[(s + 1) % l.segments.size()].p[0];
+      if (a.x != b.x || a.y != b.y) in.fail("loop is not closed: its chains do not join end to start");
+    }
+    take(l.segments);
+    p.boundary.push_back(std::move(l));
+  }
+  p.trapezoids = decompose_trapezoids(chains_, p.boundary);
+  p.colour.constant = in.colour32();
+  const uint64_t mesh = in.count(12 * 2 + 48, "Coons patches");
+  int64_t px = gx0, py = gy0;
+  auto point = [&]() {
+    px += in.coordinate(), py += in.coordinate();
+    if (px > codec::kMaxGridCoordinate || px < -codec::kMaxGridCoordinate || py > codec::kMaxGridCoordinate ||
+        py < -codec::kMaxGridCoordinate)
+      in.fail("coordinate out of range");
+    return Point{px * q, py * q};
+  };
+  for (uint64_t k = 0; k < mesh; ++k) {
+    CoonsPatch c;
+    c.edges[0].p[0] = point();
+    for (int e = 0; e < 4; ++e) {
+      if (e > 0) c.edges[e].p[0] = c.edges[e - 1].p[3];
+      for (int j = 1; j < (e == 3 ? 3 : 4); ++j) c.edges[e].p[j] = point();
+    }
+    c.edges[3].p[3] = c.edges[0].p[0];
+    take({c.edges[0], c.edges[1], c.edges[2], c.edges[3]});
+    for (Colour& col : c.corners) col = in.colour32();
+    p.colour.mesh.push_back(c);
+  }
+  in.end();
+  segments_built_ += segments;
+  return p;
 }
 
 namespace {
 
-// Reads `count` records from a section held in memory; `offsets` gets each record's start.
-std::vector<Patch> get_records(const std::string& data, uint64_t base, const std::string& where,
-                               uint32_t count, uint32_t nodes, std::vector<uint64_t>* offsets) {
+// Splits `count` records (varint length, payload) held in memory.
+std::vector<std::string> split_records(const std::string& data, uint64_t base, const std::string& where,
+                                       uint64_t count) {
   In in(data, base, where);
-  std::vector<Patch> out;
+  if (count > data.size()) in.fail("patch count " + std::to_string(count) + " exceeds the section");
+  std::vector<std::string> out;
   out.reserve(count);
-  for (uint32_t k = 0; k < count; ++k) {
-    if (offsets) offsets->push_back(base + in.pos());
-    const uint32_t len = in.u32(), crc = in.u32();
+  for (uint64_t k = 0; k < count; ++k) {
+    const uint64_t len = in.var();
     if (len > in.left()) in.fail("patch record " + std::to_string(k) + " longer than the section");
-    const uint64_t at = base + in.pos();
-    const std::string payload = in.bytes(len);
-    if (crc_of(payload.data(), len) != crc)
-      in.fail("patch record " + std::to_string(k) + " CRC mismatch");
-    In p(payload, at, where + " patch " + std::to_string(k));
-    out.push_back(get_patch(p, nodes));
+    out.push_back(in.bytes(size_t(len)));
   }
   in.end();
   return out;
@@ -596,49 +690,85 @@ std::vector<Patch> get_records(const std::string& data, uint64_t base, const std
 
 }  // namespace
 
+const std::vector<std::string>& ForestFileReader::subdivision_block(uint64_t offset, uint64_t* next) {
+  const SectionInfo& s = section("SUBP");
+  const std::string where = name_ + ": section SUBP";
+  const uint64_t end = s.offset + s.length;
+  if (offset < s.offset || offset + 8 > end)
+    throw InputError(where + " at byte " + std::to_string(offset) + ": truncated block");
+  uint8_t head[8];
+  bytes_->read(offset, 8, head);
+  uint32_t len = 0, crc = 0;
+  for (int k = 0; k < 4; ++k) len |= uint32_t(head[k]) << (8 * k), crc |= uint32_t(head[4 + k]) << (8 * k);
+  if (len > end - offset - 8)
+    throw InputError(where + " at byte " + std::to_string(offset) + ": block longer than the section");
+  if (next) *next = offset + 8 + len;
+  if (block_offset_ == offset) return block_;
+  std::string z(len, '\0');
+  bytes_->read(offset + 8, len, reinterpret_cast<uint8_t*>(z.data()));
+  if (crc_of(z.data(), len) != crc)
+    throw InputError(where + " at byte " + std::to_string(offset) + ": block CRC mismatch");
+  const std::string raw = codec::inflate_payload(z, offset + 8, where + " block");
+  In in(raw, offset + 8, where + " block (inflated)");
+  std::vector<std::string> records;
+  while (in.left() > 0) {
+    if (records.size() == kBlockPatches) in.fail("block holds more than " + std::to_string(kBlockPatches) + " patches");
+    const uint64_t n = in.var();
+    if (n > in.left()) in.fail("patch record longer than the block");
+    records.push_back(in.bytes(size_t(n)));
+  }
+  block_ = std::move(records);
+  block_offset_ = offset;
+  return block_;
+}
+
 Forest ForestFileReader::read_all() {
   Forest f = header_;
+  segments_built_ = 0;
   const SectionInfo& a = section("ADDP");
-  f.additive = get_records(section_bytes(a), a.offset, name_ + ": section ADDP", additive_count_,
-                           uint32_t(f.nodes.size()), nullptr);
+  const std::string add_where = name_ + ": section ADDP (inflated)";
+  for (const std::string& r : split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_))
+    f.additive.push_back(decode_patch(r, a.offset, add_where));
+  // SUBP: every block in turn; each record goes where its index entry says.
   const SectionInfo& s = section("SUBP");
-  std::vector<uint64_t> offsets;
-  f.subdivision = get_records(section_bytes(s), s.offset, name_ + ": section SUBP",
-                              subdivision_count_, uint32_t(f.nodes.size()), &offsets);
-  for (const YIndexEntry& e : y_index_) {
-    const Patch& p = f.subdivision[e.index];
-    if (e.offset != offsets[e.index] || e.y_min != p.y_min || e.y_max != p.y_max)
-      throw InputError(name_ + ": section YIDX at byte " + std::to_string(section("YIDX").offset) +
-                       ": entry for patch " + std::to_string(e.index) +
-                       " does not match the patch");
+  std::map<std::pair<uint64_t, uint32_t>, const YIndexEntry*> where_is;
+  for (const YIndexEntry& e : y_index_) where_is[{e.offset, e.slot}] = &e;
+  f.subdivision.resize(subdivision_count_);
+  uint64_t at = s.offset, found = 0;
+  while (at < s.offset + s.length) {
+    uint64_t next = 0;
+    const std::vector<std::string>& records = subdivision_block(at, &next);
+    for (uint32_t k = 0; k < records.size(); ++k) {
+      auto it = where_is.find({at, k});
+      if (it == where_is.end())
+        throw InputError(name_ + ": section SUBP at byte " + std::to_string(at) + ": patch " + std::to_string(k) +
+                         " of the block is not in the y-index");
+      const YIndexEntry& e = *it->second;
+      Patch p = decode_patch(records[k], at, name_ + ": section SUBP patch " + std::to_string(e.index));
+      if (p.y_min != e.y_min || p.y_max != e.y_max)
+        throw InputError(name_ + ": section YIDX at byte " + std::to_string(section("YIDX").offset) +
+                         ": entry for patch " + std::to_string(e.index) + " does not match the patch");
+      f.subdivision[e.index] = std::move(p);
+      ++found;
+    }
+    at = next;
   }
+  if (found != subdivision_count_)
+    throw InputError(name_ + ": section SUBP at byte " + std::to_string(s.offset) + ": holds " +
+                     std::to_string(found) + " patches, the index " + std::to_string(subdivision_count_));
   return f;
 }
 
 Patch ForestFileReader::read_subdivision_patch(const YIndexEntry& e) {
-  const SectionInfo& s = section("SUBP");
+  const std::vector<std::string>& records = subdivision_block(e.offset, nullptr);
   const std::string where = name_ + ": section SUBP";
-  const uint64_t end = s.offset + s.length;
-  if (e.offset + 8 > end)
-    throw InputError(where + " at byte " + std::to_string(e.offset) + ": truncated patch record");
-  uint8_t head[8];
-  bytes_->read(e.offset, 8, head);
-  uint32_t len = 0, crc = 0;
-  for (int k = 0; k < 4; ++k)
-    len |= uint32_t(head[k]) << (8 * k), crc |= uint32_t(head[4 + k]) << (8 * k);
-  if (len > end - e.offset - 8)
-    throw InputError(where + " at byte " + std::to_string(e.offset) +
-                     ": patch record longer than the section");
-  std::string payload(len, '\0');
-  bytes_->read(e.offset + 8, len, reinterpret_cast<uint8_t*>(payload.data()));
-  if (crc_of(payload.data(), len) != crc)
-    throw InputError(where + " at byte " + std::to_string(e.offset) +
-                     ": patch record CRC mismatch");
-  In in(payload, e.offset + 8, where + " patch " + std::to_string(e.index));
-  Patch p = get_patch(in, uint32_t(header_.nodes.size()));
+  if (e.slot >= records.size())
+    throw InputError(where + " at byte " + std::to_string(e.offset) + ": block has no patch " + std::to_string(e.slot));
+  // A lazy reader streams the page: its assembly budget is per patch, not cumulative.
+  segments_built_ = 0;
+  Patch p = decode_patch(records[e.slot], e.offset, where + " patch " + std::to_string(e.index));
   if (p.y_min != e.y_min || p.y_max != e.y_max)
-    throw InputError(where + " at byte " + std::to_string(e.offset) +
-                     ": patch box differs from its index entry");
+    throw InputError(where + " at byte " + std::to_string(e.offset) + ": patch box differs from its index entry");
   return p;
 }
 

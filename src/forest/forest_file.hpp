@@ -18,9 +18,11 @@
 
 namespace catoptric::forest {
 
-inline constexpr uint32_t kForestFileVersion = 1;
+inline constexpr uint32_t kForestFileVersion = 2;
 
-// The whole file in memory.
+// The whole file in memory. Coordinates are stored on a grid of q = 2h / 2^k (h: the image
+// plane's half height, k chosen so q <= tolerance / 4, docs/forest-format.md), so a forest
+// read back differs from the one written by at most q / 2 per coordinate.
 std::string encode_forest(const Forest& forest);
 // Writes encode_forest(forest) to `path` through OutputFile (no partial file on error).
 void write_forest_file(const Forest& forest, const std::string& path);
@@ -44,8 +46,9 @@ struct SectionInfo {
 
 struct YIndexEntry {
   double y_min = 0, y_max = 0;
-  uint64_t offset = 0;  // absolute offset of the patch record
-  uint32_t index = 0;   // the patch's position in the subdivision section
+  uint64_t offset = 0;  // absolute offset of the compressed SUBP block holding the patch
+  uint32_t slot = 0;    // the patch's place in that block
+  uint32_t index = 0;   // the patch's number: its position in Forest::subdivision
 };
 
 class ForestFileReader {
@@ -65,9 +68,17 @@ class ForestFileReader {
   uint64_t file_size() const { return bytes_->size(); }
   uint32_t additive_count() const { return additive_count_; }
   uint32_t subdivision_count() const { return subdivision_count_; }
+  // The coordinate grid step q and the shared chains (loaded with the header).
+  double quantum() const { return quantum_; }
+  const std::vector<std::vector<Bezier>>& chains() const { return chains_; }
 
  private:
   std::string section_bytes(const SectionInfo& s);
+  std::string inflated_section(const char* tag);
+  // The records of the SUBP block at `offset` (the last block is cached); `next` gets the
+  // offset of the block after it.
+  const std::vector<std::string>& subdivision_block(uint64_t offset, uint64_t* next);
+  Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where);
   const SectionInfo& section(const char* tag) const;
   std::unique_ptr<ByteSource> bytes_;
   std::string name_;
@@ -75,6 +86,11 @@ class ForestFileReader {
   Forest header_;
   std::vector<YIndexEntry> y_index_;
   uint32_t additive_count_ = 0, subdivision_count_ = 0;
+  double quantum_ = 1;
+  std::vector<std::vector<Bezier>> chains_;
+  uint64_t segments_built_ = 0;  // segments assembled so far (bounded: see the .cpp)
+  uint64_t block_offset_ = 0;    // the cached SUBP block (0: none)
+  std::vector<std::string> block_;
 };
 
 // Convenience: the whole forest from a file or from bytes in memory (fuzzing, tests).

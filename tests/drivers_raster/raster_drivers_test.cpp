@@ -69,6 +69,8 @@ double clamp01(double v) {
 struct Files {
   std::string dir, cpf;
 };
+// The fixture written to a .cpf. Drivers are compared with the rasteriser on the forest as the
+// file holds it (coordinates on the file's grid, boundaries cut into x-monotone chains).
 Files discs_file() {
   Files f;
   f.dir = test::temp_dir();
@@ -91,7 +93,7 @@ TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheRasteriser) {
     ASSERT_EQ(p.w, 640);
     ASSERT_EQ(p.h, 480);
     EXPECT_EQ(p.maxval, depth == 16 ? 65535u : 255u);
-    const auto ref = reference(fixtures::fixture_discs(), 640, 480);
+    const auto ref = reference(forest::read_forest_file(f.cpf), 640, 480);
     double worst = 0;
     for (size_t k = 0; k < ref.size(); ++k)
       worst = std::max(worst, std::abs(p.v[k] - clamp01(ref[k])));
@@ -101,7 +103,7 @@ TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheRasteriser) {
 
 TEST(RasterDrivers, PnmKindsReadByNetpbm) {
   const Files f = discs_file();
-  const auto ref = reference(fixtures::fixture_discs(), 320, 240);
+  const auto ref = reference(forest::read_forest_file(f.cpf), 320, 240);
   for (const char* kind : {"ppm", "pgm", "pbm"}) {
     const std::string out = f.dir + "/d." + kind;
     const auto r = run_cli("draw " + f.cpf + " -o " + out + " --size 320x240");
@@ -178,7 +180,7 @@ TEST(RasterDrivers, PwgReadByLibcups) {
   EXPECT_EQ(h.cupsBitsPerPixel, 24u);
   EXPECT_STREQ(h.cupsPageSizeName, "iso_a5_148x210mm");
   // Reference: the same page geometry through the rasteriser.
-  const forest::Forest forest = fixtures::fixture_discs();
+  const forest::Forest forest = forest::read_forest_file(f.cpf);
   MemoryForestSource src(forest);
   RasterJob job;
   job.width = w, job.height = ht;
@@ -215,7 +217,7 @@ TEST(RasterDrivers, Pwg16BitReadByLibcups) {
   EXPECT_EQ(h.cupsBitsPerColor, 16u);
   EXPECT_EQ(h.cupsBitsPerPixel, 48u);
   EXPECT_EQ(h.HWResolution[0], 300u);  // the driver's default
-  const auto ref = reference(fixtures::fixture_discs(), 200, 150);
+  const auto ref = reference(forest::read_forest_file(f.cpf), 200, 150);
   std::vector<unsigned char> line(h.cupsBytesPerLine);
   double worst = 0;
   for (int j = 0; j < 150; ++j) {
@@ -243,7 +245,7 @@ TEST(RasterDrivers, PwgThroughRastertopdfAndPdftoppm) {
   const Pnm p = parse_pnm(ppm.out);
   ASSERT_EQ(p.w, 160);
   ASSERT_EQ(p.h, 120);
-  const auto ref = reference(fixtures::fixture_discs(), 160, 120);
+  const auto ref = reference(forest::read_forest_file(f.cpf), 160, 120);
   double sum = 0;
   for (size_t k = 0; k < ref.size(); ++k) sum += std::abs(p.v[k] - clamp01(ref[k]));
   // The PDF's image is resampled by poppler, so compare the mean difference only.

@@ -60,45 +60,149 @@ void fix_crcs(std::string& f) {
           uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data()), uInt(16 + 24 * n))));
 }
 
-void expect_same_bezier(const Bezier& a, const Bezier& b) {
-  for (int k = 0; k < 4; ++k) {
-    EXPECT_EQ(a.p[k].x, b.p[k].x);
-    EXPECT_EQ(a.p[k].y, b.p[k].y);
+// ---- reading the v2 layout by hand (docs/forest-format.md), independent of the reader ----
+
+uint64_t get_var(const std::string& s, size_t& at) {
+  uint64_t v = 0;
+  for (int shift = 0;; shift += 7) {
+    const uint8_t b = uint8_t(s.at(at++));
+    v |= uint64_t(b & 0x7f) << shift;
+    if (!(b & 0x80)) return v;
   }
 }
+int64_t get_zig(const std::string& s, size_t& at) {
+  const uint64_t u = get_var(s, at);
+  return int64_t(u >> 1) ^ -int64_t(u & 1);
+}
+void put_var(std::string& s, uint64_t v) {
+  while (v >= 0x80) s.push_back(char((v & 0x7f) | 0x80)), v >>= 7;
+  s.push_back(char(v));
+}
+std::string inflate(const std::string& wrapped) {
+  const uint32_t raw = get_u32(wrapped, 0);
+  std::string out(raw, '\0');
+  uLongf n = raw;
+  EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(out.data()), &n,
+                       reinterpret_cast<const Bytef*>(wrapped.data() + 4), uLong(wrapped.size() - 4)),
+            Z_OK);
+  EXPECT_EQ(n, raw);
+  return out;
+}
+std::string deflate(const std::string& raw) {
+  uLongf n = compressBound(uLong(raw.size()));
+  std::string z(n, '\0');
+  compress2(reinterpret_cast<Bytef*>(z.data()), &n, reinterpret_cast<const Bytef*>(raw.data()), uLong(raw.size()), 9);
+  z.resize(n);
+  std::string out(4, '\0');
+  put_u32(out, 0, uint32_t(raw.size()));
+  return out + z;
+}
+std::string payload(const std::string& f, const std::string& tag) {
+  const Entry e = entry(f, find_section(f, tag));
+  return f.substr(e.offset, e.length);
+}
+// Rebuilds a file with one section's payload replaced: offsets and every CRC recomputed, as a
+// hostile writer following the spec would.
+std::string with_section(const std::string& f, const std::string& tag, const std::string& data) {
+  const uint32_t n = get_u32(f, 12);
+  std::vector<std::pair<std::string, std::string>> secs;
+  for (uint32_t k = 0; k < n; ++k) {
+    const Entry e = entry(f, int(k));
+    secs.push_back({e.tag, e.tag == tag ? data : f.substr(e.offset, e.length)});
+  }
+  std::string out = f.substr(0, 16);
+  uint64_t at = 16 + 24 * n + 4;
+  for (auto& [t, d] : secs) {
+    out += t;
+    std::string w(20, '\0');
+    put_u32(w, 0, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(d.data()), uInt(d.size()))));
+    for (int k = 0; k < 8; ++k) w[4 + k] = char((at >> (8 * k)) & 255), w[12 + k] = char((uint64_t(d.size()) >> (8 * k)) & 255);
+    out += w;
+    at += d.size();
+  }
+  std::string crc(4, '\0');
+  put_u32(crc, 0, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(out.data()), uInt(out.size()))));
+  out += crc;
+  for (auto& sd : secs) out += sd.second;
+  return out;
+}
 
-void expect_same_patch(const Patch& a, const Patch& b) {
+// ---- comparing a forest with what a file gives back ----------------------------------------
+
+Point eval(const Bezier& b, double t) {
+  const double s = 1 - t;
+  const double a = s * s * s, c = 3 * s * s * t, d = 3 * s * t * t, e = t * t * t;
+  return {a * b.p[0].x + c * b.p[1].x + d * b.p[2].x + e * b.p[3].x,
+          a * b.p[0].y + c * b.p[1].y + d * b.p[2].y + e * b.p[3].y};
+}
+// Signed area inside closed cubic segments (Gauss-Legendre, exact for the degree-5 integrand).
+double area(const std::vector<Bezier>& segs) {
+  static const double x[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+  static const double w[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  double a = 0;
+  for (const Bezier& b : segs)
+    for (int k = 0; k < 8; ++k) {
+      const double t = 0.5 + 0.5 * (k < 4 ? -x[k] : x[k - 4]), wk = 0.5 * w[k % 4];
+      const Point p = eval(b, t), q = eval(b, std::min(1.0, t + 1e-7)), r = eval(b, std::max(0.0, t - 1e-7));
+      const double dx = (q.x - r.x) / (std::min(1.0, t + 1e-7) - std::max(0.0, t - 1e-7));
+      const double dy = (q.y - r.y) / (std::min(1.0, t + 1e-7) - std::max(0.0, t - 1e-7));
+      a += wk * 0.5 * (p.x * dy - p.y * dx);
+    }
+  return a;
+}
+double trapezoid_area(const Trapezoid& t) {
+  std::vector<Bezier> loop = t.bottom;
+  auto line = [](Point a, Point b) {
+    return Bezier{{a, {a.x + (b.x - a.x) / 3, a.y + (b.y - a.y) / 3}, {a.x + 2 * (b.x - a.x) / 3, a.y + 2 * (b.y - a.y) / 3}, b}};
+  };
+  loop.push_back(line(t.bottom.back().p[3], t.top.back().p[3]));
+  for (auto it = t.top.rbegin(); it != t.top.rend(); ++it) loop.push_back({{it->p[3], it->p[2], it->p[1], it->p[0]}});
+  loop.push_back(line(t.top.front().p[0], t.bottom.front().p[0]));
+  return area(loop);
+}
+double distance_to(const std::vector<Bezier>& segs, Point p) {
+  double best = 1e300;
+  for (const Bezier& b : segs)
+    for (int k = 0; k <= 512; ++k) {
+      const Point q = eval(b, k / 512.0);
+      best = std::min(best, std::hypot(q.x - p.x, q.y - p.y));
+    }
+  return best;
+}
+
+// `b` is `a` written and read back: the same nodes and colours (float32), every boundary
+// point within the grid's half step plus sampling slack, and trapezoids tiling the boundary.
+void expect_close_patch(const Patch& a, const Patch& b, double q) {
   EXPECT_EQ(a.node, b.node);
   ASSERT_EQ(a.boundary.size(), b.boundary.size());
+  double loops_area = 0, traps_area = 0;
   for (size_t i = 0; i < a.boundary.size(); ++i) {
-    ASSERT_EQ(a.boundary[i].segments.size(), b.boundary[i].segments.size());
-    for (size_t k = 0; k < a.boundary[i].segments.size(); ++k)
-      expect_same_bezier(a.boundary[i].segments[k], b.boundary[i].segments[k]);
+    for (const Bezier& s : a.boundary[i].segments)
+      for (double t : {0.0, 0.3, 0.7}) EXPECT_LE(distance_to(b.boundary[i].segments, eval(s, t)), q + 2e-3);
+    loops_area += area(b.boundary[i].segments);
+    EXPECT_NEAR(area(a.boundary[i].segments), area(b.boundary[i].segments), 1e-4);
   }
-  ASSERT_EQ(a.trapezoids.size(), b.trapezoids.size());
-  for (size_t i = 0; i < a.trapezoids.size(); ++i) {
-    EXPECT_EQ(a.trapezoids[i].x0, b.trapezoids[i].x0);
-    EXPECT_EQ(a.trapezoids[i].x1, b.trapezoids[i].x1);
-    ASSERT_EQ(a.trapezoids[i].top.size(), b.trapezoids[i].top.size());
-    ASSERT_EQ(a.trapezoids[i].bottom.size(), b.trapezoids[i].bottom.size());
-    for (size_t k = 0; k < a.trapezoids[i].top.size(); ++k)
-      expect_same_bezier(a.trapezoids[i].top[k], b.trapezoids[i].top[k]);
-    for (size_t k = 0; k < a.trapezoids[i].bottom.size(); ++k)
-      expect_same_bezier(a.trapezoids[i].bottom[k], b.trapezoids[i].bottom[k]);
+  for (const Trapezoid& t : b.trapezoids) {
+    EXPECT_LE(t.x0, t.x1);
+    traps_area += trapezoid_area(t);
   }
-  EXPECT_EQ(a.colour.constant.r, b.colour.constant.r);
-  EXPECT_EQ(a.colour.constant.b, b.colour.constant.b);
+  EXPECT_NEAR(traps_area, std::abs(loops_area), 1e-9 + 1e-6 * std::abs(loops_area));
+  EXPECT_NEAR(a.colour.constant.r, b.colour.constant.r, 1e-6);
+  EXPECT_NEAR(a.colour.constant.b, b.colour.constant.b, 1e-6);
   ASSERT_EQ(a.colour.mesh.size(), b.colour.mesh.size());
   for (size_t i = 0; i < a.colour.mesh.size(); ++i)
     for (int e = 0; e < 4; ++e) {
-      expect_same_bezier(a.colour.mesh[i].edges[e], b.colour.mesh[i].edges[e]);
-      EXPECT_EQ(a.colour.mesh[i].corners[e].g, b.colour.mesh[i].corners[e].g);
+      for (int k = 0; k < 4; ++k) {
+        EXPECT_NEAR(a.colour.mesh[i].edges[e].p[k].x, b.colour.mesh[i].edges[e].p[k].x, q);
+        EXPECT_NEAR(a.colour.mesh[i].edges[e].p[k].y, b.colour.mesh[i].edges[e].p[k].y, q);
+      }
+      EXPECT_NEAR(a.colour.mesh[i].corners[e].g, b.colour.mesh[i].corners[e].g, 1e-6);
     }
   EXPECT_LE(b.y_min, a.y_min);  // the stored box may only grow (to hold the control points)
   EXPECT_GE(b.y_max, a.y_max);
 }
 
-void expect_same_forest(const Forest& a, const Forest& b) {
+void expect_close_forest(const Forest& a, const Forest& b, double q) {
   EXPECT_EQ(a.image_width, b.image_width);
   EXPECT_EQ(a.image_height, b.image_height);
   EXPECT_EQ(a.camera.half_width, b.camera.half_width);
@@ -109,25 +213,23 @@ void expect_same_forest(const Forest& a, const Forest& b) {
   ASSERT_EQ(a.nodes.size(), b.nodes.size());
   for (size_t i = 0; i < a.nodes.size(); ++i) {
     EXPECT_EQ(a.nodes[i].parent, b.nodes[i].parent);
+    EXPECT_EQ(a.nodes[i].level, b.nodes[i].level);
     EXPECT_EQ(a.nodes[i].string, b.nodes[i].string);
-    EXPECT_EQ(a.nodes[i].own.g, b.nodes[i].own.g);
+    EXPECT_NEAR(a.nodes[i].own.g, b.nodes[i].own.g, 1e-6);
   }
   ASSERT_EQ(a.additive.size(), b.additive.size());
-  for (size_t i = 0; i < a.additive.size(); ++i) expect_same_patch(a.additive[i], b.additive[i]);
+  for (size_t i = 0; i < a.additive.size(); ++i) expect_close_patch(a.additive[i], b.additive[i], q);
   ASSERT_EQ(a.subdivision.size(), b.subdivision.size());
-  for (size_t i = 0; i < a.subdivision.size(); ++i)
-    expect_same_patch(a.subdivision[i], b.subdivision[i]);
+  for (size_t i = 0; i < a.subdivision.size(); ++i) expect_close_patch(a.subdivision[i], b.subdivision[i], q);
 }
 
 TEST(ForestFile, LayoutFollowsTheSpec) {
   const Forest f = fixtures::fixture_discs();
   const std::string file = encode_forest(f);
-  EXPECT_EQ(file.substr(0, 8), std::string("\x89"
-                                           "CPF\r\n\x1a\n",
-                                           8));
-  EXPECT_EQ(get_u32(file, 8), 1u);
+  EXPECT_EQ(file.substr(0, 8), std::string("\x89" "CPF\r\n\x1a\n", 8));
+  EXPECT_EQ(get_u32(file, 8), 2u);
   const uint32_t n = get_u32(file, 12);
-  EXPECT_EQ(n, 6u);
+  EXPECT_EQ(n, 7u);
   EXPECT_EQ(get_u32(file, 16 + 24 * n),
             uint32_t(crc32(0, reinterpret_cast<const Bytef*>(file.data()), 16 + 24 * n)));
   uint64_t end = 16 + 24 * n + 4;
@@ -135,12 +237,11 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
     const Entry e = entry(file, k);
     EXPECT_EQ(e.offset, end) << e.tag;  // sections back to back
     end += e.length;
-    EXPECT_EQ(e.crc, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(file.data() + e.offset),
-                                    uInt(e.length))));
+    EXPECT_EQ(e.crc, uint32_t(crc32(0, reinterpret_cast<const Bytef*>(file.data() + e.offset), uInt(e.length))));
   }
   EXPECT_EQ(end, file.size());
   const Entry head = entry(file, find_section(file, "HEAD"));
-  ASSERT_EQ(head.length, 184u);
+  ASSERT_EQ(head.length, 192u);
   EXPECT_EQ(uint8_t(file[head.offset]), 1);               // orthographic
   EXPECT_EQ(get_f64(file, head.offset + 4 + 96), 1.0);    // half_width
   EXPECT_EQ(get_f64(file, head.offset + 4 + 104), 0.75);  // half_height
@@ -150,30 +251,64 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
   EXPECT_EQ(get_u32(file, head.offset + 172), 4u);  // nodes
   EXPECT_EQ(get_u32(file, head.offset + 176), 4u);  // additive patches
   EXPECT_EQ(get_u32(file, head.offset + 180), 5u);  // subdivision patches
-  // The y-index: sorted by y_max, highest first, pointing at records inside SUBP.
-  const Entry y = entry(file, find_section(file, "YIDX")),
-              sub = entry(file, find_section(file, "SUBP"));
-  ASSERT_EQ(get_u32(file, y.offset), 5u);
-  for (int k = 0; k < 5; ++k) {
-    const size_t at = y.offset + 4 + 32 * k;
-    const uint64_t off = get_u64(file, at + 16);
-    EXPECT_GE(off, sub.offset);
-    EXPECT_LT(off, sub.offset + sub.length);
-    if (k > 0) {
-      EXPECT_LE(get_f64(file, at + 8), get_f64(file, at - 32 + 8));
-    }
-    const uint32_t idx = get_u32(file, at + 24);
-    EXPECT_GE(get_f64(file, at + 8), f.subdivision[idx].y_max);  // grown to the control points
+  const uint32_t bits = get_u32(file, head.offset + 184);
+  // q = 2h / 2^bits is the largest such step within tolerance / 4 (tolerance 1e-7, h 0.75).
+  const double q = 1.5 / std::ldexp(1.0, int(bits));
+  EXPECT_LE(q, 1e-7 / 4);
+  EXPECT_GT(2 * q, 1e-7 / 4);
+  // NAME: zlib-wrapped varint-prefixed names.
+  const std::string names = inflate(payload(file, "NAME"));
+  size_t at = 0;
+  for (const std::string& want : f.sphere_names) {
+    const uint64_t len = get_var(names, at);
+    EXPECT_EQ(names.substr(at, len), want);
+    at += len;
   }
+  EXPECT_EQ(at, names.size());
+  // CHNS: the first chain's start point is a grid point of a boundary.
+  const std::string chains = inflate(payload(file, "CHNS"));
+  at = 0;
+  EXPECT_GT(get_var(chains, at), 0u);
+  EXPECT_GT(get_var(chains, at), 0u);
+  const double x0 = double(get_zig(chains, at)) * q;
+  EXPECT_LE(std::abs(x0), 1.0 + q);
+  // YIDX: sorted by y_max, highest first; each entry names a SUBP block whose CRC holds and
+  // whose records inflate; every patch number once.
+  const std::string yidx = inflate(payload(file, "YIDX"));
+  const Entry sub = entry(file, find_section(file, "SUBP"));
+  at = 0;
+  ASSERT_EQ(get_var(yidx, at), 5u);
+  int64_t last = INT64_MAX;
+  std::vector<int> seen(5, 0);
+  for (int k = 0; k < 5; ++k) {
+    const int64_t y0 = get_zig(yidx, at), y1 = get_zig(yidx, at);
+    const uint64_t block = get_var(yidx, at), slot = get_var(yidx, at), idx = get_var(yidx, at);
+    EXPECT_LE(y0, y1);
+    EXPECT_LE(y1, last);
+    last = y1;
+    ASSERT_LT(idx, 5u);
+    ++seen[idx];
+    EXPECT_GE(double(y1) * q, f.subdivision[idx].y_max);  // grown to the control points
+    ASSERT_LT(block + 8, sub.length);
+    const uint32_t len = get_u32(file, sub.offset + block);
+    const std::string z = file.substr(sub.offset + block + 8, len);
+    EXPECT_EQ(get_u32(file, sub.offset + block + 4), uint32_t(crc32(0, reinterpret_cast<const Bytef*>(z.data()), uInt(len))));
+    const std::string raw = inflate(z);
+    size_t r = 0;
+    for (uint64_t s = 0; s < slot; ++s) r += get_var(raw, r), (void)0;
+    EXPECT_LT(r, raw.size());
+  }
+  EXPECT_EQ(at, yidx.size());
+  for (int c : seen) EXPECT_EQ(c, 1);
 }
 
 TEST(ForestFile, RoundTripsEveryFixture) {
-  for (const Forest& f :
-       {fixtures::fixture_discs(), fixtures::fixture_phong(), fixtures::fixture_many(50)}) {
+  for (const Forest& f : {fixtures::fixture_discs(), fixtures::fixture_phong(), fixtures::fixture_many(50)}) {
     const std::string bytes = encode_forest(f);
     const Forest back = decode_forest(bytes, "mem.cpf");
-    expect_same_forest(f, back);
-    EXPECT_EQ(encode_forest(back), bytes);
+    const double q = 2 * f.camera.half_height / std::ldexp(1.0, int(get_u32(bytes, entry(bytes, find_section(bytes, "HEAD")).offset + 184)));
+    expect_close_forest(f, back, q);
+    EXPECT_EQ(encode_forest(back), bytes);  // a second trip changes nothing
   }
 }
 
@@ -232,25 +367,50 @@ TEST(ForestFile, RandomBitFlipsAreRefused) {
 
 TEST(ForestFile, HostileFilesWithValidCrcsAreRefused) {
   const std::string good = encode_forest(fixtures::fixture_discs());
-  auto head_at = [&](const std::string& f) { return entry(f, find_section(f, "HEAD")).offset; };
-  {  // absurd node count
-    std::string f = good;
-    put_u32(f, head_at(f) + 172, 0xFFFFFFF0u);
-    fix_crcs(f);
-    expect_input_error(f, "node count");
-  }
-  {  // absurd patch count
-    std::string f = good;
-    put_u32(f, head_at(f) + 180, 1u << 30);
-    fix_crcs(f);
-    expect_input_error(f, "SUBP");
-  }
+  auto head_with = [&](size_t field, uint32_t value) {
+    std::string h = payload(good, "HEAD");
+    put_u32(h, field, value);
+    return with_section(good, "HEAD", h);
+  };
+  expect_input_error(head_with(172, 0xFFFFFFF0u), "node count");  // absurd node count
+  expect_input_error(head_with(180, 1u << 30), "SUBP");           // absurd patch count
+  expect_input_error(head_with(184, 60), "grid bits");
   {  // a node whose parent is itself (a cycle)
-    std::string f = good;
-    const Entry nodes = entry(f, find_section(f, "NODE"));
-    put_u32(f, nodes.offset, 0);  // node 0's parent := 0
-    fix_crcs(f);
-    expect_input_error(f, "parent");
+    std::string raw = inflate(payload(good, "NODE"));
+    raw[0] = 1;  // node 0's parent + 1 := 1
+    expect_input_error(with_section(good, "NODE", deflate(raw)), "parent");
+  }
+  {  // a stated inflated length beyond zlib's ratio
+    std::string w = payload(good, "NODE");
+    put_u32(w, 0, 0x7FFFFFF0u);
+    expect_input_error(with_section(good, "NODE", w), "stated length");
+  }
+  {  // corrupt compressed data with a valid CRC
+    std::string w = payload(good, "CHNS");
+    w[w.size() / 2] = char(w[w.size() / 2] ^ 0x55);
+    expect_input_error(with_section(good, "CHNS", w), "");
+  }
+  {  // a coordinate outside the grid's range
+    std::string raw;
+    put_var(raw, 1), put_var(raw, 1);
+    put_var(raw, uint64_t(1) << 60);
+    expect_input_error(with_section(good, "CHNS", deflate(raw)), "coordinate out of range");
+  }
+  {  // a loop referring to a chain that does not exist
+    const std::string add = inflate(payload(good, "ADDP"));
+    size_t at = 0;
+    const uint64_t len = get_var(add, at);
+    const size_t body = at;
+    for (int k = 0; k < 7; ++k) get_var(add, at);  // node, x0, w, y0, h, loops, refs
+    std::string rec = add.substr(body, at - body);
+    put_var(rec, 1000000);  // the first reference
+    size_t after = at;
+    get_var(add, after);
+    rec += add.substr(after, body + len - after);
+    std::string raw;
+    put_var(raw, rec.size());
+    raw += rec + add.substr(body + len);
+    expect_input_error(with_section(good, "ADDP", deflate(raw)), "reference to chain");
   }
   {  // a section past the end of the file
     std::string f = good;
@@ -259,33 +419,23 @@ TEST(ForestFile, HostileFilesWithValidCrcsAreRefused) {
     fix_crcs(f);
     expect_input_error(f, "outside the file");
   }
-  {  // NaN coordinate inside a patch record (record CRC fixed too)
-    std::string f = good;
-    const Entry sub = entry(f, find_section(f, "SUBP"));
-    const size_t rec = sub.offset, payload = rec + 8;
-    const uint64_t nan = 0x7FF8000000000000ull;
-    for (int k = 0; k < 8; ++k)
-      f[payload + 4 + 32 + 4 + 4 + k] = char((nan >> (8 * k)) & 255);  // first point x
-    put_u32(
-        f, rec + 4,
-        uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data() + payload), get_u32(f, rec))));
-    fix_crcs(f);
-    expect_input_error(f, "not finite");
-  }
   {  // a y-index entry pointing outside SUBP
-    std::string f = good;
-    const Entry y = entry(f, find_section(f, "YIDX"));
-    put_u32(f, y.offset + 4 + 16, 3);
-    put_u32(f, y.offset + 4 + 20, 0);
-    fix_crcs(f);
-    expect_input_error(f, "outside section SUBP");
+    const std::string y = inflate(payload(good, "YIDX"));
+    size_t at = 0;
+    get_var(y, at);
+    get_zig(y, at), get_zig(y, at);
+    std::string raw = y.substr(0, at);
+    put_var(raw, uint64_t(1) << 40);
+    get_var(y, at);
+    raw += y.substr(at);
+    expect_input_error(with_section(good, "YIDX", deflate(raw)), "outside section SUBP");
   }
   {  // wrong magic and version
     std::string f = good;
     f[1] = 'X';
     expect_input_error(f, "magic");
     f = good;
-    put_u32(f, 8, 2);
+    put_u32(f, 8, 1);
     expect_input_error(f, "version");
   }
 }
