@@ -18,6 +18,9 @@ struct RunResult {
 RunResult run_cli(const std::string& args);
 RunResult run_shell(const std::string& command);
 
+// A sphere for scenes built in code (phong fields at their defaults).
+Sphere make_sphere(const char* name, Vec3 center, double radius, Rgb colour, double reflectance);
+
 bool file_exists(const std::string& path);
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& text);

@@ -27,12 +27,6 @@ std::vector<std::vector<int>> painter_lookup_table(const Scene& scene) {
 
 namespace {
 
-PixelBox intersect(const PixelBox& a, const PixelBox& b) {
-  PixelBox r{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
-             std::min(a.y1, b.y1)};
-  return r.empty() ? PixelBox{} : r;
-}
-
 class Painter {
  public:
   Painter(const Scene& scene, const RenderRequest& req)
@@ -44,15 +38,7 @@ class Painter {
         table_(painter_lookup_table(scene)) {
     if (req.order != "seed" && req.order != "exact")
       throw InputError("--order: \"" + req.order + "\" is neither exact nor seed");
-    TreeOptions opt;
-    opt.tol = setup_.tol;
-    opt.max_depth = setup_.max_depth;
-    opt.min_area = setup_.pixel_area;
-    opt.exact_siblings = !seed_;
-    opt.threads = req.threads;
-    opt.progress = req.progress;
-    opt.label = "mpa: reflections";
-    tree_ = build_reflection_tree(scene, opt);
+    tree_ = build_reflection_tree(scene, tree_options(setup_, req, !seed_, "mpa: reflections"));
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());
   }

@@ -14,12 +14,6 @@
 namespace catoptric {
 namespace {
 
-PixelBox intersect(const PixelBox& a, const PixelBox& b) {
-  PixelBox r{std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
-             std::min(a.y1, b.y1)};
-  return r.empty() ? PixelBox{} : r;
-}
-
 // A reflection rendered into its own buffer: colours at the samples of `box` (sample grid
 // units), valid on `spans` (the samples inside its region).
 struct Layer {
@@ -49,15 +43,8 @@ class ZBufferRenderer {
         samples_(req.width * n_, req.height * n_, cam_.half_width(), cam_.half_height()) {
     if (req.z != "seed" && req.z != "ray")
       throw InputError("--z: \"" + req.z + "\" is neither ray nor seed");
-    TreeOptions opt;
-    opt.tol = setup_.tol;
-    opt.max_depth = setup_.max_depth;
-    opt.min_area = setup_.pixel_area;
-    opt.exact_siblings = false;  // the z-test decides who hides whom
-    opt.threads = req.threads;
-    opt.progress = req.progress;
-    opt.label = "mzm: reflections";
-    tree_ = build_reflection_tree(scene, opt);
+    // No sibling clipping: the z-test decides who hides whom.
+    tree_ = build_reflection_tree(scene, tree_options(setup_, req, false, "mzm: reflections"));
   }
 
   void render(RowSink& sink) const {

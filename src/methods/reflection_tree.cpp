@@ -27,6 +27,19 @@ MethodSetup method_setup(const Scene& scene, const RenderRequest& req) {
   return m;
 }
 
+TreeOptions tree_options(const MethodSetup& setup, const RenderRequest& req, bool exact_siblings,
+                         const char* label) {
+  TreeOptions opt;
+  opt.tol = setup.tol;
+  opt.max_depth = setup.max_depth;
+  opt.min_area = setup.pixel_area;
+  opt.exact_siblings = exact_siblings;
+  opt.threads = req.threads;
+  opt.progress = req.progress;
+  opt.label = label;
+  return opt;
+}
+
 namespace {
 
 class TreeBuilder {

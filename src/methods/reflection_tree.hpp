@@ -68,6 +68,11 @@ struct MethodSetup {
 };
 MethodSetup method_setup(const Scene& scene, const RenderRequest& request);
 
+// The tree options of a method: the setup's tol, depth and pixel area, the request's threads and
+// progress, and whether siblings are clipped by who hides whom.
+TreeOptions tree_options(const MethodSetup& setup, const RenderRequest& request,
+                         bool exact_siblings, const char* label);
+
 ReflectionTree build_reflection_tree(const Scene& scene, const TreeOptions& options);
 
 }  // namespace catoptric

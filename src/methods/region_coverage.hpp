@@ -19,6 +19,13 @@ struct PixelBox {
   size_t size() const { return empty() ? 0 : size_t(width()) * height(); }
 };
 
+// The pixels in both boxes (an empty box when they do not meet).
+inline PixelBox intersect(const PixelBox& a, const PixelBox& b) {
+  PixelBox r{a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1,
+             a.y1 < b.y1 ? a.y1 : b.y1};
+  return r.empty() ? PixelBox{} : r;
+}
+
 // The pixels the region's bounding box touches, clipped to the image.
 PixelBox region_pixel_box(const Region& region, const PixelGrid& grid);
 

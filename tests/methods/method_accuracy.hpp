@@ -91,18 +91,9 @@ inline Scene farther_centre_in_front_scene() {
   s.camera.fov_deg = 16;
   s.width = s.height = 256;
   s.max_depth = 1;
-  auto sphere = [](const char* name, Vec3 c, double r, Rgb colour, double k) {
-    Sphere sp;
-    sp.name = name;
-    sp.center = c;
-    sp.radius = r;
-    sp.color = colour;
-    sp.reflectance = k;
-    return sp;
-  };
-  s.spheres = {sphere("M", {0, -20, -25}, 20, {0.05, 0.05, 0.05}, 0.9),
-               sphere("Q", {0, 3.2, -22}, 3, {0.9, 0.25, 0.1}, 0),
-               sphere("P", {0, 2.5, -29}, 2.5, {0.1, 0.5, 0.95}, 0)};
+  s.spheres = {make_sphere("M", {0, -20, -25}, 20, {0.05, 0.05, 0.05}, 0.9),
+               make_sphere("Q", {0, 3.2, -22}, 3, {0.9, 0.25, 0.1}, 0),
+               make_sphere("P", {0, 2.5, -29}, 2.5, {0.1, 0.5, 0.95}, 0)};
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include "render/methods.hpp"
 #include "render/raytrace.hpp"
+#include "test_support.hpp"
 
 namespace catoptric {
 namespace {
@@ -18,15 +19,7 @@ void expect_rgb_near(const Rgb& got, const Rgb& want, double tol = kTol) {
   EXPECT_NEAR(got.z, want.z, tol);
 }
 
-Sphere make_sphere(const char* name, Vec3 c, double r, Rgb col, double k) {
-  Sphere s;
-  s.name = name;
-  s.center = c;
-  s.radius = r;
-  s.color = col;
-  s.reflectance = k;
-  return s;
-}
+using test::make_sphere;
 
 Scene lone_sphere() {
   Scene s;
