@@ -80,10 +80,24 @@ inline std::vector<std::pair<std::string, Scene>> accuracy_random_scenes() {
   return out;
 }
 
+// Whether the radical plane of spheres a and b (where their powers are equal) cuts sphere m:
+// then a ray leaving m meets a first from part of m and b first from the rest, and no order of
+// the two that is constant over m (such as the seed's) can be right everywhere.
+inline bool radical_plane_cuts(const Scene& s, int m, int a, int b) {
+  const Sphere &M = s.spheres[m], &A = s.spheres[a], &B = s.spheres[b];
+  auto diff = [&](Vec3 x) {  // pow_A(x) - pow_B(x), linear in x
+    return dot(x - A.center, x - A.center) - A.radius * A.radius - dot(x - B.center, x - B.center) +
+           B.radius * B.radius;
+  };
+  const Vec3 u = normalize(A.center - B.center);  // the extremes of a linear function on M
+  return diff(M.center + M.radius * u) * diff(M.center - M.radius * u) < 0;
+}
+
 // A big, nearly flat mirror M; above it a big sphere Q and, behind Q as the mirror sees it, a
 // smaller sphere P whose centre is nevertheless nearer M's centre (22.85 against 23.39): Q's
 // bottom almost touches the mirror while P sits higher on its own. In M, Q's reflection hides
-// most of P's; the seed's order (and its z) puts P's in front.
+// most of P's; the seed's order (and its z) puts P's in front. The radical plane of P and Q cuts
+// M (near its middle, z = -25.4): Q is in front from M's near half, where the overlap is seen.
 inline Scene farther_centre_in_front_scene() {
   Scene s;
   s.camera.eye = {0, 2, 8};

@@ -57,8 +57,9 @@ TEST(MpaLookupTable, OtherSpheresByDistanceFromTheCentreNearestFirst) {
 
 // Q (big, centre farther from the mirror's centre) hides most of P's reflection in the mirror;
 // the seed's sort paints P's reflection last, over Q's.
-TEST(MpaSeedOrder, FailsWhereTheFartherCentredSphereIsInFront) {
+TEST(MpaSeedOrder, FailsWhereTheRadicalPlaneCutsTheMirror) {
   const Scene s = test::farther_centre_in_front_scene();
+  ASSERT_TRUE(test::radical_plane_cuts(s, 0, 1, 2)) << "premise";
   const auto table = painter_lookup_table(s);
   ASSERT_EQ(table[0].front(), 2) << "premise: P's centre is the nearer to M's";
   const ImageDiff seed = mpa("farther-centre", s, 256, "seed");

@@ -54,8 +54,9 @@ TEST(MzmSampling, MoreSamplesPerPixelAreMoreAccurate) {
   EXPECT_LT(one.within_4, four.within_4);
 }
 
-TEST(MzmSeedDepth, FailsWhereTheFartherCentredSphereIsInFront) {
+TEST(MzmSeedDepth, FailsWhereTheRadicalPlaneCutsTheMirror) {
   const Scene s = test::farther_centre_in_front_scene();
+  ASSERT_TRUE(test::radical_plane_cuts(s, 0, 1, 2)) << "premise";
   const ImageDiff seed = mzm("farther-centre", s, 256, 4, "seed");
   const ImageDiff ray = mzm("farther-centre", s, 256, 8, "ray");
   std::cout << "[ accuracy ] seed z: " << seed.summary() << "\n";
