@@ -107,7 +107,7 @@ if(CATOPTRIC_FUZZ)
     message(FATAL_ERROR "CATOPTRIC_FUZZ needs clang (CXX=clang++)")
   endif()
   set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
-  add_executable(forest_fuzz fuzz/forest_fuzz.cpp src/forest/forest_file.cpp src/forest/forest_codec.cpp src/forest/forest.cpp src/forest/trapezoids.cpp
+  add_executable(forest_fuzz fuzz/forest_fuzz.cpp src/forest/forest_file.cpp src/forest/forest_codec.cpp src/forest/forest.cpp src/forest/trapezoids.cpp src/forest/mesh_tree.cpp
     src/io/output_file.cpp drivers/forest_source_file.cpp drivers/raster/coverage_raster.cpp
     drivers/raster/flatten.cpp)
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)

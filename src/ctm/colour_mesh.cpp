@@ -2,77 +2,42 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <tuple>
 
 #include "ctm/forest_values.hpp"
-#include "geometry/bezier.hpp"
+#include "forest/mesh_tree.hpp"
 
 namespace catoptric {
 namespace {
 
-Cubic to_cubic(const forest::Bezier& b) {
-  return {{Vec2(b.p[0].x, b.p[0].y), Vec2(b.p[1].x, b.p[1].y), Vec2(b.p[2].x, b.p[2].y), Vec2(b.p[3].x, b.p[3].y)}};
-}
-forest::Bezier to_bezier(const Cubic& c) {
-  return {{to_point(c.p[0]), to_point(c.p[1]), to_point(c.p[2]), to_point(c.p[3])}};
-}
-Cubic average(const Cubic& a, const Cubic& b) {
-  Cubic m;
-  for (int k = 0; k < 4; ++k) m.p[k] = 0.5 * (a.p[k] + b.p[k]);
-  return m;
+Vec2 v2(const forest::Point& p) { return {p.x, p.y}; }
+Vec2 eval(const forest::Bezier& b, double t) {
+  const double s = 1 - t;
+  return s * s * s * v2(b.p[0]) + 3 * s * s * t * v2(b.p[1]) + 3 * s * t * t * v2(b.p[2]) + t * t * t * v2(b.p[3]);
 }
 
 class Mesher {
  public:
-  Mesher(const ColourSample& f, const MeshOptions& o, std::vector<forest::CoonsPatch>& out)
-      : f_(f), o_(o), out_(out) {}
+  Mesher(const ColourSample& f, const MeshOptions& o, forest::ColourField& out) : f_(f), o_(o), out_(out) {}
 
-  // The ruled piece between bottom cubic B and top cubic T (both left to right).
-  void piece(const Cubic& B, const Cubic& T, int du, int dv) {
-    const Vec2 inner = 0.5 * (B.eval(0.5) + T.eval(0.5));
-    auto P = [&](double u, double v) { return (1 - v) * B.eval(u) + v * T.eval(u); };
-    const Rgb c0 = sample(B.p[0], inner), c1 = sample(B.p[3], inner), c2 = sample(T.p[3], inner),
-              c3 = sample(T.p[0], inner);
-    auto err = [&](double u, double v) {
-      const Rgb want = sample(P(u, v), inner);
-      const Rgb got = (1 - u) * (1 - v) * c0 + u * (1 - v) * c1 + u * v * c2 + (1 - u) * v * c3;
-      const Rgb d = glm::abs(want - got);
-      return std::max(d.x, std::max(d.y, d.z));
-    };
-    const double err_u = std::max(err(0.5, 0), err(0.5, 1));
-    const double err_v = std::max(err(0, 0.5), err(1, 0.5));
-    const double worst = std::max(err(0.5, 0.5), std::max(err_u, err_v));
-    const double width = std::max(length(B.p[3] - B.p[0]), length(T.p[3] - T.p[0]));
-    const double height = std::max(length(T.p[0] - B.p[0]), length(T.p[3] - B.p[3]));
-    const bool can_u = du < o_.max_depth && width > o_.min_size;
-    const bool can_v = dv < o_.max_depth && height > o_.min_size;
-    if (worst > o_.colour_tol && (can_u || can_v)) {
-      if (can_u && (err_u >= err_v || !can_v)) {
-        Cubic bl, br, tl, tr;
-        B.split(0.5, bl, br);
-        T.split(0.5, tl, tr);
-        piece(bl, tl, du + 1, dv);
-        piece(br, tr, du + 1, dv);
-      } else {
-        const Cubic M = average(B, T);
-        piece(B, M, du, dv + 1);
-        piece(M, T, du, dv + 1);
-      }
-      return;
-    }
-    forest::CoonsPatch cp;
-    Cubic top_reversed{{T.p[3], T.p[2], T.p[1], T.p[0]}};
-    cp.edges[0] = to_bezier(B);
-    cp.edges[1] = straight_cubic(B.p[3], T.p[3]);
-    cp.edges[2] = to_bezier(top_reversed);
-    cp.edges[3] = straight_cubic(T.p[0], B.p[0]);
-    cp.corners[0] = to_colour(c0);
-    cp.corners[1] = to_colour(c1);
-    cp.corners[2] = to_colour(c2);
-    cp.corners[3] = to_colour(c3);
-    out_.push_back(cp);
+  void column(size_t index, const forest::MeshPiece& c) {
+    column_ = index;
+    col_ = c;
+    node(c, 0, 1, 0, 1, 0, 0);
   }
 
  private:
+  // The column's point at (u, v), and the colour there (memoised: a vertex shared by pieces
+  // gets one colour).
+  Vec2 at(double u, double v) const { return (1 - v) * eval(col_.bottom, u) + v * eval(col_.top, u); }
+  Rgb colour(double u, double v) {
+    auto [it, fresh] = memo_.try_emplace({column_, u, v}, Rgb(0.0));
+    if (fresh) it->second = sample(at(u, v), at(0.5 * (u + 0.5), 0.5));
+    return it->second;
+  }
   // Samples the colour, falling back to a point nudged towards `inner` where the chain misses
   // (a corner within the geometric tolerance outside the true region).
   Rgb sample(Vec2 p, Vec2 inner) const {
@@ -84,33 +49,67 @@ class Mesher {
     return f_(inner, c) ? c : Rgb(0.0);
   }
 
+  void node(const forest::MeshPiece& p, double u0, double u1, double v0, double v1, int du, int dv) {
+    const Rgb c0 = colour(u0, v0), c1 = colour(u1, v0), c2 = colour(u1, v1), c3 = colour(u0, v1);
+    const Vec2 inner = at(0.5 * (u0 + u1), 0.5 * (v0 + v1));
+    auto err = [&](double s, double t) {
+      const Rgb want = sample(at(u0 + s * (u1 - u0), v0 + t * (v1 - v0)), inner);
+      const Rgb got = (1 - s) * (1 - t) * c0 + s * (1 - t) * c1 + s * t * c2 + (1 - s) * t * c3;
+      const Rgb d = glm::abs(want - got);
+      return std::max(d.x, std::max(d.y, d.z));
+    };
+    const double err_u = std::max(err(0.5, 0), err(0.5, 1));
+    const double err_v = std::max(err(0, 0.5), err(1, 0.5));
+    const double worst = std::max(err(0.5, 0.5), std::max(err_u, err_v));
+    const double width = std::max(length(v2(p.bottom.p[3]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.top.p[0])));
+    const double height = std::max(length(v2(p.top.p[0]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.bottom.p[3])));
+    const bool can_u = du < o_.max_depth && width > o_.min_size;
+    const bool can_v = dv < o_.max_depth && height > o_.min_size;
+    if (worst > o_.colour_tol && (can_u || can_v)) {
+      if (can_u && (err_u >= err_v || !can_v)) {
+        out_.tree.push_back(1);
+        forest::MeshPiece l, r;
+        forest::split_piece_u(p, l, r);
+        const double um = 0.5 * (u0 + u1);
+        node(l, u0, um, v0, v1, du + 1, dv);
+        node(r, um, u1, v0, v1, du + 1, dv);
+      } else {
+        out_.tree.push_back(2);
+        forest::MeshPiece lo, hi;
+        forest::split_piece_v(p, lo, hi);
+        const double vm = 0.5 * (v0 + v1);
+        node(lo, u0, u1, v0, vm, du, dv + 1);
+        node(hi, u0, u1, vm, v1, du, dv + 1);
+      }
+      return;
+    }
+    out_.tree.push_back(0);
+    // Vertex colours in the order leaves first meet them (mesh_tree.hpp).
+    for (auto [u, v] : {std::pair{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}})
+      if (listed_.insert({column_, u, v}).second) out_.tree_colours.push_back(to_colour(colour(u, v)));
+  }
+
   const ColourSample& f_;
   const MeshOptions& o_;
-  std::vector<forest::CoonsPatch>& out_;
+  forest::ColourField& out_;
+  size_t column_ = 0;
+  forest::MeshPiece col_;
+  std::map<std::tuple<size_t, double, double>, Rgb> memo_;
+  std::set<std::tuple<size_t, double, double>> listed_;
 };
 
 }  // namespace
 
 void colour_mesh(const std::vector<forest::Trapezoid>& traps, const ColourSample& colour,
-                 const MeshOptions& options, std::vector<forest::CoonsPatch>& out) {
-  Mesher m(colour, options, out);
-  for (const forest::Trapezoid& t : traps) {
-    if (t.bottom.empty() || t.top.empty() || !(t.x1 > t.x0)) continue;
-    std::vector<double> xs{t.x0, t.x1};
-    for (const forest::Bezier& b : t.bottom) xs.push_back(b.p[3].x);
-    for (const forest::Bezier& b : t.top) xs.push_back(b.p[3].x);
-    std::sort(xs.begin(), xs.end());
-    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
-    const std::vector<std::vector<forest::Bezier>> sides{t.bottom, t.top};
-    for (size_t i = 0; i + 1 < xs.size(); ++i) {
-      const double xa = std::max(xs[i], t.x0), xb = std::min(xs[i + 1], t.x1);
-      if (!(xb > xa)) continue;
-      const auto b = forest::restrict_to_slab(sides, {{0, false}}, xa, xb);
-      const auto u = forest::restrict_to_slab(sides, {{1, false}}, xa, xb);
-      if (b.size() != 1 || u.size() != 1) continue;  // a zero-width sliver between joints
-      m.piece(to_cubic(b[0]), to_cubic(u[0]), 0, 0);
-    }
-  }
+                 const MeshOptions& options, forest::ColourField& field) {
+  field.tree.clear();
+  field.tree_colours.clear();
+  const std::vector<forest::MeshPiece> columns = forest::mesh_columns(traps);
+  Mesher m(colour, options, field);
+  for (size_t i = 0; i < columns.size(); ++i) m.column(i, columns[i]);
+  std::string error;
+  if (!forest::expand_mesh_tree(columns, field.tree, field.tree_colours, SIZE_MAX, field.mesh, &error))
+    throw std::logic_error("colour_mesh: " + error);  // the tree was built just above
 }
 
 }  // namespace catoptric

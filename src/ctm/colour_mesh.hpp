@@ -3,12 +3,10 @@
 // is within a colour tolerance at every check point (the centre and the four edge midpoints
 // of each piece).
 //
-// Each trapezoid is cut into columns at the joints of its bottom and top chains, so a column
-// is bounded below and above by one cubic each. A piece is the ruled surface between a bottom
-// and a top cubic, (1 - v) B(u) + v T(u), which is exactly the Coons patch with those edges and
-// straight sides; it splits in u by de Casteljau on both cubics and in v at the average cubic
-// (B + T) / 2. So the pieces tile the trapezoid exactly, neighbours share their edges, and the
-// mesh follows the curved boundary with few patches.
+// The pieces are those of src/forest/mesh_tree.hpp: columns of the trapezoids between one
+// bottom and one top cubic, split in u by de Casteljau and in v at the average cubic, each
+// exactly the Coons patch with straight sides. So the pieces tile the trapezoid exactly,
+// follow the curved boundary, and the mesh is stored as its split tree plus vertex colours.
 #pragma once
 
 #include <functional>
@@ -24,11 +22,12 @@ using ColourSample = std::function<bool(Vec2, Rgb&)>;
 
 struct MeshOptions {
   double colour_tol = 1.0 / 255;  // per channel: one grey level
-  double min_size = 0;             // pieces smaller than this (image-plane units) stop splitting
-  int max_depth = 8;               // subdivisions per column and direction
+  double min_size = 0;            // pieces smaller than this (image-plane units) stop splitting
+  int max_depth = 8;              // subdivisions per column and direction
 };
 
+// Fills field.tree, field.tree_colours and field.mesh (the tree expanded).
 void colour_mesh(const std::vector<forest::Trapezoid>& traps, const ColourSample& colour,
-                 const MeshOptions& options, std::vector<forest::CoonsPatch>& out);
+                 const MeshOptions& options, forest::ColourField& field);
 
 }  // namespace catoptric

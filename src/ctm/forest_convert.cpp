@@ -25,11 +25,11 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
 // is the fallback), and the trapezoids are the canonical decomposition of those chains, the
 // same a file reader derives (src/forest/trapezoids.hpp).
 forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const BBox2& b, const Rgb& colour,
-                         const SharedChains& shared, const ColourSample* field = nullptr,
+                         const SharedChains& shared, const std::vector<std::vector<forest::Bezier>>& chains,
+                         const ColourSample* field = nullptr,
                          const MeshOptions* mesh = nullptr) {
   forest::Patch p;
   p.node = node;
-  const auto& chains = shared.chains();
   for (const Polygon& l : loops) {
     forest::Loop loop;
     loop.chains = shared.loop_refs(l);
@@ -41,7 +41,7 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
   }
   p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
   p.colour.constant = to_colour(colour);
-  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour.mesh);
+  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour);
   p.x_min = b.x0, p.x_max = b.x1, p.y_min = b.y0, p.y_max = b.y1;
   // Fitted cubics may bulge past the polygon's box by up to the fit tolerance.
   for (const forest::Loop& l : p.boundary)
@@ -96,7 +96,15 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     }
   }
   shared.build();
+  // On the file's grid already, so that a forest read back has the same trapezoids (and so
+  // the same colour-mesh columns) as this one.
   f.chains = shared.chains();
+  const double q = forest::file_grid_step(f.camera.half_height, f.tolerance);
+  for (auto& chain : f.chains)
+    for (size_t k = 0; k < chain.size(); ++k) {
+      for (forest::Point& pt : chain[k].p) pt = forest::snap_to_grid(pt, q);
+      if (k > 0) chain[k].p[0] = chain[k - 1].p[3];
+    }
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];
     const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
@@ -126,10 +134,10 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     // Additive view: background + the sum of these over all nodes covering a point gives the
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
     f.additive.push_back(make_patch(uint32_t(i), node_piece[i].loops, node_piece[i].box,
-                                    n.own + n.escape - parent_escape, shared, phong ? &additive : nullptr,
+                                    n.own + n.escape - parent_escape, shared, f.chains, phong ? &additive : nullptr,
                                     &mesh));
     for (const Piece& piece : cell_pieces[i])
-      f.subdivision.push_back(make_patch(uint32_t(i), piece.loops, piece.box, ctm.cell_colour[i], shared,
+      f.subdivision.push_back(make_patch(uint32_t(i), piece.loops, piece.box, ctm.cell_colour[i], shared, f.chains,
                                          phong ? &total : nullptr, &mesh));
   }
   return f;

@@ -49,6 +49,16 @@ double t_at_x(const Bezier& c, double x) {
 
 }  // namespace
 
+uint32_t file_grid_bits(double half_height, double tolerance) {
+  if (!(tolerance > 0)) return 48;
+  const double k = std::ceil(std::log2(2 * half_height * 4 / tolerance));
+  return uint32_t(std::clamp(k, 8.0, 48.0));
+}
+
+double file_grid_step(double half_height, double tolerance) {
+  return 2 * half_height / std::ldexp(1.0, int(file_grid_bits(half_height, tolerance)));
+}
+
 std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref) {
   std::vector<Bezier> out = chains.at(ref.chain);
   if (ref.reversed) {

@@ -6,6 +6,7 @@
 // drivers/page_geometry.hpp, never distorting the picture.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -65,6 +66,11 @@ struct CoonsPatch {
 struct ColourField {
   Colour constant;                // used when mesh is empty
   std::vector<CoonsPatch> mesh;   // covers the patch's region exactly when non-empty
+  // The mesh's compact form, when it has one (src/forest/mesh_tree.hpp): `mesh` is then
+  // expand_mesh_tree(mesh_columns(patch.trapezoids), tree, tree_colours), and the file stores
+  // only these.
+  std::vector<uint8_t> tree;
+  std::vector<Colour> tree_colours;
   bool is_constant() const { return mesh.empty(); }
 };
 
@@ -133,6 +139,14 @@ struct Forest {
   // otherwise dot-separated ("Mol12.Mol3").
   std::string node_name(uint32_t node) const;
 };
+
+// The grid a forest file stores coordinates on: q = 2 h / 2^bits, bits the smallest in 8..48
+// with q <= tolerance / 4 (48 for tolerance 0). Rounding to it moves a point by <= tol / 8.
+uint32_t file_grid_bits(double half_height, double tolerance);
+double file_grid_step(double half_height, double tolerance);
+inline Point snap_to_grid(const Point& p, double q) {
+  return {double(int64_t(std::llround(p.x / q))) * q, double(int64_t(std::llround(p.y / q))) * q};
+}
 
 // The chain walked in the reference's direction.
 std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref);

@@ -11,6 +11,7 @@
 
 #include "io/output_file.hpp"
 #include "forest/forest_codec.hpp"
+#include "forest/mesh_tree.hpp"
 #include "forest/trapezoids.hpp"
 #include "util/error.hpp"
 
@@ -30,15 +31,10 @@ const char* const kRequired[] = {"HEAD", "NAME", "NODE", "CHNS", "ADDP", "SUBP",
 // Bounds on assembled geometry: a small hostile file cannot make the reader build a huge one.
 constexpr uint64_t kMaxSegmentsPerPatch = 1u << 22;
 constexpr uint64_t kMaxSegmentsTotal = 1u << 26;
-constexpr size_t kBlockPatches = 16;  // subdivision patches per compressed SUBP block
+constexpr size_t kBlockPatches = 16;
+constexpr double kColourScale = 4096;  // fixed point of mesh-tree vertex colours (0.03/255)  // subdivision patches per compressed SUBP block
 
-// The grid: q = 2h / 2^k with k the smallest in 8..48 giving q <= tolerance / 4 (so rounding
-// to it moves a point by at most tolerance / 8).
-uint32_t quant_bits_for(const Forest& f) {
-  if (!(f.tolerance > 0)) return 48;
-  const double k = std::ceil(std::log2(2 * f.camera.half_height * 4 / f.tolerance));
-  return uint32_t(std::clamp(k, 8.0, 48.0));
-}
+uint32_t quant_bits_for(const Forest& f) { return file_grid_bits(f.camera.half_height, f.tolerance); }
 
 struct Quantizer {
   double q;
@@ -289,10 +285,11 @@ class Writer {
     };
     // (Trapezoids are cut from the same chains, so their control points lie in this hull.)
     for (const auto& l : r.loops) hull(assemble_loop(chains_, l));
+    // An explicit mesh is stored on the grid; a tree's mesh is rebuilt exactly as it is.
     for (const CoonsPatch& c : p.colour.mesh)
       for (const Bezier& b : c.edges)
         for (const Point& q : b.p) {
-          const Point s = Q_.snap(q);
+          const Point s = p.colour.tree.empty() ? Q_.snap(q) : q;
           grow(x0, x1, s.x), grow(y0, y1, s.y);
         }
     const int64_t gx0 = Q_.floor_grid(x0), gx1 = Q_.ceil_grid(x1), gy0 = Q_.floor_grid(y0), gy1 = Q_.ceil_grid(y1);
@@ -303,13 +300,38 @@ class Writer {
     o.var(r.loops.size());
     for (const auto& l : r.loops) put_refs(o, l);
     o.colour32(p.colour.constant);
-    o.var(p.colour.mesh.size());
-    int64_t px = gx0, py = gy0;
-    for (const CoonsPatch& c : p.colour.mesh) {
-      put_point(o, Q_, c.edges[0].p[0], px, py);
-      for (int e = 0; e < 4; ++e)
-        for (int k = 1; k < (e == 3 ? 3 : 4); ++k) put_point(o, Q_, c.edges[e].p[k], px, py);
-      for (const Colour& k : c.corners) o.colour32(k);
+    if (!p.colour.tree.empty()) {
+      // Kind 2: the mesh's split tree, codes packed four to a byte, and its vertex colours
+      // in fixed point (2^-14) as deltas.
+      o.var(2);
+      o.var(p.colour.tree.size());
+      for (size_t k = 0; k < p.colour.tree.size(); k += 4) {
+        uint8_t b = 0;
+        for (size_t j = 0; j < 4 && k + j < p.colour.tree.size(); ++j) b |= uint8_t(p.colour.tree[k + j] << (2 * j));
+        o.u8(b);
+      }
+      o.var(p.colour.tree_colours.size());
+      int64_t prev[3] = {0, 0, 0};
+      for (const Colour& c : p.colour.tree_colours) {
+        const double v[3] = {c.r, c.g, c.b};
+        for (int k = 0; k < 3; ++k) {
+          const int64_t g = int64_t(std::llround(std::clamp(v[k], -1e6, 1e6) * kColourScale));
+          o.zig(g - prev[k]);
+          prev[k] = g;
+        }
+      }
+    } else if (!p.colour.mesh.empty()) {
+      o.var(1);
+      o.var(p.colour.mesh.size());
+      int64_t px = gx0, py = gy0;
+      for (const CoonsPatch& c : p.colour.mesh) {
+        put_point(o, Q_, c.edges[0].p[0], px, py);
+        for (int e = 0; e < 4; ++e)
+          for (int k = 1; k < (e == 3 ? 3 : 4); ++k) put_point(o, Q_, c.edges[e].p[k], px, py);
+        for (const Colour& k : c.corners) o.colour32(k);
+      }
+    } else {
+      o.var(0);
     }
     return o.b;
   }
@@ -644,7 +666,36 @@ Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, co
   }
   p.trapezoids = decompose_trapezoids(chains_, p.boundary);
   p.colour.constant = in.colour32();
-  const uint64_t mesh = in.count(12 * 2 + 48, "Coons patches");
+  const uint64_t kind = in.var();
+  if (kind > 2) in.fail("unknown colour mesh kind " + std::to_string(kind));
+  if (kind == 2) {
+    const uint64_t ncodes = in.count(0, "mesh tree codes");
+    if (ncodes == 0 || (ncodes + 3) / 4 > in.left()) in.fail("count of mesh tree codes exceeds the bytes left");
+    for (uint64_t k = 0; k < ncodes; k += 4) {
+      const uint8_t b = in.u8();
+      for (uint64_t j = 0; j < 4 && k + j < ncodes; ++j) p.colour.tree.push_back(uint8_t((b >> (2 * j)) & 3));
+    }
+    const uint64_t ncol = in.count(3, "mesh vertex colours");
+    int64_t prev[3] = {0, 0, 0};
+    for (uint64_t k = 0; k < ncol; ++k) {
+      double v[3];
+      for (int j = 0; j < 3; ++j) {
+        prev[j] += in.coordinate();
+        if (prev[j] > codec::kMaxGridCoordinate || prev[j] < -codec::kMaxGridCoordinate) in.fail("colour out of range");
+        v[j] = double(prev[j]) / kColourScale;
+      }
+      p.colour.tree_colours.push_back({v[0], v[1], v[2]});
+    }
+    std::string error;
+    const uint64_t budget = kMaxSegmentsPerPatch > segments ? (kMaxSegmentsPerPatch - segments) / 4 : 0;
+    if (!expand_mesh_tree(mesh_columns(p.trapezoids), p.colour.tree, p.colour.tree_colours, size_t(budget),
+                          p.colour.mesh, &error))
+      in.fail(error);
+    segments += 4 * p.colour.mesh.size();
+    for (const CoonsPatch& c : p.colour.mesh) take({c.edges[0], c.edges[1], c.edges[2], c.edges[3]});
+  }
+  const uint64_t mesh = kind == 1 ? in.count(11 * 2 + 12, "Coons patches") : 0;
+  if (kind == 1 && mesh == 0) in.fail("empty explicit mesh");
   int64_t px = gx0, py = gy0;
   auto point = [&]() {
     px += in.coordinate(), py += in.coordinate();
