@@ -127,7 +127,7 @@ bool expand_mesh_tree(const std::vector<MeshPiece>& columns, const std::vector<u
                       const std::vector<Colour>& vertex_colours, size_t max_leaves,
                       std::vector<CoonsPatch>& out, std::string* error) {
   out.clear();
-  Expander e{codes, vertex_colours, max_leaves, out, error};
+  Expander e{codes, vertex_colours, max_leaves, out, error, 0, 0, {}, 0};
   for (e.column = 0; e.column < columns.size(); ++e.column)
     if (!e.node(columns[e.column], 0, 1, 0, 1, 0, 0)) return false;
   if (e.next_code != codes.size()) return e.fail("mesh tree codes left over after the last column");

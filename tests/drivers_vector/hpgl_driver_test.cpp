@@ -158,7 +158,7 @@ Hp2xx run_hp2xx(const std::string& path, int dpi) {
   // All pens black (-c), so the raster is grey; true size at dpi.
   const RunResult r = run_shell("hp2xx -t -m png -c 11111111 -d " + std::to_string(dpi) + " -f '" +
                                 path + ".png' '" + path + "'");
-  Hp2xx h{r.exit_code, r.err};
+  Hp2xx h{r.exit_code, r.err, 0, 0, 0, 0, {}};
   std::smatch m;
   const std::regex range(
       "Coordinate range: \\(([-0-9.]+), ([-0-9.]+)\\) \\.\\.\\. \\(([-0-9.]+), ([-0-9.]+)\\)");

@@ -1,0 +1,93 @@
+// Mesh trees (src/forest/mesh_tree.hpp): expansion checked by hand on a rectangle, malformed
+// trees refused, and a CTM phong forest's meshes surviving the file within the stated
+// fixed-point step.
+#include <gtest/gtest.h>
+
+#include "ctm/ctm_build.hpp"
+#include "ctm/forest_convert.hpp"
+#include "forest/forest_file.hpp"
+#include "forest/mesh_tree.hpp"
+#include "forest/trapezoids.hpp"
+#include "scene/scene_load.hpp"
+#include "test_support.hpp"
+
+namespace catoptric::forest {
+namespace {
+
+Bezier line(Point a, Point b) {
+  return {{a, {a.x + (b.x - a.x) / 3, a.y + (b.y - a.y) / 3}, {a.x + 2 * (b.x - a.x) / 3, a.y + 2 * (b.y - a.y) / 3}, b}};
+}
+
+std::vector<Trapezoid> unit_rectangle() {
+  Trapezoid t;
+  t.x0 = 0, t.x1 = 2;
+  t.bottom = {line({0, 0}, {2, 0})};
+  t.top = {line({0, 1}, {2, 1})};
+  return {t};
+}
+
+TEST(MeshTree, SplitInUThenVByHand) {
+  const auto columns = mesh_columns(unit_rectangle());
+  ASSERT_EQ(columns.size(), 1u);
+  // Split in u; the left half is a leaf, the right half splits in v into two leaves.
+  const std::vector<uint8_t> codes{1, 0, 2, 0, 0};
+  // Vertices in first-meeting order: left leaf (0,0) (.5,0) (.5,1) (0,1); right-lower adds
+  // (1,0) (1,.5) (.5,.5); right-upper adds (1,1).
+  std::vector<Colour> colours;
+  for (int k = 0; k < 8; ++k) colours.push_back({double(k), 0, 0});
+  std::vector<CoonsPatch> out;
+  std::string error;
+  ASSERT_TRUE(expand_mesh_tree(columns, codes, colours, 100, out, &error)) << error;
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].edges[0].p[3].x, 1.0);  // u = 1/2 of x in [0, 2]
+  EXPECT_EQ(out[0].corners[2].r, 2.0);
+  EXPECT_EQ(out[1].edges[1].p[3].y, 0.5);  // right-lower leaf's top-right corner
+  EXPECT_EQ(out[1].corners[0].r, 1.0);     // shares (.5, 0) with the left leaf
+  EXPECT_EQ(out[1].corners[3].r, 6.0);
+  EXPECT_EQ(out[2].corners[0].r, 6.0);     // (.5, .5) shared between the two right leaves
+  EXPECT_EQ(out[2].corners[2].r, 7.0);
+  EXPECT_EQ(out[2].corners[3].r, 2.0);     // (.5, 1) shared with the left leaf
+}
+
+TEST(MeshTree, MalformedTreesAreRefused) {
+  const auto columns = mesh_columns(unit_rectangle());
+  const std::vector<Colour> four(4), five(5), six(6);
+  std::vector<CoonsPatch> out;
+  std::string error;
+  EXPECT_FALSE(expand_mesh_tree(columns, {3}, four, 100, out, &error));
+  EXPECT_NE(error.find("code"), std::string::npos);
+  EXPECT_FALSE(expand_mesh_tree(columns, {1, 0}, six, 100, out, &error));     // runs out
+  EXPECT_FALSE(expand_mesh_tree(columns, {0, 0}, four, 100, out, &error));    // left over
+  EXPECT_FALSE(expand_mesh_tree(columns, {0}, five, 100, out, &error));       // a spare colour
+  EXPECT_FALSE(expand_mesh_tree(columns, {1, 0, 0}, five, 100, out, &error)); // one short
+  EXPECT_FALSE(expand_mesh_tree(columns, {1, 0, 0}, six, 1, out, &error));    // over budget
+  std::vector<uint8_t> deep(30, 1);
+  deep.resize(61, 0);
+  EXPECT_FALSE(expand_mesh_tree(columns, deep, std::vector<Colour>(62), 1000, out, &error));
+  EXPECT_NE(error.find("deep"), std::string::npos);
+  EXPECT_TRUE(expand_mesh_tree(columns, {1, 0, 0}, six, 100, out, &error)) << error;
+}
+
+TEST(MeshTree, CtmPhongMeshesSurviveTheFile) {
+  const Scene scene = load_scene_file(test::source_path("samples/phong-pair.json")).scene;
+  const Forest f = ctm_to_forest(scene, ctm_build(scene, CtmOptions{}));
+  const Forest back = decode_forest(encode_forest(f), "phong.cpf");
+  size_t pieces = 0;
+  for (size_t i = 0; i < f.subdivision.size(); ++i) {
+    const ColourField& a = f.subdivision[i].colour;
+    const ColourField& b = back.subdivision[i].colour;
+    ASSERT_FALSE(a.tree.empty());
+    EXPECT_EQ(a.tree, b.tree);
+    ASSERT_EQ(a.mesh.size(), b.mesh.size());
+    pieces += a.mesh.size();
+    for (size_t k = 0; k < a.mesh.size(); ++k)
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_EQ(a.mesh[k].edges[c].p[0].x, b.mesh[k].edges[c].p[0].x);  // same geometry, bit for bit
+        EXPECT_NEAR(a.mesh[k].corners[c].g, b.mesh[k].corners[c].g, 0.5 / 4096 + 1e-12);
+      }
+  }
+  EXPECT_GT(pieces, 100u);
+}
+
+}  // namespace
+}  // namespace catoptric::forest
