@@ -163,7 +163,14 @@ class Report {
           "Errors are against `rt --spp 16` at the same size, per channel in /255 units (mean "
           "absolute difference) and as the share of pixels with a channel more than 4/255 off; "
           "**the bar** is mean <= 1/255 with 99% of pixels within 4/255 "
-          "(src/render/image_compare.hpp).\n\n";
+          "(src/render/image_compare.hpp).";
+    for (const BenchRun* f0 : select("floor"))
+      if (f0->result.ok())
+        md << (f0->method == "pov" ? " POV-Ray" : " A `catoptric render`") << " child rendering "
+           << "8 x 8 pixels of five-balls takes " << secs(f0->result.cpu_s) << " s and "
+           << mb(f0->result.max_rss_kb) << " MB: the floor under every "
+           << (f0->method == "pov" ? "POV-Ray" : "catoptric") << " time and peak below.";
+    md << "\n\n";
   }
 
   const BenchRun* cheapest_meeting_bar(const std::string& scene, const std::string& curve) const {
@@ -195,30 +202,24 @@ class Report {
       if (pov && pov->result.ok())
         md << "; POV-Ray with one ray per pixel " << secs(pov->result.cpu_s) << " s";
       md << ".";
-      // The ray tracers at R need the sampling that meets the bar: its cost over one ray per
-      // pixel is measured at the accuracy size and applied to the one-ray time at R.
+      // The anti-aliased ray tracers measured at the same R, with whether that setting met the
+      // bar on five-balls at the accuracy size.
       const BenchRun* ctm_bar = cheapest_meeting_bar("five-balls", "ctm");
       if (ctm_bar)
         md << " At the accuracy size (" << ctm_bar->width << " px) ctm meets the bar with "
            << ctm_bar->knob << " in " << secs(ctm_bar->result.cpu_s) << " s.";
-      for (const BenchRun* one : {rt, pov}) {
-        if (!one || !one->result.ok() || !ctm || !ctm->result.ok()) continue;
-        const std::string& curve = one->curve;
-        const BenchRun* bar = cheapest_meeting_bar("five-balls", curve);
-        const BenchRun* base = nullptr;
-        for (const BenchRun* r : select("accuracy", "five-balls", curve))
-          if (r->result.ok() && (r->knob == "spp 1" || r->knob == "none")) base = r;
-        if (!base) continue;
-        if (!bar) {
-          md << " " << curve << " meets the bar at none of its settings on five-balls.";
-          continue;
-        }
-        const double ratio = bar->result.cpu_s / std::max(base->result.cpu_s, 1e-3);
-        const double est = one->result.cpu_s * ratio;
-        md << " " << curve << " meets it with " << bar->knob << ", " << f("%.1f", ratio)
-           << " x its one-ray time there (" << secs(bar->result.cpu_s) << " s against "
-           << secs(base->result.cpu_s) << " s), so about " << secs(est) << " s at " << int(R)
-           << " px: **" << f("%.1f", est / ctm->result.cpu_s) << " x ctm's time** (an estimate).";
+      const std::pair<const char*, const char*> aa[] = {{"rt spp 4", "rt"},
+                                                        {"POV-Ray AM1 R3", "POV-Ray"}};
+      for (const auto& [curve, base] : aa) {
+        const BenchRun* r = point("R", curve, R);
+        if (!r || !r->result.ok() || !ctm || !ctm->result.ok()) continue;
+        std::string met = "not measured";
+        for (const BenchRun* a : select("accuracy", "five-balls", base))
+          if (a->knob == r->knob && a->has_diff)
+            met = a->diff.meets_bar() ? "meets the bar" : "misses the bar";
+        md << " `" << curve << "` (" << met << " at the accuracy size) took "
+           << secs(r->result.cpu_s) << " s at " << int(R) << " px: **"
+           << f("%.1f", r->result.cpu_s / ctm->result.cpu_s) << " x ctm's time**.";
       }
       md << "\n";
       // Scan plane against z-buffer memory.
@@ -285,6 +286,29 @@ class Report {
                 "R", [this](const std::string& c) { return loglog_slope("R", c); }, "")
          << " (2 = proportional to the pixel count; the CTM's forest does not depend on R, only "
             "its rasteriser does).\n";
+    if (has("stability")) {
+      md << "- **Stability** (whole scenes, section 3): ";
+      bool any = false;
+      std::vector<std::string> cases;
+      for (const BenchRun& r : in_.runs)
+        if (r.section == "stability" &&
+            std::find(cases.begin(), cases.end(), r.scene) == cases.end())
+          cases.push_back(r.scene);
+      for (const std::string& k : cases) {
+        std::string bad;
+        for (const BenchRun* r : select("stability", k)) {
+          const std::string v = stability_verdict(*r);
+          if (v != "accurate")
+            bad += (bad.empty() ? "" : ", ") + ("`" + r->curve + "` " + v) +
+                   (r->has_diff ? " (" + f("%.2f", 255 * r->diff.mean_abs) + "/255)" : "");
+        }
+        if (bad.empty()) continue;
+        md << (any ? "; " : "") << "*" << k << "*: " << bad;
+        any = true;
+      }
+      md << (any ? "; every other case and method is accurate.\n"
+                 : "every case is accurate for every method.\n");
+    }
     md << "\n";
   }
 

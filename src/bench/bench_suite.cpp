@@ -316,8 +316,26 @@ class Planner {
     }
     if (wants("R")) {
       for (int r :
-           q ? std::vector<int>{128, 256, 512} : std::vector<int>{256, 512, 1024, 2048, 4096})
+           q ? std::vector<int>{128, 256, 512} : std::vector<int>{256, 512, 1024, 2048, 4096}) {
         timing_point("R", "five-balls", five, r, r, r, five.max_depth);
+        // The ray tracers anti-aliased as far as the accuracy charts show they need on
+        // five-balls, to set against the CTM's exact coverage at the same R.
+        if (std::find(c_.methods.begin(), c_.methods.end(), "rt") != c_.methods.end())
+          add_method("R", "five-balls", five, "rt", "rt spp 4", {"--spp", "4"}, "spp 4", r, r, r,
+                     five.max_depth, false);
+        if (pov_) {
+          BenchRun& p =
+              add_pov("R", "five-balls", five, {1, 3, 0.0}, r, r, r, five.max_depth, false);
+          p.curve = "POV-Ray AM1 R3";
+        }
+      }
+    }
+    // The floor of every time: a child that loads five-balls and renders 8 x 8 pixels.
+    if (wants("R") || wants("n") || wants("d")) {
+      add_method("floor", "five-balls", five, "rt", "rt", {}, "8 x 8", 8, 8, 8, five.max_depth,
+                 false);
+      if (pov_)
+        add_pov("floor", "five-balls", five, PovAntialias{}, 8, 8, 8, five.max_depth, false);
     }
   }
 
