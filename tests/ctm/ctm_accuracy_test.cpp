@@ -39,6 +39,9 @@ TEST(CtmAccuracy, TwoSpheres) { expect_bar("two-spheres", ctm_against_rt(sample(
 TEST(CtmAccuracy, FiveBalls) { expect_bar("five-balls", ctm_against_rt(sample("five-balls.json"), 512)); }
 TEST(CtmAccuracy, Orthographic) { expect_bar("orthographic", ctm_against_rt(sample("orthographic.json"), 512)); }
 TEST(CtmAccuracy, PhongColourFields) { expect_bar("phong-pair", ctm_against_rt(sample("phong-pair.json"), 512)); }
+// The kaleidoscope (depth 6, K = 0.88, thin reflections hugging the rims) is the hardest
+// sample for the contour tracer.
+TEST(CtmAccuracy, Kaleidoscope) { expect_bar("kaleidoscope", ctm_against_rt(sample("kaleidoscope.json"), 512)); }
 // The molecule meets the bar too (docs/ctm.md: `catoptric accuracy samples/molecule.json`), but
 // its CTM build traces ~80 000 candidate reflections and takes minutes on 2 cores: too slow
 // for the test suite until candidates are culled before tracing.
