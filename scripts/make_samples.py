@@ -122,4 +122,15 @@ write("phong-pair.json", {
          "diffuse": 0.8, "specular": 0.6, "shininess": 40},
     ],
 })
+# The seed painter's order's failure case (docs/mpa.md): Q's centre is farther from the big mirror
+# M's centre than P's, yet every mirror ray of their overlap meets Q first.
+write("seed-order-failure.json", {
+    "camera": {"eye": [0, 2, 8], "look_at": [0, 0, -24], "fov_deg": 16},
+    "image": {"width": 256, "height": 256}, "background": [0, 0, 0], "max_depth": 1,
+    "spheres": [
+        {"name": "M", "center": [0, -20, -25], "radius": 20, "color": [0.05, 0.05, 0.05], "reflectance": 0.9},
+        {"name": "Q", "center": [0, 3.2, -22], "radius": 3, "color": [0.9, 0.25, 0.1], "reflectance": 0},
+        {"name": "P", "center": [0, 2.5, -29], "radius": 2.5, "color": [0.1, 0.5, 0.95], "reflectance": 0},
+    ],
+})
 print("samples written")

@@ -120,23 +120,10 @@ std::vector<StabilityScene> stability_scenes(const std::string& samples) {
                  "but behind B along some mirror rays (the seed's painter's order), d = 2",
                  s});
   }
-  {
-    // The seed painter's order's failure scene of tests/methods/method_accuracy.hpp
-    // (docs/mpa.md): Q's centre is farther from the big mirror M's than P's, yet every mirror
-    // ray of their overlap meets Q first; the centre-distance order paints P over Q.
-    Scene s;
-    s.camera.eye = {0, 2, 8};
-    s.camera.look_at = {0, 0, -24};
-    s.camera.fov_deg = 16;
-    s.width = s.height = 256;
-    s.max_depth = 1;
-    s.spheres = {make_ball("M", {0, -20, -25}, 20, {0.05, 0.05, 0.05}, 0.9),
-                 make_ball("Q", {0, 3.2, -22}, 3, {0.9, 0.25, 0.1}, 0),
-                 make_ball("P", {0, 2.5, -29}, 2.5, {0.1, 0.5, 0.95}, 0)};
-    v.push_back({"seed painter's order",
-                 "docs/mpa.md's failure scene: the farther-centred Q is in front in the mirror M",
-                 s});
-  }
+  v.push_back({"seed painter's order",
+               "samples/seed-order-failure.json (docs/mpa.md): the farther-centred Q is in front "
+               "in the mirror M",
+               load_scene_file(samples + "/seed-order-failure.json").scene});
   return v;
 }
 
