@@ -54,16 +54,20 @@ TEST(VectorCli, BadPageIsInputErrorAndLeavesNoFile) {
   }
 }
 
-// Real forests from the CTM (flat; phong with 61k Coons patches), 4:3 pictures fitted into a
-// square device (so the page outside the picture is tested too): each vector file passes its
-// checker and its raster is within 2/255 of the PNG driver's; hp2xx reads every command.
+// Real forests from the CTM of every sample (flat and phong; 4:3 and square pictures fitted
+// into a square device, so the page outside the picture is tested too): each vector file passes
+// its checker and its raster is within 2/255 of the PNG driver's; hp2xx reads every command.
+// The molecule is built to depth 1 (its full forest takes a minute and a half to build).
 TEST(VectorCli, CtmSamplesMatchThePngDriver) {
   const std::string dir = temp_dir();
-  for (const char* scene : {"two-spheres", "phong-pair"}) {
+  const std::pair<const char*, const char*> samples[] = {
+      {"two-spheres", ""}, {"phong-pair", ""}, {"five-balls", ""}, {"orthographic", ""},
+      {"kaleidoscope", ""}, {"molecule", " --depth 1"}};
+  for (const auto& [scene, build_args] : samples) {
     SCOPED_TRACE(scene);
     const std::string cpf = dir + "/" + scene + ".cpf";
     ASSERT_EQ(run_cli("build '" + source_path(std::string("samples/") + scene + ".json") +
-                      "' -o '" + cpf + "' -q")
+                      "' -o '" + cpf + "' -q" + build_args)
                   .exit_code,
               0);
     auto draw = [&](const std::string& out, const std::string& extra) {
@@ -73,8 +77,6 @@ TEST(VectorCli, CtmSamplesMatchThePngDriver) {
     };
     const Image ref = read_image(draw("ref.png", "--size 256x256"));
     for (const char* driver : {"pdf", "pdf-haru"}) {
-      // libharu's phong pieces are the svg driver's code; skip its slow 61k-patch run.
-      if (std::string(driver) == "pdf-haru" && std::string(scene) == "phong-pair") continue;
       const std::string pdf =
           draw(std::string(driver) + ".pdf", std::string("--size 256x256 --driver ") + driver);
       EXPECT_EQ(run_shell("qpdf --check '" + pdf + "'").exit_code, 0) << driver;
