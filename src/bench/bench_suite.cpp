@@ -374,9 +374,13 @@ class Planner {
         }
       }
       if (pov_)
-        for (const PovAntialias& aa : aas)
-          add_pov("accuracy", name, s, aa, aa.method == 0 ? 1 : aa.depth, w, h, s.max_depth, true)
-              .reference = ref;
+        for (const PovAntialias& aa : aas) {
+          // Two curves: the centre ray plus a grid (AM1), and corner subdivision (AM2).
+          BenchRun& r = add_pov("accuracy", name, s, aa, aa.method == 0 ? 1 : aa.depth, w, h,
+                                s.max_depth, true);
+          r.reference = ref;
+          if (aa.method == 2) r.curve = "POV-Ray AM2";
+        }
     }
   }
 
@@ -517,6 +521,7 @@ int run_bench(const BenchConfig& config) {
         throw InputError("--cases: unknown stability case \"" + name + "\" (" + known + ")");
   }
   if (c.catoptric.empty()) c.catoptric = self_executable();
+  stop_children_on_signals();
   const auto t0 = std::chrono::steady_clock::now();
   const bool pov = c.pov && program_available("povray");
   if (c.pov && !pov && c.progress)

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -17,6 +18,11 @@ namespace catoptric::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void on_signal(int) {
+  g_interrupted = 1;
+}
 
 // Exit code the child uses when exec fails (after fork, before the program runs).
 constexpr int kExecFailed = 127;
@@ -88,6 +94,15 @@ std::vector<ChildResult> run_children(const std::vector<ChildSpec>& specs, int j
   size_t next = 0;
   if (jobs < 1) jobs = 1;
   while (next < specs.size() || !running.empty()) {
+    if (g_interrupted) {
+      for (const Running& r : running) {
+        kill(-r.pid, SIGKILL);
+        kill(r.pid, SIGKILL);
+        int status = 0;
+        waitpid(r.pid, &status, 0);
+      }
+      throw Interrupted();
+    }
     while (next < specs.size() && int(running.size()) < jobs) {
       running.push_back({next, spawn(specs[next]), Clock::now(), specs[next].timeout_s});
       ++next;
@@ -120,6 +135,14 @@ std::vector<ChildResult> run_children(const std::vector<ChildSpec>& specs, int j
 
 ChildResult run_child(const ChildSpec& spec) {
   return run_children({spec}, 1).at(0);
+}
+
+void stop_children_on_signals() {
+  struct sigaction sa {};
+  sa.sa_handler = on_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
 }
 
 bool program_available(const std::string& program) {

@@ -3,6 +3,7 @@
 // Several children may run at once (ChildPool); each is still measured alone.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,13 @@ std::vector<ChildResult> run_children(const std::vector<ChildSpec>& specs, int j
                                       void (*on_done)(void* ctx, size_t index,
                                                       const ChildResult& result) = nullptr,
                                       void* ctx = nullptr);
+
+// From now on SIGINT and SIGTERM make run_children kill its children, reap them and throw
+// Interrupted (so the caller's clean-up runs) instead of ending the process at once.
+struct Interrupted : std::runtime_error {
+  Interrupted() : std::runtime_error("interrupted") {}
+};
+void stop_children_on_signals();
 
 // Runs one child and waits for it.
 ChildResult run_child(const ChildSpec& spec);
