@@ -25,13 +25,6 @@ Point lerp(const Point& a, const Point& b, double t) {
   return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
 }
 
-void split(const Bezier& c, double t, Bezier& left, Bezier& right) {
-  const Point a = lerp(c.p[0], c.p[1], t), b = lerp(c.p[1], c.p[2], t), d = lerp(c.p[2], c.p[3], t);
-  const Point e = lerp(a, b, t), f = lerp(b, d, t), g = lerp(e, f, t);
-  left = {{c.p[0], a, e, g}};
-  right = {{g, f, d, c.p[3]}};
-}
-
 double x_at(const Bezier& c, double t) {
   const double s = 1 - t;
   return s * s * s * c.p[0].x + 3 * s * s * t * c.p[1].x + 3 * s * t * t * c.p[2].x + t * t * t * c.p[3].x;
@@ -57,6 +50,13 @@ uint32_t file_grid_bits(double half_height, double tolerance) {
 
 double file_grid_step(double half_height, double tolerance) {
   return 2 * half_height / std::ldexp(1.0, int(file_grid_bits(half_height, tolerance)));
+}
+
+void split_bezier(const Bezier& c, double t, Bezier& left, Bezier& right) {
+  const Point a = lerp(c.p[0], c.p[1], t), b = lerp(c.p[1], c.p[2], t), d = lerp(c.p[2], c.p[3], t);
+  const Point e = lerp(a, b, t), f = lerp(b, d, t), g = lerp(e, f, t);
+  left = {{c.p[0], a, e, g}};
+  right = {{g, f, d, c.p[3]}};
 }
 
 std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref) {
@@ -87,12 +87,12 @@ std::vector<Bezier> restrict_to_slab(const std::vector<std::vector<Bezier>>& cha
       if (e <= x0 || a >= x1) continue;
       Bezier left, right;
       if (a < x0) {
-        split(b, t_at_x(b, x0), left, right);
+        split_bezier(b, t_at_x(b, x0), left, right);
         b = right;
         b.p[0].x = x0;
       }
       if (b.p[3].x > x1) {
-        split(b, t_at_x(b, x1), left, right);
+        split_bezier(b, t_at_x(b, x1), left, right);
         b = left;
         b.p[3].x = x1;
       }

@@ -148,6 +148,9 @@ inline Point snap_to_grid(const Point& p, double q) {
   return {double(int64_t(std::llround(p.x / q))) * q, double(int64_t(std::llround(p.y / q))) * q};
 }
 
+// de Casteljau split of a segment at parameter t.
+void split_bezier(const Bezier& c, double t, Bezier& left, Bezier& right);
+
 // The chain walked in the reference's direction.
 std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref);
 // A loop's segments: its chains concatenated.

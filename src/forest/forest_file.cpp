@@ -91,13 +91,7 @@ std::vector<std::vector<Bezier>> monotone_chains(const std::vector<Bezier>& loop
       if (!(t > 1e-9 && t < 1 - 1e-9)) continue;
       const double u = (t - done) / (1 - done);
       Bezier left, right;
-      const auto lerp = [](const Point& p, const Point& q, double w) {
-        return Point{p.x + (q.x - p.x) * w, p.y + (q.y - p.y) * w};
-      };
-      const Point e = lerp(rest.p[0], rest.p[1], u), f = lerp(rest.p[1], rest.p[2], u), g = lerp(rest.p[2], rest.p[3], u);
-      const Point h = lerp(e, f, u), k = lerp(f, g, u), m = lerp(h, k, u);
-      left = {{rest.p[0], e, h, m}};
-      right = {{m, k, g, rest.p[3]}};
+      split_bezier(rest, u, left, right);
       pieces.push_back(left);
       rest = right;
       done = t;

@@ -9,13 +9,6 @@ namespace {
 
 Point mid(const Point& a, const Point& b) { return {0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; }
 
-void split_half(const Bezier& c, Bezier& l, Bezier& r) {
-  const Point a = mid(c.p[0], c.p[1]), b = mid(c.p[1], c.p[2]), d = mid(c.p[2], c.p[3]);
-  const Point e = mid(a, b), f = mid(b, d), g = mid(e, f);
-  l = {{c.p[0], a, e, g}};
-  r = {{g, f, d, c.p[3]}};
-}
-
 Bezier line(const Point& a, const Point& b) {
   return {{a, {a.x + (b.x - a.x) / 3, a.y + (b.y - a.y) / 3}, {a.x + 2 * (b.x - a.x) / 3, a.y + 2 * (b.y - a.y) / 3}, b}};
 }
@@ -100,8 +93,8 @@ std::vector<MeshPiece> mesh_columns(const std::vector<Trapezoid>& traps) {
 }
 
 void split_piece_u(const MeshPiece& p, MeshPiece& left, MeshPiece& right) {
-  split_half(p.bottom, left.bottom, right.bottom);
-  split_half(p.top, left.top, right.top);
+  split_bezier(p.bottom, 0.5, left.bottom, right.bottom);
+  split_bezier(p.top, 0.5, left.top, right.top);
 }
 
 void split_piece_v(const MeshPiece& p, MeshPiece& lower, MeshPiece& upper) {
