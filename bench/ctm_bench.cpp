@@ -4,6 +4,7 @@
 // - BM_CtmBuild: the forest alone (independent of the output resolution);
 // - BM_CtmRender/N: build plus exact area-coverage rasterisation at N x N;
 // - BM_RtAntialiased/N: rt with 4 x 4 samples per pixel at N x N.
+// - BM_CtmRenderSceneTol/4096: the forest at the scene's default tolerance, drawn at 4096;
 // - BM_Ratio/N: rt time over CTM time at N, from the two runs above (printed as counters).
 // The CTM is built at a quarter output pixel (--tol), so both sides meet the accuracy bar at N.
 // At 4096 and 8192 the ray tracer takes minutes; they run once (Iterations(1)).
@@ -63,6 +64,15 @@ void BM_CtmRender(benchmark::State& state) {
   state.counters["Mpixel/s"] = benchmark::Counter(double(req.width) * req.height / 1e6, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// The CTM at the scene's own default tolerance (a quarter pixel of its 512-row image), drawn at
+// N: the forest a user builds once and draws at any size.
+void BM_CtmRenderSceneTol(benchmark::State& state) {
+  RenderRequest req;
+  req.width = req.height = int(state.range(0));
+  NullSink sink;
+  timed(state, "ctm_scene_tol", [&] { render_ctm(five_balls(), req, CtmOptions{}, sink); });
+}
+
 void BM_RtAntialiased(benchmark::State& state) {
   RenderRequest req;
   req.width = req.height = int(state.range(0));
@@ -83,6 +93,8 @@ void BM_Ratio(benchmark::State& state) {
     return;
   }
   state.counters["rt_over_ctm"] = rt->second / ctm->second;
+  auto scene_tol = s.find({"ctm_scene_tol", n});
+  if (scene_tol != s.end()) state.counters["rt_over_ctm_scene_tol"] = rt->second / scene_tol->second;
   state.counters["ctm_s"] = ctm->second;
   state.counters["rt_s"] = rt->second;
 }
@@ -90,6 +102,7 @@ void BM_Ratio(benchmark::State& state) {
 BENCHMARK(BM_CtmBuild)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CtmRender)->Arg(512)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_CtmRender)->Arg(4096)->Arg(8192)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CtmRenderSceneTol)->Arg(4096)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RtAntialiased)->Arg(512)->Arg(2048)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_RtAntialiased)->Arg(4096)->Arg(8192)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Ratio)->Arg(512)->Arg(2048)->Arg(4096)->Arg(8192)->Iterations(1);

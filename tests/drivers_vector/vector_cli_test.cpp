@@ -57,6 +57,8 @@ TEST(VectorCli, BadPageIsInputErrorAndLeavesNoFile) {
 // Real forests from the CTM of every sample (flat and phong; 4:3 and square pictures fitted
 // into a square device, so the page outside the picture is tested too): each vector file passes
 // its checker and its raster is within 2/255 of the PNG driver's; hp2xx reads every command.
+// The printer streams too: PPM through netpbm, PWG Raster through CUPS's rastertopdf and
+// poppler (which resamples the page image, hence the same 2/255).
 // The molecule is built to depth 1 (its full forest takes a minute and a half to build).
 TEST(VectorCli, CtmSamplesMatchThePngDriver) {
   const std::string dir = temp_dir();
@@ -95,6 +97,21 @@ TEST(VectorCli, CtmSamplesMatchThePngDriver) {
     const double mad = mean_abs_difference(read_image(svg + ".png"), ref);
     EXPECT_LE(mad, 2.0 / 255) << "svg: " << mad * 255 << "/255";
     std::printf("  %s svg: mean abs difference %.3f/255\n", scene, mad * 255);
+    // The scanline printer streams, read back by netpbm and by CUPS's rastertopdf + poppler.
+    const std::string ppm = draw("x.ppm", "--size 256x256");
+    EXPECT_EQ(run_shell("pamfile '" + ppm + "'").exit_code, 0);
+    const RunResult png = run_shell("pnmtopng '" + ppm + "'");
+    ASSERT_EQ(png.exit_code, 0) << png.err;
+    write_file(ppm + ".png", png.out);
+    EXPECT_LE(mean_abs_difference(read_image(ppm + ".png"), ref), 0.5 / 255) << "pnm";
+    const std::string pwg = draw("x.pwg", "--size 256x256 --dpi 72");
+    ASSERT_EQ(run_shell("/usr/lib/cups/filter/rastertopdf 1 user title 1 '' '" + pwg + "' > '" + pwg +
+                        ".pdf' && pdftoppm -png -singlefile -r 72 '" + pwg + ".pdf' '" + pwg + "'")
+                  .exit_code,
+              0);
+    const double pwg_mad = mean_abs_difference(read_image(pwg + ".png"), ref);
+    EXPECT_LE(pwg_mad, 2.0 / 255) << "pwg: " << pwg_mad * 255 << "/255";
+    std::printf("  %s pwg: mean abs difference %.3f/255\n", scene, pwg_mad * 255);
     const std::string plt = draw("x.plt", "");
     const RunResult h = run_shell("hp2xx -m png -f '" + plt + ".png' '" + plt + "'");
     EXPECT_EQ(h.exit_code, 0);
