@@ -16,12 +16,17 @@ size_t ReflectionTree::node_count() const {
   return n;
 }
 
+double default_region_tol(const Scene& scene, const PixelGrid& output) {
+  const double scene_pixel = 2 * Camera(scene).half_height() / scene.height;
+  return 0.25 * std::min(output.pixel_size(), scene_pixel);
+}
+
 MethodSetup method_setup(const Scene& scene, const RenderRequest& req) {
   const Camera cam(scene);
   MethodSetup m;
   m.pixels = PixelGrid(req.width, req.height, cam.half_width(), cam.half_height());
   const double pixel = m.pixels.pixel_size();
-  m.tol = req.tol > 0 ? req.tol : 0.25 * pixel;
+  m.tol = req.tol > 0 ? req.tol : default_region_tol(scene, m.pixels);
   m.max_depth = req.max_depth >= 0 ? req.max_depth : scene.max_depth;
   m.pixel_area = pixel * pixel;
   return m;

@@ -58,8 +58,14 @@ struct ReflectionTree {
   size_t node_count() const;
 };
 
-// The settings every region method shares: the output pixel grid, tol (RenderRequest::tol, or a
-// quarter of an output pixel), max_depth (the request's or the scene's), the area of a pixel.
+// The default geometric tolerance of the region methods: a quarter of the output pixel or of
+// the scene's own pixel, whichever is finer (as the CTM's forest is built at the scene's). A
+// picture drawn smaller than the scene still traces the scene's reflections: hundreds of
+// sub-pixel reflections (the molecule) add up to more than the bar allows when traced coarser.
+double default_region_tol(const Scene& scene, const PixelGrid& output);
+
+// The settings every region method shares: the output pixel grid, tol (RenderRequest::tol, or
+// default_region_tol), max_depth (the request's or the scene's), the area of an output pixel.
 struct MethodSetup {
   PixelGrid pixels{1, 1, 1, 1};
   double tol = 0;

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "ctm/chain_shading.hpp"
+#include "methods/reflection_tree.hpp"
 #include "ctm/ctm_build.hpp"
 #include "ctm/reflection_children.hpp"
 #include "ctm/reflection_region.hpp"
@@ -55,7 +56,7 @@ class Sweep {
         progress_(req.progress),
         threads_(resolve_threads(req.threads)),
         acc_(req.width, kBandRows) {
-    tol_ = req.tol > 0 ? req.tol : 0.25 * pix_.pixel_size();
+    tol_ = req.tol > 0 ? req.tol : default_region_tol(scene, pix_);
     st_ = SpaStats{};
     st_.band_rows = kBandRows;
     st_.tol = tol_;
