@@ -56,14 +56,5 @@ RunResult run_shell(const std::string& command) {
 
 RunResult run_cli(const std::string& args) { return run_shell(std::string(CATOPTRIC_BINARY) + " " + args); }
 
-Sphere make_sphere(const char* name, Vec3 center, double radius, Rgb colour, double reflectance) {
-  Sphere s;
-  s.name = name;
-  s.center = center;
-  s.radius = radius;
-  s.color = colour;
-  s.reflectance = reflectance;
-  return s;
-}
 
 }  // namespace catoptric::test

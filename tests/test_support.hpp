@@ -19,7 +19,7 @@ RunResult run_cli(const std::string& args);
 RunResult run_shell(const std::string& command);
 
 // A sphere for scenes built in code (phong fields at their defaults).
-Sphere make_sphere(const char* name, Vec3 center, double radius, Rgb colour, double reflectance);
+using catoptric::make_sphere;  // src/scene/scene.hpp
 
 bool file_exists(const std::string& path);
 std::string read_file(const std::string& path);

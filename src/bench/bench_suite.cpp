@@ -30,13 +30,7 @@ namespace fs = std::filesystem;
 // ---- scenes --------------------------------------------------------------------------------
 
 Sphere make_ball(const std::string& name, Vec3 centre, double radius, Rgb colour, double k) {
-  Sphere s;
-  s.name = name;
-  s.center = centre;
-  s.radius = radius;
-  s.color = colour;
-  s.reflectance = k;
-  return s;
+  return make_sphere(name, centre, radius, colour, k);
 }
 
 // Two or three grey-ish mirrors in front of the default camera (eye at z = 10, fov 40, 4:3).

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "geometry/vec.hpp"
@@ -37,6 +38,17 @@ struct Sphere {
   double specular = 0.0;
   double shininess = 32.0;
 };
+
+// A flat-shaded sphere (scenes built in code: tests, benchmarks).
+inline Sphere make_sphere(std::string name, Vec3 center, double radius, Rgb colour, double reflectance) {
+  Sphere s;
+  s.name = std::move(name);
+  s.center = center;
+  s.radius = radius;
+  s.color = colour;
+  s.reflectance = reflectance;
+  return s;
+}
 
 struct Scene {
   CameraSpec camera;
