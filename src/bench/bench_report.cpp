@@ -48,10 +48,6 @@ std::string mb(long kb) {
   return f("%.1f", kb / 1024.0);
 }
 
-std::string curve_label(const std::string& c) {
-  return c == "pov" ? "POV-Ray" : c;
-}
-
 void write_file(const std::string& path, const std::string& text) {
   OutputFile out(path);
   out.write(text.data(), text.size());
