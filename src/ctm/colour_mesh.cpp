@@ -9,15 +9,13 @@
 
 #include "ctm/forest_values.hpp"
 #include "forest/mesh_tree.hpp"
+#include "geometry/bezier.hpp"
 
 namespace catoptric {
 namespace {
 
 Vec2 v2(const forest::Point& p) { return {p.x, p.y}; }
-Vec2 eval(const forest::Bezier& b, double t) {
-  const double s = 1 - t;
-  return s * s * s * v2(b.p[0]) + 3 * s * s * t * v2(b.p[1]) + 3 * s * t * t * v2(b.p[2]) + t * t * t * v2(b.p[3]);
-}
+Cubic to_cubic(const forest::Bezier& b) { return {{v2(b.p[0]), v2(b.p[1]), v2(b.p[2]), v2(b.p[3])}}; }
 
 class Mesher {
  public:
@@ -25,14 +23,15 @@ class Mesher {
 
   void column(size_t index, const forest::MeshPiece& c) {
     column_ = index;
-    col_ = c;
+    bottom_ = to_cubic(c.bottom);
+    top_ = to_cubic(c.top);
     node(c, 0, 1, 0, 1, 0, 0);
   }
 
  private:
   // The column's point at (u, v), and the colour there (memoised: a vertex shared by pieces
   // gets one colour).
-  Vec2 at(double u, double v) const { return (1 - v) * eval(col_.bottom, u) + v * eval(col_.top, u); }
+  Vec2 at(double u, double v) const { return (1 - v) * bottom_.eval(u) + v * top_.eval(u); }
   Rgb colour(double u, double v) {
     auto [it, fresh] = memo_.try_emplace({column_, u, v}, Rgb(0.0));
     if (fresh) it->second = sample(at(u, v), at(0.5 * (u + 0.5), 0.5));
@@ -93,7 +92,7 @@ class Mesher {
   const MeshOptions& o_;
   forest::ColourField& out_;
   size_t column_ = 0;
-  forest::MeshPiece col_;
+  Cubic bottom_, top_;  // the current column's cubics
   std::map<std::tuple<size_t, double, double>, Rgb> memo_;
   std::set<std::tuple<size_t, double, double>> listed_;
 };

@@ -99,12 +99,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   // On the file's grid already, so that a forest read back has the same trapezoids (and so
   // the same colour-mesh columns) as this one.
   f.chains = shared.chains();
-  const double q = forest::file_grid_step(f.camera.half_height, f.tolerance);
-  for (auto& chain : f.chains)
-    for (size_t k = 0; k < chain.size(); ++k) {
-      for (forest::Point& pt : chain[k].p) pt = forest::snap_to_grid(pt, q);
-      if (k > 0) chain[k].p[0] = chain[k - 1].p[3];
-    }
+  forest::snap_chains(f.chains, forest::file_grid_step(f.camera.half_height, f.tolerance));
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];
     const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;

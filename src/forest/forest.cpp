@@ -30,8 +30,9 @@ double x_at(const Bezier& c, double t) {
   return s * s * s * c.p[0].x + 3 * s * s * t * c.p[1].x + 3 * s * t * t * c.p[2].x + t * t * t * c.p[3].x;
 }
 
-// The parameter where an x-increasing segment reaches x (bisection: robust on any input).
-double t_at_x(const Bezier& c, double x) {
+}  // namespace
+
+double segment_t_at_x(const Bezier& c, double x) {
   double lo = 0, hi = 1;
   for (int k = 0; k < 60; ++k) {
     const double mid = 0.5 * (lo + hi);
@@ -40,7 +41,13 @@ double t_at_x(const Bezier& c, double x) {
   return 0.5 * (lo + hi);
 }
 
-}  // namespace
+void snap_chains(std::vector<std::vector<Bezier>>& chains, double q) {
+  for (auto& chain : chains)
+    for (size_t k = 0; k < chain.size(); ++k) {
+      for (Point& pt : chain[k].p) pt = snap_to_grid(pt, q);
+      if (k > 0) chain[k].p[0] = chain[k - 1].p[3];
+    }
+}
 
 uint32_t file_grid_bits(double half_height, double tolerance) {
   if (!(tolerance > 0)) return 48;
@@ -87,12 +94,12 @@ std::vector<Bezier> restrict_to_slab(const std::vector<std::vector<Bezier>>& cha
       if (e <= x0 || a >= x1) continue;
       Bezier left, right;
       if (a < x0) {
-        split_bezier(b, t_at_x(b, x0), left, right);
+        split_bezier(b, segment_t_at_x(b, x0), left, right);
         b = right;
         b.p[0].x = x0;
       }
       if (b.p[3].x > x1) {
-        split_bezier(b, t_at_x(b, x1), left, right);
+        split_bezier(b, segment_t_at_x(b, x1), left, right);
         b = left;
         b.p[3].x = x1;
       }

@@ -151,6 +151,14 @@ inline Point snap_to_grid(const Point& p, double q) {
 // de Casteljau split of a segment at parameter t.
 void split_bezier(const Bezier& c, double t, Bezier& left, Bezier& right);
 
+// Snaps every control point of the chains to the grid of step q, keeping each chain joined
+// (a segment's P0 is the previous segment's P3).
+void snap_chains(std::vector<std::vector<Bezier>>& chains, double q);
+
+// The parameter where a segment whose x increases along it reaches x (bisection: robust on
+// any input).
+double segment_t_at_x(const Bezier& c, double x);
+
 // The chain walked in the reference's direction.
 std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref);
 // A loop's segments: its chains concatenated.

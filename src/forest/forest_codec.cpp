@@ -129,6 +129,13 @@ int64_t In::coordinate() {
   }
   return v;
 }
+Point In::delta_point(int64_t& gx, int64_t& gy, double q) {
+  gx += coordinate(), gy += coordinate();
+  if (gx > kMaxGridCoordinate || gx < -kMaxGridCoordinate || gy > kMaxGridCoordinate || gy < -kMaxGridCoordinate)
+    fail("coordinate out of range");
+  return {double(gx) * q, double(gy) * q};
+}
+
 std::string In::bytes(size_t k) {
   need(k, "bytes");
   std::string s(reinterpret_cast<const char*>(d_ + pos_), k);

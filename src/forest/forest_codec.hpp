@@ -51,6 +51,9 @@ class In {
   // A varint count of items needing at least `min_bytes` each, checked against what is left.
   uint64_t count(size_t min_bytes, const char* what);
   int64_t coordinate();  // zigzag, |v| <= kMaxGridCoordinate
+  // The next point of a delta chain: adds a coordinate pair to (gx, gy), which must stay within
+  // kMaxGridCoordinate, and returns it in image-plane units (grid step q).
+  Point delta_point(int64_t& gx, int64_t& gy, double q);
   Colour colour32() {
     const double r = f32(), g = f32();
     return {r, g, f32()};

@@ -40,7 +40,7 @@ struct Quantizer {
   double q;
   int64_t grid(double v) const { return int64_t(std::llround(v / q)); }
   double plane(int64_t g) const { return double(g) * q; }
-  Point snap(const Point& p) const { return {plane(grid(p.x)), plane(grid(p.y))}; }
+  Point snap(const Point& p) const { return snap_to_grid(p, q); }
   // Grid bounds holding [lo, hi] (so that plane(lo_g) <= lo and plane(hi_g) >= hi exactly).
   int64_t floor_grid(double v) const {
     int64_t g = int64_t(std::floor(v / q));
@@ -159,11 +159,7 @@ class Writer {
     for (const Patch& p : f_.additive) add_refs.push_back(refs_of(p));
     for (const Patch& p : f_.subdivision) sub_refs.push_back(refs_of(p));
     // Snap the chains to the grid; the patches are rebuilt from the snapped chains.
-    for (auto& c : chains_)
-      for (size_t k = 0; k < c.size(); ++k) {
-        for (Point& q : c[k].p) q = Q_.snap(q);
-        if (k > 0) c[k].p[0] = c[k - 1].p[3];
-      }
+    snap_chains(chains_, Q_.q);
 
     Out head;
     const CameraFrame& c = f_.camera;
@@ -517,13 +513,7 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
       const uint64_t segs = ch.count(6, "chain segments");
       if (segs == 0) ch.fail("empty chain");
       std::vector<Bezier> chain(segs);
-      auto next = [&]() {
-        px += ch.coordinate(), py += ch.coordinate();
-        if (px > codec::kMaxGridCoordinate || px < -codec::kMaxGridCoordinate ||
-            py > codec::kMaxGridCoordinate || py < -codec::kMaxGridCoordinate)
-          ch.fail("coordinate out of range");
-        return Point{px * quantum_, py * quantum_};
-      };
+      auto next = [&]() { return ch.delta_point(px, py, quantum_); };
       Point prev = next();
       for (Bezier& b : chain) {
         b.p[0] = prev;
@@ -691,13 +681,7 @@ Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, co
   const uint64_t mesh = kind == 1 ? in.count(11 * 2 + 12, "Coons patches") : 0;
   if (kind == 1 && mesh == 0) in.fail("empty explicit mesh");
   int64_t px = gx0, py = gy0;
-  auto point = [&]() {
-    px += in.coordinate(), py += in.coordinate();
-    if (px > codec::kMaxGridCoordinate || px < -codec::kMaxGridCoordinate || py > codec::kMaxGridCoordinate ||
-        py < -codec::kMaxGridCoordinate)
-      in.fail("coordinate out of range");
-    return Point{px * q, py * q};
-  };
+  auto point = [&]() { return in.delta_point(px, py, q); };
   for (uint64_t k = 0; k < mesh; ++k) {
     CoonsPatch c;
     c.edges[0].p[0] = point();

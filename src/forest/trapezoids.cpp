@@ -5,23 +5,16 @@
 namespace catoptric::forest {
 namespace {
 
-double cubic_at(const Bezier& c, double t, bool y) {
+double cubic_y_at(const Bezier& c, double t) {
   const double s = 1 - t;
-  const double a = y ? c.p[0].y : c.p[0].x, b = y ? c.p[1].y : c.p[1].x;
-  const double d = y ? c.p[2].y : c.p[2].x, e = y ? c.p[3].y : c.p[3].x;
-  return s * s * s * a + 3 * s * s * t * b + 3 * s * t * t * d + t * t * t * e;
+  return s * s * s * c.p[0].y + 3 * s * s * t * c.p[1].y + 3 * s * t * t * c.p[2].y + t * t * t * c.p[3].y;
 }
 
-// Height of an x-increasing chain at x (bisection on the segment holding x).
+// Height of an x-increasing chain at x (on the segment holding x).
 double chain_y_at(const std::vector<Bezier>& chain, double x) {
   for (const Bezier& b : chain) {
     if (b.p[3].x < x) continue;
-    double lo = 0, hi = 1;
-    for (int k = 0; k < 50; ++k) {
-      const double mid = 0.5 * (lo + hi);
-      (cubic_at(b, mid, false) < x ? lo : hi) = mid;
-    }
-    return cubic_at(b, 0.5 * (lo + hi), true);
+    return cubic_y_at(b, segment_t_at_x(b, x));
   }
   return chain.back().p[3].y;
 }
