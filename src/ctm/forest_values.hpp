@@ -18,14 +18,4 @@ inline forest::Bezier straight_cubic(const Vec2& a, const Vec2& b) {
   return {{to_point(a), to_point(a + (b - a) / 3.0), to_point(a + 2.0 * (b - a) / 3.0), to_point(b)}};
 }
 
-// Height at x of an x-monotone polyline (points sorted by strictly increasing x), clamped to
-// its ends.
-inline double polyline_y_at(const std::vector<Vec2>& pts, double x) {
-  auto it = std::lower_bound(pts.begin(), pts.end(), x, [](const Vec2& p, double v) { return p.x < v; });
-  if (it == pts.begin()) return pts.front().y;
-  if (it == pts.end()) return pts.back().y;
-  const Vec2 a = *(it - 1), b = *it;
-  return a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
-}
-
 }  // namespace catoptric

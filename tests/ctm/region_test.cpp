@@ -11,7 +11,9 @@
 #include <random>
 
 #include "ctm/region.hpp"
-#include "ctm/trapezoid_decompose.hpp"
+#include "ctm/shared_chains.hpp"
+#include "forest/forest.hpp"
+#include "forest/trapezoids.hpp"
 
 namespace catoptric {
 namespace {
@@ -96,10 +98,59 @@ TEST(Region, ComponentsAndInteriorPoints) {
   EXPECT_NEAR(total, r.area(), 1e-10);
 }
 
-// Point-in-trapezoid test for chains that are x-monotone polylines.
-double y_on(const std::vector<Vec2>& c, double x) {
-  for (size_t i = 0; i + 1 < c.size(); ++i)
-    if (x >= c[i].x && x <= c[i + 1].x) return c[i].y + (c[i + 1].y - c[i].y) * (x - c[i].x) / (c[i + 1].x - c[i].x);
+// The forest's trapezoids of a region, as the CTM makes them: the region's polygons cut into
+// shared chains (src/ctm/shared_chains.hpp), then the canonical decomposition
+// (src/forest/trapezoids.hpp).
+std::vector<forest::Trapezoid> trapezoids_of(const Region& r) {
+  SharedChains shared(r.grid(), 1e-9);
+  const std::vector<Polygon> loops = r.loops();
+  shared.add_loops(loops);
+  shared.build();
+  std::vector<forest::Loop> boundary;
+  for (const Polygon& l : loops) {
+    forest::Loop fl;
+    fl.chains = shared.loop_refs(l);
+    fl.segments = forest::assemble_loop(shared.chains(), fl.chains);
+    boundary.push_back(std::move(fl));
+  }
+  return forest::decompose_trapezoids(shared.chains(), boundary);
+}
+
+forest::Point at(const forest::Bezier& b, double t) {
+  const double s = 1 - t, a = s * s * s, c = 3 * s * s * t, d = 3 * s * t * t, e = t * t * t;
+  return {a * b.p[0].x + c * b.p[1].x + d * b.p[2].x + e * b.p[3].x,
+          a * b.p[0].y + c * b.p[1].y + d * b.p[2].y + e * b.p[3].y};
+}
+
+// Integral of x dy along a cubic (3-point Gauss-Legendre: exact for the degree-5 integrand).
+double x_dy(const forest::Bezier& b) {
+  const double nodes[3] = {0.5 - 0.5 * std::sqrt(0.6), 0.5, 0.5 + 0.5 * std::sqrt(0.6)};
+  const double weights[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double t = nodes[k], s = 1 - t;
+    const double dy = 3 * s * s * (b.p[1].y - b.p[0].y) + 6 * s * t * (b.p[2].y - b.p[1].y) +
+                      3 * t * t * (b.p[3].y - b.p[2].y);
+    sum += weights[k] * at(b, t).x * dy;
+  }
+  return sum;
+}
+
+// Area of a trapezoid as the integral of x dy around it: bottom, right side, top reversed, left
+// side (a vertical side at x contributes x times its height).
+double trapezoid_area(const forest::Trapezoid& t) {
+  double a = 0;
+  for (const auto& b : t.bottom) a += x_dy(b);
+  for (const auto& b : t.top) a -= x_dy(b);
+  a += t.x1 * (t.top.back().p[3].y - t.bottom.back().p[3].y);
+  a -= t.x0 * (t.top.front().p[0].y - t.bottom.front().p[0].y);
+  return a;
+}
+
+// Height of a left-to-right side at x.
+double y_on(const std::vector<forest::Bezier>& side, double x) {
+  for (const auto& b : side)
+    if (x >= b.p[0].x && x <= b.p[3].x) return at(b, forest::segment_t_at_x(b, x)).y;
   return NAN;
 }
 
@@ -111,19 +162,22 @@ TEST(TrapezoidDecompose, AreaAndPointLocationMatchThePolygons) {
     Region r = Region::from_loops(g, {star(rng, {0, 0}, 0.9, 7 + trial)});
     r = r.subtract(Region::from_loops(g, {star(rng, {u(rng) * 0.2, u(rng) * 0.2}, 0.3, 9)}));  // a hole
     r = r.unite(Region::from_loops(g, {star(rng, {u(rng), u(rng)}, 0.4, 5 + trial % 7)}));
-    std::vector<PolyTrapezoid> traps;
-    EXPECT_TRUE(trapezoid_decompose(r.loops(), traps)) << trial;
-    EXPECT_NEAR(trapezoids_area(traps), r.area(), 1e-12) << trial;
-    for (const PolyTrapezoid& t : traps) {
+    const std::vector<forest::Trapezoid> traps = trapezoids_of(r);
+    double area = 0;
+    for (const forest::Trapezoid& t : traps) {
       ASSERT_LT(t.x0, t.x1);
-      for (size_t i = 0; i + 1 < t.bottom.size(); ++i) EXPECT_LT(t.bottom[i].x, t.bottom[i + 1].x);
-      for (size_t i = 0; i + 1 < t.top.size(); ++i) EXPECT_LT(t.top[i].x, t.top[i + 1].x);
+      ASSERT_FALSE(t.bottom.empty());
+      ASSERT_FALSE(t.top.empty());
+      for (const auto& b : t.bottom) EXPECT_LE(b.p[0].x, b.p[3].x);
+      for (const auto& b : t.top) EXPECT_LE(b.p[0].x, b.p[3].x);
+      area += trapezoid_area(t);
     }
+    EXPECT_NEAR(area, r.area(), 1e-12) << trial;
     // Random points: inside the region iff inside exactly one trapezoid.
     for (int k = 0; k < 300; ++k) {
       const Vec2 p(u(rng), u(rng));
       int in_traps = 0;
-      for (const PolyTrapezoid& t : traps)
+      for (const forest::Trapezoid& t : traps)
         if (p.x > t.x0 && p.x < t.x1 && p.y > y_on(t.bottom, p.x) && p.y < y_on(t.top, p.x)) ++in_traps;
       const Region probe = Region::rectangle(g, p.x - 1e-9, p.y - 1e-9, p.x + 1e-9, p.y + 1e-9);
       const double cover = probe.intersect(r).area() / 4e-18;
