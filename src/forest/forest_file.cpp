@@ -124,7 +124,7 @@ void put_point(Out& o, const Quantizer& Q, const Point& p, int64_t& px, int64_t&
 
 class Writer {
  public:
-  explicit Writer(const Forest& f) : f_(f), Q_{2 * f.camera.half_height / std::ldexp(1.0, int(quant_bits_for(f)))} {
+  explicit Writer(const Forest& f) : f_(f), Q_{file_grid_step(f.camera.half_height, f.tolerance)} {
     chains_ = f.chains;
   }
 
