@@ -33,6 +33,8 @@ std::vector<int> base_sphere_order(const Scene& scene) {
 
 namespace {
 
+constexpr double kSliverWidth = 1.0 / 8;  // in tol
+
 class Builder {
  public:
   Builder(const Scene& scene, const CtmOptions& opt)
@@ -130,7 +132,9 @@ class Builder {
     batch.diagnostics = std::move(cs.diagnostics);
     const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, parent.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
-      Region visible = cands[i].region.subtract(hidden[i]);
+      // Slivers thinner than tol / 8 (where two approximations of one curve cross) would cost
+      // chains and patches and show nothing.
+      Region visible = cands[i].region.subtract(hidden[i]).without_slivers(kSliverWidth * tol_);
       if (visible.empty()) {
         ++st.empty;
         continue;

@@ -24,7 +24,7 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
 // come from the forest's shared chains (always, for the CTM's own polygons; the polygon itself
 // is the fallback), and the trapezoids are the canonical decomposition of those chains, the
 // same a file reader derives (src/forest/trapezoids.hpp).
-forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const BBox2& b, const Rgb& colour,
+forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const Rgb& colour,
                          const SharedChains& shared, const std::vector<std::vector<forest::Bezier>>& chains,
                          const ColourSample* field = nullptr,
                          const MeshOptions* mesh = nullptr) {
@@ -40,15 +40,10 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
     p.boundary.push_back(std::move(loop));
   }
   p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
-  p.colour.constant = to_colour(colour);
+  // Stored as float32: rounded here so that the forest in memory is the one a reader gets.
+  p.colour.constant = forest::round_to_f32(to_colour(colour));
   if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour);
-  p.x_min = b.x0, p.x_max = b.x1, p.y_min = b.y0, p.y_max = b.y1;
-  // Fitted cubics may bulge past the polygon's box by up to the fit tolerance.
-  for (const forest::Loop& l : p.boundary)
-    for (const forest::Bezier& c : l.segments)
-      for (const forest::Point& q : c.p)
-        p.x_min = std::min(p.x_min, q.x), p.x_max = std::max(p.x_max, q.x), p.y_min = std::min(p.y_min, q.y),
-        p.y_max = std::max(p.y_max, q.y);
+  forest::fit_box_to_geometry(p);  // as a reader derives it
   return p;
 }
 
@@ -82,16 +77,15 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   // Every patch's polygons first, so that the shared chains see all of them.
   struct Piece {
     std::vector<Polygon> loops;
-    BBox2 box;
   };
   std::vector<Piece> node_piece(ctm.nodes.size());
   std::vector<std::vector<Piece>> cell_pieces(ctm.nodes.size());
   SharedChains shared(ctm.grid, 0.5 * ctm.tol);
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
-    node_piece[i] = {ctm.nodes[i].visible.loops(), ctm.nodes[i].visible.bbox()};
+    node_piece[i] = {ctm.nodes[i].visible.loops()};
     shared.add_loops(node_piece[i].loops);
     for (const Region& piece : ctm.cells[i].components()) {
-      cell_pieces[i].push_back({piece.loops(), piece.bbox()});
+      cell_pieces[i].push_back({piece.loops()});
       shared.add_loops(cell_pieces[i].back().loops);
     }
   }
@@ -128,12 +122,20 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     f.nodes.push_back(fn);
     // Additive view: background + the sum of these over all nodes covering a point gives the
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
-    f.additive.push_back(make_patch(uint32_t(i), node_piece[i].loops, node_piece[i].box,
+    f.additive.push_back(make_patch(uint32_t(i), node_piece[i].loops,
                                     n.own + n.escape - parent_escape, shared, f.chains, phong ? &additive : nullptr,
                                     &mesh));
     for (const Piece& piece : cell_pieces[i])
-      f.subdivision.push_back(make_patch(uint32_t(i), piece.loops, piece.box, ctm.cell_colour[i], shared, f.chains,
+      f.subdivision.push_back(make_patch(uint32_t(i), piece.loops, ctm.cell_colour[i], shared, f.chains,
                                          phong ? &total : nullptr, &mesh));
+  }
+  if (!phong) {
+    // A flat cell's colour is the background plus its path's additive contributions (the
+    // escape terms telescope): set it to exactly that sum, so the file stores it as derived.
+    const auto contributions = forest::flat_contributions(f.additive, f.nodes.size());
+    for (forest::Patch& p : f.subdivision)
+      if (const auto c = forest::derived_cell_colour(f.nodes, f.background, contributions, p.node))
+        p.colour.constant = *c;
   }
   return f;
 }

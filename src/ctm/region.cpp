@@ -87,6 +87,43 @@ Region Region::unite(const Region& o) const {
   return r;
 }
 
+Region Region::without_slivers(double min_width) const {
+  if (empty()) return *this;
+  // Strictly simple loops, so a string of slivers touching at vertices comes apart.
+  Paths simple;
+  {
+    Clipper c;
+    c.StrictlySimple(true);
+    c.AddPaths(impl_->paths, ClipperLib::ptSubject, true);
+    c.Execute(ClipperLib::ctUnion, simple, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  }
+  const double unit = impl_->grid.unit;
+  Paths kept;
+  bool dropped = false;
+  for (Path& p : simple) {
+    double perimeter = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const IntPoint& a = p[i];
+      const IntPoint& b = p[(i + 1) % p.size()];
+      perimeter += std::hypot(double(b.X - a.X), double(b.Y - a.Y));
+    }
+    // 2 |area| / perimeter: a strip's width, a disc's radius.
+    const double width = perimeter > 0 ? 2 * std::fabs(ClipperLib::Area(p)) / perimeter * unit : 0;
+    if (width < min_width) {
+      dropped = true;
+      continue;
+    }
+    kept.push_back(std::move(p));
+  }
+  if (!dropped) return *this;
+  Region r(impl_->grid);
+  // Positive fill: a hole whose outer loop was dropped fills nothing.
+  Clipper c;
+  c.AddPaths(kept, ClipperLib::ptSubject, true);
+  c.Execute(ClipperLib::ctUnion, r.impl_->paths, ClipperLib::pftPositive, ClipperLib::pftPositive);
+  return r;
+}
+
 bool Region::empty() const { return impl_->paths.empty(); }
 
 double Region::area() const {

@@ -53,6 +53,12 @@ class Region {
   Region subtract(const Region& other) const;
   Region unite(const Region& other) const;
 
+  // The region without its slivers: loops (strictly simple, so loops touching at a vertex
+  // count apart) whose width 2 |area| / perimeter is below `min_width`. A thin outer loop goes
+  // (with anything inside it), a thin hole is filled. Slivers come from two approximations of
+  // one curve crossing each other; they are far thinner than anything the output can show.
+  Region without_slivers(double min_width) const;
+
   bool empty() const;
   double area() const;  // image-plane units squared
   BBox2 bbox() const;

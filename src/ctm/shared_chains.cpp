@@ -117,6 +117,18 @@ void SharedChains::fit_chain(const std::vector<int>& verts) {
     fitted_.push_back(straight());
     return;
   }
+  // Within the fit tolerance of its chord, a chain is one straight segment: the file stores
+  // that as one point where a cubic takes three.
+  {
+    const Vec2 a = pts.front(), d = pts.back() - a;
+    const double len = length(d);
+    double worst = 0;
+    for (const Vec2& q : pts) worst = std::max(worst, std::fabs(d.x * (q.y - a.y) - d.y * (q.x - a.x)) / len);
+    if (worst <= fit_tol_) {
+      fitted_.push_back({straight_cubic(a, pts.back())});
+      return;
+    }
+  }
   const ProjectToCurve project = [&](Vec2 q) { return nearest_on_polyline(pts, q); };
   CubicChain fit = fit_cubic_chain(pts, false, fit_tol_, project);
   if (fit.empty()) {

@@ -1,6 +1,7 @@
 #include "forest/forest.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace catoptric::forest {
 
@@ -41,12 +42,100 @@ double segment_t_at_x(const Bezier& c, double x) {
   return 0.5 * (lo + hi);
 }
 
+namespace {
+// Nearest integer to d / 3 (never a tie).
+int64_t third(int64_t d) { return d >= 0 ? (d + 1) / 3 : -((-d + 1) / 3); }
+int64_t grid_of(double v, double q) { return int64_t(std::llround(v / q)); }
+
+bool on_chord_thirds(const Bezier& c) {
+  const double dx = c.p[3].x - c.p[0].x, dy = c.p[3].y - c.p[0].y;
+  const double slack = 1e-9 * (std::abs(dx) + std::abs(dy)) + 1e-300;
+  return std::abs(c.p[1].x - (c.p[0].x + dx / 3)) <= slack && std::abs(c.p[1].y - (c.p[0].y + dy / 3)) <= slack &&
+         std::abs(c.p[2].x - (c.p[3].x - dx / 3)) <= slack && std::abs(c.p[2].y - (c.p[3].y - dy / 3)) <= slack;
+}
+}  // namespace
+
+Bezier straight_on_grid(const Point& a, const Point& b, double q) {
+  const int64_t ax = grid_of(a.x, q), ay = grid_of(a.y, q), bx = grid_of(b.x, q), by = grid_of(b.y, q);
+  const int64_t tx = third(bx - ax), ty = third(by - ay);
+  auto pt = [q](int64_t x, int64_t y) { return Point{double(x) * q, double(y) * q}; };
+  return {{pt(ax, ay), pt(ax + tx, ay + ty), pt(bx - tx, by - ty), pt(bx, by)}};
+}
+
+bool is_straight_on_grid(const Bezier& c, double q) {
+  const Bezier s = straight_on_grid(c.p[0], c.p[3], q);
+  for (int k = 0; k < 4; ++k)
+    if (s.p[k].x != c.p[k].x || s.p[k].y != c.p[k].y) return false;
+  return true;
+}
+
 void snap_chains(std::vector<std::vector<Bezier>>& chains, double q) {
   for (auto& chain : chains)
     for (size_t k = 0; k < chain.size(); ++k) {
+      const bool straight = on_chord_thirds(chain[k]);
       for (Point& pt : chain[k].p) pt = snap_to_grid(pt, q);
       if (k > 0) chain[k].p[0] = chain[k - 1].p[3];
+      if (straight) chain[k] = straight_on_grid(chain[k].p[0], chain[k].p[3], q);
     }
+}
+
+std::vector<ChainRef> chain_storage_order(size_t chain_count,
+                                          const std::vector<const std::vector<ChainRef>*>& loops) {
+  std::vector<ChainRef> order;
+  order.reserve(chain_count);
+  std::vector<bool> placed(chain_count, false);
+  for (const std::vector<ChainRef>* loop : loops)
+    for (const ChainRef& r : *loop)
+      if (r.chain < chain_count && !placed[r.chain]) {
+        placed[r.chain] = true;
+        order.push_back(r);
+      }
+  for (uint32_t c = 0; c < chain_count; ++c)
+    if (!placed[c]) order.push_back({c, false});
+  return order;
+}
+
+void fit_box_to_geometry(Patch& p) {
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  auto take = [&](const Bezier& b) {
+    for (const Point& q : b.p) x0 = std::min(x0, q.x), x1 = std::max(x1, q.x), y0 = std::min(y0, q.y), y1 = std::max(y1, q.y);
+  };
+  for (const Loop& l : p.boundary)
+    for (const Bezier& b : l.segments) take(b);
+  for (const CoonsPatch& c : p.colour.mesh)
+    for (const Bezier& b : c.edges) take(b);
+  if (x0 > x1) x0 = x1 = y0 = y1 = 0;  // no geometry
+  p.x_min = x0, p.x_max = x1, p.y_min = y0, p.y_max = y1;
+}
+
+Colour round_to_f32(const Colour& c) { return {double(float(c.r)), double(float(c.g)), double(float(c.b))}; }
+
+std::vector<std::optional<Colour>> flat_contributions(const std::vector<Patch>& additive, size_t node_count) {
+  std::vector<std::optional<Colour>> out(node_count);
+  std::vector<bool> seen(node_count, false);
+  for (const Patch& p : additive) {
+    if (p.node >= node_count || seen[p.node]) continue;
+    seen[p.node] = true;
+    if (p.colour.mesh.empty() && p.colour.tree.empty()) out[p.node] = round_to_f32(p.colour.constant);
+  }
+  return out;
+}
+
+std::optional<Colour> derived_cell_colour(const std::vector<Node>& nodes, const Colour& background,
+                                          const std::vector<std::optional<Colour>>& contributions,
+                                          uint32_t node) {
+  std::vector<uint32_t> path;
+  for (int64_t m = node; m >= 0; m = nodes.at(size_t(m)).parent) {
+    if (path.size() > nodes.size()) return std::nullopt;  // a cycle: not a tree
+    path.push_back(uint32_t(m));
+  }
+  Colour c = background;
+  for (auto it = path.rbegin(); it != path.rend(); ++it) {
+    const std::optional<Colour>& k = contributions.at(*it);
+    if (!k) return std::nullopt;
+    c.r += k->r, c.g += k->g, c.b += k->b;
+  }
+  return c;
 }
 
 uint32_t file_grid_bits(double half_height, double tolerance) {

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -151,9 +152,41 @@ inline Point snap_to_grid(const Point& p, double q) {
 // de Casteljau split of a segment at parameter t.
 void split_bezier(const Bezier& c, double t, Bezier& left, Bezier& right);
 
+// A straight segment from a to b (grid points of step q) as the file stores it: its inner
+// control points are the grid points nearest the chord's thirds (docs/forest-format.md), so a
+// straight segment costs one point in the file and reads back bit for bit.
+Bezier straight_on_grid(const Point& a, const Point& b, double q);
+bool is_straight_on_grid(const Bezier& c, double q);
+
 // Snaps every control point of the chains to the grid of step q, keeping each chain joined
-// (a segment's P0 is the previous segment's P3).
+// (a segment's P0 is the previous segment's P3). A straight segment (inner points on the
+// chord's thirds) stays straight: its inner points become straight_on_grid's.
 void snap_chains(std::vector<std::vector<Bezier>>& chains, double q);
+
+// The order a file stores chains in: new chain k is chain order[k].chain, walked backwards
+// when order[k].reversed. Chains come in the order the loops (as listed) first use them, in the
+// direction that first use walks them; chains no loop uses follow, as they were. So a loop's
+// chains are mostly stored one after another, each starting where the one before ended, and
+// applying the order to chains already in it changes nothing.
+std::vector<ChainRef> chain_storage_order(size_t chain_count,
+                                          const std::vector<const std::vector<ChainRef>*>& loops);
+
+// The patch's box: the extremes of every control point of its boundary and its mesh (so a
+// driver can trust it for culling). The file does not store boxes; readers derive them so.
+void fit_box_to_geometry(Patch& p);
+
+// The value a colour has once stored as float32.
+Colour round_to_f32(const Colour& c);
+
+// Flat subdivision colours follow from the additive tree: a cell of node n shows
+//   background + sum over the path from n's base sphere down to n of contribution(m),
+// summed in that order in double precision, where contribution(m) is the constant colour of
+// m's first additive patch when that patch is flat. The file stores such a cell's colour as
+// "derived" (mesh kind 3), so it costs nothing. Contributions are read as float32, as stored.
+std::vector<std::optional<Colour>> flat_contributions(const std::vector<Patch>& additive, size_t node_count);
+std::optional<Colour> derived_cell_colour(const std::vector<Node>& nodes, const Colour& background,
+                                          const std::vector<std::optional<Colour>>& contributions,
+                                          uint32_t node);
 
 // The parameter where a segment whose x increases along it reaches x (bisection: robust on
 // any input).

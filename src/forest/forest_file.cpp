@@ -31,8 +31,8 @@ const char* const kRequired[] = {"HEAD", "NAME", "NODE", "CHNS", "ADDP", "SUBP",
 // Bounds on assembled geometry: a small hostile file cannot make the reader build a huge one.
 constexpr uint64_t kMaxSegmentsPerPatch = 1u << 22;
 constexpr uint64_t kMaxSegmentsTotal = 1u << 26;
-constexpr size_t kBlockPatches = 16;
-constexpr double kColourScale = 4096;  // fixed point of mesh-tree vertex colours (0.03/255)  // subdivision patches per compressed SUBP block
+constexpr size_t kBlockPatches = 64;  // subdivision patches per compressed SUBP block
+constexpr double kColourScale = 4096;  // fixed point of mesh-tree vertex colours (0.06/255)
 
 uint32_t quant_bits_for(const Forest& f) { return file_grid_bits(f.camera.half_height, f.tolerance); }
 
@@ -111,9 +111,16 @@ void grow(double& lo, double& hi, double v) { lo = std::min(lo, v), hi = std::ma
 
 // ---- writing ----------------------------------------------------------------------------
 
-void put_refs(Out& o, const std::vector<ChainRef>& refs) {
+// References as steps: zig(chain - expected) * 2 + reversed, where `expected` is one past the
+// chain referred to before (0 at the start of a record), so a run of consecutive chains costs
+// a byte each.
+void put_refs(Out& o, const std::vector<ChainRef>& refs, int64_t& expected) {
   o.var(refs.size());
-  for (const ChainRef& r : refs) o.var(uint64_t(r.chain) * 2 + (r.reversed ? 1 : 0));
+  for (const ChainRef& r : refs) {
+    const int64_t d = int64_t(r.chain) - expected;
+    o.var((uint64_t(d << 1) ^ uint64_t(d >> 63)) * 2 + (r.reversed ? 1 : 0));
+    expected = int64_t(r.chain) + 1;
+  }
 }
 
 void put_point(Out& o, const Quantizer& Q, const Point& p, int64_t& px, int64_t& py) {
@@ -160,6 +167,28 @@ class Writer {
     for (const Patch& p : f_.subdivision) sub_refs.push_back(refs_of(p));
     // Snap the chains to the grid; the patches are rebuilt from the snapped chains.
     snap_chains(chains_, Q_.q);
+    // Store them in the order the loops first walk them (so each mostly continues where the
+    // one before ended, and a loop's references are mostly steps of one), and renumber the
+    // references to match.
+    {
+      std::vector<const std::vector<ChainRef>*> loops;
+      for (const std::vector<PatchRefs>* v : {&add_refs, &sub_refs})
+        for (const PatchRefs& pr : *v)
+          for (const auto& loop : pr.loops) loops.push_back(&loop);
+      const std::vector<ChainRef> order = chain_storage_order(chains_.size(), loops);
+      std::vector<ChainRef> where(chains_.size());
+      std::vector<std::vector<Bezier>> stored;
+      stored.reserve(chains_.size());
+      for (uint32_t k = 0; k < order.size(); ++k) {
+        where[order[k].chain] = {k, order[k].reversed};
+        stored.push_back(oriented_chain(chains_, order[k]));
+      }
+      chains_ = std::move(stored);
+      for (std::vector<PatchRefs>* v : {&add_refs, &sub_refs})
+        for (PatchRefs& pr : *v)
+          for (auto& loop : pr.loops)
+            for (ChainRef& r : loop) r = {where[r.chain].chain, r.reversed != where[r.chain].reversed};
+    }
 
     Out head;
     const CameraFrame& c = f_.camera;
@@ -186,34 +215,40 @@ class Writer {
     Out chains;
     chains.var(chains_.size());
     int64_t px = 0, py = 0;  // each chain starts relative to where the previous one ended
-    for (const auto& ch : chains_) {
-      chains.var(ch.size());
-      put_point(chains, Q_, ch.front().p[0], px, py);
+    for (size_t c = 0; c < chains_.size(); ++c) {
+      const auto& ch = chains_[c];
+      // A straight chain (the polygon edges of a curve too short or too rough to fit) stores
+      // only its segments' end points; a chain that starts where the one before ended does
+      // not store its start.
+      bool straight = true;
+      for (const Bezier& b : ch) straight = straight && is_straight_on_grid(b, Q_.q);
+      const bool continues = c > 0 && ch.front().p[0].x == chains_[c - 1].back().p[3].x &&
+                             ch.front().p[0].y == chains_[c - 1].back().p[3].y;
+      chains.var(4 * ch.size() + (straight ? 2 : 0) + (continues ? 1 : 0));
+      if (!continues) put_point(chains, Q_, ch.front().p[0], px, py);
       for (const Bezier& b : ch)
-        for (int k = 1; k < 4; ++k) put_point(chains, Q_, b.p[k], px, py);
+        for (int k = straight ? 3 : 1; k < 4; ++k) put_point(chains, Q_, b.p[k], px, py);
     }
     Out add, sub;
-    for (size_t i = 0; i < f_.additive.size(); ++i) put_record(add, payload(f_.additive[i], add_refs[i]));
+    for (size_t i = 0; i < f_.additive.size(); ++i) put_record(add, payload(f_.additive[i], add_refs[i], false));
+    contributions_ = flat_contributions(f_.additive, f_.nodes.size());
     // SUBP: the patches top of the page first, in compressed blocks of kBlockPatches, so a
     // streaming reader inflates one block at a time as it moves down the page.
     struct Entry {
       int64_t y0, y1;
-      uint64_t block;
-      uint32_t slot, index;
+      uint32_t index;
     };
     std::vector<Entry> index;
     std::vector<std::string> payloads;
     for (size_t i = 0; i < f_.subdivision.size(); ++i) {
       int64_t y0, y1;
-      payloads.push_back(payload(f_.subdivision[i], sub_refs[i], &y0, &y1));
-      index.push_back({y0, y1, 0, 0, uint32_t(i)});
+      payloads.push_back(payload(f_.subdivision[i], sub_refs[i], true, &y0, &y1));
+      index.push_back({y0, y1, uint32_t(i)});
     }
     std::stable_sort(index.begin(), index.end(), [](const Entry& a, const Entry& b) { return a.y1 > b.y1; });
     for (size_t k = 0; k < index.size(); k += kBlockPatches) {
       Out raw;
       for (size_t j = k; j < std::min(index.size(), k + kBlockPatches); ++j) {
-        index[j].block = sub.b.size();
-        index[j].slot = uint32_t(j - k);
         const std::string& pl = payloads[index[j].index];
         raw.var(pl.size());
         raw.b += pl;
@@ -225,7 +260,13 @@ class Writer {
     }
     Out yidx;
     yidx.var(index.size());
-    for (const Entry& e : index) yidx.zig(e.y0), yidx.zig(e.y1), yidx.var(e.block), yidx.var(e.slot), yidx.var(e.index);
+    // Entry j is record j % B of block j / B; y_max descending as deltas, the height, and the
+    // patch number as a step from the previous one (0 when the list is already in y order).
+    int64_t last_y1 = 0, last_index = -1;
+    for (const Entry& e : index) {
+      yidx.zig(e.y1 - last_y1), yidx.var(uint64_t(e.y1 - e.y0)), yidx.zig(int64_t(e.index) - last_index - 1);
+      last_y1 = e.y1, last_index = e.index;
+    }
     Out stat;
     const bool has_stat = !f_.build_stats.empty();
     if (has_stat) {
@@ -266,14 +307,14 @@ class Writer {
     o.b += payload;
   }
 
-  std::string payload(const Patch& p, const PatchRefs& r, int64_t* y0_out = nullptr, int64_t* y1_out = nullptr) {
-    // The box holds every control point of the geometry as the reader rebuilds it.
-    double x0 = p.x_min, x1 = p.x_max, y0 = p.y_min, y1 = p.y_max;
+  std::string payload(const Patch& p, const PatchRefs& r, bool subdivision, int64_t* y0_out = nullptr,
+                      int64_t* y1_out = nullptr) {
+    // The box a reader derives: every control point of the geometry as it rebuilds it.
+    double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
     auto hull = [&](const std::vector<Bezier>& segs) {
       for (const Bezier& b : segs)
         for (const Point& q : b.p) grow(x0, x1, q.x), grow(y0, y1, q.y);
     };
-    // (Trapezoids are cut from the same chains, so their control points lie in this hull.)
     for (const auto& l : r.loops) hull(assemble_loop(chains_, l));
     // An explicit mesh is stored on the grid; a tree's mesh is rebuilt exactly as it is.
     for (const CoonsPatch& c : p.colour.mesh)
@@ -282,18 +323,26 @@ class Writer {
           const Point s = p.colour.tree.empty() ? Q_.snap(q) : q;
           grow(x0, x1, s.x), grow(y0, y1, s.y);
         }
-    const int64_t gx0 = Q_.floor_grid(x0), gx1 = Q_.ceil_grid(x1), gy0 = Q_.floor_grid(y0), gy1 = Q_.ceil_grid(y1);
-    if (y0_out) *y0_out = gy0, *y1_out = gy1;
+    if (y0 > y1) y0 = y1 = 0;
+    if (y0_out) *y0_out = Q_.floor_grid(y0), *y1_out = Q_.ceil_grid(y1);
     Out o;
     o.var(p.node);
-    o.zig(gx0), o.var(uint64_t(gx1 - gx0)), o.zig(gy0), o.var(uint64_t(gy1 - gy0));
     o.var(r.loops.size());
-    for (const auto& l : r.loops) put_refs(o, l);
+    int64_t expected = 0;
+    for (const auto& l : r.loops) put_refs(o, l, expected);
+    const bool flat = p.colour.tree.empty() && p.colour.mesh.empty();
+    if (subdivision && flat) {
+      const std::optional<Colour> d = derived_cell_colour(f_.nodes, f_.background, contributions_, p.node);
+      if (d && d->r == p.colour.constant.r && d->g == p.colour.constant.g && d->b == p.colour.constant.b) {
+        o.var(3);  // kind 3: flat, the colour follows from the additive tree
+        return o.b;
+      }
+    }
+    o.var(!p.colour.tree.empty() ? 2 : !p.colour.mesh.empty() ? 1 : 0);
     o.colour32(p.colour.constant);
     if (!p.colour.tree.empty()) {
       // Kind 2: the mesh's split tree, codes packed four to a byte, and its vertex colours
-      // in fixed point (2^-14) as deltas.
-      o.var(2);
+      // in fixed point (2^-12) as deltas.
       o.var(p.colour.tree.size());
       for (size_t k = 0; k < p.colour.tree.size(); k += 4) {
         uint8_t b = 0;
@@ -311,22 +360,20 @@ class Writer {
         }
       }
     } else if (!p.colour.mesh.empty()) {
-      o.var(1);
       o.var(p.colour.mesh.size());
-      int64_t px = gx0, py = gy0;
+      int64_t px = 0, py = 0;
       for (const CoonsPatch& c : p.colour.mesh) {
         put_point(o, Q_, c.edges[0].p[0], px, py);
         for (int e = 0; e < 4; ++e)
           for (int k = 1; k < (e == 3 ? 3 : 4); ++k) put_point(o, Q_, c.edges[e].p[k], px, py);
         for (const Colour& k : c.corners) o.colour32(k);
       }
-    } else {
-      o.var(0);
     }
     return o.b;
   }
 
   const Forest& f_;
+  std::vector<std::optional<Colour>> contributions_;
   Quantizer Q_;
   std::vector<std::vector<Bezier>> chains_;
 };
@@ -510,14 +557,22 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     chains_.reserve(count);
     int64_t px = 0, py = 0;
     for (uint64_t k = 0; k < count; ++k) {
-      const uint64_t segs = ch.count(6, "chain segments");
+      const uint64_t h = ch.var();
+      const bool straight = (h & 2) != 0, continues = (h & 1) != 0;
+      const uint64_t segs = h >> 2;
       if (segs == 0) ch.fail("empty chain");
+      if (segs > ch.left() / (straight ? 2 : 6)) ch.fail("count of chain segments exceeds the bytes left");
+      if (continues && k == 0) ch.fail("the first chain cannot continue a chain before it");
       std::vector<Bezier> chain(segs);
       auto next = [&]() { return ch.delta_point(px, py, quantum_); };
-      Point prev = next();
+      Point prev = continues ? chains_.back().back().p[3] : next();
       for (Bezier& b : chain) {
-        b.p[0] = prev;
-        b.p[1] = next(), b.p[2] = next(), b.p[3] = next();
+        if (straight) {
+          b = straight_on_grid(prev, next(), quantum_);
+        } else {
+          b.p[0] = prev;
+          b.p[1] = next(), b.p[2] = next(), b.p[3] = next();
+        }
         prev = b.p[3];
       }
       chains_.push_back(std::move(chain));
@@ -542,34 +597,60 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
     }
     st.end();
   }
-  // SUBP holds blocks of at least 8 + 4 + 8 bytes, each with up to kBlockPatches patches.
+  // SUBP: walk the block headers (u32 length, u32 CRC); there must be exactly one block per
+  // kBlockPatches patches (the last one holding the rest).
   const SectionInfo& ss = section("SUBP");
-  if (sub > ss.length / 20 * kBlockPatches)
-    throw InputError(name_ + ": section SUBP at byte " + std::to_string(ss.offset) + ": patch count " +
-                     std::to_string(sub) + " exceeds the section");
+  {
+    const uint64_t want = (uint64_t(sub) + kBlockPatches - 1) / kBlockPatches;
+    const uint64_t end = ss.offset + ss.length;
+    for (uint64_t at = ss.offset; at < end;) {
+      auto fail_at = [&](const std::string& why) {
+        throw InputError(name_ + ": section SUBP at byte " + std::to_string(at) + ": " + why);
+      };
+      if (blocks_.size() >= want)
+        fail_at("more blocks than " + std::to_string(sub) + " patches need");
+      if (end - at < 8) fail_at("truncated block");
+      uint8_t head[4];
+      bytes_->read(at, 4, head);
+      const uint64_t len = uint64_t(head[0]) | uint64_t(head[1]) << 8 | uint64_t(head[2]) << 16 | uint64_t(head[3]) << 24;
+      if (len > end - at - 8) fail_at("block longer than the section");
+      blocks_.push_back(at);
+      at += 8 + len;
+    }
+    if (blocks_.size() != want)
+      throw InputError(name_ + ": section SUBP at byte " + std::to_string(ss.offset) + ": " +
+                       std::to_string(blocks_.size()) + " blocks for " + std::to_string(sub) + " patches (" +
+                       std::to_string(want) + " expected)");
+  }
   // YIDX
   {
     const SectionInfo& sy = section("YIDX");
     const std::string data = inflated_section("YIDX");
     In yi(data, sy.offset, name_ + ": section YIDX (inflated)");
-    const uint64_t entries = yi.count(4, "index entries");
+    const uint64_t entries = yi.count(3, "index entries");
     if (entries != sub)
       yi.fail("index has " + std::to_string(entries) + " entries for " + std::to_string(sub) + " patches");
     std::vector<bool> seen(entries, false);
-    int64_t last_y1 = 0;
+    int64_t y1 = 0, idx = -1;
     for (uint64_t k = 0; k < entries; ++k) {
       YIndexEntry e;
-      const int64_t y0 = yi.coordinate(), y1 = yi.coordinate();
-      const uint64_t rel = yi.var(), slot = yi.var(), idx = yi.var();
-      if (y0 > y1) yi.fail("index entry with y_min > y_max");
-      if (rel >= ss.length) yi.fail("index entry points outside section SUBP");
-      if (slot >= kBlockPatches) yi.fail("index entry with a slot beyond a block");
-      if (idx >= entries || seen[idx]) yi.fail("index entry with a bad or repeated patch number");
-      if (k > 0 && y1 > last_y1) yi.fail("index not sorted by y_max, highest first");
-      last_y1 = y1;
-      seen[idx] = true;
-      e.y_min = y0 * quantum_, e.y_max = y1 * quantum_, e.offset = ss.offset + rel, e.index = uint32_t(idx);
-      e.slot = uint32_t(slot);
+      const int64_t dy = yi.coordinate();
+      if (k > 0 && dy > 0) yi.fail("index not sorted by y_max, highest first");
+      y1 += dy;
+      const uint64_t height = yi.var();
+      idx += 1 + yi.coordinate();
+      if (y1 < -codec::kMaxGridCoordinate || y1 > codec::kMaxGridCoordinate ||
+          height > uint64_t(2 * codec::kMaxGridCoordinate))
+        yi.fail("index entry out of the grid's range");
+      const int64_t y0 = y1 - int64_t(height);
+      if (y0 < -codec::kMaxGridCoordinate) yi.fail("index entry out of the grid's range");
+      if (idx < 0 || uint64_t(idx) >= entries || seen[size_t(idx)])
+        yi.fail("index entry with a bad or repeated patch number");
+      seen[size_t(idx)] = true;
+      e.y_min = double(y0) * quantum_, e.y_max = double(y1) * quantum_;
+      e.offset = blocks_[k / kBlockPatches];
+      e.slot = uint32_t(k % kBlockPatches);
+      e.index = uint32_t(idx);
       y_index_.push_back(e);
     }
     yi.end();
@@ -598,38 +679,32 @@ std::string ForestFileReader::inflated_section(const char* tag) {
   return codec::inflate_payload(section_bytes(s), s.offset, name_ + ": section " + tag);
 }
 
-Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, const std::string& where) {
+Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, const std::string& where,
+                                     bool subdivision) {
   In in(payload, at, where);
   Patch p;
   const uint64_t node = in.var();
   if (node >= header_.nodes.size())
     in.fail("patch names node " + std::to_string(node) + " of " + std::to_string(header_.nodes.size()));
   p.node = uint32_t(node);
-  const int64_t gx0 = in.coordinate();
-  const uint64_t gw = in.var();
-  const int64_t gy0 = in.coordinate();
-  const uint64_t gh = in.var();
-  if (gw > uint64_t(codec::kMaxGridCoordinate) || gh > uint64_t(codec::kMaxGridCoordinate))
-    in.fail("patch bounding box too large");
-  const int64_t gx1 = gx0 + int64_t(gw), gy1 = gy0 + int64_t(gh);
   const double q = quantum_;
-  p.x_min = gx0 * q, p.x_max = gx1 * q, p.y_min = gy0 * q, p.y_max = gy1 * q;
   uint64_t segments = 0;
-  auto take = [&](const std::vector<Bezier>& segs) {
-    for (const Bezier& b : segs)
-      for (const Point& pt : b.p)
-        if (pt.x < p.x_min || pt.x > p.x_max || pt.y < p.y_min || pt.y > p.y_max)
-          in.fail("control point outside the patch's bounding box");
-  };
+  int64_t expected = 0;  // references are steps from one past the previous one
   auto refs = [&]() {
     const uint64_t nref = in.count(1, "chain references");
     if (nref == 0) in.fail("empty list of chain references");
     std::vector<ChainRef> out;
     for (uint64_t k = 0; k < nref; ++k) {
       const uint64_t v = in.var();
-      if (v / 2 >= chains_.size()) in.fail("reference to chain " + std::to_string(v / 2) + " of " + std::to_string(chains_.size()));
-      out.push_back({uint32_t(v / 2), (v & 1) != 0});
-      segments += chains_[v / 2].size();
+      const uint64_t z = v >> 1;
+      const int64_t step = int64_t(z >> 1) ^ -int64_t(z & 1);
+      const int64_t chain = expected + step;
+      if (step > int64_t(chains_.size()) || step < -int64_t(chains_.size()) || chain < 0 ||
+          uint64_t(chain) >= chains_.size())
+        in.fail("reference to chain " + std::to_string(chain) + " of " + std::to_string(chains_.size()));
+      out.push_back({uint32_t(chain), (v & 1) != 0});
+      expected = chain + 1;
+      segments += chains_[size_t(chain)].size();
     }
     if (segments > kMaxSegmentsPerPatch || segments_built_ + segments > kMaxSegmentsTotal)
       in.fail("patch assembles more segments than a forest may hold");
@@ -645,13 +720,20 @@ Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, co
       const Point& b = l.segments[(s + 1) % l.segments.size()].p[0];
       if (a.x != b.x || a.y != b.y) in.fail("loop is not closed: its chains do not join end to start");
     }
-    take(l.segments);
     p.boundary.push_back(std::move(l));
   }
   p.trapezoids = decompose_trapezoids(chains_, p.boundary);
-  p.colour.constant = in.colour32();
   const uint64_t kind = in.var();
-  if (kind > 2) in.fail("unknown colour mesh kind " + std::to_string(kind));
+  if (kind > 3) in.fail("unknown colour mesh kind " + std::to_string(kind));
+  if (kind == 3) {
+    if (!subdivision) in.fail("an additive patch with a derived colour (kind 3 is for the subdivision)");
+    const std::optional<Colour> c =
+        derived_cell_colour(header_.nodes, header_.background, contributions(), p.node);
+    if (!c) in.fail("derived colour, but a node on the path has no flat additive patch");
+    p.colour.constant = *c;
+  } else {
+    p.colour.constant = in.colour32();
+  }
   if (kind == 2) {
     const uint64_t ncodes = in.count(0, "mesh tree codes");
     if (ncodes == 0 || (ncodes + 3) / 4 > in.left()) in.fail("count of mesh tree codes exceeds the bytes left");
@@ -676,11 +758,10 @@ Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, co
                           p.colour.mesh, &error))
       in.fail(error);
     segments += 4 * p.colour.mesh.size();
-    for (const CoonsPatch& c : p.colour.mesh) take({c.edges[0], c.edges[1], c.edges[2], c.edges[3]});
   }
   const uint64_t mesh = kind == 1 ? in.count(11 * 2 + 12, "Coons patches") : 0;
   if (kind == 1 && mesh == 0) in.fail("empty explicit mesh");
-  int64_t px = gx0, py = gy0;
+  int64_t px = 0, py = 0;
   auto point = [&]() { return in.delta_point(px, py, q); };
   for (uint64_t k = 0; k < mesh; ++k) {
     CoonsPatch c;
@@ -690,13 +771,44 @@ Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at, co
       for (int j = 1; j < (e == 3 ? 3 : 4); ++j) c.edges[e].p[j] = point();
     }
     c.edges[3].p[3] = c.edges[0].p[0];
-    take({c.edges[0], c.edges[1], c.edges[2], c.edges[3]});
     for (Colour& col : c.corners) col = in.colour32();
     p.colour.mesh.push_back(c);
   }
   in.end();
   segments_built_ += segments;
+  fit_box_to_geometry(p);
   return p;
+}
+
+const std::vector<std::optional<Colour>>& ForestFileReader::contributions() {
+  if (contributions_) return *contributions_;
+  // The first record of each node, read up to its colour: node, loops (reference lists), kind.
+  const SectionInfo& a = section("ADDP");
+  const std::string data = inflated_section("ADDP");
+  In in(data, a.offset, name_ + ": section ADDP (inflated)");
+  std::vector<std::optional<Colour>> out(header_.nodes.size());
+  std::vector<bool> seen(header_.nodes.size(), false);
+  if (additive_count_ > data.size()) in.fail("patch count exceeds the section");
+  for (uint32_t k = 0; k < additive_count_; ++k) {
+    const uint64_t len = in.var();
+    if (len > in.left()) in.fail("patch record " + std::to_string(k) + " longer than the section");
+    const std::string rec = in.bytes(size_t(len));
+    In r(rec, a.offset, name_ + ": section ADDP patch " + std::to_string(k));
+    const uint64_t node = r.var();
+    if (node >= out.size()) r.fail("patch names node " + std::to_string(node) + " of " + std::to_string(out.size()));
+    const uint64_t loops = r.count(2, "loops");
+    for (uint64_t l = 0; l < loops; ++l) {
+      const uint64_t refs = r.count(1, "chain references");
+      for (uint64_t j = 0; j < refs; ++j) (void)r.var();
+    }
+    const uint64_t kind = r.var();
+    if (seen[node]) continue;
+    seen[node] = true;
+    if (kind == 0) out[node] = r.colour32();
+  }
+  in.end();
+  contributions_ = std::move(out);
+  return *contributions_;
 }
 
 namespace {
@@ -719,6 +831,11 @@ std::vector<std::string> split_records(const std::string& data, uint64_t base, c
 
 }  // namespace
 
+bool ForestFileReader::matches_index(const Patch& p, const YIndexEntry& e) const {
+  const Quantizer Q{quantum_};
+  return Q.plane(Q.floor_grid(p.y_min)) == e.y_min && Q.plane(Q.ceil_grid(p.y_max)) == e.y_max;
+}
+
 const std::vector<std::string>& ForestFileReader::subdivision_block(uint64_t offset, uint64_t* next) {
   const SectionInfo& s = section("SUBP");
   const std::string where = name_ + ": section SUBP";
@@ -739,13 +856,20 @@ const std::vector<std::string>& ForestFileReader::subdivision_block(uint64_t off
     throw InputError(where + " at byte " + std::to_string(offset) + ": block CRC mismatch");
   const std::string raw = codec::inflate_payload(z, offset + 8, where + " block");
   In in(raw, offset + 8, where + " block (inflated)");
+  // Every block holds kBlockPatches records but the last, which holds the rest.
+  const size_t block = size_t(std::lower_bound(blocks_.begin(), blocks_.end(), offset) - blocks_.begin());
+  if (block >= blocks_.size() || blocks_[block] != offset)
+    throw InputError(where + " at byte " + std::to_string(offset) + ": not the start of a block");
+  const size_t want = block + 1 < blocks_.size() ? kBlockPatches : subdivision_count_ - block * kBlockPatches;
   std::vector<std::string> records;
   while (in.left() > 0) {
-    if (records.size() == kBlockPatches) in.fail("block holds more than " + std::to_string(kBlockPatches) + " patches");
+    if (records.size() == want) in.fail("block holds more than its " + std::to_string(want) + " patches");
     const uint64_t n = in.var();
     if (n > in.left()) in.fail("patch record longer than the block");
     records.push_back(in.bytes(size_t(n)));
   }
+  if (records.size() != want)
+    in.fail("block holds " + std::to_string(records.size()) + " patches, expected " + std::to_string(want));
   block_ = std::move(records);
   block_offset_ = offset;
   return block_;
@@ -757,7 +881,7 @@ Forest ForestFileReader::read_all() {
   const SectionInfo& a = section("ADDP");
   const std::string add_where = name_ + ": section ADDP (inflated)";
   for (const std::string& r : split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_))
-    f.additive.push_back(decode_patch(r, a.offset, add_where));
+    f.additive.push_back(decode_patch(r, a.offset, add_where, false));
   // SUBP: every block in turn; each record goes where its index entry says.
   const SectionInfo& s = section("SUBP");
   std::map<std::pair<uint64_t, uint32_t>, const YIndexEntry*> where_is;
@@ -773,8 +897,8 @@ Forest ForestFileReader::read_all() {
         throw InputError(name_ + ": section SUBP at byte " + std::to_string(at) + ": patch " + std::to_string(k) +
                          " of the block is not in the y-index");
       const YIndexEntry& e = *it->second;
-      Patch p = decode_patch(records[k], at, name_ + ": section SUBP patch " + std::to_string(e.index));
-      if (p.y_min != e.y_min || p.y_max != e.y_max)
+      Patch p = decode_patch(records[k], at, name_ + ": section SUBP patch " + std::to_string(e.index), true);
+      if (!matches_index(p, e))
         throw InputError(name_ + ": section YIDX at byte " + std::to_string(section("YIDX").offset) +
                          ": entry for patch " + std::to_string(e.index) + " does not match the patch");
       f.subdivision[e.index] = std::move(p);
@@ -795,8 +919,8 @@ Patch ForestFileReader::read_subdivision_patch(const YIndexEntry& e) {
     throw InputError(where + " at byte " + std::to_string(e.offset) + ": block has no patch " + std::to_string(e.slot));
   // A lazy reader streams the page: its assembly budget is per patch, not cumulative.
   segments_built_ = 0;
-  Patch p = decode_patch(records[e.slot], e.offset, where + " patch " + std::to_string(e.index));
-  if (p.y_min != e.y_min || p.y_max != e.y_max)
+  Patch p = decode_patch(records[e.slot], e.offset, where + " patch " + std::to_string(e.index), true);
+  if (!matches_index(p, e))
     throw InputError(where + " at byte " + std::to_string(e.offset) + ": patch box differs from its index entry");
   return p;
 }

@@ -18,7 +18,7 @@
 
 namespace catoptric::forest {
 
-inline constexpr uint32_t kForestFileVersion = 2;
+inline constexpr uint32_t kForestFileVersion = 3;
 
 // The whole file in memory. Coordinates are stored on a grid of q = 2h / 2^k (h: the image
 // plane's half height, k chosen so q <= tolerance / 4, docs/forest-format.md), so a forest
@@ -45,7 +45,7 @@ struct SectionInfo {
 };
 
 struct YIndexEntry {
-  double y_min = 0, y_max = 0;
+  double y_min = 0, y_max = 0;  // the patch's box rounded outwards to the grid
   uint64_t offset = 0;  // absolute offset of the compressed SUBP block holding the patch
   uint32_t slot = 0;    // the patch's place in that block
   uint32_t index = 0;   // the patch's number: its position in Forest::subdivision
@@ -78,8 +78,13 @@ class ForestFileReader {
   // The records of the SUBP block at `offset` (the last block is cached); `next` gets the
   // offset of the block after it.
   const std::vector<std::string>& subdivision_block(uint64_t offset, uint64_t* next);
-  Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where);
+  Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where, bool subdivision);
+  // Per node, the flat contribution that derived subdivision colours sum (forest.hpp): from
+  // the ADDP records, scanned once on first use (only up to each record's colour).
+  const std::vector<std::optional<Colour>>& contributions();
   const SectionInfo& section(const char* tag) const;
+  // The index entry's rows are the patch's box rounded outwards to the grid.
+  bool matches_index(const Patch& p, const YIndexEntry& e) const;
   std::unique_ptr<ByteSource> bytes_;
   std::string name_;
   std::vector<SectionInfo> sections_;
@@ -90,6 +95,8 @@ class ForestFileReader {
   std::vector<std::vector<Bezier>> chains_;
   uint64_t segments_built_ = 0;  // segments assembled so far (bounded: see the .cpp)
   uint64_t block_offset_ = 0;    // the cached SUBP block (0: none)
+  std::vector<uint64_t> blocks_; // absolute offsets of the SUBP blocks, in order
+  std::optional<std::vector<std::optional<Colour>>> contributions_;
   std::vector<std::string> block_;
 };
 

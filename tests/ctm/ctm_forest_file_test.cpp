@@ -37,5 +37,32 @@ TEST(CtmForestFile, RoundTripKeepsNodesStatisticsAndPatches) {
   }
 }
 
+// Flat subdivision colours are stored as derived from the additive tree (kind 3): read back,
+// every cell shows the CTM's own summed colour (chain_sum + escape, computed by the CTM from
+// the scene, not from the forest), and the file has no colour in any SUBP record.
+TEST(CtmForestFile, DerivedCellColoursAreTheCtmsSummedColours) {
+  const Scene s = load_scene_file(test::source_path("samples/five-balls.json")).scene;
+  const CtmResult ctm = ctm_build(s, CtmOptions{});
+  const forest::Forest f = ctm_to_forest(s, ctm);
+  const std::string bytes = forest::encode_forest(f);
+  forest::Forest g = forest::decode_forest(bytes, "mem.cpf");
+  ASSERT_EQ(g.subdivision.size(), f.subdivision.size());
+  for (const forest::Patch& p : g.subdivision) {
+    const Rgb& want = ctm.cell_colour[p.node];
+    EXPECT_NEAR(p.colour.constant.r, want.x, 1e-6) << g.node_name(p.node);
+    EXPECT_NEAR(p.colour.constant.g, want.y, 1e-6);
+    EXPECT_NEAR(p.colour.constant.b, want.z, 1e-6);
+  }
+  // The same forest with every cell colour nudged cannot be derived: it must then cost one
+  // colour32 (12 bytes) per cell more, and read back as written.
+  forest::Forest h = f;
+  for (forest::Patch& p : h.subdivision) p.colour.constant.r += 1.0 / 64;
+  const std::string explicit_bytes = forest::encode_forest(h);
+  EXPECT_GT(explicit_bytes.size(), bytes.size() + h.subdivision.size());
+  const forest::Forest back = forest::decode_forest(explicit_bytes, "mem.cpf");
+  for (size_t i = 0; i < back.subdivision.size(); ++i)
+    EXPECT_NEAR(back.subdivision[i].colour.constant.r, h.subdivision[i].colour.constant.r, 1e-6);
+}
+
 }  // namespace
 }  // namespace catoptric

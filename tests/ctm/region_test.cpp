@@ -187,5 +187,33 @@ TEST(TrapezoidDecompose, AreaAndPointLocationMatchThePolygons) {
   }
 }
 
+// Two approximations of one circle (inscribed polygons of 40 and 41 sides) cross 80 times;
+// their difference is a string of slivers no wider than the polygons' sagitta. without_slivers
+// removes exactly those and keeps a real strip of the same length.
+TEST(Region, WithoutSliversDropsCrossingApproximationsAndKeepsRealStrips) {
+  const Grid g(1.0);
+  auto polygon = [](int n, double r, double phase) {
+    Polygon p;
+    for (int k = 0; k < n; ++k) {
+      const double t = phase + 2 * M_PI * k / n;
+      p.push_back({r * std::cos(t), r * std::sin(t)});
+    }
+    return p;
+  };
+  const Region a = Region::from_loops(g, {polygon(40, 0.5, 0)});
+  const Region b = Region::from_loops(g, {polygon(41, 0.5, 0.01)});
+  const Region slivers = a.subtract(b);
+  ASSERT_GT(slivers.components().size(), 10u);
+  const double sagitta = 0.5 * (1 - std::cos(M_PI / 40));  // widest a sliver can be
+  EXPECT_TRUE(slivers.without_slivers(sagitta).empty());
+  // A ring of width 4 sagittas is kept whole.
+  const Region ring = Region::from_loops(g, {polygon(40, 0.5, 0)}).subtract(Region::from_loops(g, {polygon(40, 0.5 - 4 * sagitta, 0)}));
+  const Region kept = ring.without_slivers(sagitta);
+  EXPECT_NEAR(kept.area(), ring.area(), 1e-15);
+  // A hole thinner than the width is filled; the region around it stays.
+  const Region holed = Region::rectangle(g, -0.4, -0.4, 0.4, 0.4).subtract(Region::rectangle(g, -0.3, 0, 0.3, 1e-4));
+  EXPECT_NEAR(holed.without_slivers(1e-3).area(), 0.64, 1e-9);
+}
+
 }  // namespace
 }  // namespace catoptric

@@ -60,7 +60,7 @@ void fix_crcs(std::string& f) {
           uint32_t(crc32(0, reinterpret_cast<const Bytef*>(f.data()), uInt(16 + 24 * n))));
 }
 
-// ---- reading the v2 layout by hand (docs/forest-format.md), independent of the reader ----
+// ---- reading the v3 layout by hand (docs/forest-format.md), independent of the reader ----
 
 uint64_t get_var(const std::string& s, size_t& at) {
   uint64_t v = 0;
@@ -170,6 +170,21 @@ double distance_to(const std::vector<Bezier>& segs, Point p) {
   return best;
 }
 
+struct Box {
+  double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+};
+Box control_box(const Patch& p) {
+  Box b;
+  auto take = [&](const Bezier& c) {
+    for (const Point& q : c.p) b.x0 = std::min(b.x0, q.x), b.x1 = std::max(b.x1, q.x), b.y0 = std::min(b.y0, q.y), b.y1 = std::max(b.y1, q.y);
+  };
+  for (const Loop& l : p.boundary)
+    for (const Bezier& c : l.segments) take(c);
+  for (const CoonsPatch& c : p.colour.mesh)
+    for (const Bezier& e : c.edges) take(e);
+  return b;
+}
+
 // `b` is `a` written and read back: the same nodes and colours (float32), every boundary
 // point within the grid's half step plus sampling slack, and trapezoids tiling the boundary.
 void expect_close_patch(const Patch& a, const Patch& b, double q) {
@@ -198,8 +213,15 @@ void expect_close_patch(const Patch& a, const Patch& b, double q) {
       }
       EXPECT_NEAR(a.colour.mesh[i].corners[e].g, b.colour.mesh[i].corners[e].g, 1e-6);
     }
-  EXPECT_LE(b.y_min, a.y_min);  // the stored box may only grow (to hold the control points)
-  EXPECT_GE(b.y_max, a.y_max);
+  // The box is not stored: it is the extremes of the control points read back, which lie
+  // within q / 2 of those written.
+  const Box cb = control_box(b), ca = control_box(a);
+  EXPECT_EQ(b.x_min, cb.x0);
+  EXPECT_EQ(b.x_max, cb.x1);
+  EXPECT_EQ(b.y_min, cb.y0);
+  EXPECT_EQ(b.y_max, cb.y1);
+  EXPECT_NEAR(cb.y0, ca.y0, q);
+  EXPECT_NEAR(cb.y1, ca.y1, q);
 }
 
 void expect_close_forest(const Forest& a, const Forest& b, double q) {
@@ -227,7 +249,7 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
   const Forest f = fixtures::fixture_discs();
   const std::string file = encode_forest(f);
   EXPECT_EQ(file.substr(0, 8), std::string("\x89" "CPF\r\n\x1a\n", 8));
-  EXPECT_EQ(get_u32(file, 8), 2u);
+  EXPECT_EQ(get_u32(file, 8), 3u);
   const uint32_t n = get_u32(file, 12);
   EXPECT_EQ(n, 7u);
   EXPECT_EQ(get_u32(file, 16 + 24 * n),
@@ -265,38 +287,66 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
     at += len;
   }
   EXPECT_EQ(at, names.size());
-  // CHNS: the first chain's start point is a grid point of a boundary.
+  // CHNS: every chain by hand: header 4 n + 2 straight + continues, then its points (a
+  // straight chain only its segments' ends, a continuing one not its start); every point within
+  // the image plane's box.
   const std::string chains = inflate(payload(file, "CHNS"));
   at = 0;
-  EXPECT_GT(get_var(chains, at), 0u);
-  EXPECT_GT(get_var(chains, at), 0u);
-  const double x0 = double(get_zig(chains, at)) * q;
-  EXPECT_LE(std::abs(x0), 1.0 + q);
-  // YIDX: sorted by y_max, highest first; each entry names a SUBP block whose CRC holds and
-  // whose records inflate; every patch number once.
-  const std::string yidx = inflate(payload(file, "YIDX"));
+  const uint64_t nchains = get_var(chains, at);
+  EXPECT_GT(nchains, 0u);
+  int64_t gx = 0, gy = 0;
+  for (uint64_t c = 0; c < nchains; ++c) {
+    const uint64_t h = get_var(chains, at);
+    const uint64_t segs = h >> 2;
+    ASSERT_GT(segs, 0u);
+    if (c == 0) EXPECT_EQ(h & 1, 0u);  // nothing to continue from
+    const uint64_t points = ((h & 2) ? segs : 3 * segs) + ((h & 1) ? 0 : 1);
+    for (uint64_t k = 0; k < points; ++k) {
+      gx += get_zig(chains, at), gy += get_zig(chains, at);
+      EXPECT_LE(std::abs(double(gx) * q), 1.0 + 1e-6);
+      EXPECT_LE(std::abs(double(gy) * q), 0.75 + 1e-6);
+    }
+  }
+  EXPECT_EQ(at, chains.size());
+  // SUBP: blocks of (u32 length, u32 CRC, wrapped records), 64 records each but the last.
   const Entry sub = entry(file, find_section(file, "SUBP"));
+  std::vector<std::vector<std::string>> blocks;
+  for (uint64_t b = 0; b < sub.length;) {
+    const uint32_t len = get_u32(file, sub.offset + b);
+    const std::string z = file.substr(sub.offset + b + 8, len);
+    EXPECT_EQ(get_u32(file, sub.offset + b + 4), uint32_t(crc32(0, reinterpret_cast<const Bytef*>(z.data()), uInt(len))));
+    const std::string raw = inflate(z);
+    blocks.emplace_back();
+    for (size_t r = 0; r < raw.size();) {
+      const uint64_t n = get_var(raw, r);
+      blocks.back().push_back(raw.substr(r, n));
+      r += n;
+    }
+    b += 8 + len;
+  }
+  ASSERT_EQ(blocks.size(), 1u);
+  EXPECT_EQ(blocks[0].size(), 5u);
+  // YIDX: y_max as steps (never up), the height, the patch number as a step from one past the
+  // previous; entry j is record j of the block. Each record starts with its node.
+  const std::string yidx = inflate(payload(file, "YIDX"));
   at = 0;
   ASSERT_EQ(get_var(yidx, at), 5u);
-  int64_t last = INT64_MAX;
+  int64_t y1 = 0, idx = -1;
   std::vector<int> seen(5, 0);
   for (int k = 0; k < 5; ++k) {
-    const int64_t y0 = get_zig(yidx, at), y1 = get_zig(yidx, at);
-    const uint64_t block = get_var(yidx, at), slot = get_var(yidx, at), idx = get_var(yidx, at);
-    EXPECT_LE(y0, y1);
-    EXPECT_LE(y1, last);
-    last = y1;
-    ASSERT_LT(idx, 5u);
+    const int64_t dy = get_zig(yidx, at);
+    if (k > 0) EXPECT_LE(dy, 0);
+    y1 += dy;
+    const int64_t y0 = y1 - int64_t(get_var(yidx, at));
+    idx += 1 + get_zig(yidx, at);
+    ASSERT_GE(idx, 0);
+    ASSERT_LT(idx, 5);
     ++seen[idx];
-    EXPECT_GE(double(y1) * q, f.subdivision[idx].y_max);  // grown to the control points
-    ASSERT_LT(block + 8, sub.length);
-    const uint32_t len = get_u32(file, sub.offset + block);
-    const std::string z = file.substr(sub.offset + block + 8, len);
-    EXPECT_EQ(get_u32(file, sub.offset + block + 4), uint32_t(crc32(0, reinterpret_cast<const Bytef*>(z.data()), uInt(len))));
-    const std::string raw = inflate(z);
+    const Patch& p = f.subdivision[size_t(idx)];
+    EXPECT_NEAR(double(y1) * q, p.y_max, 2 * q);
+    EXPECT_NEAR(double(y0) * q, p.y_min, 2 * q);
     size_t r = 0;
-    for (uint64_t s = 0; s < slot; ++s) r += get_var(raw, r), (void)0;
-    EXPECT_LT(r, raw.size());
+    EXPECT_EQ(get_var(blocks[0][size_t(k)], r), p.node);
   }
   EXPECT_EQ(at, yidx.size());
   for (int c : seen) EXPECT_EQ(c, 1);
@@ -392,7 +442,7 @@ TEST(ForestFile, HostileFilesWithValidCrcsAreRefused) {
   }
   {  // a coordinate outside the grid's range
     std::string raw;
-    put_var(raw, 1), put_var(raw, 1);
+    put_var(raw, 1), put_var(raw, 4);  // one chain of one cubic
     put_var(raw, uint64_t(1) << 60);
     expect_input_error(with_section(good, "CHNS", deflate(raw)), "coordinate out of range");
   }
@@ -401,7 +451,7 @@ TEST(ForestFile, HostileFilesWithValidCrcsAreRefused) {
     size_t at = 0;
     const uint64_t len = get_var(add, at);
     const size_t body = at;
-    for (int k = 0; k < 7; ++k) get_var(add, at);  // node, x0, w, y0, h, loops, refs
+    for (int k = 0; k < 3; ++k) get_var(add, at);  // node, loops, refs
     std::string rec = add.substr(body, at - body);
     put_var(rec, 1000000);  // the first reference
     size_t after = at;
@@ -419,16 +469,38 @@ TEST(ForestFile, HostileFilesWithValidCrcsAreRefused) {
     fix_crcs(f);
     expect_input_error(f, "outside the file");
   }
-  {  // a y-index entry pointing outside SUBP
+  {  // a y-index not sorted by y_max (the second entry steps up)
     const std::string y = inflate(payload(good, "YIDX"));
     size_t at = 0;
     get_var(y, at);
-    get_zig(y, at), get_zig(y, at);
+    get_zig(y, at), get_var(y, at), get_zig(y, at);
     std::string raw = y.substr(0, at);
-    put_var(raw, uint64_t(1) << 40);
-    get_var(y, at);
+    put_var(raw, 2);  // zig(+1)
+    get_zig(y, at);
     raw += y.substr(at);
-    expect_input_error(with_section(good, "YIDX", deflate(raw)), "outside section SUBP");
+    expect_input_error(with_section(good, "YIDX", deflate(raw)), "not sorted");
+  }
+  {  // a SUBP with one block more than its patches need
+    const std::string s = payload(good, "SUBP");
+    expect_input_error(with_section(good, "SUBP", s + s), "blocks");
+  }
+  {  // a derived colour in an additive record (kind 3 is for the subdivision only)
+    const std::string add = inflate(payload(good, "ADDP"));
+    size_t at = 0;
+    const uint64_t len = get_var(add, at);
+    const size_t body = at;
+    get_var(add, at);  // node
+    const uint64_t loops = get_var(add, at);
+    for (uint64_t l = 0; l < loops; ++l) {
+      const uint64_t n = get_var(add, at);
+      for (uint64_t k = 0; k < n; ++k) get_var(add, at);
+    }
+    std::string rec = add.substr(body, at - body);
+    put_var(rec, 3);  // kind 3, and nothing after it
+    std::string raw;
+    put_var(raw, rec.size());
+    raw += rec + add.substr(body + len);
+    expect_input_error(with_section(good, "ADDP", deflate(raw)), "derived colour");
   }
   {  // wrong magic and version
     std::string f = good;
