@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "drivers_vector/vector_test_support.hpp"
 #include "fixtures/forest_fixtures.hpp"
@@ -77,6 +78,13 @@ TEST(VectorCli, CtmSamplesMatchThePngDriver) {
       EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
       return dir + "/" + out;
     };
+    // The forest at the default tolerance is smaller than the PNG of its picture at 1024 x 1024
+    // (issue 4; the full molecule, 55 KB against 58 KB, is measured by command in
+    // docs/forest-format.md).
+    const std::string big = draw("size.png", "--size 1024x1024");
+    EXPECT_LT(std::filesystem::file_size(cpf), std::filesystem::file_size(big));
+    std::printf("  %s: forest %ju bytes, 1024x1024 PNG %ju bytes\n", scene, uintmax_t(std::filesystem::file_size(cpf)),
+                uintmax_t(std::filesystem::file_size(big)));
     const Image ref = read_image(draw("ref.png", "--size 256x256"));
     for (const char* driver : {"pdf", "pdf-haru"}) {
       const std::string pdf =
