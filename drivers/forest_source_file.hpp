@@ -1,6 +1,8 @@
-// ForestSource over a .cpf file, read lazily: the header, names, nodes and y-index at open;
-// subdivision patches one band at a time through the y-index (each patch parsed once while it
-// is active, dropped when the bands have passed below it); the whole forest only if asked.
+// ForestSource over a .cpf file, read lazily: the header, names, nodes, chains and y-index at
+// open; subdivision patches one band at a time through the y-index (each patch parsed once
+// while it is active, dropped when the bands have passed below it), with each node's flat
+// colour contribution scanned once from the additive records for derived cell colours; the
+// whole forest only if asked.
 #pragma once
 
 #include <map>

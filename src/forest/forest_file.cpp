@@ -61,11 +61,6 @@ struct PatchRefs {
   std::vector<std::vector<ChainRef>> loops;
 };
 
-double dx_at(const Bezier& c, double t) {
-  const double s = 1 - t;
-  return 3 * s * s * (c.p[1].x - c.p[0].x) + 6 * s * t * (c.p[2].x - c.p[1].x) + 3 * t * t * (c.p[3].x - c.p[2].x);
-}
-
 // A closed loop of arbitrary cubics as x-monotone chains (split at x-extrema, cut where the
 // x direction turns), for patches that come without shared chains (hand-built forests).
 std::vector<std::vector<Bezier>> monotone_chains(const std::vector<Bezier>& loop) {
