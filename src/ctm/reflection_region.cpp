@@ -77,13 +77,118 @@ void densify(const ReflectionField& field, const TracedContour& traced, double c
   }
 }
 
+// Level 0 when the sphere's projection is unbounded (it reaches behind the eye's plane, or
+// around the eye: its outline is a hyperbola or parabola branch, or there is none). The eye
+// rays that hit a sphere form a convex cone, so its trace on the image plane, clipped to the
+// window, is convex: found from an interior point by bisecting the exit along rays, angles
+// refined until each chord is within chord_tol of the boundary. Exact membership (the ray's
+// distance to the centre), so nothing is traced. Perspective only (orthographic outlines are
+// always bounded).
+Polygon unbounded_outline(const Camera& cam, const Sphere& s, const BBox2& win, double chord_tol) {
+  const Vec3 c = s.center - cam.eye();
+  const double c2 = dot(c, c), r2 = s.radius * s.radius;
+  auto inside = [&](Vec2 p) {
+    if (p.x < win.x0 || p.x > win.x1 || p.y < win.y0 || p.y > win.y1) return false;
+    if (c2 <= r2) return true;  // the eye inside the sphere: every ray hits it
+    const Vec3 v = cam.forward() + p.x * cam.right() + p.y * cam.up();
+    const double cv = dot(c, v);
+    return cv > 0 && cv * cv >= (c2 - r2) * dot(v, v);
+  };
+  // An interior point: the centroid of the hits on a grid (convex set: the centroid is in it).
+  const int nx = 256, ny = 256;
+  Vec2 sum(0, 0);
+  int hits = 0;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const Vec2 p{win.x0 + (win.x1 - win.x0) * (i + 0.5) / nx, win.y0 + (win.y1 - win.y0) * (j + 0.5) / ny};
+      if (inside(p)) sum += p, ++hits;
+    }
+  if (hits == 0) return {};  // nothing, or smaller than a grid cell of the window
+  const Vec2 o = sum / double(hits);
+  if (!inside(o)) return {};
+  const double reach = 2 * std::hypot(win.x1 - win.x0, win.y1 - win.y0);
+  auto exit_at = [&](double t) {
+    const Vec2 d{std::cos(t), std::sin(t)};
+    double lo = 0, hi = reach;
+    for (int k = 0; k < 60 && hi - lo > 1e-3 * chord_tol; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (inside(o + mid * d) ? lo : hi) = mid;
+    }
+    return o + lo * d;
+  };
+  Polygon out;
+  std::function<void(double, Vec2, double, Vec2, int)> refine = [&](double t0, Vec2 p0, double t1, Vec2 p1, int depth) {
+    const double tm = 0.5 * (t0 + t1);
+    const Vec2 pm = exit_at(tm);
+    if (depth < 24 && length(pm - 0.5 * (p0 + p1)) > chord_tol) {
+      refine(t0, p0, tm, pm, depth + 1);
+      refine(tm, pm, t1, p1, depth + 1);
+    } else {
+      out.push_back(p0);
+    }
+  };
+  const double pi = std::acos(-1.0);
+  const int n0 = 64;  // so that the window's corners are found before refining
+  for (int k = 0; k < n0; ++k) {
+    const double t0 = 2 * pi * k / n0, t1 = 2 * pi * (k + 1) / n0;
+    refine(t0, exit_at(t0), t1, exit_at(t1), 0);
+  }
+  return out;
+}
+
+bool in_loops(const std::vector<Polygon>& loops, Vec2 p) {  // even-odd
+  bool in = false;
+  for (const Polygon& l : loops)
+    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
+      if ((l[i].y > p.y) != (l[j].y > p.y) &&
+          p.x < l[j].x + (p.y - l[j].y) * (l[i].x - l[j].x) / (l[i].y - l[j].y))
+        in = !in;
+  return in;
+}
+
+// The tracer resolves features down to its quadtree leaf: a ring thinner than that may come
+// back as its outer loop alone, i.e. as the whole disc it encloses (a sphere behind the mirror
+// on the eye-mirror axis: its reflection is a hairline annulus at the limb). So each traced
+// component is checked against the field on a 9 x 9 grid of its box: when most samples inside
+// it are outside the region, it is hollow there, and it goes (the ring it stands for is thinner
+// than the leaf, below what the CTM models).
+Region drop_hollow_components(const ReflectionField& field, const Region& r) {
+  const std::vector<Region> parts = r.components();
+  if (parts.empty()) return r;
+  Region out(r.grid());
+  bool dropped = false;
+  for (const Region& c : parts) {
+    const BBox2 b = c.bbox();
+    const std::vector<Polygon> loops = c.loops();
+    int inside = 0, wrong = 0;
+    for (int i = 0; i < 9; ++i)
+      for (int j = 0; j < 9; ++j) {
+        const Vec2 p{b.x0 + (b.x1 - b.x0) * (i + 0.5) / 9, b.y0 + (b.y1 - b.y0) * (j + 0.5) / 9};
+        if (!in_loops(loops, p)) continue;
+        ++inside;
+        if (!field.inside(p)) ++wrong;
+      }
+    if (inside >= 8 && 2 * wrong > inside) {
+      dropped = true;
+      continue;
+    }
+    out = out.unite(c);
+  }
+  return dropped ? out : r;
+}
+
 }  // namespace
 
 Region reflection_region(const Scene& scene, const Camera& camera, const std::vector<int>& string,
                          const BBox2& window, const Grid& grid, double tol, RegionStats* stats) {
   if (string.size() == 1) {
-    const Polygon outline = sphere_outline(camera, scene.spheres[string[0]], tol / 4);
+    const Sphere& s = scene.spheres[string[0]];
+    const Polygon outline = sphere_outline(camera, s, tol / 4);
     if (!outline.empty()) return Region::from_loops(grid, {outline});
+    if (camera.projection() == Projection::kPerspective) {
+      const Polygon clipped = unbounded_outline(camera, s, window, tol / 4);
+      return clipped.empty() ? Region(grid) : Region::from_loops(grid, {clipped});
+    }
   }
   const Box2 box{{window.x0, window.y0}, {window.x1, window.y1}};
   const ReflectionField field(scene, string, box);
@@ -117,7 +222,7 @@ Region reflection_region(const Scene& scene, const Camera& camera, const std::ve
     }
     loops.push_back(std::move(pts));
   }
-  return Region::from_loops(grid, loops);
+  return drop_hollow_components(field, Region::from_loops(grid, loops));
 }
 
 }  // namespace catoptric

@@ -5,6 +5,8 @@
 
 #include "pipeline/ctm_render.hpp"
 #include "ctm/ctm_build.hpp"
+#include "ctm/reflection_region.hpp"
+#include "scene/camera.hpp"
 #include "render/image_compare.hpp"
 #include "render/methods.hpp"
 #include "scene/random_scene.hpp"
@@ -58,6 +60,46 @@ TEST(CtmAccuracy, RandomScenes) {
                    std::to_string(opt.max_depth) + ")",
                ctm_against_rt(s, 512));
   }
+}
+
+// A sphere centred on the eye-mirror axis: symmetric, so its reflection's contour is a circle
+// concentric with the mirror's outline. Behind the mirror that reflection is a hairline annulus
+// at the limb (about 0.1 pixel wide here), thinner than the tracer's quadtree leaf; the tracer
+// then returned only its outer loop, i.e. the whole disc, and the CTM painted B's colour over
+// all of A (3.0/255 mean, 4.7% of pixels off by up to 137/255). Now such hollow components
+// are dropped (reflection_region.hpp). In front of the mirror the reflection is a concentric
+// disc.
+TEST(CtmStability, SphereOnTheEyeMirrorAxis) {
+  for (const double z : {-4.0, 4.0}) {
+    Scene s;
+    s.width = 640, s.height = 480, s.max_depth = 3;
+    s.background = {0.05, 0.05, 0.1};
+    s.spheres = {make_sphere("A", {0, 0, 0}, 1, {0.7, 0.2, 0.15}, 0.7),
+                 make_sphere("B", {0, 0, z}, z < 0 ? 1.5 : 0.5, {0.15, 0.25, 0.8}, 0.6)};
+    expect_bar(z < 0 ? "axis, B behind A" : "axis, B in front of A", ctm_against_rt(s, 512));
+  }
+}
+
+// A sphere of radius 10 beside the eye, seen over 120 degrees: its projection is unbounded (the
+// outline a hyperbola branch), so there is no ellipse to sample, and the tracer found nothing
+// in the image window: B was missing from the picture (10.4/255 mean, 79% within 4/255). Its
+// region is now the convex trace of its cone clipped to the window (reflection_region.cpp).
+// The same scene as the bench's "huge sphere by the eye".
+TEST(CtmStability, HugeSphereBesideTheEye) {
+  const Vec3 eye{0, 0, 10}, p = normalize(Vec3(0.3, 0, 1));
+  const Vec3 d = normalize(p - eye);
+  const Vec3 m = d - 2 * dot(d, p) * p;  // the mirror ray at p
+  Scene s;
+  s.width = 640, s.height = 480, s.max_depth = 2;
+  s.background = {0.05, 0.05, 0.1};
+  s.camera.eye = eye;
+  s.camera.fov_deg = 12;
+  s.spheres = {make_sphere("A", {0, 0, 0}, 1, {0.15, 0.15, 0.15}, 0.85),
+               make_sphere("B", p + 5.0 * m + Vec3(0, 9.8, 0), 10, {0.15, 0.6, 0.2}, 0.2),
+               make_sphere("C", p + 8.5 * m, 0.3, {0.7, 0.2, 0.15}, 0.2)};
+  const Camera cam(s);
+  ASSERT_TRUE(sphere_outline(cam, s.spheres[1], 1e-4).empty());  // premise: unbounded
+  expect_bar("huge sphere beside the eye", ctm_against_rt(s, 512));
 }
 
 TEST(CtmPruning, DepthEightFiveBallsBuildsASmallFractionAndStaysAccurate) {
