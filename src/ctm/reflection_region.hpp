@@ -1,13 +1,18 @@
 // The region R(S0 .. Sn) of a reflection string as a polygon Region, within a window.
 //
 // Level 0 with a bounded projection: the exact outline of the projected sphere (an ellipse),
-// sampled adaptively until every chord is within `tol / 4` of it. Otherwise: the components
+// sampled adaptively until every chord is within `tol / 4` of it. Level 0 with an unbounded
+// one (perspective, the sphere reaching behind the eye's plane: a hyperbola or parabola
+// branch): the convex trace of the sphere's cone of eye rays, clipped to the window, from exact
+// membership along rays out of an interior point. Otherwise: the components
 // found by the contour tracer (src/contour/contour_trace.hpp), densified by projected midpoints
 // until chords are within `tol / 4`. Where a traced contour follows the parent's outline (or
 // the window) rather than the child's own contour, its points are pushed `tol` outwards: the
 // CTM always intersects a child with its parent's visible region, so the child's outline
 // there then comes exactly from the parent's polygon, with no sliver between two
-// approximations of the same curve.
+// approximations of the same curve. A traced component most of whose interior (on a 9 x 9
+// grid of its box) lies outside the region is dropped: the tracer returned only the outer loop
+// of a ring thinner than its quadtree leaf (a sphere on the eye-mirror axis behind the mirror).
 #pragma once
 
 #include <string>
