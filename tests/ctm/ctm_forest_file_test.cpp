@@ -4,6 +4,7 @@
 #include "ctm/ctm_build.hpp"
 #include "ctm/forest_convert.hpp"
 #include "forest/forest_file.hpp"
+#include "forest_source_file.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 
@@ -62,6 +63,34 @@ TEST(CtmForestFile, DerivedCellColoursAreTheCtmsSummedColours) {
   const forest::Forest back = forest::decode_forest(explicit_bytes, "mem.cpf");
   for (size_t i = 0; i < back.subdivision.size(); ++i)
     EXPECT_NEAR(back.subdivision[i].colour.constant.r, h.subdivision[i].colour.constant.r, 1e-6);
+}
+
+// A scanline driver reads the same derived colours band by band as a full read gives.
+TEST(CtmForestFile, StreamedBandsCarryTheDerivedColours) {
+  const Scene s = load_scene_file(test::source_path("samples/five-balls.json")).scene;
+  const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
+  const std::string bytes = forest::encode_forest(f);
+  const forest::Forest all = forest::decode_forest(bytes, "mem.cpf");
+  drivers::FileForestSource src(forest::memory_bytes(bytes), "mem.cpf");
+  const double h = all.camera.half_height, step = h / 16;
+  size_t checked = 0;
+  for (double y_hi = h; y_hi > -h; y_hi -= step) {
+    std::vector<forest::Patch> band;
+    src.subdivision_band(y_hi - step, y_hi, band);
+    for (const forest::Patch& p : band) {
+      bool found = false;
+      for (const forest::Patch& q : all.subdivision)
+        if (q.node == p.node && q.y_max == p.y_max && q.x_min == p.x_min) {
+          EXPECT_EQ(q.colour.constant.r, p.colour.constant.r);
+          EXPECT_EQ(q.colour.constant.g, p.colour.constant.g);
+          EXPECT_EQ(q.colour.constant.b, p.colour.constant.b);
+          found = true;
+        }
+      EXPECT_TRUE(found);
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, all.subdivision.size());
 }
 
 }  // namespace
