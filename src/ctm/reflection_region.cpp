@@ -197,6 +197,7 @@ Region reflection_region(const Scene& scene, const Camera& camera, const std::ve
   // The CTM prunes visible regions smaller than its output pixel (4 tol), so the search for
   // components need not resolve anything smaller either.
   opt.min_feature = 4 * tol;
+  opt.corrector_tol = 1e-4 * tol;
   opt.fit_beziers = false;
   const ContourResult result = trace_contours(field, opt);
   if (stats) {
