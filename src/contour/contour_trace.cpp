@@ -27,7 +27,6 @@ class Tracer {
     scale_ = f.scale();
     min_feature_ = opt_.min_feature > 0 ? opt_.min_feature : opt_.eps;
     tol_ = opt_.newton_tol > 0 ? opt_.newton_tol : 1e-12 * scale_;
-    bisect_ = opt_.corrector_tol > 0 ? opt_.corrector_tol : 1e-15 * scale_;
   }
 
   ContourResult run() {
@@ -99,7 +98,7 @@ class Tracer {
     double lo = 0, hi = 0;  // lo: outside parameter, hi: inside parameter
     // Geometric search from far below the predictor's error, so a sliver narrower than the
     // step is still met when the prediction lands just beside it.
-    double s = std::min(reach / 64, std::max(1e-14 * scale_, 0.25 * bisect_));
+    double s = std::min(reach / 64, 1e-14 * scale_);
     bool found = false;
     for (; s <= reach * 1.0001; s *= 2) {
       const double t = in0 ? -s : s;
@@ -117,7 +116,7 @@ class Tracer {
       hi = in0 ? 0 : s;
       if (field_.inside(y + lo * n) || !field_.inside(y + hi * n)) return false;
     }
-    for (int it = 0; it < 200 && std::abs(hi - lo) > bisect_; ++it) {
+    for (int it = 0; it < 200 && std::abs(hi - lo) > 1e-15 * scale_; ++it) {
       const double mid = 0.5 * (lo + hi);
       (field_.inside(y + mid * n) ? hi : lo) = mid;
     }
@@ -291,7 +290,7 @@ class Tracer {
     }
     if (last_in < 0 || s >= scale_) return false;
     double lo = last_in, hi = s;
-    for (int it = 0; it < 200 && hi - lo > bisect_; ++it) {
+    for (int it = 0; it < 200 && hi - lo > 1e-15 * scale_; ++it) {
       const double mid = 0.5 * (lo + hi);
       (field_.inside(base + mid * in) ? lo : hi) = mid;
     }
@@ -415,7 +414,7 @@ class Tracer {
 
   const ReflectionField& field_;
   ContourOptions opt_;
-  double scale_, min_feature_, tol_, bisect_;
+  double scale_, min_feature_, tol_;
   std::vector<Seed> seeds_;
   std::vector<std::vector<Vec2>> failed_;  // paths of traces that did not close
   std::vector<std::pair<Box2, size_t>> boxes_;

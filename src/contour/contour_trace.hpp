@@ -30,10 +30,6 @@ struct ContourOptions {
   double min_feature = 0.0;    // quadtree leaf size; 0 means eps
   double newton_tol = 0.0;     // Newton tolerance of the fitter's projection; 0: 1e-12 * scale
   double max_turn = 0.1;       // radians of tangent turn allowed per step
-  // Where the corrector's bisection stops (image-plane units); 0: 1e-15 of the window scale,
-  // what the exact-oracle tests need. The CTM asks for 1e-4 of its tolerance: each point is
-  // then still far inside the error budget, at about a third of the membership tests.
-  double corrector_tol = 0.0;
   size_t max_points = 100000;  // per component, a guard against a runaway trace
   bool fit_beziers = true;
 };

@@ -136,45 +136,62 @@ Polygon unbounded_outline(const Camera& cam, const Sphere& s, const BBox2& win, 
   return out;
 }
 
-bool in_loops(const std::vector<Polygon>& loops, Vec2 p) {  // even-odd
+bool in_loop(const Polygon& l, Vec2 p) {  // even-odd
   bool in = false;
-  for (const Polygon& l : loops)
-    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
-      if ((l[i].y > p.y) != (l[j].y > p.y) &&
-          p.x < l[j].x + (p.y - l[j].y) * (l[i].x - l[j].x) / (l[i].y - l[j].y))
-        in = !in;
+  for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++)
+    if ((l[i].y > p.y) != (l[j].y > p.y) && p.x < l[j].x + (p.y - l[j].y) * (l[i].x - l[j].x) / (l[i].y - l[j].y))
+      in = !in;
   return in;
 }
 
 // The tracer resolves features down to its quadtree leaf: a ring thinner than that may come
 // back as its outer loop alone, i.e. as the whole disc it encloses (a sphere behind the mirror
 // on the eye-mirror axis: its reflection is a hairline annulus at the limb). So each traced
-// component is checked against the field on a 9 x 9 grid of its box: when most samples inside
-// it are outside the region, it is hollow there, and it goes (the ring it stands for is thinner
-// than the leaf, below what the CTM models).
-Region drop_hollow_components(const ReflectionField& field, const Region& r) {
-  const std::vector<Region> parts = r.components();
-  if (parts.empty()) return r;
-  Region out(r.grid());
-  bool dropped = false;
-  for (const Region& c : parts) {
-    const BBox2 b = c.bbox();
-    const std::vector<Polygon> loops = c.loops();
+// loop whose box spans a few leaves is checked against the field on a 9 x 9 grid of its box:
+// when most samples inside it that the loops' region (even-odd) covers and the parent's
+// region holds are outside the child's, it is hollow there, and the loop goes (the ring it stands for is thinner than the
+// leaf, below what the CTM models). Per loop, with box prefilters, so a trace that came back
+// as thousands of tiny loops costs no more than it did.
+void drop_hollow_loops(const ReflectionField& field, double leaf, std::vector<Polygon>& loops) {
+  struct Box {
+    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+    bool holds(Vec2 p) const { return p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1; }
+  };
+  std::vector<Box> boxes(loops.size());
+  for (size_t k = 0; k < loops.size(); ++k)
+    for (const Vec2& v : loops[k])
+      boxes[k] = {std::min(boxes[k].x0, v.x), std::min(boxes[k].y0, v.y), std::max(boxes[k].x1, v.x),
+                  std::max(boxes[k].y1, v.y)};
+  auto inside_loop = [&](size_t k, Vec2 p) { return boxes[k].holds(p) && in_loop(loops[k], p); };
+  std::vector<bool> drop(loops.size(), false);
+  for (size_t k = 0; k < loops.size(); ++k) {
+    const Box& b = boxes[k];
+    if (b.x1 - b.x0 < 2 * leaf || b.y1 - b.y0 < 2 * leaf) continue;
     int inside = 0, wrong = 0;
     for (int i = 0; i < 9; ++i)
       for (int j = 0; j < 9; ++j) {
         const Vec2 p{b.x0 + (b.x1 - b.x0) * (i + 0.5) / 9, b.y0 + (b.y1 - b.y0) * (j + 0.5) / 9};
-        if (!in_loops(loops, p)) continue;
+        if (!inside_loop(k, p)) continue;
+        bool covered = false;  // by the loops' region, even-odd
+        for (size_t m = 0; m < loops.size(); ++m)
+          if (inside_loop(m, p)) covered = !covered;
+        if (!covered) continue;
+        // Only the child's own stage is evidence: outside a parent stage lies the band the
+        // loop was pushed out by on purpose (the parent's clip takes it off).
+        const int failing = field.first_failing(p);
+        if (failing >= 0 && failing != field.child_stage()) continue;
         ++inside;
-        if (!field.inside(p)) ++wrong;
+        if (failing >= 0) ++wrong;
       }
-    if (inside >= 8 && 2 * wrong > inside) {
-      dropped = true;
-      continue;
-    }
-    out = out.unite(c);
+    drop[k] = inside >= 8 && 2 * wrong > inside;
   }
-  return dropped ? out : r;
+  size_t w = 0;
+  for (size_t k = 0; k < loops.size(); ++k)
+    if (!drop[k]) {
+      if (w != k) loops[w] = std::move(loops[k]);  // (a self-move would empty it)
+      ++w;
+    }
+  loops.resize(w);
 }
 
 }  // namespace
@@ -197,7 +214,6 @@ Region reflection_region(const Scene& scene, const Camera& camera, const std::ve
   // The CTM prunes visible regions smaller than its output pixel (4 tol), so the search for
   // components need not resolve anything smaller either.
   opt.min_feature = 4 * tol;
-  opt.corrector_tol = 1e-4 * tol;
   opt.fit_beziers = false;
   const ContourResult result = trace_contours(field, opt);
   if (stats) {
@@ -223,7 +239,8 @@ Region reflection_region(const Scene& scene, const Camera& camera, const std::ve
     }
     loops.push_back(std::move(pts));
   }
-  return drop_hollow_components(field, Region::from_loops(grid, loops));
+  drop_hollow_loops(field, opt.min_feature, loops);
+  return Region::from_loops(grid, loops);
 }
 
 }  // namespace catoptric
