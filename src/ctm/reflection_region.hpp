@@ -10,7 +10,7 @@
 // the window) rather than the child's own contour, its points are pushed `tol` outwards: the
 // CTM always intersects a child with its parent's visible region, so the child's outline
 // there then comes exactly from the parent's polygon, with no sliver between two
-// approximations of the same curve. A traced component most of whose interior (on a 9 x 9
+// approximations of the same curve. A traced loop most of whose interior (on a 9 x 9
 // grid of its box) lies outside the region is dropped: the tracer returned only the outer loop
 // of a ring thinner than its quadtree leaf (a sphere on the eye-mirror axis behind the mirror).
 #pragma once
