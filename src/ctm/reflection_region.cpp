@@ -8,9 +8,34 @@
 
 namespace catoptric {
 
+namespace {
+
+// A closed curve at(t), t in [0, 2 pi), as a polygon: n0 equal pieces, each bisected in t
+// (to max_depth) until every chord's midpoint is within chord_tol of the curve's.
+Polygon sample_closed_curve(const std::function<Vec2(double)>& at, int n0, int max_depth, double chord_tol) {
+  Polygon out;
+  std::function<void(double, Vec2, double, Vec2, int)> refine = [&](double t0, Vec2 p0, double t1, Vec2 p1, int depth) {
+    const double tm = 0.5 * (t0 + t1);
+    const Vec2 pm = at(tm);
+    if (depth < max_depth && length(pm - 0.5 * (p0 + p1)) > chord_tol) {
+      refine(t0, p0, tm, pm, depth + 1);
+      refine(tm, pm, t1, p1, depth + 1);
+    } else {
+      out.push_back(p0);
+    }
+  };
+  const double pi = std::acos(-1.0);
+  for (int k = 0; k < n0; ++k) {
+    const double t0 = 2 * pi * k / n0, t1 = 2 * pi * (k + 1) / n0;
+    refine(t0, at(t0), t1, at(t1), 0);
+  }
+  return out;
+}
+
+}  // namespace
+
 Polygon sphere_outline(const Camera& cam, const Sphere& s, double chord_tol) {
   const Vec3 v = s.center - cam.eye();
-  const double pi = std::acos(-1.0);
   std::function<Vec2(double)> at;
   if (cam.projection() == Projection::kOrthographic) {
     const Vec2 c(dot(v, cam.right()), dot(v, cam.up()));
@@ -30,24 +55,7 @@ Polygon sphere_outline(const Camera& cam, const Sphere& s, double chord_tol) {
       return cam.project(eye + dir);
     };
   }
-  // Adaptive bisection of the parameter until each chord's midpoint deviation is small.
-  Polygon out;
-  std::function<void(double, Vec2, double, Vec2, int)> refine = [&](double t0, Vec2 p0, double t1, Vec2 p1, int depth) {
-    const double tm = 0.5 * (t0 + t1);
-    const Vec2 pm = at(tm);
-    if (depth < 20 && length(pm - 0.5 * (p0 + p1)) > chord_tol) {
-      refine(t0, p0, tm, pm, depth + 1);
-      refine(tm, pm, t1, p1, depth + 1);
-    } else {
-      out.push_back(p0);
-    }
-  };
-  const int n0 = 16;
-  for (int k = 0; k < n0; ++k) {
-    const double t0 = 2 * pi * k / n0, t1 = 2 * pi * (k + 1) / n0;
-    refine(t0, at(t0), t1, at(t1), 0);
-  }
-  return out;
+  return sample_closed_curve(at, 16, 20, chord_tol);
 }
 
 namespace {
@@ -116,24 +124,8 @@ Polygon unbounded_outline(const Camera& cam, const Sphere& s, const BBox2& win, 
     }
     return o + lo * d;
   };
-  Polygon out;
-  std::function<void(double, Vec2, double, Vec2, int)> refine = [&](double t0, Vec2 p0, double t1, Vec2 p1, int depth) {
-    const double tm = 0.5 * (t0 + t1);
-    const Vec2 pm = exit_at(tm);
-    if (depth < 24 && length(pm - 0.5 * (p0 + p1)) > chord_tol) {
-      refine(t0, p0, tm, pm, depth + 1);
-      refine(tm, pm, t1, p1, depth + 1);
-    } else {
-      out.push_back(p0);
-    }
-  };
-  const double pi = std::acos(-1.0);
-  const int n0 = 64;  // so that the window's corners are found before refining
-  for (int k = 0; k < n0; ++k) {
-    const double t0 = 2 * pi * k / n0, t1 = 2 * pi * (k + 1) / n0;
-    refine(t0, exit_at(t0), t1, exit_at(t1), 0);
-  }
-  return out;
+  // 64 pieces first, so that the window's corners are found before refining.
+  return sample_closed_curve(exit_at, 64, 24, chord_tol);
 }
 
 bool in_loop(const Polygon& l, Vec2 p) {  // even-odd
