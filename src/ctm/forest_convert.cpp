@@ -75,18 +75,15 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   mesh.min_size = 4 * ctm.tol;  // one output pixel: finer pieces change no pixel
   f.colour_tolerance = phong ? mesh.colour_tol : 0;
   // Every patch's polygons first, so that the shared chains see all of them.
-  struct Piece {
-    std::vector<Polygon> loops;
-  };
-  std::vector<Piece> node_piece(ctm.nodes.size());
-  std::vector<std::vector<Piece>> cell_pieces(ctm.nodes.size());
+  std::vector<std::vector<Polygon>> node_loops(ctm.nodes.size());
+  std::vector<std::vector<std::vector<Polygon>>> cell_loops(ctm.nodes.size());  // per component
   SharedChains shared(ctm.grid, 0.5 * ctm.tol);
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
-    node_piece[i] = {ctm.nodes[i].visible.loops()};
-    shared.add_loops(node_piece[i].loops);
+    node_loops[i] = ctm.nodes[i].visible.loops();
+    shared.add_loops(node_loops[i]);
     for (const Region& piece : ctm.cells[i].components()) {
-      cell_pieces[i].push_back({piece.loops()});
-      shared.add_loops(cell_pieces[i].back().loops);
+      cell_loops[i].push_back(piece.loops());
+      shared.add_loops(cell_loops[i].back());
     }
   }
   shared.build();
@@ -122,11 +119,11 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     f.nodes.push_back(fn);
     // Additive view: background + the sum of these over all nodes covering a point gives the
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
-    f.additive.push_back(make_patch(uint32_t(i), node_piece[i].loops,
+    f.additive.push_back(make_patch(uint32_t(i), node_loops[i],
                                     n.own + n.escape - parent_escape, shared, f.chains, phong ? &additive : nullptr,
                                     &mesh));
-    for (const Piece& piece : cell_pieces[i])
-      f.subdivision.push_back(make_patch(uint32_t(i), piece.loops, ctm.cell_colour[i], shared, f.chains,
+    for (const std::vector<Polygon>& piece : cell_loops[i])
+      f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
                                          phong ? &total : nullptr, &mesh));
   }
   if (!phong) {

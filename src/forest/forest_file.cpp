@@ -236,8 +236,8 @@ class Writer {
     std::vector<Entry> index;
     std::vector<std::string> payloads;
     for (size_t i = 0; i < f_.subdivision.size(); ++i) {
-      int64_t y0, y1;
-      payloads.push_back(payload(f_.subdivision[i], sub_refs[i], true, &y0, &y1));
+      payloads.push_back(payload(f_.subdivision[i], sub_refs[i], true));
+      const auto [y0, y1] = index_rows(f_.subdivision[i], sub_refs[i]);
       index.push_back({y0, y1, uint32_t(i)});
     }
     std::stable_sort(index.begin(), index.end(), [](const Entry& a, const Entry& b) { return a.y1 > b.y1; });
@@ -302,24 +302,22 @@ class Writer {
     o.b += payload;
   }
 
-  std::string payload(const Patch& p, const PatchRefs& r, bool subdivision, int64_t* y0_out = nullptr,
-                      int64_t* y1_out = nullptr) {
-    // The box a reader derives: every control point of the geometry as it rebuilds it.
-    double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
-    auto hull = [&](const std::vector<Bezier>& segs) {
-      for (const Bezier& b : segs)
-        for (const Point& q : b.p) grow(x0, x1, q.x), grow(y0, y1, q.y);
-    };
-    for (const auto& l : r.loops) hull(assemble_loop(chains_, l));
+  // The y-index rows of a patch: the y extent of every control point of the geometry as a
+  // reader rebuilds it (its derived box), rounded outwards to the grid.
+  std::pair<int64_t, int64_t> index_rows(const Patch& p, const PatchRefs& r) const {
+    double y0 = HUGE_VAL, y1 = -HUGE_VAL;
+    for (const auto& l : r.loops)
+      for (const Bezier& b : assemble_loop(chains_, l))
+        for (const Point& q : b.p) grow(y0, y1, q.y);
     // An explicit mesh is stored on the grid; a tree's mesh is rebuilt exactly as it is.
     for (const CoonsPatch& c : p.colour.mesh)
       for (const Bezier& b : c.edges)
-        for (const Point& q : b.p) {
-          const Point s = p.colour.tree.empty() ? Q_.snap(q) : q;
-          grow(x0, x1, s.x), grow(y0, y1, s.y);
-        }
+        for (const Point& q : b.p) grow(y0, y1, p.colour.tree.empty() ? Q_.snap(q).y : q.y);
     if (y0 > y1) y0 = y1 = 0;
-    if (y0_out) *y0_out = Q_.floor_grid(y0), *y1_out = Q_.ceil_grid(y1);
+    return {Q_.floor_grid(y0), Q_.ceil_grid(y1)};
+  }
+
+  std::string payload(const Patch& p, const PatchRefs& r, bool subdivision) {
     Out o;
     o.var(p.node);
     o.var(r.loops.size());
@@ -877,6 +875,8 @@ Forest ForestFileReader::read_all() {
   const std::string add_where = name_ + ": section ADDP (inflated)";
   for (const std::string& r : split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_))
     f.additive.push_back(decode_patch(r, a.offset, add_where, false));
+  // The patches just decoded give the contributions derived colours sum: no second scan.
+  if (!contributions_) contributions_ = flat_contributions(f.additive, header_.nodes.size());
   // SUBP: every block in turn; each record goes where its index entry says.
   const SectionInfo& s = section("SUBP");
   std::map<std::pair<uint64_t, uint32_t>, const YIndexEntry*> where_is;
