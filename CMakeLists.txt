@@ -27,44 +27,46 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 # Developer aid: leave out sources matching a regex (e.g. a module someone is rewriting).
 set(CATOPTRIC_SKIP "" CACHE STRING "Regex of source paths to leave out of the build")
-macro(catoptric_skip var)
+
+# One static library per folder (docs/architecture.md), linked as a one-way graph: each module
+# names the modules it uses. Globs recurse, so a file in a subfolder cannot drop out of the build.
+function(catoptric_module name dir)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER sources EXCLUDE REGEX ".*_test\\.cpp$")
   if(CATOPTRIC_SKIP)
-    list(FILTER ${var} EXCLUDE REGEX "${CATOPTRIC_SKIP}")
+    list(FILTER sources EXCLUDE REGEX "${CATOPTRIC_SKIP}")
   endif()
-endmacro()
+  add_library(catoptric_${name} STATIC ${sources})
+  target_link_libraries(catoptric_${name} PUBLIC ${ARGN})
+endfunction()
 
-# The engine: everything but the command-line front end.
-file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|src/pipeline/.*|src/methods/.*|.*_test\\.cpp$")
-catoptric_skip(CORE_SOURCES)
-add_library(catoptric_core STATIC ${CORE_SOURCES})
-target_include_directories(catoptric_core PUBLIC src)
-target_link_libraries(catoptric_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG Threads::Threads
-                      ${POLYCLIPPING_LIBRARY})
-
-# Output drivers: they see only the forest (src/forest) and the output helpers (src/io).
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg)
 find_library(HPDF_LIBRARY NAMES hpdf REQUIRED)
 find_path(HPDF_INCLUDE_DIR hpdf.h REQUIRED)
-file(GLOB_RECURSE DRIVER_SOURCES CONFIGURE_DEPENDS drivers/*.cpp)
-list(FILTER DRIVER_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
-catoptric_skip(DRIVER_SOURCES)
-add_library(catoptric_drivers STATIC ${DRIVER_SOURCES})
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg)
+
+# The engine (src/): it never sees drivers/.
+catoptric_module(core     src/core     glm::glm Threads::Threads)
+target_include_directories(catoptric_core PUBLIC src)
+catoptric_module(io       src/io       catoptric_core)
+catoptric_module(scene    src/scene    catoptric_core nlohmann_json::nlohmann_json)
+catoptric_module(forest   src/forest   catoptric_io ZLIB::ZLIB)
+catoptric_module(raster   src/raster   catoptric_scene catoptric_forest PNG::PNG)
+catoptric_module(reflect  src/reflect  catoptric_scene)
+catoptric_module(contour  src/contour  catoptric_scene)
+catoptric_module(region   src/region   catoptric_contour catoptric_raster ${POLYCLIPPING_LIBRARY})
+catoptric_module(methods  src/methods  catoptric_region catoptric_forest catoptric_raster)
+catoptric_module(report   src/report   catoptric_methods)
+
+# Output drivers: they see only the forest (src/forest), the shared rasteriser (src/raster) and
+# the output file (src/io).
+catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO ${HPDF_LIBRARY})
 target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR})
-target_link_libraries(catoptric_drivers PUBLIC catoptric_core PkgConfig::CAIRO ${HPDF_LIBRARY} ZLIB::ZLIB)
 
-# Glue that joins the engine to the drivers (render --method ctm), and the methods that share the
-# drivers' area-coverage rasteriser (src/methods: mpa, mzm, spa), for the CLI and the tests.
-file(GLOB PIPELINE_SOURCES CONFIGURE_DEPENDS src/pipeline/*.cpp src/methods/*.cpp)
-list(FILTER PIPELINE_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
-catoptric_skip(PIPELINE_SOURCES)
-add_library(catoptric_pipeline STATIC ${PIPELINE_SOURCES})
-target_link_libraries(catoptric_pipeline PUBLIC catoptric_core catoptric_drivers)
-
-file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
-catoptric_skip(CLI_SOURCES)
+file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(catoptric ${CLI_SOURCES})
-target_link_libraries(catoptric PRIVATE catoptric_pipeline CLI11::CLI11)
+target_include_directories(catoptric PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(catoptric PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_drivers
+                      CLI11::CLI11)
 
 if(CATOPTRIC_TESTS)
   enable_testing()
@@ -72,18 +74,22 @@ if(CATOPTRIC_TESTS)
   # CGAL's exact Boolean operations are the oracle for the CTM's polygon clipping.
   find_package(CGAL REQUIRED)
   file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/*_test.cpp src/*_test.cpp drivers/*_test.cpp)
-  catoptric_skip(TEST_SOURCES)
+  if(CATOPTRIC_SKIP)
+    list(FILTER TEST_SOURCES EXCLUDE REGEX "${CATOPTRIC_SKIP}")
+  endif()
   add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
     tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
   # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
   find_library(CUPS_LIBRARY NAMES cups REQUIRED)
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
-  target_link_libraries(catoptric_tests PRIVATE catoptric_pipeline GTest::gtest_main GTest::gmock CGAL::CGAL)
+  target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
   add_dependencies(catoptric_tests catoptric)
+  # The layout rules of docs/architecture.md (no engine include of drivers/, no folder cycles).
+  add_test(NAME layout_check COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layout.py)
   # A short libFuzzer run of both targets (its own clang build in build-fuzz).
   add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz-smoke.sh)
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
@@ -96,7 +102,7 @@ if(CATOPTRIC_BENCH)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
   add_executable(catoptric_bench ${BENCH_SOURCES} tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_bench PRIVATE tests)
-  target_link_libraries(catoptric_bench PRIVATE catoptric_pipeline benchmark::benchmark)
+  target_link_libraries(catoptric_bench PRIVATE catoptric_methods catoptric_reflect catoptric_drivers benchmark::benchmark)
   target_compile_definitions(catoptric_bench PRIVATE CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
@@ -107,12 +113,12 @@ if(CATOPTRIC_FUZZ)
     message(FATAL_ERROR "CATOPTRIC_FUZZ needs clang (CXX=clang++)")
   endif()
   set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
-  add_executable(forest_fuzz fuzz/forest_fuzz.cpp src/forest/forest_file.cpp src/forest/forest_codec.cpp src/forest/forest.cpp src/forest/trapezoids.cpp src/forest/mesh_tree.cpp
-    src/io/output_file.cpp drivers/forest_source_file.cpp drivers/raster/coverage_raster.cpp
-    drivers/raster/flatten.cpp)
+  file(GLOB_RECURSE FOREST_SOURCES src/forest/*.cpp)
+  add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} src/io/output_file.cpp
+    src/raster/coverage_raster.cpp src/raster/flatten.cpp)
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
   foreach(t forest_fuzz scene_fuzz)
-    target_include_directories(${t} PRIVATE src drivers)
+    target_include_directories(${t} PRIVATE src)
     target_compile_options(${t} PRIVATE ${FUZZ_FLAGS})
     target_link_options(${t} PRIVATE ${FUZZ_FLAGS})
   endforeach()

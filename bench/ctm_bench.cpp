@@ -14,9 +14,10 @@
 #include <map>
 #include <string>
 
-#include "ctm/ctm_build.hpp"
-#include "pipeline/ctm_render.hpp"
-#include "render/methods.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/ctm_render.hpp"
+#include "methods/method.hpp"
+#include "methods/rt/rt_method.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene_load.hpp"
 

@@ -13,10 +13,10 @@
 #include <cstdlib>
 #include <string>
 
-#include "driver.hpp"
+#include "registry/driver_registry.hpp"
 #include "fixtures/forest_fixtures.hpp"
-#include "forest/forest_file.hpp"
-#include "forest_source_file.hpp"
+#include "forest/file/forest_file.hpp"
+#include "forest/file/forest_source_file.hpp"
 #include "io/output_file.hpp"
 
 namespace {
@@ -38,7 +38,7 @@ const std::string& bench_forest_file() {
 
 // Runs one draw with stdout pointed at /dev/null (the driver writes to "-").
 void draw_to_null(const char* driver, int width, int height, int threads) {
-  drivers::FileForestSource source(bench_forest_file());
+  forest::FileForestSource source(bench_forest_file());
   drivers::DriverOptions opt;
   opt.width_px = width, opt.height_px = height, opt.threads = threads, opt.pnm_kind = "pgm";
   std::fflush(stdout);

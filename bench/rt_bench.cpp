@@ -5,8 +5,9 @@
 
 #include <thread>
 
-#include "render/methods.hpp"
-#include "render/raytrace.hpp"
+#include "methods/method.hpp"
+#include "methods/rt/rt_method.hpp"
+#include "methods/rt/raytrace.hpp"
 #include "scene/scene_load.hpp"
 
 namespace catoptric {

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "methods/spa.hpp"
+#include "methods/spa/spa.hpp"
 #include "scene/scene_load.hpp"
 
 namespace catoptric {

@@ -11,11 +11,11 @@
 #include <map>
 #include <string>
 
-#include "ctm/ctm_build.hpp"
-#include "ctm/forest_convert.hpp"
-#include "driver.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "registry/driver_registry.hpp"
 #include "fixtures/forest_fixtures.hpp"
-#include "forest_source.hpp"
+#include "forest/memory_forest_source.hpp"
 #include "hpgl/driver_hpgl.hpp"
 #include "io/output_file.hpp"
 #include "scene/camera.hpp"
@@ -65,7 +65,7 @@ void BM_VectorDriver(benchmark::State& state, const char* forest_name, const cha
   const std::string path = std::string("/tmp/catoptric-bench-") + forest_name + "." + driver +
                            (hatch ? ".hatch" : "") + ".out";
   for (auto _ : state) {
-    drivers::MemoryForestSource source(f);
+    forest::MemoryForestSource source(f);
     OutputFile out(path);
     info->draw(source, o, out);
     out.commit();

@@ -2,11 +2,11 @@
 // and its options (never global state). The call protocol is written out in prose in
 // docs/driver-writers.md; in short:
 //
-//   1. The front end picks a DriverInfo from the registry (drivers/registry.cpp) by --driver
+//   1. The front end picks a DriverInfo from the registry (drivers/registry/driver_registry.cpp) by --driver
 //      or by the output's extension, and fills DriverOptions from the command line.
 //   2. It opens the output (OutputFile: a temporary renamed into place on success, or stdout)
 //      and calls info.draw(source, options, out) once.
-//   3. draw() reads the header, computes the page (forest/page_geometry.hpp), then emits
+//   3. draw() reads the header, computes the page (common/page_geometry.hpp), then emits
 //      the picture: vector drivers walk source.forest() patches; streaming raster drivers ask
 //      the source for the patches of one band of rows at a time.
 //   4. draw() returns normally only when everything was written; the front end then commits
@@ -17,9 +17,13 @@
 #include <vector>
 
 #include "forest/forest.hpp"
+#include "forest/forest_source.hpp"
 #include "io/output_file.hpp"
 
 namespace catoptric::drivers {
+
+// Drivers read forests through this interface (src/forest/forest_source.hpp).
+using forest::ForestSource;
 
 enum Capability : unsigned {
   kVector = 1u << 0,     // resolution-independent output
@@ -48,18 +52,6 @@ struct DriverOptions {
   bool progress = false;            // progress line on stderr
 };
 
-// What a driver reads. An in-memory forest, or a .cpf file read lazily by its y-index.
-class ForestSource {
- public:
-  virtual ~ForestSource() = default;
-  // Everything but the patches' geometry may be read at once (header, nodes, names).
-  virtual const forest::Forest& header() const = 0;
-  // The whole forest, loaded (vector drivers). May be expensive for huge files.
-  virtual const forest::Forest& forest() = 0;
-  // Subdivision patches meeting image-plane rows y in [y_lo, y_hi], for streaming drivers.
-  virtual void subdivision_band(double y_lo, double y_hi, std::vector<forest::Patch>& out) = 0;
-};
-
 struct DriverInfo {
   const char* name;         // --driver NAME
   const char* extensions;   // space-separated, lower case: "pdf", "hpgl plt"
@@ -67,11 +59,5 @@ struct DriverInfo {
   const char* summary;      // one line for `catoptric drivers`
   void (*draw)(ForestSource& source, const DriverOptions& options, OutputFile& out);
 };
-
-// The one registry table.
-const std::vector<DriverInfo>& driver_registry();
-const DriverInfo* find_driver(const std::string& name);
-// The default driver for an output path's extension, or nullptr.
-const DriverInfo* driver_for_path(const std::string& path);
 
 }  // namespace catoptric::drivers

@@ -6,10 +6,10 @@
 #include <cstdint>
 #include <string>
 
-#include "forest/forest_file.hpp"
-#include "forest_source_file.hpp"
+#include "forest/file/forest_file.hpp"
+#include "forest/file/forest_source_file.hpp"
 #include "raster/coverage_raster.hpp"
-#include "util/error.hpp"
+#include "core/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace catoptric;
@@ -17,8 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     // Whatever the reader accepts must rasterise without undefined behaviour.
     const forest::Forest f = forest::decode_forest(bytes, "fuzz.cpf");
-    const drivers::DeviceMap map{24 / f.camera.half_height, 32, 24};
-    drivers::BandRaster band(64, 16);
+    const raster::DeviceMap map{24 / f.camera.half_height, 32, 24};
+    raster::BandRaster band(64, 16);
     std::vector<double> rgb;
     for (int row0 : {0, 16, 32}) {
       band.begin(row0, 16);
@@ -29,7 +29,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const InputError&) {
   }
   try {
-    drivers::FileForestSource src(forest::memory_bytes(bytes), "fuzz.cpf");
+    forest::FileForestSource src(forest::memory_bytes(bytes), "fuzz.cpf");
     std::vector<forest::Patch> band;
     const double h = src.header().camera.half_height;
     for (int k = 0; k < 8; ++k) src.subdivision_band(h - (k + 1) * h / 4, h - k * h / 4, band);

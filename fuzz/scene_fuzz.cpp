@@ -5,7 +5,7 @@
 #include <string>
 
 #include "scene/scene_load.hpp"
-#include "util/error.hpp"
+#include "core/error.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {

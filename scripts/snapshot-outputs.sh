@@ -14,10 +14,10 @@ for s in "${samples[@]}"; do
   n="$(basename "$s" .json)"
   depth=(); [ "$n" = molecule ] && depth=(--depth 1)
   "$bin" build "$s" -o "$out/$n.cpf" "${depth[@]}" --threads 2 -q
-  for ext in png pgm pwg svg hpgl; do "$bin" draw "$out/$n.cpf" -o "$out/$n.$ext" --size 256x256 -q 2>/dev/null || \
-    "$bin" draw "$out/$n.cpf" -o "$out/$n.$ext" -q; done
-  "$bin" draw "$out/$n.cpf" -o "$out/$n.pdf" -q
-  "$bin" draw "$out/$n.cpf" -o "$out/$n-haru.pdf" --driver pdf-haru -q
+  for ext in png pgm pwg svg hpgl; do "$bin" draw "$out/$n.cpf" -o "$out/$n.$ext" --size 256x256 2>/dev/null || \
+    "$bin" draw "$out/$n.cpf" -o "$out/$n.$ext"; done
+  "$bin" draw "$out/$n.cpf" -o "$out/$n.pdf"
+  "$bin" draw "$out/$n.cpf" -o "$out/$n-haru.pdf" --driver pdf-haru
   for m in rt mpa mzm spa; do
     "$bin" render "$s" --method "$m" -o "$out/$n-$m.png" --size 128x128 "${depth[@]}" -q 2>/dev/null || \
       "$bin" render "$s" --method "$m" -o "$out/$n-$m.png" "${depth[@]}" -q

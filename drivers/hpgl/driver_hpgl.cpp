@@ -6,9 +6,9 @@
 
 #include "hpgl/hatch.hpp"
 #include "hpgl/plot_strokes.hpp"
-#include "pdf/vector_page.hpp"
-#include "svg/coons_pieces.hpp"
-#include "util/error.hpp"
+#include "common/vector_page.hpp"
+#include "common/coons_pieces.hpp"
+#include "core/error.hpp"
 
 namespace catoptric::drivers {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "raster/flatten.hpp"
-#include "svg/coons_pieces.hpp"
+#include "common/coons_pieces.hpp"
 
 namespace catoptric::drivers {
 
@@ -33,7 +33,7 @@ void hatch_patch(const forest::Patch& patch, const VectorPage& page, double spac
       forest::Bezier d;
       for (int k = 0; k < 4; ++k) d.p[k] = rot(page.map(b.p[k]));
       pts.clear();
-      flatten_cubic(d, flatness, pts);
+      raster::flatten_cubic(d, flatness, pts);
       forest::Point prev = d.p[0];
       for (const forest::Point& q : pts) {
         edges.push_back({prev, q});

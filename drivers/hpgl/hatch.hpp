@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "forest/forest.hpp"
-#include "pdf/vector_page.hpp"
+#include "common/vector_page.hpp"
 
 namespace catoptric::drivers {
 

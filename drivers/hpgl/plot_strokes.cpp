@@ -64,7 +64,7 @@ class LoopWalker {
 
   void cubic(const Bezier& b) {
     std::vector<Point> pts = {b.p[0]};
-    flatten_cubic(b, o_.flatness, pts);
+    raster::flatten_cubic(b, o_.flatness, pts);
     const int n = int(pts.size()) - 1;
     auto covered = [&](Point a, Point c) {
       const Point m{(a.x + c.x) / 2, (a.y + c.y) / 2};

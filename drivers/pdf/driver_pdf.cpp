@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "pdf/vector_page.hpp"
+#include "common/vector_page.hpp"
 
 namespace catoptric::drivers {
 

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "pdf/vector_page.hpp"
-#include "svg/coons_pieces.hpp"
+#include "common/vector_page.hpp"
+#include "common/coons_pieces.hpp"
 
 namespace catoptric::drivers {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "raster/raster_driver.hpp"
+#include "common/raster_driver.hpp"
 
 namespace catoptric::drivers {
 

@@ -2,8 +2,8 @@
 
 #include <vector>
 
-#include "raster/raster_driver.hpp"
-#include "util/error.hpp"
+#include "common/raster_driver.hpp"
+#include "core/error.hpp"
 
 namespace catoptric::drivers {
 

@@ -4,7 +4,7 @@
 #include <cstring>
 #include <vector>
 
-#include "raster/raster_driver.hpp"
+#include "common/raster_driver.hpp"
 
 namespace catoptric::drivers {
 

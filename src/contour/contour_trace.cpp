@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "contour/bezier_fit.hpp"
+#include "core/bezier_fit.hpp"
 #include "contour/component_search.hpp"
 
 namespace catoptric {

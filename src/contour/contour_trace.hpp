@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "contour/reflection_field.hpp"
-#include "reflect/contour_types.hpp"
+#include "core/contour_types.hpp"
 
 namespace catoptric {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "contour/dual.hpp"
-#include "util/error.hpp"
+#include "core/dual.hpp"
+#include "core/error.hpp"
 
 namespace catoptric {
 

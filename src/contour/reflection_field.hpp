@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/vec.hpp"
+#include "core/vec.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 

@@ -3,7 +3,7 @@
 //
 // Coordinates are the spec's image-plane coordinates: x in [-w, w] rightwards, y in [-h, h]
 // upwards (w = h * image_width / image_height). A driver maps them to its device with
-// drivers/page_geometry.hpp, never distorting the picture.
+// drivers/common/page_geometry.hpp, never distorting the picture.
 #pragma once
 
 #include <cmath>

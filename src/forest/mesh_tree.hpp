@@ -1,6 +1,6 @@
 // A compact, exact form of a phong colour mesh: the subdivision tree of ruled pieces over a
 // patch's trapezoid columns, plus the colours at the tree's vertices. The CTM builds it
-// (src/ctm/colour_mesh.cpp), the file stores it (docs/forest-format.md), and both expand it
+// (src/methods/ctm/colour_mesh.cpp), the file stores it (docs/forest-format.md), and both expand it
 // with expand_mesh_tree() into the Coons patches drivers draw, so geometry is never stored:
 // it follows from the patch's trapezoids.
 //

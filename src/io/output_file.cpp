@@ -9,7 +9,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include "util/error.hpp"
+#include "core/error.hpp"
 
 namespace catoptric {
 

@@ -5,7 +5,7 @@
 #include <csetjmp>
 #include <vector>
 
-#include "util/error.hpp"
+#include "core/error.hpp"
 
 namespace catoptric {
 void quantise_row(const double* rgb, size_t n, int bit_depth, std::vector<unsigned char>& out) {

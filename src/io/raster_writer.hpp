@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "io/output_file.hpp"
-#include "render/pixel_render.hpp"
+#include "raster/pixel_render.hpp"
 
 namespace catoptric {
 

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <functional>
 
-#include "contour/bezier_fit.hpp"
-#include "geometry/ray.hpp"
-#include "reflect/roots.hpp"
+#include "core/bezier_fit.hpp"
+#include "core/ray.hpp"
+#include "core/roots.hpp"
 
 namespace catoptric {
 

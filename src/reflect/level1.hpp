@@ -32,7 +32,7 @@
 #include <string>
 #include <vector>
 
-#include "reflect/contour_types.hpp"
+#include "core/contour_types.hpp"
 #include "reflect/mirror_point.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -150,7 +150,7 @@ struct Level1Result {
 };
 
 // The numerical algorithm: every boundary loop of R(SO), points refined to full precision,
-// fitted with fit_cubic_chain (src/contour/bezier_fit.hpp) within eps. An annulus (S behind
+// fitted with fit_cubic_chain (src/core/bezier_fit.hpp) within eps. An annulus (S behind
 // O, larger than its shadow) gives two loops: O's outline and the inner tangency loop.
 Level1Result level1_numerical(const Level1Reflection& geometry, const Level1Options& options);
 

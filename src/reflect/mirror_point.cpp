@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "reflect/roots.hpp"
+#include "core/roots.hpp"
 #include "scene/camera.hpp"
 
 namespace catoptric {

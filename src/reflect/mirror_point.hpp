@@ -8,7 +8,7 @@
 #include <array>
 #include <vector>
 
-#include "geometry/vec.hpp"
+#include "core/vec.hpp"
 
 namespace catoptric {
 

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "reflect/contour_types.hpp"
+#include "core/contour_types.hpp"
 #include "reflect/level1.hpp"
 
 namespace catoptric {

@@ -1,7 +1,7 @@
 // The spec's camera: image-plane basis, pixel centres and eye rays.
 #pragma once
 
-#include "geometry/ray.hpp"
+#include "core/ray.hpp"
 #include "scene/scene.hpp"
 
 namespace catoptric {

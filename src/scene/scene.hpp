@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "geometry/vec.hpp"
+#include "core/vec.hpp"
 
 namespace catoptric {
 

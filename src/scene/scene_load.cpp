@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "util/error.hpp"
+#include "core/error.hpp"
 
 namespace catoptric {
 namespace {

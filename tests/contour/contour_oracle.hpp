@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "geometry/ray.hpp"
+#include "core/ray.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "contour/bezier_fit.hpp"
+#include "core/bezier_fit.hpp"
 #include "contour/contour_trace.hpp"
 #include "contour_oracle.hpp"
 #include "scene/scene_load.hpp"

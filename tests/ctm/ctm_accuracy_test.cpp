@@ -3,12 +3,13 @@
 // 1/255 per channel and 99% of pixels within 4/255, on the samples and on random scenes.
 #include <gtest/gtest.h>
 
-#include "pipeline/ctm_render.hpp"
-#include "ctm/ctm_build.hpp"
-#include "ctm/reflection_region.hpp"
+#include "methods/ctm/ctm_render.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "region/reflection_region.hpp"
 #include "scene/camera.hpp"
-#include "render/image_compare.hpp"
-#include "render/methods.hpp"
+#include "raster/image_compare.hpp"
+#include "methods/method.hpp"
+#include "methods/rt/rt_method.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"

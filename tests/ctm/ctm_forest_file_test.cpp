@@ -1,10 +1,10 @@
 // A CTM forest through the .cpf file and back: structure, statistics and geometry survive.
 #include <gtest/gtest.h>
 
-#include "ctm/ctm_build.hpp"
-#include "ctm/forest_convert.hpp"
-#include "forest/forest_file.hpp"
-#include "forest_source_file.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "forest/file/forest_file.hpp"
+#include "forest/file/forest_source_file.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 
@@ -71,7 +71,7 @@ TEST(CtmForestFile, StreamedBandsCarryTheDerivedColours) {
   const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
   const std::string bytes = forest::encode_forest(f);
   const forest::Forest all = forest::decode_forest(bytes, "mem.cpf");
-  drivers::FileForestSource src(forest::memory_bytes(bytes), "mem.cpf");
+  forest::FileForestSource src(forest::memory_bytes(bytes), "mem.cpf");
   const double h = all.camera.half_height, step = h / 16;
   size_t checked = 0;
   for (double y_hi = h; y_hi > -h; y_hi -= step) {

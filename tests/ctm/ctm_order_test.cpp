@@ -4,8 +4,9 @@
 
 #include <random>
 
-#include "ctm/ctm_build.hpp"
-#include "render/raytrace.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "region/reflection_children.hpp"
+#include "methods/rt/raytrace.hpp"
 #include "scene/random_scene.hpp"
 
 namespace catoptric {

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "fixtures/forest_fixtures.hpp"
-#include "page_geometry.hpp"
-#include "util/error.hpp"
+#include "common/page_geometry.hpp"
+#include "core/error.hpp"
 
 namespace catoptric::drivers {
 namespace {

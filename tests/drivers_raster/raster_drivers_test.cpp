@@ -10,14 +10,16 @@
 #include <sstream>
 
 #include "fixtures/forest_fixtures.hpp"
-#include "forest/forest_file.hpp"
-#include "forest_source.hpp"
+#include "forest/file/forest_file.hpp"
+#include "forest/memory_forest_source.hpp"
 #include "pwg/driver_pwg.hpp"
 #include "raster/band_render.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::drivers {
 namespace {
+
+using namespace catoptric::raster;
 
 using test::run_cli;
 using test::run_shell;
@@ -49,7 +51,7 @@ Pnm parse_pnm(const std::string& data) {
 
 // The reference: the rasteriser's linear image of the forest at w x h (default page geometry).
 std::vector<double> reference(const forest::Forest& f, int w, int h) {
-  MemoryForestSource src(f);
+  forest::MemoryForestSource src(f);
   RasterJob job;
   job.width = w, job.height = h;
   job.map = {std::min(w / (2 * f.camera.half_width), h / (2 * f.camera.half_height)), w / 2.0,
@@ -181,7 +183,7 @@ TEST(RasterDrivers, PwgReadByLibcups) {
   EXPECT_STREQ(h.cupsPageSizeName, "iso_a5_148x210mm");
   // Reference: the same page geometry through the rasteriser.
   const forest::Forest forest = forest::read_forest_file(f.cpf);
-  MemoryForestSource src(forest);
+  forest::MemoryForestSource src(forest);
   RasterJob job;
   job.width = w, job.height = ht;
   const double margin = 10 / 25.4 * 50;

@@ -11,7 +11,7 @@
 #include <cmath>
 
 #include "fixtures/forest_fixtures.hpp"
-#include "forest/forest_file.hpp"
+#include "forest/file/forest_file.hpp"
 #include "test_support.hpp"
 
 extern char** environ;

@@ -8,7 +8,7 @@
 #include <cstdio>
 
 #include "raster/coverage_raster.hpp"
-#include "svg/coons_pieces.hpp"
+#include "common/coons_pieces.hpp"
 
 namespace catoptric::test {
 namespace {
@@ -95,7 +95,7 @@ TEST(VectorCoonsPieces, PiecesTileThePatchWithinColourTolerance) {
   EXPECT_GE(pieces.size(), size_t(1 / (2 * tol)));
   EXPECT_LE(pieces.size(), size_t(1) << 20);
   const int W = 200, H = 200;
-  drivers::DeviceMap map;
+  raster::DeviceMap map;
   map.scale = 100, map.ox = 100, map.oy = 100;
   // Reference: the mesh itself (bilinear colour on 0.5 px leaves) and the patch's outline.
   forest::Patch mesh_patch;
@@ -103,7 +103,7 @@ TEST(VectorCoonsPieces, PiecesTileThePatchWithinColourTolerance) {
   forest::Loop outline;
   for (const Bezier& e : p.edges) outline.segments.push_back(e);
   mesh_patch.boundary = {outline};
-  drivers::BandRaster ref(W, H), got(W, H);
+  raster::BandRaster ref(W, H), got(W, H);
   ref.begin(0, H);
   ref.add_patch(mesh_patch, map);
   got.begin(0, H);
@@ -115,7 +115,7 @@ TEST(VectorCoonsPieces, PiecesTileThePatchWithinColourTolerance) {
   std::vector<double> ref_rgb, got_rgb;
   ref.resolve({0, 0, 0}, ref_rgb);
   got.resolve({0, 0, 0}, got_rgb);
-  drivers::BandRaster outline_only(W, H);
+  raster::BandRaster outline_only(W, H);
   outline_only.begin(0, H);
   outline_only.add_region({outline}, map, {1, 1, 1});
   double area_ref = 0, area_got = 0, worst_cov = 0, worst_colour = 0;

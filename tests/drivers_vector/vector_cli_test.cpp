@@ -7,7 +7,7 @@
 
 #include "drivers_vector/vector_test_support.hpp"
 #include "fixtures/forest_fixtures.hpp"
-#include "forest/forest_file.hpp"
+#include "forest/file/forest_file.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::test {

@@ -1,9 +1,9 @@
-// Page placement for the vector drivers (drivers/pdf/vector_page.hpp, in device units on top of
+// Page placement for the vector drivers (drivers/common/vector_page.hpp, in device units on top of
 // page_geometry.hpp), against hand-computed page sizes and placements.
 #include <gtest/gtest.h>
 
-#include "pdf/vector_page.hpp"
-#include "util/error.hpp"
+#include "common/vector_page.hpp"
+#include "core/error.hpp"
 
 namespace catoptric::test {
 namespace {

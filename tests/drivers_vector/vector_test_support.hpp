@@ -1,7 +1,7 @@
 // Helpers for the vector driver tests: run a driver on an in-memory forest
 // (MemoryForestSource), read PNGs written by third-party rasterisers (pdftoppm, rsvg-convert,
 // hp2xx) through netpbm, and the reference raster from the exact area-coverage rasteriser
-// (drivers/raster/coverage_raster.hpp).
+// (src/raster/coverage_raster.hpp).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "driver.hpp"
+#include "registry/driver_registry.hpp"
 #include "forest/forest.hpp"
-#include "forest_source.hpp"
+#include "forest/memory_forest_source.hpp"
 #include "io/output_file.hpp"
 #include "raster/coverage_raster.hpp"
 #include "fixtures/forest_fixtures.hpp"
@@ -47,7 +47,7 @@ inline void run_driver(const std::string& name, const forest::Forest& f,
                        const drivers::DriverOptions& options, const std::string& path) {
   const drivers::DriverInfo* info = drivers::find_driver(name);
   ASSERT_NE(info, nullptr) << name;
-  drivers::MemoryForestSource source(f);
+  forest::MemoryForestSource source(f);
   OutputFile out(path);
   info->draw(source, options, out);
   out.commit();
@@ -83,8 +83,8 @@ inline Image read_image(const std::string& path) {
 }
 
 namespace detail {
-inline drivers::DeviceMap device_map(const forest::Forest& f, int width, int height) {
-  drivers::DeviceMap m;
+inline raster::DeviceMap device_map(const forest::Forest& f, int width, int height) {
+  raster::DeviceMap m;
   m.scale = height / (2 * f.camera.half_height);
   m.ox = width / 2.0;
   m.oy = height / 2.0;
@@ -93,9 +93,9 @@ inline drivers::DeviceMap device_map(const forest::Forest& f, int width, int hei
 }  // namespace detail
 
 inline std::vector<double> reference_raster(const forest::Forest& f, int width, int height) {
-  drivers::BandRaster band(width, height);
+  raster::BandRaster band(width, height);
   band.begin(0, height);
-  const drivers::DeviceMap map = detail::device_map(f, width, height);
+  const raster::DeviceMap map = detail::device_map(f, width, height);
   for (const forest::Patch& p : f.subdivision) band.add_patch(p, map);
   std::vector<double> rgb;
   band.resolve(f.background, rgb);
@@ -144,7 +144,7 @@ inline double mean_abs_difference(const Image& image, const std::vector<double>&
 
 inline std::vector<forest::Point> boundary_samples(const forest::Forest& f, int width, int height,
                                                    double step_px) {
-  const drivers::DeviceMap map = detail::device_map(f, width, height);
+  const raster::DeviceMap map = detail::device_map(f, width, height);
   std::vector<forest::Point> out;
   for (const forest::Patch& p : f.subdivision)
     for (const forest::Loop& loop : p.boundary)

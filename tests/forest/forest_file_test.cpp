@@ -7,9 +7,9 @@
 #include <random>
 
 #include "fixtures/forest_fixtures.hpp"
-#include "forest/forest_file.hpp"
-#include "forest_source_file.hpp"
-#include "util/error.hpp"
+#include "forest/file/forest_file.hpp"
+#include "forest/file/forest_source_file.hpp"
+#include "core/error.hpp"
 
 namespace catoptric::forest {
 namespace {
@@ -365,7 +365,7 @@ TEST(ForestFile, RoundTripsEveryFixture) {
 TEST(ForestFile, LazyBandsReadEachPatchOnceAndMatchAFullScan) {
   const std::string bytes = encode_forest(fixtures::fixture_many(120));
   const Forest f = decode_forest(bytes, "mem.cpf");  // the stored boxes, as the index has them
-  drivers::FileForestSource src(memory_bytes(bytes), "mem.cpf");
+  forest::FileForestSource src(memory_bytes(bytes), "mem.cpf");
   EXPECT_EQ(src.header().nodes.size(), 120u);
   const double h = 0.75, step = 0.01;
   for (double y_hi = h; y_hi > -h; y_hi -= step) {
@@ -383,7 +383,7 @@ TEST(ForestFile, LazyBandsReadEachPatchOnceAndMatchAFullScan) {
 
 void expect_input_error(const std::string& bytes, const std::string& must_contain = "") {
   try {
-    drivers::FileForestSource src(memory_bytes(bytes), "bad.cpf");
+    forest::FileForestSource src(memory_bytes(bytes), "bad.cpf");
     (void)src.forest();
     for (const YIndexEntry& e : src.reader().y_index())
       (void)src.reader().read_subdivision_patch(e);

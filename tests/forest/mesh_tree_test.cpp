@@ -3,9 +3,9 @@
 // fixed-point step.
 #include <gtest/gtest.h>
 
-#include "ctm/ctm_build.hpp"
-#include "ctm/forest_convert.hpp"
-#include "forest/forest_file.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "forest/file/forest_file.hpp"
 #include "forest/mesh_tree.hpp"
 #include "forest/trapezoids.hpp"
 #include "scene/scene_load.hpp"

@@ -12,8 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "render/image_compare.hpp"
-#include "render/methods.hpp"
+#include "raster/image_compare.hpp"
+#include "methods/method.hpp"
+#include "methods/rt/rt_method.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"

@@ -1,10 +1,10 @@
-// The modified painter's algorithm (src/methods/mpa.hpp) against the reference ray tracer with
+// The modified painter's algorithm (src/methods/mpa/mpa.hpp) against the reference ray tracer with
 // 16 x 16 samples: the accuracy bar (mean <= 1/255, 99% of pixels within 4/255) in the exact
 // order on the samples and random scenes, and the seed's order failing where it is wrong.
 #include <gtest/gtest.h>
 
 #include "method_accuracy.hpp"
-#include "methods/mpa.hpp"
+#include "methods/mpa/mpa.hpp"
 
 namespace catoptric {
 namespace {

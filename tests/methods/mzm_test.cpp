@@ -1,11 +1,11 @@
-// The modified z-buffer (src/methods/mzm.hpp) against the reference ray tracer with 16 x 16
+// The modified z-buffer (src/methods/mzm/mzm.hpp) against the reference ray tracer with 16 x 16
 // samples: the accuracy bar with 4 x 4 samples per pixel in the exact (ray) depth, the seed's
 // depth failing where it is wrong, and the point-sample spans it rasterises regions with.
 #include <gtest/gtest.h>
 
 #include "method_accuracy.hpp"
-#include "methods/mzm.hpp"
-#include "methods/region_samples.hpp"
+#include "methods/mzm/mzm.hpp"
+#include "region/region_samples.hpp"
 
 namespace catoptric {
 namespace {

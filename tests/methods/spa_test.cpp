@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "method_accuracy.hpp"
-#include "methods/spa.hpp"
+#include "methods/spa/spa.hpp"
 
 namespace catoptric {
 namespace {

@@ -6,10 +6,11 @@
 #include <cstdio>
 #include <regex>
 
-#include "io/png_read.hpp"
-#include "pov/pov_export.hpp"
-#include "render/image_compare.hpp"
-#include "render/methods.hpp"
+#include "raster/png_read.hpp"
+#include "scene/pov_export.hpp"
+#include "raster/image_compare.hpp"
+#include "methods/method.hpp"
+#include "methods/rt/rt_method.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 

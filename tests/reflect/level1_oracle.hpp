@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "contour/contour_oracle.hpp"
-#include "geometry/bezier.hpp"
-#include "render/raytrace.hpp"
+#include "core/bezier.hpp"
+#include "methods/rt/raytrace.hpp"
 #include "scene/scene.hpp"
 
 namespace catoptric::test {

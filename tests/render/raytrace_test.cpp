@@ -4,8 +4,9 @@
 
 #include <cmath>
 
-#include "render/methods.hpp"
-#include "render/raytrace.hpp"
+#include "methods/method.hpp"
+#include "methods/rt/rt_method.hpp"
+#include "methods/rt/raytrace.hpp"
 #include "test_support.hpp"
 
 namespace catoptric {

@@ -8,8 +8,9 @@
 #include <cmath>
 #include <iostream>
 
-#include "render/methods.hpp"
-#include "render/raytrace.hpp"
+#include "methods/method.hpp"
+#include "methods/rt/rt_method.hpp"
+#include "methods/rt/raytrace.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "render/sphere_bvh.hpp"
+#include "methods/rt/sphere_bvh.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/scene_load.hpp"
-#include "util/error.hpp"
+#include "core/error.hpp"
 
 namespace catoptric {
 namespace {

@@ -1,0 +1,32 @@
+#include <cstdlib>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+
+namespace catoptric::cli {
+
+void parse_size(const std::string& text, const std::string& option, int& w, int& h) {
+  const auto x = text.find_first_of("xX");
+  auto parse_int = [&](const std::string& s) {
+    if (s.empty() || s.size() > 9 || s.find_first_not_of("0123456789") != std::string::npos)
+      throw InputError(option + ": expected WxH with positive integers, got \"" + text + "\"");
+    return std::atoi(s.c_str());
+  };
+  if (x == std::string::npos)
+    throw InputError(option + ": expected WxH, got \"" + text + "\"");
+  w = parse_int(text.substr(0, x));
+  h = parse_int(text.substr(x + 1));
+  if (w < 1 || h < 1) throw InputError(option + ": width and height must be >= 1, got \"" + text + "\"");
+}
+
+void check_aspect(int scene_w, int scene_h, int w, int h, const std::string& option) {
+  // Width implied by the requested height at the scene's aspect, compared within one pixel.
+  const double implied_w = double(h) * scene_w / scene_h;
+  if (std::abs(double(w) - implied_w) > 1.0)
+    throw InputError(option + ": " + std::to_string(w) + "x" + std::to_string(h) +
+                     " does not keep the scene's aspect ratio " + std::to_string(scene_w) + ":" +
+                     std::to_string(scene_h) + " (a width of " + std::to_string(implied_w) +
+                     " would, within one pixel)");
+}
+
+}  // namespace catoptric::cli

@@ -1,0 +1,62 @@
+// `catoptric build SCENE -o F.cpf`: the CTM's forest, written to a .cpf file.
+#include <cmath>
+#include <cstdio>
+
+#include "cli/commands.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "forest/file/forest_file.hpp"
+#include "scene/camera.hpp"
+#include "scene/scene_load.hpp"
+
+namespace catoptric::cli {
+namespace {
+struct BuildArgs {
+  std::string scene, out;
+  double tol = 0, min_area = 1.0;
+  int depth = -1, threads = 0;
+  bool quiet = false;
+};
+}  // namespace
+
+void print_ctm_stats(const CtmResult& r, std::FILE* to) {
+  std::fprintf(to, "level  possible  traced  built  empty  pruned(area)  pruned(contribution)\n");
+  for (size_t l = 0; l < r.levels.size(); ++l) {
+    const CtmLevelStats& s = r.levels[l];
+    std::fprintf(to, "%5zu  %8zu  %6zu  %5zu  %5zu  %12zu  %20zu\n", l, s.possible, s.candidates, s.built, s.empty,
+                 s.pruned_area, s.pruned_contribution);
+  }
+  std::fprintf(to, "%zu nodes in %.2f s (%.2f s tracing contours)", r.nodes.size(), r.seconds, r.trace_seconds);
+  if (!r.diagnostics.empty()) std::fprintf(to, "; %zu tracer diagnostics", r.diagnostics.size());
+  std::fprintf(to, "\n");
+}
+
+Action add_build(CLI::App& app) {
+  auto* cmd = app.add_subcommand("build", "Build the forest of visible patches (CTM) and write it to a .cpf file");
+  auto a = std::make_shared<BuildArgs>();
+  cmd->add_option("SCENE", a->scene, "Scene file (JSON), or - for stdin")->required();
+  cmd->add_option("-o,--output", a->out, "Forest file to write (.cpf), - for stdout")->required();
+  cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size)")->check(CLI::PositiveNumber);
+  cmd->add_option("--depth", a->depth, "Levels of reflection (overrides max_depth)")->check(CLI::Range(0, 16));
+  cmd->add_option("--min-area", a->min_area, "Prune visible regions smaller than this many output pixels (pixel = 4 x tol)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_flag("-q,--quiet", a->quiet, "No progress or statistics on stderr");
+  return [a]() {
+    const LoadedScene loaded = load_scene_file(a->scene);
+    if (!a->quiet)
+      for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    const Scene& scene = loaded.scene;
+    CtmOptions opt;
+    if (a->tol > 0) opt.tol = a->tol * 2 * Camera(scene).half_height();
+    opt.max_depth = a->depth;
+    opt.min_area_px = a->min_area;
+    opt.threads = a->threads;
+    opt.progress = !a->quiet;
+    const CtmResult ctm = ctm_build(scene, opt);
+    forest::write_forest_file(ctm_to_forest(scene, ctm), a->out);
+    if (!a->quiet) print_ctm_stats(ctm, stderr);
+    return 0;
+  };
+}
+
+}  // namespace catoptric::cli

@@ -1,0 +1,35 @@
+#include "cli/driver_options.hpp"
+#include "registry/driver_registry.hpp"
+
+#include "io/output_file.hpp"
+#include "core/error.hpp"
+
+namespace catoptric::cli {
+
+void add_driver_options(CLI::App* cmd, DriverArgs& a) {
+  cmd->add_option("--driver", a.driver, "Driver name (default: from the output's extension; see `catoptric drivers`)");
+  cmd->add_option("--page", a.opt.page, "Page: a3, a4, a5, letter, legal, or WxH with mm, cm or in");
+  cmd->add_option("--dpi", a.opt.dpi, "Device resolution for --page and print headers (default: the driver's)");
+  cmd->add_option("--margin", a.opt.margin_mm, "Blank margin in millimetres");
+  cmd->add_flag("--no-fit", a.no_fit, "Keep the forest's native raster size, centred, instead of fitting the page");
+  cmd->add_option("--pnm-kind", a.opt.pnm_kind, "pnm driver: pbm, pgm or ppm (default: by extension)");
+  cmd->add_flag("--outlines", a.opt.outlines, "Outlines only (vector drivers that support it)");
+  cmd->add_flag("--hpgl2", a.opt.hpgl2, "HP-GL/2 instead of HP-GL/1 (hpgl driver)");
+  cmd->add_flag("--hatch", a.opt.hatch, "Hatch fills (hpgl driver)");
+}
+
+const drivers::DriverInfo& choose_driver(const DriverArgs& a, const std::string& output) {
+  if (!a.driver.empty()) {
+    const drivers::DriverInfo* info = drivers::find_driver(a.driver);
+    if (!info) throw InputError("--driver: unknown driver \"" + a.driver + "\" (see `catoptric drivers`)");
+    return *info;
+  }
+  if (output == "-") throw InputError("--driver: required when the output is stdout (-)");
+  const drivers::DriverInfo* info = drivers::driver_for_path(output);
+  if (!info)
+    throw InputError(output + ": no driver for extension \"" + file_extension(output) +
+                     "\" (give --driver; see `catoptric drivers`)");
+  return *info;
+}
+
+}  // namespace catoptric::cli

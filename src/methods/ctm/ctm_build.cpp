@@ -1,0 +1,204 @@
+#include "methods/ctm/ctm_build.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+#include <chrono>
+#include <cmath>
+
+#include "region/reflection_children.hpp"
+#include "region/reflection_region.hpp"
+#include "core/ray.hpp"
+#include "raster/pixel_render.hpp"
+#include "scene/shading.hpp"
+#include "scene/camera.hpp"
+#include "core/progress.hpp"
+
+namespace catoptric {
+
+namespace {
+
+constexpr double kSliverWidth = 1.0 / 8;  // in tol
+
+class Builder {
+ public:
+  Builder(const Scene& scene, const CtmOptions& opt)
+      : scene_(scene), cam_(scene), grid_(cam_.half_height()),
+        bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
+    pixel_ = 2 * cam_.half_height() / scene.height;
+    tol_ = opt.tol > 0 ? opt.tol : 0.25 * pixel_;
+    out_pixel_ = 4 * tol_;
+    depth_ = opt.max_depth >= 0 ? opt.max_depth : scene.max_depth;
+    opt_ = opt;
+  }
+
+  CtmResult run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    result_.tol = tol_;
+    result_.max_depth = depth_;
+    result_.grid = grid_;
+    result_.levels.resize(depth_ + 1);
+    const double m = pixel_;  // a pixel of margin so edge pixels are fully covered
+    image_ = Region::rectangle(grid_, -cam_.half_width() - m, -cam_.half_height() - m,
+                               cam_.half_width() + m, cam_.half_height() + m);
+    build_base();
+    Progress progress("ctm", double(depth_), opt_.progress);
+    for (size_t begin = 0, level = 0; begin < result_.nodes.size() && int(level) < depth_; ++level) {
+      const size_t end = result_.nodes.size();
+      build_level(begin, end);
+      begin = end;
+      progress.update(double(level + 1));
+    }
+    progress.finish();
+    build_cells();
+    result_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::move(result_);
+  }
+
+ private:
+  CtmNode make_node(std::vector<int> string, int parent, Region visible) {
+    CtmNode n;
+    n.string = std::move(string);
+    n.parent = parent;
+    n.level = int(n.string.size()) - 1;
+    const Sphere& s0 = scene_.spheres[n.string[0]];
+    n.weight = parent < 0 ? 1.0 : result_.nodes[parent].weight * scene_.spheres[result_.nodes[parent].string[0]].reflectance;
+    n.own = n.weight * s0.color;
+    n.chain_sum = n.own + (parent < 0 ? Rgb(0.0) : result_.nodes[parent].chain_sum);
+    if (n.level < depth_ && s0.reflectance > 0) n.escape = n.weight * s0.reflectance * scene_.background;
+    n.visible = std::move(visible);
+    return n;
+  }
+
+  void build_base() {
+    Region covered(grid_);
+    const size_t n = scene_.spheres.size();
+    result_.levels[0].possible = n;
+    for (int s : base_sphere_order(scene_)) {
+      const BBox2 win{-cam_.half_width() - pixel_, -cam_.half_height() - pixel_, cam_.half_width() + pixel_,
+                      cam_.half_height() + pixel_};
+      RegionStats rs;
+      const Region r = reflection_region(scene_, cam_, {s}, win, grid_, tol_, &rs).intersect(image_);
+      collect(rs);
+      ++result_.levels[0].candidates;
+      const Region visible = r.subtract(covered);
+      covered = covered.unite(r);
+      if (visible.empty()) {
+        ++result_.levels[0].empty;
+        continue;
+      }
+      ++result_.levels[0].built;
+      result_.nodes.push_back(make_node({s}, -1, visible));
+    }
+  }
+
+  // Children of one node, computed without touching result_ (so nodes of one level can be
+  // processed on several threads), then appended in node order (so the forest is the same for
+  // any thread count).
+  struct ChildBatch {
+    std::vector<std::pair<int, Region>> children;  // sphere, visible region
+    CtmLevelStats stats;
+    std::vector<std::string> diagnostics;
+    double trace_seconds = 0;
+  };
+
+  ChildBatch compute_children(const CtmNode& parent) const {
+    ChildBatch batch;
+    ChildRegionStats cs;
+    const std::vector<ChildRegion> cands =
+        child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
+                      bounds_, opt_.min_contribution, tol_, &cs);
+    CtmLevelStats& st = batch.stats;
+    st.possible = cs.possible;
+    st.candidates = cs.candidates;
+    st.empty = cs.empty;
+    st.pruned_contribution = cs.pruned_contribution;
+    batch.trace_seconds = cs.trace_seconds;
+    batch.diagnostics = std::move(cs.diagnostics);
+    const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, parent.string, cands);
+    for (size_t i = 0; i < cands.size(); ++i) {
+      // Slivers thinner than tol / 8 (where two approximations of one curve cross) would cost
+      // chains and patches and show nothing.
+      Region visible = cands[i].region.subtract(hidden[i]).without_slivers(kSliverWidth * tol_);
+      if (visible.empty()) {
+        ++st.empty;
+        continue;
+      }
+      if (visible.area() < opt_.min_area_px * out_pixel_ * out_pixel_) {
+        ++st.pruned_area;
+        continue;
+      }
+      ++st.built;
+      batch.children.push_back({cands[i].sphere, std::move(visible)});
+    }
+    return batch;
+  }
+
+  void append_children(int parent_index, ChildBatch& batch) {
+    const int level = result_.nodes[parent_index].level + 1;
+    CtmLevelStats& st = result_.levels[level];
+    st.possible += batch.stats.possible;
+    st.candidates += batch.stats.candidates;
+    st.built += batch.stats.built;
+    st.empty += batch.stats.empty;
+    st.pruned_area += batch.stats.pruned_area;
+    st.pruned_contribution += batch.stats.pruned_contribution;
+    for (std::string& d : batch.diagnostics) result_.diagnostics.push_back(std::move(d));
+    result_.trace_seconds += batch.trace_seconds;
+    for (auto& [sphere, region] : batch.children) {
+      std::vector<int> str{sphere};
+      const std::vector<int>& ps = result_.nodes[parent_index].string;
+      str.insert(str.end(), ps.begin(), ps.end());
+      result_.nodes.push_back(make_node(std::move(str), parent_index, std::move(region)));
+      result_.nodes[parent_index].children.push_back(int(result_.nodes.size()) - 1);
+    }
+  }
+
+  // Builds the children of nodes [begin, end) (one level) on the worker threads.
+  void build_level(size_t begin, size_t end) {
+    std::vector<ChildBatch> batches(end - begin);
+    std::atomic<size_t> next{begin};
+    auto work = [&]() {
+      for (size_t i; (i = next.fetch_add(1)) < end;) batches[i - begin] = compute_children(result_.nodes[i]);
+    };
+    const int threads = std::min<int>(resolve_threads(opt_.threads), int(end - begin));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    for (size_t i = begin; i < end; ++i) append_children(int(i), batches[i - begin]);
+  }
+
+  void build_cells() {
+    const size_t n = result_.nodes.size();
+    result_.cells.resize(n, Region(grid_));
+    result_.cell_colour.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const CtmNode& node = result_.nodes[i];
+      Region cell = node.visible;
+      for (int c : node.children) cell = cell.subtract(result_.nodes[c].visible);
+      result_.cells[i] = std::move(cell);
+      result_.cell_colour[i] = node.chain_sum + node.escape;
+    }
+  }
+
+  void collect(const RegionStats& rs) {
+    for (const std::string& d : rs.diagnostics) result_.diagnostics.push_back(d);
+  }
+
+  const Scene& scene_;
+  Camera cam_;
+  Grid grid_;
+  CtmOptions opt_;
+  double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
+  int depth_ = 0;
+  ContributionBounds bounds_;
+  Region image_;
+  CtmResult result_;
+};
+
+}  // namespace
+
+CtmResult ctm_build(const Scene& scene, const CtmOptions& options) { return Builder(scene, options).run(); }
+
+}  // namespace catoptric

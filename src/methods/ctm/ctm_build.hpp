@@ -1,0 +1,69 @@
+// The curvilinear trapezoid method (the seed's chapter 8): from a scene, the tree of visible
+// reflection regions and the planar subdivision of the image into deepest-visible cells.
+//
+// - Base spheres are taken front to back by the power of the eye, |c - e|^2 - r^2 (exact for
+//   disjoint spheres; orthographic: depth of the centre along the view direction).
+// - Each node's children are the reflections of the other spheres in its sphere S0. A child's
+//   visible region is its reflection region, inside the parent's visible region, minus the
+//   regions of siblings in front of it. Which of two siblings is in front is constant on each
+//   connected piece of their overlap (the radical-plane argument of geometry-notes section 2),
+//   so it is decided exactly by tracing one point of each piece.
+// - A child is not built when its visible area is below the output pixel (4 x tol on a side)
+//   or when its largest possible contribution is under half a grey level (CtmOptions).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "region/region.hpp"
+#include "scene/scene.hpp"
+
+namespace catoptric {
+
+struct CtmOptions {
+  double tol = 0;           // geometric tolerance, image-plane units; 0: a quarter pixel of the
+                            // scene's image size
+  int max_depth = -1;       // -1: the scene's
+  double min_area_px = 1.0; // prune visible regions smaller than this many output pixels
+  double min_contribution = 0.5 / 255;  // prune subtrees that cannot change a channel by more
+  int threads = 0;          // 0: all cores; the result does not depend on it
+  bool progress = false;
+};
+
+struct CtmNode {
+  std::vector<int> string;  // S0 first, the directly seen sphere last
+  int parent = -1;
+  int level = 0;
+  double weight = 1;        // product of the mirrors' reflectances (S1 .. Sn)
+  Rgb own{0.0};             // flat: weight * C(S0)
+  Rgb chain_sum{0.0};       // sum of own over the node and its ancestors
+  Rgb escape{0.0};          // weight * K(S0) * background where S0's mirror ray escapes
+  Region visible;
+  std::vector<int> children;
+};
+
+struct CtmLevelStats {
+  size_t possible = 0;      // n (n-1)^level
+  size_t candidates = 0;    // children whose region was traced
+  size_t built = 0;
+  size_t empty = 0;         // reflection region empty or entirely hidden
+  size_t pruned_area = 0;
+  size_t pruned_contribution = 0;
+};
+
+struct CtmResult {
+  double tol = 0;
+  int max_depth = 0;
+  Grid grid{1.0};
+  std::vector<CtmNode> nodes;        // base spheres first, in front-to-back order
+  std::vector<Region> cells;         // cells[i]: node i's visible region minus its children's
+  std::vector<Rgb> cell_colour;      // full colour seen in cells[i] (flat shading)
+  std::vector<CtmLevelStats> levels; // index: level
+  std::vector<std::string> diagnostics;
+  double seconds = 0;
+  double trace_seconds = 0;  // of which: finding and tracing reflection contours
+};
+
+CtmResult ctm_build(const Scene& scene, const CtmOptions& options);
+
+}  // namespace catoptric

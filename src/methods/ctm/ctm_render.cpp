@@ -1,0 +1,30 @@
+#include "methods/ctm/ctm_render.hpp"
+
+#include "methods/ctm/forest_convert.hpp"
+#include "forest/memory_forest_source.hpp"
+#include "raster/band_render.hpp"
+
+namespace catoptric {
+
+void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& options, RowSink& sink,
+                CtmResult* stats) {
+  CtmOptions opt = options;
+  if (req.max_depth >= 0) opt.max_depth = req.max_depth;
+  opt.progress = req.progress;
+  CtmResult ctm = ctm_build(scene, opt);
+  forest::MemoryForestSource source(ctm_to_forest(scene, ctm));
+  const forest::Forest& f = source.header();
+  raster::RasterJob job;
+  job.width = req.width;
+  job.height = req.height;
+  job.map.scale = req.height / (2 * f.camera.half_height);
+  job.map.ox = req.width / 2.0;
+  job.map.oy = req.height / 2.0;
+  job.background = f.background;
+  job.threads = req.threads;
+  job.progress = req.progress;
+  raster::render_bands(source, job, [&](int first, int rows, const double* rgb) { sink.rows(first, rows, rgb); });
+  if (stats) *stats = std::move(ctm);
+}
+
+}  // namespace catoptric

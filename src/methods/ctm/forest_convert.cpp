@@ -1,0 +1,140 @@
+#include "methods/ctm/forest_convert.hpp"
+
+#include <algorithm>
+
+#include "region/chain_shading.hpp"
+#include "methods/ctm/colour_mesh.hpp"
+#include "methods/ctm/forest_values.hpp"
+#include "methods/ctm/shared_chains.hpp"
+#include "forest/trapezoids.hpp"
+#include "scene/camera.hpp"
+
+namespace catoptric {
+namespace {
+
+std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) {
+  std::vector<forest::Bezier> out;
+  const size_t n = pts.size();
+  for (size_t i = 0; i + 1 < n; ++i) out.push_back(straight_cubic(pts[i], pts[i + 1]));
+  if (closed && n > 1) out.push_back(straight_cubic(pts[n - 1], pts[0]));
+  return out;
+}
+
+// `field`, when set, makes the patch's colour a Coons mesh of it (phong shading). Boundaries
+// come from the forest's shared chains (always, for the CTM's own polygons; the polygon itself
+// is the fallback), and the trapezoids are the canonical decomposition of those chains, the
+// same a file reader derives (src/forest/trapezoids.hpp).
+forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const Rgb& colour,
+                         const SharedChains& shared, const std::vector<std::vector<forest::Bezier>>& chains,
+                         const ColourSample* field = nullptr,
+                         const MeshOptions* mesh = nullptr) {
+  forest::Patch p;
+  p.node = node;
+  for (const Polygon& l : loops) {
+    forest::Loop loop;
+    loop.chains = shared.loop_refs(l);
+    if (loop.chains.empty())
+      loop.segments = polyline(l, true);
+    else
+      loop.segments = forest::assemble_loop(chains, loop.chains);
+    p.boundary.push_back(std::move(loop));
+  }
+  p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
+  // Stored as float32: rounded here so that the forest in memory is the one a reader gets.
+  p.colour.constant = forest::round_to_f32(to_colour(colour));
+  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour);
+  forest::fit_box_to_geometry(p);  // as a reader derives it
+  return p;
+}
+
+}  // namespace
+
+forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
+  forest::Forest f;
+  const Camera cam(scene);
+  f.camera.projection = cam.projection() == Projection::kPerspective ? forest::Projection::kPerspective
+                                                                      : forest::Projection::kOrthographic;
+  for (int k = 0; k < 3; ++k) {
+    f.camera.eye[k] = cam.eye()[k];
+    f.camera.forward[k] = cam.forward()[k];
+    f.camera.right[k] = cam.right()[k];
+    f.camera.up[k] = cam.up()[k];
+  }
+  f.camera.half_width = cam.half_width();
+  f.camera.half_height = cam.half_height();
+  f.image_width = uint32_t(scene.width);
+  f.image_height = uint32_t(scene.height);
+  f.tolerance = ctm.tol;
+  f.max_depth = uint32_t(ctm.max_depth);
+  f.background = to_colour(scene.background);
+  for (const Sphere& s : scene.spheres) f.sphere_names.push_back(s.name);
+  for (const CtmLevelStats& l : ctm.levels)
+    f.build_stats.push_back({l.possible, l.candidates, l.built, l.empty, l.pruned_area, l.pruned_contribution});
+  const bool phong = scene.shading == Shading::kPhong;
+  MeshOptions mesh;
+  mesh.min_size = 4 * ctm.tol;  // one output pixel: finer pieces change no pixel
+  f.colour_tolerance = phong ? mesh.colour_tol : 0;
+  // Every patch's polygons first, so that the shared chains see all of them.
+  std::vector<std::vector<Polygon>> node_loops(ctm.nodes.size());
+  std::vector<std::vector<std::vector<Polygon>>> cell_loops(ctm.nodes.size());  // per component
+  SharedChains shared(ctm.grid, 0.5 * ctm.tol);
+  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+    node_loops[i] = ctm.nodes[i].visible.loops();
+    shared.add_loops(node_loops[i]);
+    for (const Region& piece : ctm.cells[i].components()) {
+      cell_loops[i].push_back(piece.loops());
+      shared.add_loops(cell_loops[i].back());
+    }
+  }
+  shared.build();
+  // On the file's grid already, so that a forest read back has the same trapezoids (and so
+  // the same colour-mesh columns) as this one.
+  f.chains = shared.chains();
+  forest::snap_chains(f.chains, forest::file_grid_step(f.camera.half_height, f.tolerance));
+  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+    const CtmNode& n = ctm.nodes[i];
+    const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
+    const ColourSample total = [&](Vec2 p, Rgb& c) {
+      ChainColour cc;
+      if (!chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) return false;
+      c = cc.total;
+      return true;
+    };
+    const ColourSample additive = [&](Vec2 p, Rgb& c) {
+      ChainColour cc;
+      if (!chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) return false;
+      c = cc.own + cc.escape - parent_escape;
+      return true;
+    };
+    forest::Node fn;
+    fn.parent = n.parent;
+    fn.level = uint32_t(n.level);
+    for (int s : n.string) fn.string.push_back(uint32_t(s));
+    fn.own = to_colour(n.own);
+    if (phong) {  // representative value: the colour field varies over the node
+      ChainColour cc;
+      const Vec2 p = n.visible.interior_point();
+      if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) fn.own = to_colour(cc.own);
+    }
+    f.nodes.push_back(fn);
+    // Additive view: background + the sum of these over all nodes covering a point gives the
+    // picture; the escape terms telescope so that a point shows its deepest node's escape.
+    f.additive.push_back(make_patch(uint32_t(i), node_loops[i],
+                                    n.own + n.escape - parent_escape, shared, f.chains, phong ? &additive : nullptr,
+                                    &mesh));
+    for (const std::vector<Polygon>& piece : cell_loops[i])
+      f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
+                                         phong ? &total : nullptr, &mesh));
+  }
+  if (!phong) {
+    // A flat cell's colour is the background plus its path's additive contributions (the
+    // escape terms telescope): set it to exactly that sum, so the file stores it as derived.
+    const auto contributions = forest::flat_contributions(f.additive, f.nodes.size());
+    for (forest::Patch& p : f.subdivision)
+      if (const auto c = forest::derived_cell_colour(f.nodes, f.background, contributions, p.node))
+        p.colour.constant = *c;
+  }
+  return f;
+}
+
+}  // namespace catoptric

@@ -1,0 +1,183 @@
+#include "methods/ctm/shared_chains.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/bezier_fit.hpp"
+#include "methods/ctm/forest_values.hpp"
+
+namespace catoptric {
+namespace {
+
+// Nearest point of an open polyline (the fitter's projection onto "the curve").
+Vec2 nearest_on_polyline(const std::vector<Vec2>& pts, Vec2 q) {
+  Vec2 best = pts.front();
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const Vec2 a = pts[i], d = pts[i + 1] - a;
+    const double len2 = dot(d, d);
+    const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 p = a + t * d;
+    const double e = dot(q - p, q - p);
+    if (e < best_d) best_d = e, best = p;
+  }
+  return best;
+}
+
+forest::Bezier to_bezier(const Cubic& c) {
+  return {{to_point(c.p[0]), to_point(c.p[1]), to_point(c.p[2]), to_point(c.p[3])}};
+}
+
+}  // namespace
+
+SharedChains::SharedChains(const Grid& grid, double fit_tol) : grid_(grid), fit_tol_(fit_tol) {}
+
+// Vertices are keyed by their exact fixed-point coordinates (loops() returns grid points).
+static uint64_t position_key(const Grid& g, const Vec2& p) {
+  const uint64_t x = uint64_t(g.to_fixed(p.x)), y = uint64_t(g.to_fixed(p.y));
+  return x * 0x9E3779B97F4A7C15ull ^ (y + 0x632BE59BD9B4E019ull + (x << 6) + (x >> 2));
+}
+
+int SharedChains::find_vertex(const Vec2& p) const {
+  // Collisions of the 64-bit hash are resolved by probing successive keys.
+  for (uint64_t k = position_key(grid_, p);; ++k) {
+    auto it = ids_.find(k);
+    if (it == ids_.end()) return -1;
+    if (pos_[it->second] == p) return it->second;
+  }
+}
+
+int SharedChains::vertex(const Vec2& p) {
+  for (uint64_t k = position_key(grid_, p);; ++k) {
+    auto [it, fresh] = ids_.try_emplace(k, int(pos_.size()));
+    if (fresh) {
+      pos_.push_back(p);
+      nbr_.emplace_back();
+      return it->second;
+    }
+    if (pos_[it->second] == p) return it->second;
+  }
+}
+
+void SharedChains::add_loops(const std::vector<Polygon>& loops) {
+  for (const Polygon& loop : loops) {
+    const size_t n = loop.size();
+    for (size_t i = 0; i < n; ++i) {
+      const int a = vertex(loop[i]), b = vertex(loop[(i + 1) % n]);
+      if (a == b) continue;
+      auto link = [&](int u, int w) {
+        if (std::find(nbr_[u].begin(), nbr_[u].end(), w) == nbr_[u].end()) nbr_[u].push_back(w);
+      };
+      link(a, b), link(b, a);
+    }
+  }
+}
+
+bool SharedChains::is_break(int v) const {
+  if (nbr_[v].size() != 2) return true;
+  const Vec2 p = pos_[v], a = pos_[nbr_[v][0]], b = pos_[nbr_[v][1]];
+  if ((a.x - p.x) * (b.x - p.x) >= 0) return true;  // x-extremum or a vertical edge
+  const Vec2 u = p - a, w = b - p;
+  return dot(u, w) < std::cos(M_PI / 6) * length(u) * length(w);  // a corner
+}
+
+void SharedChains::build() {
+  std::vector<char> brk(pos_.size());
+  for (size_t v = 0; v < pos_.size(); ++v) brk[v] = is_break(int(v));
+  for (size_t s = 0; s < pos_.size(); ++s) {
+    if (!brk[s]) continue;
+    for (int first : nbr_[s]) {
+      if (edge_chain_.count(edge_key(int(s), first))) continue;
+      std::vector<int> verts{int(s), first};
+      while (!brk[verts.back()]) {
+        const std::vector<int>& nb = nbr_[verts.back()];
+        verts.push_back(nb[0] == verts[verts.size() - 2] ? nb[1] : nb[0]);
+      }
+      const uint32_t id = uint32_t(fitted_.size());
+      const uint32_t edges = uint32_t(verts.size() - 1);
+      for (size_t i = 0; i + 1 < verts.size(); ++i) {
+        edge_chain_[edge_key(verts[i], verts[i + 1])] = {id, false, edges};
+        edge_chain_[edge_key(verts[i + 1], verts[i])] = {id, true, edges};
+      }
+      fit_chain(verts);
+    }
+  }
+}
+
+void SharedChains::fit_chain(const std::vector<int>& verts) {
+  std::vector<Vec2> pts;
+  for (int v : verts) pts.push_back(pos_[v]);
+  auto straight = [&]() {
+    std::vector<forest::Bezier> out;
+    for (size_t i = 0; i + 1 < pts.size(); ++i) out.push_back(straight_cubic(pts[i], pts[i + 1]));
+    return out;
+  };
+  if (pts.size() <= 2 || pts.front().x == pts.back().x) {
+    fitted_.push_back(straight());
+    return;
+  }
+  // Within the fit tolerance of its chord, a chain is one straight segment: the file stores
+  // that as one point where a cubic takes three.
+  {
+    const Vec2 a = pts.front(), d = pts.back() - a;
+    const double len = length(d);
+    double worst = 0;
+    for (const Vec2& q : pts) worst = std::max(worst, std::fabs(d.x * (q.y - a.y) - d.y * (q.x - a.x)) / len);
+    if (worst <= fit_tol_) {
+      fitted_.push_back({straight_cubic(a, pts.back())});
+      return;
+    }
+  }
+  const ProjectToCurve project = [&](Vec2 q) { return nearest_on_polyline(pts, q); };
+  CubicChain fit = fit_cubic_chain(pts, false, fit_tol_, project);
+  if (fit.empty()) {
+    fitted_.push_back(straight());
+    return;
+  }
+  fit.front().p[0] = pts.front();
+  fit.back().p[3] = pts.back();
+  // x-monotone: inner control points' x clamped between the segment's ends, in order.
+  for (Cubic& c : fit) {
+    const double lo = std::min(c.p[0].x, c.p[3].x), hi = std::max(c.p[0].x, c.p[3].x);
+    c.p[1].x = std::clamp(c.p[1].x, lo, hi);
+    c.p[2].x = std::clamp(c.p[2].x, lo, hi);
+    const bool up = c.p[3].x >= c.p[0].x;
+    if (up ? c.p[1].x > c.p[2].x : c.p[1].x < c.p[2].x) c.p[1].x = c.p[2].x = 0.5 * (c.p[1].x + c.p[2].x);
+  }
+  if (chain_error(fit, project) > 1.5 * fit_tol_) {
+    fitted_.push_back(straight());
+    return;
+  }
+  std::vector<forest::Bezier> out;
+  for (const Cubic& c : fit) out.push_back(to_bezier(c));
+  fitted_.push_back(std::move(out));
+}
+
+std::vector<forest::ChainRef> SharedChains::loop_refs(const Polygon& loop) const {
+  const size_t n = loop.size();
+  std::vector<int> ids(n);
+  for (size_t i = 0; i < n; ++i) ids[i] = find_vertex(loop[i]);
+  // Drop repeated vertices (zero-length edges are not in the graph).
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  while (ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();
+  const size_t m = ids.size();
+  std::vector<forest::ChainRef> refs;
+  size_t start = m;
+  for (size_t i = 0; i < m; ++i)
+    if (is_break(ids[i])) {
+      start = i;
+      break;
+    }
+  if (start == m || m < 2) return refs;
+  for (size_t walked = 0; walked < m;) {
+    const size_t i = (start + walked) % m;
+    auto it = edge_chain_.find(edge_key(ids[i], ids[(i + 1) % m]));
+    if (it == edge_chain_.end()) return {};  // not a registered loop
+    refs.push_back({it->second.chain, it->second.reversed});
+    walked += it->second.edges;
+  }
+  return refs;
+}
+
+}  // namespace catoptric

@@ -1,0 +1,62 @@
+// One set of boundary curves for a whole forest. Every patch boundary (additive nodes and
+// subdivision cells) is a polygon on the CTM's integer grid, and neighbouring patches share
+// their vertices exactly. This cuts the union of all those polygons into chains between
+// break points, fits each chain once with cubic Beziers, and lets every patch refer to the
+// chains it runs along. So the forest stores each curve once, neighbours share their cubics
+// bit for bit (no seams, no slivers), and the curves are few: a chain of hundreds of polygon
+// vertices becomes a handful of cubics.
+//
+// Break points: vertices where other than two polygon edges meet (junctions), x-extrema and
+// ends of vertical edges (so each chain is x-monotone, as trapezoid sides need), and corners
+// sharper than 30 degrees (so the G1 fit does not round them off). All are properties of a
+// vertex and its neighbours, so every loop through a vertex agrees on them.
+//
+// Tolerance: each chain's cubics are within `fit_tol` of its polygon (the fitter's measure,
+// src/core/bezier_fit.hpp), then made x-monotone by clamping the inner control points'
+// x between the ends' (a chain whose clamped fit drifts past 1.5 fit_tol keeps its polygon
+// edges as straight cubics instead).
+#pragma once
+
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "region/region.hpp"
+#include "forest/forest.hpp"
+
+namespace catoptric {
+
+class SharedChains {
+ public:
+  SharedChains(const Grid& grid, double fit_tol);
+  // Registers the loops of a patch. Call for every patch before build().
+  void add_loops(const std::vector<Polygon>& loops);
+  // Splits the registered polygons into chains and fits them.
+  void build();
+  // The chains a registered loop runs along, in its order.
+  std::vector<forest::ChainRef> loop_refs(const Polygon& loop) const;
+  const std::vector<std::vector<forest::Bezier>>& chains() const { return fitted_; }
+  size_t vertex_count() const { return pos_.size(); }
+
+ private:
+  int vertex(const Vec2& p);
+  int find_vertex(const Vec2& p) const;
+  bool is_break(int v) const;
+  void fit_chain(const std::vector<int>& verts);
+  static uint64_t edge_key(int a, int b) { return uint64_t(uint32_t(a)) << 32 | uint32_t(b); }
+
+  Grid grid_;
+  double fit_tol_;
+  std::unordered_map<uint64_t, int> ids_;  // hashed fixed-point position -> vertex (see .cpp)
+  std::vector<Vec2> pos_;
+  std::vector<std::vector<int>> nbr_;      // distinct neighbours
+  struct EdgeChain {
+    uint32_t chain;
+    bool reversed;   // the edge runs against the chain's stored order
+    uint32_t edges;  // edges in the chain
+  };
+  std::unordered_map<uint64_t, EdgeChain> edge_chain_;  // directed edge (a, b) -> its chain
+  std::vector<std::vector<forest::Bezier>> fitted_;
+};
+
+}  // namespace catoptric

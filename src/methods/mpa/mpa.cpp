@@ -1,0 +1,163 @@
+#include "methods/mpa/mpa.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "region/chain_shading.hpp"
+#include "region/reflection_children.hpp"
+#include "raster/band_loop.hpp"
+#include "methods/region_method.hpp"
+#include "region/region_coverage.hpp"
+#include "core/error.hpp"
+
+namespace catoptric {
+
+std::vector<std::vector<int>> painter_lookup_table(const Scene& scene) {
+  const int n = int(scene.spheres.size());
+  std::vector<std::vector<int>> table(n);
+  for (int s = 0; s < n; ++s) {
+    std::vector<double> d(n);
+    for (int o = 0; o < n; ++o) d[o] = length(scene.spheres[o].center - scene.spheres[s].center);
+    for (int o = 0; o < n; ++o)
+      if (o != s) table[s].push_back(o);
+    std::stable_sort(table[s].begin(), table[s].end(), [&](int a, int b) { return d[a] < d[b]; });
+  }
+  return table;
+}
+
+namespace {
+
+class Painter {
+ public:
+  Painter(const Scene& scene, const RenderRequest& req)
+      : scene_(scene),
+        cam_(scene),
+        setup_(method_setup(scene, req)),
+        req_(req),
+        seed_(req.order == "seed"),
+        table_(painter_lookup_table(scene)) {
+    if (req.order != "seed" && req.order != "exact")
+      throw InputError("--order: \"" + req.order + "\" is neither exact nor seed");
+    tree_ = build_reflection_tree(scene, tree_options(setup_, req, !seed_, "mpa: reflections"));
+    back_to_front_ = base_sphere_order(scene);
+    std::reverse(back_to_front_.begin(), back_to_front_.end());
+  }
+
+  void render(RowSink& sink) const {
+    render_in_bands(
+        setup_.pixels.width, setup_.pixels.height, 64, req_.threads, req_.progress, "mpa",
+        [this](int y0, int rows, double* rgb) { band(y0, rows, rgb); }, sink);
+  }
+
+ private:
+  // One band of rows: background, then each base sphere back to front. A base sphere and its
+  // reflections are painted into a buffer of their own (zero at the start) and laid over the
+  // band with the base's coverage as alpha: frame = frame * (1 - cov) + buffer. For point
+  // samples that is the seed's clear-then-add on the frame itself; with coverage it keeps the
+  // base's clear from scaling its own reflections at the rim pixels they share with it.
+  void band(int y0, int rows, double* rgb) const {
+    const int W = setup_.pixels.width;
+    for (size_t p = 0; p < size_t(W) * rows; ++p)
+      for (int c = 0; c < 3; ++c) rgb[3 * p + c] = scene_.background[c];
+    const PixelBox band_box{0, y0, W, y0 + rows};
+    for (int s : back_to_front_) {
+      const Subtree& st = tree_.bases[s];
+      if (st.nodes.empty()) continue;
+      const PixelBox box = intersect(region_pixel_box(st.nodes[0].paint, setup_.pixels), band_box);
+      if (box.empty()) continue;
+      std::vector<double> local(box.size() * 3, 0.0);
+      std::vector<float> cov;
+      paint(st, 0, box, box, local, Rgb(0.0), &cov);
+      for (int j = box.y0; j < box.y1; ++j)
+        for (int i = box.x0; i < box.x1; ++i) {
+          const size_t l = size_t(j - box.y0) * box.width() + (i - box.x0);
+          double* px = &rgb[(size_t(j - y0) * W + i) * 3];
+          for (int c = 0; c < 3; ++c) px[c] = px[c] * (1.0 - cov[l]) + local[3 * l + c];
+        }
+    }
+  }
+
+  // render(SPHERE, REFLNLIST, k) for node i of the subtree, within pixels `clip`, into `local`
+  // (the pixels of `lbox`).
+  // `parent_escape` is subtracted from the node's escape term: a point then shows the escape
+  // of its deepest reflection only (the sums telescope, as in the CTM's additive forest).
+  void paint(const Subtree& st, int i, const PixelBox& clip, const PixelBox& lbox,
+             std::vector<double>& local, const Rgb& parent_escape,
+             std::vector<float>* cov_out) const {
+    const TreeNode& node = st.nodes[i];
+    const PixelBox box = intersect(region_pixel_box(node.paint, setup_.pixels), clip);
+    std::vector<float> cov;
+    region_coverage(node.paint, setup_.pixels, box, cov);
+    auto at = [&](int j, int i2) { return size_t(j - lbox.y0) * lbox.width() + (i2 - lbox.x0); };
+    // [1] Clear. In the exact order siblings are disjoint and the parent has cleared its whole
+    // area, so nothing is under this reflection yet and multiplying by (1 - cov) would only
+    // darken neighbours sharing an edge pixel: skipped. The seed order needs it to remove the
+    // siblings painted earlier where this one is in front. The base's clear is its overlay.
+    if (seed_ && node.level > 0)
+      for (int j = box.y0; j < box.y1; ++j)
+        for (int x = box.x0; x < box.x1; ++x) {
+          const float a = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
+          if (a > 0)
+            for (int c = 0; c < 3; ++c) local[3 * at(j, x) + c] *= 1.0 - a;
+        }
+    // [2]-[4] The next level, back to front by the look-up table (farthest from the mirror's
+    // centre first); in the exact order the children are disjoint and any order gives the same.
+    if (node.level < setup_.max_depth && !node.children.empty() && !box.empty()) {
+      const std::vector<int>& order = table_[node.string[0]];
+      for (auto it = order.rbegin(); it != order.rend(); ++it)
+        for (int c : node.children)
+          if (st.nodes[c].string[0] == *it) paint(st, c, box, lbox, local, node.escape, nullptr);
+    }
+    // [5] Add this reflection's own colour (and its escape term below max_depth).
+    const Rgb extra = node.escape - parent_escape;
+    for (int j = box.y0; j < box.y1; ++j)
+      for (int x = box.x0; x < box.x1; ++x) {
+        const float a = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
+        if (a <= 0) continue;
+        const Rgb col = own_at(node, x, j) + extra;
+        for (int c = 0; c < 3; ++c) local[3 * at(j, x) + c] += a * col[c];
+      }
+    if (cov_out) {  // the base: its coverage over the whole local box, for the overlay
+      cov_out->assign(lbox.size(), 0.0f);
+      for (int j = box.y0; j < box.y1; ++j)
+        for (int x = box.x0; x < box.x1; ++x)
+          (*cov_out)[at(j, x)] = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
+    }
+  }
+
+  // The node's own term at pixel (i, j): flat is constant; phong is the forced chain's shading
+  // at the pixel centre (chain_colour). A partly covered pixel's centre may lie where the chain
+  // misses its spheres; the nearest of a few points towards the pixel corners is used then.
+  Rgb own_at(const TreeNode& node, int i, int j) const {
+    if (scene_.shading == Shading::kFlat) return node.own;
+    const PixelGrid& g = setup_.pixels;
+    static const double kOffsets[][2] = {{0, 0},        {0.25, 0.25},   {-0.25, 0.25},
+                                         {0.25, -0.25}, {-0.25, -0.25}, {0.45, 0.45},
+                                         {-0.45, 0.45}, {0.45, -0.45},  {-0.45, -0.45}};
+    ChainColour cc;
+    for (const auto& o : kOffsets)
+      if (chain_colour(scene_, cam_, node.string, setup_.max_depth, g.x_at(i + o[0]),
+                       g.y_at(j + o[1]), cc))
+        return cc.own;
+    const Vec2 p = node.paint.interior_point();
+    if (chain_colour(scene_, cam_, node.string, setup_.max_depth, p.x, p.y, cc)) return cc.own;
+    return node.own;
+  }
+
+  const Scene& scene_;
+  Camera cam_;
+  MethodSetup setup_;
+  RenderRequest req_;
+  bool seed_;
+  std::vector<std::vector<int>> table_;
+  ReflectionTree tree_;
+  std::vector<int> back_to_front_;
+};
+
+}  // namespace
+
+void render_mpa(const Scene& scene, const RenderRequest& request, RowSink& sink) {
+  Painter(scene, request).render(sink);
+}
+
+}  // namespace catoptric

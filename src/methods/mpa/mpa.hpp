@@ -1,0 +1,34 @@
+// `render --method mpa`: the seed's modified painter's algorithm (chapter 5).
+//
+//   render(SPHERE, REFLNLIST, k):
+//     [1] clear the area of the k-th reflection
+//     [2] stop at the maximum depth
+//     [3]-[4] render every reflection of the next level, back to front
+//     [5] add in the colour of this reflection
+//
+// Base spheres are painted back to front by the power of the eye. Regions are the contour
+// primitives' polygons (src/region/reflection_tree.hpp); anti-aliasing uses their exact area
+// coverage as alpha: clear is pixel *= (1 - cov), add is pixel += cov * colour. Two orders for
+// the reflections inside one mirror (RenderRequest::order):
+//   "seed":  the seed's look-up table: the other spheres sorted by distance from the mirror's
+//            centre, farthest painted first. Not exact (geometry-notes section 2): a far big
+//            sphere can hide a nearer small one.
+//   "exact": each reflection painted only where no sibling hides it (hidden_by_siblings, one
+//            traced ray per overlap piece). Siblings are then disjoint and the order is moot.
+// docs/mpa.md has the details, the differences from the seed and the measured accuracy.
+#pragma once
+
+#include <vector>
+
+#include "methods/method.hpp"
+
+namespace catoptric {
+
+void render_mpa(const Scene& scene, const RenderRequest& request, RowSink& sink);
+
+// The seed's pre-computed look-up table (section 5.3): for each sphere, every other sphere
+// sorted by the distance of its centre from that sphere's centre, nearest first. Built once,
+// O(n^2 log n).
+std::vector<std::vector<int>> painter_lookup_table(const Scene& scene);
+
+}  // namespace catoptric

@@ -1,0 +1,191 @@
+#include "methods/mzm/mzm.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+
+#include "region/chain_shading.hpp"
+#include "region/reflection_children.hpp"
+#include "raster/band_loop.hpp"
+#include "methods/region_method.hpp"
+#include "region/region_samples.hpp"
+#include "core/error.hpp"
+
+namespace catoptric {
+namespace {
+
+// A reflection rendered into its own buffer: colours at the samples of `box` (sample grid
+// units), valid on `spans` (the samples inside its region).
+struct Layer {
+  PixelBox box;
+  SampleSpans spans;
+  std::vector<Rgb> colour;
+  size_t at(int r, int c) const { return size_t(r - box.y0) * box.width() + (c - box.x0); }
+};
+
+// Distance along `ray` to the sphere's front surface; where the ray just misses (a sample inside
+// the region polygon but outside the true outline, within tol) the distance to the ray's
+// closest approach, which is where the hit distance tends at the tangent.
+double depth_along(const Ray& ray, const Sphere& s) {
+  const double t = ray_sphere_front(ray, s.center, s.radius);
+  return t != kNoHit ? t : std::max(0.0, dot(s.center - ray.origin, ray.dir));
+}
+
+class ZBufferRenderer {
+ public:
+  ZBufferRenderer(const Scene& scene, const RenderRequest& req)
+      : scene_(scene),
+        cam_(scene),
+        setup_(method_setup(scene, req)),
+        req_(req),
+        n_(std::max(1, req.spp)),
+        seed_z_(req.z == "seed"),
+        samples_(req.width * n_, req.height * n_, cam_.half_width(), cam_.half_height()) {
+    if (req.z != "seed" && req.z != "ray")
+      throw InputError("--z: \"" + req.z + "\" is neither ray nor seed");
+    // No sibling clipping: the z-test decides who hides whom.
+    tree_ = build_reflection_tree(scene, tree_options(setup_, req, false, "mzm: reflections"));
+  }
+
+  void render(RowSink& sink) const {
+    // About 128 sample rows a band: small nested buffers, enough rows to amortise a band.
+    const int band = std::max(1, 128 / n_);
+    render_in_bands(
+        setup_.pixels.width, setup_.pixels.height, band, req_.threads, req_.progress, "mzm",
+        [this](int y0, int rows, double* rgb) { band_rows(y0, rows, rgb); }, sink);
+  }
+
+  // Largest memory held by one band's nested buffers at any moment (bytes).
+  size_t peak_bytes() const { return peak_.load(); }
+
+ private:
+  // The frame buffer of the eye for one band: base spheres in scene order (no sorting: the
+  // z-test by eye distance does it), background where none wins; then the N x N box filter.
+  void band_rows(int y0, int rows, double* rgb) const {
+    const int W = setup_.pixels.width;
+    const PixelBox band{0, y0 * n_, W * n_, (y0 + rows) * n_};
+    std::vector<Rgb> frame(band.size(), scene_.background);
+    std::vector<double> z(band.size(), kNoHit);
+    for (const Subtree& st : tree_.bases) {
+      if (st.nodes.empty()) continue;
+      const Layer base = render_node(st, 0, band, band.size() * (sizeof(Rgb) + sizeof(double)));
+      const Sphere& s = scene_.spheres[st.sphere];
+      for_samples(base, [&](int r, int c) {
+        const double d = depth_along(cam_.eye_ray(samples_.x_at(c), samples_.y_at(r)), s);
+        const size_t k = size_t(r - band.y0) * band.width() + c;
+        if (d < z[k]) z[k] = d, frame[k] = base.colour[base.at(r, c)];
+      });
+    }
+    const double inv = 1.0 / (double(n_) * n_);
+    for (int j = 0; j < rows; ++j)
+      for (int i = 0; i < W; ++i) {
+        Rgb sum(0.0);
+        for (int b = 0; b < n_; ++b)
+          for (int a = 0; a < n_; ++a) sum += frame[size_t(j * n_ + b) * band.width() + i * n_ + a];
+        sum *= inv;
+        double* px = &rgb[(size_t(j) * W + i) * 3];
+        px[0] = sum.x, px[1] = sum.y, px[2] = sum.z;
+      }
+  }
+
+  template <class F>
+  static void for_samples(const Layer& l, F&& f) {
+    for (int r = 0; r < l.box.height(); ++r)
+      for (auto [c0, c1] : l.spans[r])
+        for (int c = c0; c < c1; ++c) f(l.box.y0 + r, c);
+  }
+
+  // Node i rendered into a new buffer: its reflections into the mirror's pair (this node's
+  // box) with the z-test, then own term + winner (or escape) at its samples. `live` counts the
+  // bytes held by the buffers of the ancestors, for the peak-memory figure.
+  Layer render_node(const Subtree& st, int i, const PixelBox& clip, size_t live) const {
+    const TreeNode& node = st.nodes[i];
+    Layer out;
+    out.box = intersect(region_pixel_box(node.paint, samples_), clip);
+    region_sample_spans(node.paint, samples_, out.box, out.spans);
+    out.colour.assign(out.box.size(), Rgb(0.0));
+    live += out.box.size() * sizeof(Rgb);
+    std::vector<double> z;  // the mirror's z-buffer, for the next level only
+    if (node.level < setup_.max_depth && !node.children.empty() && !out.box.empty()) {
+      z.assign(out.box.size(), kNoHit);
+      live += out.box.size() * (sizeof(double) + (seed_z_ ? 0 : sizeof(Ray) + 1));
+      std::vector<Ray> rays;  // this node's mirror ray per sample (ray z), shared by children
+      std::vector<char> ray_ok;
+      if (!seed_z_) mirror_rays(node, out, rays, ray_ok);
+      const Sphere& mirror = scene_.spheres[node.string[0]];
+      for (int c : node.children) {
+        const Layer child = render_node(st, c, out.box, live);
+        const Sphere& s = scene_.spheres[st.nodes[c].string[0]];
+        const double seed_depth = length(s.center - mirror.center);
+        for_samples(child, [&](int r, int col) {
+          const size_t k = out.at(r, col);
+          const double d = seed_z_ || !ray_ok[k] ? seed_depth : depth_along(rays[k], s);
+          if (d < z[k]) z[k] = d, out.colour[k] = child.colour[child.at(r, col)];
+        });
+      }
+    }
+    note_peak(live);
+    // Merge: the pair's winners are added to this reflection's own colour.
+    Vec2 fallback{0, 0};
+    bool have_fallback = false;
+    for_samples(out, [&](int r, int c) {
+      const size_t k = out.at(r, c);
+      const Rgb below = !z.empty() && z[k] != kNoHit ? out.colour[k] : node.escape;
+      out.colour[k] =
+          own_at(node, samples_.x_at(c), samples_.y_at(r), fallback, have_fallback) + below;
+    });
+    return out;
+  }
+
+  void mirror_rays(const TreeNode& node, const Layer& l, std::vector<Ray>& rays,
+                   std::vector<char>& ok) const {
+    rays.resize(l.box.size());
+    ok.assign(l.box.size(), 0);
+    for_samples(l, [&](int r, int c) {
+      const size_t k = l.at(r, c);
+      ok[k] = forced_mirror_ray(scene_, cam_, node.string, {samples_.x_at(c), samples_.y_at(r)},
+                                rays[k]);
+    });
+  }
+
+  // Flat: constant. Phong: the forced chain's shading at the sample (chain_colour); where the
+  // chain misses (a sample inside the polygon, outside the true region) the shading at a point
+  // well inside the region instead.
+  Rgb own_at(const TreeNode& node, double x, double y, Vec2& fallback, bool& have) const {
+    if (scene_.shading == Shading::kFlat) return node.own;
+    ChainColour cc;
+    if (chain_colour(scene_, cam_, node.string, setup_.max_depth, x, y, cc)) return cc.own;
+    if (!have) fallback = node.paint.interior_point(), have = true;
+    if (chain_colour(scene_, cam_, node.string, setup_.max_depth, fallback.x, fallback.y, cc))
+      return cc.own;
+    return node.own;
+  }
+
+  void note_peak(size_t live) const {
+    size_t p = peak_.load();
+    while (live > p && !peak_.compare_exchange_weak(p, live)) {
+    }
+  }
+
+  const Scene& scene_;
+  Camera cam_;
+  MethodSetup setup_;
+  RenderRequest req_;
+  int n_;
+  bool seed_z_;
+  PixelGrid samples_;  // the output grid refined N times in each direction
+  ReflectionTree tree_;
+  mutable std::atomic<size_t> peak_{0};
+};
+
+}  // namespace
+
+void render_mzm(const Scene& scene, const RenderRequest& request, RowSink& sink) {
+  ZBufferRenderer r(scene, request);
+  r.render(sink);
+  if (request.progress)
+    std::fprintf(stderr, "mzm: peak nested buffers %.1f MB per band worker\n",
+                 double(r.peak_bytes()) / (1 << 20));
+}
+
+}  // namespace catoptric

@@ -1,0 +1,23 @@
+// `render --method mzm`: the seed's modified z-buffer (chapter 6).
+//
+// Every mirror gets a frame-buffer and z-buffer pair the size of its region's bounding box.
+// The reflections of the next level are rendered into the mirror's pair with a z-test (each
+// one first rendered, recursively, with its own pair), then the pair is merged into the parent:
+// colour = own term + (reflection that won the z-test, or the escape term where none did).
+// Base spheres are the reflections of the eye, z-tested by their distance along the eye ray.
+// Two depths for the reflections (RenderRequest::z):
+//   "ray":  the distance along the sample's own mirror ray to the reflected sphere (exact);
+//   "seed": the distance of the reflected sphere's centre from the mirror's centre, constant
+//           per reflection (section 6.2). Not exact: a far big sphere can hide a nearer small one.
+// A z-buffer is point sampled: RenderRequest::spp = N renders every buffer at N x N samples per
+// output pixel, box filtered at the end. Memory: the pairs on the current recursion path only,
+// each clipped to the band of rows being rendered (docs/mzm.md gives the peak).
+#pragma once
+
+#include "methods/method.hpp"
+
+namespace catoptric {
+
+void render_mzm(const Scene& scene, const RenderRequest& request, RowSink& sink);
+
+}  // namespace catoptric

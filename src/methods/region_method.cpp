@@ -1,0 +1,29 @@
+#include "methods/region_method.hpp"
+
+namespace catoptric {
+
+MethodSetup method_setup(const Scene& scene, const RenderRequest& req) {
+  const Camera cam(scene);
+  MethodSetup m;
+  m.pixels = PixelGrid(req.width, req.height, cam.half_width(), cam.half_height());
+  const double pixel = m.pixels.pixel_size();
+  m.tol = req.tol > 0 ? req.tol : default_region_tol(scene, m.pixels);
+  m.max_depth = req.max_depth >= 0 ? req.max_depth : scene.max_depth;
+  m.pixel_area = pixel * pixel;
+  return m;
+}
+
+TreeOptions tree_options(const MethodSetup& setup, const RenderRequest& req, bool exact_siblings,
+                         const char* label) {
+  TreeOptions opt;
+  opt.tol = setup.tol;
+  opt.max_depth = setup.max_depth;
+  opt.min_area = setup.pixel_area;
+  opt.exact_siblings = exact_siblings;
+  opt.threads = req.threads;
+  opt.progress = req.progress;
+  opt.label = label;
+  return opt;
+}
+
+}  // namespace catoptric

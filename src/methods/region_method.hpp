@@ -1,0 +1,25 @@
+// What the region methods (ctm's siblings mpa, mzm, spa) take from a render request: the output
+// pixel grid, the tolerance and depth, and the options of the shared reflection tree.
+#pragma once
+
+#include "methods/method.hpp"
+#include "region/reflection_tree.hpp"
+
+namespace catoptric {
+
+// The settings every region method shares: the output pixel grid, tol (RenderRequest::tol, or
+// default_region_tol), max_depth (the request's or the scene's), the area of an output pixel.
+struct MethodSetup {
+  PixelGrid pixels{1, 1, 1, 1};
+  double tol = 0;
+  int max_depth = 0;
+  double pixel_area = 0;
+};
+MethodSetup method_setup(const Scene& scene, const RenderRequest& request);
+
+// The tree options of a method: the setup's tol, depth and pixel area, the request's threads and
+// progress, and whether siblings are clipped by who hides whom.
+TreeOptions tree_options(const MethodSetup& setup, const RenderRequest& request,
+                         bool exact_siblings, const char* label);
+
+}  // namespace catoptric

@@ -1,0 +1,316 @@
+#include "methods/spa/spa.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <thread>
+
+#include "region/chain_shading.hpp"
+#include "region/reflection_tree.hpp"
+#include "region/reflection_children.hpp"
+#include "region/reflection_children.hpp"
+#include "region/reflection_region.hpp"
+#include "methods/spa/spa_edges.hpp"
+#include "raster/pixel_render.hpp"
+#include "core/progress.hpp"
+
+namespace catoptric {
+namespace {
+
+// Rows per band: the sink gets this many rows at a time. Small enough that the first rows leave
+// long before the page is computed; large enough that per-band bookkeeping (visiting the active
+// list, one coverage sweep per node) stays a small part of the work.
+constexpr int kBandRows = 8;
+constexpr double kMinContribution = 0.5 / 255;  // as the CTM: half a grey level
+
+struct Node {
+  std::vector<int> string;  // S0 first
+  int level = 0;
+  double weight = 1;       // product of the mirrors' reflectances (S1 .. Sn)
+  Rgb escape{0.0};         // weight * K(S0) * background where S0's mirror ray escapes
+  Rgb parent_escape{0.0};  // the parent's escape (the background for a base sphere)
+  Rgb colour{0.0};         // flat: own + escape - parent_escape, the additive term
+  Rgb last{0.0};           // phong: the last colour computed, for pixels the chain misses
+  Region visible;          // held from creation until activation
+  RowEdges edges;          // from activation until retirement
+  int top_row = 0, bottom_row = 0;
+  size_t vertices = 0;  // as counted in the pending total
+};
+using NodePtr = std::unique_ptr<Node>;
+
+class Sweep {
+ public:
+  Sweep(const Scene& scene, const RenderRequest& req, RowSink& sink, SpaStats& stats)
+      : scene_(scene),
+        cam_(scene),
+        grid_(cam_.half_height()),
+        pix_(req.width, req.height, cam_.half_width(), cam_.half_height()),
+        sink_(sink),
+        st_(stats),
+        depth_(req.max_depth >= 0 ? req.max_depth : scene.max_depth),
+        bounds_(scene, depth_),
+        phong_(scene.shading == Shading::kPhong),
+        progress_(req.progress),
+        threads_(resolve_threads(req.threads)),
+        acc_(req.width, kBandRows) {
+    tol_ = req.tol > 0 ? req.tol : default_region_tol(scene, pix_);
+    st_ = SpaStats{};
+    st_.band_rows = kBandRows;
+    st_.tol = tol_;
+  }
+
+  void run() {
+    const auto t0 = std::chrono::steady_clock::now();
+    Progress progress("spa", pix_.height, progress_);
+    build_base();
+    band_.resize(size_t(kBandRows) * pix_.width * 3);
+    for (int r0 = 0; r0 < pix_.height; r0 += kBandRows) {
+      const int rows = std::min(kBandRows, pix_.height - r0);
+      band_first_ = r0;
+      std::vector<NodePtr> starting;
+      while (!buckets_.empty() && buckets_.begin()->first < r0 + rows) {
+        for (NodePtr& n : buckets_.begin()->second) {
+          pending_vertices_ -= n->vertices;
+          starting.push_back(std::move(n));
+        }
+        buckets_.erase(buckets_.begin());
+      }
+      activate(std::move(starting), r0 + rows);
+      note_peaks();
+      render_band(r0, rows);
+      retire(r0 + rows);
+      progress.update(r0 + rows);
+    }
+    progress.finish();
+    st_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+
+ private:
+  // Base spheres front to back; each one's visible region is its outline minus those in front.
+  void build_base() {
+    const double m = pix_.pixel_size();  // a pixel of margin so edge pixels are fully covered
+    const BBox2 win{-cam_.half_width() - m, -cam_.half_height() - m, cam_.half_width() + m,
+                    cam_.half_height() + m};
+    const Region image = Region::rectangle(grid_, win.x0, win.y0, win.x1, win.y1);
+    Region covered(grid_);
+    for (int s : base_sphere_order(scene_)) {
+      RegionStats rs;
+      const Region r = reflection_region(scene_, cam_, {s}, win, grid_, tol_, &rs).intersect(image);
+      st_.diagnostics += rs.diagnostics.size();
+      Region visible = r.subtract(covered);
+      covered = covered.unite(r);
+      if (visible.empty()) continue;
+      NodePtr n = make_node({s}, nullptr, std::move(visible));
+      if (!on_raster(*n)) continue;
+      ++st_.nodes_created;
+      to_bucket(std::move(n));
+    }
+  }
+
+  NodePtr make_node(std::vector<int> string, const Node* parent, Region visible) {
+    auto n = std::make_unique<Node>();
+    n->string = std::move(string);
+    n->level = int(n->string.size()) - 1;
+    const Sphere& s0 = scene_.spheres[n->string[0]];
+    n->weight = parent ? parent->weight * scene_.spheres[parent->string[0]].reflectance : 1.0;
+    if (n->level < depth_ && s0.reflectance > 0)
+      n->escape = n->weight * s0.reflectance * scene_.background;
+    n->parent_escape = parent ? parent->escape : scene_.background;
+    // The additive tree: summed over the nodes covering a point, the escape terms telescope to
+    // the deepest node's, so a pixel shows background + chain + the deepest escape (as rt).
+    n->colour = n->weight * s0.color + n->escape - n->parent_escape;
+    n->last = n->colour;
+    const BBox2 b = visible.bbox();
+    n->top_row = int(std::floor(pix_.row_of(b.y1)));
+    n->bottom_row = int(std::floor(pix_.row_of(b.y0)));
+    n->vertices = visible.vertex_count();
+    n->visible = std::move(visible);
+    return n;
+  }
+
+  // A new node waits in the bucket of its top row. False for a node off the raster (its
+  // children would be too).
+  bool on_raster(const Node& n) const { return n.top_row < pix_.height && n.bottom_row >= 0; }
+  void to_bucket(NodePtr n) {
+    pending_vertices_ += n->vertices;
+    buckets_[n->top_row].push_back(std::move(n));
+  }
+
+  // The visible regions of a node's children, traced only now that it is active: clipped to
+  // its visible region, minus the overlap pieces where a sibling in front hides them (exact per
+  // piece). Reads only the node and the scene, so the nodes of one wave run on worker threads.
+  struct Children {
+    std::vector<std::pair<int, Region>> visible;  // sphere, visible region
+    ChildRegionStats cs;
+    size_t hidden = 0, pruned_area = 0;
+  };
+  Children trace_children(const Node& n) const {
+    Children out;
+    const std::vector<ChildRegion> cands =
+        child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
+                      kMinContribution, tol_, &out.cs);
+    const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, n.string, cands);
+    const double min_area = pix_.pixel_size() * pix_.pixel_size();
+    for (size_t i = 0; i < cands.size(); ++i) {
+      Region visible = cands[i].region.subtract(hidden[i]);
+      if (visible.empty())
+        ++out.hidden;
+      else if (visible.area() < min_area)
+        ++out.pruned_area;  // its parent's escape colour stands in, within a grey level
+      else
+        out.visible.push_back({cands[i].sphere, std::move(visible)});
+    }
+    return out;
+  }
+
+  // Activates the nodes starting in the band that ends before `band_end`. Their children are
+  // traced (one wave of nodes at a time, in parallel); a child that starts in this band too
+  // joins the next wave, recursively down to the maximum depth (seed 7.3). Results are taken
+  // in node order, so the picture does not depend on the thread count.
+  void activate(std::vector<NodePtr> wave, int band_end) {
+    while (!wave.empty()) {
+      std::vector<Children> children(wave.size());
+      parallel(wave.size(), [&](size_t i) {
+        if (wave[i]->level < depth_) children[i] = trace_children(*wave[i]);
+      });
+      std::vector<NodePtr> next;
+      for (size_t i = 0; i < wave.size(); ++i) {
+        Node& n = *wave[i];
+        Children& ch = children[i];
+        ++st_.nodes_activated;
+        st_.last_activation_row = band_first_;
+        st_.candidates_traced += ch.cs.candidates;
+        st_.pruned_contribution += ch.cs.pruned_contribution;
+        st_.hidden += ch.cs.empty + ch.hidden;
+        st_.pruned_area += ch.pruned_area;
+        st_.diagnostics += ch.cs.diagnostics.size();
+        st_.trace_seconds += ch.cs.trace_seconds;
+        for (auto& [sphere, region] : ch.visible) {
+          NodePtr c = make_node(child_string(sphere, n.string), &n, std::move(region));
+          if (!on_raster(*c)) continue;
+          ++st_.nodes_created;
+          if (c->top_row < band_end)
+            next.push_back(std::move(c));
+          else
+            to_bucket(std::move(c));
+        }
+        if (phong_) {  // a first colour for pixels where the chain misses before it ever hits
+          ChainColour cc;
+          const Vec2 p = n.visible.interior_point();
+          if (chain_colour(scene_, cam_, n.string, depth_, p.x, p.y, cc))
+            n.last = cc.own + cc.escape - n.parent_escape;
+        }
+        n.edges = RowEdges(n.visible, pix_);
+        n.visible = Region();  // the polygon is now only its edge table
+        active_.push_back(std::move(wave[i]));
+      }
+      wave = std::move(next);
+    }
+  }
+
+  // f(0) .. f(count - 1) on up to threads_ threads.
+  template <class F>
+  void parallel(size_t count, F&& f) {
+    const size_t threads = std::min<size_t>(threads_, count);
+    if (threads <= 1) {
+      for (size_t i = 0; i < count; ++i) f(i);
+      return;
+    }
+    std::atomic<size_t> next{0};
+    auto work = [&]() {
+      for (size_t i; (i = next.fetch_add(1)) < count;) f(i);
+    };
+    std::vector<std::thread> pool;
+    for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (std::thread& t : pool) t.join();
+  }
+
+  // Background plus, from each active node, coverage times its additive colour. Each pixel of
+  // the band is written to the sink once.
+  void render_band(int r0, int rows) {
+    const Rgb bg = scene_.background;
+    const int w = pix_.width;
+    for (size_t k = 0; k < size_t(rows) * w; ++k)
+      band_[3 * k] = bg.x, band_[3 * k + 1] = bg.y, band_[3 * k + 2] = bg.z;
+    for (NodePtr& n : active_) {
+      n->edges.add_band(acc_, r0);
+      acc_.sweep([&](int r, int c, double cov) {
+        if (r >= rows) return;  // the last band may be short
+        const Rgb col = phong_ ? shade(*n, r0 + r, c) : n->colour;
+        double* p = &band_[(size_t(r) * w + c) * 3];
+        p[0] += cov * col.x, p[1] += cov * col.y, p[2] += cov * col.z;
+      });
+    }
+    sink_.rows(r0, rows, band_.data());
+    if (st_.rows_emitted == 0) st_.activated_before_first_row = st_.nodes_activated;
+    st_.rows_emitted += rows;
+  }
+
+  // Phong: the chain's own colour at the pixel centre. Where the forced chain misses (an edge
+  // pixel whose centre lies outside the node), the node's last colour stands in: such a pixel
+  // is only partly covered, and the neighbouring colour is within the field's variation.
+  Rgb shade(Node& n, int row, int col) {
+    ChainColour cc;
+    if (chain_colour(scene_, cam_, n.string, depth_, pix_.x_at(col), pix_.y_at(row), cc))
+      n.last = cc.own + cc.escape - n.parent_escape;
+    return n.last;
+  }
+
+  // Nodes whose region ends above `band_end` are finished: their edge tables are freed.
+  void retire(int band_end) {
+    const size_t before = active_.size();
+    std::erase_if(active_, [&](const NodePtr& n) { return n->bottom_row < band_end; });
+    st_.nodes_retired += before - active_.size();
+  }
+
+  void note_peaks() {
+    size_t vertices = 0;
+    for (const NodePtr& n : active_) vertices += n->edges.vertex_count();
+    size_t pending = 0;
+    for (const auto& [row, nodes] : buckets_) pending += nodes.size();
+    st_.active_nodes = active_.size();
+    st_.resident_nodes = active_.size() + pending;
+    st_.resident_vertices = vertices + pending_vertices_;
+    st_.peak_active_nodes = std::max(st_.peak_active_nodes, st_.active_nodes);
+    st_.peak_resident_nodes = std::max(st_.peak_resident_nodes, st_.resident_nodes);
+    st_.peak_active_vertices = std::max(st_.peak_active_vertices, vertices);
+    st_.peak_resident_vertices = std::max(st_.peak_resident_vertices, st_.resident_vertices);
+  }
+
+  const Scene& scene_;
+  Camera cam_;
+  Grid grid_;
+  PixelGrid pix_;
+  RowSink& sink_;
+  SpaStats& st_;
+  int depth_;
+  ContributionBounds bounds_;
+  bool phong_;
+  bool progress_;
+  int threads_;
+  double tol_ = 0;
+  int band_first_ = 0;
+  std::map<int, std::vector<NodePtr>> buckets_;  // the Y-buckets: top row -> nodes starting there
+  std::vector<NodePtr> active_;
+  size_t pending_vertices_ = 0;
+  raster::CoverageAccumulator acc_;
+  std::vector<double> band_;
+};
+
+}  // namespace
+
+void render_spa_stats(const Scene& scene, const RenderRequest& request, RowSink& sink,
+                      SpaStats& stats) {
+  Sweep(scene, request, sink, stats).run();
+}
+
+void render_spa(const Scene& scene, const RenderRequest& request, RowSink& sink) {
+  SpaStats stats;
+  render_spa_stats(scene, request, sink, stats);
+}
+
+}  // namespace catoptric

@@ -1,0 +1,36 @@
+// Streams the subdivision view of a forest as rows of linear RGB, band by band: the source is
+// asked for the patches of one band of rows at a time, bands are rasterised on several threads,
+// and finished rows are handed on in order. Memory is bounded by the band buffers (independent
+// of the height), and the result does not depend on the thread count: band boundaries depend
+// only on the width, and each band is computed by one thread alone. Writing a finished group
+// of bands overlaps with rasterising the next group.
+#pragma once
+
+#include <functional>
+
+#include "forest/forest_source.hpp"
+#include "raster/coverage_raster.hpp"
+
+namespace catoptric::raster {
+
+struct RasterJob {
+  int width = 0, height = 0;
+  DeviceMap map;
+  forest::Colour background;
+  int threads = 0;  // 0: all cores
+  bool progress = false;
+};
+
+// Receives rows [first_row, first_row + rows), rows * width * 3 linear doubles, top to bottom.
+using RowsOut = std::function<void(int first_row, int rows, const double* rgb)>;
+
+// Rows per band for a device `width` pixels wide (about 8 MiB of buffers per band; two sets
+// of one band per thread are live, one being rasterised while the other is written).
+int band_rows(int width);
+
+void render_bands(forest::ForestSource& source, const RasterJob& job, const RowsOut& out);
+
+// 0 -> hardware threads (at least 1); otherwise clamped to [1, 64].
+int raster_threads(int requested);
+
+}  // namespace catoptric::raster

@@ -1,0 +1,130 @@
+#include "region/reflection_children.hpp"
+
+#include <algorithm>
+#include <chrono>
+
+#include "region/reflection_region.hpp"
+#include "scene/camera.hpp"
+#include "scene/shading.hpp"
+
+namespace catoptric {
+namespace {
+double max_channel(const Rgb& c) { return std::max(c.x, std::max(c.y, c.z)); }
+}  // namespace
+
+ContributionBounds::ContributionBounds(const Scene& scene, int max_depth) : scene_(scene) {
+  subtree_max_.assign(std::max(0, max_depth) + 1, Rgb(0.0));
+  for (int L = 0; L < int(subtree_max_.size()); ++L)
+    for (const Sphere& s : scene.spheres) {
+      const Rgb more = L > 0 ? s.reflectance * glm::max(subtree_max_[L - 1], scene.background) : Rgb(0.0);
+      subtree_max_[L] = glm::max(subtree_max_[L], max_surface_term(scene, s) + more);
+    }
+}
+
+Rgb ContributionBounds::child_bound(int sphere, double weight, int remaining) const {
+  const Sphere& s = scene_.spheres[sphere];
+  const int L = std::min<int>(remaining, int(subtree_max_.size()));
+  const Rgb more = L > 0 ? s.reflectance * glm::max(subtree_max_[L - 1], scene_.background) : Rgb(0.0);
+  return weight * glm::max(max_surface_term(scene_, s) + more, scene_.background);
+}
+
+bool forced_mirror_ray(const Scene& scene, const Camera& cam, const std::vector<int>& string, Vec2 p,
+                       Ray& out) {
+  Ray ray = cam.eye_ray(p.x, p.y);
+  for (auto it = string.rbegin(); it != string.rend(); ++it) {
+    const Sphere& s = scene.spheres[*it];
+    const double t = ray_sphere_front(ray, s.center, s.radius);
+    if (t == kNoHit) return false;
+    const Vec3 hit = ray.origin + t * ray.dir;
+    const Vec3 n = (hit - s.center) / s.radius;
+    ray = {hit, normalize(reflect_dir(ray.dir, n))};
+  }
+  out = ray;
+  return true;
+}
+
+std::vector<int> child_string(int child, const std::vector<int>& parent_string) {
+  std::vector<int> s;
+  s.reserve(parent_string.size() + 1);
+  s.push_back(child);
+  s.insert(s.end(), parent_string.begin(), parent_string.end());
+  return s;
+}
+
+std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
+                                       const std::vector<int>& parent_string,
+                                       const Region& parent_region, double weight, int remaining,
+                                       const ContributionBounds& bounds, double min_contribution,
+                                       double tol, ChildRegionStats* stats) {
+  std::vector<ChildRegion> out;
+  ChildRegionStats local;
+  ChildRegionStats& st = stats ? *stats : local;
+  const Sphere& mirror = scene.spheres[parent_string[0]];
+  if (mirror.reflectance == 0 || parent_region.empty()) return out;
+  st.possible += scene.spheres.size() - 1;
+  const double w = weight * mirror.reflectance;
+  const BBox2 pb = parent_region.bbox();
+  const BBox2 win{pb.x0 - 2 * tol, pb.y0 - 2 * tol, pb.x1 + 2 * tol, pb.y1 + 2 * tol};
+  for (int x = 0; x < int(scene.spheres.size()); ++x) {
+    if (x == parent_string[0]) continue;
+    if (max_channel(bounds.child_bound(x, w, remaining)) < min_contribution) {
+      ++st.pruned_contribution;
+      continue;
+    }
+    RegionStats rs;
+    const auto t0 = std::chrono::steady_clock::now();
+    Region r = reflection_region(scene, cam, child_string(x, parent_string), win, parent_region.grid(),
+                                 tol, &rs);
+    st.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    for (std::string& d : rs.diagnostics) st.diagnostics.push_back(std::move(d));
+    ++st.candidates;
+    r = r.intersect(parent_region);
+    if (r.empty()) {
+      ++st.empty;
+      continue;
+    }
+    out.push_back({x, std::move(r)});
+  }
+  return out;
+}
+
+std::vector<Region> hidden_by_siblings(const Scene& scene, const Camera& cam,
+                                       const std::vector<int>& parent_string,
+                                       const std::vector<ChildRegion>& children) {
+  std::vector<Region> hidden;
+  for (const ChildRegion& c : children) hidden.emplace_back(c.region.grid());
+  for (size_t a = 0; a < children.size(); ++a)
+    for (size_t b = a + 1; b < children.size(); ++b) {
+      if (!children[a].region.bbox().overlaps(children[b].region.bbox())) continue;
+      const Region overlap = children[a].region.intersect(children[b].region);
+      for (const Region& piece : overlap.components()) {
+        Ray ray;
+        if (!forced_mirror_ray(scene, cam, parent_string, piece.interior_point(), ray)) continue;
+        const Sphere& sa = scene.spheres[children[a].sphere];
+        const Sphere& sb = scene.spheres[children[b].sphere];
+        const double ta = ray_sphere_front(ray, sa.center, sa.radius);
+        const double tb = ray_sphere_front(ray, sb.center, sb.radius);
+        if (ta == kNoHit && tb == kNoHit) continue;
+        const size_t back = ta <= tb ? b : a;
+        hidden[back] = hidden[back].unite(piece);
+      }
+    }
+  return hidden;
+}
+
+std::vector<int> base_sphere_order(const Scene& scene) {
+  const Camera cam(scene);
+  std::vector<double> key(scene.spheres.size());
+  for (size_t i = 0; i < key.size(); ++i) {
+    const Sphere& s = scene.spheres[i];
+    const Vec3 v = s.center - cam.eye();
+    key[i] = cam.projection() == Projection::kPerspective ? dot(v, v) - s.radius * s.radius
+                                                          : dot(v, cam.forward());
+  }
+  std::vector<int> order(key.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
+  return order;
+}
+
+}  // namespace catoptric

@@ -1,0 +1,70 @@
+// The step every reflection method repeats: from a node (a reflection string and its region),
+// the regions of its children, the reflections of the other spheres in its sphere S0. Shared
+// by the CTM and by the painter's, z-buffer and scan-plane methods (src/methods).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "region/region.hpp"
+#include "core/ray.hpp"
+#include "scene/camera.hpp"
+#include "scene/scene.hpp"
+
+namespace catoptric {
+
+// Upper bounds on what a subtree of reflections can add to a pixel, for pruning nodes whose
+// largest possible contribution is under half a grey level.
+class ContributionBounds {
+ public:
+  ContributionBounds(const Scene& scene, int max_depth);
+  // The largest colour a child showing `sphere` at mirror weight `weight` (product of the
+  // reflectances of its mirrors) can add, with `remaining` further levels below it.
+  Rgb child_bound(int sphere, double weight, int remaining) const;
+
+ private:
+  const Scene& scene_;
+  std::vector<Rgb> subtree_max_;  // [L]: the largest colour any chain of L more levels can add
+};
+
+// The mirror ray leaving S0 of `string` (S0 first) for the eye ray through p, with the chain
+// forced through Sn .. S0 and every other sphere ignored. False where the chain misses.
+bool forced_mirror_ray(const Scene& scene, const Camera& cam, const std::vector<int>& string,
+                       Vec2 p, Ray& out);
+
+// `child` (a sphere index) prepended to the parent's string.
+std::vector<int> child_string(int child, const std::vector<int>& parent_string);
+
+struct ChildRegion {
+  int sphere = -1;
+  Region region;  // R(child) inside the parent region passed in, not yet minus siblings
+};
+
+struct ChildRegionStats {
+  size_t possible = 0, candidates = 0, empty = 0, pruned_contribution = 0;
+  double trace_seconds = 0;
+  std::vector<std::string> diagnostics;  // from the contour tracer
+};
+
+// The non-empty children of the node (parent_string, parent_region), each clipped to
+// parent_region, in sphere index order. Children whose bound is under `min_contribution` are
+// skipped. `weight` is the parent's mirror weight (1 for a base sphere), `remaining` the levels
+// left below the children. Regions are traced to `tol` (image-plane units).
+std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
+                                       const std::vector<int>& parent_string,
+                                       const Region& parent_region, double weight, int remaining,
+                                       const ContributionBounds& bounds, double min_contribution,
+                                       double tol, ChildRegionStats* stats);
+
+// Which sibling is in front, exactly: on each connected piece of each pairwise overlap one
+// forced mirror ray decides (geometry-notes section 2). Returns, per child, the union of the
+// overlap pieces where another sibling hides it.
+std::vector<Region> hidden_by_siblings(const Scene& scene, const Camera& cam,
+                                       const std::vector<int>& parent_string,
+                                       const std::vector<ChildRegion>& children);
+
+// Front-to-back order of the base spheres (indices into scene.spheres): by the power of the
+// eye |c - e|^2 - r^2, exact for disjoint spheres (orthographic: the centre's depth).
+std::vector<int> base_sphere_order(const Scene& scene);
+
+}  // namespace catoptric

@@ -1,0 +1,127 @@
+#include "region/reflection_tree.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <thread>
+
+#include "region/reflection_children.hpp"
+#include "region/reflection_region.hpp"
+#include "core/progress.hpp"
+
+namespace catoptric {
+
+size_t ReflectionTree::node_count() const {
+  size_t n = 0;
+  for (const Subtree& s : bases) n += s.nodes.size();
+  return n;
+}
+
+double default_region_tol(const Scene& scene, const PixelGrid& output) {
+  const double scene_pixel = 2 * Camera(scene).half_height() / scene.height;
+  return 0.25 * std::min(output.pixel_size(), scene_pixel);
+}
+
+namespace {
+
+class TreeBuilder {
+ public:
+  TreeBuilder(const Scene& scene, const TreeOptions& opt)
+      : scene_(scene),
+        cam_(scene),
+        grid_(cam_.half_height()),
+        opt_(opt),
+        bounds_(scene, opt.max_depth) {}
+
+  ReflectionTree run() {
+    ReflectionTree tree;
+    tree.grid = grid_;
+    const size_t n = scene_.spheres.size();
+    tree.bases.resize(n);
+    // Whole base subtrees per worker: no shared state while tracing, and the tree is the same
+    // for any thread count.
+    Progress progress(opt_.label, double(n), opt_.progress);
+    std::atomic<size_t> next{0}, done{0};
+    auto work = [&]() {
+      for (size_t i; (i = next.fetch_add(1)) < n;) {
+        tree.bases[i] = build_base(int(i));
+        progress.update(double(done.fetch_add(1) + 1));
+      }
+    };
+    const int threads = std::min<int>(resolve_threads(opt_.threads), int(n));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    progress.finish();
+    return tree;
+  }
+
+ private:
+  Subtree build_base(int s) const {
+    Subtree st;
+    st.sphere = s;
+    // The image plus a pixel of margin, so that edge pixels get their full coverage.
+    const double m = 4 * opt_.tol;
+    const BBox2 win{-cam_.half_width() - m, -cam_.half_height() - m, cam_.half_width() + m,
+                    cam_.half_height() + m};
+    const Region image = Region::rectangle(grid_, win.x0, win.y0, win.x1, win.y1);
+    Region r = reflection_region(scene_, cam_, {s}, win, grid_, opt_.tol, nullptr).intersect(image);
+    if (r.empty()) return st;
+    st.nodes.push_back(make_node({s}, nullptr, std::move(r)));
+    expand(st, 0);
+    return st;
+  }
+
+  TreeNode make_node(std::vector<int> string, const TreeNode* parent, Region paint) const {
+    TreeNode n;
+    n.string = std::move(string);
+    n.level = int(n.string.size()) - 1;
+    const Sphere& s0 = scene_.spheres[n.string[0]];
+    n.weight = parent ? parent->weight * scene_.spheres[parent->string[0]].reflectance : 1.0;
+    n.own = n.weight * s0.color;
+    if (n.level < opt_.max_depth && s0.reflectance > 0)
+      n.escape = n.weight * s0.reflectance * scene_.background;
+    n.paint = std::move(paint);
+    return n;
+  }
+
+  // Depth first: the children of nodes[i], then theirs.
+  void expand(Subtree& st, size_t i) const {
+    if (st.nodes[i].level >= opt_.max_depth) return;
+    std::vector<ChildRegion> kids;
+    {
+      const TreeNode& p = st.nodes[i];
+      kids = child_regions(scene_, cam_, p.string, p.paint, p.weight, opt_.max_depth - p.level - 1,
+                           bounds_, opt_.min_contribution, opt_.tol, nullptr);
+      if (opt_.exact_siblings) {
+        const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, p.string, kids);
+        for (size_t k = 0; k < kids.size(); ++k)
+          kids[k].region = kids[k].region.subtract(hidden[k]);
+      }
+    }
+    for (ChildRegion& k : kids) {
+      if (k.region.empty() || k.region.area() < opt_.min_area) continue;
+      TreeNode child =
+          make_node(child_string(k.sphere, st.nodes[i].string), &st.nodes[i], std::move(k.region));
+      st.nodes.push_back(std::move(child));
+      st.nodes[i].children.push_back(int(st.nodes.size()) - 1);
+    }
+    // Copy: expanding a child appends to st.nodes.
+    const std::vector<int> children = st.nodes[i].children;
+    for (int c : children) expand(st, size_t(c));
+  }
+
+  const Scene& scene_;
+  Camera cam_;
+  Grid grid_;
+  TreeOptions opt_;
+  ContributionBounds bounds_;
+};
+
+}  // namespace
+
+ReflectionTree build_reflection_tree(const Scene& scene, const TreeOptions& options) {
+  return TreeBuilder(scene, options).run();
+}
+
+}  // namespace catoptric

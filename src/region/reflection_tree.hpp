@@ -1,0 +1,69 @@
+// The node walk shared by the painter's (mpa) and z-buffer (mzm) methods: every reflection of
+// every base sphere down to max_depth, as polygon regions, computed once before any pixel is
+// touched. The seed recurses over reflections while it paints; here the recursion is split in
+// two so that the contours (the expensive part) are traced once while the pixels are painted
+// band by band (bounded memory at any raster size, bands on several threads).
+//
+// Regions come from the contour primitives (reflection_region for the base spheres,
+// child_regions for the rest) with the CTM's pruning: a child whose largest possible
+// contribution is under min_contribution is not traced, a child whose painted region is
+// smaller than one output pixel is dropped (its area keeps the parent's escape colour, within
+// the same bound).
+#pragma once
+
+#include <vector>
+
+#include "region/region.hpp"
+#include "raster/pixel_render.hpp"
+#include "scene/camera.hpp"
+#include "scene/scene.hpp"
+
+namespace catoptric {
+
+struct TreeOptions {
+  double tol = 0;  // image-plane units, > 0
+  int max_depth = 0;
+  double min_area = 0;  // image-plane units squared: one output pixel
+  double min_contribution = 0.5 / 255;
+  // true: each child's painted region is its region minus the overlap pieces where a sibling
+  // hides it (hidden_by_siblings, exact), so siblings are disjoint. false: the whole region,
+  // for methods that resolve siblings themselves (painter's seed order, z-buffer).
+  bool exact_siblings = true;
+  int threads = 0;
+  bool progress = false;
+  const char* label = "tree";
+};
+
+struct TreeNode {
+  std::vector<int> string;  // S0 first, the directly seen sphere last
+  int level = 0;
+  double weight = 1;          // product of the mirrors' reflectances (S1 .. Sn)
+  Rgb own{0.0};               // flat shading's own term: weight * C(S0)
+  Rgb escape{0.0};            // weight * K(S0) * background where S0's mirror ray escapes, below
+                              // max_depth (the ray tracer's escape term)
+  Region paint;               // the region the method paints: base sphere: its whole outline
+                              // (hidden parts are painted over); child: see exact_siblings
+  std::vector<int> children;  // indices into the same subtree, in sphere index order
+};
+
+// One base sphere's reflections; nodes[0] is the base sphere, children after their parents.
+struct Subtree {
+  int sphere = -1;
+  std::vector<TreeNode> nodes;
+};
+
+struct ReflectionTree {
+  Grid grid{1.0};
+  std::vector<Subtree> bases;  // in scene order; empty subtrees for spheres outside the image
+  size_t node_count() const;
+};
+
+// The default geometric tolerance of the region methods: a quarter of the output pixel or of
+// the scene's own pixel, whichever is finer (as the CTM's forest is built at the scene's). A
+// picture drawn smaller than the scene still traces the scene's reflections: hundreds of
+// sub-pixel reflections (the molecule) add up to more than the bar allows when traced coarser.
+double default_region_tol(const Scene& scene, const PixelGrid& output);
+
+ReflectionTree build_reflection_tree(const Scene& scene, const TreeOptions& options);
+
+}  // namespace catoptric

@@ -1,0 +1,223 @@
+#include "region/region.hpp"
+
+#include <polyclipping/clipper.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace catoptric {
+
+using ClipperLib::Clipper;
+using ClipperLib::IntPoint;
+using ClipperLib::Path;
+using ClipperLib::Paths;
+
+struct Region::Impl {
+  Grid grid{1.0};
+  Paths paths;  // Clipper's output orientation: outer positive, holes negative
+};
+
+Region::Region() : impl_(std::make_unique<Impl>()) {}
+Region::Region(const Grid& grid) : impl_(std::make_unique<Impl>()) { impl_->grid = grid; }
+Region::~Region() = default;
+Region::Region(const Region& o) : impl_(std::make_unique<Impl>(*o.impl_)) {}
+Region& Region::operator=(const Region& o) {
+  *impl_ = *o.impl_;
+  return *this;
+}
+Region::Region(Region&&) noexcept = default;
+Region& Region::operator=(Region&&) noexcept = default;
+
+const Grid& Region::grid() const { return impl_->grid; }
+
+namespace {
+Paths execute(ClipperLib::ClipType type, const Paths& a, const Paths& b,
+              ClipperLib::PolyFillType fill = ClipperLib::pftNonZero) {
+  Clipper c;
+  c.AddPaths(a, ClipperLib::ptSubject, true);
+  c.AddPaths(b, ClipperLib::ptClip, true);
+  Paths out;
+  c.Execute(type, out, fill, fill);
+  return out;
+}
+}  // namespace
+
+Region Region::from_loops(const Grid& grid, const std::vector<Polygon>& loops) {
+  Paths in;
+  for (const Polygon& loop : loops) {
+    Path p;
+    p.reserve(loop.size());
+    for (const Vec2& v : loop) {
+      const IntPoint q(grid.to_fixed(v.x), grid.to_fixed(v.y));
+      if (p.empty() || !(p.back() == q)) p.push_back(q);
+    }
+    while (p.size() > 1 && p.front() == p.back()) p.pop_back();
+    if (p.size() >= 3) in.push_back(std::move(p));
+  }
+  Region r(grid);
+  // A union with nothing, even-odd: normalises orientation and resolves self-touching loops.
+  Clipper c;
+  c.AddPaths(in, ClipperLib::ptSubject, true);
+  c.Execute(ClipperLib::ctUnion, r.impl_->paths, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
+  return r;
+}
+
+Region Region::rectangle(const Grid& grid, double x0, double y0, double x1, double y1) {
+  return from_loops(grid, {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
+}
+
+Region Region::intersect(const Region& o) const {
+  Region r(impl_->grid);
+  if (!empty() && !o.empty()) r.impl_->paths = execute(ClipperLib::ctIntersection, impl_->paths, o.impl_->paths);
+  return r;
+}
+
+Region Region::subtract(const Region& o) const {
+  if (o.empty() || empty()) return *this;
+  Region r(impl_->grid);
+  r.impl_->paths = execute(ClipperLib::ctDifference, impl_->paths, o.impl_->paths);
+  return r;
+}
+
+Region Region::unite(const Region& o) const {
+  if (o.empty()) return *this;
+  if (empty()) return o;
+  Region r(impl_->grid);
+  r.impl_->paths = execute(ClipperLib::ctUnion, impl_->paths, o.impl_->paths);
+  return r;
+}
+
+Region Region::without_slivers(double min_width) const {
+  if (empty()) return *this;
+  // Strictly simple loops, so a string of slivers touching at vertices comes apart.
+  Paths simple;
+  {
+    Clipper c;
+    c.StrictlySimple(true);
+    c.AddPaths(impl_->paths, ClipperLib::ptSubject, true);
+    c.Execute(ClipperLib::ctUnion, simple, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  }
+  const double unit = impl_->grid.unit;
+  Paths kept;
+  bool dropped = false;
+  for (Path& p : simple) {
+    double perimeter = 0;
+    for (size_t i = 0; i < p.size(); ++i) {
+      const IntPoint& a = p[i];
+      const IntPoint& b = p[(i + 1) % p.size()];
+      perimeter += std::hypot(double(b.X - a.X), double(b.Y - a.Y));
+    }
+    // 2 |area| / perimeter: a strip's width, a disc's radius.
+    const double width = perimeter > 0 ? 2 * std::fabs(ClipperLib::Area(p)) / perimeter * unit : 0;
+    if (width < min_width) {
+      dropped = true;
+      continue;
+    }
+    kept.push_back(std::move(p));
+  }
+  if (!dropped) return *this;
+  Region r(impl_->grid);
+  // Positive fill: a hole whose outer loop was dropped fills nothing.
+  Clipper c;
+  c.AddPaths(kept, ClipperLib::ptSubject, true);
+  c.Execute(ClipperLib::ctUnion, r.impl_->paths, ClipperLib::pftPositive, ClipperLib::pftPositive);
+  return r;
+}
+
+bool Region::empty() const { return impl_->paths.empty(); }
+
+double Region::area() const {
+  double a = 0;
+  for (const Path& p : impl_->paths) a += ClipperLib::Area(p);
+  return a * impl_->grid.unit * impl_->grid.unit;
+}
+
+size_t Region::vertex_count() const {
+  size_t n = 0;
+  for (const Path& p : impl_->paths) n += p.size();
+  return n;
+}
+
+BBox2 Region::bbox() const {
+  BBox2 b;
+  if (empty()) return b;
+  int64_t x0 = INT64_MAX, y0 = INT64_MAX, x1 = INT64_MIN, y1 = INT64_MIN;
+  for (const Path& p : impl_->paths)
+    for (const IntPoint& q : p) {
+      x0 = std::min<int64_t>(x0, q.X);
+      x1 = std::max<int64_t>(x1, q.X);
+      y0 = std::min<int64_t>(y0, q.Y);
+      y1 = std::max<int64_t>(y1, q.Y);
+    }
+  const Grid& g = impl_->grid;
+  return {g.to_plane(x0), g.to_plane(y0), g.to_plane(x1), g.to_plane(y1)};
+}
+
+std::vector<Region> Region::components() const {
+  std::vector<Region> out;
+  if (empty()) return out;
+  ClipperLib::PolyTree tree;
+  Clipper c;
+  c.AddPaths(impl_->paths, ClipperLib::ptSubject, true);
+  c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  // Outer loops at even depths; their hole children become part of the same component and the
+  // islands inside those holes are components of their own.
+  std::vector<const ClipperLib::PolyNode*> stack(tree.Childs.begin(), tree.Childs.end());
+  while (!stack.empty()) {
+    const ClipperLib::PolyNode* outer = stack.back();
+    stack.pop_back();
+    Region r(impl_->grid);
+    r.impl_->paths.push_back(outer->Contour);
+    for (const ClipperLib::PolyNode* hole : outer->Childs) {
+      r.impl_->paths.push_back(hole->Contour);
+      for (const ClipperLib::PolyNode* island : hole->Childs) stack.push_back(island);
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::vector<Polygon> Region::loops() const {
+  std::vector<Polygon> out;
+  const Grid& g = impl_->grid;
+  for (const Path& p : impl_->paths) {
+    Polygon poly;
+    poly.reserve(p.size());
+    for (const IntPoint& q : p) poly.push_back({g.to_plane(q.X), g.to_plane(q.Y)});
+    out.push_back(std::move(poly));
+  }
+  return out;
+}
+
+Vec2 Region::interior_point() const {
+  const BBox2 b = bbox();
+  const Grid& g = impl_->grid;
+  double best_len = -1;
+  Vec2 best{(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2};
+  // Scanlines at odd sixteenths of the height avoid vertices on the grid's round positions.
+  for (int k = 1; k < 16; k += 2) {
+    const double y = b.y0 + (b.y1 - b.y0) * k / 16.0;
+    std::vector<std::pair<double, int>> xs;  // crossing x and winding change
+    for (const Path& p : impl_->paths)
+      for (size_t i = 0; i < p.size(); ++i) {
+        const IntPoint& a = p[i];
+        const IntPoint& c = p[(i + 1) % p.size()];
+        const double ya = g.to_plane(a.Y), yc = g.to_plane(c.Y);
+        if ((ya <= y) == (yc <= y)) continue;
+        const double t = (y - ya) / (yc - ya);
+        xs.push_back({g.to_plane(a.X) + t * (g.to_plane(c.X) - g.to_plane(a.X)), yc > ya ? 1 : -1});
+      }
+    std::sort(xs.begin(), xs.end());
+    int winding = 0;
+    for (size_t i = 0; i + 1 < xs.size(); ++i) {
+      winding += xs[i].second;
+      if (winding != 0 && xs[i + 1].first - xs[i].first > best_len) {
+        best_len = xs[i + 1].first - xs[i].first;
+        best = {(xs[i].first + xs[i + 1].first) / 2, y};
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace catoptric

@@ -1,0 +1,219 @@
+// The CTM's polygon Boolean operations (Clipper on a 2^-40 grid) against CGAL's exact ones,
+// on random and adversarial polygons; trapezoid decomposition against polygon areas and
+// point location.
+#include <gtest/gtest.h>
+
+#include <CGAL/Boolean_set_operations_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Polygon_set_2.h>
+
+#include <cmath>
+#include <random>
+
+#include "region/region.hpp"
+#include "methods/ctm/shared_chains.hpp"
+#include "forest/forest.hpp"
+#include "forest/trapezoids.hpp"
+
+namespace catoptric {
+namespace {
+
+using K = CGAL::Exact_predicates_exact_constructions_kernel;
+using CgalPolygon = CGAL::Polygon_2<K>;
+using CgalSet = CGAL::Polygon_set_2<K>;
+
+// A star-shaped random polygon (simple by construction) around c.
+Polygon star(std::mt19937_64& rng, Vec2 c, double r, int n) {
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  Polygon p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::acos(-1.0) * i / n;
+    p.push_back(c + r * u(rng) * Vec2(std::cos(a), std::sin(a)));
+  }
+  return p;
+}
+
+// CGAL polygon from the same grid-snapped points the Region sees.
+CgalPolygon to_cgal(const Grid& g, const Polygon& p) {
+  CgalPolygon out;
+  for (const Vec2& v : p) out.push_back(K::Point_2(g.to_plane(g.to_fixed(v.x)), g.to_plane(g.to_fixed(v.y))));
+  if (out.orientation() == CGAL::CLOCKWISE) out.reverse_orientation();
+  return out;
+}
+
+double cgal_area(const CgalSet& s) {
+  std::vector<CGAL::Polygon_with_holes_2<K>> pwh;
+  s.polygons_with_holes(std::back_inserter(pwh));
+  double a = 0;
+  for (const auto& p : pwh) {
+    a += CGAL::to_double(p.outer_boundary().area());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a -= std::fabs(CGAL::to_double(h->area()));
+  }
+  return a;
+}
+
+TEST(Region, BooleanOperationsMatchCgal) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Grid g(1.0);
+  for (int trial = 0; trial < 150; ++trial) {
+    const Polygon a = star(rng, {u(rng) * 0.3, u(rng) * 0.3}, 0.5 + 0.3 * u(rng), 5 + trial % 40);
+    Polygon b = star(rng, {u(rng) * 0.3, u(rng) * 0.3}, 0.5 + 0.3 * u(rng), 5 + trial % 23);
+    if (trial % 10 == 0) b = a;  // identical polygons: the degenerate case
+    if (trial % 10 == 1) {       // shared vertices and collinear edges
+      b = a;
+      for (Vec2& v : b) v = 1.5 * v;
+    }
+    const Region ra = Region::from_loops(g, {a}), rb = Region::from_loops(g, {b});
+    const CgalSet ca(to_cgal(g, a)), cb(to_cgal(g, b));
+    CgalSet ci = ca, cd = ca, cu = ca;
+    ci.intersection(cb);
+    cd.difference(cb);
+    cu.join(cb);
+    // Clipper rounds new intersection vertices to the grid: a relative 1e-9 of area is ample.
+    EXPECT_NEAR(ra.intersect(rb).area(), cgal_area(ci), 1e-9) << trial;
+    EXPECT_NEAR(ra.subtract(rb).area(), cgal_area(cd), 1e-9) << trial;
+    EXPECT_NEAR(ra.unite(rb).area(), cgal_area(cu), 1e-9) << trial;
+  }
+}
+
+TEST(Region, ComponentsAndInteriorPoints) {
+  const Grid g(1.0);
+  // A square with a square hole and an island in the hole: two components.
+  const Region r = Region::from_loops(g, {{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}},
+                                          {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}},
+                                          {{-0.2, -0.2}, {0.2, -0.2}, {0.2, 0.2}, {-0.2, 0.2}}});
+  // Vertices snap to the grid (1.8e-12 here): area error <= perimeter * grid step.
+  EXPECT_NEAR(r.area(), 4 - 1 + 0.16, 1e-10);
+  const auto comps = r.components();
+  ASSERT_EQ(comps.size(), 2u);
+  double total = 0;
+  for (const Region& c : comps) {
+    total += c.area();
+    const Vec2 p = c.interior_point();
+    // Inside c and not near its boundary.
+    const Region probe = Region::rectangle(g, p.x - 1e-6, p.y - 1e-6, p.x + 1e-6, p.y + 1e-6);
+    EXPECT_NEAR(probe.intersect(c).area(), 4e-12, 1e-15);
+  }
+  EXPECT_NEAR(total, r.area(), 1e-10);
+}
+
+// The forest's trapezoids of a region, as the CTM makes them: the region's polygons cut into
+// shared chains (src/methods/ctm/shared_chains.hpp), then the canonical decomposition
+// (src/forest/trapezoids.hpp).
+std::vector<forest::Trapezoid> trapezoids_of(const Region& r) {
+  SharedChains shared(r.grid(), 1e-9);
+  const std::vector<Polygon> loops = r.loops();
+  shared.add_loops(loops);
+  shared.build();
+  std::vector<forest::Loop> boundary;
+  for (const Polygon& l : loops) {
+    forest::Loop fl;
+    fl.chains = shared.loop_refs(l);
+    fl.segments = forest::assemble_loop(shared.chains(), fl.chains);
+    boundary.push_back(std::move(fl));
+  }
+  return forest::decompose_trapezoids(shared.chains(), boundary);
+}
+
+forest::Point at(const forest::Bezier& b, double t) {
+  const double s = 1 - t, a = s * s * s, c = 3 * s * s * t, d = 3 * s * t * t, e = t * t * t;
+  return {a * b.p[0].x + c * b.p[1].x + d * b.p[2].x + e * b.p[3].x,
+          a * b.p[0].y + c * b.p[1].y + d * b.p[2].y + e * b.p[3].y};
+}
+
+// Integral of x dy along a cubic (3-point Gauss-Legendre: exact for the degree-5 integrand).
+double x_dy(const forest::Bezier& b) {
+  const double nodes[3] = {0.5 - 0.5 * std::sqrt(0.6), 0.5, 0.5 + 0.5 * std::sqrt(0.6)};
+  const double weights[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double t = nodes[k], s = 1 - t;
+    const double dy = 3 * s * s * (b.p[1].y - b.p[0].y) + 6 * s * t * (b.p[2].y - b.p[1].y) +
+                      3 * t * t * (b.p[3].y - b.p[2].y);
+    sum += weights[k] * at(b, t).x * dy;
+  }
+  return sum;
+}
+
+// Area of a trapezoid as the integral of x dy around it: bottom, right side, top reversed, left
+// side (a vertical side at x contributes x times its height).
+double trapezoid_area(const forest::Trapezoid& t) {
+  double a = 0;
+  for (const auto& b : t.bottom) a += x_dy(b);
+  for (const auto& b : t.top) a -= x_dy(b);
+  a += t.x1 * (t.top.back().p[3].y - t.bottom.back().p[3].y);
+  a -= t.x0 * (t.top.front().p[0].y - t.bottom.front().p[0].y);
+  return a;
+}
+
+// Height of a left-to-right side at x.
+double y_on(const std::vector<forest::Bezier>& side, double x) {
+  for (const auto& b : side)
+    if (x >= b.p[0].x && x <= b.p[3].x) return at(b, forest::segment_t_at_x(b, x)).y;
+  return NAN;
+}
+
+TEST(TrapezoidDecompose, AreaAndPointLocationMatchThePolygons) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Grid g(1.0);
+  for (int trial = 0; trial < 60; ++trial) {
+    Region r = Region::from_loops(g, {star(rng, {0, 0}, 0.9, 7 + trial)});
+    r = r.subtract(Region::from_loops(g, {star(rng, {u(rng) * 0.2, u(rng) * 0.2}, 0.3, 9)}));  // a hole
+    r = r.unite(Region::from_loops(g, {star(rng, {u(rng), u(rng)}, 0.4, 5 + trial % 7)}));
+    const std::vector<forest::Trapezoid> traps = trapezoids_of(r);
+    double area = 0;
+    for (const forest::Trapezoid& t : traps) {
+      ASSERT_LT(t.x0, t.x1);
+      ASSERT_FALSE(t.bottom.empty());
+      ASSERT_FALSE(t.top.empty());
+      for (const auto& b : t.bottom) EXPECT_LE(b.p[0].x, b.p[3].x);
+      for (const auto& b : t.top) EXPECT_LE(b.p[0].x, b.p[3].x);
+      area += trapezoid_area(t);
+    }
+    EXPECT_NEAR(area, r.area(), 1e-12) << trial;
+    // Random points: inside the region iff inside exactly one trapezoid.
+    for (int k = 0; k < 300; ++k) {
+      const Vec2 p(u(rng), u(rng));
+      int in_traps = 0;
+      for (const forest::Trapezoid& t : traps)
+        if (p.x > t.x0 && p.x < t.x1 && p.y > y_on(t.bottom, p.x) && p.y < y_on(t.top, p.x)) ++in_traps;
+      const Region probe = Region::rectangle(g, p.x - 1e-9, p.y - 1e-9, p.x + 1e-9, p.y + 1e-9);
+      const double cover = probe.intersect(r).area() / 4e-18;
+      if (cover > 0.999) EXPECT_EQ(in_traps, 1) << trial;
+      if (cover < 0.001) EXPECT_EQ(in_traps, 0) << trial;
+    }
+  }
+}
+
+// Two approximations of one circle (inscribed polygons of 40 and 41 sides) cross 80 times;
+// their difference is a string of slivers no wider than the polygons' sagitta. without_slivers
+// removes exactly those and keeps a real strip of the same length.
+TEST(Region, WithoutSliversDropsCrossingApproximationsAndKeepsRealStrips) {
+  const Grid g(1.0);
+  auto polygon = [](int n, double r, double phase) {
+    Polygon p;
+    for (int k = 0; k < n; ++k) {
+      const double t = phase + 2 * M_PI * k / n;
+      p.push_back({r * std::cos(t), r * std::sin(t)});
+    }
+    return p;
+  };
+  const Region a = Region::from_loops(g, {polygon(40, 0.5, 0)});
+  const Region b = Region::from_loops(g, {polygon(41, 0.5, 0.01)});
+  const Region slivers = a.subtract(b);
+  ASSERT_GT(slivers.components().size(), 10u);
+  const double sagitta = 0.5 * (1 - std::cos(M_PI / 40));  // widest a sliver can be
+  EXPECT_TRUE(slivers.without_slivers(sagitta).empty());
+  // A ring of width 4 sagittas is kept whole.
+  const Region ring = Region::from_loops(g, {polygon(40, 0.5, 0)}).subtract(Region::from_loops(g, {polygon(40, 0.5 - 4 * sagitta, 0)}));
+  const Region kept = ring.without_slivers(sagitta);
+  EXPECT_NEAR(kept.area(), ring.area(), 1e-15);
+  // A hole thinner than the width is filled; the region around it stays.
+  const Region holed = Region::rectangle(g, -0.4, -0.4, 0.4, 0.4).subtract(Region::rectangle(g, -0.3, 0, 0.3, 1e-4));
+  EXPECT_NEAR(holed.without_slivers(1e-3).area(), 0.64, 1e-9);
+}
+
+}  // namespace
+}  // namespace catoptric
