@@ -15,16 +15,16 @@ struct BuildArgs {
   std::string scene, out;
   double tol = 0, min_area = 1.0;
   int depth = -1, threads = 0;
-  bool quiet = false;
+  bool quiet = false, verbose = false;
 };
 }  // namespace
 
 void print_ctm_stats(const CtmResult& r, std::FILE* to) {
-  std::fprintf(to, "level  possible  traced  built  empty  pruned(area)  pruned(contribution)\n");
+  std::fprintf(to, "level  possible  culled  traced  built  empty  pruned(area)  pruned(contribution)  cells  unresolved\n");
   for (size_t l = 0; l < r.levels.size(); ++l) {
     const CtmLevelStats& s = r.levels[l];
-    std::fprintf(to, "%5zu  %8zu  %6zu  %5zu  %5zu  %12zu  %20zu\n", l, s.possible, s.candidates, s.built, s.empty,
-                 s.pruned_area, s.pruned_contribution);
+    std::fprintf(to, "%5zu  %8zu  %6zu  %6zu  %5zu  %5zu  %12zu  %20zu  %5zu  %10zu\n", l, s.possible, s.culled,
+                 s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution, s.cells, s.unresolved);
   }
   std::fprintf(to, "%zu nodes in %.2f s (%.2f s tracing contours)", r.nodes.size(), r.seconds, r.trace_seconds);
   if (!r.diagnostics.empty()) std::fprintf(to, "; %zu tracer diagnostics", r.diagnostics.size());
@@ -41,6 +41,7 @@ Action add_build(CLI::App& app) {
   cmd->add_option("--min-area", a->min_area, "Prune visible regions smaller than this many output pixels (pixel = 4 x tol)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress or statistics on stderr");
+  cmd->add_flag("-v,--verbose", a->verbose, "Print every tracer diagnostic");
   return [a]() {
     const LoadedScene loaded = load_scene_file(a->scene);
     if (!a->quiet)
@@ -55,6 +56,8 @@ Action add_build(CLI::App& app) {
     const CtmResult ctm = ctm_build(scene, opt);
     forest::write_forest_file(ctm_to_forest(scene, ctm), a->out);
     if (!a->quiet) print_ctm_stats(ctm, stderr);
+    if (a->verbose)
+      for (const std::string& d : ctm.diagnostics) std::fprintf(stderr, "diagnostic: %s\n", d.c_str());
     return 0;
   };
 }

@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <chrono>
 
+#include "contour/chain_bounds.hpp"
+#include "contour/extended_chain.hpp"
+#include "region/child_search.hpp"
 #include "region/reflection_region.hpp"
+#include "region/traced_region.hpp"
 #include "scene/camera.hpp"
 #include "scene/shading.hpp"
 
@@ -52,6 +56,53 @@ std::vector<int> child_string(int child, const std::vector<int>& parent_string) 
 }
 
 std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
+                                       const std::vector<int>& parent_string,
+                                       const Region& parent_region, double weight, int remaining,
+                                       const ContributionBounds& bounds, double min_contribution,
+                                       double tol, ChildRegionStats* stats) {
+  std::vector<ChildRegion> out;
+  ChildRegionStats local;
+  ChildRegionStats& st = stats ? *stats : local;
+  const Sphere& mirror = scene.spheres[parent_string[0]];
+  if (mirror.reflectance == 0 || parent_region.empty()) return out;
+  st.possible += scene.spheres.size() - 1;
+  const double w = weight * mirror.reflectance;
+  std::vector<int> candidates;
+  for (int x = 0; x < int(scene.spheres.size()); ++x) {
+    if (x == parent_string[0]) continue;
+    if (max_channel(bounds.child_bound(x, w, remaining)) < min_contribution)
+      ++st.pruned_contribution;
+    else
+      candidates.push_back(x);
+  }
+  if (candidates.empty()) return out;
+  const auto t0 = std::chrono::steady_clock::now();
+  const BBox2 pb = parent_region.bbox();
+  const Box2 window{{pb.x0 - 2 * tol, pb.y0 - 2 * tol}, {pb.x1 + 2 * tol, pb.y1 + 2 * tol}};
+  const ChainBounds chain_bounds(scene, cam, parent_string);
+  const ExtendedChain chain(scene, cam, parent_string);
+  const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol);
+  st.culled += candidates.size() - search.candidates.size();
+  st.cells += search.cells;
+  for (const CandidateEvidence& e : search.candidates) {
+    for (const Box2& b : e.unresolved) st.unresolved.push_back({e.sphere, b});
+    if (e.inside.empty() && e.crossings.empty()) continue;
+    ++st.candidates;
+    TracedRegion tr = trace_region(chain, e, window, parent_region.grid(), tol);
+    for (std::string& d : tr.problems)
+      st.diagnostics.push_back(format_reflection_string(scene, child_string(e.sphere, parent_string)) + ": " + d);
+    Region r = tr.region.intersect(parent_region);
+    if (r.empty()) {
+      ++st.empty;
+      continue;
+    }
+    out.push_back({e.sphere, std::move(r)});
+  }
+  st.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,

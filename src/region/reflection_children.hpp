@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "contour/reflection_field.hpp"
 #include "region/region.hpp"
 #include "core/ray.hpp"
 #include "scene/camera.hpp"
@@ -40,10 +41,21 @@ struct ChildRegion {
   Region region;  // R(child) inside the parent region passed in, not yet minus siblings
 };
 
+// A cell of the search where a candidate may be present in a sliver no sample resolved.
+struct UnresolvedCell {
+  int sphere = -1;
+  Box2 cell;
+};
+
 struct ChildRegionStats {
-  size_t possible = 0, candidates = 0, empty = 0, pruned_contribution = 0;
+  size_t possible = 0;             // n - 1 per node
+  size_t culled = 0;               // ruled out by the certified bounds, never traced
+  size_t candidates = 0;           // traced
+  size_t empty = 0, pruned_contribution = 0;
+  size_t cells = 0;                // search cells evaluated
   double trace_seconds = 0;
   std::vector<std::string> diagnostics;  // from the contour tracer
+  std::vector<UnresolvedCell> unresolved;
 };
 
 // The non-empty children of the node (parent_string, parent_region), each clipped to
@@ -55,6 +67,15 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
                                        double tol, ChildRegionStats* stats);
+
+// The same by the exhaustive method this replaced: every candidate traced by the general
+// contour tracer over the parent's box (src/contour/contour_trace.hpp). The tests' oracle.
+std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Camera& cam,
+                                                  const std::vector<int>& parent_string,
+                                                  const Region& parent_region, double weight,
+                                                  int remaining, const ContributionBounds& bounds,
+                                                  double min_contribution, double tol,
+                                                  ChildRegionStats* stats);
 
 // Which sibling is in front, exactly: on each connected piece of each pairwise overlap one
 // forced mirror ray decides (geometry-notes section 2). Returns, per child, the union of the

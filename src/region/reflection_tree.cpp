@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "region/reflection_children.hpp"
-#include "region/reflection_region.hpp"
+#include "region/traced_region.hpp"
 #include "core/progress.hpp"
 
 namespace catoptric {
@@ -37,6 +37,11 @@ class TreeBuilder {
     tree.grid = grid_;
     const size_t n = scene_.spheres.size();
     tree.bases.resize(n);
+    // The image plus a pixel of margin, so that edge pixels get their full coverage.
+    const double m = 4 * opt_.tol;
+    const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
+    image_ = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
+    base_ = base_regions(scene_, cam_, win, grid_, opt_.tol, nullptr);
     // Whole base subtrees per worker: no shared state while tracing, and the tree is the same
     // for any thread count.
     Progress progress(opt_.label, double(n), opt_.progress);
@@ -60,12 +65,7 @@ class TreeBuilder {
   Subtree build_base(int s) const {
     Subtree st;
     st.sphere = s;
-    // The image plus a pixel of margin, so that edge pixels get their full coverage.
-    const double m = 4 * opt_.tol;
-    const BBox2 win{-cam_.half_width() - m, -cam_.half_height() - m, cam_.half_width() + m,
-                    cam_.half_height() + m};
-    const Region image = Region::rectangle(grid_, win.x0, win.y0, win.x1, win.y1);
-    Region r = reflection_region(scene_, cam_, {s}, win, grid_, opt_.tol, nullptr).intersect(image);
+    Region r = base_[s].intersect(image_);
     if (r.empty()) return st;
     st.nodes.push_back(make_node({s}, nullptr, std::move(r)));
     expand(st, 0);
@@ -116,6 +116,8 @@ class TreeBuilder {
   Grid grid_;
   TreeOptions opt_;
   ContributionBounds bounds_;
+  Region image_;
+  std::vector<Region> base_;  // R(S) of every sphere, within the image
 };
 
 }  // namespace

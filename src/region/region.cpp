@@ -42,7 +42,8 @@ Paths execute(ClipperLib::ClipType type, const Paths& a, const Paths& b,
 }
 }  // namespace
 
-Region Region::from_loops(const Grid& grid, const std::vector<Polygon>& loops) {
+namespace {
+Paths to_paths(const Grid& grid, const std::vector<Polygon>& loops) {
   Paths in;
   for (const Polygon& loop : loops) {
     Path p;
@@ -54,12 +55,37 @@ Region Region::from_loops(const Grid& grid, const std::vector<Polygon>& loops) {
     while (p.size() > 1 && p.front() == p.back()) p.pop_back();
     if (p.size() >= 3) in.push_back(std::move(p));
   }
+  return in;
+}
+}  // namespace
+
+Region Region::from_loops(const Grid& grid, const std::vector<Polygon>& loops) {
   Region r(grid);
   // A union with nothing, even-odd: normalises orientation and resolves self-touching loops.
   Clipper c;
-  c.AddPaths(in, ClipperLib::ptSubject, true);
+  c.AddPaths(to_paths(grid, loops), ClipperLib::ptSubject, true);
   c.Execute(ClipperLib::ctUnion, r.impl_->paths, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
   return r;
+}
+
+Region Region::from_oriented_loops(const Grid& grid, const std::vector<Polygon>& loops) {
+  Region r(grid);
+  Clipper c;
+  c.AddPaths(to_paths(grid, loops), ClipperLib::ptSubject, true);
+  c.Execute(ClipperLib::ctUnion, r.impl_->paths, ClipperLib::pftPositive, ClipperLib::pftPositive);
+  return r;
+}
+
+bool Region::contains(Vec2 p) const {
+  const IntPoint q(impl_->grid.to_fixed(p.x), impl_->grid.to_fixed(p.y));
+  // Clipper's result has outer loops positive and holes negative: the winding number decides.
+  int winding = 0;
+  for (const Path& path : impl_->paths) {
+    const int in = ClipperLib::PointInPolygon(q, path);  // 1 inside, -1 on, 0 outside
+    if (in == -1) return true;
+    if (in == 1) winding += ClipperLib::Orientation(path) ? 1 : -1;
+  }
+  return winding > 0;
 }
 
 Region Region::rectangle(const Grid& grid, double x0, double y0, double x1, double y1) {

@@ -47,6 +47,10 @@ class Region {
   // A region from loops filled with the even-odd rule (so nested loops make holes whatever
   // their orientation).
   static Region from_loops(const Grid& grid, const std::vector<Polygon>& loops);
+  // A region from oriented loops (the region on each loop's left: outer loops counter-clockwise,
+  // holes clockwise), filled where the winding number is positive: a loop traced twice or two
+  // overlapping pieces of one region add up instead of cancelling.
+  static Region from_oriented_loops(const Grid& grid, const std::vector<Polygon>& loops);
   static Region rectangle(const Grid& grid, double x0, double y0, double x1, double y1);
 
   Region intersect(const Region& other) const;
@@ -60,6 +64,8 @@ class Region {
   Region without_slivers(double min_width) const;
 
   bool empty() const;
+  // p lies in the region or on its boundary (on the fixed-point grid).
+  bool contains(Vec2 p) const;
   double area() const;  // image-plane units squared
   BBox2 bbox() const;
   size_t vertex_count() const;

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "region/reflection_children.hpp"
-#include "region/reflection_region.hpp"
+#include "region/traced_region.hpp"
 #include "core/ray.hpp"
 #include "raster/pixel_render.hpp"
 #include "scene/shading.hpp"
@@ -74,12 +74,11 @@ class Builder {
     Region covered(grid_);
     const size_t n = scene_.spheres.size();
     result_.levels[0].possible = n;
+    const Box2 win{{-cam_.half_width() - pixel_, -cam_.half_height() - pixel_},
+                   {cam_.half_width() + pixel_, cam_.half_height() + pixel_}};
+    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, &result_.diagnostics);
     for (int s : base_sphere_order(scene_)) {
-      const BBox2 win{-cam_.half_width() - pixel_, -cam_.half_height() - pixel_, cam_.half_width() + pixel_,
-                      cam_.half_height() + pixel_};
-      RegionStats rs;
-      const Region r = reflection_region(scene_, cam_, {s}, win, grid_, tol_, &rs).intersect(image_);
-      collect(rs);
+      const Region r = regions[s].intersect(image_);
       ++result_.levels[0].candidates;
       const Region visible = r.subtract(covered);
       covered = covered.unite(r);
@@ -111,6 +110,9 @@ class Builder {
     CtmLevelStats& st = batch.stats;
     st.possible = cs.possible;
     st.candidates = cs.candidates;
+    st.culled = cs.culled;
+    st.cells = cs.cells;
+    st.unresolved = cs.unresolved.size();
     st.empty = cs.empty;
     st.pruned_contribution = cs.pruned_contribution;
     batch.trace_seconds = cs.trace_seconds;
@@ -139,6 +141,9 @@ class Builder {
     CtmLevelStats& st = result_.levels[level];
     st.possible += batch.stats.possible;
     st.candidates += batch.stats.candidates;
+    st.culled += batch.stats.culled;
+    st.cells += batch.stats.cells;
+    st.unresolved += batch.stats.unresolved;
     st.built += batch.stats.built;
     st.empty += batch.stats.empty;
     st.pruned_area += batch.stats.pruned_area;
@@ -180,10 +185,6 @@ class Builder {
       result_.cells[i] = std::move(cell);
       result_.cell_colour[i] = node.chain_sum + node.escape;
     }
-  }
-
-  void collect(const RegionStats& rs) {
-    for (const std::string& d : rs.diagnostics) result_.diagnostics.push_back(d);
   }
 
   const Scene& scene_;

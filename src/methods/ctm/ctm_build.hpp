@@ -44,7 +44,10 @@ struct CtmNode {
 
 struct CtmLevelStats {
   size_t possible = 0;      // n (n-1)^level
+  size_t culled = 0;        // candidates ruled out by the certified bounds, never traced
   size_t candidates = 0;    // children whose region was traced
+  size_t cells = 0;         // cells of the certified search
+  size_t unresolved = 0;    // search leaves where a candidate may hide in a sliver
   size_t built = 0;
   size_t empty = 0;         // reflection region empty or entirely hidden
   size_t pruned_area = 0;

@@ -11,8 +11,7 @@
 #include "region/chain_shading.hpp"
 #include "region/reflection_tree.hpp"
 #include "region/reflection_children.hpp"
-#include "region/reflection_children.hpp"
-#include "region/reflection_region.hpp"
+#include "region/traced_region.hpp"
 #include "methods/spa/spa_edges.hpp"
 #include "raster/pixel_render.hpp"
 #include "core/progress.hpp"
@@ -92,14 +91,14 @@ class Sweep {
   // Base spheres front to back; each one's visible region is its outline minus those in front.
   void build_base() {
     const double m = pix_.pixel_size();  // a pixel of margin so edge pixels are fully covered
-    const BBox2 win{-cam_.half_width() - m, -cam_.half_height() - m, cam_.half_width() + m,
-                    cam_.half_height() + m};
-    const Region image = Region::rectangle(grid_, win.x0, win.y0, win.x1, win.y1);
+    const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
+    const Region image = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
+    std::vector<std::string> problems;
+    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, &problems);
+    st_.diagnostics += problems.size();
     Region covered(grid_);
     for (int s : base_sphere_order(scene_)) {
-      RegionStats rs;
-      const Region r = reflection_region(scene_, cam_, {s}, win, grid_, tol_, &rs).intersect(image);
-      st_.diagnostics += rs.diagnostics.size();
+      const Region r = regions[s].intersect(image);
       Region visible = r.subtract(covered);
       covered = covered.unite(r);
       if (visible.empty()) continue;

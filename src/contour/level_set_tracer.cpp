@@ -1,0 +1,510 @@
+#include "contour/level_set_tracer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace catoptric {
+
+namespace {
+
+Vec2 rot_ccw(Vec2 v) { return {-v.y, v.x}; }
+
+bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
+
+double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double l2 = dot(ab, ab);
+  const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+  return length(a + u * ab - p);
+}
+
+}  // namespace
+
+LevelSetTracer::LevelSetTracer(LevelSetFunction f, Box2 window, LevelSetOptions options)
+    : f_(std::move(f)), w_(window), opt_(options) {
+  scale_ = std::max(w_.half().x, w_.half().y);
+}
+
+double LevelSetTracer::eval(Vec2 p, Vec2& g) const {
+  ++evaluations_;
+  return f_(p, g);
+}
+
+double LevelSetTracer::eval(Vec2 p) const {
+  Vec2 g;
+  return eval(p, g);
+}
+
+bool LevelSetTracer::inside_window(Vec2 p) const {
+  return p.x >= w_.lo.x && p.x <= w_.hi.x && p.y >= w_.lo.y && p.y <= w_.hi.y;
+}
+
+// f = 0 on the line y + s n, |s| <= reach: Newton steps, kept inside a bracket once one is
+// known (bisection when Newton leaves it); without a Newton step in reach, a geometric search
+// for a change of sign on either side, then the bracket.
+bool LevelSetTracer::solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2* grad) const {
+  Vec2 g;
+  double s = 0, fs = eval(y, g);
+  if (fs == 0) {
+    out = y;
+    if (grad) *grad = g;
+    return true;
+  }
+  double a = 0, fa = 0, b = 0, fb = 0;
+  bool bracket = false;
+  auto take = [&](double t, double ft) {
+    if (!bracket) {
+      if ((ft < 0) != (fs < 0)) {
+        bracket = true;
+        a = std::min(s, t), b = std::max(s, t);
+        fa = t < s ? ft : fs, fb = t < s ? fs : ft;
+      }
+    } else if ((ft < 0) == (fa < 0)) {
+      a = t, fa = ft;
+    } else {
+      b = t, fb = ft;
+    }
+  };
+  for (int it = 0; it < 60; ++it) {
+    const double d = dot(g, n);
+    double next = (d != 0 && std::isfinite(d)) ? s - fs / d : NAN;
+    if (bracket) {
+      if (!(next > a && next < b)) next = 0.5 * (a + b);
+    } else if (!(std::fabs(next) <= reach)) {
+      break;
+    }
+    Vec2 gn;
+    const double fn = eval(y + next * n, gn);
+    take(next, fn);
+    const double step = std::fabs(next - s);
+    s = next, fs = fn, g = gn;
+    if (fn == 0 || step <= opt_.point_tol || (bracket && b - a <= opt_.point_tol)) {
+      out = y + s * n;
+      if (grad) *grad = g;
+      return finite(out);
+    }
+  }
+  if (!bracket) {
+    // Geometric search outwards from the start on both sides.
+    const double f0 = eval(y);
+    for (double t = std::max(opt_.point_tol, 1e-3 * reach); t <= reach * 1.0001 && !bracket; t *= 2)
+      for (double sign : {1.0, -1.0}) {
+        const double ft = eval(y + sign * t * n);
+        if ((ft < 0) != (f0 < 0)) {
+          bracket = true;
+          a = sign > 0 ? 0 : -t, b = sign > 0 ? t : 0;
+          fa = sign > 0 ? f0 : ft, fb = sign > 0 ? ft : f0;
+          break;
+        }
+      }
+    if (!bracket) return false;
+  }
+  for (int it = 0; it < 200 && b - a > opt_.point_tol; ++it) {
+    const double m = 0.5 * (a + b), fm = eval(y + m * n);
+    if ((fm < 0) == (fa < 0))
+      a = m, fa = fm;
+    else
+      b = m, fb = fm;
+  }
+  out = y + 0.5 * (a + b) * n;
+  if (grad) eval(out, *grad);
+  return finite(out);
+}
+
+bool LevelSetTracer::bisect_segment(Vec2 a, double fa, Vec2 b, double fb, Vec2& out) const {
+  const double len = length(b - a);
+  if (!(len > 0)) return false;
+  double lo = 0, hi = 1;
+  for (int it = 0; it < 200 && (hi - lo) * len > opt_.point_tol; ++it) {
+    const double m = 0.5 * (lo + hi), fm = eval(a + m * (b - a));
+    if ((fm < 0) == (fa < 0))
+      lo = m, fa = fm;
+    else
+      hi = m, fb = fm;
+  }
+  out = a + 0.5 * (lo + hi) * (b - a);
+  return true;
+}
+
+bool LevelSetTracer::near_traced(Vec2 p, double d) const {
+  for (size_t k = 0; k < loops_.size(); ++k) {
+    const Box2& bb = boxes_[k];
+    if (p.x < bb.lo.x - d || p.x > bb.hi.x + d || p.y < bb.lo.y - d || p.y > bb.hi.y + d) continue;
+    const auto& l = loops_[k];
+    for (size_t i = 0; i < l.size(); ++i)
+      if (segment_distance(p, l[i], l[(i + 1) % l.size()]) <= d) return true;
+  }
+  return false;
+}
+
+int LevelSetTracer::winding(Vec2 p) const {
+  int w = 0;
+  for (size_t k = 0; k < loops_.size(); ++k) {
+    const Box2& bb = boxes_[k];
+    if (p.x < bb.lo.x || p.x > bb.hi.x || p.y < bb.lo.y || p.y > bb.hi.y) continue;
+    const auto& l = loops_[k];
+    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++) {
+      const Vec2 a = l[j], b = l[i];
+      const double side = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
+      if (a.y <= p.y && b.y > p.y && side > 0) ++w;
+      if (a.y > p.y && b.y <= p.y && side < 0) --w;
+    }
+  }
+  return w;
+}
+
+// Where the segment from (inside W) to `to` first meets W's boundary.
+bool LevelSetTracer::window_point(Vec2 from, Vec2 to, Vec2& hit) const {
+  double t = 1;
+  const Vec2 d = to - from;
+  for (int axis = 0; axis < 2; ++axis) {
+    const double lo = axis ? w_.lo.y : w_.lo.x, hi = axis ? w_.hi.y : w_.hi.x;
+    const double p = axis ? from.y : from.x, v = axis ? d.y : d.x;
+    if (v > 0 && p + v > hi) t = std::min(t, (hi - p) / v);
+    if (v < 0 && p + v < lo) t = std::min(t, (lo - p) / v);
+  }
+  hit = from + std::clamp(t, 0.0, 1.0) * d;
+  hit = glm::clamp(hit, w_.lo, w_.hi);
+  return true;
+}
+
+// From `exit` (on W's boundary, f = 0 there) counter-clockwise along W while f < 0, to the next
+// zero of f on W: `entry`. Corners passed on the way are appended to pts.
+bool LevelSetTracer::follow_window(Vec2 exit, std::vector<Vec2>& pts, Vec2& entry) const {
+  const Vec2 corners[4] = {{w_.hi.x, w_.lo.y}, w_.hi, {w_.lo.x, w_.hi.y}, w_.lo};
+  // The side exit lies on: 0 bottom (towards corner 0), 1 right, 2 top, 3 left.
+  const double e = 1e-12 * scale_;
+  int side;
+  if (std::fabs(exit.y - w_.lo.y) <= e && exit.x < w_.hi.x - e) side = 0;
+  else if (std::fabs(exit.x - w_.hi.x) <= e && exit.y < w_.hi.y - e) side = 1;
+  else if (std::fabs(exit.y - w_.hi.y) <= e && exit.x > w_.lo.x + e) side = 2;
+  else side = 3;
+  Vec2 p = exit;
+  double fp = -1;
+  const double step_min = std::max(4 * opt_.chord_tol, 1e-6 * scale_);
+  for (int turns = 0; turns < 5; ++turns) {
+    const Vec2 end = corners[side];
+    const Vec2 dir = end - p;
+    const double len = length(dir);
+    const Vec2 u = len > 0 ? dir / len : Vec2(0);
+    double s = 0;
+    while (s < len) {
+      // Skip ahead by a safe fraction of |f| / |grad f| (at least step_min).
+      Vec2 g;
+      const double fv = eval(p + s * u, g);
+      const double gl = length(g);
+      const double jump = std::clamp(std::isfinite(gl) && gl > 0 ? 0.5 * std::fabs(fv) / gl : step_min,
+                                     step_min, std::max(step_min, 0.02 * len + step_min));
+      const double s2 = std::min(len, s + jump);
+      const double f2 = eval(p + s2 * u);
+      if (f2 >= 0 && s2 > 0) {
+        Vec2 q;
+        bisect_segment(p + s * u, std::min(fv, -1e-300), p + s2 * u, f2, q);
+        entry = q;
+        return true;
+      }
+      s = s2;
+      fp = f2;
+    }
+    pts.push_back(end);
+    p = end;
+    side = (side + 1) % 4;
+  }
+  (void)fp;
+  return false;
+}
+
+// A corrected point on the other side of the region's boundary from where the walk goes: its
+// tangent turned by more than a right angle, or behind the walk.
+bool LevelSetTracer::wrong_branch(Vec2 p, Vec2 t, Vec2 q, Vec2 g) const {
+  if (!(length(g) > 0) || !finite(g)) return true;
+  return dot(rot_ccw(normalize(g)), t) < 0 || dot(q - p, t) <= 0;
+}
+
+// The boundary crossing nearest to y on the line y + s n_left (n_left pointing into the
+// region): searched towards the region's side from an outside y, away from it from an inside
+// y, by doubling steps, then bisected.
+bool LevelSetTracer::directed_cross(Vec2 y, Vec2 n_left, double reach, Vec2& out) const {
+  const double fy = eval(y);
+  const Vec2 dir = fy < 0 ? -n_left : n_left;
+  double prev = 0, fprev = fy;
+  for (double s = std::max(opt_.point_tol, 1e-4 * reach); s <= reach * 1.0001; prev = s, s *= 2) {
+    const double fs = eval(y + s * dir);
+    if ((fs < 0) != (fy < 0)) return bisect_segment(y + prev * dir, fprev, y + s * dir, fs, out);
+    fprev = fs;
+  }
+  return false;
+}
+
+// On circles of growing radius round p: where the boundary leaves p with the region on its left.
+// Going clockwise round the circle from just beyond the way back, the walk crosses into the
+// region's wedge at the boundary it came along and leaves it at the way on. The way back (the
+// previous vertex's side) is never taken.
+bool LevelSetTracer::corner_step(Vec2 p, Vec2 t, Vec2 prev, double r0, Vec2& q, Vec2& tq) const {
+  constexpr int kSamples = 96;
+  const double pi = std::acos(-1.0);
+  const double back = std::atan2(-t.y, -t.x);
+  for (double r = 2 * r0; r <= opt_.chord_tol; r *= 4) {
+    auto at = [&](double a) { return p + r * Vec2(std::cos(a), std::sin(a)); };
+    const double a0 = back + pi / kSamples;
+    double a_prev = a0, f_prev = eval(at(a0));
+    bool entered = false;
+    for (int k = 1; k <= kSamples; ++k) {
+      const double a = a0 - 2 * pi * k / kSamples;
+      const double fa = eval(at(a));
+      entered = entered || fa < 0;
+      if (entered && f_prev < 0 && fa >= 0) {
+        double lo = a_prev, hi = a;  // lo inside, hi outside
+        for (int it = 0; it < 60 && std::fabs(hi - lo) * r > opt_.point_tol; ++it) {
+          const double m = 0.5 * (lo + hi);
+          (eval(at(m)) < 0 ? lo : hi) = m;
+        }
+        const Vec2 c = at(0.5 * (lo + hi));
+        Vec2 g;
+        eval(c, g);
+        if (!(length(g) > 0) || !finite(g)) break;
+        if (length(c - prev) < 0.5 * r && length(prev - p) > 0) break;  // the way back
+        q = c;
+        tq = rot_ccw(normalize(g));
+        return true;
+      }
+      a_prev = a, f_prev = fa;
+    }
+  }
+  return false;
+}
+
+// From p across the region (along its inward normal) to the boundary's other side, at most
+// chord_tol away: the region is a sliver there, and its tip beyond p is cut.
+bool LevelSetTracer::cross_sliver(Vec2 p, Vec2 t, Vec2& q, Vec2& tq) const {
+  const Vec2 in = rot_ccw(t);
+  double last_in = 0, f_in = 0;
+  for (double s = 4 * opt_.point_tol; s <= opt_.chord_tol; s *= 1.5) {
+    const double fs = eval(p + s * in);
+    if (fs < 0) {
+      last_in = s, f_in = fs;
+      continue;
+    }
+    if (last_in == 0) continue;  // not yet inside: thinner than the first steps here
+    bisect_segment(p + last_in * in, f_in, p + s * in, fs, q);
+    Vec2 g;
+    eval(q, g);
+    if (!(length(g) > 0) || !finite(g)) return false;
+    tq = rot_ccw(normalize(g));
+    return dot(tq, t) < 0;  // the other side runs back
+  }
+  return false;
+}
+
+// At a cusp tip the region is thinner than the corrector resolves: cross it from p, or from a
+// vertex further back along the walk (at geometrically growing distances, where the sliver is
+// wider), truncating the walk there. The tip beyond is cut: it is narrower than chord_tol.
+bool LevelSetTracer::cross_back(std::vector<Vec2>& pts, Vec2& p, Vec2& t, Vec2& q, Vec2& tq) const {
+  if (cross_sliver(p, t, q, tq)) return true;
+  double tried = 0;
+  for (size_t k = pts.size() - 1; k-- > 1;) {
+    const double d = length(pts[k] - p);
+    if (d > 16 * opt_.chord_tol) break;
+    if (d < 2 * tried || !(d > 0)) continue;
+    tried = d;
+    const Vec2 tk = normalize(pts[k + 1] - pts[k]);
+    if (cross_sliver(pts[k], tk, q, tq)) {
+      pts.resize(k + 1);
+      p = pts[k], t = tk;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool LevelSetTracer::walk_from(Vec2 p0) {
+  std::vector<Vec2> pts{p0};
+  Vec2 g;
+  eval(p0, g);
+  if (!(length(g) > 0) || !finite(g)) {
+    problems_.push_back("no gradient at the start point");
+    return false;
+  }
+  const double tol = opt_.chord_tol;
+  const double h_min = std::max(1e-9 * scale_, opt_.point_tol * 4);
+  // Below this step a failing step is a corner or the tip of a sliver, not a curve to follow
+  // more closely: a tip is cut where the sliver is still wide enough to cross.
+  const double h_stall = std::max(h_min, opt_.chord_tol / 16);
+  const double h_max = 0.1 * scale_;
+  Vec2 p = p0, t = rot_ccw(normalize(g));
+  const Vec2 t0 = t;
+  double h = std::min(h_max, std::max(h_min, 16 * tol));
+  double kappa = 0, travelled = 0;
+  bool entered_at_start = false;
+  while (pts.size() < opt_.max_points) {
+    const Vec2 y = p + h * t + (0.5 * h * h * kappa) * rot_ccw(t);
+    Vec2 q;
+    Vec2 gq;
+    bool ok = solve_on_line(y, rot_ccw(t), 2 * h, q, &gq);
+    // Newton may settle on the far side of a sliver narrower than its first step: then the
+    // nearest crossing on the side the region lies is taken instead.
+    if (!ok || wrong_branch(p, t, q, gq)) {
+      ok = directed_cross(y, rot_ccw(t), 2 * h, q);
+      if (ok) eval(q, gq);
+    }
+    // The window: when the step leaves W, the outline follows W to the next zero on it.
+    if (ok && !inside_window(q)) {
+      Vec2 e;
+      window_point(p, q, e);
+      // The curve's crossing of W's boundary near e, found along that boundary.
+      const bool vertical = std::fabs(e.x - w_.lo.x) < 1e-12 * scale_ || std::fabs(e.x - w_.hi.x) < 1e-12 * scale_;
+      Vec2 x_out;
+      if (h > 4 * h_min && (!solve_on_line(e, vertical ? Vec2(0, 1) : Vec2(1, 0), 2 * h, x_out) ||
+                            length(x_out - e) > 2 * h)) {
+        h *= 0.5;
+        continue;
+      }
+      if (h <= 4 * h_min) x_out = e;
+      x_out = glm::clamp(x_out, w_.lo, w_.hi);
+      pts.push_back(x_out);
+      Vec2 entry;
+      if (!follow_window(x_out, pts, entry)) {
+        problems_.push_back("lost along the window");
+        return false;
+      }
+      if (length(entry - p0) <= 1e-9 * scale_ + tol * 1e-3) {
+        entered_at_start = true;
+        break;
+      }
+      pts.push_back(entry);
+      eval(entry, g);
+      if (!(length(g) > 0) || !finite(g)) {
+        problems_.push_back("no gradient where the outline leaves the window");
+        return false;
+      }
+      p = entry, t = rot_ccw(normalize(g)), kappa = 0;
+      h = std::min(h_max, std::max(h_min, 16 * tol));
+      travelled += tol;
+      continue;
+    }
+    const double chord = ok ? length(q - p) : 0;
+    bool good = ok && chord > 0.2 * h && chord < 3 * h && dot(q - p, t) > 0 && length(gq) > 0 && finite(gq);
+    Vec2 tq(0);
+    double turn = 0, err = 0;
+    if (good) {
+      tq = rot_ccw(normalize(gq));
+      turn = std::acos(std::clamp(dot(t, tq), -1.0, 1.0));
+      Vec2 gm;
+      const double fm = eval(0.5 * (p + q), gm);
+      const double gml = length(gm);
+      err = gml > 0 && std::isfinite(gml) ? std::fabs(fm) / gml : INFINITY;
+      // Near a kink the gradient misleads: judge by the curve point on the chord's normal.
+      if (err > tol) {
+        Vec2 m;
+        if (solve_on_line(0.5 * (p + q), rot_ccw(normalize(q - p)), chord, m))
+          err = std::min(err, length(m - 0.5 * (p + q)));
+      }
+      good = err <= tol && turn <= opt_.max_turn;
+    }
+    if (!good) {
+      if (h > h_stall) {
+        h *= 0.5;
+        continue;
+      }
+      // At the smallest step: a corner of the zero set (where the child's own outline meets
+      // the parent's), found on small circles round p; or the tip of a sliver narrower than
+      // the corrector resolves, cut where it is that thin by crossing to its other side.
+      if (!corner_step(p, t, pts.size() > 1 ? pts[pts.size() - 2] : p, h, q, tq) &&
+          !cross_back(pts, p, t, q, tq)) {
+        problems_.push_back("the walk cannot go on (a corner or cusp it could not resolve)");
+        return false;
+      }
+    }
+    // Closed: the step passes over the start, going the same way.
+    if (travelled > 2 * h && dot(q - p, t0) > 0 &&
+        segment_distance(p0, p, q) <= std::max(0.25 * chord, 2 * opt_.point_tol)) {
+      entered_at_start = true;
+      break;
+    }
+    const double cr = t.x * tq.y - t.y * tq.x;
+    kappa = chord > 0 ? std::asin(std::clamp(cr, -1.0, 1.0)) / chord : 0;
+    travelled += chord;
+    pts.push_back(q);
+    p = q, t = tq;
+    if (good && err < 0.25 * tol && turn < 0.5 * opt_.max_turn) h = std::min(h_max, h * 1.6);
+  }
+  if (!entered_at_start) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "the walk did not close within %zu points", opt_.max_points);
+    problems_.push_back(buf);
+    return false;
+  }
+  Box2 bb{pts[0], pts[0]};
+  for (const Vec2& v : pts) bb.lo = glm::min(bb.lo, v), bb.hi = glm::max(bb.hi, v);
+  boxes_.push_back(bb);
+  loops_.push_back(std::move(pts));
+  return true;
+}
+
+bool LevelSetTracer::trace_from(Vec2 start, double reach) {
+  if (near_traced(start, 2 * opt_.chord_tol + opt_.point_tol)) return true;
+  Vec2 g;
+  eval(start, g);
+  if (!(length(g) > 0) || !finite(g)) return false;
+  Vec2 p0;
+  if (!solve_on_line(start, normalize(g), reach, p0) || !inside_window(p0)) return false;
+  if (near_traced(p0, 2 * opt_.chord_tol + opt_.point_tol)) return true;
+  return walk_from(p0);
+}
+
+bool LevelSetTracer::trace_between(Vec2 inside, Vec2 outside) {
+  const double fi = eval(inside), fo = eval(outside);
+  if (!(fi < 0 && fo >= 0)) return true;  // no change of sign of this function here
+  Vec2 p0;
+  if (!bisect_segment(inside, fi, outside, fo, p0)) return false;
+  if (near_traced(p0, 2 * opt_.chord_tol + opt_.point_tol)) return true;
+  return walk_from(p0);
+}
+
+bool LevelSetTracer::reconcile(Vec2 p) {
+  const double fp = eval(p);
+  const bool in = fp < 0;
+  if ((winding(p) > 0) == in) return true;
+  // Within the chord tolerance of a traced outline either side is right.
+  if (near_traced(p, 2 * opt_.chord_tol + opt_.point_tol)) return true;
+  // March right from p to the first change of sign.
+  const double len = w_.hi.x - p.x;
+  const double step_min = std::max(opt_.chord_tol, 1e-9 * scale_);
+  double s = 0, fs = fp;
+  while (s < len) {
+    Vec2 g;
+    const double fv = eval(p + Vec2(s, 0), g);
+    const double gl = length(g);
+    const double jump = std::clamp(std::isfinite(gl) && gl > 0 ? 0.5 * std::fabs(fv) / gl : step_min,
+                                   step_min, std::max(step_min, 0.05 * len));
+    const double s2 = std::min(len, s + jump);
+    const double f2 = eval(p + Vec2(s2, 0));
+    if ((f2 < 0) != in) {
+      Vec2 q;
+      bisect_segment(p + Vec2(s, 0), fv, p + Vec2(s2, 0), f2, q);
+      // The sample proves a boundary the loops lack (a hole or a component beside a traced
+      // outline, perhaps closer to it than the chord tolerance): trace it unless it is one.
+      if (!near_traced(q, 8 * opt_.point_tol) && !walk_from(q)) return false;
+      return (winding(p) > 0) == in;
+    }
+    s = s2, fs = f2;
+  }
+  if (!in) return false;
+  // Inside up to W's right edge: the outline runs along W from there to its next zero on W.
+  std::vector<Vec2> pts;
+  Vec2 entry;
+  const Vec2 edge{w_.hi.x, p.y};
+  if (follow_window(edge, pts, entry)) {
+    if (!walk_from(entry)) return false;
+  } else {
+    // f < 0 all round W: the whole window is inside.
+    loops_.push_back({w_.lo, {w_.hi.x, w_.lo.y}, w_.hi, {w_.lo.x, w_.hi.y}});
+    boxes_.push_back(w_);
+  }
+  (void)fs;
+  return (winding(p) > 0) == in;
+}
+
+}  // namespace catoptric

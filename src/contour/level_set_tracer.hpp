@@ -1,0 +1,87 @@
+// Traces the boundary of { p in W : f(p) < 0 } for a continuous, piecewise smooth f and a box
+// window W, as closed polygons with the region on their left (outer loops counter-clockwise,
+// holes clockwise), every vertex on the true boundary and every chord within `chord_tol` of it.
+//
+// A walk is a predictor-corrector: a step of length h along the tangent (bent by the last
+// step's curvature), then a safeguarded Newton solve of f = 0 along the normal line (Newton
+// steps with the gradient from forward differentiation, inside a bracket that falls back to
+// bisection where f is not smooth: the grazing kinks of an extended chain). A step is accepted
+// when the curve's distance from the chord's midpoint is within chord_tol and the tangent turns
+// by less than max_turn; h is halved or grown accordingly. Where the walk reaches W's boundary it
+// follows W counter-clockwise to the next zero of f on it and walks on from there. A loop
+// closes when a step passes over its start.
+//
+// Starting points come from the caller (the certified cell search, region/child_search.hpp);
+// a start lying on a loop already traced is skipped.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "contour/reflection_field.hpp"
+#include "core/vec.hpp"
+
+namespace catoptric {
+
+// f at p, with its gradient.
+using LevelSetFunction = std::function<double(Vec2 p, Vec2& gradient)>;
+
+struct LevelSetOptions {
+  double chord_tol = 1e-4;   // largest distance of the curve from a chord
+  double point_tol = 1e-9;   // largest distance of a vertex from the curve (along the normal)
+  double max_turn = 0.35;    // radians the tangent may turn per step
+  size_t max_points = 200000;
+};
+
+class LevelSetTracer {
+ public:
+  LevelSetTracer(LevelSetFunction f, Box2 window, LevelSetOptions options);
+
+  // Traces the loop through the curve near `start` (within `reach` along the gradient) unless a
+  // traced loop already passes there. False (with a reason in problems()) when the walk could
+  // not close.
+  bool trace_from(Vec2 start, double reach);
+  // Traces from a sign change: f(inside) < 0 <= f(outside).
+  bool trace_between(Vec2 inside, Vec2 outside);
+  // A traced loop passes within `d` of p.
+  bool near_traced(Vec2 p, double d) const;
+  // Winding number of the traced loops at p (1 inside an outer loop, 0 outside or in a hole).
+  int winding(Vec2 p) const;
+  // Makes the loops agree with f at p: when f(p) < 0 but p is not inside the traced loops (or
+  // the reverse), finds the boundary between p and the nearest change of sign along a
+  // horizontal line and traces it; the whole window becomes a loop when no boundary meets that
+  // line inside W. False if it could not.
+  bool reconcile(Vec2 p);
+
+  const std::vector<std::vector<Vec2>>& loops() const { return loops_; }
+  const std::vector<std::string>& problems() const { return problems_; }
+  size_t evaluations() const { return evaluations_; }
+
+ private:
+  struct Walk;
+  double eval(Vec2 p, Vec2& g) const;
+  double eval(Vec2 p) const;
+  bool solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2* grad = nullptr) const;
+  bool bisect_segment(Vec2 a, double fa, Vec2 b, double fb, Vec2& out) const;
+  bool walk_from(Vec2 p);
+  bool corner_step(Vec2 p, Vec2 t, Vec2 prev, double r0, Vec2& q, Vec2& tq) const;
+  bool cross_sliver(Vec2 p, Vec2 t, Vec2& q, Vec2& tq) const;
+  bool cross_back(std::vector<Vec2>& pts, Vec2& p, Vec2& t, Vec2& q, Vec2& tq) const;
+  bool wrong_branch(Vec2 p, Vec2 t, Vec2 q, Vec2 g) const;
+  bool directed_cross(Vec2 y, Vec2 n_left, double reach, Vec2& out) const;
+  bool follow_window(Vec2 exit, std::vector<Vec2>& pts, Vec2& entry) const;
+  bool window_point(Vec2 from, Vec2 to, Vec2& hit) const;
+  bool inside_window(Vec2 p) const;
+
+  LevelSetFunction f_;
+  Box2 w_;
+  LevelSetOptions opt_;
+  double scale_;
+  std::vector<std::vector<Vec2>> loops_;
+  std::vector<Box2> boxes_;
+  std::vector<std::string> problems_;
+  mutable size_t evaluations_ = 0;
+};
+
+}  // namespace catoptric

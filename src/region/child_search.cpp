@@ -1,0 +1,169 @@
+#include "region/child_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace catoptric {
+
+namespace {
+
+struct Cell {
+  double x0, y0, x1, y1;
+  std::vector<int> live;  // indices into the candidate list still possible here
+};
+
+class Search {
+ public:
+  Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf)
+      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), min_leaf_(leaf), strip_(leaf / 4) {
+    out_.candidates.resize(cand.size());
+    for (size_t i = 0; i < cand.size(); ++i) out_.candidates[i].sphere = cand[i];
+  }
+
+  ChildSearch run(const Box2& box) {
+    const double w = box.hi.x - box.lo.x, h = box.hi.y - box.lo.y;
+    const double side = std::max(std::max(w, h) / 4, leaf_);
+    const int nx = std::max(1, int(std::ceil(w / side))), ny = std::max(1, int(std::ceil(h / side)));
+    std::vector<int> all(cand_.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        stack_.push_back({box.lo.x + w * i / nx, box.lo.y + h * j / ny, box.lo.x + w * (i + 1) / nx,
+                          box.lo.y + h * (j + 1) / ny, all});
+    while (!stack_.empty()) {
+      Cell c = std::move(stack_.back());
+      stack_.pop_back();
+      visit(c);
+    }
+    std::vector<CandidateEvidence> kept;
+    for (CandidateEvidence& e : out_.candidates)
+      if (!e.crossings.empty() || !e.inside.empty() || !e.unresolved.empty()) kept.push_back(std::move(e));
+    out_.candidates = std::move(kept);
+    return std::move(out_);
+  }
+
+ private:
+  void visit(Cell& c) {
+    ++out_.cells;
+    ++cell_id_;
+    const CellBundle cb = bounds_.cell(c.x0, c.y0, c.x1, c.y1);
+    const Bundle<Affine>& rb = cb.affine;
+    if (!rb.exists) return;
+    std::vector<int> open;
+    const Vec2 centre{0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1)};
+    for (int k : c.live) {
+      const ChainBounds::GapBounds gb = bounds_.gap(cb, cand_[k]);
+      const Interval g = gb.value;
+      if (g.lo > 0) continue;  // X certainly not seen in this cell
+      if (rb.everywhere && g.hi < 0) {
+        CandidateEvidence& e = out_.candidates[k];
+        e.covers_a_cell = true;
+        e.inside.push_back(centre);
+        continue;
+      }
+      // The zero set lies in a strip narrower than the tolerance: the cell's corners show
+      // where it crosses, and anything else of the region in the cell lies within the strip.
+      if (gb.strip <= strip_) {
+        corners(c, k);
+        continue;
+      }
+      open.push_back(k);
+    }
+    if (open.empty()) return;
+    const double size = std::max(c.x1 - c.x0, c.y1 - c.y0);
+    if (size > leaf_) {
+      split(c, std::move(open));
+      return;
+    }
+    sample(c, open);
+  }
+
+  // The zero set of gap_X in the cell lies within a strip about a line narrower than the
+  // tolerance: a line through a square has corners on both sides, so the corners' signs show
+  // where the outline crosses (a piece of region thinner than the strip may hide by a corner).
+  void corners(const Cell& c, int k) {
+    if (corner_cell_ != cell_id_) {
+      const Vec2 p[4] = {{c.x0, c.y0}, {c.x1, c.y0}, {c.x1, c.y1}, {c.x0, c.y1}};
+      for (int i = 0; i < 4; ++i) corner_p_[i] = p[i], corner_ray_[i] = chain_.ray(p[i]);
+      corner_cell_ = cell_id_;
+    }
+    CandidateEvidence& e = out_.candidates[k];
+    double f[4];
+    for (int i = 0; i < 4; ++i) f[i] = chain_.gap(corner_ray_[i], cand_[k]);
+    bool any_in = false;
+    for (int i = 0; i < 4; ++i) {
+      const int j = (i + 1) % 4;
+      if ((f[i] < 0) != (f[j] < 0))
+        e.crossings.push_back(f[i] < 0 ? std::make_pair(corner_p_[i], corner_p_[j]) : std::make_pair(corner_p_[j], corner_p_[i]));
+      if (f[i] < 0 && !any_in) e.inside.push_back(corner_p_[i]), any_in = true;
+    }
+  }
+
+  void split(const Cell& c, std::vector<int> open) {
+    const double xm = 0.5 * (c.x0 + c.x1), ym = 0.5 * (c.y0 + c.y1);
+    stack_.push_back({c.x0, c.y0, xm, ym, open});
+    stack_.push_back({xm, c.y0, c.x1, ym, open});
+    stack_.push_back({c.x0, ym, xm, c.y1, open});
+    stack_.push_back({xm, ym, c.x1, c.y1, std::move(open)});
+  }
+
+  // A leaf: the exact chain at its centre and corners.
+  void sample(const Cell& c, const std::vector<int>& open) {
+    ++out_.leaves;
+    const Vec2 p[5] = {{0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1)}, {c.x0, c.y0}, {c.x1, c.y0}, {c.x1, c.y1}, {c.x0, c.y1}};
+    Ray rays[5];
+    bool exists[5];
+    for (int i = 0; i < 5; ++i) rays[i] = chain_.ray(p[i], &exists[i]);
+    std::vector<int> unresolved;
+    for (int k : open) {
+      double f[5];
+      for (int i = 0; i < 5; ++i) f[i] = chain_.gap(rays[i], cand_[k]);
+      CandidateEvidence& e = out_.candidates[k];
+      bool in_found = false, out_found = false, crossing = false;
+      // Pairs: the centre with each corner, and the cell's edges.
+      static constexpr int kPairs[8][2] = {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 2}, {2, 3}, {3, 4}, {4, 1}};
+      for (const auto& pr : kPairs) {
+        const int a = pr[0], b = pr[1];
+        if ((f[a] < 0) == (f[b] < 0) || !(exists[a] || exists[b])) continue;
+        e.crossings.push_back(f[a] < 0 ? std::make_pair(p[a], p[b]) : std::make_pair(p[b], p[a]));
+        crossing = true;
+      }
+      for (int i = 0; i < 5; ++i) {
+        if (!exists[i]) continue;
+        if (f[i] < 0 && !in_found) e.inside.push_back(p[i]), in_found = true;
+        if (f[i] >= 0 && !out_found) e.outside.push_back(p[i]), out_found = true;
+      }
+      bool any_negative = false;
+      for (int i = 0; i < 5; ++i) any_negative = any_negative || f[i] < 0;
+      if (!crossing && !any_negative) unresolved.push_back(k);
+    }
+    if (unresolved.empty()) return;
+    if (std::max(c.x1 - c.x0, c.y1 - c.y0) > min_leaf_) {
+      split(c, std::move(unresolved));
+      return;
+    }
+    for (int k : unresolved) out_.candidates[k].unresolved.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
+  }
+
+  const ChainBounds& bounds_;
+  const ExtendedChain& chain_;
+  const std::vector<int>& cand_;
+  double leaf_, min_leaf_, strip_;
+  std::vector<Cell> stack_;
+  ChildSearch out_;
+  size_t cell_id_ = 0;                 // counts the cells visited
+  size_t corner_cell_ = ~size_t(0);    // the cell whose corner rays are cached
+  Vec2 corner_p_[4];
+  Ray corner_ray_[4];
+};
+
+}  // namespace
+
+ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
+                            const std::vector<int>& candidates, double leaf) {
+  return Search(bounds, chain, candidates, leaf).run(box);
+}
+
+}  // namespace catoptric

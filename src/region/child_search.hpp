@@ -1,0 +1,48 @@
+// Which reflections a node can show, decided before any contour is traced: one certified
+// quadtree per node, shared by all its candidate children (docs/region-culling.md).
+//
+// For a node with chain S0 .. Sn and a box around its visible region, each cell gets the
+// interval enclosure of its mirror-ray bundle (contour/chain_bounds.hpp), and each candidate X
+// still possible in the cell gets an interval of gap_X over it:
+//   - gap_X > 0 on the whole cell: X is not seen there (culled, with no tracing);
+//   - the chain exists on the whole cell and gap_X < 0: X covers the cell;
+//   - otherwise the cell is split, down to `leaf`, and a leaf is sampled at its centre and
+//     corners with the exact (extended) chain. A change of sign between two samples gives a
+//     starting point for the tracer; a sample with gap_X < 0 where the chain exists is a point
+//     of X's region, found by exact membership. A leaf where X may be present but no sample
+//     shows it is split further, down to leaf / 8, and then kept as unresolved: X's region
+//     there is thinner than the samples, and its area is at most that of those leaves (the
+//     caller charges it to the pruning budget).
+// A candidate with no evidence at all is certainly absent from the box.
+#pragma once
+
+#include <utility>
+#include <vector>
+
+#include "contour/chain_bounds.hpp"
+#include "contour/extended_chain.hpp"
+
+namespace catoptric {
+
+struct CandidateEvidence {
+  int sphere = -1;
+  std::vector<std::pair<Vec2, Vec2>> crossings;  // (gap < 0, gap >= 0) sample pairs
+  std::vector<Vec2> inside;                      // samples in the region (the chain exists)
+  std::vector<Vec2> outside;                     // samples out of it where the chain exists
+  std::vector<Box2> unresolved;                  // leaves that may hold a sliver of the region
+  bool covers_a_cell = false;
+  bool present() const { return !inside.empty(); }
+};
+
+struct ChildSearch {
+  std::vector<CandidateEvidence> candidates;  // those not certainly absent, in input order
+  size_t cells = 0;                           // quadtree cells evaluated
+  size_t leaves = 0;
+};
+
+// `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell
+// size at which sampling starts (the output pixel).
+ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
+                            const std::vector<int>& candidates, double leaf);
+
+}  // namespace catoptric

@@ -1,0 +1,65 @@
+#include "region/traced_region.hpp"
+
+#include <cstdio>
+
+#include "contour/level_set_tracer.hpp"
+
+namespace catoptric {
+
+TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e, const Box2& window,
+                          const Grid& grid, double tol) {
+  TracedRegion out;
+  out.region = Region(grid);
+  if (e.inside.empty() && e.crossings.empty()) return out;
+  LevelSetOptions opt;
+  opt.chord_tol = tol / 4;
+  opt.point_tol = 1e-4 * tol;
+  const int sphere = e.sphere;
+  LevelSetTracer tracer([&chain, sphere](Vec2 p, Vec2& g) { return chain.outline(p, sphere, g); }, window, opt);
+  for (const auto& [in, outside] : e.crossings) tracer.trace_between(in, outside);
+  size_t unreconciled = 0;
+  for (const Vec2& p : e.inside)
+    if (!tracer.reconcile(p)) ++unreconciled;
+  for (const Vec2& p : e.outside)
+    if (!tracer.reconcile(p)) ++unreconciled;
+  out.problems = tracer.problems();
+  if (unreconciled > 0) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%zu samples disagree with the traced outline", unreconciled);
+    out.problems.push_back(buf);
+  }
+  out.evaluations = tracer.evaluations();
+  // Where the outline runs along the parent's outline it is pushed `tol` outwards: the caller
+  // clips the region with the parent's polygon, which then alone decides the outline there (two
+  // approximations of one curve would leave slivers between them).
+  std::vector<std::vector<Vec2>> loops = tracer.loops();
+  for (auto& loop : loops)
+    for (Vec2& v : loop) {
+      Vec2 g;
+      int active = -1;
+      chain.outline(v, sphere, g, &active);
+      if (active >= 0 && length(g) > 0) v += tol * normalize(g);
+    }
+  out.evaluations += loops.size();
+  out.region = Region::from_oriented_loops(grid, loops);
+  return out;
+}
+
+std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const Box2& window,
+                                 const Grid& grid, double tol, std::vector<std::string>* problems) {
+  const ChainBounds bounds(scene, camera, {});
+  const ExtendedChain chain(scene, camera, {});
+  std::vector<int> all(scene.spheres.size());
+  for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
+  const ChildSearch search = search_children(bounds, chain, window, all, 4 * tol);
+  std::vector<Region> out(scene.spheres.size(), Region(grid));
+  for (const CandidateEvidence& e : search.candidates) {
+    TracedRegion tr = trace_region(chain, e, window, grid, tol);
+    if (problems)
+      for (const std::string& p : tr.problems) problems->push_back(scene.spheres[e.sphere].name + ": " + p);
+    out[e.sphere] = std::move(tr.region);
+  }
+  return out;
+}
+
+}  // namespace catoptric
