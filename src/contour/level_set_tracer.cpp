@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdint>
+#include <unordered_map>
 #include <cstdlib>
+#include <cstdio>
 
 namespace catoptric {
 
@@ -19,6 +22,41 @@ double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
   const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
   return length(a + u * ab - p);
 }
+
+// The vertices of a walk in a grid hash, with the direction the walk had there: does a step
+// pass over one of them, going the same way, at least a few vertices back?
+class VertexHash {
+ public:
+  explicit VertexHash(double cell) : cell_(cell) {}
+  void add(Vec2 p, Vec2 t, size_t index) { cells_[key(cell_of(p.x), cell_of(p.y))].push_back({p, t, index}); }
+  long passes_over(Vec2 a, Vec2 b, double rel, double abs, size_t now) const {
+    const double reach = std::max(rel, abs);
+    const long x0 = cell_of(std::min(a.x, b.x) - reach), x1 = cell_of(std::max(a.x, b.x) + reach);
+    const long y0 = cell_of(std::min(a.y, b.y) - reach), y1 = cell_of(std::max(a.y, b.y) + reach);
+    if ((x1 - x0 + 1) * (y1 - y0 + 1) > 64) return -1;  // a long step: not worth the search
+    long best = -1;
+    for (long x = x0; x <= x1; ++x)
+      for (long y = y0; y <= y1; ++y) {
+        const auto it = cells_.find(key(x, y));
+        if (it == cells_.end()) continue;
+        for (const Entry& e : it->second)
+          if (e.index + 8 < now && dot(b - a, e.t) > 0 && segment_distance(e.p, a, b) <= reach &&
+              (best < 0 || long(e.index) < best))
+            best = long(e.index);
+      }
+    return best;
+  }
+
+ private:
+  struct Entry {
+    Vec2 p, t;
+    size_t index;
+  };
+  long cell_of(double v) const { return long(std::floor(v / cell_)); }
+  static uint64_t key(long x, long y) { return (uint64_t(uint32_t(x)) << 32) | uint32_t(y); }
+  double cell_;
+  std::unordered_map<uint64_t, std::vector<Entry>> cells_;
+};
 
 }  // namespace
 
@@ -182,37 +220,38 @@ bool LevelSetTracer::follow_window(Vec2 exit, std::vector<Vec2>& pts, Vec2& entr
   else if (std::fabs(exit.y - w_.hi.y) <= e && exit.x > w_.lo.x + e) side = 2;
   else side = 3;
   Vec2 p = exit;
-  double fp = -1;
   const double step_min = std::max(4 * opt_.chord_tol, 1e-6 * scale_);
+  // The entry is where f turns from negative to non-negative; at a grazing exit the first
+  // stretch may be non-negative, and is passed over.
+  bool was_inside = false;
+  Vec2 last_in(0);
+  double f_last_in = -1;
   for (int turns = 0; turns < 5; ++turns) {
     const Vec2 end = corners[side];
     const Vec2 dir = end - p;
     const double len = length(dir);
     const Vec2 u = len > 0 ? dir / len : Vec2(0);
-    double s = 0;
+    double s = 0, jump = step_min;
     while (s < len) {
-      // Skip ahead by a safe fraction of |f| / |grad f| (at least step_min).
-      Vec2 g;
-      const double fv = eval(p + s * u, g);
-      const double gl = length(g);
-      const double jump = std::clamp(std::isfinite(gl) && gl > 0 ? 0.5 * std::fabs(fv) / gl : step_min,
-                                     step_min, std::max(step_min, 0.02 * len + step_min));
       const double s2 = std::min(len, s + jump);
-      const double f2 = eval(p + s2 * u);
-      if (f2 >= 0 && s2 > 0) {
-        Vec2 q;
-        bisect_segment(p + s * u, std::min(fv, -1e-300), p + s2 * u, f2, q);
-        entry = q;
+      Vec2 g;
+      const double f2 = eval(p + s2 * u, g);
+      if (f2 < 0) {
+        was_inside = true, last_in = p + s2 * u, f_last_in = f2;
+      } else if (was_inside) {
+        bisect_segment(last_in, f_last_in, p + s2 * u, f2, entry);
         return true;
       }
+      // Skip ahead by a safe fraction of |f| / |grad f| (at least step_min).
+      const double gl = length(g);
+      jump = std::clamp(std::isfinite(gl) && gl > 0 ? 0.5 * std::fabs(f2) / gl : step_min, step_min,
+                        std::max(step_min, 0.02 * len + step_min));
       s = s2;
-      fp = f2;
     }
     pts.push_back(end);
     p = end;
     side = (side + 1) % 4;
   }
-  (void)fp;
   return false;
 }
 
@@ -338,6 +377,7 @@ bool LevelSetTracer::walk_from(Vec2 p0) {
   double h = std::min(h_max, std::max(h_min, 16 * tol));
   double kappa = 0, travelled = 0;
   bool entered_at_start = false;
+  VertexHash visited(std::max(4 * tol, 1e-9 * scale_));
   while (pts.size() < opt_.max_points) {
     const Vec2 y = p + h * t + (0.5 * h * h * kappa) * rot_ccw(t);
     Vec2 q;
@@ -363,6 +403,11 @@ bool LevelSetTracer::walk_from(Vec2 p0) {
       }
       if (h <= 4 * h_min) x_out = e;
       x_out = glm::clamp(x_out, w_.lo, w_.hi);
+      // A start just inside the window can lie on this last stretch to the window.
+      if (travelled > 0 && segment_distance(p0, p, x_out) <= std::max(0.25 * length(x_out - p), 2 * opt_.point_tol)) {
+        entered_at_start = true;
+        break;
+      }
       pts.push_back(x_out);
       Vec2 entry;
       if (!follow_window(x_out, pts, entry)) {
@@ -423,9 +468,17 @@ bool LevelSetTracer::walk_from(Vec2 p0) {
       entered_at_start = true;
       break;
     }
+    // A walk that fell into another closed curve (past a corner or across a sliver) circles
+    // it: close that curve where the step passes over one of its own earlier vertices.
+    if (const long k = visited.passes_over(p, q, 0.25 * chord, 2 * opt_.point_tol, pts.size()); k > 0) {
+      pts.erase(pts.begin(), pts.begin() + k);
+      entered_at_start = true;
+      break;
+    }
     const double cr = t.x * tq.y - t.y * tq.x;
     kappa = chord > 0 ? std::asin(std::clamp(cr, -1.0, 1.0)) / chord : 0;
     travelled += chord;
+    visited.add(q, tq, pts.size());
     pts.push_back(q);
     p = q, t = tq;
     if (good && err < 0.25 * tol && turn < 0.5 * opt_.max_turn) h = std::min(h_max, h * 1.6);

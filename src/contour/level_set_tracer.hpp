@@ -31,7 +31,7 @@ struct LevelSetOptions {
   double chord_tol = 1e-4;   // largest distance of the curve from a chord
   double point_tol = 1e-9;   // largest distance of a vertex from the curve (along the normal)
   double max_turn = 0.35;    // radians the tangent may turn per step
-  size_t max_points = 200000;
+  size_t max_points = 50000;
 };
 
 class LevelSetTracer {

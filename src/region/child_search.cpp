@@ -16,8 +16,9 @@ struct Cell {
 
 class Search {
  public:
-  Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf)
-      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), min_leaf_(leaf), strip_(leaf / 4) {
+  Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf,
+         const RegionMask* within)
+      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), min_leaf_(leaf), strip_(leaf / 4), within_(within) {
     out_.candidates.resize(cand.size());
     for (size_t i = 0; i < cand.size(); ++i) out_.candidates[i].sphere = cand[i];
   }
@@ -46,6 +47,7 @@ class Search {
 
  private:
   void visit(Cell& c) {
+    if (within_ && !within_->may_meet(c.x0, c.y0, c.x1, c.y1)) return;
     ++out_.cells;
     ++cell_id_;
     const CellBundle cb = bounds_.cell(c.x0, c.y0, c.x1, c.y1);
@@ -151,6 +153,7 @@ class Search {
   const ExtendedChain& chain_;
   const std::vector<int>& cand_;
   double leaf_, min_leaf_, strip_;
+  const RegionMask* within_;
   std::vector<Cell> stack_;
   ChildSearch out_;
   size_t cell_id_ = 0;                 // counts the cells visited
@@ -162,8 +165,8 @@ class Search {
 }  // namespace
 
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
-                            const std::vector<int>& candidates, double leaf) {
-  return Search(bounds, chain, candidates, leaf).run(box);
+                            const std::vector<int>& candidates, double leaf, const RegionMask* within) {
+  return Search(bounds, chain, candidates, leaf, within).run(box);
 }
 
 }  // namespace catoptric

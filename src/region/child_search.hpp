@@ -21,6 +21,7 @@
 
 #include "contour/chain_bounds.hpp"
 #include "contour/extended_chain.hpp"
+#include "region/region_mask.hpp"
 
 namespace catoptric {
 
@@ -42,7 +43,9 @@ struct ChildSearch {
 
 // `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell
 // size at which sampling starts (the output pixel).
+// `within`, if given, limits the search to cells that may meet it (the parent's visible region).
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
-                            const std::vector<int>& candidates, double leaf);
+                            const std::vector<int>& candidates, double leaf,
+                            const RegionMask* within = nullptr);
 
 }  // namespace catoptric

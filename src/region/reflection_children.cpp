@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 
 #include "contour/chain_bounds.hpp"
 #include "contour/extended_chain.hpp"
@@ -81,7 +83,8 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   const Box2 window{{pb.x0 - 2 * tol, pb.y0 - 2 * tol}, {pb.x1 + 2 * tol, pb.y1 + 2 * tol}};
   const ChainBounds chain_bounds(scene, cam, parent_string);
   const ExtendedChain chain(scene, cam, parent_string);
-  const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol);
+  const RegionMask mask(parent_region, window, 4 * tol);
+  const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask);
   st.culled += candidates.size() - search.candidates.size();
   st.cells += search.cells;
   for (const CandidateEvidence& e : search.candidates) {

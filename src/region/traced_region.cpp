@@ -1,5 +1,6 @@
 #include "region/traced_region.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "contour/level_set_tracer.hpp"
@@ -15,7 +16,18 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
   opt.chord_tol = tol / 4;
   opt.point_tol = 1e-4 * tol;
   const int sphere = e.sphere;
-  LevelSetTracer tracer([&chain, sphere](Vec2 p, Vec2& g) { return chain.outline(p, sphere, g); }, window, opt);
+  // The window is part of the level set (its signed distance in the max), so the outline runs
+  // along it like any other piece; the tracer's own window, a little larger, is never met.
+  const Vec2 c = window.center(), h = window.half();
+  auto f = [&chain, sphere, c, h](Vec2 p, Vec2& g) {
+    double v = chain.outline(p, sphere, g);
+    const double dx = std::fabs(p.x - c.x) - h.x, dy = std::fabs(p.y - c.y) - h.y;
+    if (dx > v && dx >= dy) v = dx, g = {p.x > c.x ? 1.0 : -1.0, 0.0};
+    else if (dy > v) v = dy, g = {0.0, p.y > c.y ? 1.0 : -1.0};
+    return v;
+  };
+  const Box2 outer{c - 1.1 * h - Vec2(tol), c + 1.1 * h + Vec2(tol)};
+  LevelSetTracer tracer(f, outer, opt);
   for (const auto& [in, outside] : e.crossings) tracer.trace_between(in, outside);
   size_t unreconciled = 0;
   for (const Vec2& p : e.inside)
