@@ -22,6 +22,10 @@ find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 # Clipper (libpolyclipping): exact integer Boolean operations on polygons, used by the CTM.
 find_library(POLYCLIPPING_LIBRARY NAMES polyclipping REQUIRED)
+# gemmi (header-only, Debian gemmi-dev) reads PDB and mmCIF in src/import; its CIF parser
+# needs PEGTL (tao-pegtl-dev), which gemmi-dev does not pull in.
+find_path(GEMMI_INCLUDE_DIR gemmi/pdb.hpp REQUIRED)
+find_path(PEGTL_INCLUDE_DIR tao/pegtl.hpp REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -39,6 +43,7 @@ list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/.*|src/pipeline/.*|src/methods/.
 catoptric_skip(CORE_SOURCES)
 add_library(catoptric_core STATIC ${CORE_SOURCES})
 target_include_directories(catoptric_core PUBLIC src)
+target_include_directories(catoptric_core SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
 target_link_libraries(catoptric_core PUBLIC glm::glm nlohmann_json::nlohmann_json PNG::PNG Threads::Threads
                       ${POLYCLIPPING_LIBRARY})
 

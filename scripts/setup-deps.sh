@@ -9,6 +9,9 @@ PKGS=(
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libglm-dev
   libcairo2-dev libhpdf-dev libpng-dev zlib1g-dev
   nlohmann-json3-dev libcli11-dev libpolyclipping-dev
+  # structure files (src/import): gemmi and the PEGTL its CIF parser needs; the gemmi CLI;
+  # PyMOL's data files (real PDB entries the import tests read)
+  gemmi-dev tao-pegtl-dev gemmi pymol-data
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # third-party readers the driver tests check our files with

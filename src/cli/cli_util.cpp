@@ -19,6 +19,11 @@ void parse_size(const std::string& text, const std::string& option, int& w, int&
   if (w < 1 || h < 1) throw InputError(option + ": width and height must be >= 1, got \"" + text + "\"");
 }
 
+void add_format_option(CLI::App* cmd, std::string& format) {
+  cmd->add_option("--format", format,
+                  "Input format when the extension does not tell: json (a scene), pdb, cif, xyz, sdf, mol");
+}
+
 void check_aspect(int scene_w, int scene_h, int w, int h, const std::string& option) {
   // Width implied by the requested height at the scene's aspect, compared within one pixel.
   const double implied_w = double(h) * scene_w / scene_h;

@@ -9,13 +9,14 @@
 #include <algorithm>
 #include <cmath>
 #include "scene/camera.hpp"
+#include "import/scene_or_structure.hpp"
 #include "scene/scene_load.hpp"
 #include "util/error.hpp"
 
 namespace catoptric::cli {
 namespace {
 struct AccuracyArgs {
-  std::string scene, method = "ctm", size = "512", diff, order = "exact", z = "ray";
+  std::string scene, format, method = "ctm", size = "512", diff, order = "exact", z = "ray";
   int ref_spp = 16, spp = 4, depth = -1, threads = 0;
   double tol = 0;
   bool quiet = false;
@@ -36,7 +37,8 @@ Image render_in_memory(const Scene& scene, const std::string& method, const Rend
 Action add_accuracy(CLI::App& app) {
   auto* cmd = app.add_subcommand("accuracy", "Compare a method's picture with the reference ray tracer (rt, 16 x 16 samples)");
   auto a = std::make_shared<AccuracyArgs>();
-  cmd->add_option("SCENE", a->scene, "Scene file")->required();
+  cmd->add_option("SCENE", a->scene, "Scene file, or a structure file (.pdb .cif .xyz .sdf ...: imported with import's defaults)")->required();
+  add_format_option(cmd, a->format);
   cmd->add_option("--method", a->method, "Method to check (ctm, rt, ...)")->capture_default_str();
   cmd->add_option("--size", a->size, "Square-ish size: the larger side in pixels, or WxH")->capture_default_str();
   cmd->add_option("--ref-spp", a->ref_spp, "Reference samples: N x N per pixel")->check(CLI::Range(1, 64))->capture_default_str();
@@ -49,7 +51,7 @@ Action add_accuracy(CLI::App& app) {
   cmd->add_option("--diff", a->diff, "Also write |method - reference| x 8 as an image (.png/.ppm)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
   return [a]() {
-    const Scene scene = load_scene_file(a->scene).scene;
+    const Scene scene = import::load_scene_or_structure(a->scene, a->format).scene;
     RenderRequest req;
     if (a->size.find_first_of("xX") != std::string::npos) {
       parse_size(a->size, "--size", req.width, req.height);

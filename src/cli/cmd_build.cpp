@@ -7,12 +7,13 @@
 #include "ctm/forest_convert.hpp"
 #include "forest/forest_file.hpp"
 #include "scene/camera.hpp"
+#include "import/scene_or_structure.hpp"
 #include "scene/scene_load.hpp"
 
 namespace catoptric::cli {
 namespace {
 struct BuildArgs {
-  std::string scene, out;
+  std::string scene, out, format;
   double tol = 0, min_area = 1.0;
   int depth = -1, threads = 0;
   bool quiet = false;
@@ -34,7 +35,8 @@ void print_ctm_stats(const CtmResult& r, std::FILE* to) {
 Action add_build(CLI::App& app) {
   auto* cmd = app.add_subcommand("build", "Build the forest of visible patches (CTM) and write it to a .cpf file");
   auto a = std::make_shared<BuildArgs>();
-  cmd->add_option("SCENE", a->scene, "Scene file (JSON), or - for stdin")->required();
+  cmd->add_option("SCENE", a->scene, "Scene file (JSON), or - for stdin; or a structure file (.pdb .cif .xyz .sdf ...: imported with import's defaults)")->required();
+  add_format_option(cmd, a->format);
   cmd->add_option("-o,--output", a->out, "Forest file to write (.cpf), - for stdout")->required();
   cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size)")->check(CLI::PositiveNumber);
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides max_depth)")->check(CLI::Range(0, 16));
@@ -42,7 +44,7 @@ Action add_build(CLI::App& app) {
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress or statistics on stderr");
   return [a]() {
-    const LoadedScene loaded = load_scene_file(a->scene);
+    const LoadedScene loaded = import::load_scene_or_structure(a->scene, a->format);
     if (!a->quiet)
       for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     const Scene& scene = loaded.scene;

@@ -8,13 +8,14 @@
 #include "io/raster_writer.hpp"
 #include "render/methods.hpp"
 #include "scene/camera.hpp"
+#include "import/scene_or_structure.hpp"
 #include "scene/scene_load.hpp"
 #include "util/error.hpp"
 
 namespace catoptric::cli {
 namespace {
 struct RenderArgs {
-  std::string scene, out, method, size, order = "exact", z = "ray";
+  std::string scene, out, format, method, size, order = "exact", z = "ray";
   DriverArgs drv;
   int spp = 1, depth = -1, threads = 0, bit_depth = 8;
   double tol = 0;
@@ -28,7 +29,7 @@ int render_through_driver(RenderArgs& a) {
     throw InputError("--method " + a.method + ": the " + file_extension(a.out) +
                      " output is drawn from the CTM's forest; use --method ctm or a .png/.ppm output");
   const drivers::DriverInfo& info = choose_driver(a.drv, a.out);
-  const LoadedScene loaded = load_scene_file(a.scene);
+  const LoadedScene loaded = import::load_scene_or_structure(a.scene, a.format);
   if (!a.quiet)
     for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   const Scene& scene = loaded.scene;
@@ -55,7 +56,8 @@ Action add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   std::string methods;
   for (const RenderMethod& m : render_methods()) methods += "\n  " + m.name + ": " + m.summary;
-  cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin")->required();
+  cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin; or a structure file (.pdb .cif .xyz .sdf ...: imported with import's defaults)")->required();
+  add_format_option(cmd, a->format);
   cmd->add_option("-o,--output", a->out, "Output file; its extension picks the type: .png and .ppm directly, any other through a driver (.pdf .svg .hpgl .pwg .pgm ...; `catoptric drivers`); - for stdout (PPM unless --driver)")->required();
   cmd->add_option("--method", a->method, "Rendering method (default: rt for .png/.ppm, ctm for every other driver):" + methods);
   cmd->add_option("--size", a->size, "Raster size WxH (default: the scene's image size; must keep its aspect ratio)");
@@ -76,7 +78,7 @@ Action add_render(CLI::App& app) {
     if (!direct) return render_through_driver(*a);
     const RenderMethod* method = find_render_method(a->method);
     if (!method) throw InputError("--method: unknown method \"" + a->method + "\" (see render --help)");
-    const LoadedScene loaded = load_scene_file(a->scene);
+    const LoadedScene loaded = import::load_scene_or_structure(a->scene, a->format);
     if (!a->quiet)
       for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
     const Scene& scene = loaded.scene;

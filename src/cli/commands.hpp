@@ -22,9 +22,13 @@ Action add_build(CLI::App& app);
 Action add_contour(CLI::App& app);
 Action add_export_pov(CLI::App& app);  // scene -> POV-Ray file
 Action add_bench(CLI::App& app);       // docs/bench/ report
+Action add_import(CLI::App& app);      // structure file -> scene (docs/import.md)
 
 // "WxH" -> (W, H); throws InputError naming the option.
 void parse_size(const std::string& text, const std::string& option, int& w, int& h);
+
+// --format for commands that read a scene or a structure file (import/scene_or_structure.hpp).
+void add_format_option(CLI::App* cmd, std::string& format);
 
 // Checks that W' x H' keeps the scene's aspect ratio within one pixel.
 void check_aspect(int scene_w, int scene_h, int w, int h, const std::string& option);

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   add(cli::add_contour);
   add(cli::add_export_pov);
   add(cli::add_bench);
+  add(cli::add_import);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

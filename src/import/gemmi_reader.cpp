@@ -1,0 +1,124 @@
+// PDB and mmCIF through gemmi (the only file that includes gemmi's parsers: they are heavy to
+// compile). gemmi 0.5 skips PDB CONECT records, so those few lines are read here.
+#include <gemmi/cif.hpp>
+#include <gemmi/mmcif.hpp>
+#include <gemmi/modify.hpp>
+#include <gemmi/pdb.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <map>
+#include <set>
+#include <sstream>
+#include <tuple>
+#include <unordered_map>
+
+#include "import/format_readers.hpp"
+#include "util/error.hpp"
+
+namespace catoptric::import {
+namespace {
+
+using AtomKey = std::tuple<std::string, std::string, std::string, std::string>;  // chain, seqid, residue, atom
+
+AtomKey key_of(const gemmi::AtomAddress& a) {
+  return {a.chain_name, a.res_id.seqid.str(), a.res_id.name, a.atom_name};
+}
+
+void add_bond(Structure& s, std::set<std::pair<int, int>>& seen, int a, int b) {
+  if (a == b) return;
+  if (a > b) std::swap(a, b);
+  if (seen.insert({a, b}).second) s.file_bonds.push_back({a, b});
+}
+
+// CONECT: the atom serial in columns 7-11, up to four bonded serials in 12-16 ... 27-31.
+void read_conect(const std::string& text, const std::unordered_map<int, int>& by_serial,
+                 Structure& s, std::set<std::pair<int, int>>& seen) {
+  std::istringstream lines(text);
+  std::string line;
+  auto serial_at = [&](size_t col, int& out) {
+    if (line.size() < col + 5) return false;
+    const std::string field = line.substr(col, 5);
+    char* end = nullptr;
+    const long v = std::strtol(field.c_str(), &end, 10);
+    if (end == field.c_str()) return false;
+    out = int(v);
+    return true;
+  };
+  while (std::getline(lines, line)) {
+    if (line.rfind("CONECT", 0) != 0) continue;
+    int from = 0;
+    if (!serial_at(6, from)) continue;
+    const auto a = by_serial.find(from);
+    if (a == by_serial.end()) continue;  // an atom of another model or another altloc
+    for (size_t col = 11; col <= 26; col += 5) {
+      int to = 0;
+      if (!serial_at(col, to)) continue;
+      const auto b = by_serial.find(to);
+      if (b == by_serial.end()) continue;
+      s.connectivity_given[a->second] = s.connectivity_given[b->second] = true;
+      add_bond(s, seen, a->second, b->second);
+    }
+  }
+}
+
+gemmi::Structure parse(const std::string& text, const std::string& source, StructureFormat format) {
+  try {
+    if (format == StructureFormat::kPdb) return gemmi::read_pdb_from_memory(text.data(), text.size(), source);
+    const gemmi::cif::Document doc = gemmi::cif::read_memory(text.data(), text.size(), source.c_str());
+    return gemmi::make_structure(doc);
+  } catch (const std::exception& e) {
+    std::string why = e.what();
+    // gemmi's messages often start with the file name already.
+    if (why.rfind(source + ":", 0) == 0) why = why.substr(source.size() + 1);
+    while (!why.empty() && why.front() == ' ') why.erase(why.begin());
+    throw InputError(source + ": not a readable " +
+                     (format == StructureFormat::kPdb ? "PDB" : "mmCIF") + " file: " + why);
+  }
+}
+
+}  // namespace
+
+Structure read_pdb_or_mmcif(const std::string& text, const std::string& source, StructureFormat format) {
+  gemmi::Structure st = parse(text, source, format);
+  Structure s;
+  s.has_residues = true;
+  if (st.models.empty()) return s;
+  gemmi::Model& model = st.models.front();  // NMR ensembles: the first model only
+  gemmi::remove_alternative_conformations(model);
+  std::map<AtomKey, int> by_key;
+  std::unordered_map<int, int> by_serial;
+  for (const gemmi::Chain& chain : model.chains)
+    for (const gemmi::Residue& res : chain.residues)
+      for (const gemmi::Atom& atom : res.atoms) {
+        StructureAtom a;
+        a.deuterium = atom.element.elem == gemmi::El::D;
+        a.atomic_number = atom.element.atomic_number();
+        a.position = {atom.pos.x, atom.pos.y, atom.pos.z};
+        a.atom_name = atom.name;
+        a.residue_name = res.name;
+        a.residue_id = res.seqid.str();
+        a.seq_num = res.seqid.num.has_value() ? *res.seqid.num : 0;
+        a.chain = chain.name;
+        a.water = res.is_water();
+        a.serial = atom.serial;
+        const int index = int(s.atoms.size());
+        by_key.emplace(AtomKey{chain.name, a.residue_id, res.name, atom.name}, index);
+        if (atom.serial > 0) by_serial.emplace(atom.serial, index);
+        s.atoms.push_back(std::move(a));
+      }
+  s.connectivity_given.assign(s.atoms.size(), false);
+  std::set<std::pair<int, int>> seen;
+  // struct_conn (mmCIF) and LINK/SSBOND (PDB): covalent links and disulfides; hydrogen bonds
+  // and metal coordination are not drawn as bonds.
+  for (const gemmi::Connection& c : st.connections) {
+    if (c.type != gemmi::Connection::Covale && c.type != gemmi::Connection::Disulf) continue;
+    const auto a = by_key.find(key_of(c.partner1));
+    const auto b = by_key.find(key_of(c.partner2));
+    if (a != by_key.end() && b != by_key.end()) add_bond(s, seen, a->second, b->second);
+  }
+  if (format == StructureFormat::kPdb) read_conect(text, by_serial, s, seen);
+  return s;
+}
+
+}  // namespace catoptric::import

@@ -1,0 +1,74 @@
+#include "import/structure_read.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iterator>
+
+#include "import/format_readers.hpp"
+#include "util/error.hpp"
+
+namespace catoptric::import {
+
+bool format_from_name(const std::string& name, StructureFormat& format) {
+  std::string n = name;
+  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (n == "pdb" || n == "ent") format = StructureFormat::kPdb;
+  else if (n == "cif" || n == "mmcif") format = StructureFormat::kMmcif;
+  else if (n == "xyz") format = StructureFormat::kXyz;
+  else if (n == "sdf" || n == "mol" || n == "sd") format = StructureFormat::kSdf;
+  else return false;
+  return true;
+}
+
+bool format_from_path(const std::string& path, StructureFormat& format) {
+  const auto slash = path.find_last_of('/');
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  const auto dot = base.find_last_of('.');
+  if (dot == std::string::npos) return false;
+  std::string ext = base.substr(dot + 1);
+  // Biological assemblies come as .pdb1, .pdb2, ...
+  if (ext.size() > 3 && (ext.rfind("pdb", 0) == 0 || ext.rfind("PDB", 0) == 0) &&
+      std::all_of(ext.begin() + 3, ext.end(), [](unsigned char c) { return std::isdigit(c); }))
+    ext = "pdb";
+  return format_from_name(ext, format);
+}
+
+const char* format_name(StructureFormat format) {
+  switch (format) {
+    case StructureFormat::kPdb: return "PDB";
+    case StructureFormat::kMmcif: return "mmCIF";
+    case StructureFormat::kXyz: return "XYZ";
+    case StructureFormat::kSdf: return "SDF/MOL";
+  }
+  return "?";
+}
+
+Structure read_structure_text(const std::string& text, const std::string& source,
+                              StructureFormat format) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos)
+    throw InputError(source + ": empty file (no atoms to import)");
+  Structure s;
+  switch (format) {
+    case StructureFormat::kPdb:
+    case StructureFormat::kMmcif: s = read_pdb_or_mmcif(text, source, format); break;
+    case StructureFormat::kXyz: s = read_xyz(text, source); break;
+    case StructureFormat::kSdf: s = read_sdf(text, source); break;
+  }
+  if (s.atoms.empty())
+    throw InputError(source + ": no atoms found (is this a " + format_name(format) + " file?)");
+  s.source = source;
+  s.format = format;
+  if (s.connectivity_given.size() != s.atoms.size()) s.connectivity_given.assign(s.atoms.size(), false);
+  return s;
+}
+
+Structure read_structure_file(const std::string& path, StructureFormat format) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open structure file");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(path + ": read error");
+  return read_structure_text(text, path, format);
+}
+
+}  // namespace catoptric::import

@@ -1,0 +1,164 @@
+// The structure readers against files whose atoms are known by hand, and against each other
+// (the same entry as PDB and as mmCIF).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "import/bonds.hpp"
+#include "import/elements.hpp"
+#include "import/structure_read.hpp"
+#include "import_test_support.hpp"
+#include "util/error.hpp"
+
+namespace catoptric::import {
+namespace {
+
+using test::pdb_atom;
+
+// Serine-like residue with a two-way alternate location on OG, a hydrogen, a water and CONECT.
+std::string tiny_pdb() {
+  return "HEADER    TEST\n" + pdb_atom(false, 1, "N", 0, "SER", 'A', 7, 0.0, 0.0, 0.0, "N") +
+         pdb_atom(false, 2, "CA", 0, "SER", 'A', 7, 1.458, 0.0, 0.0, "C") +
+         pdb_atom(false, 3, "OG", 'A', "SER", 'A', 7, 2.0, 1.3, 0.0, "O") +
+         pdb_atom(false, 4, "OG", 'B', "SER", 'A', 7, 2.0, -1.3, 0.0, "O") +
+         pdb_atom(false, 5, "HA", 0, "SER", 'A', 7, 1.8, -0.5, 0.9, "H") +
+         pdb_atom(true, 6, "O", 0, "HOH", 'W', 101, 6.0, 6.0, 6.0, "O") +
+         pdb_atom(true, 7, "FE", 0, "FE", 'B', 201, -5.0, 0.0, 0.0, "FE") +
+         "CONECT    7    1\nEND\n";
+}
+
+TEST(ImportReaders, TinyPdbGivesTheAtomsWrittenWithTheFirstAltloc) {
+  const Structure s = read_structure_text(tiny_pdb(), "tiny.pdb", StructureFormat::kPdb);
+  ASSERT_EQ(s.atoms.size(), 6u);  // OG's B location dropped
+  EXPECT_TRUE(s.has_residues);
+  const StructureAtom& og = s.atoms[2];
+  EXPECT_EQ(og.atom_name, "OG");
+  EXPECT_EQ(og.atomic_number, 8);
+  EXPECT_DOUBLE_EQ(og.position.y, 1.3);  // altloc A, not B's -1.3
+  EXPECT_EQ(s.atoms[0].chain, "A");
+  EXPECT_EQ(s.atoms[0].residue_name, "SER");
+  EXPECT_EQ(s.atoms[0].residue_id, "7");
+  EXPECT_EQ(s.atoms[0].seq_num, 7);
+  EXPECT_TRUE(s.atoms[3].hydrogen());
+  EXPECT_TRUE(s.atoms[4].water);
+  EXPECT_FALSE(s.atoms[0].water);
+  EXPECT_EQ(s.atoms[5].atomic_number, 26);
+  // CONECT 7-1: the iron (index 5) to N (index 0); both then have their bonds given.
+  ASSERT_EQ(s.file_bonds.size(), 1u);
+  EXPECT_EQ(s.file_bonds[0], (Bond{0, 5}));
+  EXPECT_TRUE(s.connectivity_given[0]);
+  EXPECT_TRUE(s.connectivity_given[5]);
+  EXPECT_FALSE(s.connectivity_given[1]);
+}
+
+TEST(ImportReaders, DistanceBondsFollowCovalentRadii) {
+  const Structure s = read_structure_text(tiny_pdb(), "tiny.pdb", StructureFormat::kPdb);
+  // By hand: N-CA 1.458 <= 0.71 + 0.73 + 0.45; CA-OG |(0.542, 1.3)| = 1.408 <= 0.73 + 0.66 +
+  // 0.45; CA-HA |(0.342,-0.5,0.9)| = 1.085 <= 0.73 + 0.31 + 0.45; N-OG 2.385 > 1.82; N-HA
+  // |(1.8,-0.5,0.9)| = 2.07 > 1.47. The water and the iron are far from all. N (index 0) has
+  // its bonds from CONECT, so N-CA comes only if the file says so: it does not.
+  const std::vector<Bond> bonds = molecule_bonds(s, 0.45);
+  const std::vector<Bond> expected = {{0, 5}, {1, 2}, {1, 3}};
+  EXPECT_EQ(bonds, expected);
+  const std::vector<Bond> all = distance_bonds(s.atoms, 0.45, {});
+  const std::vector<Bond> expected_all = {{0, 1}, {1, 2}, {1, 3}};
+  EXPECT_EQ(all, expected_all);
+}
+
+TEST(ImportReaders, XyzAndSdf) {
+  const std::string xyz = "3\nwater\nO 0 0 0.1173\nH 0 0.7572 -0.4692\nh 0 -0.7572 -0.4692\n";
+  const Structure w = read_structure_text(xyz, "w.xyz", StructureFormat::kXyz);
+  ASSERT_EQ(w.atoms.size(), 3u);
+  EXPECT_EQ(w.atoms[0].atomic_number, 8);
+  EXPECT_EQ(w.atoms[2].atomic_number, 1);
+  EXPECT_DOUBLE_EQ(w.atoms[1].position.y, 0.7572);
+  EXPECT_FALSE(w.has_residues);
+  EXPECT_TRUE(w.file_bonds.empty());
+  const std::string sdf =
+      "water\n  hand\n\n  3  2  0  0  0  0  0  0  0  0999 V2000\n"
+      "    0.0000    0.0000    0.1173 O   0  0  0  0  0  0  0  0  0  0  0  0\n"
+      "    0.0000    0.7572   -0.4692 H   0  0  0  0  0  0  0  0  0  0  0  0\n"
+      "    0.0000   -0.7572   -0.4692 H   0  0  0  0  0  0  0  0  0  0  0  0\n"
+      "  1  2  1  0\n  3  1  1  0\nM  END\n$$$$\n";
+  const Structure m = read_structure_text(sdf, "w.sdf", StructureFormat::kSdf);
+  ASSERT_EQ(m.atoms.size(), 3u);
+  EXPECT_TRUE(m.file_bonds_complete);
+  const std::vector<Bond> expected = {{0, 1}, {0, 2}};
+  EXPECT_EQ(m.file_bonds, expected);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(m.atoms[i].position, w.atoms[i].position);
+}
+
+TEST(ImportReaders, FormatFromExtension) {
+  StructureFormat f;
+  ASSERT_TRUE(format_from_path("x/1abc.PDB", f));
+  EXPECT_EQ(f, StructureFormat::kPdb);
+  ASSERT_TRUE(format_from_path("1abc.pdb1", f));
+  EXPECT_EQ(f, StructureFormat::kPdb);
+  ASSERT_TRUE(format_from_path("a.mmcif", f));
+  EXPECT_EQ(f, StructureFormat::kMmcif);
+  ASSERT_TRUE(format_from_path("a.mol", f));
+  EXPECT_EQ(f, StructureFormat::kSdf);
+  EXPECT_FALSE(format_from_path("scene.json", f));
+  EXPECT_FALSE(format_from_path("pdb", f));
+}
+
+TEST(ImportReaders, BadInputNamesTheFileAndTheReason) {
+  auto message = [](const std::string& text, StructureFormat f) {
+    try {
+      read_structure_text(text, "bad.file", f);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message("", StructureFormat::kPdb), "bad.file: empty file (no atoms to import)");
+  EXPECT_NE(message("HEADER    NOTHING\nREMARK 1\nEND\n", StructureFormat::kPdb).find("bad.file: no atoms found"),
+            std::string::npos);
+  EXPECT_NE(message("data_x\n_cell.length_a 'unterminated\n", StructureFormat::kMmcif).find("bad.file: not a readable mmCIF file"),
+            std::string::npos);
+  EXPECT_NE(message("hello world\n", StructureFormat::kXyz).find("bad.file: not an XYZ file"), std::string::npos);
+  EXPECT_NE(message("2\n\nC 0 0 0\n", StructureFormat::kXyz).find("announces 2 atoms"), std::string::npos);
+  EXPECT_NE(message("1\n\nQq 0 0 0\n", StructureFormat::kXyz).find("unknown element \"Qq\""), std::string::npos);
+  EXPECT_NE(message("a\nb\nc\nnot counts\n", StructureFormat::kSdf).find("not a V2000 counts line"), std::string::npos);
+  EXPECT_THROW(read_structure_file("/nonexistent/x.pdb", StructureFormat::kPdb), InputError);
+}
+
+// The same entry read from PDB and from the mmCIF gemmi made of it: the same atoms.
+void expect_same_atoms(const Structure& a, const Structure& b) {
+  ASSERT_EQ(a.atoms.size(), b.atoms.size());
+  for (size_t i = 0; i < a.atoms.size(); ++i) {
+    EXPECT_EQ(a.atoms[i].position, b.atoms[i].position) << i;
+    EXPECT_EQ(a.atoms[i].atomic_number, b.atoms[i].atomic_number) << i;
+    EXPECT_EQ(a.atoms[i].atom_name, b.atoms[i].atom_name) << i;
+    EXPECT_EQ(a.atoms[i].chain, b.atoms[i].chain) << i;
+    EXPECT_EQ(a.atoms[i].residue_id, b.atoms[i].residue_id) << i;
+  }
+}
+
+TEST(ImportReaders, SamplePdbAndMmcifGiveTheSameAtoms) {
+  const Structure pdb = read_structure_file(test::source_path("samples/3al1.pdb"), StructureFormat::kPdb);
+  const Structure cif = read_structure_file(test::source_path("samples/3al1.cif"), StructureFormat::kMmcif);
+  EXPECT_GE(pdb.atoms.size(), 300u);
+  expect_same_atoms(pdb, cif);
+  // The ACE caps' LINK records (PDB) and struct_conn rows (mmCIF) give the same two links.
+  EXPECT_FALSE(cif.file_bonds.empty());
+  for (const Bond& b : cif.file_bonds)
+    EXPECT_NE(std::find(pdb.file_bonds.begin(), pdb.file_bonds.end(), b), pdb.file_bonds.end());
+}
+
+TEST(ImportReaders, PymolDataEntriesAsPdbAndAsConvertedMmcif) {
+  for (const char* name : {"1tii.pdb", "il2.pdb"}) {
+    const std::string path = test::pymol_data_file(name);
+    if (path.empty()) GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
+    const std::string dir = test::temp_dir(), cif = dir + "/entry.cif";
+    const auto conv = test::run_shell("gemmi convert " + path + " " + cif);
+    ASSERT_EQ(conv.exit_code, 0) << "gemmi convert (Debian package gemmi): " << conv.err;
+    const Structure a = read_structure_file(path, StructureFormat::kPdb);
+    const Structure b = read_structure_file(cif, StructureFormat::kMmcif);
+    EXPECT_GT(a.atoms.size(), 1000u) << name;
+    expect_same_atoms(a, b);
+  }
+}
+
+}  // namespace
+}  // namespace catoptric::import
