@@ -21,7 +21,7 @@ std::vector<Bond> distance_bonds(const std::vector<StructureAtom>& atoms, double
   }
   const CellGrid grid(points, 2 * cov_max + tolerance);
   grid.for_each_pair([&](int i, int j, double d) {
-    if (!skip.empty() && (skip[size_t(i)] || skip[size_t(j)])) return;
+    if (!skip.empty() && skip[size_t(i)] && skip[size_t(j)]) return;
     if (atoms[size_t(i)].hydrogen() && atoms[size_t(j)].hydrogen()) return;
     if (d >= min_distance && d <= cov[size_t(i)] + cov[size_t(j)] + tolerance) out.push_back({i, j});
   });

@@ -9,7 +9,9 @@
 namespace catoptric::import {
 
 // Pairs (a < b) with min_distance <= |p_a - p_b| <= covalent r_a + r_b + tolerance, never two
-// hydrogens, never an atom whose connectivity the file gives in full (`skip[i]` true). Sorted.
+// hydrogens, never two atoms whose connectivity the file gives (`skip[i]` true: their bonds to
+// each other are the file's; bonds to atoms it does not list, such as hydrogens missing from
+// CONECT, still come from distances). Sorted.
 std::vector<Bond> distance_bonds(const std::vector<StructureAtom>& atoms, double tolerance,
                                  const std::vector<bool>& skip, double min_distance = 0.4);
 

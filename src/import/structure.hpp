@@ -42,7 +42,7 @@ struct Structure {
   // Whether file_bonds is the whole connectivity (SDF/MOL) or only part of it (PDB's CONECT
   // for hetero groups, mmCIF's struct_conn links): then distances supply the rest.
   bool file_bonds_complete = false;
-  // Atoms whose bonds the file lists in full (those named in CONECT records).
+  // Atoms named in CONECT records: bonds between two of them are only the file's.
   std::vector<bool> connectivity_given;
 };
 

@@ -55,14 +55,20 @@ TEST(ImportReaders, DistanceBondsFollowCovalentRadii) {
   const Structure s = read_structure_text(tiny_pdb(), "tiny.pdb", StructureFormat::kPdb);
   // By hand: N-CA 1.458 <= 0.71 + 0.73 + 0.45; CA-OG |(0.542, 1.3)| = 1.408 <= 0.73 + 0.66 +
   // 0.45; CA-HA |(0.342,-0.5,0.9)| = 1.085 <= 0.73 + 0.31 + 0.45; N-OG 2.385 > 1.82; N-HA
-  // |(1.8,-0.5,0.9)| = 2.07 > 1.47. The water and the iron are far from all. N (index 0) has
-  // its bonds from CONECT, so N-CA comes only if the file says so: it does not.
+  // |(1.8,-0.5,0.9)| = 2.07 > 1.47. The water and the iron are far from all. N and Fe are in
+  // CONECT, which decides between them; N-CA (CA is not in CONECT) still comes from distance.
   const std::vector<Bond> bonds = molecule_bonds(s, 0.45);
-  const std::vector<Bond> expected = {{0, 5}, {1, 2}, {1, 3}};
+  const std::vector<Bond> expected = {{0, 1}, {0, 5}, {1, 2}, {1, 3}};
   EXPECT_EQ(bonds, expected);
   const std::vector<Bond> all = distance_bonds(s.atoms, 0.45, {});
   const std::vector<Bond> expected_all = {{0, 1}, {1, 2}, {1, 3}};
   EXPECT_EQ(all, expected_all);
+  // Two atoms both named in CONECT: only the file decides, however close they are.
+  std::vector<bool> given(s.atoms.size(), false);
+  given[0] = given[1] = true;
+  const std::vector<Bond> without = distance_bonds(s.atoms, 0.45, given);
+  const std::vector<Bond> expected_without = {{1, 2}, {1, 3}};
+  EXPECT_EQ(without, expected_without);
 }
 
 TEST(ImportReaders, XyzAndSdf) {
