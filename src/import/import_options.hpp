@@ -38,7 +38,7 @@ struct ImportOptions {
   Rgb background{0.08, 0.08, 0.1};
   int width = 0, height = 0;  // 0 x 0: 800 px on the longer side, aspect from the molecule
   Vec3 view_deg{0, 0, 0};     // rotations of the molecule about the screen's x, y, z, in order
-  int depth = 2;              // max_depth
+  int depth = 1;              // max_depth (1: the CTM builds hundreds of atoms in minutes)
 };
 
 // The gap --fit-scale keeps between neighbours, as a fraction of the smaller radius.

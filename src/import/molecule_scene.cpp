@@ -96,8 +96,9 @@ Sphere atom_sphere(const StructureAtom& a, bool has_residues, double scale, cons
   const auto k = opt.element_reflectance.find(a.atomic_number);
   Sphere sp = make_sphere(atom_label(a, has_residues), a.position, r, jmol_colour(a.atomic_number, a.deuterium),
                           k != opt.element_reflectance.end() ? k->second : opt.reflectance);
-  // Phong finish: a soft highlight; the mirror term adds the rest.
-  sp.diffuse = 0.75;
+  // Phong finish: ambient + diffuse x key = 1 where the key light meets the ball square on, so
+  // the lit side shows the Jmol colour itself; a soft highlight, and the mirror term on top.
+  sp.diffuse = 0.85;
   sp.specular = 0.35;
   sp.shininess = 40;
   return sp;
@@ -122,8 +123,8 @@ void make_names_unique(std::vector<Sphere>& spheres) {
 // the camera's frame, turned into the world's.
 void add_lights(Scene& scene, const Framing& f) {
   auto world = [&](Vec3 v) { return normalize(v.x * f.right + v.y * f.up + v.z * f.back); };
-  scene.ambient = 0.2;
-  scene.lights = {{world({-0.6, 0.7, 1.0}), {0.85, 0.85, 0.82}}, {world({0.8, -0.3, 0.6}), {0.3, 0.3, 0.35}}};
+  scene.ambient = 0.15;
+  scene.lights = {{world({-0.6, 0.7, 1.0}), {1.0, 1.0, 0.97}}, {world({0.8, -0.3, 0.6}), {0.25, 0.25, 0.3}}};
 }
 
 }  // namespace
