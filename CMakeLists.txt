@@ -116,7 +116,11 @@ if(CATOPTRIC_FUZZ)
     src/io/output_file.cpp drivers/forest_source_file.cpp drivers/raster/coverage_raster.cpp
     drivers/raster/flatten.cpp)
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
-  foreach(t forest_fuzz scene_fuzz)
+  add_executable(structure_fuzz fuzz/structure_fuzz.cpp src/import/structure_read.cpp src/import/gemmi_reader.cpp
+    src/import/small_molecule_readers.cpp src/import/elements.cpp src/import/bonds.cpp src/import/cell_grid.cpp)
+  target_include_directories(structure_fuzz SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
+  target_link_libraries(structure_fuzz PRIVATE glm::glm)
+  foreach(t forest_fuzz scene_fuzz structure_fuzz)
     target_include_directories(${t} PRIVATE src drivers)
     target_compile_options(${t} PRIVATE ${FUZZ_FLAGS})
     target_link_options(${t} PRIVATE ${FUZZ_FLAGS})
