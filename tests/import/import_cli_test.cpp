@@ -49,6 +49,20 @@ TEST(ImportCli, BuildAndAccuracyTakeAStructureFile) {
   EXPECT_NE(r.out.find("meets the bar"), std::string::npos) << r.out;
 }
 
+// The figure path on the real 491-atom entry: PDB straight to a PDF that qpdf accepts,
+// and the CTM's picture of it within the accuracy bar. Depth 0 keeps the suite quick (depth 1,
+// the default, takes minutes until the CTM is output-sensitive; docs/import.md has its numbers).
+TEST(ImportCli, RealEntryToPdfAndAccuracyAtDepthZero) {
+  const std::string dir = test::temp_dir();
+  auto r = run_cli("render " + kPdb + " -o " + dir + "/m.pdf --depth 0 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto check = test::run_shell("qpdf --check " + dir + "/m.pdf");
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  r = run_cli("accuracy " + kPdb + " --depth 0 -q");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("meets the bar"), std::string::npos) << r.out;
+}
+
 TEST(ImportCli, BadInputExitsTwoNamesTheFileAndWritesNothing) {
   const std::string dir = test::temp_dir();
   test::write_file(dir + "/empty.pdb", "");
