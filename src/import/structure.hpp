@@ -29,7 +29,7 @@ struct StructureAtom {
 
 struct Bond {
   int a, b;  // indices into Structure::atoms, a < b
-  friend bool operator==(const Bond&, const Bond&) = default;
+  friend bool operator==(const Bond& x, const Bond& y) { return x.a == y.a && x.b == y.b; }
 };
 
 struct Structure {
