@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 
@@ -64,9 +65,16 @@ Structure read_structure_text(const std::string& text, const std::string& source
 }
 
 Structure read_structure_file(const std::string& path, StructureFormat format) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a structure file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open structure file");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  try {
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  } catch (const std::exception& e) {
+    throw InputError(path + ": read error: " + e.what());
+  }
   if (in.bad()) throw InputError(path + ": read error");
   return read_structure_text(text, path, format);
 }

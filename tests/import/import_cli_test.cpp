@@ -74,6 +74,7 @@ TEST(ImportCli, RealEntryToPdfAndAccuracyAtDepthZero) {
 TEST(ImportCli, BadInputExitsTwoNamesTheFileAndWritesNothing) {
   const std::string dir = test::temp_dir();
   test::write_file(dir + "/empty.pdb", "");
+  test::run_shell("mkdir " + dir + "/adir.pdb");
   test::write_file(dir + "/garbage.cif", "\x01\x02 this is not \"CIF\n'\n");
   test::write_file(dir + "/garbage.pdb", std::string("\x7f" "ELF\x02\x01\x01 binary junk\n", 22));
   test::write_file(dir + "/noatoms.pdb", "HEADER    NO ATOMS\nREMARK   2 NOTHING HERE\nEND\n");
@@ -84,6 +85,7 @@ TEST(ImportCli, BadInputExitsTwoNamesTheFileAndWritesNothing) {
     std::string file, reason;
   } cases[] = {
       {dir + "/missing.pdb", "cannot open structure file"},
+      {dir + "/adir.pdb", "is a directory"},
       {dir + "/empty.pdb", "empty file"},
       {dir + "/garbage.cif", "not a readable mmCIF file"},
       {dir + "/garbage.pdb", "no atoms found"},
