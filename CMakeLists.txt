@@ -125,12 +125,12 @@ if(CATOPTRIC_FUZZ)
   # In C++17 a left shift of a negative value is undefined (C++20 defines it), and gemmi's
   # ialpha4_id shifts signed chars of bytes >= 0x80: not ours to fix, so not checked here.
   set_target_properties(structure_fuzz PROPERTIES CXX_STANDARD 17)
-  target_compile_options(structure_fuzz PRIVATE -fno-sanitize=shift-base)
   foreach(t forest_fuzz scene_fuzz structure_fuzz)
     target_include_directories(${t} PRIVATE src drivers)
     target_compile_options(${t} PRIVATE ${FUZZ_FLAGS})
     target_link_options(${t} PRIVATE ${FUZZ_FLAGS})
   endforeach()
+  target_compile_options(structure_fuzz PRIVATE -fno-sanitize=shift-base)  # after FUZZ_FLAGS
   target_link_libraries(forest_fuzz PRIVATE ZLIB::ZLIB)
   target_link_libraries(scene_fuzz PRIVATE nlohmann_json::nlohmann_json glm::glm)
 endif()
