@@ -77,11 +77,9 @@ double choose_scale(const Structure& s, const ImportOptions& opt, std::vector<st
   if (touch.limit.a < 0) return opt.scale;  // closer than 2% but apart: legal
   const Contact& c = touch.limit;
   const double ra = opt.scale * unit[size_t(c.a)], rb = opt.scale * unit[size_t(c.b)];
-  const size_t pairs = find_contacts(centres, [&] {
-                         std::vector<double> r(unit);
-                         for (double& x : r) x *= opt.scale;
-                         return r;
-                       }()).size();
+  std::vector<double> radii(unit);
+  for (double& r : radii) r *= opt.scale;
+  const size_t pairs = find_contacts(centres, radii).size();
   throw InputError(s.source + ": at scale " + fmt(opt.scale) + " the balls of " + describe(s, c.a) + " and " +
                    describe(s, c.b) + " " + (c.distance < ra + rb ? "intersect" : "touch") + ": distance " +
                    fmt(c.distance) + " A <= radii " + fmt(ra) + " + " + fmt(rb) + " (" + std::to_string(pairs) +
