@@ -2,7 +2,8 @@
 // and the bond finder. The first byte picks the format (PDB, mmCIF, XYZ, SDF); anything thrown
 // but InputError is a bug. Built with -DCATOPTRIC_FUZZ=ON and clang; not in scripts/fuzz-smoke.sh
 // (gemmi's parsers take too long to compile under the sanitizers for its time budget):
-//   cmake --build build-fuzz --target structure_fuzz && build-fuzz/structure_fuzz -max_total_time=60
+//   cmake --build build-fuzz --target structure_fuzz && build-fuzz/structure_fuzz
+//   -max_total_time=60
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -14,12 +15,12 @@
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace catoptric::import;
   if (size == 0) return 0;
-  const StructureFormat formats[] = {StructureFormat::kPdb, StructureFormat::kMmcif, StructureFormat::kXyz,
-                                     StructureFormat::kSdf};
+  const StructureFormat formats[] = {StructureFormat::kPdb, StructureFormat::kMmcif,
+                                     StructureFormat::kXyz, StructureFormat::kSdf};
   const StructureFormat format = formats[data[0] % 4];
   try {
-    const Structure s = read_structure_text(std::string(reinterpret_cast<const char*>(data + 1), size - 1),
-                                            "fuzz.in", format);
+    const Structure s = read_structure_text(
+        std::string(reinterpret_cast<const char*>(data + 1), size - 1), "fuzz.in", format);
     if (s.atoms.size() < 5000) (void)molecule_bonds(s, 0.45);
   } catch (const catoptric::InputError&) {
   }

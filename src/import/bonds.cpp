@@ -23,9 +23,11 @@ std::vector<Bond> distance_bonds(const std::vector<StructureAtom>& atoms, double
   grid.for_each_pair([&](int i, int j, double d) {
     if (!skip.empty() && skip[size_t(i)] && skip[size_t(j)]) return;
     if (atoms[size_t(i)].hydrogen() && atoms[size_t(j)].hydrogen()) return;
-    if (d >= min_distance && d <= cov[size_t(i)] + cov[size_t(j)] + tolerance) out.push_back({i, j});
+    if (d >= min_distance && d <= cov[size_t(i)] + cov[size_t(j)] + tolerance)
+      out.push_back({i, j});
   });
-  std::sort(out.begin(), out.end(), [](const Bond& x, const Bond& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  std::sort(out.begin(), out.end(),
+            [](const Bond& x, const Bond& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   return out;
 }
 

@@ -10,8 +10,10 @@ constexpr long kBits = 21;  // cells per axis up to 2^21, packed into one 64-bit
 constexpr long kMaxCells = (1L << kBits) - 1;
 }  // namespace
 
-CellGrid::CellGrid(std::vector<Vec3> points, double reach) : points_(std::move(points)), reach_(reach) {
-  if (!(reach > 0) || !std::isfinite(reach)) throw std::invalid_argument("CellGrid: reach must be > 0");
+CellGrid::CellGrid(std::vector<Vec3> points, double reach)
+    : points_(std::move(points)), reach_(reach) {
+  if (!(reach > 0) || !std::isfinite(reach))
+    throw std::invalid_argument("CellGrid: reach must be > 0");
   Vec3 lo(0), hi(0);
   if (!points_.empty()) lo = hi = points_[0];
   for (const Vec3& p : points_) {
@@ -43,7 +45,9 @@ std::uint64_t CellGrid::key(long ix, long iy, long iz) const {
 }
 
 void CellGrid::cell_of(const Vec3& p, long& ix, long& iy, long& iz) const {
-  auto idx = [&](double v, double o) { return std::clamp(long(std::floor((v - o) / cell_)) + 1, 1L, kMaxCells - 1); };
+  auto idx = [&](double v, double o) {
+    return std::clamp(long(std::floor((v - o) / cell_)) + 1, 1L, kMaxCells - 1);
+  };
   ix = idx(p.x, origin_.x);
   iy = idx(p.y, origin_.y);
   iz = idx(p.z, origin_.z);

@@ -44,8 +44,8 @@ glm::dmat3 principal_axes(const glm::dmat3& a) {
   return out;
 }
 
-Framing frame_spheres(const std::vector<Vec3>& centres, const std::vector<double>& radii, Vec3 view_deg,
-                      int width, int height, double fov_deg, double margin) {
+Framing frame_spheres(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                      Vec3 view_deg, int width, int height, double fov_deg, double margin) {
   const double n = double(centres.size());
   const Vec3 mean = std::accumulate(centres.begin(), centres.end(), Vec3(0.0)) / n;
   glm::dmat3 cov(0.0);
@@ -83,7 +83,8 @@ Framing frame_spheres(const std::vector<Vec3>& centres, const std::vector<double
   for (size_t i = 0; i < centres.size(); ++i) {
     const Vec3 q = glm::transpose(basis) * (centres[i] - mean) - mid;
     const double r = radii[i];
-    distance = std::max({distance, q.z + r + (std::fabs(q.x) + r) / tx, q.z + r + (std::fabs(q.y) + r) / ty});
+    distance = std::max(
+        {distance, q.z + r + (std::fabs(q.x) + r) / tx, q.z + r + (std::fabs(q.y) + r) / ty});
   }
   const Vec3 target = mean + basis * mid;
   f.camera.projection = Projection::kPerspective;

@@ -20,8 +20,9 @@ struct Framing {
 // fov_deg (vertical) is placed so that every sphere lies inside the picture with `margin`
 // (a fraction of the half-height) to spare. width x height 0 x 0 picks 800 px on the longer
 // side and the aspect of the molecule's extent, between 1:2 and 2:1.
-Framing frame_spheres(const std::vector<Vec3>& centres, const std::vector<double>& radii, Vec3 view_deg,
-                      int width, int height, double fov_deg = 30.0, double margin = 0.06);
+Framing frame_spheres(const std::vector<Vec3>& centres, const std::vector<double>& radii,
+                      Vec3 view_deg, int width, int height, double fov_deg = 30.0,
+                      double margin = 0.06);
 
 // Eigenvectors of a symmetric 3x3 matrix, as columns ordered by decreasing eigenvalue, each with
 // its largest-magnitude component positive and the third = first x second (a rotation).

@@ -19,7 +19,8 @@
 namespace catoptric::import {
 namespace {
 
-using AtomKey = std::tuple<std::string, std::string, std::string, std::string>;  // chain, seqid, residue, atom
+using AtomKey =
+    std::tuple<std::string, std::string, std::string, std::string>;  // chain, seqid, residue, atom
 
 AtomKey key_of(const gemmi::AtomAddress& a) {
   return {a.chain_name, a.res_id.seqid.str(), a.res_id.name, a.atom_name};
@@ -64,8 +65,10 @@ void read_conect(const std::string& text, const std::unordered_map<int, int>& by
 
 gemmi::Structure parse(const std::string& text, const std::string& source, StructureFormat format) {
   try {
-    if (format == StructureFormat::kPdb) return gemmi::read_pdb_from_memory(text.data(), text.size(), source);
-    const gemmi::cif::Document doc = gemmi::cif::read_memory(text.data(), text.size(), source.c_str());
+    if (format == StructureFormat::kPdb)
+      return gemmi::read_pdb_from_memory(text.data(), text.size(), source);
+    const gemmi::cif::Document doc =
+        gemmi::cif::read_memory(text.data(), text.size(), source.c_str());
     return gemmi::make_structure(doc);
   } catch (const std::exception& e) {
     std::string why = e.what();
@@ -79,7 +82,8 @@ gemmi::Structure parse(const std::string& text, const std::string& source, Struc
 
 }  // namespace
 
-Structure read_pdb_or_mmcif(const std::string& text, const std::string& source, StructureFormat format) {
+Structure read_pdb_or_mmcif(const std::string& text, const std::string& source,
+                            StructureFormat format) {
   gemmi::Structure st = parse(text, source, format);
   Structure s;
   s.has_residues = true;

@@ -34,7 +34,8 @@ std::vector<std::pair<int, int>> parse_ranges(const std::string& text, const std
   for (const std::string& part : split(text, ',')) {
     std::smatch m;
     if (!std::regex_match(part, m, range))
-      throw InputError("--select: \"" + term + "\": expected residue numbers or ranges such as 10-45,50");
+      throw InputError("--select: \"" + term +
+                       "\": expected residue numbers or ranges such as 10-45,50");
     const int lo = std::stoi(m[1]), hi = m[2].matched ? std::stoi(m[2]) : lo;
     if (hi < lo) throw InputError("--select: \"" + term + "\": range " + part + " is empty");
     out.emplace_back(lo, hi);
@@ -52,13 +53,17 @@ Selection parse_selection(const std::string& text) {
   std::string term;
   while (in >> term) {
     const auto eq = term.find('=');
-    const std::string key = term.substr(0, eq), value = eq == std::string::npos ? "" : term.substr(eq + 1);
+    const std::string key = term.substr(0, eq),
+                      value = eq == std::string::npos ? "" : term.substr(eq + 1);
     if (eq == std::string::npos || value.empty())
-      throw InputError("--select: \"" + term + "\": expected key=value (chain=A,B  resi=10-45  water=no)");
+      throw InputError("--select: \"" + term +
+                       "\": expected key=value (chain=A,B  resi=10-45  water=no)");
     if (key == "chain") {
       for (const std::string& c : split(value, ','))
-        if (c.empty()) throw InputError("--select: \"" + term + "\": empty chain name");
-        else sel.chains.push_back(c);
+        if (c.empty())
+          throw InputError("--select: \"" + term + "\": empty chain name");
+        else
+          sel.chains.push_back(c);
     } else if (key == "resi") {
       for (const auto& r : parse_ranges(value, term)) sel.residues.push_back(r);
     } else if (key == "water") {
@@ -74,11 +79,13 @@ Selection parse_selection(const std::string& text) {
 
 bool selected(const Selection& sel, const StructureAtom& atom) {
   if (!sel.waters && atom.water) return false;
-  if (!sel.chains.empty() && std::find(sel.chains.begin(), sel.chains.end(), atom.chain) == sel.chains.end())
+  if (!sel.chains.empty() &&
+      std::find(sel.chains.begin(), sel.chains.end(), atom.chain) == sel.chains.end())
     return false;
   if (!sel.residues.empty() &&
-      std::none_of(sel.residues.begin(), sel.residues.end(),
-                   [&](const auto& r) { return atom.seq_num >= r.first && atom.seq_num <= r.second; }))
+      std::none_of(sel.residues.begin(), sel.residues.end(), [&](const auto& r) {
+        return atom.seq_num >= r.first && atom.seq_num <= r.second;
+      }))
     return false;
   return true;
 }
@@ -99,7 +106,8 @@ void parse_reflectance(const std::string& text, ImportOptions& opt) {
     }
     const std::string symbol = part.substr(0, eq);
     const int z = element_from_symbol(symbol);
-    if (z < 0) throw InputError("--reflectance: \"" + part + "\": unknown element \"" + symbol + "\"");
+    if (z < 0)
+      throw InputError("--reflectance: \"" + part + "\": unknown element \"" + symbol + "\"");
     if (!parse_number(part.substr(eq + 1), k))
       throw InputError("--reflectance: \"" + part + "\": expected ELEMENT=number");
     check(part, k);
@@ -131,7 +139,8 @@ Vec3 parse_view(const std::string& text) {
   if (parts.size() == 3 && parse_number(parts[0], v.x) && parse_number(parts[1], v.y) &&
       parse_number(parts[2], v.z))
     return v;
-  throw InputError("--view: \"" + text + "\": expected three angles in degrees, x,y,z (such as 0,30,0)");
+  throw InputError("--view: \"" + text +
+                   "\": expected three angles in degrees, x,y,z (such as 0,30,0)");
 }
 
 }  // namespace catoptric::import

@@ -17,8 +17,8 @@ enum class MoleculeStyle { kBalls, kBeads };
 // --select: terms separated by spaces or ';', all of which an atom must meet (docs/import.md):
 //   chain=A,B   resi=10-45,50   water=no
 struct Selection {
-  std::vector<std::string> chains;               // empty: every chain
-  std::vector<std::pair<int, int>> residues;     // inclusive ranges of sequence numbers; empty: all
+  std::vector<std::string> chains;            // empty: every chain
+  std::vector<std::pair<int, int>> residues;  // inclusive ranges of sequence numbers; empty: all
   bool waters = true;
   bool uses_residues() const { return !chains.empty() || !residues.empty(); }
 };
@@ -26,9 +26,9 @@ struct Selection {
 struct ImportOptions {
   std::optional<StructureFormat> format;  // none: from the file name's extension
   MoleculeStyle style = MoleculeStyle::kBalls;
-  double scale = 0.25;       // ball radius = scale x van der Waals radius
-  bool fit_scale = false;    // shrink the scale until every pair keeps a 2% gap
-  double bead_radius = 0.0;  // beads: Angstrom; 0 = 0.28 x scale x 1 A (0.07 A at the default)
+  double scale = 0.25;           // ball radius = scale x van der Waals radius
+  bool fit_scale = false;        // shrink the scale until every pair keeps a 2% gap
+  double bead_radius = 0.0;      // beads: Angstrom; 0 = 0.28 x scale x 1 A (0.07 A at the default)
   double bond_tolerance = 0.45;  // distance bonds: d <= covalent r1 + r2 + this (Jmol's default)
   bool hydrogens = true;
   Selection select;
@@ -45,10 +45,11 @@ struct ImportOptions {
 inline constexpr double kFitGapFraction = 0.02;
 
 // Parsers of the option texts; each throws InputError naming the option.
-Selection parse_selection(const std::string& text);                    // --select
-void parse_reflectance(const std::string& text, ImportOptions& opt);   // --reflectance 0.3,O=0.5
-Rgb parse_colour(const std::string& text, const std::string& option);  // white, #1a1a20, 0.1,0.1,0.1
-Vec3 parse_view(const std::string& text);                              // --view 30,0,90
+Selection parse_selection(const std::string& text);                   // --select
+void parse_reflectance(const std::string& text, ImportOptions& opt);  // --reflectance 0.3,O=0.5
+Rgb parse_colour(const std::string& text,
+                 const std::string& option);  // white, #1a1a20, 0.1,0.1,0.1
+Vec3 parse_view(const std::string& text);     // --view 30,0,90
 
 bool selected(const Selection& sel, const StructureAtom& atom);
 

@@ -16,8 +16,8 @@ namespace catoptric::import {
 bool is_structure_input(const std::string& path, const std::string& format);
 
 struct ImportedScene {
-  std::string json;     // the scene as `catoptric import` writes it
-  LoadedScene loaded;   // json read back through the scene loader (so validated)
+  std::string json;    // the scene as `catoptric import` writes it
+  LoadedScene loaded;  // json read back through the scene loader (so validated)
   MoleculeScene molecule;
 };
 

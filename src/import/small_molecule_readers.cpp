@@ -47,8 +47,9 @@ StructureAtom make_atom(const std::string& source, size_t line, const std::strin
   StructureAtom a;
   long number = 0;
   bool deuterium = false;
-  int z = parse_int(symbol, number) && number >= 0 && number <= 118 ? int(number)
-                                                                     : element_from_symbol(symbol, &deuterium);
+  int z = parse_int(symbol, number) && number >= 0 && number <= 118
+              ? int(number)
+              : element_from_symbol(symbol, &deuterium);
   if (z < 0) fail_line(source, line, "unknown element \"" + symbol + "\"");
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z))
     fail_line(source, line, "coordinates are not finite numbers");
@@ -119,8 +120,9 @@ Structure read_sdf(const std::string& text, const std::string& source) {
         !parse_int(lines[ln].substr(3, 3), b))
       fail_line(source, ln, "expected a bond line \"aaabbbttt\"");
     if (a < 1 || b < 1 || a > n_atoms || b > n_atoms || a == b)
-      fail_line(source, ln, "bond between atoms " + std::to_string(a) + " and " + std::to_string(b) +
-                                " of " + std::to_string(n_atoms));
+      fail_line(source, ln,
+                "bond between atoms " + std::to_string(a) + " and " + std::to_string(b) + " of " +
+                    std::to_string(n_atoms));
     int i = int(a - 1), j = int(b - 1);
     if (i > j) std::swap(i, j);
     if (seen.insert({i, j}).second) s.file_bonds.push_back({i, j});

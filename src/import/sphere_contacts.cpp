@@ -7,8 +7,8 @@
 
 namespace catoptric::import {
 
-std::vector<Contact> find_contacts(const std::vector<Vec3>& centres, const std::vector<double>& radii,
-                                   double gap_fraction) {
+std::vector<Contact> find_contacts(const std::vector<Vec3>& centres,
+                                   const std::vector<double>& radii, double gap_fraction) {
   std::vector<Contact> out;
   if (centres.size() < 2) return out;
   const double r_max = *std::max_element(radii.begin(), radii.end());
@@ -18,9 +18,8 @@ std::vector<Contact> find_contacts(const std::vector<Vec3>& centres, const std::
     const double ri = radii[size_t(i)], rj = radii[size_t(j)];
     if (d - (ri + rj) <= gap_fraction * std::min(ri, rj)) out.push_back({i, j, d});
   });
-  std::sort(out.begin(), out.end(), [](const Contact& x, const Contact& y) {
-    return x.a != y.a ? x.a < y.a : x.b < y.b;
-  });
+  std::sort(out.begin(), out.end(),
+            [](const Contact& x, const Contact& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
   return out;
 }
 

@@ -16,8 +16,8 @@ struct Contact {
 // Every pair whose gap |c_a - c_b| - (r_a + r_b) is at most gap_fraction * min(r_a, r_b): with
 // gap_fraction 0, the pairs that touch or intersect. Uses a cell list: linear in the number
 // of spheres when the radii are alike (atoms, beads).
-std::vector<Contact> find_contacts(const std::vector<Vec3>& centres, const std::vector<double>& radii,
-                                   double gap_fraction = 0.0);
+std::vector<Contact> find_contacts(const std::vector<Vec3>& centres,
+                                   const std::vector<double>& radii, double gap_fraction = 0.0);
 
 // Radii are `scale * unit_radii[i]` (unit radii: van der Waals radii). The largest scale up to
 // `scale` at which every pair keeps a gap of at least gap_fraction * the smaller radius, and

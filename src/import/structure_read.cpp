@@ -14,11 +14,16 @@ namespace catoptric::import {
 bool format_from_name(const std::string& name, StructureFormat& format) {
   std::string n = name;
   std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (n == "pdb" || n == "ent") format = StructureFormat::kPdb;
-  else if (n == "cif" || n == "mmcif") format = StructureFormat::kMmcif;
-  else if (n == "xyz") format = StructureFormat::kXyz;
-  else if (n == "sdf" || n == "mol" || n == "sd") format = StructureFormat::kSdf;
-  else return false;
+  if (n == "pdb" || n == "ent")
+    format = StructureFormat::kPdb;
+  else if (n == "cif" || n == "mmcif")
+    format = StructureFormat::kMmcif;
+  else if (n == "xyz")
+    format = StructureFormat::kXyz;
+  else if (n == "sdf" || n == "mol" || n == "sd")
+    format = StructureFormat::kSdf;
+  else
+    return false;
   return true;
 }
 
@@ -37,10 +42,14 @@ bool format_from_path(const std::string& path, StructureFormat& format) {
 
 const char* format_name(StructureFormat format) {
   switch (format) {
-    case StructureFormat::kPdb: return "PDB";
-    case StructureFormat::kMmcif: return "mmCIF";
-    case StructureFormat::kXyz: return "XYZ";
-    case StructureFormat::kSdf: return "SDF/MOL";
+    case StructureFormat::kPdb:
+      return "PDB";
+    case StructureFormat::kMmcif:
+      return "mmCIF";
+    case StructureFormat::kXyz:
+      return "XYZ";
+    case StructureFormat::kSdf:
+      return "SDF/MOL";
   }
   return "?";
 }
@@ -52,21 +61,29 @@ Structure read_structure_text(const std::string& text, const std::string& source
   Structure s;
   switch (format) {
     case StructureFormat::kPdb:
-    case StructureFormat::kMmcif: s = read_pdb_or_mmcif(text, source, format); break;
-    case StructureFormat::kXyz: s = read_xyz(text, source); break;
-    case StructureFormat::kSdf: s = read_sdf(text, source); break;
+    case StructureFormat::kMmcif:
+      s = read_pdb_or_mmcif(text, source, format);
+      break;
+    case StructureFormat::kXyz:
+      s = read_xyz(text, source);
+      break;
+    case StructureFormat::kSdf:
+      s = read_sdf(text, source);
+      break;
   }
   if (s.atoms.empty())
     throw InputError(source + ": no atoms found (is this a " + format_name(format) + " file?)");
   s.source = source;
   s.format = format;
-  if (s.connectivity_given.size() != s.atoms.size()) s.connectivity_given.assign(s.atoms.size(), false);
+  if (s.connectivity_given.size() != s.atoms.size())
+    s.connectivity_given.assign(s.atoms.size(), false);
   return s;
 }
 
 Structure read_structure_file(const std::string& path, StructureFormat format) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, not a structure file");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(path + ": is a directory, not a structure file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open structure file");
   std::string text;

@@ -17,8 +17,10 @@ const std::string kPdb = source_path("samples/3al1.pdb");
 
 TEST(ImportCli, WritesASceneValidateAccepts) {
   const std::string dir = test::temp_dir();
-  auto r = run_cli("import " + kPdb + " -o " + dir + "/s.json --style beads --no-hydrogens --select 'water=no' "
-                   "--reflectance 0.2,O=0.5 --shading flat --background white --size 600x400 --view 10,20,30 --depth 1");
+  auto r = run_cli("import " + kPdb + " -o " + dir +
+                   "/s.json --style beads --no-hydrogens --select 'water=no' "
+                   "--reflectance 0.2,O=0.5 --shading flat --background white --size 600x400 "
+                   "--view 10,20,30 --depth 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("beads"), std::string::npos) << r.err;
   r = run_cli("validate " + dir + "/s.json");
@@ -42,7 +44,8 @@ TEST(ImportCli, RenderOfAStructureEqualsRenderOfItsImportedScene) {
 TEST(ImportCli, BuildAndAccuracyTakeAStructureFile) {
   const std::string dir = test::temp_dir();
   // A small molecule keeps the CTM quick: water as XYZ, read with --format from a .txt name.
-  test::write_file(dir + "/water.txt", "3\nwater\nO 0 0 0.1173\nH 0 0.7572 -0.4692\nH 0 -0.7572 -0.4692\n");
+  test::write_file(dir + "/water.txt",
+                   "3\nwater\nO 0 0 0.1173\nH 0 0.7572 -0.4692\nH 0 -0.7572 -0.4692\n");
   auto r = run_cli("build " + dir + "/water.txt --format xyz -o " + dir + "/w.cpf -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(file_exists(dir + "/w.cpf"));
@@ -76,11 +79,14 @@ TEST(ImportCli, BadInputExitsTwoNamesTheFileAndWritesNothing) {
   test::write_file(dir + "/empty.pdb", "");
   test::run_shell("mkdir " + dir + "/adir.pdb");
   test::write_file(dir + "/garbage.cif", "\x01\x02 this is not \"CIF\n'\n");
-  test::write_file(dir + "/garbage.pdb", std::string("\x7f" "ELF\x02\x01\x01 binary junk\n", 22));
+  test::write_file(dir + "/garbage.pdb", std::string("\x7f"
+                                                     "ELF\x02\x01\x01 binary junk\n",
+                                                     22));
   test::write_file(dir + "/noatoms.pdb", "HEADER    NO ATOMS\nREMARK   2 NOTHING HERE\nEND\n");
   // Two carbons 0.8 A apart: balls of 0.425 A intersect at the default scale.
-  test::write_file(dir + "/touch.pdb", test::pdb_atom(false, 1, "C1", 0, "LIG", 'A', 1, 0, 0, 0, "C") +
-                                           test::pdb_atom(false, 2, "C2", 0, "LIG", 'A', 1, 0.8, 0, 0, "C"));
+  test::write_file(dir + "/touch.pdb",
+                   test::pdb_atom(false, 1, "C1", 0, "LIG", 'A', 1, 0, 0, 0, "C") +
+                       test::pdb_atom(false, 2, "C2", 0, "LIG", 'A', 1, 0.8, 0, 0, "C"));
   const struct {
     std::string file, reason;
   } cases[] = {
@@ -90,11 +96,13 @@ TEST(ImportCli, BadInputExitsTwoNamesTheFileAndWritesNothing) {
       {dir + "/garbage.cif", "not a readable mmCIF file"},
       {dir + "/garbage.pdb", "no atoms found"},
       {dir + "/noatoms.pdb", "no atoms found"},
-      {dir + "/touch.pdb", "the balls of atom C1 of LIG 1 chain A and atom C2 of LIG 1 chain A intersect: distance 0.8 A"},
+      {dir + "/touch.pdb",
+       "the balls of atom C1 of LIG 1 chain A and atom C2 of LIG 1 chain A intersect: distance 0.8 "
+       "A"},
   };
   for (const auto& c : cases) {
     for (const std::string& cmd : {"import " + c.file + " -o " + dir + "/out.json",
-                                  "render " + c.file + " -o " + dir + "/out.png -q"}) {
+                                   "render " + c.file + " -o " + dir + "/out.png -q"}) {
       const auto r = run_cli(cmd);
       EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.err;
       EXPECT_NE(r.err.find(c.file + ": "), std::string::npos) << r.err;

@@ -38,7 +38,8 @@ std::vector<std::pair<int, int>> brute_contacts(const RandomSpheres& s, double g
   for (size_t i = 0; i < s.centres.size(); ++i)
     for (size_t j = i + 1; j < s.centres.size(); ++j) {
       const double d = length(s.centres[i] - s.centres[j]);
-      if (d - (s.radii[i] + s.radii[j]) <= gap_fraction * std::min(s.radii[i], s.radii[j])) out.emplace_back(int(i), int(j));
+      if (d - (s.radii[i] + s.radii[j]) <= gap_fraction * std::min(s.radii[i], s.radii[j]))
+        out.emplace_back(int(i), int(j));
     }
   return out;
 }
@@ -70,12 +71,14 @@ TEST(ImportGeometry, LargestScaleIsTightAgainstBruteForce) {
       double best = 0.5;
       for (size_t i = 0; i < s.centres.size(); ++i)
         for (size_t j = i + 1; j < s.centres.size(); ++j)
-          best = std::min(best, length(s.centres[i] - s.centres[j]) /
-                                    (s.radii[i] + s.radii[j] + gap * std::min(s.radii[i], s.radii[j])));
+          best = std::min(best,
+                          length(s.centres[i] - s.centres[j]) /
+                              (s.radii[i] + s.radii[j] + gap * std::min(s.radii[i], s.radii[j])));
       EXPECT_NEAR(lim.scale, best, 1e-12 * best) << "seed " << seed;
       if (lim.limit.a >= 0) {
         const size_t a = size_t(lim.limit.a), b = size_t(lim.limit.b);
-        EXPECT_NEAR(length(s.centres[a] - s.centres[b]) / (s.radii[a] + s.radii[b] + gap * std::min(s.radii[a], s.radii[b])),
+        EXPECT_NEAR(length(s.centres[a] - s.centres[b]) /
+                        (s.radii[a] + s.radii[b] + gap * std::min(s.radii[a], s.radii[b])),
                     lim.scale, 1e-12);
       }
     }
@@ -153,7 +156,8 @@ TEST(ImportGeometry, FramingKeepsEverySphereInViewWithTheLongAxisHorizontal) {
         used_y = std::max(used_y, std::fabs(p.y) / cam.half_height());
       }
     // Not lost in the middle either: the tighter direction is filled to within the margin.
-    EXPECT_GT(std::max(used_x, used_y), 0.75) << "view " << view.x << "," << view.y << "," << view.z;
+    EXPECT_GT(std::max(used_x, used_y), 0.75)
+        << "view " << view.x << "," << view.y << "," << view.z;
   }
 }
 
@@ -173,7 +177,8 @@ TEST(ImportGeometry, BeadsLieOnTheirBondsAndKeepEveryGap) {
   std::vector<Bond> bonds;
   for (int i = 0; i < int(disjoint.size()); ++i)
     for (int j = i + 1; j < int(disjoint.size()); ++j)
-      if (length(disjoint[size_t(i)].center - disjoint[size_t(j)].center) < 2.2) bonds.push_back({i, j});
+      if (length(disjoint[size_t(i)].center - disjoint[size_t(j)].center) < 2.2)
+        bonds.push_back({i, j});
   ASSERT_GT(bonds.size(), 50u);
   const BeadResult r = place_beads(disjoint, bonds, 0.07, 0.02);
   ASSERT_GT(r.beads.size(), 100u);
@@ -182,7 +187,8 @@ TEST(ImportGeometry, BeadsLieOnTheirBondsAndKeepEveryGap) {
   for (size_t i = 0; i < all.size(); ++i)
     for (size_t j = i + 1; j < all.size(); ++j) {
       const double gap = length(all[i].center - all[j].center) - all[i].radius - all[j].radius;
-      ASSERT_GE(gap, 0.02 * std::min(all[i].radius, all[j].radius)) << all[i].name << " " << all[j].name;
+      ASSERT_GE(gap, 0.02 * std::min(all[i].radius, all[j].radius))
+          << all[i].name << " " << all[j].name;
     }
   for (const Sphere& b : r.beads) {
     const size_t us = b.name.find('_');

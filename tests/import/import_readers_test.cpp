@@ -118,14 +118,20 @@ TEST(ImportReaders, BadInputNamesTheFileAndTheReason) {
     return std::string("(no error)");
   };
   EXPECT_EQ(message("", StructureFormat::kPdb), "bad.file: empty file (no atoms to import)");
-  EXPECT_NE(message("HEADER    NOTHING\nREMARK 1\nEND\n", StructureFormat::kPdb).find("bad.file: no atoms found"),
+  EXPECT_NE(message("HEADER    NOTHING\nREMARK 1\nEND\n", StructureFormat::kPdb)
+                .find("bad.file: no atoms found"),
             std::string::npos);
-  EXPECT_NE(message("data_x\n_cell.length_a 'unterminated\n", StructureFormat::kMmcif).find("bad.file: not a readable mmCIF file"),
+  EXPECT_NE(message("data_x\n_cell.length_a 'unterminated\n", StructureFormat::kMmcif)
+                .find("bad.file: not a readable mmCIF file"),
             std::string::npos);
-  EXPECT_NE(message("hello world\n", StructureFormat::kXyz).find("bad.file: not an XYZ file"), std::string::npos);
-  EXPECT_NE(message("2\n\nC 0 0 0\n", StructureFormat::kXyz).find("announces 2 atoms"), std::string::npos);
-  EXPECT_NE(message("1\n\nQq 0 0 0\n", StructureFormat::kXyz).find("unknown element \"Qq\""), std::string::npos);
-  EXPECT_NE(message("a\nb\nc\nnot counts\n", StructureFormat::kSdf).find("not a V2000 counts line"), std::string::npos);
+  EXPECT_NE(message("hello world\n", StructureFormat::kXyz).find("bad.file: not an XYZ file"),
+            std::string::npos);
+  EXPECT_NE(message("2\n\nC 0 0 0\n", StructureFormat::kXyz).find("announces 2 atoms"),
+            std::string::npos);
+  EXPECT_NE(message("1\n\nQq 0 0 0\n", StructureFormat::kXyz).find("unknown element \"Qq\""),
+            std::string::npos);
+  EXPECT_NE(message("a\nb\nc\nnot counts\n", StructureFormat::kSdf).find("not a V2000 counts line"),
+            std::string::npos);
   EXPECT_THROW(read_structure_file("/nonexistent/x.pdb", StructureFormat::kPdb), InputError);
 }
 
@@ -142,8 +148,10 @@ void expect_same_atoms(const Structure& a, const Structure& b) {
 }
 
 TEST(ImportReaders, SamplePdbAndMmcifGiveTheSameAtoms) {
-  const Structure pdb = read_structure_file(test::source_path("samples/3al1.pdb"), StructureFormat::kPdb);
-  const Structure cif = read_structure_file(test::source_path("samples/3al1.cif"), StructureFormat::kMmcif);
+  const Structure pdb =
+      read_structure_file(test::source_path("samples/3al1.pdb"), StructureFormat::kPdb);
+  const Structure cif =
+      read_structure_file(test::source_path("samples/3al1.cif"), StructureFormat::kMmcif);
   EXPECT_GE(pdb.atoms.size(), 300u);
   expect_same_atoms(pdb, cif);
   // The ACE caps' LINK records (PDB) and struct_conn rows (mmCIF) give the same two links.
@@ -155,7 +163,8 @@ TEST(ImportReaders, SamplePdbAndMmcifGiveTheSameAtoms) {
 TEST(ImportReaders, PymolDataEntriesAsPdbAndAsConvertedMmcif) {
   for (const char* name : {"1tii.pdb", "il2.pdb"}) {
     const std::string path = test::pymol_data_file(name);
-    if (path.empty()) GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
+    if (path.empty())
+      GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
     const std::string dir = test::temp_dir(), cif = dir + "/entry.cif";
     const auto conv = test::run_shell("gemmi convert " + path + " " + cif);
     ASSERT_EQ(conv.exit_code, 0) << "gemmi convert (Debian package gemmi): " << conv.err;

@@ -18,7 +18,9 @@ namespace {
 const std::string kPdb = test::source_path("samples/3al1.pdb");
 const std::string kCif = test::source_path("samples/3al1.cif");
 
-Structure sample() { return read_structure_file(kPdb, StructureFormat::kPdb); }
+Structure sample() {
+  return read_structure_file(kPdb, StructureFormat::kPdb);
+}
 
 // Brute force over all pairs: the smallest gap as a fraction of the smaller radius.
 double smallest_relative_gap(const Scene& s) {
@@ -26,7 +28,8 @@ double smallest_relative_gap(const Scene& s) {
   for (size_t i = 0; i < s.spheres.size(); ++i)
     for (size_t j = i + 1; j < s.spheres.size(); ++j) {
       const Sphere &a = s.spheres[i], &b = s.spheres[j];
-      worst = std::min(worst, (length(a.center - b.center) - a.radius - b.radius) / std::min(a.radius, b.radius));
+      worst = std::min(worst, (length(a.center - b.center) - a.radius - b.radius) /
+                                  std::min(a.radius, b.radius));
     }
   return worst;
 }

@@ -29,9 +29,10 @@ inline std::string pdb_atom(bool hetatm, int serial, const std::string& name, ch
                             const std::string& res, char chain, int seq, double x, double y,
                             double z, const std::string& element) {
   char buf[100];
-  std::snprintf(buf, sizeof buf, "%-6s%5d %-4s%c%3s %c%4d    %8.3f%8.3f%8.3f%6.2f%6.2f          %2s\n",
-                hetatm ? "HETATM" : "ATOM", serial, name.c_str(), altloc == 0 ? ' ' : altloc, res.c_str(),
-                chain, seq, x, y, z, 1.0, 10.0, element.c_str());
+  std::snprintf(buf, sizeof buf,
+                "%-6s%5d %-4s%c%3s %c%4d    %8.3f%8.3f%8.3f%6.2f%6.2f          %2s\n",
+                hetatm ? "HETATM" : "ATOM", serial, name.c_str(), altloc == 0 ? ' ' : altloc,
+                res.c_str(), chain, seq, x, y, z, 1.0, 10.0, element.c_str());
   return buf;
 }
 
