@@ -22,6 +22,10 @@ find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
 # Clipper (libpolyclipping): exact integer Boolean operations on polygons, used by the CTM.
 find_library(POLYCLIPPING_LIBRARY NAMES polyclipping REQUIRED)
+# gemmi (header-only, Debian gemmi-dev) reads PDB and mmCIF in src/import; its CIF parser
+# needs PEGTL (tao-pegtl-dev), which gemmi-dev does not pull in.
+find_path(GEMMI_INCLUDE_DIR gemmi/pdb.hpp REQUIRED)
+find_path(PEGTL_INCLUDE_DIR tao/pegtl.hpp REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -56,6 +60,8 @@ catoptric_module(contour  src/contour  catoptric_scene)
 catoptric_module(region   src/region   catoptric_contour catoptric_raster ${POLYCLIPPING_LIBRARY})
 catoptric_module(methods  src/methods  catoptric_region catoptric_forest catoptric_raster)
 catoptric_module(report   src/report   catoptric_methods)
+catoptric_module(import   src/import   catoptric_scene)
+target_include_directories(catoptric_import SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
 
 # Output drivers: they see only the forest (src/forest), the shared rasteriser (src/raster) and
 # the output file (src/io).
@@ -65,7 +71,7 @@ target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR})
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(catoptric ${CLI_SOURCES})
 target_include_directories(catoptric PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(catoptric PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_drivers
+target_link_libraries(catoptric PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers
                       CLI11::CLI11)
 
 if(CATOPTRIC_TESTS)
@@ -83,7 +89,7 @@ if(CATOPTRIC_TESTS)
   # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
   find_library(CUPS_LIBRARY NAMES cups REQUIRED)
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
-  target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
+  target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
@@ -117,11 +123,21 @@ if(CATOPTRIC_FUZZ)
   add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} src/io/output_file.cpp
     src/raster/coverage_raster.cpp src/raster/flatten.cpp)
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
-  foreach(t forest_fuzz scene_fuzz)
+  add_executable(structure_fuzz fuzz/structure_fuzz.cpp src/import/structure_read.cpp src/import/gemmi_reader.cpp
+    src/import/small_molecule_readers.cpp src/import/elements.cpp src/import/bonds.cpp src/import/cell_grid.cpp)
+  target_include_directories(structure_fuzz SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
+  target_link_libraries(structure_fuzz PRIVATE glm::glm)
+  # gemmi 0.5.7's CIF document (a vector of an incomplete type) does not compile with clang 14 and
+  # libstdc++ 12 in C++20 mode; the readers are C++17-clean, so the target is built as C++17.
+  # In C++17 a left shift of a negative value is undefined (C++20 defines it), and gemmi's
+  # ialpha4_id shifts signed chars of bytes >= 0x80: not ours to fix, so not checked here.
+  set_target_properties(structure_fuzz PROPERTIES CXX_STANDARD 17)
+  foreach(t forest_fuzz scene_fuzz structure_fuzz)
     target_include_directories(${t} PRIVATE src)
     target_compile_options(${t} PRIVATE ${FUZZ_FLAGS})
     target_link_options(${t} PRIVATE ${FUZZ_FLAGS})
   endforeach()
   target_link_libraries(forest_fuzz PRIVATE ZLIB::ZLIB)
+  target_compile_options(structure_fuzz PRIVATE -fno-sanitize=shift-base)  # after FUZZ_FLAGS
   target_link_libraries(scene_fuzz PRIVATE nlohmann_json::nlohmann_json glm::glm)
 endif()
