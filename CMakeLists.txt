@@ -20,6 +20,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(glm REQUIRED)
 find_package(Threads REQUIRED)
+# oneTBB: the work-stealing pool behind parallel_for (src/core/parallel_for.hpp).
+find_package(TBB REQUIRED)
 # Clipper (libpolyclipping): exact integer Boolean operations on polygons, used by the CTM.
 find_library(POLYCLIPPING_LIBRARY NAMES polyclipping REQUIRED)
 
@@ -45,7 +47,7 @@ find_path(HPDF_INCLUDE_DIR hpdf.h REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg)
 
 # The engine (src/): it never sees drivers/.
-catoptric_module(core     src/core     glm::glm Threads::Threads)
+catoptric_module(core     src/core     glm::glm Threads::Threads TBB::tbb)
 target_include_directories(catoptric_core PUBLIC src)
 catoptric_module(io       src/io       catoptric_core)
 catoptric_module(scene    src/scene    catoptric_core nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@ PKGS=(
   # core libraries
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libglm-dev
   libcairo2-dev libhpdf-dev libpng-dev zlib1g-dev
-  nlohmann-json3-dev libcli11-dev libpolyclipping-dev
+  nlohmann-json3-dev libcli11-dev libpolyclipping-dev libtbb-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # third-party readers the driver tests check our files with

@@ -1,10 +1,9 @@
 #include "raster/band_loop.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 #include <vector>
 
+#include "core/parallel_for.hpp"
 #include "core/progress.hpp"
 
 namespace catoptric {
@@ -20,17 +19,10 @@ void render_in_bands(int width, int height, int band_rows, int threads, bool pro
   Progress prog(label, double(height), progress);
   for (int first = 0; first < bands; first += batch) {
     const int count = std::min(batch, bands - first);
-    std::atomic<int> next{0};
-    auto work = [&]() {
-      for (int b; (b = next.fetch_add(1)) < count;) {
-        const int y0 = (first + b) * band_rows;
-        render(y0, std::min(band_rows, height - y0), out[b].data());
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int t = 1; t < std::min(workers, count); ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    parallel_for(size_t(count), workers, [&](size_t b) {
+      const int y0 = (first + int(b)) * band_rows;
+      render(y0, std::min(band_rows, height - y0), out[b].data());
+    });
     for (int b = 0; b < count; ++b) {
       const int y0 = (first + b) * band_rows;
       const int rows = std::min(band_rows, height - y0);

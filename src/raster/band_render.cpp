@@ -1,11 +1,11 @@
 #include "raster/band_render.hpp"
-#include "core/progress.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <memory>
-#include <thread>
 #include <vector>
+
+#include "core/parallel_for.hpp"
+#include "core/progress.hpp"
 
 namespace catoptric::raster {
 
@@ -14,10 +14,7 @@ int band_rows(int width) {
   return int(std::clamp(budget / (per_px * std::max(width, 1)), 1L, 64L));
 }
 
-int raster_threads(int requested) {
-  if (requested <= 0) requested = int(std::thread::hardware_concurrency());
-  return std::clamp(requested, 1, 64);
-}
+int raster_threads(int requested) { return std::clamp(resolve_threads(requested), 1, 64); }
 
 void render_bands(forest::ForestSource& source, const RasterJob& job, const RowsOut& out) {
   const int rows = band_rows(job.width), threads = raster_threads(job.threads);
@@ -43,45 +40,40 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, const Rows
       source.subdivision_band(y_lo, y_hi, set[k].patches);
     }
   };
-  auto start = [&](int first, std::vector<Slot>& set) {
-    std::vector<std::thread> pool;
-    for (int k = 0; k < group_size(first); ++k)
-      pool.emplace_back([&, first, k]() {
-        Slot& s = set[k];
-        const int row0 = (first + k) * rows;
-        s.raster->begin(row0, std::min(rows, job.height - row0));
-        for (const forest::Patch& p : s.patches) s.raster->add_patch(p, job.map);
-        s.raster->resolve(job.background, s.rgb);
-      });
-    return pool;
-  };
-  auto join = [](std::vector<std::thread>& pool) {
-    for (std::thread& t : pool) t.join();
-    pool.clear();
+  auto rasterise = [&](int first, std::vector<Slot>& set, size_t k) {
+    Slot& s = set[k];
+    const int row0 = (first + int(k)) * rows;
+    s.raster->begin(row0, std::min(rows, job.height - row0));
+    for (const forest::Patch& p : s.patches) s.raster->add_patch(p, job.map);
+    s.raster->resolve(job.background, s.rgb);
   };
   Progress progress("raster", double(job.height), job.progress);
-  std::vector<std::thread> running;
-  struct Joiner {  // never leave threads running on an exception from the sink
-    std::vector<std::thread>& pool;
-    ~Joiner() {
-      for (std::thread& t : pool)
-        if (t.joinable()) t.join();
-    }
-  } joiner{running};
+  auto write = [&](int first, std::vector<Slot>& set) {
+    for (int k = 0; k < group_size(first); ++k)
+      out((first + k) * rows, set[k].raster->rows(), set[k].rgb.data());
+    progress.update(double(std::min(job.height, (first + threads) * rows)));
+  };
   if (bands > 0) {
     fetch(0, sets[0]);
-    running = start(0, sets[0]);
+    parallel_for(size_t(group_size(0)), threads,
+                 [&](size_t k) { rasterise(0, sets[0], k); });
   }
   for (int g = 0, first = 0; first < bands; ++g, first += threads) {
-    join(running);
     std::vector<Slot>& done = sets[g % 2];
-    if (first + threads < bands) {
-      fetch(first + threads, sets[(g + 1) % 2]);
-      running = start(first + threads, sets[(g + 1) % 2]);
+    const int next = first + threads;
+    if (next >= bands) {
+      write(first, done);
+      break;
     }
-    for (int k = 0; k < group_size(first); ++k)
-      out((first + k) * rows, done[k].raster->rows(), done[k].rgb.data());
-    progress.update(double(std::min(job.height, (first + threads) * rows)));
+    std::vector<Slot>& ahead = sets[(g + 1) % 2];
+    fetch(next, ahead);
+    // Index 0 writes the finished group (in order) while the others rasterise the next one.
+    parallel_for(size_t(group_size(next)) + 1, threads + 1, [&](size_t i) {
+      if (i == 0)
+        write(first, done);
+      else
+        rasterise(next, ahead, i - 1);
+    });
   }
   progress.finish();
 }

@@ -1,10 +1,9 @@
 #include "raster/pixel_render.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <cstring>
-#include <thread>
 
+#include "core/parallel_for.hpp"
 #include "core/progress.hpp"
 
 namespace catoptric {
@@ -13,16 +12,9 @@ void Image::rows(int first_row, int count, const double* src) {
   std::memcpy(&rgb[size_t(first_row) * width * 3], src, sizeof(double) * size_t(count) * width * 3);
 }
 
-int resolve_threads(int requested) {
-  if (requested > 0) return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
-  return hw == 0 ? 1 : int(hw);
-}
-
 void sample_image(const PixelGrid& grid, const SampleOptions& opt, const ColourAt& colour,
                   RowSink& sink) {
   const int W = grid.width, H = grid.height, N = std::max(1, opt.spp);
-  const int threads = resolve_threads(opt.threads);
   // Bands keep memory bounded for huge rasters while giving every thread plenty of rows.
   const int band = std::max(1, std::min(H, int((size_t(1) << 22) / (size_t(W) * 3 + 1)) + 1));
   std::vector<double> buf(size_t(band) * W * 3);
@@ -30,10 +22,8 @@ void sample_image(const PixelGrid& grid, const SampleOptions& opt, const ColourA
   const double inv = 1.0 / (double(N) * N);
   for (int y0 = 0; y0 < H; y0 += band) {
     const int rows = std::min(band, H - y0);
-    std::atomic<int> next{0};
-    auto work = [&]() {
-      for (int r; (r = next.fetch_add(1)) < rows;) {
-        const int j = y0 + r;
+    parallel_for(size_t(rows), opt.threads, [&](size_t r) {
+        const int j = y0 + int(r);
         double* out = &buf[size_t(r) * W * 3];
         for (int i = 0; i < W; ++i) {
           Rgb sum(0.0);
@@ -47,15 +37,7 @@ void sample_image(const PixelGrid& grid, const SampleOptions& opt, const ColourA
           out[3 * i + 1] = sum.y;
           out[3 * i + 2] = sum.z;
         }
-      }
-    };
-    if (threads <= 1 || rows == 1) {
-      work();
-    } else {
-      std::vector<std::thread> pool;
-      for (int t = 0; t < std::min(threads, rows); ++t) pool.emplace_back(work);
-      for (auto& t : pool) t.join();
-    }
+    });
     sink.rows(y0, rows, buf.data());
     progress.update(double(y0 + rows));
   }

@@ -6,6 +6,7 @@
 #include <functional>
 #include <vector>
 
+#include "core/parallel_for.hpp"  // resolve_threads, for the methods that include this
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 
@@ -44,7 +45,5 @@ using ColourAt = std::function<Rgb(double x, double y)>;
 // pixel's area mean. With N = 1 this is point sampling at the spec's pixel centre.
 void sample_image(const PixelGrid& grid, const SampleOptions& opt, const ColourAt& colour,
                   RowSink& sink);
-
-int resolve_threads(int requested);
 
 }  // namespace catoptric

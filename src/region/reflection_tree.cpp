@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <atomic>
-#include <thread>
 
 #include "region/reflection_children.hpp"
 #include "region/reflection_region.hpp"
+#include "core/parallel_for.hpp"
 #include "core/progress.hpp"
 
 namespace catoptric {
@@ -40,18 +40,11 @@ class TreeBuilder {
     // Whole base subtrees per worker: no shared state while tracing, and the tree is the same
     // for any thread count.
     Progress progress(opt_.label, double(n), opt_.progress);
-    std::atomic<size_t> next{0}, done{0};
-    auto work = [&]() {
-      for (size_t i; (i = next.fetch_add(1)) < n;) {
-        tree.bases[i] = build_base(int(i));
-        progress.update(double(done.fetch_add(1) + 1));
-      }
-    };
-    const int threads = std::min<int>(resolve_threads(opt_.threads), int(n));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    std::atomic<size_t> done{0};
+    parallel_for(n, opt_.threads, [&](size_t i) {
+      tree.bases[i] = build_base(int(i));
+      progress.update(double(done.fetch_add(1) + 1));
+    });
     progress.finish();
     return tree;
   }

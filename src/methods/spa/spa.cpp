@@ -1,12 +1,10 @@
 #include "methods/spa/spa.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <map>
 #include <memory>
-#include <thread>
 
 #include "region/chain_shading.hpp"
 #include "region/reflection_tree.hpp"
@@ -15,6 +13,7 @@
 #include "region/reflection_region.hpp"
 #include "methods/spa/spa_edges.hpp"
 #include "raster/pixel_render.hpp"
+#include "core/parallel_for.hpp"
 #include "core/progress.hpp"
 
 namespace catoptric {
@@ -173,7 +172,7 @@ class Sweep {
   void activate(std::vector<NodePtr> wave, int band_end) {
     while (!wave.empty()) {
       std::vector<Children> children(wave.size());
-      parallel(wave.size(), [&](size_t i) {
+      parallel_for(wave.size(), threads_, [&](size_t i) {
         if (wave[i]->level < depth_) children[i] = trace_children(*wave[i]);
       });
       std::vector<NodePtr> next;
@@ -209,24 +208,6 @@ class Sweep {
       }
       wave = std::move(next);
     }
-  }
-
-  // f(0) .. f(count - 1) on up to threads_ threads.
-  template <class F>
-  void parallel(size_t count, F&& f) {
-    const size_t threads = std::min<size_t>(threads_, count);
-    if (threads <= 1) {
-      for (size_t i = 0; i < count; ++i) f(i);
-      return;
-    }
-    std::atomic<size_t> next{0};
-    auto work = [&]() {
-      for (size_t i; (i = next.fetch_add(1)) < count;) f(i);
-    };
-    std::vector<std::thread> pool;
-    for (size_t t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (std::thread& t : pool) t.join();
   }
 
   // Background plus, from each active node, coverage times its additive colour. Each pixel of

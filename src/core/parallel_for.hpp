@@ -1,0 +1,19 @@
+// The one way the engine runs work on several threads: body(0) .. body(n - 1), each index once,
+// on up to `threads` threads (0: all hardware threads), indices handed out one at a time as
+// threads come free. Built on oneTBB (Debian's libtbb-dev): its work-stealing pool is created
+// once and reused, nested calls share it instead of multiplying threads, and an exception
+// thrown by a body cancels the indices not yet started and is rethrown here, in the caller.
+// Results do not depend on the thread count as long as each body writes only its own slot.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+
+namespace catoptric {
+
+void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body);
+
+// `requested` threads, or all hardware threads for 0 (at least 1).
+int resolve_threads(int requested);
+
+}  // namespace catoptric

@@ -1,0 +1,118 @@
+// parallel_for (src/core/parallel_for.hpp): every index once, exceptions reach the caller
+// (also through the pools built on it), several threads really run, nesting works.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "core/error.hpp"
+#include "core/parallel_for.hpp"
+#include "fixtures/forest_fixtures.hpp"
+#include "forest/memory_forest_source.hpp"
+#include "raster/band_loop.hpp"
+#include "raster/band_render.hpp"
+#include "raster/pixel_render.hpp"
+
+namespace catoptric {
+namespace {
+
+TEST(ParallelFor, RunsEveryIndexExactlyOnce) {
+  for (int threads : {0, 1, 2, 7})
+    for (size_t n : {size_t(0), size_t(1), size_t(2), size_t(1000)}) {
+      std::vector<std::atomic<int>> hits(n);
+      parallel_for(n, threads, [&](size_t i) { hits[i].fetch_add(1); });
+      for (size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), 1) << "n " << n << " index " << i;
+    }
+}
+
+TEST(ParallelFor, AWorkerExceptionReachesTheCallerWithItsTypeAndMessage) {
+  for (int threads : {1, 2, 4}) {
+    std::atomic<int> ran{0};
+    try {
+      parallel_for(500, threads, [&](size_t i) {
+        ran.fetch_add(1);
+        if (i == 137) throw InputError("index 137 is bad");
+      });
+      ADD_FAILURE() << "no exception with " << threads << " threads";
+    } catch (const InputError& e) {
+      EXPECT_STREQ(e.what(), "index 137 is bad");
+    }
+    EXPECT_GE(ran.load(), 1);
+  }
+}
+
+TEST(ParallelFor, TwoThreadsRunAtOnce) {
+  // Index 0 and 1 each wait for the other to start: only two concurrent threads get both
+  // through. The wait is bounded so that a serial implementation fails instead of hanging.
+  std::atomic<int> started{0};
+  std::atomic<bool> both{true};
+  parallel_for(2, 2, [&](size_t) {
+    started.fetch_add(1);
+    const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (started.load() < 2)
+      if (std::chrono::steady_clock::now() > until) {
+        both = false;
+        return;
+      } else {
+        std::this_thread::yield();
+      }
+  });
+  EXPECT_TRUE(both.load());
+}
+
+TEST(ParallelFor, NestedCallsRunEveryPair) {
+  std::vector<std::atomic<int>> hits(40 * 30);
+  parallel_for(40, 2, [&](size_t i) {
+    parallel_for(30, 2, [&](size_t j) { hits[i * 30 + j].fetch_add(1); });
+  });
+  for (auto& h : hits) EXPECT_EQ(h.load(), 1);
+}
+
+TEST(ParallelFor, AnExceptionInTheBandRasterisersSinkReachesTheCaller) {
+  const forest::Forest f = fixtures::fixture_many(50);
+  forest::MemoryForestSource src(f);
+  raster::RasterJob job;
+  job.width = 300, job.height = 2000;  // many bands, so the sink runs beside the rasterisers
+  job.map = {2000 / 1.5, 150, 1000};
+  job.background = f.background;
+  job.threads = 2;
+  int calls = 0;
+  EXPECT_THROW(raster::render_bands(src, job,
+                                    [&](int, int, const double*) {
+                                      if (++calls == 3) throw std::runtime_error("disk full");
+                                    }),
+               std::runtime_error);
+  EXPECT_EQ(calls, 3);  // nothing is written after the failure
+}
+
+TEST(ParallelFor, AnExceptionInABandRendererReachesTheCaller) {
+  struct Discard : RowSink {
+    void rows(int, int, const double*) override {}
+  } sink;
+  const BandRender render = [](int first_row, int rows, double* rgb) {
+    if (first_row == 64) throw InputError("band at row 64");
+    for (int k = 0; k < rows * 10 * 3; ++k) rgb[k] = 0;
+  };
+  EXPECT_THROW(render_in_bands(10, 200, 8, 2, false, "test", render, sink), InputError);
+}
+
+TEST(ParallelFor, AnExceptionInAColourFunctionReachesTheCaller) {
+  const PixelGrid grid(40, 40, 1.0, 1.0);
+  SampleOptions opt;
+  opt.width = opt.height = 40;
+  opt.threads = 2;
+  Image img(40, 40);
+  EXPECT_THROW(sample_image(grid, opt,
+                            [](double x, double y) -> Rgb {
+                              if (x > 0.5 && y > 0.5) throw InputError("bad sample");
+                              return Rgb(0.0);
+                            },
+                            img),
+               InputError);
+}
+
+}  // namespace
+}  // namespace catoptric
