@@ -60,9 +60,12 @@ catoptric_module(methods  src/methods  catoptric_region catoptric_forest catoptr
 catoptric_module(report   src/report   catoptric_methods)
 
 # Output drivers: they see only the forest (src/forest), the shared rasteriser (src/raster) and
-# the output file (src/io).
-catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO ${HPDF_LIBRARY})
-target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR})
+# the output file (src/io). libcups writes PWG Raster.
+find_library(CUPS_LIBRARY NAMES cups REQUIRED)
+find_path(CUPS_INCLUDE_DIR cups/raster.h REQUIRED)
+catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO ${HPDF_LIBRARY}
+                 ${CUPS_LIBRARY})
+target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR} ${CUPS_INCLUDE_DIR})
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(catoptric ${CLI_SOURCES})
@@ -82,16 +85,16 @@ if(CATOPTRIC_TESTS)
   add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
     tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
-  # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
-  find_library(CUPS_LIBRARY NAMES cups REQUIRED)
+  # libcups also reads PWG Raster in the pwg driver's tests.
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
   target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
   add_dependencies(catoptric_tests catoptric)
-  # The layout rules of docs/architecture.md (no engine include of drivers/, no folder cycles).
-  add_test(NAME layout_check COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layout.py)
+  # The layout rules of docs/architecture.md (no engine include of drivers/, no folder cycles,
+  # file and function sizes).
+  add_test(NAME layout_check COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layout.py --sizes)
   # A short libFuzzer run of both targets (its own clang build in build-fuzz).
   add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz-smoke.sh)
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)

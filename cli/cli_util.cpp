@@ -2,8 +2,19 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "methods/method.hpp"
 
 namespace catoptric::cli {
+
+void add_method_options(CLI::App* cmd, std::map<std::string, std::string>& variants) {
+  for (const MethodOption* o : method_options()) {
+    std::string& value = variants[o->name];
+    value = o->variants.front();
+    cmd->add_option("--" + o->name, value, o->help)
+        ->check(CLI::IsMember(o->variants))
+        ->capture_default_str();
+  }
+}
 
 void parse_size(const std::string& text, const std::string& option, int& w, int& h) {
   const auto x = text.find_first_of("xX");

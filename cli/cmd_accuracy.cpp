@@ -2,20 +2,22 @@
 // samples (or --ref-spp), printed as the accuracy bars are stated.
 #include <cstdio>
 
-#include "cli/commands.hpp"
-#include "methods/ctm/ctm_render.hpp"
-#include "io/raster_writer.hpp"
-#include "raster/image_compare.hpp"
 #include <algorithm>
 #include <cmath>
+
+#include "cli/commands.hpp"
+#include "cli/driver_options.hpp"
+#include "core/error.hpp"
+#include "methods/method.hpp"
+#include "raster/image_compare.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene_load.hpp"
-#include "core/error.hpp"
 
 namespace catoptric::cli {
 namespace {
 struct AccuracyArgs {
-  std::string scene, method = "ctm", size = "512", diff, order = "exact", z = "ray";
+  std::string scene, method = "ctm", size = "512", diff;
+  std::map<std::string, std::string> variants;  // the methods' own options
   int ref_spp = 16, spp = 4, depth = -1, threads = 0;
   double tol = 0;
   bool quiet = false;
@@ -44,9 +46,8 @@ Action add_accuracy(CLI::App& app) {
   cmd->add_option("--depth", a->depth, "Levels of reflection")->check(CLI::Range(0, 16));
   cmd->add_option("--tol", a->tol, "ctm/mpa/spa tolerance, fraction of the image height")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_option("--order", a->order, "mpa: exact or seed painter's order")->check(CLI::IsMember({"exact", "seed"}))->capture_default_str();
-  cmd->add_option("--z", a->z, "mzm: ray or seed depth")->check(CLI::IsMember({"ray", "seed"}))->capture_default_str();
-  cmd->add_option("--diff", a->diff, "Also write |method - reference| x 8 as an image (.png/.ppm)");
+  add_method_options(cmd, a->variants);
+  cmd->add_option("--diff", a->diff, "Also write |method - reference| x 8 as an image (.png, .ppm or another raster driver's)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
   return [a]() {
     const Scene scene = load_scene_file(a->scene).scene;
@@ -67,8 +68,7 @@ Action add_accuracy(CLI::App& app) {
     }
     req.max_depth = a->depth;
     req.threads = a->threads;
-    req.order = a->order;
-    req.z = a->z;
+    req.variants = a->variants;
     req.progress = !a->quiet;
     RenderRequest ref = req;
     ref.spp = a->ref_spp;
@@ -80,9 +80,11 @@ Action add_accuracy(CLI::App& app) {
       Image out(img.width, img.height);
       for (size_t k = 0; k < out.rgb.size(); ++k)
         out.rgb[k] = 8 * std::fabs(std::clamp(img.rgb[k], 0.0, 1.0) - std::clamp(reference.rgb[k], 0.0, 1.0));
-      auto w = RasterWriter::open(raster_format_for(a->diff), a->diff, out.width, out.height, 8);
+      OutputFile file(a->diff);
+      const auto w = open_raster_output(DriverArgs{}, drivers::DriverOptions{}, out.width, out.height, file);
       w->rows(0, out.height, out.rgb.data());
       w->finish();
+      file.commit();
     }
     std::printf("%s: %s at %dx%d against rt --spp %d: %s: %s\n", a->scene.c_str(), a->method.c_str(), req.width,
                 req.height, a->ref_spp, d.summary().c_str(), d.meets_bar() ? "meets the bar" : "MISSES the bar");

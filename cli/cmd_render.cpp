@@ -2,42 +2,48 @@
 
 #include "cli/commands.hpp"
 #include "cli/driver_options.hpp"
-#include "methods/ctm/forest_convert.hpp"
+#include "core/error.hpp"
 #include "forest/memory_forest_source.hpp"
 #include "methods/ctm/ctm_render.hpp"
-#include "io/raster_writer.hpp"
+#include "methods/ctm/forest_convert.hpp"
 #include "methods/method.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene_load.hpp"
-#include "core/error.hpp"
 
 namespace catoptric::cli {
 namespace {
 struct RenderArgs {
-  std::string scene, out, method, size, order = "exact", z = "ray";
+  std::string scene, out, method, size;
+  std::map<std::string, std::string> variants;  // the methods' own options
   DriverArgs drv;
   int spp = 1, depth = -1, threads = 0, bit_depth = 8;
   double tol = 0;
   bool quiet = false;
 };
-}  // namespace
 
-// `render SCENE -o OUT.pdf` and the like: the CTM's forest drawn by a driver in one go.
-int render_through_driver(RenderArgs& a) {
-  if (a.method != "ctm")
-    throw InputError("--method " + a.method + ": the " + file_extension(a.out) +
-                     " output is drawn from the CTM's forest; use --method ctm or a .png/.ppm output");
-  const drivers::DriverInfo& info = choose_driver(a.drv, a.out);
-  const LoadedScene loaded = load_scene_file(a.scene);
+const Scene& load(const RenderArgs& a, LoadedScene& loaded) {
+  loaded = load_scene_file(a.scene);
   if (!a.quiet)
     for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-  const Scene& scene = loaded.scene;
-  drivers::DriverOptions& opt = a.drv.opt;
-  if (!a.size.empty()) parse_size(a.size, "--size", opt.width_px, opt.height_px);
+  return loaded.scene;
+}
+
+drivers::DriverOptions driver_options(RenderArgs& a) {
+  drivers::DriverOptions opt = a.drv.opt;
   opt.bit_depth = a.bit_depth;
   opt.threads = a.threads;
   opt.progress = !a.quiet;
   opt.fit = !a.drv.no_fit;
+  return opt;
+}
+
+// `render SCENE -o OUT.pdf` and the like: the CTM's forest drawn by a driver in one go.
+int render_through_driver(RenderArgs& a) {
+  const drivers::DriverInfo& info = choose_driver(a.drv, a.out);
+  LoadedScene loaded;
+  const Scene& scene = load(a, loaded);
+  drivers::DriverOptions opt = driver_options(a);
+  if (!a.size.empty()) parse_size(a.size, "--size", opt.width_px, opt.height_px);
   CtmOptions copt;
   if (a.tol > 0) copt.tol = a.tol * 2 * Camera(scene).half_height();
   copt.max_depth = a.depth;
@@ -50,55 +56,62 @@ int render_through_driver(RenderArgs& a) {
   return 0;
 }
 
+// A method's rows streamed into a raster driver (png, pnm, pwg) at the scene's size or --size.
+int render_rows(RenderArgs& a) {
+  const RenderMethod* method = find_render_method(a.method);
+  if (!method) throw InputError("--method: unknown method \"" + a.method + "\" (see render --help)");
+  LoadedScene loaded;
+  const Scene& scene = load(a, loaded);
+  RenderRequest req;
+  req.width = scene.width;
+  req.height = scene.height;
+  if (!a.size.empty()) {
+    parse_size(a.size, "--size", req.width, req.height);
+    check_aspect(scene.width, scene.height, req.width, req.height, "--size");
+  }
+  req.spp = a.spp;
+  req.max_depth = a.depth;
+  req.threads = a.threads;
+  req.progress = !a.quiet;
+  if (a.tol > 0) req.tol = a.tol * 2 * Camera(scene).half_height();
+  req.variants = a.variants;
+  drivers::DriverOptions opt = driver_options(a);
+  opt.page.clear();  // the raster is the method's; a page size has nothing to place
+  OutputFile out(a.out);
+  const auto writer = open_raster_output(a.drv, opt, req.width, req.height, out);
+  method->render(scene, req, *writer);
+  writer->finish();
+  out.commit();
+  return 0;
+}
+
+}  // namespace
+
 Action add_render(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render a scene to an image file");
   auto a = std::make_shared<RenderArgs>();
   std::string methods;
   for (const RenderMethod& m : render_methods()) methods += "\n  " + m.name + ": " + m.summary;
   cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin")->required();
-  cmd->add_option("-o,--output", a->out, "Output file; its extension picks the type: .png and .ppm directly, any other through a driver (.pdf .svg .hpgl .pwg .pgm ...; `catoptric drivers`); - for stdout (PPM unless --driver)")->required();
-  cmd->add_option("--method", a->method, "Rendering method (default: rt for .png/.ppm, ctm for every other driver):" + methods);
+  cmd->add_option("-o,--output", a->out, "Output file; its extension picks the driver (.png .ppm .pgm .pwg .pdf .svg .hpgl ...; `catoptric drivers`); - for stdout (PPM unless --driver)")->required();
+  cmd->add_option("--method", a->method, "Rendering method (default: rt for .png/.ppm, ctm for every other driver); vector outputs need ctm:" + methods);
   cmd->add_option("--size", a->size, "Raster size WxH (default: the scene's image size; must keep its aspect ratio)");
   cmd->add_option("--spp", a->spp, "N: N x N stratified samples per pixel (box filter)")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides the scene's max_depth)")->check(CLI::Range(0, 16));
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->add_option("--bit-depth", a->bit_depth, "Bits per channel: 8 or 16")->check(CLI::IsMember({8, 16}))->capture_default_str();
   cmd->add_option("--tol", a->tol, "ctm, mpa, spa: geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image)")->check(CLI::PositiveNumber);
-  cmd->add_option("--order", a->order, "mpa: painter's order within a mirror: exact (per overlap piece) or seed (distance from the mirror's centre, ch. 5)")->check(CLI::IsMember({"exact", "seed"}))->capture_default_str();
-  cmd->add_option("--z", a->z, "mzm: depth for the z-test: ray (along the mirror ray) or seed (from the mirror's centre, ch. 6)")->check(CLI::IsMember({"ray", "seed"}))->capture_default_str();
+  add_method_options(cmd, a->variants);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line on stderr");
   add_driver_options(cmd, a->drv);
   return [a]() {
-    // Raster files are written directly; everything else goes through a driver, from the forest.
+    // .png, .ppm and stdout default to the ray tracer and take every method's rows, as do the
+    // other raster drivers; ctm into any other output is drawn from its forest by the driver.
     const std::string ext = file_extension(a->out);
-    const bool direct = a->drv.driver.empty() && (a->out == "-" || ext == "png" || ext == "ppm");
-    if (a->method.empty()) a->method = direct ? "rt" : "ctm";
-    if (!direct) return render_through_driver(*a);
-    const RenderMethod* method = find_render_method(a->method);
-    if (!method) throw InputError("--method: unknown method \"" + a->method + "\" (see render --help)");
-    const LoadedScene loaded = load_scene_file(a->scene);
-    if (!a->quiet)
-      for (const std::string& w : loaded.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    const Scene& scene = loaded.scene;
-    RenderRequest req;
-    req.width = scene.width;
-    req.height = scene.height;
-    if (!a->size.empty()) {
-      parse_size(a->size, "--size", req.width, req.height);
-      check_aspect(scene.width, scene.height, req.width, req.height, "--size");
-    }
-    req.spp = a->spp;
-    req.max_depth = a->depth;
-    req.threads = a->threads;
-    req.progress = !a->quiet;
-    const RasterFormat format = a->out == "-" ? RasterFormat::kPpm : raster_format_for(a->out);
-    auto writer = RasterWriter::open(format, a->out, req.width, req.height, a->bit_depth);
-    if (a->tol > 0) req.tol = a->tol * 2 * Camera(scene).half_height();
-    req.order = a->order;
-    req.z = a->z;
-    method->render(scene, req, *writer);
-    writer->finish();
-    return 0;
+    const bool rows_default = a->drv.driver.empty() && (a->out == "-" || ext == "png" || ext == "ppm");
+    if (a->method.empty()) a->method = rows_default ? "rt" : "ctm";
+    if (a->method == "ctm" && !rows_default) return render_through_driver(*a);
+    return render_rows(*a);
   };
 }
 

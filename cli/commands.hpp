@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <map>
 #include <string>
 
 namespace catoptric::cli {
@@ -22,6 +23,10 @@ Action add_build(CLI::App& app);
 Action add_contour(CLI::App& app);
 Action add_export_pov(CLI::App& app);  // scene -> POV-Ray file
 Action add_bench(CLI::App& app);       // docs/bench/ report
+
+// Every method's own options from the registry (`--order`, `--z`, ...) into `variants`: option
+// name -> chosen variant, preset to each option's default.
+void add_method_options(CLI::App* cmd, std::map<std::string, std::string>& variants);
 
 // "WxH" -> (W, H); throws InputError naming the option.
 void parse_size(const std::string& text, const std::string& option, int& w, int& h);

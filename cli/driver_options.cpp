@@ -32,4 +32,17 @@ const drivers::DriverInfo& choose_driver(const DriverArgs& a, const std::string&
   return *info;
 }
 
+std::unique_ptr<drivers::RowWriter> open_raster_output(const DriverArgs& a,
+                                                        const drivers::DriverOptions& options,
+                                                        int width, int height, OutputFile& out) {
+  const drivers::DriverInfo& info = a.driver.empty() && out.path() == "-"
+                                        ? *drivers::find_driver("pnm")
+                                        : choose_driver(a, out.path());
+  if (!info.raster)
+    throw InputError(out.path() + ": the " + info.name +
+                     " driver draws the CTM's forest only; use --method ctm or a raster output "
+                     "(png, ppm, pgm, pbm, pwg)");
+  return drivers::open_rows(*info.raster, width, height, options, out);
+}
+
 }  // namespace catoptric::cli

@@ -2,8 +2,10 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <memory>
 #include <string>
 
+#include "common/raster_driver.hpp"
 #include "driver.hpp"
 
 namespace catoptric::cli {
@@ -20,5 +22,12 @@ void add_driver_options(CLI::App* cmd, DriverArgs& args);
 
 // The driver named by --driver, else the one for the output's extension; throws InputError.
 const drivers::DriverInfo& choose_driver(const DriverArgs& args, const std::string& output);
+
+// A width x height raster written row by row to `out` through its driver's row-stream entry:
+// the driver of --driver or the output's extension, pnm (PPM) for stdout without --driver.
+// Throws InputError when that driver draws only forests (vector output).
+std::unique_ptr<drivers::RowWriter> open_raster_output(const DriverArgs& args,
+                                                        const drivers::DriverOptions& options,
+                                                        int width, int height, OutputFile& out);
 
 }  // namespace catoptric::cli

@@ -2,8 +2,9 @@
 // and its options (never global state). The call protocol is written out in prose in
 // docs/driver-writers.md; in short:
 //
-//   1. The front end picks a DriverInfo from the registry (drivers/registry/driver_registry.cpp) by --driver
-//      or by the output's extension, and fills DriverOptions from the command line.
+//   1. The front end (cli/) picks a DriverInfo from the registry
+//      (drivers/registry/driver_registry.cpp) by --driver or by the output's extension, and
+//      fills DriverOptions from the command line.
 //   2. It opens the output (OutputFile: a temporary renamed into place on success, or stdout)
 //      and calls info.draw(source, options, out) once.
 //   3. draw() reads the header, computes the page (common/page_geometry.hpp), then emits
@@ -11,6 +12,9 @@
 //      the source for the patches of one band of rows at a time.
 //   4. draw() returns normally only when everything was written; the front end then commits
 //      the file. On any error it throws (InputError for bad options) and the file vanishes.
+//
+// Raster drivers also have a row-stream entry (DriverInfo::raster, common/raster_driver.hpp)
+// that `render` uses for the methods that produce rows instead of a forest.
 #pragma once
 
 #include <string>
@@ -21,6 +25,8 @@
 #include "io/output_file.hpp"
 
 namespace catoptric::drivers {
+
+struct RasterFormat;  // common/raster_driver.hpp
 
 // Drivers read forests through this interface (src/forest/forest_source.hpp).
 using forest::ForestSource;
@@ -58,6 +64,7 @@ struct DriverInfo {
   unsigned capabilities;    // Capability flags
   const char* summary;      // one line for `catoptric drivers`
   void (*draw)(ForestSource& source, const DriverOptions& options, OutputFile& out);
+  const RasterFormat* raster = nullptr;  // raster drivers: rows in, the same file out
 };
 
 }  // namespace catoptric::drivers

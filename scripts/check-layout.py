@@ -2,13 +2,21 @@
 """Checks the layout rules of docs/architecture.md on src/, drivers/ and cli/:
   1. no include from src/ into drivers/ (the engine never sees the drivers);
   2. no include cycle between folders (a folder is the directory a file is in);
-  3. no file over 600 lines, no function over 100 lines (--sizes; a brace-matching scan).
+  3. no file over 600 lines, no function over 100 lines (--sizes; a brace-matching scan),
+     apart from the files of SIZE_EXEMPT.
 Prints every violation and exits 1 if there is one. Usage: scripts/check-layout.py [--sizes]"""
 import os, re, sys
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 MAX_FILE_LINES, MAX_FUNCTION_LINES = 600, 100
+# Temporary: files over the size rules that another engineer is splitting right now. Each entry
+# says who and why; remove it when that work lands (the check then holds for the file again).
+SIZE_EXEMPT = {
+    # The forest file reader/writer: its split along the file's sections (HEAD, NAME, NODE,
+    # CHNS, STAT, SUBP, YIDX) is the vector work's (issue 15 leaves src/forest/file/ to it).
+    'src/forest/file/forest_file.cpp',
+}
 
 
 def sources(top):
@@ -112,6 +120,8 @@ def main():
         errors.append('include cycle between folders ' + ', '.join(comp) + ': ' + detail)
     if '--sizes' in sys.argv:
         for f in files:
+            if f in SIZE_EXEMPT:
+                continue
             n = open(os.path.join(ROOT, f)).read().count('\n')
             if n > MAX_FILE_LINES:
                 errors.append(f'{f}: {n} lines (at most {MAX_FILE_LINES})')

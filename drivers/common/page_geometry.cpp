@@ -56,12 +56,17 @@ void parse_page_size(const std::string& page, double& w_in, double& h_in) {
   h_in = parse_positive(body.substr(x + 1), page) / unit;
 }
 
+double resolve_dpi(const DriverOptions& opt, double default_dpi) {
+  if (!(opt.dpi >= 0)) throw InputError("--dpi: must be positive, got " + std::to_string(opt.dpi));
+  const double dpi = opt.dpi > 0 ? opt.dpi : default_dpi;
+  if (!(dpi > 0) || dpi > 1e5) throw InputError("--dpi: must be in (0, 100000]");
+  return dpi;
+}
+
 PageGeometry resolve_page(const forest::Forest& header, const DriverOptions& opt,
                           double default_dpi) {
   PageGeometry g;
-  if (!(opt.dpi >= 0)) throw InputError("--dpi: must be positive, got " + std::to_string(opt.dpi));
-  g.dpi = opt.dpi > 0 ? opt.dpi : default_dpi;
-  if (!(g.dpi > 0) || g.dpi > 1e5) throw InputError("--dpi: must be in (0, 100000]");
+  g.dpi = resolve_dpi(opt, default_dpi);
   if (opt.width_px > 0 || opt.height_px > 0) {
     if (!opt.page.empty()) throw InputError("--size and --page: give one of them, not both");
     g.width_px = opt.width_px, g.height_px = opt.height_px;

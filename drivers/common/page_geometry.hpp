@@ -31,6 +31,9 @@ struct PageGeometry {
 // Page name or custom size to inches; throws InputError("--page: ...").
 void parse_page_size(const std::string& page, double& width_in, double& height_in);
 
+// --dpi, or default_dpi when it is 0; throws InputError("--dpi: ...") outside (0, 1e5].
+double resolve_dpi(const DriverOptions& options, double default_dpi);
+
 // Resolves the options against the forest's frame. default_dpi is used when options.dpi is 0.
 // Throws InputError for impossible requests (margins eating the page, absurd sizes).
 PageGeometry resolve_page(const forest::Forest& header, const DriverOptions& options,

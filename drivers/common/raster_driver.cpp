@@ -1,9 +1,23 @@
 #include "common/raster_driver.hpp"
 
-#include "raster/band_render.hpp"
 #include "core/error.hpp"
+#include "raster/band_render.hpp"
 
 namespace catoptric::drivers {
+
+void quantise_row(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
+  const unsigned maxval = bit_depth == 16 ? 65535u : 255u;
+  out.resize(bit_depth == 16 ? 2 * n : n);
+  for (size_t k = 0; k < n; ++k) {
+    const unsigned q = quantise_channel(values[k], maxval);
+    if (bit_depth == 16) {
+      out[2 * k] = (unsigned char)(q >> 8);
+      out[2 * k + 1] = (unsigned char)(q & 255);
+    } else {
+      out[k] = (unsigned char)q;
+    }
+  }
+}
 
 void render_page(ForestSource& source, const DriverOptions& options, const PageGeometry& page,
                  const std::function<void(int, int, const double*)>& rows) {
@@ -14,6 +28,23 @@ void render_page(ForestSource& source, const DriverOptions& options, const PageG
   job.threads = options.threads;
   job.progress = options.progress;
   raster::render_bands(source, job, rows);
+}
+
+void draw_raster(const RasterFormat& format, ForestSource& source, const DriverOptions& options,
+                 OutputFile& out) {
+  const PageGeometry page = resolve_page(source.header(), options, format.default_dpi);
+  const std::unique_ptr<RowWriter> writer = format.open(page, options, out);
+  render_page(source, options, page,
+              [&](int first, int count, const double* rgb) { writer->rows(first, count, rgb); });
+  writer->finish();
+}
+
+std::unique_ptr<RowWriter> open_rows(const RasterFormat& format, int width, int height,
+                                     const DriverOptions& options, OutputFile& out) {
+  PageGeometry page;
+  page.width_px = width, page.height_px = height;
+  page.dpi = resolve_dpi(options, format.default_dpi);
+  return format.open(page, options, out);
 }
 
 void check_bit_depth(const DriverOptions& options, const char* driver, bool allow_one) {

@@ -1,19 +1,57 @@
-// What the raster drivers (png, pnm, pwg) share: page geometry, banded rendering of the
-// subdivision view, and quantisation. Values are linear and clamped, with no gamma curve
-// (the scene spec); grey is the Rec. 709 luminance of the linear values.
+// What the raster drivers (png, pnm, pwg) share: the row-stream entry, banded rendering of the
+// subdivision view, and quantisation. Values are linear and clamped, with no gamma curve (the
+// scene spec); grey is the Rec. 709 luminance of the linear values.
+//
+// Each raster driver is one encoder, a RowWriter: rows of linear RGB arrive top to bottom,
+// each once, and are written at once. The forest path (draw_raster) feeds it from the banded
+// rasteriser; `catoptric render` feeds it from a method that produces rows (open_rows).
 #pragma once
 
-#include "io/raster_writer.hpp"
-
 #include <functional>
+#include <memory>
+#include <vector>
 
-#include "driver.hpp"
 #include "common/page_geometry.hpp"
+#include "driver.hpp"
+#include "raster/pixel_render.hpp"
 
 namespace catoptric::drivers {
 
-// One quantiser for every raster output (src/io/raster_writer.hpp): clamp, round, no gamma.
-inline unsigned quantise_channel(double v, unsigned maxval) { return quantise(v, maxval); }
+class RowWriter : public RowSink {
+ public:
+  // Writes the trailer. The caller commits the OutputFile afterwards.
+  virtual void finish() = 0;
+};
+
+// A raster driver's row-stream entry, in its registry row (DriverInfo::raster).
+struct RasterFormat {
+  double default_dpi;
+  // Checks the options (InputError) and writes the file header for a page of
+  // page.width_px x page.height_px at page.dpi.
+  std::unique_ptr<RowWriter> (*open)(const PageGeometry& page, const DriverOptions& options,
+                                     OutputFile& out);
+};
+
+// The forest path of every raster driver: resolves the page, renders it band by band and
+// streams the rows through the format's writer.
+void draw_raster(const RasterFormat& format, ForestSource& source, const DriverOptions& options,
+                 OutputFile& out);
+
+// For rows made elsewhere: a width x height raster at options.dpi (or the format's default).
+std::unique_ptr<RowWriter> open_rows(const RasterFormat& format, int width, int height,
+                                     const DriverOptions& options, OutputFile& out);
+
+// The one quantiser of every raster output: clamp to [0, 1], round, no gamma. NaN gives 0.
+inline unsigned quantise_channel(double v, unsigned maxval) {
+  if (!(v > 0.0)) return 0;
+  if (v >= 1.0) return maxval;
+  return unsigned(v * maxval + 0.5);
+}
+
+// Quantises `count` linear values into bytes: one each at 8 bits, two (big-endian, as PNG, PPM
+// and PWG store them) at 16. `out` is resized to fit.
+void quantise_row(const double* values, size_t count, int bit_depth,
+                  std::vector<unsigned char>& out);
 
 inline double luminance(const double* rgb) {
   return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];

@@ -4,9 +4,11 @@
 // stdout give ppm).
 #pragma once
 
-#include "driver.hpp"
+#include "common/raster_driver.hpp"
 
 namespace catoptric::drivers {
+
+extern const RasterFormat kPnmFormat;
 
 void draw_pnm(ForestSource& source, const DriverOptions& options, OutputFile& out);
 

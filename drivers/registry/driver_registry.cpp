@@ -1,4 +1,4 @@
-// The one table of drivers: name, extensions, capabilities, entry point. To add a driver,
+// The one table of drivers: name, extensions, capabilities, summary, entry points. To add a driver,
 // write drivers/<name>/driver_<name>.{hpp,cpp} and add its row here (docs/driver-writers.md).
 #include <sstream>
 
@@ -16,10 +16,9 @@ namespace catoptric::drivers {
 
 const std::vector<DriverInfo>& driver_registry() {
   static const std::vector<DriverInfo> table = {
-      // Rows are added by each driver's issue work; see docs/driver-writers.md.
-      {"png", "png", kRaster | kStreaming | kFills, "PNG, exact area-coverage anti-aliasing, 8/16-bit RGB, banded", draw_png},
-      {"pnm", "ppm pgm pbm pnm", kRaster | kStreaming | kFills, "Netpbm P4/P5/P6 (pbm, pgm, ppm), 8/16-bit, banded", draw_pnm},
-      {"pwg", "pwg", kRaster | kStreaming | kFills, "PWG Raster (IPP Everywhere / CUPS), sRGB 8/16-bit, 300 dpi default", draw_pwg},
+      {"png", "png", kRaster | kStreaming | kFills, "PNG, exact area-coverage anti-aliasing, 8/16-bit RGB, banded", draw_png, &kPngFormat},
+      {"pnm", "ppm pgm pbm pnm", kRaster | kStreaming | kFills, "Netpbm P4/P5/P6 (pbm, pgm, ppm), 8/16-bit, banded", draw_pnm, &kPnmFormat},
+      {"pwg", "pwg", kRaster | kStreaming | kFills, "PWG Raster (IPP Everywhere / CUPS), sRGB 8/16-bit, 300 dpi default", draw_pwg, &kPwgFormat},
       {"pdf", "pdf", kVector | kCurves | kFills | kColourMesh,
        "PDF via Cairo: exact curves, flat fills, phong as native mesh shading", draw_pdf_cairo},
       {"pdf-haru", "pdf", kVector | kCurves | kFills,

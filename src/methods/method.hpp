@@ -1,8 +1,10 @@
 // Rendering methods selectable with `render --method`. Each renders a scene to a raster, row by
-// row, into a RowSink. Each method lives in its own folder (rt/, ctm/, mpa/, mzm/, spa/); the
-// one table of them is src/methods/registry/method_registry.cpp (docs/method-writers.md).
+// row, into a RowSink. Each method lives in its own folder (rt/, ctm/, mpa/, mzm/, spa/) and
+// declares its own options there; the one table of them is
+// src/methods/registry/method_registry.cpp (docs/method-writers.md).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,27 @@
 #include "scene/scene.hpp"
 
 namespace catoptric {
+
+// A method's own option, `--NAME VARIANT`: one of a few named variants. `render`, `accuracy`
+// and the bench add and read it from the registry; the method reads RenderRequest::variant.
+struct MethodOption {
+  std::string name;                   // the command-line flag without its dashes: "order"
+  std::vector<std::string> variants;  // the first is the default
+  std::string help;                   // one line for --help
+};
+
+// What the bench sweeps for a method in its speed-against-accuracy section.
+enum class MethodKnob {
+  kNone,  // the default setting only
+  kSpp,   // --spp: N x N samples per pixel
+  kTol,   // --tol: the geometric tolerance
+};
+
+// What Table 9.1 of the thesis claims for one of its methods (the bench prints it).
+struct ThesisClaim {
+  std::string method;  // "modified painter's algorithm (ch. 5)"; empty: not the thesis's
+  std::string time, space;
+};
 
 struct RenderRequest {
   int width = 0, height = 0;  // raster size (same aspect as the scene)
@@ -19,19 +42,28 @@ struct RenderRequest {
   bool progress = false;
   double tol = 0;             // geometric tolerance in image-plane units; 0: the method's default
                               // (a quarter pixel of the output)
-  std::string order = "exact";  // mpa: "exact" (radical-plane / per-piece) or "seed" (ch. 5 sort)
-  std::string z = "ray";        // mzm: "ray" (distance along the mirror ray) or "seed" (from the
-                                // mirror's centre, ch. 6)
+  // The chosen variants of the methods' own options, by option name; unset ones take their
+  // default.
+  std::map<std::string, std::string> variants;
+
+  // The variant chosen for `option`: its default when unset; InputError when not one of them.
+  const std::string& variant(const MethodOption& option) const;
 };
 
 struct RenderMethod {
   std::string name;
   std::string summary;
   void (*render)(const Scene& scene, const RenderRequest& request, RowSink& sink);
+  MethodKnob knob = MethodKnob::kNone;
+  std::vector<MethodOption> options;  // its own options (option names are unique in the table)
+  ThesisClaim thesis;
 };
 
 // Every method, rt first (src/methods/registry/method_registry.cpp).
 const std::vector<RenderMethod>& render_methods();
 const RenderMethod* find_render_method(const std::string& name);
+
+// Every method's own options, once each, in registry order (for the command line).
+std::vector<const MethodOption*> method_options();
 
 }  // namespace catoptric

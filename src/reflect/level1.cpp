@@ -338,106 +338,139 @@ const char* level1_case_name(Level1Case c) {
   return "?";
 }
 
-Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& opt) {
-  Level1Result res;
-  const double eps = opt.eps;
-  const double tol = opt.point_tol > 0 ? opt.point_tol : eps;
-  const Vec2 o = g.axis_image();
-  const double o_size = length(g.image_at(0.0, g.theta_rim()) - o);
-  Level1Assembler as{g, tol, 0.05 * o_size, res};
-  const double tr = g.theta_rim();
+namespace {
 
-  const auto count = [&res]() { ++res.half_plane_solves; };
-  const auto nan2 = Vec2(std::nan(""), std::nan(""));
-  // Points of the branches.
-  const auto lo_at_phi = [&](double phi) {
-    count();
-    const HalfPlaneInterval iv = g.interval_at_phi(phi);
-    return iv.empty ? nan2 : g.image_at(phi, iv.lo);
-  };
-  const auto hi_at_phi = [&](double phi) {
-    count();
-    const HalfPlaneInterval iv = g.interval_at_phi(phi);
-    return iv.empty ? nan2 : g.image_at(phi, iv.hi);
-  };
-  const auto rim_at_phi = [&](double phi) { return g.image_at(phi, tr); };
-  std::vector<Piece> pieces;
-  std::vector<Level1Loop> loops;
+// level1_numerical by its cases: the branches of the outline as functions of a parameter, the
+// case analysis of where S lies (off the axis line: case A; on it: case B), the loops they give.
+class Level1Numerical {
+ public:
+  Level1Numerical(const Level1Reflection& g, const Level1Options& opt, Level1Result& res)
+      : g_(g),
+        res_(res),
+        tr_(g.theta_rim()),
+        as_{g, opt.point_tol > 0 ? opt.point_tol : opt.eps,
+            0.05 * length(g.image_at(0.0, g.theta_rim()) - g.axis_image()), res} {}
 
-  if (!g.axis_meets_sphere()) {
-    // Case A: S misses the axis. Planes by psi; loop parameter tau: lo branch for tau in
-    // [0, pi] (psi = tau - pi/2), hi branch for tau in [pi, 2 pi] (psi = 3 pi/2 - tau).
-    const auto tangency = [&](double tau) {
-      double tm = std::fmod(tau, kTwoPi);
-      if (tm < 0) tm += kTwoPi;
-      const bool lo_branch = tm <= kPi;
-      const double psi = lo_branch ? tm - kPi / 2 : 1.5 * kPi - tm;
-      count();
-      const HalfPlaneInterval iv = g.interval_at_psi(psi);
-      if (iv.empty) return nan2;
-      return g.image_at(g.phi_of_psi(psi), lo_branch ? iv.lo : iv.hi);
-    };
-    const double pc = g.phi_of_reflected_center();
-    const double delta = g.axis_distance(), rho = g.reflected_radius();
+  std::vector<Level1Loop> loops() {
+    if (!g_.axis_meets_sphere())
+      off_axis();
+    else
+      on_axis();
+    return std::move(loops_);
+  }
+
+ private:
+  // Points of the branches: the near (lo) and far (hi) tangency and O's outline (the rim).
+  Vec2 lo_at_phi(double phi) const {
+    ++res_.half_plane_solves;
+    const HalfPlaneInterval iv = g_.interval_at_phi(phi);
+    return iv.empty ? kNan2 : g_.image_at(phi, iv.lo);
+  }
+  Vec2 hi_at_phi(double phi) const {
+    ++res_.half_plane_solves;
+    const HalfPlaneInterval iv = g_.interval_at_phi(phi);
+    return iv.empty ? kNan2 : g_.image_at(phi, iv.hi);
+  }
+  Vec2 rim_at_phi(double phi) const { return g_.image_at(phi, tr_); }
+  // Case A's loop parameter tau: lo branch for tau in [0, pi] (psi = tau - pi/2), hi branch for
+  // tau in [pi, 2 pi] (psi = 3 pi/2 - tau).
+  Vec2 tangency_at_tau(double tau) const {
+    double tm = std::fmod(tau, kTwoPi);
+    if (tm < 0) tm += kTwoPi;
+    const bool lo_branch = tm <= kPi;
+    const double psi = lo_branch ? tm - kPi / 2 : 1.5 * kPi - tm;
+    ++res_.half_plane_solves;
+    const HalfPlaneInterval iv = g_.interval_at_psi(psi);
+    if (iv.empty) return kNan2;
+    return g_.image_at(g_.phi_of_psi(psi), lo_branch ? iv.lo : iv.hi);
+  }
+  std::function<Vec2(double)> branch(Vec2 (Level1Numerical::*f)(double) const) const {
+    return [this, f](double t) { return (this->*f)(t); };
+  }
+
+  // Case A: S misses the axis line. Planes by psi.
+  void off_axis() {
+    const double pc = g_.phi_of_reflected_center();
+    const double delta = g_.axis_distance(), rho = g_.reflected_radius();
     const double alpha = std::asin(std::min(1.0, rho / delta));  // planes cut S within pc +- alpha
-    const bool covered_lo = !g.interval_at_psi(-kPi / 2).empty;
-    const bool covered_hi = !g.interval_at_psi(kPi / 2).empty;
-    if (!(g.rim_clearance(pc) < 0)) {
+    const bool covered_lo = !g_.interval_at_psi(-kPi / 2).empty;
+    const bool covered_hi = !g_.interval_at_psi(kPi / 2).empty;
+    const auto tangency = branch(&Level1Numerical::tangency_at_tau);
+    if (!(g_.rim_clearance(pc) < 0)) {
       // No rim ray meets S: either every section is reachable or none is.
-      res.configuration = covered_lo || covered_hi ? Level1Case::kClear : Level1Case::kUnreachable;
+      res_.configuration =
+          covered_lo || covered_hi ? Level1Case::kClear : Level1Case::kUnreachable;
       if (covered_lo != covered_hi)
-        res.diagnostics.push_back("end planes disagree about reachability (grazing end point)");
+        res_.diagnostics.push_back("end planes disagree about reachability (grazing end point)");
       if (covered_lo || covered_hi)
-        loops.push_back(as.loop({{PieceKind::kTangency, 0.0, kTwoPi, tangency}}, false));
-    } else {
-      res.configuration = Level1Case::kReachesOutline;
-      const auto rim = [&](double phi) { return g.rim_clearance(phi); };
-      const double pa = roots::bracketed(rim, pc - alpha, pc);
-      const double pb = roots::bracketed(rim, pc, pc + alpha);
-      const auto psi_of = [&](double phi) {
-        return std::asin(std::clamp(delta / rho * std::sin(pc - phi), -1.0, 1.0));
-      };
-      const double psi1 = std::min(psi_of(pa), psi_of(pb)), psi2 = std::max(psi_of(pa), psi_of(pb));
-      const double tau0 = covered_lo ? -kPi / 2 - psi1 : psi1 + kPi / 2;
-      const double tau1 = covered_hi ? 1.5 * kPi - psi2 : psi2 + kPi / 2;
-      const auto rim_psi = [&](double psi) { return g.image_at(g.phi_of_psi(psi), tr); };
-      pieces.push_back(
-          {PieceKind::kTangency, tau0, tau1, tangency, true, rim_psi(psi1), rim_psi(psi2)});
-      pieces.push_back({PieceKind::kRim, psi2, psi1, rim_psi});
-      loops.push_back(as.loop(pieces, false));
+        loops_.push_back(as_.loop({{PieceKind::kTangency, 0.0, kTwoPi, tangency}}, false));
+      return;
     }
-  } else {
-    // Case B: S meets the axis line; every plane cuts it; planes by phi.
+    res_.configuration = Level1Case::kReachesOutline;
+    const auto rim = [&](double phi) { return g_.rim_clearance(phi); };
+    const double pa = roots::bracketed(rim, pc - alpha, pc);
+    const double pb = roots::bracketed(rim, pc, pc + alpha);
+    const auto psi_of = [&](double phi) {
+      return std::asin(std::clamp(delta / rho * std::sin(pc - phi), -1.0, 1.0));
+    };
+    const double psi1 = std::min(psi_of(pa), psi_of(pb)), psi2 = std::max(psi_of(pa), psi_of(pb));
+    const double tau0 = covered_lo ? -kPi / 2 - psi1 : psi1 + kPi / 2;
+    const double tau1 = covered_hi ? 1.5 * kPi - psi2 : psi2 + kPi / 2;
+    const auto rim_psi = [this](double psi) { return g_.image_at(g_.phi_of_psi(psi), tr_); };
+    std::vector<Piece> pieces;
+    pieces.push_back(
+        {PieceKind::kTangency, tau0, tau1, tangency, true, rim_psi(psi1), rim_psi(psi2)});
+    pieces.push_back({PieceKind::kRim, psi2, psi1, rim_psi});
+    loops_.push_back(as_.loop(pieces, false));
+  }
+
+  // Case B: S meets the axis line; every plane cuts it; planes by phi.
+  void on_axis() {
     // The reflected axis ray: from the point facing the eye, back along the axis.
-    const Vec3 facing = g.mirror_center() + g.mirror_radius() * g.axis_to_eye();
+    const Vec3 facing = g_.mirror_center() + g_.mirror_radius() * g_.axis_to_eye();
     const bool axis_hit =
-        half_line_distance(g.reflected_center(), facing, g.axis_to_eye()) < g.reflected_radius();
-    const double p0 = g.phi_of_reflected_center();
+        half_line_distance(g_.reflected_center(), facing, g_.axis_to_eye()) < g_.reflected_radius();
+    const double p0 = g_.phi_of_reflected_center();
+    const auto lo = branch(&Level1Numerical::lo_at_phi), hi = branch(&Level1Numerical::hi_at_phi);
+    const auto rim_branch = branch(&Level1Numerical::rim_at_phi);
     if (axis_hit) {
-      res.configuration = Level1Case::kContainsAxis;
-      loops.push_back(as.loop({{PieceKind::kTangency, p0, p0 + kTwoPi, hi_at_phi}}, false));
+      res_.configuration = Level1Case::kContainsAxis;
+      loops_.push_back(as_.loop({{PieceKind::kTangency, p0, p0 + kTwoPi, hi}}, false));
+      return;
+    }
+    const double rc0 = g_.rim_clearance(p0), rcpi = g_.rim_clearance(p0 + kPi);
+    if (!(rc0 < 0)) {
+      res_.configuration = Level1Case::kInShadow;
+    } else if (rcpi < 0 || g_.axis_distance() == 0) {
+      res_.configuration = Level1Case::kAnnulus;
+      loops_.push_back(as_.loop({{PieceKind::kRim, p0, p0 + kTwoPi, rim_branch}}, false));
+      loops_.push_back(as_.loop({{PieceKind::kTangency, p0, p0 + kTwoPi, lo}}, true));
     } else {
-      const double rc0 = g.rim_clearance(p0), rcpi = g.rim_clearance(p0 + kPi);
-      if (!(rc0 < 0)) {
-        res.configuration = Level1Case::kInShadow;
-      } else if (rcpi < 0 || g.axis_distance() == 0) {
-        res.configuration = Level1Case::kAnnulus;
-        loops.push_back(as.loop({{PieceKind::kRim, p0, p0 + kTwoPi, rim_at_phi}}, false));
-        loops.push_back(as.loop({{PieceKind::kTangency, p0, p0 + kTwoPi, lo_at_phi}}, true));
-      } else {
-        res.configuration = Level1Case::kCrescent;
-        const auto rim = [&](double phi) { return g.rim_clearance(phi); };
-        const double pa = roots::bracketed(rim, p0 - kPi, p0);
-        const double pb = roots::bracketed(rim, p0, p0 + kPi);
-        pieces.push_back(
-            {PieceKind::kTangency, pa, pb, lo_at_phi, true, rim_at_phi(pa), rim_at_phi(pb)});
-        pieces.push_back({PieceKind::kRim, pb, pa, rim_at_phi});
-        loops.push_back(as.loop(pieces, false));
-      }
+      res_.configuration = Level1Case::kCrescent;
+      const auto rim = [&](double phi) { return g_.rim_clearance(phi); };
+      const double pa = roots::bracketed(rim, p0 - kPi, p0);
+      const double pb = roots::bracketed(rim, p0, p0 + kPi);
+      std::vector<Piece> pieces;
+      pieces.push_back(
+          {PieceKind::kTangency, pa, pb, lo, true, rim_at_phi(pa), rim_at_phi(pb)});
+      pieces.push_back({PieceKind::kRim, pb, pa, rim_branch});
+      loops_.push_back(as_.loop(pieces, false));
     }
   }
 
-  for (Level1Loop& lp : loops) {
+  static inline const Vec2 kNan2 = Vec2(std::nan(""), std::nan(""));
+  const Level1Reflection& g_;
+  Level1Result& res_;
+  const double tr_;
+  Level1Assembler as_;
+  std::vector<Level1Loop> loops_;
+};
+
+}  // namespace
+
+Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& opt) {
+  Level1Result res;
+  for (Level1Loop& lp : Level1Numerical(g, opt, res).loops()) {
     if (lp.component.points.size() < 3) {
       res.diagnostics.push_back("a loop with fewer than 3 points was dropped");
       continue;
@@ -448,7 +481,7 @@ Level1Result level1_numerical(const Level1Reflection& g, const Level1Options& op
       // per cent further, so it is asked for 0.9 eps (checked by tests with 40 samples and
       // from the curve's side, tests/reflect/level1_test.cpp).
       lp.component.beziers = fit_cubic_chain(
-          pts, true, 0.9 * eps, [&](Vec2 p) { return project_to_level1_outline(g, pts, p); },
+          pts, true, 0.9 * opt.eps, [&](Vec2 p) { return project_to_level1_outline(g, pts, p); },
           fit_nodes(pts, lp.corners));
     }
     res.loops.push_back(std::move(lp));

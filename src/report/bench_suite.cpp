@@ -15,12 +15,14 @@
 #include <map>
 #include <sstream>
 
+#include "core/error.hpp"
 #include "io/output_file.hpp"
+#include "methods/method.hpp"
 #include "raster/png_read.hpp"
+#include "report/bench_compare.hpp"
 #include "scene/pov_export.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
-#include "core/error.hpp"
 
 namespace catoptric::bench {
 namespace {
@@ -138,20 +140,20 @@ void fit_size(const Scene& s, int n, int& w, int& h) {
 
 // ---- methods and their knobs ---------------------------------------------------------------
 
-enum class KnobKind { kSpp, kTol, kNone };
-
-KnobKind knob_kind(const std::string& method) {
-  if (method == "rt" || method == "mzm") return KnobKind::kSpp;
-  if (method == "ctm" || method == "mpa" || method == "spa") return KnobKind::kTol;
-  return KnobKind::kNone;
+// The registry's knob of a method (what its accuracy curve sweeps).
+MethodKnob knob_kind(const std::string& method) {
+  const RenderMethod* m = find_render_method(method);
+  return m ? m->knob : MethodKnob::kNone;
 }
 
-// A method's variants: the curve name and the extra options selecting it.
-std::vector<std::pair<std::string, std::vector<std::string>>> variants(const std::string& m,
-                                                                       bool with_seed) {
+// A method's curves: its default, then one per other variant of each of its own options (from
+// the registry): the curve name and the extra options selecting it.
+std::vector<std::pair<std::string, std::vector<std::string>>> variants(const std::string& m) {
   std::vector<std::pair<std::string, std::vector<std::string>>> v = {{m, {}}};
-  if (with_seed && m == "mpa") v.push_back({"mpa seed order", {"--order", "seed"}});
-  if (with_seed && m == "mzm") v.push_back({"mzm seed z", {"--z", "seed"}});
+  if (const RenderMethod* method = find_render_method(m))
+    for (const MethodOption& o : method->options)
+      for (size_t k = 1; k < o.variants.size(); ++k)
+        v.push_back({m + " " + o.variants[k] + " " + o.name, {"--" + o.name, o.variants[k]}});
   return v;
 }
 
@@ -341,9 +343,9 @@ class Planner {
       fit_size(s, size, w, h);
       const std::string ref = reference(name, s, w, h, s.max_depth);
       for (const std::string& m : c_.methods) {
-        for (auto& [curve, extra] : variants(m, true)) {
-          const KnobKind k = knob_kind(m);
-          if (k == KnobKind::kSpp) {
+        for (auto& [curve, extra] : variants(m)) {
+          const MethodKnob k = knob_kind(m);
+          if (k == MethodKnob::kSpp) {
             for (int spp : spps) {
               std::vector<std::string> e = extra;
               e.insert(e.end(), {"--spp", std::to_string(spp)});
@@ -351,7 +353,7 @@ class Planner {
                          s.max_depth, true)
                   .reference = ref;
             }
-          } else if (k == KnobKind::kTol) {
+          } else if (k == MethodKnob::kTol) {
             for (double t : tols_px) {
               std::vector<std::string> e = extra;
               char tol[40];
@@ -392,10 +394,10 @@ class Planner {
       const std::string ref = reference(st.name, st.scene, w, h, d);
       stability_what_[st.name] = st.what;
       for (const std::string& m : c_.methods)
-        for (auto& [curve, extra] : variants(m, true)) {
+        for (auto& [curve, extra] : variants(m)) {
           std::vector<std::string> e = extra;
           std::string knob = "default";
-          if (knob_kind(m) == KnobKind::kSpp) {
+          if (knob_kind(m) == MethodKnob::kSpp) {
             e.insert(e.end(), {"--spp", "8"});
             knob = "spp 8";
           }
@@ -485,18 +487,8 @@ std::string pov_version_text() {
   return text.empty() ? "POV-Ray (version unknown)" : text;
 }
 
-}  // namespace
-
-std::string stability_verdict(const BenchRun& r) {
-  if (!r.result.ok()) return r.result.timed_out ? "timeout" : "failed (" + r.result.status() + ")";
-  if (!r.has_diff) return "failed (" + (r.note.empty() ? std::string("no image") : r.note) + ")";
-  if (r.diff.meets_bar()) return "accurate";
-  if (r.diff.mean_abs > 4.0 / 255 || r.diff.within_4 < 0.9) return "wrong";
-  return "degraded";
-}
-
-int run_bench(const BenchConfig& config) {
-  BenchConfig c = config;
+// Throws InputError for a section, samples folder or stability case that does not exist.
+void check_config(const BenchConfig& c) {
   for (const std::string& s : c.sections)
     if (std::find(kSections.begin(), kSections.end(), s) == kSections.end())
       throw InputError("--only: unknown section \"" + s + "\" (n, d, R, accuracy, stability)");
@@ -514,6 +506,21 @@ int run_bench(const BenchConfig& config) {
       if (std::find(names.begin(), names.end(), name) == names.end())
         throw InputError("--cases: unknown stability case \"" + name + "\" (" + known + ")");
   }
+}
+
+}  // namespace
+
+std::string stability_verdict(const BenchRun& r) {
+  if (!r.result.ok()) return r.result.timed_out ? "timeout" : "failed (" + r.result.status() + ")";
+  if (!r.has_diff) return "failed (" + (r.note.empty() ? std::string("no image") : r.note) + ")";
+  if (r.diff.meets_bar()) return "accurate";
+  if (r.diff.mean_abs > 4.0 / 255 || r.diff.within_4 < 0.9) return "wrong";
+  return "degraded";
+}
+
+int run_bench(const BenchConfig& config) {
+  BenchConfig c = config;
+  check_config(c);
   if (c.catoptric.empty()) c.catoptric = self_executable();
   stop_children_on_signals();
   const auto t0 = std::chrono::steady_clock::now();
@@ -556,48 +563,8 @@ int run_bench(const BenchConfig& config) {
   in.runs = std::move(plan.runs);
   for (size_t k = 0; k < results.size(); ++k) in.runs[k].result = results[k];
 
-  // Compare every image with its reference.
-  std::map<std::string, Image> refs;
-  for (const BenchRun& r : in.runs)
-    if (r.section == "ref" && r.result.ok()) {
-      try {
-        refs[r.image] = read_png(r.image);
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "bench: reference %s: %s\n", r.image.c_str(), e.what());
-      }
-    }
-  for (BenchRun& r : in.runs) {
-    if (r.reference.empty() || !r.result.ok()) continue;
-    auto it = refs.find(r.reference);
-    if (it == refs.end()) {
-      r.note = "reference failed";
-      continue;
-    }
-    try {
-      const Image img = read_png(r.image);
-      if (img.width != it->second.width || img.height != it->second.height) {
-        r.note = "size " + std::to_string(img.width) + "x" + std::to_string(img.height);
-        continue;
-      }
-      r.diff = compare_images(img, it->second);
-      r.has_diff = true;
-    } catch (const std::exception& e) {
-      r.note = e.what();
-    }
-  }
-  // POV-Ray's one ray per pixel against rt's: the converter's exactness, scene by scene.
-  for (const BenchRun& p : in.runs) {
-    if (p.section != "accuracy" || p.method != "pov" || p.knob != "none" || !p.result.ok())
-      continue;
-    for (const BenchRun& r : in.runs)
-      if (r.section == "accuracy" && r.scene == p.scene && r.curve == "rt" && r.knob == "spp 1" &&
-          r.result.ok()) {
-        try {
-          in.pov_point[p.scene] = compare_images(read_png(p.image), read_png(r.image));
-        } catch (const std::exception&) {
-        }
-      }
-  }
+  compare_with_references(in.runs);
+  in.pov_point = pov_against_rt(in.runs);
   for (const BenchRun& r : in.runs)
     if (std::find(in.curves.begin(), in.curves.end(), r.curve) == in.curves.end() &&
         r.section != "ref")

@@ -96,16 +96,24 @@ const char* chart_colour(size_t i) {
   return palette[i % (sizeof palette / sizeof palette[0])];
 }
 
-std::string svg_chart(const Chart& c) {
-  const double left = 78, right = 190, top = 40, bottom = 58;
-  const double pw = c.width - left - right, ph = c.height - top - bottom;
+namespace {
+
+// The plot area of a chart and its axes, fitted to the drawable points.
+struct Plot {
+  double left = 78, right = 190, top = 40, bottom = 58;
+  double pw = 0, ph = 0;
   Axis ax, ay;
-  ax.log = c.log_x;
-  ay.log = c.log_y;
+  double px(double x) const { return left + (ax.to_unit(x) - ax.lo) / (ax.hi - ax.lo) * pw; }
+  double py(double y) const { return top + ph - (ay.to_unit(y) - ay.lo) / (ay.hi - ay.lo) * ph; }
+  bool usable(double x, double y) const { return ax.usable(x) && ay.usable(y); }
+};
+
+// Sets the axes' ranges from the points and reference lines; false when nothing is drawable.
+bool fit_axes(const Chart& c, Plot& p) {
   bool any = false;
   double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
   auto take = [&](double x, double y) {
-    const double ux = ax.to_unit(x), uy = ay.to_unit(y);
+    const double ux = p.ax.to_unit(x), uy = p.ay.to_unit(y);
     if (!any) {
       xlo = xhi = ux;
       ylo = yhi = uy;
@@ -118,22 +126,89 @@ std::string svg_chart(const Chart& c) {
   };
   for (const ChartSeries& s : c.series)
     for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k)
-      if (ax.usable(s.x[k]) && ay.usable(s.y[k])) take(s.x[k], s.y[k]);
+      if (p.usable(s.x[k], s.y[k])) take(s.x[k], s.y[k]);
   if (any)
     for (const ChartLine& l : c.lines)
-      if (ay.usable(l.y)) {
-        ylo = std::min(ylo, ay.to_unit(l.y));
-        yhi = std::max(yhi, ay.to_unit(l.y));
+      if (p.ay.usable(l.y)) {
+        ylo = std::min(ylo, p.ay.to_unit(l.y));
+        yhi = std::max(yhi, p.ay.to_unit(l.y));
       }
-  if (!ay.log && any) ylo = std::min(ylo, 0.0);
-  ax.lo = xlo;
-  ax.hi = xhi;
-  ay.lo = ylo;
-  ay.hi = yhi;
-  const std::vector<double> xt = any ? ax.ticks() : std::vector<double>{};
-  const std::vector<double> yt = any ? ay.ticks() : std::vector<double>{};
-  auto px = [&](double x) { return left + (ax.to_unit(x) - ax.lo) / (ax.hi - ax.lo) * pw; };
-  auto py = [&](double y) { return top + ph - (ay.to_unit(y) - ay.lo) / (ay.hi - ay.lo) * ph; };
+  if (!p.ay.log && any) ylo = std::min(ylo, 0.0);
+  p.ax.lo = xlo;
+  p.ax.hi = xhi;
+  p.ay.lo = ylo;
+  p.ay.hi = yhi;
+  return any;
+}
+
+void grid_and_labels(const Chart& c, const Plot& p, const std::vector<double>& xt,
+                     const std::vector<double>& yt, std::ostringstream& o) {
+  for (double v : xt) {
+    const double X = p.px(v);
+    o << "<line x1=\"" << fmt(X) << "\" y1=\"" << fmt(p.top) << "\" x2=\"" << fmt(X)
+      << "\" y2=\"" << fmt(p.top + p.ph) << "\" stroke=\"#ddd\"/>\n"
+      << "<text x=\"" << fmt(X) << "\" y=\"" << fmt(p.top + p.ph + 16)
+      << "\" text-anchor=\"middle\">" << esc(tick_text(v)) << "</text>\n";
+  }
+  for (double v : yt) {
+    const double Y = p.py(v);
+    o << "<line x1=\"" << fmt(p.left) << "\" y1=\"" << fmt(Y) << "\" x2=\"" << fmt(p.left + p.pw)
+      << "\" y2=\"" << fmt(Y) << "\" stroke=\"#ddd\"/>\n"
+      << "<text x=\"" << fmt(p.left - 6) << "\" y=\"" << fmt(Y + 4) << "\" text-anchor=\"end\">"
+      << esc(tick_text(v)) << "</text>\n";
+  }
+  o << "<text x=\"" << fmt(p.left + p.pw / 2) << "\" y=\"" << fmt(c.height - 14)
+    << "\" text-anchor=\"middle\">" << esc(c.x_label) << "</text>\n"
+    << "<text transform=\"translate(18," << fmt(p.top + p.ph / 2)
+    << ") rotate(-90)\" text-anchor=\"middle\">" << esc(c.y_label) << "</text>\n";
+  for (const ChartLine& l : c.lines) {
+    if (!p.ay.usable(l.y)) continue;
+    const double Y = p.py(l.y);
+    o << "<line x1=\"" << fmt(p.left) << "\" y1=\"" << fmt(Y) << "\" x2=\"" << fmt(p.left + p.pw)
+      << "\" y2=\"" << fmt(Y) << "\" stroke=\"#000\" stroke-dasharray=\"2,3\"/>\n"
+      << "<text x=\"" << fmt(p.left + 4) << "\" y=\"" << fmt(Y - 4) << "\" font-size=\"10\">"
+      << esc(l.label) << "</text>\n";
+  }
+}
+
+// Series number i: its polyline, points with labels, and its legend entry.
+void series(const ChartSeries& s, size_t i, const Plot& p, std::ostringstream& o) {
+  const std::string col = s.colour.empty() ? chart_colour(i) : s.colour;
+  std::ostringstream pts;
+  int n = 0;
+  for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+    if (!p.usable(s.x[k], s.y[k])) continue;
+    pts << (n++ ? " " : "") << fmt(p.px(s.x[k])) << "," << fmt(p.py(s.y[k]));
+  }
+  if (n > 1)
+    o << "<polyline fill=\"none\" stroke=\"" << col << "\" stroke-width=\"1.8\""
+      << (s.dashed ? " stroke-dasharray=\"6,3\"" : "") << " points=\"" << pts.str() << "\"/>\n";
+  for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
+    if (!p.usable(s.x[k], s.y[k])) continue;
+    o << "<circle cx=\"" << fmt(p.px(s.x[k])) << "\" cy=\"" << fmt(p.py(s.y[k]))
+      << "\" r=\"3\" fill=\"" << col << "\"/>\n";
+    if (k < s.labels.size() && !s.labels[k].empty())
+      o << "<text x=\"" << fmt(p.px(s.x[k]) + 5) << "\" y=\"" << fmt(p.py(s.y[k]) - 5)
+        << "\" font-size=\"9\" fill=\"" << col << "\">" << esc(s.labels[k]) << "</text>\n";
+  }
+  const double ly = p.top + 8 + 18 * double(i);
+  o << "<line x1=\"" << fmt(p.left + p.pw + 12) << "\" y1=\"" << fmt(ly) << "\" x2=\""
+    << fmt(p.left + p.pw + 36) << "\" y2=\"" << fmt(ly) << "\" stroke=\"" << col
+    << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6,3\"" : "") << "/>\n"
+    << "<text x=\"" << fmt(p.left + p.pw + 42) << "\" y=\"" << fmt(ly + 4) << "\">" << esc(s.name)
+    << "</text>\n";
+}
+
+}  // namespace
+
+std::string svg_chart(const Chart& c) {
+  Plot p;
+  p.pw = c.width - p.left - p.right, p.ph = c.height - p.top - p.bottom;
+  p.ax.log = c.log_x;
+  p.ay.log = c.log_y;
+  const bool any = fit_axes(c, p);
+  const std::vector<double> xt = any ? p.ax.ticks() : std::vector<double>{};
+  const std::vector<double> yt = any ? p.ay.ticks() : std::vector<double>{};
 
   std::ostringstream o;
   o << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -142,68 +217,17 @@ std::string svg_chart(const Chart& c) {
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
     << "<rect x=\"0\" y=\"0\" width=\"" << c.width << "\" height=\"" << c.height
     << "\" fill=\"white\"/>\n"
-    << "<text x=\"" << fmt(left + pw / 2) << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
-    << esc(c.title) << "</text>\n";
-  o << "<rect x=\"" << fmt(left) << "\" y=\"" << fmt(top) << "\" width=\"" << fmt(pw)
-    << "\" height=\"" << fmt(ph) << "\" fill=\"none\" stroke=\"#444\"/>\n";
+    << "<text x=\"" << fmt(p.left + p.pw / 2)
+    << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << esc(c.title) << "</text>\n";
+  o << "<rect x=\"" << fmt(p.left) << "\" y=\"" << fmt(p.top) << "\" width=\"" << fmt(p.pw)
+    << "\" height=\"" << fmt(p.ph) << "\" fill=\"none\" stroke=\"#444\"/>\n";
   if (!any) {
-    o << "<text x=\"" << fmt(left + pw / 2) << "\" y=\"" << fmt(top + ph / 2)
+    o << "<text x=\"" << fmt(p.left + p.pw / 2) << "\" y=\"" << fmt(p.top + p.ph / 2)
       << "\" text-anchor=\"middle\" fill=\"#888\">no data</text>\n</svg>\n";
     return o.str();
   }
-  for (double v : xt) {
-    const double X = px(v);
-    o << "<line x1=\"" << fmt(X) << "\" y1=\"" << fmt(top) << "\" x2=\"" << fmt(X) << "\" y2=\""
-      << fmt(top + ph) << "\" stroke=\"#ddd\"/>\n"
-      << "<text x=\"" << fmt(X) << "\" y=\"" << fmt(top + ph + 16) << "\" text-anchor=\"middle\">"
-      << esc(tick_text(v)) << "</text>\n";
-  }
-  for (double v : yt) {
-    const double Y = py(v);
-    o << "<line x1=\"" << fmt(left) << "\" y1=\"" << fmt(Y) << "\" x2=\"" << fmt(left + pw)
-      << "\" y2=\"" << fmt(Y) << "\" stroke=\"#ddd\"/>\n"
-      << "<text x=\"" << fmt(left - 6) << "\" y=\"" << fmt(Y + 4) << "\" text-anchor=\"end\">"
-      << esc(tick_text(v)) << "</text>\n";
-  }
-  o << "<text x=\"" << fmt(left + pw / 2) << "\" y=\"" << fmt(c.height - 14)
-    << "\" text-anchor=\"middle\">" << esc(c.x_label) << "</text>\n"
-    << "<text transform=\"translate(18," << fmt(top + ph / 2)
-    << ") rotate(-90)\" text-anchor=\"middle\">" << esc(c.y_label) << "</text>\n";
-  for (const ChartLine& l : c.lines) {
-    if (!ay.usable(l.y)) continue;
-    const double Y = py(l.y);
-    o << "<line x1=\"" << fmt(left) << "\" y1=\"" << fmt(Y) << "\" x2=\"" << fmt(left + pw)
-      << "\" y2=\"" << fmt(Y) << "\" stroke=\"#000\" stroke-dasharray=\"2,3\"/>\n"
-      << "<text x=\"" << fmt(left + 4) << "\" y=\"" << fmt(Y - 4) << "\" font-size=\"10\">"
-      << esc(l.label) << "</text>\n";
-  }
-  for (size_t i = 0; i < c.series.size(); ++i) {
-    const ChartSeries& s = c.series[i];
-    const std::string col = s.colour.empty() ? chart_colour(i) : s.colour;
-    std::ostringstream pts;
-    int n = 0;
-    for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-      if (!ax.usable(s.x[k]) || !ay.usable(s.y[k])) continue;
-      pts << (n++ ? " " : "") << fmt(px(s.x[k])) << "," << fmt(py(s.y[k]));
-    }
-    if (n > 1)
-      o << "<polyline fill=\"none\" stroke=\"" << col << "\" stroke-width=\"1.8\""
-        << (s.dashed ? " stroke-dasharray=\"6,3\"" : "") << " points=\"" << pts.str() << "\"/>\n";
-    for (size_t k = 0; k < s.x.size() && k < s.y.size(); ++k) {
-      if (!ax.usable(s.x[k]) || !ay.usable(s.y[k])) continue;
-      o << "<circle cx=\"" << fmt(px(s.x[k])) << "\" cy=\"" << fmt(py(s.y[k]))
-        << "\" r=\"3\" fill=\"" << col << "\"/>\n";
-      if (k < s.labels.size() && !s.labels[k].empty())
-        o << "<text x=\"" << fmt(px(s.x[k]) + 5) << "\" y=\"" << fmt(py(s.y[k]) - 5)
-          << "\" font-size=\"9\" fill=\"" << col << "\">" << esc(s.labels[k]) << "</text>\n";
-    }
-    const double ly = top + 8 + 18 * double(i);
-    o << "<line x1=\"" << fmt(left + pw + 12) << "\" y1=\"" << fmt(ly) << "\" x2=\""
-      << fmt(left + pw + 36) << "\" y2=\"" << fmt(ly) << "\" stroke=\"" << col
-      << "\" stroke-width=\"2\"" << (s.dashed ? " stroke-dasharray=\"6,3\"" : "") << "/>\n"
-      << "<text x=\"" << fmt(left + pw + 42) << "\" y=\"" << fmt(ly + 4) << "\">" << esc(s.name)
-      << "</text>\n";
-  }
+  grid_and_labels(c, p, xt, yt, o);
+  for (size_t i = 0; i < c.series.size(); ++i) series(c.series[i], i, p, o);
   o << "</svg>\n";
   return o.str();
 }

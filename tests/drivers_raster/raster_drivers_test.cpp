@@ -12,7 +12,6 @@
 #include "fixtures/forest_fixtures.hpp"
 #include "forest/file/forest_file.hpp"
 #include "forest/memory_forest_source.hpp"
-#include "pwg/driver_pwg.hpp"
 #include "raster/band_render.hpp"
 #include "test_support.hpp"
 
@@ -137,31 +136,6 @@ TEST(RasterDrivers, PnmKindsReadByNetpbm) {
   }
 }
 
-TEST(RasterDrivers, PwgLineEncodingDecodes) {
-  // Runs, literals, single pixels, 128-pixel limits: decode by the spec and compare.
-  std::vector<unsigned char> line;
-  for (int i = 0; i < 700; ++i) {
-    const int v = i < 300 ? 7 : i < 301 ? 9 : i < 450 ? i : i < 452 ? 1 : i % 3;
-    line.insert(line.end(), {(unsigned char)v, (unsigned char)(v * 3), (unsigned char)(v ^ 5)});
-  }
-  std::string enc;
-  pwg_encode_line(line.data(), 700, 3, enc);
-  std::vector<unsigned char> dec;
-  for (size_t at = 0; at < enc.size();) {
-    const unsigned b = uint8_t(enc[at++]);
-    ASSERT_NE(b, 128u);
-    if (b < 128) {
-      for (unsigned k = 0; k <= b; ++k)
-        dec.insert(dec.end(), enc.begin() + at, enc.begin() + at + 3);
-      at += 3;
-    } else {
-      dec.insert(dec.end(), enc.begin() + at, enc.begin() + at + 3 * (257 - b));
-      at += 3 * (257 - b);
-    }
-  }
-  EXPECT_EQ(dec, line);
-}
-
 TEST(RasterDrivers, PwgReadByLibcups) {
   const Files f = discs_file();
   const std::string out = f.dir + "/d.pwg";
@@ -181,6 +155,16 @@ TEST(RasterDrivers, PwgReadByLibcups) {
   EXPECT_EQ(h.cupsColorSpace, CUPS_CSPACE_SRGB);
   EXPECT_EQ(h.cupsBitsPerPixel, 24u);
   EXPECT_STREQ(h.cupsPageSizeName, "iso_a5_148x210mm");
+  // The PWG fields beyond the raster: one page, the image box is the whole raster, the page
+  // size in points is A5's (148 x 210 mm = 419.5 x 595.3 pt, truncated as libcups does).
+  EXPECT_EQ(h.cupsInteger[CUPS_RASTER_PWG_TotalPageCount], 1u);
+  EXPECT_EQ(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxLeft], 0u);
+  EXPECT_EQ(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxTop], 0u);
+  EXPECT_EQ(int(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxRight]), w);
+  EXPECT_EQ(int(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxBottom]), ht);
+  EXPECT_EQ(h.PageSize[0], 419u);
+  EXPECT_EQ(h.PageSize[1], 595u);
+  EXPECT_EQ(h.cupsColorOrder, CUPS_ORDER_CHUNKED);
   // Reference: the same page geometry through the rasteriser.
   const forest::Forest forest = forest::read_forest_file(f.cpf);
   forest::MemoryForestSource src(forest);

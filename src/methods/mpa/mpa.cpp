@@ -34,11 +34,9 @@ class Painter {
         cam_(scene),
         setup_(method_setup(scene, req)),
         req_(req),
-        seed_(req.order == "seed"),
+        thesis_order_(req.variant(kMpaOrder) == "thesis"),
         table_(painter_lookup_table(scene)) {
-    if (req.order != "seed" && req.order != "exact")
-      throw InputError("--order: \"" + req.order + "\" is neither exact nor seed");
-    tree_ = build_reflection_tree(scene, tree_options(setup_, req, !seed_, "mpa: reflections"));
+    tree_ = build_reflection_tree(scene, tree_options(setup_, req, !thesis_order_, "mpa: reflections"));
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());
   }
@@ -93,7 +91,7 @@ class Painter {
     // area, so nothing is under this reflection yet and multiplying by (1 - cov) would only
     // darken neighbours sharing an edge pixel: skipped. The seed order needs it to remove the
     // siblings painted earlier where this one is in front. The base's clear is its overlay.
-    if (seed_ && node.level > 0)
+    if (thesis_order_ && node.level > 0)
       for (int j = box.y0; j < box.y1; ++j)
         for (int x = box.x0; x < box.x1; ++x) {
           const float a = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
@@ -148,7 +146,7 @@ class Painter {
   Camera cam_;
   MethodSetup setup_;
   RenderRequest req_;
-  bool seed_;
+  bool thesis_order_;
   std::vector<std::vector<int>> table_;
   ReflectionTree tree_;
   std::vector<int> back_to_front_;

@@ -39,10 +39,8 @@ class ZBufferRenderer {
         setup_(method_setup(scene, req)),
         req_(req),
         n_(std::max(1, req.spp)),
-        seed_z_(req.z == "seed"),
+        thesis_z_(req.variant(kMzmZ) == "thesis"),
         samples_(req.width * n_, req.height * n_, cam_.half_width(), cam_.half_height()) {
-    if (req.z != "seed" && req.z != "ray")
-      throw InputError("--z: \"" + req.z + "\" is neither ray nor seed");
     // No sibling clipping: the z-test decides who hides whom.
     tree_ = build_reflection_tree(scene, tree_options(setup_, req, false, "mzm: reflections"));
   }
@@ -108,10 +106,10 @@ class ZBufferRenderer {
     std::vector<double> z;  // the mirror's z-buffer, for the next level only
     if (node.level < setup_.max_depth && !node.children.empty() && !out.box.empty()) {
       z.assign(out.box.size(), kNoHit);
-      live += out.box.size() * (sizeof(double) + (seed_z_ ? 0 : sizeof(Ray) + 1));
+      live += out.box.size() * (sizeof(double) + (thesis_z_ ? 0 : sizeof(Ray) + 1));
       std::vector<Ray> rays;  // this node's mirror ray per sample (ray z), shared by children
       std::vector<char> ray_ok;
-      if (!seed_z_) mirror_rays(node, out, rays, ray_ok);
+      if (!thesis_z_) mirror_rays(node, out, rays, ray_ok);
       const Sphere& mirror = scene_.spheres[node.string[0]];
       for (int c : node.children) {
         const Layer child = render_node(st, c, out.box, live);
@@ -119,7 +117,7 @@ class ZBufferRenderer {
         const double seed_depth = length(s.center - mirror.center);
         for_samples(child, [&](int r, int col) {
           const size_t k = out.at(r, col);
-          const double d = seed_z_ || !ray_ok[k] ? seed_depth : depth_along(rays[k], s);
+          const double d = thesis_z_ || !ray_ok[k] ? seed_depth : depth_along(rays[k], s);
           if (d < z[k]) z[k] = d, out.colour[k] = child.colour[child.at(r, col)];
         });
       }
@@ -172,7 +170,7 @@ class ZBufferRenderer {
   MethodSetup setup_;
   RenderRequest req_;
   int n_;
-  bool seed_z_;
+  bool thesis_z_;
   PixelGrid samples_;  // the output grid refined N times in each direction
   ReflectionTree tree_;
   mutable std::atomic<size_t> peak_{0};
