@@ -129,7 +129,7 @@ BENCHMARK(ReflectLevel1NumericalPointsOnly)
     ->ArgsProduct({{0, 1}, {3, 4, 5}})
     ->Unit(benchmark::kMillisecond);
 
-// range(0): 0 the seed's reflected control points, 1 reflected tangents; range(1): eps.
+// range(0): 0 the thesis's reflected control points, 1 reflected tangents; range(1): eps.
 void ReflectLevel1Spline(benchmark::State& state) {
   const Scene scene = level1_scene(0);
   const Level1Reflection g(scene, 1, 0);

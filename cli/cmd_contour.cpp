@@ -70,7 +70,7 @@ Action add_contour(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--algorithm", a->algorithm,
                   "trace (general contour tracer, any level, default), numerical (rotating "
-                  "planes, seed 4.3.2, level 1 only) or spline (reflected control points, seed "
+                  "planes, thesis 4.3.2, level 1 only) or spline (reflected control points, thesis "
                   "4.3.3, level 1 only, not for reflections reaching the mirror's outline)")
       ->check(CLI::IsMember({"trace", "numerical", "spline"}))
       ->capture_default_str();
@@ -98,7 +98,7 @@ Action add_contour(CLI::App& app) {
       for (const std::string& d : res.diagnostics) std::fprintf(stderr, "warning: %s\n", d.c_str());
       for (const TracedContour& t : res.contours) comps.push_back(t.component);
     } else {
-      // The level-1 methods of src/reflect/ (seed 4.3.2 and 4.3.3).
+      // The level-1 methods of src/reflect/ (thesis 4.3.2 and 4.3.3).
       if (string.size() != 2)
         throw InputError(a->scene + ": string \"" + a->string + "\": --algorithm " + a->algorithm +
                          " handles level 1 only (two spheres); use --algorithm trace");

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # A short fuzz run: builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz, then
 # runs each for FUZZ_SECONDS (default 15; the whole test, build included, stays under 90 s)
-# from the seed corpora (fuzz/corpus/forest and samples/*.json). Registered as the ctest test
+# from the starting corpora (fuzz/corpus/forest and samples/*.json). Registered as the ctest test
 # fuzz_smoke. Exit 77 (skipped) without clang.
 set -euo pipefail
 cd "$(dirname "$0")/.."

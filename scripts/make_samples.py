@@ -122,9 +122,9 @@ write("phong-pair.json", {
          "diffuse": 0.8, "specular": 0.6, "shininess": 40},
     ],
 })
-# The seed painter's order's failure case (docs/mpa.md): Q's centre is farther from the big mirror
+# The thesis painter's order's failure case (docs/mpa.md): Q's centre is farther from the big mirror
 # M's centre than P's, yet every mirror ray of their overlap meets Q first.
-write("seed-order-failure.json", {
+write("thesis-order-failure.json", {
     "camera": {"eye": [0, 2, 8], "look_at": [0, 0, -24], "fov_deg": 16},
     "image": {"width": 256, "height": 256}, "background": [0, 0, 0], "max_depth": 1,
     "spheres": [

@@ -2,6 +2,7 @@
 
 #include <cups/raster.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -28,8 +29,15 @@ class PwgWriter : public RowWriter {
     h.cupsWidth = unsigned(w_), h.cupsHeight = unsigned(page.height_px);
     h.cupsBytesPerLine = unsigned(w_ * 3 * depth_ / 8);
     h.cupsInteger[CUPS_RASTER_PWG_TotalPageCount] = 1;
+    // The media's size in points, rounded (libcups truncates: A4 would be 841 pt tall, not the
+    // 842 of its PPD size and of this driver before libcups).
+    h.PageSize[0] = unsigned(std::lround(72.0 * media->width / 2540));
+    h.PageSize[1] = unsigned(std::lround(72.0 * media->length / 2540));
     h.cupsImagingBBox[2] = float((w_ + 0.5) * 72.0 / page.dpi);
     h.cupsImagingBBox[3] = float((page.height_px + 0.5) * 72.0 / page.dpi);
+    // PWG 5102.4 reserves the octets of CUPS' ImagingBoundingBox (the ImageBox integers above
+    // replace it); cupsRasterInitPWGHeader fills them with the page size, so zero them again.
+    std::fill(std::begin(h.ImagingBoundingBox), std::end(h.ImagingBoundingBox), 0u);
     raster_ = cupsRasterOpenIO(write_out, this, CUPS_RASTER_WRITE_PWG);
     if (!raster_) fail("cupsRasterOpenIO");
     if (!cupsRasterWriteHeader2(raster_, &h)) fail("cupsRasterWriteHeader2");

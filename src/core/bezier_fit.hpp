@@ -26,7 +26,7 @@ using ProjectToCurve = std::function<Vec2(Vec2)>;
 // `eps` (same units as the points) is split, new curve points being created by projecting the
 // cubic's midpoint when the input points run out. So the result is within eps of the curve at
 // every sample; between samples the error is bounded by the cubic's smoothness (segments are
-// short against their curvature radius), which tests/contour/bezier_fit_test.cpp checks with
+// short against their curvature radius), which tests/contour/contour_fit_test.cpp checks with
 // an independent oracle. A closed result joins up: last.p[3] == first.p[0].
 CubicChain fit_cubic_chain(const std::vector<Vec2>& points_on_curve, bool closed, double eps,
                            const ProjectToCurve& project_to_curve,

@@ -6,6 +6,7 @@
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <thread>
 
 namespace catoptric {
@@ -24,8 +25,11 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
     return;
   }
   // TBB's workers get 4 MiB stacks by default; the hand-written pools this replaced ran on
-  // std::thread's 8 MiB, and the region code recurses, so keep that.
+  // std::thread's 8 MiB, and the region code recurses, so keep that. And TBB caps its workers
+  // at the core count less one (warning on stderr past it), while --threads N means N threads
+  // even beyond the cores (as the pools gave); workers are still made only when asked for.
   static const tbb::global_control stack(tbb::global_control::thread_stack_size, 8u << 20);
+  static const tbb::global_control workers(tbb::global_control::max_allowed_parallelism, 1025);
   tbb::task_arena arena(int(std::min<size_t>(size_t(t), n)));
   arena.execute([&] {
     // Grain 1 with the simple partitioner: every index is its own task, taken as threads free

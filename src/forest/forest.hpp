@@ -43,7 +43,7 @@ struct Loop {
   std::vector<ChainRef> chains;
 };
 
-// The seed's curvilinear trapezoid: the set { (x, y) : x0 <= x <= x1, bottom(x) <= y <= top(x) }.
+// The thesis's curvilinear trapezoid: the set { (x, y) : x0 <= x <= x1, bottom(x) <= y <= top(x) }.
 // `bottom` and `top` are x-monotone chains of cubics running left to right from x0 to x1.
 // A side of zero height (a pointed end) is allowed; the chains never cross.
 // `bottom_chains` / `top_chains`, when set, are the shared chains the sides were cut from:
@@ -87,7 +87,7 @@ struct Patch {
 };
 
 // One reflection: `string` spells it with sphere indices, the reflected sphere first and
-// the one seen directly last (the seed's notation: "BA" is B seen in A).
+// the one seen directly last (the thesis's notation: "BA" is B seen in A).
 struct Node {
   int32_t parent = -1;            // -1 for a base sphere (level 0)
   uint32_t level = 0;             // string.size() - 1

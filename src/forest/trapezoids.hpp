@@ -1,4 +1,4 @@
-// The canonical decomposition of a patch into the seed's curvilinear trapezoids, computed from
+// The canonical decomposition of a patch into the thesis's curvilinear trapezoids, computed from
 // its boundary's shared chains. Every chain is x-monotone, so the chains' end abscissae cut
 // the patch into vertical slabs in which the chains spanning a slab do not cross: sorted by
 // height at the slab's middle and paired bottom/top, they bound the trapezoids. A trapezoid

@@ -1,4 +1,4 @@
-// The basic reflection (level 1) of sphere S in mirror sphere O by the seed's numerical
+// The basic reflection (level 1) of sphere S in mirror sphere O by the thesis's numerical
 // algorithm (section 4.3.2): planes through the axis (the line through the eye and O's centre;
 // for an orthographic camera the view direction through O's centre) are rotated about it, and
 // in each the problem is two-dimensional: find the mirror points whose reflected rays are
@@ -25,7 +25,7 @@
 // signed distance rho sin(psi) from S's centre, so the section radius is exactly rho cos(psi)
 // and the contour is smooth through the end planes (tangent to S, where the two branches
 // meet at the reflection of the tangent point). When S meets the axis every plane cuts it and
-// phi in [0, 2 pi) is used; S's centre on the axis (the seed's degenerate case, plane SEO
+// phi in [0, 2 pi) is used; S's centre on the axis (the thesis's degenerate case, plane SEO
 // undefined) needs no special treatment there: the contour is then a circle in space.
 #pragma once
 

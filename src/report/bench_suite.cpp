@@ -99,7 +99,7 @@ std::vector<StabilityScene> stability_scenes(const std::string& samples) {
   {
     // Two weak points in one scene, built around one mirror ray of A: it enters the huge B
     // (radius 10, beside the eye) at t = 3 and meets the small C at t = 8.3, so B is in front
-    // there while C's centre (9.5 from A's) is nearer than B's (11.5): the seed's painter's
+    // there while C's centre (9.5 from A's) is nearer than B's (11.5): the thesis's painter's
     // order (ch. 5: by centre distance from the mirror) paints C over B, on a few pixels. And
     // B's outline in the image is a hyperbola, not an ellipse (the eye sees B over 120 deg).
     const Vec3 eye{0, 0, 10}, p = normalize(Vec3(0.3, 0, 1));
@@ -113,13 +113,13 @@ std::vector<StabilityScene> stability_scenes(const std::string& samples) {
     s.camera.fov_deg = 12;
     v.push_back({"huge sphere by the eye",
                  "B (r = 10) beside the eye, outline a hyperbola; C nearer A than B by centre "
-                 "but behind B along some mirror rays (the seed's painter's order), d = 2",
+                 "but behind B along some mirror rays (the thesis's painter's order), d = 2",
                  s});
   }
-  v.push_back({"seed painter's order",
-               "samples/seed-order-failure.json (docs/mpa.md): the farther-centred Q is in front "
+  v.push_back({"thesis painter's order",
+               "samples/thesis-order-failure.json (docs/mpa.md): the farther-centred Q is in front "
                "in the mirror M",
-               load_scene_file(samples + "/seed-order-failure.json").scene});
+               load_scene_file(samples + "/thesis-order-failure.json").scene});
   return v;
 }
 

@@ -1,5 +1,5 @@
 // `catoptric bench`: every rendering method of the registry and POV-Ray 3.7, measured as child
-// processes (time, peak memory) against n, d and R (the seed's Table 9.1), for speed against
+// processes (time, peak memory) against n, d and R (the thesis's Table 9.1), for speed against
 // accuracy on the sample scenes, and over whole-scene versions of the stability suite; written
 // as docs/bench/README.md with SVG charts and a CSV of every run.
 #pragma once
@@ -45,7 +45,7 @@ struct BenchRun {
   std::string section;  // n, d, R, accuracy, stability, ref
   std::string scene;    // scene id: random-8, five-balls, near-touching, ...
   std::string method;   // registry name, or "pov"
-  std::string curve;    // the series it belongs to: "rt", "mpa seed order", "POV-Ray", ...
+  std::string curve;    // the series it belongs to: "rt", "mpa thesis order", "POV-Ray", ...
   std::string knob;     // "spp 4", "tol 1/4 px", "AM1 R3", "default"
   double x = 0;         // n, d or R for the sweeps; knob value for accuracy
   int width = 0, height = 0, depth = 0;

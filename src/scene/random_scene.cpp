@@ -6,8 +6,8 @@
 
 namespace catoptric {
 
-Scene random_scene(uint64_t seed, const RandomSceneOptions& opt) {
-  std::mt19937_64 rng(seed);
+Scene random_scene(uint64_t random_seed, const RandomSceneOptions& opt) {
+  std::mt19937_64 rng(random_seed);
   std::uniform_real_distribution<double> u(0, 1);
   Scene s;
   s.width = opt.width;

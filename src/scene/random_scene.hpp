@@ -1,5 +1,5 @@
 // Random but valid scenes for tests and benchmarks: disjoint spheres in front of the camera,
-// reproducible from a seed.
+// reproducible from a random seed.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +16,6 @@ struct RandomSceneOptions {
   bool orthographic = false;
 };
 
-Scene random_scene(uint64_t seed, const RandomSceneOptions& options);
+Scene random_scene(uint64_t random_seed, const RandomSceneOptions& options);
 
 }  // namespace catoptric

@@ -1,4 +1,4 @@
-// The in-memory scene: exactly the fields of docs/../shared/spec/scene-format.md, validated.
+// The in-memory scene: exactly the fields of /work/shared/spec/scene-format.md, validated.
 #pragma once
 
 #include <string>
@@ -67,7 +67,7 @@ struct Scene {
 };
 
 // Applies a similarity x -> s x to all lengths (eye, look_at, centres, radii, ortho height).
-// The picture must not change (tests/scene_scale_test.cpp).
+// The picture must not change (tests/render/scale_invariance_test.cpp).
 Scene scaled_scene(const Scene& scene, double s);
 
 }  // namespace catoptric

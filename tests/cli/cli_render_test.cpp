@@ -37,6 +37,39 @@ TEST(CliRender, RendersPngAndPpmAtTheRequestedSize) {
   EXPECT_NE(info.out.find("maxval 65535"), std::string::npos) << info.out;
 }
 
+// Every raster driver takes a method's rows: the same picture through png, ppm, pgm (decoded by
+// netpbm, the grey by its own luminance formula from the PPM) and pwg (read by libcups' filter
+// chain is tested in raster_drivers_test; here only that it is written).
+TEST(CliRender, MethodRowsGoThroughEveryRasterDriver) {
+  const std::string dir = test::temp_dir();
+  for (const char* ext : {"png", "ppm", "pgm", "pwg"}) {
+    const auto r = run_cli("render " + kTwo + " --method mpa -o " + dir + "/m." + ext +
+                           " --size 64x48 -q");
+    ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
+  }
+  const auto png = test::run_shell("pngtopnm " + dir + "/m.png | pnmtoplainpnm");
+  const auto ppm = test::run_shell("pnmtoplainpnm " + dir + "/m.ppm");
+  ASSERT_EQ(png.exit_code, 0) << png.err;
+  EXPECT_EQ(png.out, ppm.out);  // one quantiser, whichever file
+  EXPECT_NE(test::run_shell("pamfile " + dir + "/m.pgm").out.find("64 by 48"), std::string::npos);
+  EXPECT_EQ(test::run_shell("head -c 4 " + dir + "/m.pwg").out, "RaS2");
+}
+
+// The methods' own options come from the registry: each is offered, checked against its
+// variants, and the old name of the thesis variants is gone.
+TEST(CliRender, MethodOptionsComeFromTheRegistry) {
+  const std::string help = run_cli("render --help").out;
+  EXPECT_NE(help.find("--order"), std::string::npos) << help;
+  EXPECT_NE(help.find("--z"), std::string::npos) << help;
+  const std::string dir = test::temp_dir();
+  for (const char* bad : {"--order seed", "--order magic", "--z seed"}) {
+    const auto r = run_cli("render " + kTwo + " --method mpa -o " + dir + "/x.png -q " + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_FALSE(file_exists(dir + "/x.png")) << bad;
+  }
+  EXPECT_NE(run_cli("accuracy --help").out.find("--order"), std::string::npos);
+}
+
 TEST(CliRender, BadInputExitsTwoAndLeavesNoFile) {
   const std::string dir = test::temp_dir();
   const std::string out = dir + "/out.png";

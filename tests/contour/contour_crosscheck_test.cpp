@@ -1,4 +1,4 @@
-// Level 1 two ways: the general tracer against the rotating-plane method of seed 4.3.2
+// Level 1 two ways: the general tracer against the rotating-plane method of thesis 4.3.2
 // (src/reflect/level1.hpp, written independently). Every traced point (exact to round-off)
 // must lie within eps of the other method's fitted chain, and the component counts agree.
 #include <gtest/gtest.h>

@@ -13,17 +13,17 @@ namespace catoptric {
 namespace {
 
 TEST(CtmOrder, PowerOrderAgreesWithRayCasting) {
-  for (int seed = 0; seed < 40; ++seed) {
+  for (int random_seed = 0; random_seed < 40; ++random_seed) {
     RandomSceneOptions opt;
     opt.spheres = 6;
-    opt.orthographic = seed % 4 == 3;
-    const Scene s = random_scene(seed, opt);
+    opt.orthographic = random_seed % 4 == 3;
+    const Scene s = random_scene(random_seed, opt);
     const std::vector<int> order = base_sphere_order(s);
     std::vector<int> rank(s.spheres.size());
     for (size_t i = 0; i < order.size(); ++i) rank[order[i]] = int(i);
     const RayTracer rt(s, 0);
     const Camera& cam = rt.camera();
-    std::mt19937_64 rng(seed);
+    std::mt19937_64 rng(random_seed);
     std::uniform_real_distribution<double> u(-1, 1);
     int checked = 0;
     for (int k = 0; k < 4000; ++k) {
@@ -36,11 +36,11 @@ TEST(CtmOrder, PowerOrderAgreesWithRayCasting) {
       }
       std::sort(hits.begin(), hits.end());
       for (size_t a = 1; a < hits.size(); ++a) {
-        EXPECT_LT(rank[hits[a - 1].second], rank[hits[a].second]) << "seed " << seed;
+        EXPECT_LT(rank[hits[a - 1].second], rank[hits[a].second]) << "random seed " << random_seed;
         ++checked;
       }
     }
-    if (seed < 4) {
+    if (random_seed < 4) {
       EXPECT_GT(checked, 0);
     }
   }

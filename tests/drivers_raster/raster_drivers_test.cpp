@@ -156,13 +156,13 @@ TEST(RasterDrivers, PwgReadByLibcups) {
   EXPECT_EQ(h.cupsBitsPerPixel, 24u);
   EXPECT_STREQ(h.cupsPageSizeName, "iso_a5_148x210mm");
   // The PWG fields beyond the raster: one page, the image box is the whole raster, the page
-  // size in points is A5's (148 x 210 mm = 419.5 x 595.3 pt, truncated as libcups does).
+  // size in points is A5's (148 x 210 mm = 419.53 x 595.28 pt, rounded).
   EXPECT_EQ(h.cupsInteger[CUPS_RASTER_PWG_TotalPageCount], 1u);
   EXPECT_EQ(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxLeft], 0u);
   EXPECT_EQ(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxTop], 0u);
   EXPECT_EQ(int(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxRight]), w);
   EXPECT_EQ(int(h.cupsInteger[CUPS_RASTER_PWG_ImageBoxBottom]), ht);
-  EXPECT_EQ(h.PageSize[0], 419u);
+  EXPECT_EQ(h.PageSize[0], 420u);
   EXPECT_EQ(h.PageSize[1], 595u);
   EXPECT_EQ(h.cupsColorOrder, CUPS_ORDER_CHUNKED);
   // Reference: the same page geometry through the rasteriser.

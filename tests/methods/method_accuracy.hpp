@@ -1,7 +1,7 @@
 // Shared by the mpa and mzm tests: a method's picture against the reference ray tracer with
 // 16 x 16 samples, each reference rendered once per test process (the two methods are checked
 // on the same scenes), and the scenes: the samples, CtmAccuracy's random scenes, and the scene
-// where the seed's centre-distance order is wrong.
+// where the thesis's centre-distance order is wrong.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -48,8 +48,7 @@ inline ImageDiff method_against_rt(const std::string& key, const Scene& scene, i
                                    MethodFn render, RenderRequest tweak) {
   RenderRequest req = sized_request(scene, size);
   req.spp = tweak.spp;
-  req.order = tweak.order;
-  req.z = tweak.z;
+  req.variants = tweak.variants;
   req.threads = tweak.threads;
   Image img(req.width, req.height);
   render(scene, req, img);
@@ -83,7 +82,7 @@ inline std::vector<std::pair<std::string, Scene>> accuracy_random_scenes() {
 
 // Whether the radical plane of spheres a and b (where their powers are equal) cuts sphere m:
 // then a ray leaving m meets a first from part of m and b first from the rest, and no order of
-// the two that is constant over m (such as the seed's) can be right everywhere.
+// the two that is constant over m (such as the thesis's) can be right everywhere.
 inline bool radical_plane_cuts(const Scene& s, int m, int a, int b) {
   const Sphere &M = s.spheres[m], &A = s.spheres[a], &B = s.spheres[b];
   auto diff = [&](Vec3 x) {  // pow_A(x) - pow_B(x), linear in x
@@ -97,7 +96,7 @@ inline bool radical_plane_cuts(const Scene& s, int m, int a, int b) {
 // A big, nearly flat mirror M; above it a big sphere Q and, behind Q as the mirror sees it, a
 // smaller sphere P whose centre is nevertheless nearer M's centre (22.85 against 23.39): Q's
 // bottom almost touches the mirror while P sits higher on its own. In M, Q's reflection hides
-// most of P's; the seed's order (and its z) puts P's in front. The radical plane of P and Q cuts
+// most of P's; the thesis's order (and its z) puts P's in front. The radical plane of P and Q cuts
 // M (near its middle, z = -25.4): Q is in front from M's near half, where the overlap is seen.
 inline Scene farther_centre_in_front_scene() {
   Scene s;

@@ -1,6 +1,6 @@
 // The modified painter's algorithm (src/methods/mpa/mpa.hpp) against the reference ray tracer with
 // 16 x 16 samples: the accuracy bar (mean <= 1/255, 99% of pixels within 4/255) in the exact
-// order on the samples and random scenes, and the seed's order failing where it is wrong.
+// order on the samples and random scenes, and the thesis's order failing where it is wrong.
 #include <gtest/gtest.h>
 
 #include "method_accuracy.hpp"
@@ -18,7 +18,7 @@ using test::sample_scene;
 ImageDiff mpa(const std::string& key, const Scene& scene, int size,
               const std::string& order = "exact") {
   RenderRequest t;
-  t.order = order;
+  t.variants["order"] = order;
   return method_against_rt(key, scene, size, render_mpa, t);
 }
 
@@ -56,18 +56,18 @@ TEST(MpaLookupTable, OtherSpheresByDistanceFromTheCentreNearestFirst) {
 }
 
 // Q (big, centre farther from the mirror's centre) hides most of P's reflection in the mirror;
-// the seed's sort paints P's reflection last, over Q's.
-TEST(MpaSeedOrder, FailsWhereTheRadicalPlaneCutsTheMirror) {
+// the thesis's sort paints P's reflection last, over Q's.
+TEST(MpaThesisOrder, FailsWhereTheRadicalPlaneCutsTheMirror) {
   const Scene s = test::farther_centre_in_front_scene();
   ASSERT_TRUE(test::radical_plane_cuts(s, 0, 1, 2)) << "premise";
   const auto table = painter_lookup_table(s);
   ASSERT_EQ(table[0].front(), 2) << "premise: P's centre is the nearer to M's";
-  const ImageDiff seed = mpa("farther-centre", s, 256, "seed");
+  const ImageDiff thesis = mpa("farther-centre", s, 256, "thesis");
   const ImageDiff exact = mpa("farther-centre", s, 256, "exact");
-  std::cout << "[ accuracy ] seed order: " << seed.summary() << "\n";
-  EXPECT_FALSE(seed.meets_bar()) << seed.summary();
-  EXPECT_GT(seed.mean_abs, 1.5 / 255) << seed.summary();
-  EXPECT_GT(seed.max_abs, 150.0 / 255) << seed.summary();
+  std::cout << "[ accuracy ] thesis order: " << thesis.summary() << "\n";
+  EXPECT_FALSE(thesis.meets_bar()) << thesis.summary();
+  EXPECT_GT(thesis.mean_abs, 1.5 / 255) << thesis.summary();
+  EXPECT_GT(thesis.max_abs, 150.0 / 255) << thesis.summary();
   expect_bar("exact order, same scene", exact);
 }
 
@@ -88,10 +88,10 @@ TEST(MpaCli, RenderWritesThePicture) {
                                " --method mpa -o " + dir + "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::file_exists(dir + "/x.png"));
-  const auto seed =
+  const auto thesis =
       test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                    " --method mpa --order seed -o " + dir + "/y.png -q --size 128x96");
-  EXPECT_EQ(seed.exit_code, 0) << seed.err;
+                    " --method mpa --order thesis -o " + dir + "/y.png -q --size 128x96");
+  EXPECT_EQ(thesis.exit_code, 0) << thesis.err;
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // The modified z-buffer (src/methods/mzm/mzm.hpp) against the reference ray tracer with 16 x 16
-// samples: the accuracy bar with 4 x 4 samples per pixel in the exact (ray) depth, the seed's
+// samples: the accuracy bar with 4 x 4 samples per pixel in the exact (ray) depth, the thesis's
 // depth failing where it is wrong, and the point-sample spans it rasterises regions with.
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@ ImageDiff mzm(const std::string& key, const Scene& scene, int size, int spp = 4,
               const std::string& z = "ray") {
   RenderRequest t;
   t.spp = spp;
-  t.z = z;
+  t.variants["z"] = z;
   return method_against_rt(key, scene, size, render_mzm, t);
 }
 
@@ -54,15 +54,15 @@ TEST(MzmSampling, MoreSamplesPerPixelAreMoreAccurate) {
   EXPECT_LT(one.within_4, four.within_4);
 }
 
-TEST(MzmSeedDepth, FailsWhereTheRadicalPlaneCutsTheMirror) {
+TEST(MzmThesisDepth, FailsWhereTheRadicalPlaneCutsTheMirror) {
   const Scene s = test::farther_centre_in_front_scene();
   ASSERT_TRUE(test::radical_plane_cuts(s, 0, 1, 2)) << "premise";
-  const ImageDiff seed = mzm("farther-centre", s, 256, 4, "seed");
+  const ImageDiff thesis = mzm("farther-centre", s, 256, 4, "thesis");
   const ImageDiff ray = mzm("farther-centre", s, 256, 8, "ray");
-  std::cout << "[ accuracy ] seed z: " << seed.summary() << "\n";
-  EXPECT_FALSE(seed.meets_bar()) << seed.summary();
-  EXPECT_GT(seed.mean_abs, 1.5 / 255) << seed.summary();
-  EXPECT_GT(seed.max_abs, 150.0 / 255) << seed.summary();
+  std::cout << "[ accuracy ] thesis z: " << thesis.summary() << "\n";
+  EXPECT_FALSE(thesis.meets_bar()) << thesis.summary();
+  EXPECT_GT(thesis.mean_abs, 1.5 / 255) << thesis.summary();
+  EXPECT_GT(thesis.max_abs, 150.0 / 255) << thesis.summary();
   expect_bar("ray z, same scene", ray);
 }
 
@@ -107,10 +107,10 @@ TEST(RegionSamples, SpansCountTheCentresInsideAndShareEdgesWithoutOverlap) {
   EXPECT_EQ(inside, 20 * 20 - 4 * 4);
 }
 
-TEST(MzmCli, RenderWithTheSeedDepth) {
+TEST(MzmCli, RenderWithTheThesisDepth) {
   const std::string dir = test::temp_dir();
   const auto r = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                               " --method mzm --z seed -o " + dir + "/x.png -q --size 128x96");
+                               " --method mzm --z thesis -o " + dir + "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::file_exists(dir + "/x.png"));
   const auto ray = test::run_cli("render " + test::source_path("samples/two-spheres.json") +

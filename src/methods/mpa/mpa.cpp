@@ -51,7 +51,7 @@ class Painter {
   // One band of rows: background, then each base sphere back to front. A base sphere and its
   // reflections are painted into a buffer of their own (zero at the start) and laid over the
   // band with the base's coverage as alpha: frame = frame * (1 - cov) + buffer. For point
-  // samples that is the seed's clear-then-add on the frame itself; with coverage it keeps the
+  // samples that is the thesis's clear-then-add on the frame itself; with coverage it keeps the
   // base's clear from scaling its own reflections at the rim pixels they share with it.
   void band(int y0, int rows, double* rgb) const {
     const int W = setup_.pixels.width;
@@ -89,7 +89,7 @@ class Painter {
     auto at = [&](int j, int i2) { return size_t(j - lbox.y0) * lbox.width() + (i2 - lbox.x0); };
     // [1] Clear. In the exact order siblings are disjoint and the parent has cleared its whole
     // area, so nothing is under this reflection yet and multiplying by (1 - cov) would only
-    // darken neighbours sharing an edge pixel: skipped. The seed order needs it to remove the
+    // darken neighbours sharing an edge pixel: skipped. The thesis order needs it to remove the
     // siblings painted earlier where this one is in front. The base's clear is its overlay.
     if (thesis_order_ && node.level > 0)
       for (int j = box.y0; j < box.y1; ++j)

@@ -1,4 +1,4 @@
-// Method `rt`: the seed's Whitted-style mirror ray tracer (its section 2.2.2) with the spec's
+// Method `rt`: the thesis's Whitted-style mirror ray tracer (its section 2.2.2) with the spec's
 // shading models. The reference every other method is checked against.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Method `rt`: the reference mirror ray tracer (seed 2.2.2) with N x N stratified samples.
+// Method `rt`: the reference mirror ray tracer (thesis 2.2.2) with N x N stratified samples.
 #pragma once
 
 #include "methods/method.hpp"

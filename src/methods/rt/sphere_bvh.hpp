@@ -1,5 +1,5 @@
 // Nearest-hit queries against the scene's spheres: a bounding-volume hierarchy whose answers
-// are identical to a brute-force scan (tests/sphere_bvh_test.cpp checks this).
+// are identical to a brute-force scan (tests/render/sphere_bvh_test.cpp checks this).
 #pragma once
 
 #include <vector>

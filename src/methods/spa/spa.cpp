@@ -167,7 +167,7 @@ class Sweep {
 
   // Activates the nodes starting in the band that ends before `band_end`. Their children are
   // traced (one wave of nodes at a time, in parallel); a child that starts in this band too
-  // joins the next wave, recursively down to the maximum depth (seed 7.3). Results are taken
+  // joins the next wave, recursively down to the maximum depth (thesis 7.3). Results are taken
   // in node order, so the picture does not depend on the thread count.
   void activate(std::vector<NodePtr> wave, int band_end) {
     while (!wave.empty()) {

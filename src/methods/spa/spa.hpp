@@ -1,4 +1,4 @@
-// `render --method spa`: the seed's scan-plane algorithm (chapter 7) with exact visibility and
+// `render --method spa`: the thesis's scan-plane algorithm (chapter 7) with exact visibility and
 // exact area coverage.
 //
 // Nodes are the base spheres and their reflections, each identified by its reflection string

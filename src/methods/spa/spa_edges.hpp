@@ -1,6 +1,6 @@
 // A region's polygon edges as a scan-line edge table, for the scan-plane method (spa): the
 // edges sorted by their top, an active list of those crossing the current band of rows, and
-// each band's coverage from only those edges. This is the scan-line coherence of the seed's
+// each band's coverage from only those edges. This is the scan-line coherence of the thesis's
 // chapter 7 applied to exact area coverage: a band costs the edges that cross it, not the
 // whole polygon (region_coverage() re-clips every loop for each box it is asked about).
 #pragma once
