@@ -343,7 +343,8 @@ void BM_StabilityReport(benchmark::State& state) {
     }
   }
   md << "\n`numerical` (rotating planes, thesis 4.3.2) and `spline` (reflected control points, "
-        "thesis 4.3.3) are the level-1 methods of src/reflect/ (their own engineer's code, measured "
+        "thesis 4.3.3) are the level-1 methods of src/reflect/ (their own engineer's code, "
+        "measured "
         "here by the same oracle); they do not apply to levels above 1.\n";
   const char* env = std::getenv("CATOPTRIC_STABILITY_MD");
   const std::string path = env ? env : std::string(CATOPTRIC_SOURCE_DIR) + "/docs/stability.md";

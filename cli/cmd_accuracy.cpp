@@ -47,7 +47,9 @@ Action add_accuracy(CLI::App& app) {
   cmd->add_option("--tol", a->tol, "ctm/mpa/spa tolerance, fraction of the image height")->check(CLI::PositiveNumber);
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   add_method_options(cmd, a->variants);
-  cmd->add_option("--diff", a->diff, "Also write |method - reference| x 8 as an image (.png, .ppm or another raster driver's)");
+  cmd->add_option(
+      "--diff", a->diff,
+      "Also write |method - reference| x 8 as an image (.png, .ppm or another raster driver's)");
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line");
   return [a]() {
     const Scene scene = load_scene_file(a->scene).scene;
@@ -81,7 +83,8 @@ Action add_accuracy(CLI::App& app) {
       for (size_t k = 0; k < out.rgb.size(); ++k)
         out.rgb[k] = 8 * std::fabs(std::clamp(img.rgb[k], 0.0, 1.0) - std::clamp(reference.rgb[k], 0.0, 1.0));
       OutputFile file(a->diff);
-      const auto w = open_raster_output(DriverArgs{}, drivers::DriverOptions{}, out.width, out.height, file);
+      const auto w =
+          open_raster_output(DriverArgs{}, drivers::DriverOptions{}, out.width, out.height, file);
       w->rows(0, out.height, out.rgb.data());
       w->finish();
       file.commit();

@@ -59,7 +59,8 @@ int render_through_driver(RenderArgs& a) {
 // A method's rows streamed into a raster driver (png, pnm, pwg) at the scene's size or --size.
 int render_rows(RenderArgs& a) {
   const RenderMethod* method = find_render_method(a.method);
-  if (!method) throw InputError("--method: unknown method \"" + a.method + "\" (see render --help)");
+  if (!method)
+    throw InputError("--method: unknown method \"" + a.method + "\" (see render --help)");
   LoadedScene loaded;
   const Scene& scene = load(a, loaded);
   RenderRequest req;
@@ -93,8 +94,14 @@ Action add_render(CLI::App& app) {
   std::string methods;
   for (const RenderMethod& m : render_methods()) methods += "\n  " + m.name + ": " + m.summary;
   cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin")->required();
-  cmd->add_option("-o,--output", a->out, "Output file; its extension picks the driver (.png .ppm .pgm .pwg .pdf .svg .hpgl ...; `catoptric drivers`); - for stdout (PPM unless --driver)")->required();
-  cmd->add_option("--method", a->method, "Rendering method (default: rt for .png/.ppm, ctm for every other driver); vector outputs need ctm:" + methods);
+  cmd->add_option("-o,--output", a->out,
+                  "Output file; its extension picks the driver (.png .ppm .pgm .pwg .pdf .svg "
+                  ".hpgl ...; `catoptric drivers`); - for stdout (PPM unless --driver)")
+      ->required();
+  cmd->add_option("--method", a->method,
+                  "Rendering method (default: rt for .png/.ppm, ctm for every other driver); "
+                  "vector outputs need ctm:" +
+                      methods);
   cmd->add_option("--size", a->size, "Raster size WxH (default: the scene's image size; must keep its aspect ratio)");
   cmd->add_option("--spp", a->spp, "N: N x N stratified samples per pixel (box filter)")->check(CLI::Range(1, 64))->capture_default_str();
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides the scene's max_depth)")->check(CLI::Range(0, 16));
@@ -108,7 +115,8 @@ Action add_render(CLI::App& app) {
     // .png, .ppm and stdout default to the ray tracer and take every method's rows, as do the
     // other raster drivers; ctm into any other output is drawn from its forest by the driver.
     const std::string ext = file_extension(a->out);
-    const bool rows_default = a->drv.driver.empty() && (a->out == "-" || ext == "png" || ext == "ppm");
+    const bool rows_default =
+        a->drv.driver.empty() && (a->out == "-" || ext == "png" || ext == "ppm");
     if (a->method.empty()) a->method = rows_default ? "rt" : "ctm";
     if (a->method == "ctm" && !rows_default) return render_through_driver(*a);
     return render_rows(*a);

@@ -33,8 +33,8 @@ const drivers::DriverInfo& choose_driver(const DriverArgs& a, const std::string&
 }
 
 std::unique_ptr<drivers::RowWriter> open_raster_output(const DriverArgs& a,
-                                                        const drivers::DriverOptions& options,
-                                                        int width, int height, OutputFile& out) {
+                                                       const drivers::DriverOptions& options,
+                                                       int width, int height, OutputFile& out) {
   const drivers::DriverInfo& info = a.driver.empty() && out.path() == "-"
                                         ? *drivers::find_driver("pnm")
                                         : choose_driver(a, out.path());

@@ -27,7 +27,7 @@ const drivers::DriverInfo& choose_driver(const DriverArgs& args, const std::stri
 // the driver of --driver or the output's extension, pnm (PPM) for stdout without --driver.
 // Throws InputError when that driver draws only forests (vector output).
 std::unique_ptr<drivers::RowWriter> open_raster_output(const DriverArgs& args,
-                                                        const drivers::DriverOptions& options,
-                                                        int width, int height, OutputFile& out);
+                                                       const drivers::DriverOptions& options,
+                                                       int width, int height, OutputFile& out);
 
 }  // namespace catoptric::cli

@@ -20,8 +20,8 @@ class PwgWriter : public RowWriter {
     cups_page_header2_t h;
     const int dpi = int(std::lround(page.dpi));
     pwg_media_t* media = media_for(page, options);
-    if (!media || !cupsRasterInitPWGHeader(&h, media, depth_ == 16 ? "srgb_16" : "srgb_8", dpi,
-                                           dpi, "one-sided", nullptr))
+    if (!media || !cupsRasterInitPWGHeader(&h, media, depth_ == 16 ? "srgb_16" : "srgb_8", dpi, dpi,
+                                           "one-sided", nullptr))
       fail("cupsRasterInitPWGHeader");
     // The raster is the page geometry's, which libcups would recompute from the media size
     // with truncation; the image box is written from the float box in points, so round that

@@ -16,9 +16,12 @@ namespace catoptric::drivers {
 
 const std::vector<DriverInfo>& driver_registry() {
   static const std::vector<DriverInfo> table = {
-      {"png", "png", kRaster | kStreaming | kFills, "PNG, exact area-coverage anti-aliasing, 8/16-bit RGB, banded", draw_png, &kPngFormat},
-      {"pnm", "ppm pgm pbm pnm", kRaster | kStreaming | kFills, "Netpbm P4/P5/P6 (pbm, pgm, ppm), 8/16-bit, banded", draw_pnm, &kPnmFormat},
-      {"pwg", "pwg", kRaster | kStreaming | kFills, "PWG Raster (IPP Everywhere / CUPS), sRGB 8/16-bit, 300 dpi default", draw_pwg, &kPwgFormat},
+      {"png", "png", kRaster | kStreaming | kFills,
+       "PNG, exact area-coverage anti-aliasing, 8/16-bit RGB, banded", draw_png, &kPngFormat},
+      {"pnm", "ppm pgm pbm pnm", kRaster | kStreaming | kFills,
+       "Netpbm P4/P5/P6 (pbm, pgm, ppm), 8/16-bit, banded", draw_pnm, &kPnmFormat},
+      {"pwg", "pwg", kRaster | kStreaming | kFills,
+       "PWG Raster (IPP Everywhere / CUPS), sRGB 8/16-bit, 300 dpi default", draw_pwg, &kPwgFormat},
       {"pdf", "pdf", kVector | kCurves | kFills | kColourMesh,
        "PDF via Cairo: exact curves, flat fills, phong as native mesh shading", draw_pdf_cairo},
       {"pdf-haru", "pdf", kVector | kCurves | kFills,

@@ -34,11 +34,12 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
   arena.execute([&] {
     // Grain 1 with the simple partitioner: every index is its own task, taken as threads free
     // up, so uneven bodies (a deep subtree, a busy band) balance.
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        for (size_t i = r.begin(); i != r.end(); ++i) body(i);
-                      },
-                      tbb::simple_partitioner());
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, n, 1),
+        [&](const tbb::blocked_range<size_t>& r) {
+          for (size_t i = r.begin(); i != r.end(); ++i) body(i);
+        },
+        tbb::simple_partitioner());
   });
 }
 

@@ -14,7 +14,9 @@ int band_rows(int width) {
   return int(std::clamp(budget / (per_px * std::max(width, 1)), 1L, 64L));
 }
 
-int raster_threads(int requested) { return std::clamp(resolve_threads(requested), 1, 64); }
+int raster_threads(int requested) {
+  return std::clamp(resolve_threads(requested), 1, 64);
+}
 
 void render_bands(forest::ForestSource& source, const RasterJob& job, const RowsOut& out) {
   const int rows = band_rows(job.width), threads = raster_threads(job.threads);
@@ -55,8 +57,7 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, const Rows
   };
   if (bands > 0) {
     fetch(0, sets[0]);
-    parallel_for(size_t(group_size(0)), threads,
-                 [&](size_t k) { rasterise(0, sets[0], k); });
+    parallel_for(size_t(group_size(0)), threads, [&](size_t k) { rasterise(0, sets[0], k); });
   }
   for (int g = 0, first = 0; first < bands; ++g, first += threads) {
     std::vector<Slot>& done = sets[g % 2];

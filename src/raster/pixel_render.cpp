@@ -23,20 +23,20 @@ void sample_image(const PixelGrid& grid, const SampleOptions& opt, const ColourA
   for (int y0 = 0; y0 < H; y0 += band) {
     const int rows = std::min(band, H - y0);
     parallel_for(size_t(rows), opt.threads, [&](size_t r) {
-        const int j = y0 + int(r);
-        double* out = &buf[size_t(r) * W * 3];
-        for (int i = 0; i < W; ++i) {
-          Rgb sum(0.0);
-          for (int b = 0; b < N; ++b) {
-            // Sub-pixel centre in continuous pixel units; x_at adds the half pixel itself.
-            const double y = grid.y_at(j + (b + 0.5) / N - 0.5);
-            for (int a = 0; a < N; ++a) sum += colour(grid.x_at(i + (a + 0.5) / N - 0.5), y);
-          }
-          if (N > 1) sum *= inv;
-          out[3 * i] = sum.x;
-          out[3 * i + 1] = sum.y;
-          out[3 * i + 2] = sum.z;
+      const int j = y0 + int(r);
+      double* out = &buf[size_t(r) * W * 3];
+      for (int i = 0; i < W; ++i) {
+        Rgb sum(0.0);
+        for (int b = 0; b < N; ++b) {
+          // Sub-pixel centre in continuous pixel units; x_at adds the half pixel itself.
+          const double y = grid.y_at(j + (b + 0.5) / N - 0.5);
+          for (int a = 0; a < N; ++a) sum += colour(grid.x_at(i + (a + 0.5) / N - 0.5), y);
         }
+        if (N > 1) sum *= inv;
+        out[3 * i] = sum.x;
+        out[3 * i + 1] = sum.y;
+        out[3 * i + 2] = sum.z;
+      }
     });
     sink.rows(y0, rows, buf.data());
     progress.update(double(y0 + rows));

@@ -398,8 +398,7 @@ class Level1Numerical {
     const auto tangency = branch(&Level1Numerical::tangency_at_tau);
     if (!(g_.rim_clearance(pc) < 0)) {
       // No rim ray meets S: either every section is reachable or none is.
-      res_.configuration =
-          covered_lo || covered_hi ? Level1Case::kClear : Level1Case::kUnreachable;
+      res_.configuration = covered_lo || covered_hi ? Level1Case::kClear : Level1Case::kUnreachable;
       if (covered_lo != covered_hi)
         res_.diagnostics.push_back("end planes disagree about reachability (grazing end point)");
       if (covered_lo || covered_hi)
@@ -451,8 +450,7 @@ class Level1Numerical {
       const double pa = roots::bracketed(rim, p0 - kPi, p0);
       const double pb = roots::bracketed(rim, p0, p0 + kPi);
       std::vector<Piece> pieces;
-      pieces.push_back(
-          {PieceKind::kTangency, pa, pb, lo, true, rim_at_phi(pa), rim_at_phi(pb)});
+      pieces.push_back({PieceKind::kTangency, pa, pb, lo, true, rim_at_phi(pa), rim_at_phi(pb)});
       pieces.push_back({PieceKind::kRim, pb, pa, rim_branch});
       loops_.push_back(as_.loop(pieces, false));
     }

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <atomic>
 
-#include "region/reflection_children.hpp"
-#include "region/reflection_region.hpp"
 #include "core/parallel_for.hpp"
 #include "core/progress.hpp"
+#include "region/reflection_children.hpp"
+#include "region/reflection_region.hpp"
 
 namespace catoptric {
 

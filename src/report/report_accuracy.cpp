@@ -12,9 +12,9 @@ namespace {
 void scene_table(const ReportData& d, const std::string& sc, const std::vector<std::string>& cs,
                  std::ostringstream& md) {
   const BenchRun* first = d.select("accuracy", sc).front();
-  md << "### " << sc << " (" << first->width << " x " << first->height
-     << ", d = " << first->depth << ")\n\n![mean error, " << sc << "](accuracy-" << sc
-     << "-mean.svg) ![pixels over 4/255, " << sc << "](accuracy-" << sc
+  md << "### " << sc << " (" << first->width << " x " << first->height << ", d = " << first->depth
+     << ")\n\n![mean error, " << sc << "](accuracy-" << sc << "-mean.svg) ![pixels over 4/255, "
+     << sc << "](accuracy-" << sc
      << "-over4.svg)\n\n| curve | knob | CPU s | peak MB | mean /255 | over 4/255 | bar |\n"
      << "|---|---|---|---|---|---|---|\n";
   for (const std::string& c : cs)
@@ -81,8 +81,7 @@ void cheapest_table(const ReportData& d, const std::vector<std::string>& scenes,
     md << "| " << sc << " |";
     for (const std::string& c : all) {
       const BenchRun* b = d.cheapest_meeting_bar(sc, c);
-      md << " " << (b ? secs(b->result.cpu_s) + " (" + b->knob + ")" : std::string("none"))
-         << " |";
+      md << " " << (b ? secs(b->result.cpu_s) + " (" + b->knob + ")" : std::string("none")) << " |";
     }
     md << "\n";
   }

@@ -21,7 +21,9 @@ std::string secs(double s) {
   return f("%.1f", s);
 }
 
-std::string mb(long kb) { return f("%.1f", kb / 1024.0); }
+std::string mb(long kb) {
+  return f("%.1f", kb / 1024.0);
+}
 
 void write_report_file(const std::string& path, const std::string& text) {
   OutputFile out(path);

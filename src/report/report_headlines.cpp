@@ -84,21 +84,20 @@ void ctm_against_ray_tracers(const ReportData& d, double R, std::ostringstream& 
     for (const BenchRun* a : d.select("accuracy", "five-balls", base))
       if (a->knob == r->knob && a->has_diff)
         met = a->diff.meets_bar() ? "meets the bar" : "misses the bar";
-    md << " `" << curve << "` (" << met << " at the accuracy size) took "
-       << secs(r->result.cpu_s) << " s at " << int(R) << " px: **"
-       << f("%.1f", r->result.cpu_s / ctm->result.cpu_s) << " x ctm's time**.";
+    md << " `" << curve << "` (" << met << " at the accuracy size) took " << secs(r->result.cpu_s)
+       << " s at " << int(R) << " px: **" << f("%.1f", r->result.cpu_s / ctm->result.cpu_s)
+       << " x ctm's time**.";
   }
   md << "\n";
 }
 
 // Scan plane against z-buffer memory at the largest R (and the smallest).
-void scan_plane_memory(const ReportData& d, const std::vector<double>& rs,
-                       std::ostringstream& md) {
+void scan_plane_memory(const ReportData& d, const std::vector<double>& rs, std::ostringstream& md) {
   const double R = rs.back();
   const BenchRun* spa = d.point("R", "spa", R);
   const BenchRun* mzm = d.point("R", "mzm", R);
-  md << "- **Scan-plane memory against the z-buffer's** (five-balls, " << int(R) << " x "
-     << int(R) << "): ";
+  md << "- **Scan-plane memory against the z-buffer's** (five-balls, " << int(R) << " x " << int(R)
+     << "): ";
   if (spa && mzm && spa->result.ok() && mzm->result.ok()) {
     const BenchRun* spa0 = d.point("R", "spa", rs.front());
     const BenchRun* mzm0 = d.point("R", "mzm", rs.front());
@@ -119,8 +118,7 @@ void scan_plane_memory(const ReportData& d, const std::vector<double>& rs,
   }
 }
 
-void memory_against_r(const ReportData& d, const std::vector<double>& rs,
-                      std::ostringstream& md) {
+void memory_against_r(const ReportData& d, const std::vector<double>& rs, std::ostringstream& md) {
   md << "- **Memory against R** (five-balls, peak MB at R = " << int(rs.front()) << " and "
      << int(rs.back()) << "): ";
   bool first = true;
@@ -143,19 +141,22 @@ void growth(const ReportData& d, std::ostringstream& md) {
     md << "- **Cost against d** (five-balls, n = 5): measured growth of the time per extra level "
           "from d = "
        << int(d.xs("d").front()) << " to " << int(d.xs("d").back()) << ": "
-       << d.per_curve("d", [&](const std::string& c) { return d.growth_per_level(c); }, "x")
+       << d.per_curve(
+              "d", [&](const std::string& c) { return d.growth_per_level(c); }, "x")
        << ". The thesis's bounds count every reflection string: O(n^d) grows x5 per level here "
           "(MZM, RT), O(d n^(d+2)) about x5-6 (CTM). The measured growth is far below: a ray "
           "tracer follows one mirror ray per level, and the CTM prunes reflections below half a "
           "grey level or a pixel, so the number of visible patches, not n^d, sets its cost.\n";
   if (d.has("n"))
     md << "- **Cost against n** (random scenes, d = 2): log-log slope of time against n: "
-       << d.per_curve("n", [&](const std::string& c) { return d.loglog_slope("n", c); }, "")
+       << d.per_curve(
+              "n", [&](const std::string& c) { return d.loglog_slope("n", c); }, "")
        << " (the thesis: n^(d+1) log n = n^3 log n for MPA, n^d = n^2 for MZM and RT, n^(d+2) = "
           "n^4 for CTM, at d = 2).\n";
   if (d.has("R"))
     md << "- **Cost against R** (five-balls): log-log slope of time against R: "
-       << d.per_curve("R", [&](const std::string& c) { return d.loglog_slope("R", c); }, "")
+       << d.per_curve(
+              "R", [&](const std::string& c) { return d.loglog_slope("R", c); }, "")
        << " (2 = proportional to the pixel count; the CTM's forest does not depend on R, only "
           "its rasteriser does).\n";
 }

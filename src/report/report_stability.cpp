@@ -103,8 +103,8 @@ std::string results_csv(const ReportData& d) {
   o << "section,scene,curve,method,knob,x,width,height,depth,status,cpu_s,wall_s,max_rss_kb,"
        "mean_abs_255,within_4\n";
   for (const BenchRun& r : d.in.runs) {
-    o << r.section << ",\"" << r.scene << "\",\"" << r.curve << "\"," << r.method << ",\""
-      << r.knob << "\"," << r.x << "," << r.width << "," << r.height << "," << r.depth << ",\""
+    o << r.section << ",\"" << r.scene << "\",\"" << r.curve << "\"," << r.method << ",\"" << r.knob
+      << "\"," << r.x << "," << r.width << "," << r.height << "," << r.depth << ",\""
       << r.result.status() << "\"," << f("%.4f", r.result.cpu_s) << ","
       << f("%.4f", r.result.wall_s) << "," << r.result.max_rss_kb << ",";
     if (r.has_diff)

@@ -70,8 +70,8 @@ void write_table91(const ReportData& d, std::ostringstream& md) {
   for (const RenderMethod& m : render_methods())
     if (!m.thesis.method.empty())
       md << "| `" << m.name << "` | " << m.thesis.method << " | " << m.thesis.time << " | "
-         << m.thesis.space << " | "
-         << (d.registered(m.name) ? "yes" : "*not yet: placeholder*") << " |\n";
+         << m.thesis.space << " | " << (d.registered(m.name) ? "yes" : "*not yet: placeholder*")
+         << " |\n";
   md << "| POV-Ray 3.7 | outside ray tracer, for comparison | | | "
      << (d.in.pov_version.empty() ? "not run" : "yes") << " |\n\n"
      << "Each method runs at its default setting (rt and mzm one sample per pixel, ctm/mpa/spa a "

@@ -145,8 +145,8 @@ void grid_and_labels(const Chart& c, const Plot& p, const std::vector<double>& x
                      const std::vector<double>& yt, std::ostringstream& o) {
   for (double v : xt) {
     const double X = p.px(v);
-    o << "<line x1=\"" << fmt(X) << "\" y1=\"" << fmt(p.top) << "\" x2=\"" << fmt(X)
-      << "\" y2=\"" << fmt(p.top + p.ph) << "\" stroke=\"#ddd\"/>\n"
+    o << "<line x1=\"" << fmt(X) << "\" y1=\"" << fmt(p.top) << "\" x2=\"" << fmt(X) << "\" y2=\""
+      << fmt(p.top + p.ph) << "\" stroke=\"#ddd\"/>\n"
       << "<text x=\"" << fmt(X) << "\" y=\"" << fmt(p.top + p.ph + 16)
       << "\" text-anchor=\"middle\">" << esc(tick_text(v)) << "</text>\n";
   }

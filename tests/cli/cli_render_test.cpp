@@ -43,8 +43,8 @@ TEST(CliRender, RendersPngAndPpmAtTheRequestedSize) {
 TEST(CliRender, MethodRowsGoThroughEveryRasterDriver) {
   const std::string dir = test::temp_dir();
   for (const char* ext : {"png", "ppm", "pgm", "pwg"}) {
-    const auto r = run_cli("render " + kTwo + " --method mpa -o " + dir + "/m." + ext +
-                           " --size 64x48 -q");
+    const auto r =
+        run_cli("render " + kTwo + " --method mpa -o " + dir + "/m." + ext + " --size 64x48 -q");
     ASSERT_EQ(r.exit_code, 0) << ext << ": " << r.err;
   }
   const auto png = test::run_shell("pngtopnm " + dir + "/m.png | pnmtoplainpnm");

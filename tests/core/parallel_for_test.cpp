@@ -105,12 +105,13 @@ TEST(ParallelFor, AnExceptionInAColourFunctionReachesTheCaller) {
   opt.width = opt.height = 40;
   opt.threads = 2;
   Image img(40, 40);
-  EXPECT_THROW(sample_image(grid, opt,
-                            [](double x, double y) -> Rgb {
-                              if (x > 0.5 && y > 0.5) throw InputError("bad sample");
-                              return Rgb(0.0);
-                            },
-                            img),
+  EXPECT_THROW(sample_image(
+                   grid, opt,
+                   [](double x, double y) -> Rgb {
+                     if (x > 0.5 && y > 0.5) throw InputError("bad sample");
+                     return Rgb(0.0);
+                   },
+                   img),
                InputError);
 }
 

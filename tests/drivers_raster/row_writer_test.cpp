@@ -16,8 +16,8 @@ namespace {
 // A 3 x 2 image covering clamping, rounding and both extremes.
 Image test_image() {
   Image img(3, 2);
-  const double v[] = {-0.5, 0.0, 1.0,  0.5, 0.25, 2.0,  0.1, 0.2, 0.3,
-                      0.999, 0.001, 0.75,  1e-9, 0.5 / 255, 1.5 / 255,  0.9, 0.8, 0.7};
+  const double v[] = {-0.5,  0.0,   1.0,  0.5,  0.25,      2.0,       0.1, 0.2, 0.3,
+                      0.999, 0.001, 0.75, 1e-9, 0.5 / 255, 1.5 / 255, 0.9, 0.8, 0.7};
   std::copy(std::begin(v), std::end(v), img.rgb.begin());
   return img;
 }
@@ -56,16 +56,24 @@ void check(const RasterFormat& fmt, const char* ext, int depth) {
   }
 }
 
-TEST(RowWriter, Png8) { check(kPngFormat, "png", 8); }
-TEST(RowWriter, Png16) { check(kPngFormat, "png", 16); }
-TEST(RowWriter, Ppm8) { check(kPnmFormat, "ppm", 8); }
-TEST(RowWriter, Ppm16) { check(kPnmFormat, "ppm", 16); }
+TEST(RowWriter, Png8) {
+  check(kPngFormat, "png", 8);
+}
+TEST(RowWriter, Png16) {
+  check(kPngFormat, "png", 16);
+}
+TEST(RowWriter, Ppm8) {
+  check(kPnmFormat, "ppm", 8);
+}
+TEST(RowWriter, Ppm16) {
+  check(kPnmFormat, "ppm", 16);
+}
 
 // An error before the end (here: the writer and its file dropped half-way) leaves no file,
 // for every raster driver.
 TEST(RowWriter, UnfinishedWriterLeavesNothing) {
-  for (const auto& [fmt, ext] : {std::pair{&kPngFormat, "png"}, {&kPnmFormat, "ppm"},
-                                 {&kPwgFormat, "pwg"}}) {
+  for (const auto& [fmt, ext] :
+       {std::pair{&kPngFormat, "png"}, {&kPnmFormat, "ppm"}, {&kPwgFormat, "pwg"}}) {
     const std::string dir = test::temp_dir();
     {
       OutputFile out(dir + "/gone." + ext);

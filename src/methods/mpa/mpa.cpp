@@ -36,7 +36,8 @@ class Painter {
         req_(req),
         thesis_order_(req.variant(kMpaOrder) == "thesis"),
         table_(painter_lookup_table(scene)) {
-    tree_ = build_reflection_tree(scene, tree_options(setup_, req, !thesis_order_, "mpa: reflections"));
+    tree_ =
+        build_reflection_tree(scene, tree_options(setup_, req, !thesis_order_, "mpa: reflections"));
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());
   }

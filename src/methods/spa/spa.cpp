@@ -6,15 +6,14 @@
 #include <map>
 #include <memory>
 
-#include "region/chain_shading.hpp"
-#include "region/reflection_tree.hpp"
-#include "region/reflection_children.hpp"
-#include "region/reflection_children.hpp"
-#include "region/reflection_region.hpp"
-#include "methods/spa/spa_edges.hpp"
-#include "raster/pixel_render.hpp"
 #include "core/parallel_for.hpp"
 #include "core/progress.hpp"
+#include "methods/spa/spa_edges.hpp"
+#include "raster/pixel_render.hpp"
+#include "region/chain_shading.hpp"
+#include "region/reflection_children.hpp"
+#include "region/reflection_region.hpp"
+#include "region/reflection_tree.hpp"
 
 namespace catoptric {
 namespace {
