@@ -74,7 +74,7 @@ Action add_accuracy(CLI::App& app) {
     req.progress = !a->quiet;
     RenderRequest ref = req;
     ref.spp = a->ref_spp;
-    const Image reference = render_in_memory(scene, "rt", ref, 0);
+    const Image reference = render_in_memory(scene, reference_method().name, ref, 0);
     req.spp = a->spp;
     const Image img = render_in_memory(scene, a->method, req, a->tol);
     const ImageDiff d = compare_images(img, reference);

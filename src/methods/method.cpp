@@ -24,6 +24,8 @@ const RenderMethod* find_render_method(const std::string& name) {
   return nullptr;
 }
 
+const RenderMethod& reference_method() { return render_methods().front(); }
+
 std::vector<const MethodOption*> method_options() {
   std::vector<const MethodOption*> out;
   for (const RenderMethod& m : render_methods())

@@ -63,6 +63,9 @@ struct RenderMethod {
 const std::vector<RenderMethod>& render_methods();
 const RenderMethod* find_render_method(const std::string& name);
 
+// The reference every accuracy figure is measured against: the first row (the ray tracer).
+const RenderMethod& reference_method();
+
 // Every method's own options, once each, in registry order (for the command line).
 std::vector<const MethodOption*> method_options();
 

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "methods/method.hpp"
 #include "raster/png_read.hpp"
 
 namespace catoptric::bench {
@@ -43,7 +44,7 @@ std::map<std::string, ImageDiff> pov_against_rt(const std::vector<BenchRun>& run
     if (p.section != "accuracy" || p.method != "pov" || p.knob != "none" || !p.result.ok())
       continue;
     for (const BenchRun& r : runs)
-      if (r.section == "accuracy" && r.scene == p.scene && r.curve == "rt" && r.knob == "spp 1" &&
+      if (r.section == "accuracy" && r.scene == p.scene && r.curve == reference_method().name && r.knob == "spp 1" &&
           r.result.ok()) {
         try {
           out[p.scene] = compare_images(read_png(p.image), read_png(r.image));

@@ -12,7 +12,7 @@ namespace catoptric::bench {
 // Sets diff (or a note saying why not) on every successful run that has a reference picture.
 void compare_with_references(std::vector<BenchRun>& runs);
 
-// POV-Ray's one ray per pixel against rt's at the accuracy size, by scene: the converter's
+// POV-Ray's one ray per pixel against the reference method's (rt) at the accuracy size, by scene: the converter's
 // exactness.
 std::map<std::string, ImageDiff> pov_against_rt(const std::vector<BenchRun>& runs);
 

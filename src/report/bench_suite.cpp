@@ -257,14 +257,15 @@ class Planner {
     return runs.back();
   }
 
-  // The reference, rt with 16 x 16 samples, once per scene, size and depth.
+  // The reference (rt) with 16 x 16 samples, once per scene, size and depth.
   std::string reference(const std::string& id, const Scene& s, int w, int h, int depth) {
     const std::string key =
         id + "@" + std::to_string(w) + "x" + std::to_string(h) + "d" + std::to_string(depth);
     auto it = refs_.find(key);
     if (it != refs_.end()) return it->second;
-    BenchRun& r = add_method("ref", id, s, "rt", "rt --spp 16", {"--spp", "16"}, "spp 16", 16, w, h,
-                             depth, true);
+    const std::string& rt = reference_method().name;
+    BenchRun& r = add_method("ref", id, s, rt, rt + " --spp 16", {"--spp", "16"}, "spp 16", 16, w,
+                             h, depth, true);
     r.spec.timeout_s = 4 * timeout();
     return refs_[key] = r.image;
   }
@@ -303,8 +304,9 @@ class Planner {
         timing_point("R", "five-balls", five, r, r, r, five.max_depth);
         // The ray tracers anti-aliased as far as the accuracy charts show they need on
         // five-balls, to set against the CTM's exact coverage at the same R.
-        if (std::find(c_.methods.begin(), c_.methods.end(), "rt") != c_.methods.end())
-          add_method("R", "five-balls", five, "rt", "rt spp 4", {"--spp", "4"}, "spp 4", r, r, r,
+        const std::string& rt = reference_method().name;
+        if (std::find(c_.methods.begin(), c_.methods.end(), rt) != c_.methods.end())
+          add_method("R", "five-balls", five, rt, rt + " spp 4", {"--spp", "4"}, "spp 4", r, r, r,
                      five.max_depth, false);
         if (pov_) {
           BenchRun& p =
@@ -315,8 +317,8 @@ class Planner {
     }
     // The floor of every time: a child that loads five-balls and renders 8 x 8 pixels.
     if (wants("R") || wants("n") || wants("d")) {
-      add_method("floor", "five-balls", five, "rt", "rt", {}, "8 x 8", 8, 8, 8, five.max_depth,
-                 false);
+      add_method("floor", "five-balls", five, reference_method().name, reference_method().name, {},
+                 "8 x 8", 8, 8, 8, five.max_depth, false);
       if (pov_)
         add_pov("floor", "five-balls", five, PovAntialias{}, 8, 8, 8, five.max_depth, false);
     }
