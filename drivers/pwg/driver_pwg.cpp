@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace catoptric::drivers {
 
 namespace {
@@ -99,6 +101,8 @@ class PwgWriter : public RowWriter {
 std::unique_ptr<RowWriter> open_pwg(const PageGeometry& page, const DriverOptions& options,
                                     OutputFile& out) {
   check_bit_depth(options, "pwg");
+  if (std::lround(page.dpi) < 1)
+    throw InputError("--dpi: the pwg driver writes whole dots per inch, at least 1");
   return std::make_unique<PwgWriter>(page, options, out);
 }
 
