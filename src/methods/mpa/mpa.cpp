@@ -34,11 +34,10 @@ class Painter {
         cam_(scene),
         setup_(method_setup(scene, req)),
         req_(req),
-        seed_(req.order == "seed"),
+        thesis_order_(req.variant(kMpaOrder) == "thesis"),
         table_(painter_lookup_table(scene)) {
-    if (req.order != "seed" && req.order != "exact")
-      throw InputError("--order: \"" + req.order + "\" is neither exact nor seed");
-    tree_ = build_reflection_tree(scene, tree_options(setup_, req, !seed_, "mpa: reflections"));
+    tree_ =
+        build_reflection_tree(scene, tree_options(setup_, req, !thesis_order_, "mpa: reflections"));
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());
   }
@@ -53,7 +52,7 @@ class Painter {
   // One band of rows: background, then each base sphere back to front. A base sphere and its
   // reflections are painted into a buffer of their own (zero at the start) and laid over the
   // band with the base's coverage as alpha: frame = frame * (1 - cov) + buffer. For point
-  // samples that is the seed's clear-then-add on the frame itself; with coverage it keeps the
+  // samples that is the thesis's clear-then-add on the frame itself; with coverage it keeps the
   // base's clear from scaling its own reflections at the rim pixels they share with it.
   void band(int y0, int rows, double* rgb) const {
     const int W = setup_.pixels.width;
@@ -91,9 +90,9 @@ class Painter {
     auto at = [&](int j, int i2) { return size_t(j - lbox.y0) * lbox.width() + (i2 - lbox.x0); };
     // [1] Clear. In the exact order siblings are disjoint and the parent has cleared its whole
     // area, so nothing is under this reflection yet and multiplying by (1 - cov) would only
-    // darken neighbours sharing an edge pixel: skipped. The seed order needs it to remove the
+    // darken neighbours sharing an edge pixel: skipped. The thesis order needs it to remove the
     // siblings painted earlier where this one is in front. The base's clear is its overlay.
-    if (seed_ && node.level > 0)
+    if (thesis_order_ && node.level > 0)
       for (int j = box.y0; j < box.y1; ++j)
         for (int x = box.x0; x < box.x1; ++x) {
           const float a = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
@@ -148,7 +147,7 @@ class Painter {
   Camera cam_;
   MethodSetup setup_;
   RenderRequest req_;
-  bool seed_;
+  bool thesis_order_;
   std::vector<std::vector<int>> table_;
   ReflectionTree tree_;
   std::vector<int> back_to_front_;
