@@ -19,12 +19,12 @@ struct Sample {
   Vec2 g[kMaxStages];
 };
 
-class SeedFinder {
+class StartFinder {
  public:
-  SeedFinder(const ReflectionField& f, double min_feature)
+  StartFinder(const ReflectionField& f, double min_feature)
       : field_(f), scale_(f.scale()), min_feature_(min_feature) {}
 
-  SeedSearch run() {
+  StartSearch run() {
     const Box2& w = field_.window();
     const Vec2 c = w.center(), h = w.half();
     // Square cells covering the window, 8 across its longer side.
@@ -36,7 +36,7 @@ class SeedFinder {
       for (int i = 0; i < nx; ++i)
         refine(Vec2(c.x - h.x + (i + 0.5) * 2 * h.x / nx, c.y - h.y + (j + 0.5) * 2 * h.y / ny),
                0.5 * cell);
-    return {std::move(seeds_), cells_};
+    return {std::move(starts_), cells_};
   }
 
  private:
@@ -106,13 +106,13 @@ class SeedFinder {
       const Vec2 g0 = s[0].g[f];
       for (int i = 1; i < 5 && simple; ++i) simple = length(s[i].g[f] - g0) < 0.25 * length(g0);
       if (simple && half < 0.02 * scale_) {
-        add_seed(s, half);
+        add_start(s, half);
         return;
       }
     }
     if (2 * half <= min_feature_) {
       if (any_in && any_out)
-        add_seed(s, half);
+        add_start(s, half);
       else if (!any_in)
         probe_minimum(s, c, half);
       return;
@@ -154,7 +154,7 @@ class SeedFinder {
           break;
         }
       if (f < 0) {
-        add_seed_between(p, s[best].p, half);
+        add_start_between(p, s[best].p, half);
         return;
       }
       const double g2 = dot(gr[f], gr[f]);
@@ -168,15 +168,15 @@ class SeedFinder {
     }
   }
 
-  void add_seed_between(Vec2 a, Vec2 b, double half) {
+  void add_start_between(Vec2 a, Vec2 b, double half) {
     for (int it = 0; it < 200 && length(b - a) > 1e-14 * scale_; ++it) {
       const Vec2 m = 0.5 * (a + b);
       (field_.inside(m) ? a : b) = m;
     }
-    seeds_.push_back({a, b, half});
+    starts_.push_back({a, b, half});
   }
 
-  void add_seed(const Sample* s, double half) {
+  void add_start(const Sample* s, double half) {
     int in = -1, out = -1;
     for (int i = 0; i < 5; ++i) (s[i].fail < 0 ? in : out) = i;
     Vec2 a = s[in].p, b = s[out].p;
@@ -184,19 +184,19 @@ class SeedFinder {
       const Vec2 m = 0.5 * (a + b);
       (field_.inside(m) ? a : b) = m;
     }
-    seeds_.push_back({a, b, half});
+    starts_.push_back({a, b, half});
   }
 
   const ReflectionField& field_;
   double scale_, min_feature_;
-  std::vector<OutlineSeed> seeds_;
+  std::vector<OutlineStart> starts_;
   size_t cells_ = 0;
 };
 
 }  // namespace
 
-SeedSearch find_outline_seeds(const ReflectionField& field, double min_feature) {
-  return SeedFinder(field, min_feature).run();
+StartSearch find_outline_starts(const ReflectionField& field, double min_feature) {
+  return StartFinder(field, min_feature).run();
 }
 
 }  // namespace catoptric

@@ -15,7 +15,7 @@ namespace {
 constexpr int kMaxStages = 20;
 constexpr double kTipGap = 1e-4;  // largest gap closed between two cusp tips, relative
 
-using Seed = OutlineSeed;
+using Start = OutlineStart;
 
 Vec2 rot_ccw(const Vec2& v) {
   return {-v.y, v.x};
@@ -30,14 +30,14 @@ class Tracer {
   }
 
   ContourResult run() {
-    SeedSearch search = find_outline_seeds(field_, min_feature_);
-    seeds_ = std::move(search.seeds);
+    StartSearch search = find_outline_starts(field_, min_feature_);
+    starts_ = std::move(search.starts);
     result_.quadtree_cells = search.cells;
-    result_.seeds = seeds_.size();
-    // Largest seeds first: they come from smooth stretches, good places to start and close.
-    std::stable_sort(seeds_.begin(), seeds_.end(),
-                     [](const Seed& a, const Seed& b) { return a.size > b.size; });
-    for (const Seed& s : seeds_) {
+    result_.start_points = starts_.size();
+    // Largest start points first: they come from smooth stretches, good places to start and close.
+    std::stable_sort(starts_.begin(), starts_.end(),
+                     [](const Start& a, const Start& b) { return a.size > b.size; });
+    for (const Start& s : starts_) {
       if (covered(s.p)) continue;
       trace_from(s);
     }
@@ -305,26 +305,26 @@ class Tracer {
     return second.ok;
   }
 
-  void trace_from(const Seed& seed) {
-    const int a0 = field_.first_failing(seed.outside);
+  void trace_from(const Start& start) {
+    const int a0 = field_.first_failing(start.outside);
     if (a0 < 0) return;
     TracedContour out;
     auto& pts = out.component.points;
-    Vec2 p = seed.p, t;
-    if (!tangent_at(a0, seed.outside, t)) return;
+    Vec2 p = start.p, t;
+    if (!tangent_at(a0, start.outside, t)) return;
     // Re-seat the start with the corrector so every point has the same precision.
     {
       Vec2 q, o;
       int st;
-      if (!cross(p, rot_ccw(t), 1e-9 * scale_ + 4 * length(seed.outside - seed.p), q, o, st) ||
+      if (!cross(p, rot_ccw(t), 1e-9 * scale_ + 4 * length(start.outside - start.p), q, o, st) ||
           st != a0 || !tangent_at(st, o, t)) {
-        result_.diagnostics.push_back("seed (" + std::to_string(seed.p.x) + ", " +
-                                      std::to_string(seed.p.y) + "): could not be re-seated");
+        result_.diagnostics.push_back("start point (" + std::to_string(start.p.x) + ", " +
+                                      std::to_string(start.p.y) + "): could not be re-seated");
         return;
       }
       p = q;
     }
-    const double h0 = std::min(0.5 * seed.size, 0.01 * scale_);
+    const double h0 = std::min(0.5 * start.size, 0.01 * scale_);
     Walk fwd = walk(p, a0, t, h0, +1.0);
     bool closed = fwd.closed;
     std::string why;
@@ -372,9 +372,9 @@ class Tracer {
     if (closed) dedupe(out);
     if (!closed) {
       result_.diagnostics.push_back(
-          "component from (" + std::to_string(seed.p.x) + ", " + std::to_string(seed.p.y) +
+          "component from (" + std::to_string(start.p.x) + ", " + std::to_string(start.p.y) +
           ") did not close (" + std::to_string(fwd.pts.size()) + " points); " + why + "dropped");
-      // Seeds along the failed path are not retried: each would fail the same way.
+      // Start points along the failed path are not retried: each would fail the same way.
       failed_.push_back(fwd.pts);
       return;
     }
@@ -415,7 +415,7 @@ class Tracer {
   const ReflectionField& field_;
   ContourOptions opt_;
   double scale_, min_feature_, tol_;
-  std::vector<Seed> seeds_;
+  std::vector<Start> starts_;
   std::vector<std::vector<Vec2>> failed_;  // paths of traces that did not close
   std::vector<std::pair<Box2, size_t>> boxes_;
   ContourResult result_;

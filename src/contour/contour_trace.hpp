@@ -1,7 +1,7 @@
 // The general image-plane contour tracer: every connected component of a reflection region
 // R(S0..Sn) (src/contour/reflection_field.hpp), traced and fitted with cubic Beziers.
 //
-// 1. Finding components: seeds on every component's outline from a certified quadtree with
+// 1. Finding components: start points on every component's outline from a certified quadtree with
 //    valley probes (src/contour/component_search.hpp).
 // 2. Tracing: predictor (tangent step bent by the last step's curvature) - corrector (the
 //    nearest membership change along the normal line, geometric search then bisection to
@@ -11,8 +11,8 @@
 //    changes, the outline turns a corner onto the parent's outline (or the window):
 //    `touches_parent_boundary`. A loop closes when a step passes over its starting point.
 //    A walk that cannot progress (a cusp tip of a sliver along a rim) is completed tip to tip:
-//    the other way from the seed, then across the sliver to its opposite outline.
-//    Seeds lying on a traced loop are dropped; every remaining seed starts a new component.
+//    the other way from the start point, then across the sliver to its opposite outline.
+//    Start points lying on a traced loop are dropped; every remaining one starts a new component.
 // 3. Fitting: fit_cubic_chain (bezier_fit.hpp) within `eps`, corners kept where stages switch.
 #pragma once
 
@@ -42,9 +42,9 @@ struct TracedContour {
 
 struct ContourResult {
   std::vector<TracedContour> contours;
-  std::vector<std::string> diagnostics;  // seeds that could not be traced, runaway traces
+  std::vector<std::string> diagnostics;  // start points that could not be traced, runaway traces
   size_t quadtree_cells = 0;
-  size_t seeds = 0;
+  size_t start_points = 0;
 };
 
 ContourResult trace_contours(const ReflectionField& field, const ContourOptions& options);

@@ -358,141 +358,168 @@ bool LevelSetTracer::cross_back(std::vector<Vec2>& pts, Vec2& p, Vec2& t, Vec2& 
   return false;
 }
 
+// The state of one walk along the outline.
+struct LevelSetTracer::Walk {
+  std::vector<Vec2> pts;
+  Vec2 p0, t0, p, t;
+  double h = 0, kappa = 0, travelled = 0;
+  double h_min = 0, h_stall = 0, h_max = 0;
+  VertexHash visited;
+  bool closed = false;
+  explicit Walk(double cell) : visited(cell) {}
+};
+
+// The step left the window: the curve's crossing of W's boundary near where the chord leaves
+// it, then W counter-clockwise to the next zero on it, where the walk goes on. False when the
+// walk failed (a problem is noted) or closed (w.closed).
+bool LevelSetTracer::leave_window(Walk& w, Vec2 q, bool& retry) {
+  retry = false;
+  Vec2 e;
+  window_point(w.p, q, e);
+  const bool vertical = std::fabs(e.x - w_.lo.x) < 1e-12 * scale_ || std::fabs(e.x - w_.hi.x) < 1e-12 * scale_;
+  Vec2 x_out;
+  if (w.h > 4 * w.h_min && (!solve_on_line(e, vertical ? Vec2(0, 1) : Vec2(1, 0), 2 * w.h, x_out) ||
+                            length(x_out - e) > 2 * w.h)) {
+    w.h *= 0.5;
+    retry = true;
+    return true;
+  }
+  if (w.h <= 4 * w.h_min) x_out = e;
+  x_out = glm::clamp(x_out, w_.lo, w_.hi);
+  // A start just inside the window can lie on this last stretch to the window.
+  if (w.travelled > 0 && segment_distance(w.p0, w.p, x_out) <= std::max(0.25 * length(x_out - w.p), 2 * opt_.point_tol)) {
+    w.closed = true;
+    return false;
+  }
+  w.pts.push_back(x_out);
+  Vec2 entry, g;
+  if (!follow_window(x_out, w.pts, entry)) {
+    problems_.push_back("lost along the window");
+    return false;
+  }
+  if (length(entry - w.p0) <= 1e-9 * scale_ + opt_.chord_tol * 1e-3) {
+    w.closed = true;
+    return false;
+  }
+  w.pts.push_back(entry);
+  eval(entry, g);
+  if (!(length(g) > 0) || !finite(g)) {
+    problems_.push_back("no gradient where the outline leaves the window");
+    return false;
+  }
+  w.p = entry, w.t = rot_ccw(normalize(g)), w.kappa = 0;
+  w.h = std::min(w.h_max, std::max(w.h_min, 16 * opt_.chord_tol));
+  w.travelled += opt_.chord_tol;
+  return true;
+}
+
+// Is the corrected point q (gradient gq) a good next vertex: within the chord tolerance of the
+// curve and the turn limit? Fills the new tangent, the turn and the chord's error.
+bool LevelSetTracer::judge_step(const Walk& w, Vec2 q, Vec2 gq, Vec2& tq, double& turn, double& err) const {
+  const double chord = length(q - w.p);
+  if (!(chord > 0.2 * w.h && chord < 3 * w.h && dot(q - w.p, w.t) > 0 && length(gq) > 0 && finite(gq))) return false;
+  tq = rot_ccw(normalize(gq));
+  turn = std::acos(std::clamp(dot(w.t, tq), -1.0, 1.0));
+  Vec2 gm;
+  const Vec2 mid = 0.5 * (w.p + q);
+  const double fm = eval(mid, gm);
+  const double gml = length(gm);
+  err = gml > 0 && std::isfinite(gml) ? std::fabs(fm) / gml : INFINITY;
+  // Near a kink the gradient misleads: judge by the curve point on the chord's normal.
+  if (err > opt_.chord_tol) {
+    Vec2 m;
+    if (solve_on_line(mid, rot_ccw(normalize(q - w.p)), chord, m)) err = std::min(err, length(m - mid));
+  }
+  return err <= opt_.chord_tol && turn <= opt_.max_turn;
+}
+
+// Takes q as the next vertex, unless the step closes the walk: over its start, or over an
+// earlier vertex of a closed curve the walk fell into (past a corner or across a sliver),
+// which then becomes the loop.
+void LevelSetTracer::accept(Walk& w, Vec2 q, Vec2 tq) {
+  const double chord = length(q - w.p);
+  if (w.travelled > 2 * w.h && dot(q - w.p, w.t0) > 0 &&
+      segment_distance(w.p0, w.p, q) <= std::max(0.25 * chord, 2 * opt_.point_tol)) {
+    w.closed = true;
+    return;
+  }
+  if (const long k = w.visited.passes_over(w.p, q, 0.25 * chord, 2 * opt_.point_tol, w.pts.size()); k > 0) {
+    w.pts.erase(w.pts.begin(), w.pts.begin() + k);
+    w.closed = true;
+    return;
+  }
+  const double cr = w.t.x * tq.y - w.t.y * tq.x;
+  w.kappa = chord > 0 ? std::asin(std::clamp(cr, -1.0, 1.0)) / chord : 0;
+  w.travelled += chord;
+  w.visited.add(q, tq, w.pts.size());
+  w.pts.push_back(q);
+  w.p = q, w.t = tq;
+}
+
 bool LevelSetTracer::walk_from(Vec2 p0) {
-  std::vector<Vec2> pts{p0};
   Vec2 g;
   eval(p0, g);
   if (!(length(g) > 0) || !finite(g)) {
     problems_.push_back("no gradient at the start point");
     return false;
   }
-  const double tol = opt_.chord_tol;
-  const double h_min = std::max(1e-9 * scale_, opt_.point_tol * 4);
+  Walk w(std::max(4 * opt_.chord_tol, 1e-9 * scale_));
+  w.pts = {p0};
+  w.p0 = w.p = p0;
+  w.t0 = w.t = rot_ccw(normalize(g));
+  w.h_min = std::max(1e-9 * scale_, opt_.point_tol * 4);
   // Below this step a failing step is a corner or the tip of a sliver, not a curve to follow
   // more closely: a tip is cut where the sliver is still wide enough to cross.
-  const double h_stall = std::max(h_min, opt_.chord_tol / 16);
-  const double h_max = 0.1 * scale_;
-  Vec2 p = p0, t = rot_ccw(normalize(g));
-  const Vec2 t0 = t;
-  double h = std::min(h_max, std::max(h_min, 16 * tol));
-  double kappa = 0, travelled = 0;
-  bool entered_at_start = false;
-  VertexHash visited(std::max(4 * tol, 1e-9 * scale_));
-  while (pts.size() < opt_.max_points) {
-    const Vec2 y = p + h * t + (0.5 * h * h * kappa) * rot_ccw(t);
-    Vec2 q;
-    Vec2 gq;
-    bool ok = solve_on_line(y, rot_ccw(t), 2 * h, q, &gq);
+  w.h_stall = std::max(w.h_min, opt_.chord_tol / 16);
+  w.h_max = 0.1 * scale_;
+  w.h = std::min(w.h_max, std::max(w.h_min, 16 * opt_.chord_tol));
+  while (w.pts.size() < opt_.max_points && !w.closed) {
+    const Vec2 y = w.p + w.h * w.t + (0.5 * w.h * w.h * w.kappa) * rot_ccw(w.t);
+    Vec2 q, gq;
+    bool ok = solve_on_line(y, rot_ccw(w.t), 2 * w.h, q, &gq);
     // Newton may settle on the far side of a sliver narrower than its first step: then the
     // nearest crossing on the side the region lies is taken instead.
-    if (!ok || wrong_branch(p, t, q, gq)) {
-      ok = directed_cross(y, rot_ccw(t), 2 * h, q);
+    if (!ok || wrong_branch(w.p, w.t, q, gq)) {
+      ok = directed_cross(y, rot_ccw(w.t), 2 * w.h, q);
       if (ok) eval(q, gq);
     }
-    // The window: when the step leaves W, the outline follows W to the next zero on it.
     if (ok && !inside_window(q)) {
-      Vec2 e;
-      window_point(p, q, e);
-      // The curve's crossing of W's boundary near e, found along that boundary.
-      const bool vertical = std::fabs(e.x - w_.lo.x) < 1e-12 * scale_ || std::fabs(e.x - w_.hi.x) < 1e-12 * scale_;
-      Vec2 x_out;
-      if (h > 4 * h_min && (!solve_on_line(e, vertical ? Vec2(0, 1) : Vec2(1, 0), 2 * h, x_out) ||
-                            length(x_out - e) > 2 * h)) {
-        h *= 0.5;
-        continue;
-      }
-      if (h <= 4 * h_min) x_out = e;
-      x_out = glm::clamp(x_out, w_.lo, w_.hi);
-      // A start just inside the window can lie on this last stretch to the window.
-      if (travelled > 0 && segment_distance(p0, p, x_out) <= std::max(0.25 * length(x_out - p), 2 * opt_.point_tol)) {
-        entered_at_start = true;
-        break;
-      }
-      pts.push_back(x_out);
-      Vec2 entry;
-      if (!follow_window(x_out, pts, entry)) {
-        problems_.push_back("lost along the window");
-        return false;
-      }
-      if (length(entry - p0) <= 1e-9 * scale_ + tol * 1e-3) {
-        entered_at_start = true;
-        break;
-      }
-      pts.push_back(entry);
-      eval(entry, g);
-      if (!(length(g) > 0) || !finite(g)) {
-        problems_.push_back("no gradient where the outline leaves the window");
-        return false;
-      }
-      p = entry, t = rot_ccw(normalize(g)), kappa = 0;
-      h = std::min(h_max, std::max(h_min, 16 * tol));
-      travelled += tol;
+      bool retry;
+      if (!leave_window(w, q, retry)) break;
       continue;
     }
-    const double chord = ok ? length(q - p) : 0;
-    bool good = ok && chord > 0.2 * h && chord < 3 * h && dot(q - p, t) > 0 && length(gq) > 0 && finite(gq);
     Vec2 tq(0);
     double turn = 0, err = 0;
-    if (good) {
-      tq = rot_ccw(normalize(gq));
-      turn = std::acos(std::clamp(dot(t, tq), -1.0, 1.0));
-      Vec2 gm;
-      const double fm = eval(0.5 * (p + q), gm);
-      const double gml = length(gm);
-      err = gml > 0 && std::isfinite(gml) ? std::fabs(fm) / gml : INFINITY;
-      // Near a kink the gradient misleads: judge by the curve point on the chord's normal.
-      if (err > tol) {
-        Vec2 m;
-        if (solve_on_line(0.5 * (p + q), rot_ccw(normalize(q - p)), chord, m))
-          err = std::min(err, length(m - 0.5 * (p + q)));
-      }
-      good = err <= tol && turn <= opt_.max_turn;
-    }
+    const bool good = ok && judge_step(w, q, gq, tq, turn, err);
     if (!good) {
-      if (h > h_stall) {
-        h *= 0.5;
+      if (w.h > w.h_stall) {
+        w.h *= 0.5;
         continue;
       }
       // At the smallest step: a corner of the zero set (where the child's own outline meets
       // the parent's), found on small circles round p; or the tip of a sliver narrower than
       // the corrector resolves, cut where it is that thin by crossing to its other side.
-      if (!corner_step(p, t, pts.size() > 1 ? pts[pts.size() - 2] : p, h, q, tq) &&
-          !cross_back(pts, p, t, q, tq)) {
+      if (!corner_step(w.p, w.t, w.pts.size() > 1 ? w.pts[w.pts.size() - 2] : w.p, w.h, q, tq) &&
+          !cross_back(w.pts, w.p, w.t, q, tq)) {
         problems_.push_back("the walk cannot go on (a corner or cusp it could not resolve)");
         return false;
       }
     }
-    // Closed: the step passes over the start, going the same way.
-    if (travelled > 2 * h && dot(q - p, t0) > 0 &&
-        segment_distance(p0, p, q) <= std::max(0.25 * chord, 2 * opt_.point_tol)) {
-      entered_at_start = true;
-      break;
-    }
-    // A walk that fell into another closed curve (past a corner or across a sliver) circles
-    // it: close that curve where the step passes over one of its own earlier vertices.
-    if (const long k = visited.passes_over(p, q, 0.25 * chord, 2 * opt_.point_tol, pts.size()); k > 0) {
-      pts.erase(pts.begin(), pts.begin() + k);
-      entered_at_start = true;
-      break;
-    }
-    const double cr = t.x * tq.y - t.y * tq.x;
-    kappa = chord > 0 ? std::asin(std::clamp(cr, -1.0, 1.0)) / chord : 0;
-    travelled += chord;
-    visited.add(q, tq, pts.size());
-    pts.push_back(q);
-    p = q, t = tq;
-    if (good && err < 0.25 * tol && turn < 0.5 * opt_.max_turn) h = std::min(h_max, h * 1.6);
+    accept(w, q, tq);
+    if (good && err < 0.25 * opt_.chord_tol && turn < 0.5 * opt_.max_turn) w.h = std::min(w.h_max, w.h * 1.6);
   }
-  if (!entered_at_start) {
-    char buf[120];
-    std::snprintf(buf, sizeof buf, "the walk did not close within %zu points", opt_.max_points);
-    problems_.push_back(buf);
+  if (!w.closed) {
+    if (w.pts.size() >= opt_.max_points) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "the walk did not close within %zu points", opt_.max_points);
+      problems_.push_back(buf);
+    }
     return false;
   }
-  Box2 bb{pts[0], pts[0]};
-  for (const Vec2& v : pts) bb.lo = glm::min(bb.lo, v), bb.hi = glm::max(bb.hi, v);
+  Box2 bb{w.pts[0], w.pts[0]};
+  for (const Vec2& v : w.pts) bb.lo = glm::min(bb.lo, v), bb.hi = glm::max(bb.hi, v);
   boxes_.push_back(bb);
-  loops_.push_back(std::move(pts));
+  loops_.push_back(std::move(w.pts));
   return true;
 }
 

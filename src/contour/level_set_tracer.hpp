@@ -65,6 +65,9 @@ class LevelSetTracer {
   bool solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2* grad = nullptr) const;
   bool bisect_segment(Vec2 a, double fa, Vec2 b, double fb, Vec2& out) const;
   bool walk_from(Vec2 p);
+  bool leave_window(Walk& w, Vec2 q, bool& retry);
+  bool judge_step(const Walk& w, Vec2 q, Vec2 gq, Vec2& tq, double& turn, double& err) const;
+  void accept(Walk& w, Vec2 q, Vec2 tq);
   bool corner_step(Vec2 p, Vec2 t, Vec2 prev, double r0, Vec2& q, Vec2& tq) const;
   bool cross_sliver(Vec2 p, Vec2 t, Vec2& q, Vec2& tq) const;
   bool cross_back(std::vector<Vec2>& pts, Vec2& p, Vec2& t, Vec2& q, Vec2& tq) const;

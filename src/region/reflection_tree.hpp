@@ -1,6 +1,6 @@
 // The node walk shared by the painter's (mpa) and z-buffer (mzm) methods: every reflection of
 // every base sphere down to max_depth, as polygon regions, computed once before any pixel is
-// touched. The seed recurses over reflections while it paints; here the recursion is split in
+// touched. The thesis recurses over reflections while it paints; here the recursion is split in
 // two so that the contours (the expensive part) are traced once while the pixels are painted
 // band by band (bounded memory at any raster size, bands on several threads).
 //
@@ -27,7 +27,7 @@ struct TreeOptions {
   double min_contribution = 0.5 / 255;
   // true: each child's painted region is its region minus the overlap pieces where a sibling
   // hides it (hidden_by_siblings, exact), so siblings are disjoint. false: the whole region,
-  // for methods that resolve siblings themselves (painter's seed order, z-buffer).
+  // for methods that resolve siblings themselves (painter's thesis order, z-buffer).
   bool exact_siblings = true;
   int threads = 0;
   bool progress = false;

@@ -76,9 +76,11 @@ TEST(RasterStream, MemoryDoesNotGrowWithHeight) {
   const std::string dir = test::temp_dir(), cpf = dir + "/many.cpf";
   forest::write_forest_file(fixtures::fixture_many(400), cpf);
   const long small = child_peak_kib(
-      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x300"});
+      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x300", "--threads", "1"});
   const long tall = child_peak_kib(
-      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x12000"});
+      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x12000", "--threads", "1"});
+  // One thread in both runs: how many bands are in flight at once then does not depend on how
+  // the pool's threads happen to be scheduled on a loaded machine.
   // 40x the rows (18 MB of output) for at most 4 MiB more memory: bands, not pages.
   EXPECT_LT(tall - small, 4 * 1024) << small << " KiB vs " << tall << " KiB";
 }

@@ -1,4 +1,4 @@
-// The curvilinear trapezoid method (the seed's chapter 8): from a scene, the tree of visible
+// The curvilinear trapezoid method (the thesis's chapter 8): from a scene, the tree of visible
 // reflection regions and the planar subdivision of the image into deepest-visible cells.
 //
 // - Base spheres are taken front to back by the power of the eye, |c - e|^2 - r^2 (exact for
