@@ -81,8 +81,13 @@ Action add_info(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "info", "Summarise a forest file: size, tolerance, nodes per level, patches");
   auto path = std::make_shared<std::string>();
+  auto quick = std::make_shared<bool>(false);
   cmd->add_option("FOREST", *path, "Forest file (.cpf)")->required();
-  return [path]() {
+  cmd->add_flag("--quick", *quick, "Read the header and section table only; skip verifying every section, block and patch");
+  return [path, quick]() {
+    // Like gzip -t: the whole file is read and checked (every section's CRC, every block, the
+    // structure) before anything is printed; a bad file exits 2 naming the section and offset.
+    if (!*quick) forest::read_forest_file(*path);
     forest::ForestFileReader r(forest::file_bytes(*path), *path);
     const forest::Forest& f = r.header();
     std::printf("file: %s, %llu bytes, catoptric forest version %u\n", path->c_str(),

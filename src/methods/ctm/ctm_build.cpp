@@ -1,11 +1,10 @@
 #include "methods/ctm/ctm_build.hpp"
 
 #include <algorithm>
-#include <atomic>
-#include <thread>
 #include <chrono>
 #include <cmath>
 
+#include "core/parallel_for.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
 #include "core/ray.hpp"
@@ -162,15 +161,8 @@ class Builder {
   // Builds the children of nodes [begin, end) (one level) on the worker threads.
   void build_level(size_t begin, size_t end) {
     std::vector<ChildBatch> batches(end - begin);
-    std::atomic<size_t> next{begin};
-    auto work = [&]() {
-      for (size_t i; (i = next.fetch_add(1)) < end;) batches[i - begin] = compute_children(result_.nodes[i]);
-    };
-    const int threads = std::min<int>(resolve_threads(opt_.threads), int(end - begin));
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-    work();
-    for (auto& t : pool) t.join();
+    parallel_for(end - begin, opt_.threads,
+                 [&](size_t i) { batches[i] = compute_children(result_.nodes[begin + i]); });
     for (size_t i = begin; i < end; ++i) append_children(int(i), batches[i - begin]);
   }
 

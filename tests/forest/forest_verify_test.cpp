@@ -1,0 +1,67 @@
+// `catoptric info` verifies a forest file as gzip -t does: every single-bit flip of a small file,
+// flat and phong, is refused by the full read it runs (with the section and the byte offset
+// named), and by the command itself, which exits 2 and prints nothing else.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "fixtures/forest_fixtures.hpp"
+#include "forest/file/forest_file.hpp"
+#include "forest/file/forest_source_file.hpp"
+#include "test_support.hpp"
+
+namespace catoptric {
+namespace {
+
+void every_bit_is_refused(const forest::Forest& f, const char* what) {
+  const std::string good = forest::encode_forest(f);
+  ASSERT_NO_THROW(forest::decode_forest(good, "good.cpf"));
+  size_t refused = 0, named = 0;
+  std::string first_accepted;
+  for (size_t bit = 0; bit < good.size() * 8; ++bit) {
+    std::string bad = good;
+    bad[bit / 8] = char(bad[bit / 8] ^ (1 << (bit % 8)));
+    try {
+      forest::decode_forest(bad, "bad.cpf");
+      if (first_accepted.empty()) first_accepted = "byte " + std::to_string(bit / 8) + " bit " + std::to_string(bit % 8);
+    } catch (const InputError& e) {
+      ++refused;
+      const std::string m = e.what();
+      if (m.find("bad.cpf") != std::string::npos && m.find("byte") != std::string::npos) ++named;
+    }
+  }
+  EXPECT_EQ(refused, good.size() * 8) << what << ": a flip is accepted, first at " << first_accepted;
+  EXPECT_EQ(named, refused) << what << ": every refusal names the file and a byte offset";
+}
+
+TEST(ForestVerify, EverySingleBitFlipIsRefused) {
+  every_bit_is_refused(fixtures::fixture_discs(), "flat discs");
+  every_bit_is_refused(fixtures::fixture_phong(), "phong mesh");
+}
+
+TEST(ForestVerify, InfoExitsTwoOnAFlippedBitAndQuickSkipsTheCheck) {
+  const std::string dir = test::temp_dir(), good = dir + "/good.cpf", bad = dir + "/bad.cpf";
+  forest::write_forest_file(fixtures::fixture_discs(), good);
+  std::string data = forest::encode_forest(fixtures::fixture_discs());
+  // A bit inside the subdivision patches' first block, behind its CRC: a full read meets it, a
+  // read of the header and the section table does not.
+  size_t at = 0;
+  for (const forest::SectionInfo& s : forest::ForestFileReader(forest::memory_bytes(data), "x").sections())
+    if (std::string(s.tag) == "SUBP") at = s.offset + s.length / 2;
+  ASSERT_GT(at, 0u);
+  data[at] = char(data[at] ^ 4);
+  test::write_file(bad, data);
+  const test::RunResult ok = test::run_cli("info " + good);
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+  const test::RunResult r = test::run_cli("info " + bad);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.cpf"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("byte"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "") << "nothing printed for a file that fails the check";
+  const test::RunResult q = test::run_cli("info --quick " + bad);
+  EXPECT_EQ(q.exit_code, 0) << "--quick reads only the header and the section table: " << q.err;
+}
+
+}  // namespace
+}  // namespace catoptric
