@@ -99,7 +99,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
       ++st.empty;
       continue;
     }
-    out.push_back({e.sphere, std::move(r)});
+    out.push_back({e.sphere, std::move(r), max_channel(bounds.child_bound(e.sphere, w, remaining))});
   }
   st.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
@@ -137,7 +137,7 @@ std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Came
       ++st.empty;
       continue;
     }
-    out.push_back({x, std::move(r)});
+    out.push_back({x, std::move(r), max_channel(bounds.child_bound(x, w, remaining))});
   }
   return out;
 }

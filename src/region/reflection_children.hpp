@@ -38,7 +38,8 @@ std::vector<int> child_string(int child, const std::vector<int>& parent_string);
 
 struct ChildRegion {
   int sphere = -1;
-  Region region;  // R(child) inside the parent region passed in, not yet minus siblings
+  Region region;      // R(child) inside the parent region passed in, not yet minus siblings
+  double bound = 0;   // the largest colour (per channel) its subtree can add (ContributionBounds)
 };
 
 // A cell of the search where a candidate may be present in a sliver no sample resolved.

@@ -1,10 +1,12 @@
 #include "region/reflection_tree.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 
 #include "core/parallel_for.hpp"
 #include "core/progress.hpp"
+#include "region/prune_budget.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
 
@@ -61,7 +63,8 @@ class TreeBuilder {
     Region r = base_[s].intersect(image_);
     if (r.empty()) return st;
     st.nodes.push_back(make_node({s}, nullptr, std::move(r)));
-    expand(st, 0);
+    PruneBudget budget(std::sqrt(opt_.min_area));
+    expand(st, 0, budget);
     return st;
   }
 
@@ -79,7 +82,7 @@ class TreeBuilder {
   }
 
   // Depth first: the children of nodes[i], then theirs.
-  void expand(Subtree& st, size_t i) const {
+  void expand(Subtree& st, size_t i, PruneBudget& budget) const {
     if (st.nodes[i].level >= opt_.max_depth) return;
     std::vector<ChildRegion> kids;
     {
@@ -93,7 +96,12 @@ class TreeBuilder {
       }
     }
     for (ChildRegion& k : kids) {
-      if (k.region.empty() || k.region.area() < opt_.min_area) continue;
+      if (k.region.empty()) continue;
+      // Under a pixel: the parent's escape colour stands in, while the pixel budget lasts. The
+      // budget is the subtree's own: where another base sphere is in front, this one's errors
+      // do not show, so per pixel they add up to no more than one budget.
+      const double area = k.region.area();
+      if (area < opt_.min_area && budget.try_leave_out(k.region.bbox(), area, k.bound)) continue;
       TreeNode child =
           make_node(child_string(k.sphere, st.nodes[i].string), &st.nodes[i], std::move(k.region));
       st.nodes.push_back(std::move(child));
@@ -101,7 +109,7 @@ class TreeBuilder {
     }
     // Copy: expanding a child appends to st.nodes.
     const std::vector<int> children = st.nodes[i].children;
-    for (int c : children) expand(st, size_t(c));
+    for (int c : children) expand(st, size_t(c), budget);
   }
 
   const Scene& scene_;

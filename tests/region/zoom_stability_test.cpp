@@ -57,7 +57,13 @@ void run_family(const std::vector<FamilyCase>& cases, Outcome (&outcome)[4]) {
       find_render_method(methods[m])->render(c.scene, req, img);
       const ImageDiff d = compare_images(img, reference);
       ++outcome[m].cases;
-      if (!d.meets_bar()) outcome[m].misses.push_back(c.name + ": " + d.summary());
+      if (!d.meets_bar()) {
+        outcome[m].misses.push_back(c.name + ": " + d.summary());
+        // CATOPTRIC_FAMILY_DUMP=DIR keeps the scenes that miss, to look at (catoptric accuracy --diff).
+        if (const char* dir = getenv("CATOPTRIC_FAMILY_DUMP"))
+          write_file(std::string(dir) + "/" + methods[m] + "-" + std::to_string(outcome[m].misses.size()) + ".json",
+                     scene_to_json(c.scene));
+      }
     }
   }
   for (int m = 0; m < 4; ++m) {

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/parallel_for.hpp"
+#include "region/prune_budget.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
 #include "core/ray.hpp"
@@ -29,6 +30,7 @@ class Builder {
     out_pixel_ = 4 * tol_;
     depth_ = opt.max_depth >= 0 ? opt.max_depth : scene.max_depth;
     opt_ = opt;
+    budget_ = PruneBudget(out_pixel_, opt.prune_budget);
   }
 
   CtmResult run() {
@@ -94,7 +96,12 @@ class Builder {
   // processed on several threads), then appended in node order (so the forest is the same for
   // any thread count).
   struct ChildBatch {
-    std::vector<std::pair<int, Region>> children;  // sphere, visible region
+    struct Child {
+      int sphere;
+      Region visible, without_slivers;
+      double area, area_without_slivers, bound;
+    };
+    std::vector<Child> children;
     CtmLevelStats stats;
     std::vector<std::string> diagnostics;
     double trace_seconds = 0;
@@ -118,19 +125,16 @@ class Builder {
     batch.diagnostics = std::move(cs.diagnostics);
     const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, parent.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
-      // Slivers thinner than tol / 8 (where two approximations of one curve cross) would cost
-      // chains and patches and show nothing.
-      Region visible = cands[i].region.subtract(hidden[i]).without_slivers(kSliverWidth * tol_);
+      Region visible = cands[i].region.subtract(hidden[i]);
       if (visible.empty()) {
         ++st.empty;
         continue;
       }
-      if (visible.area() < opt_.min_area_px * out_pixel_ * out_pixel_) {
-        ++st.pruned_area;
-        continue;
-      }
-      ++st.built;
-      batch.children.push_back({cands[i].sphere, std::move(visible)});
+      // Slivers thinner than tol / 8 (where two approximations of one curve cross) would cost
+      // chains and patches and show nothing; whether they go is the budget's (append_children).
+      Region thin = visible.without_slivers(kSliverWidth * tol_);
+      const double area = visible.area(), thin_area = thin.area();
+      batch.children.push_back({cands[i].sphere, std::move(visible), std::move(thin), area, thin_area, cands[i].bound});
     }
     return batch;
   }
@@ -143,13 +147,25 @@ class Builder {
     st.culled += batch.stats.culled;
     st.cells += batch.stats.cells;
     st.unresolved += batch.stats.unresolved;
-    st.built += batch.stats.built;
     st.empty += batch.stats.empty;
-    st.pruned_area += batch.stats.pruned_area;
     st.pruned_contribution += batch.stats.pruned_contribution;
     for (std::string& d : batch.diagnostics) result_.diagnostics.push_back(std::move(d));
     result_.trace_seconds += batch.trace_seconds;
-    for (auto& [sphere, region] : batch.children) {
+    // In node order, so that what the budget lets go does not depend on the thread count.
+    for (auto& [sphere, full, thin, full_area, thin_area, bound] : batch.children) {
+      // Dropping the slivers moves their area to the parent's cell: charged to the budget.
+      const bool drop_slivers = thin_area == full_area || budget_.try_leave_out(full.bbox(), full_area - thin_area, bound);
+      Region region = drop_slivers ? std::move(thin) : std::move(full);
+      const double area = drop_slivers ? thin_area : full_area;
+      if (region.empty()) {
+        ++st.empty;
+        continue;
+      }
+      if (area < opt_.min_area_px * out_pixel_ * out_pixel_ && budget_.try_leave_out(region.bbox(), area, bound)) {
+        ++st.pruned_area;
+        continue;
+      }
+      ++st.built;
       std::vector<int> str{sphere};
       const std::vector<int>& ps = result_.nodes[parent_index].string;
       str.insert(str.end(), ps.begin(), ps.end());
@@ -186,6 +202,7 @@ class Builder {
   double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
   int depth_ = 0;
   ContributionBounds bounds_;
+  PruneBudget budget_{1.0};
   Region image_;
   CtmResult result_;
 };

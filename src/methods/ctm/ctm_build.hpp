@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "region/prune_budget.hpp"
 #include "region/region.hpp"
 #include "scene/scene.hpp"
 
@@ -26,6 +27,9 @@ struct CtmOptions {
   int max_depth = -1;       // -1: the scene's
   double min_area_px = 1.0; // prune visible regions smaller than this many output pixels
   double min_contribution = 0.5 / 255;  // prune subtrees that cannot change a channel by more
+  // A visible region under min_area_px is left out only while no output pixel collects more
+  // than this from left-out regions (region/prune_budget.hpp); otherwise it is built.
+  double prune_budget = kDefaultPruneBudget;
   int threads = 0;          // 0: all cores; the result does not depend on it
   bool progress = false;
 };

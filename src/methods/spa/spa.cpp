@@ -11,6 +11,7 @@
 #include "methods/spa/spa_edges.hpp"
 #include "raster/pixel_render.hpp"
 #include "region/chain_shading.hpp"
+#include "region/prune_budget.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
 #include "region/reflection_tree.hpp"
@@ -50,6 +51,8 @@ class Sweep {
         st_(stats),
         depth_(req.max_depth >= 0 ? req.max_depth : scene.max_depth),
         bounds_(scene, depth_),
+        min_area_(pix_.pixel_size() * pix_.pixel_size()),
+        budget_(pix_.pixel_size()),
         phong_(scene.shading == Shading::kPhong),
         progress_(req.progress),
         threads_(resolve_threads(req.threads)),
@@ -140,10 +143,15 @@ class Sweep {
   // The visible regions of a node's children, traced only now that it is active: clipped to
   // its visible region, minus the overlap pieces where a sibling in front hides them (exact per
   // piece). Reads only the node and the scene, so the nodes of one wave run on worker threads.
+  struct Child {
+    int sphere;
+    Region visible;
+    double area, bound;
+  };
   struct Children {
-    std::vector<std::pair<int, Region>> visible;  // sphere, visible region
+    std::vector<Child> visible;
     ChildRegionStats cs;
-    size_t hidden = 0, pruned_area = 0;
+    size_t hidden = 0;
   };
   Children trace_children(const Node& n) const {
     Children out;
@@ -151,15 +159,14 @@ class Sweep {
         child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
                       kMinContribution, tol_, &out.cs);
     const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, n.string, cands);
-    const double min_area = pix_.pixel_size() * pix_.pixel_size();
     for (size_t i = 0; i < cands.size(); ++i) {
       Region visible = cands[i].region.subtract(hidden[i]);
-      if (visible.empty())
+      if (visible.empty()) {
         ++out.hidden;
-      else if (visible.area() < min_area)
-        ++out.pruned_area;  // its parent's escape colour stands in, within a grey level
-      else
-        out.visible.push_back({cands[i].sphere, std::move(visible)});
+        continue;
+      }
+      const double area = visible.area();
+      out.visible.push_back({cands[i].sphere, std::move(visible), area, cands[i].bound});
     }
     return out;
   }
@@ -183,10 +190,16 @@ class Sweep {
         st_.candidates_traced += ch.cs.candidates;
         st_.pruned_contribution += ch.cs.pruned_contribution;
         st_.hidden += ch.cs.empty + ch.hidden;
-        st_.pruned_area += ch.pruned_area;
+
         st_.diagnostics += ch.cs.diagnostics.size();
         st_.trace_seconds += ch.cs.trace_seconds;
-        for (auto& [sphere, region] : ch.visible) {
+        for (auto& [sphere, region, area, bound] : ch.visible) {
+          // Under a pixel: its parent's escape colour stands in, while the pixel budget lasts
+          // (in wave order, so the picture does not depend on the thread count).
+          if (area < min_area_ && budget_.try_leave_out(region.bbox(), area, bound)) {
+            ++st_.pruned_area;
+            continue;
+          }
           NodePtr c = make_node(child_string(sphere, n.string), &n, std::move(region));
           if (!on_raster(*c)) continue;
           ++st_.nodes_created;
@@ -269,6 +282,8 @@ class Sweep {
   SpaStats& st_;
   int depth_;
   ContributionBounds bounds_;
+  double min_area_;
+  PruneBudget budget_;
   bool phong_;
   bool progress_;
   int threads_;
