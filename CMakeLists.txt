@@ -77,8 +77,11 @@ if(CATOPTRIC_TESTS)
   if(CATOPTRIC_SKIP)
     list(FILTER TEST_SOURCES EXCLUDE REGEX "${CATOPTRIC_SKIP}")
   endif()
-  add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
-    tests/fixtures/forest_fixtures.cpp)
+  # The independent oracle (tests/oracle/): its own scene reader, tracer and sampler.
+  file(GLOB ORACLE_SOURCES CONFIGURE_DEPENDS tests/oracle/*.cpp)
+  list(FILTER ORACLE_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
+  add_executable(catoptric_tests ${TEST_SOURCES} ${ORACLE_SOURCES} tests/test_support.cpp
+    tests/reference_cache.cpp tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
   # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
   find_library(CUPS_LIBRARY NAMES cups REQUIRED)
@@ -86,15 +89,21 @@ if(CATOPTRIC_TESTS)
   target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
+    CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>"
+    CATOPTRIC_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/test-cache")
   add_dependencies(catoptric_tests catoptric)
   # The layout rules of docs/architecture.md (no engine include of drivers/, no folder cycles).
   add_test(NAME layout_check COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layout.py)
   # A short libFuzzer run of both targets (its own clang build in build-fuzz).
   add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz-smoke.sh)
   set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  # The reference pictures (tests/reference_cache.hpp) are rendered once per ctest run: this
+  # fixture empties their cache before the first test that needs it.
+  add_test(NAME reference_cache_reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-cache)
+  set_tests_properties(reference_cache_reset PROPERTIES FIXTURES_SETUP reference_cache)
   include(GoogleTest)
-  gtest_discover_tests(catoptric_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(catoptric_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED reference_cache)
 endif()
 
 if(CATOPTRIC_BENCH)

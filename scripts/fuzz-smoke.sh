@@ -2,12 +2,16 @@
 # A short fuzz run: builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz, then
 # runs each for FUZZ_SECONDS (default 15; the whole test, build included, stays under 90 s)
 # from the seed corpora (fuzz/corpus/forest and samples/*.json). Registered as the ctest test
-# fuzz_smoke. Exit 77 (skipped) without clang.
+# fuzz_smoke. Exit 77 (skipped) without clang, except under CI=true, where a missing clang is a
+# failure (exit 1): CI must never pass with the fuzzers skipped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 secs=${FUZZ_SECONDS:-15}
-command -v clang++ >/dev/null || { echo "fuzz_smoke: clang++ not found, skipped"; exit 77; }
+if ! command -v clang++ >/dev/null; then
+  if [ "${CI:-}" = true ]; then echo "fuzz_smoke: CI=true but clang++ is not installed: FAILED"; exit 1; fi
+  echo "fuzz_smoke: clang++ not found, skipped"; exit 77
+fi
 gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
 if [ ! -f build-fuzz/CMakeCache.txt ]; then
   CC=clang CXX=clang++ cmake -S . -B build-fuzz "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -14,6 +14,8 @@ PKGS=(
   # third-party readers the driver tests check our files with
   qpdf poppler-utils librsvg2-bin libxml2-utils hp2xx netpbm pngcheck
   cups-filters libcups2-dev
+  # the outside check on the reference tracer (tests/pov/pov_export_test.cpp; required in CI)
+  povray
 )
 missing=()
 for p in "${PKGS[@]}"; do

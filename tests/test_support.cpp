@@ -25,6 +25,11 @@ std::string temp_dir() {
   return base;
 }
 
+bool in_ci() {
+  const char* ci = std::getenv("CI");
+  return ci && std::string(ci) == "true";
+}
+
 bool file_exists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0;
@@ -52,6 +57,32 @@ RunResult run_shell(const std::string& command) {
   std::remove(e.c_str());
   ::rmdir(dir.c_str());
   return r;
+}
+
+Picture parse_pnm(const std::string& data) {
+  Picture p;
+  std::istringstream in(data);
+  std::string magic;
+  in >> magic >> p.width >> p.height >> p.maxval;
+  in.get();
+  p.channels = magic == "P6" ? 3 : magic == "P5" ? 1 : 0;
+  const size_t n = size_t(p.width) * p.height * p.channels, bytes = p.maxval > 255 ? 2 : 1;
+  if (!in || p.channels == 0 || p.maxval == 0 || data.size() < size_t(in.tellg()) + n * bytes)
+    return Picture{};
+  const size_t at = size_t(in.tellg());
+  p.v.reserve(n);
+  for (size_t k = 0; k < n; ++k) {
+    unsigned q = uint8_t(data[at + k * bytes]);
+    if (bytes == 2) q = q << 8 | uint8_t(data[at + k * bytes + 1]);
+    p.v.push_back(double(q) / p.maxval);
+  }
+  return p;
+}
+
+Picture decode_with_netpbm(const std::string& path) {
+  const bool png = path.size() > 4 && path.substr(path.size() - 4) == ".png";
+  const RunResult r = run_shell((png ? "pngtopnm '" : "pamtopnm '") + path + "'");
+  return r.exit_code == 0 ? parse_pnm(r.out) : Picture{};
 }
 
 RunResult run_cli(const std::string& args) { return run_shell(std::string(CATOPTRIC_BINARY) + " " + args); }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "scene/scene.hpp"
 
@@ -21,7 +22,22 @@ RunResult run_shell(const std::string& command);
 // A sphere for scenes built in code (phong fields at their defaults).
 using catoptric::make_sphere;  // src/scene/scene.hpp
 
+// A binary P6/P5 (maxval 255 or 65535) as netpbm tools write it, parsed here: `v` holds
+// `channels` values in [0, 1] per pixel, rows top to bottom; empty (w = h = 0) if malformed.
+struct Picture {
+  int width = 0, height = 0, channels = 0;
+  unsigned maxval = 0;
+  std::vector<double> v;
+};
+Picture parse_pnm(const std::string& data);
+// A picture file decoded by netpbm (a third-party reader): `pngtopnm` for .png, `pamtopnm`
+// for netpbm files; empty if the tool fails.
+Picture decode_with_netpbm(const std::string& path);
+
 bool file_exists(const std::string& path);
+// Whether the environment variable CI is "true": there a missing tool fails a test instead of
+// skipping it.
+bool in_ci();
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& text);
 

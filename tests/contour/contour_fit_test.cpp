@@ -16,8 +16,8 @@ namespace {
 
 TEST(ContourFit, CubicsWithinEpsOfTheOracleOutline) {
   const Scene scene = load_scene_file(test::source_path("samples/two-spheres.json")).scene;
-  const Camera cam(scene);
-  const double H = 2 * cam.half_height();
+  const test::Tracer oracle = test::oracle_for(scene);
+  const double H = 2 * oracle.basis().h;
   for (const char* s : {"A", "BA", "ABA", "BAB"}) {
     const std::vector<int> str = parse_reflection_string(scene, s);
     const ReflectionField field(scene, str);
@@ -41,7 +41,7 @@ TEST(ContourFit, CubicsWithinEpsOfTheOracleOutline) {
           // Smallest bracket that shows a crossing gives the nearest one.
           double off = NAN;
           for (double reach = 1e-12 * H; reach < 20 * opt.eps && std::isnan(off); reach *= 4)
-            off = test::boundary_offset(scene, cam, str, c.eval(t), n, reach);
+            off = test::boundary_offset(oracle, str, c.eval(t), n, reach);
           if (std::isnan(off))
             ++unresolved;
           else

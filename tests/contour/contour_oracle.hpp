@@ -1,43 +1,39 @@
-// Independent oracle for the contour tests: the forced ray chain written again from the spec
-// (ray_sphere_front and reflect_dir of the geometry core, Camera::eye_ray), with no use of
-// src/contour. Membership, boundary location by bisection, connected pixel groups on a grid.
+// Independent oracle for the contour tests: the forced ray chain of the independent tracer
+// (tests/oracle/oracle_trace.hpp: its own camera, intersection and reflection, written from the
+// spec), with no use of src/contour, src/scene's camera or the geometry core. Membership,
+// boundary location by bisection, connected pixel groups on a grid.
 #pragma once
 
 #include <cmath>
 #include <random>
 #include <vector>
 
-#include "core/ray.hpp"
-#include "scene/camera.hpp"
+#include "core/vec.hpp"
+#include "oracle/oracle_trace.hpp"
 #include "scene/scene.hpp"
 
 namespace catoptric::test {
 
+using oracle::Tracer;
+
+// The oracle for an engine scene built in code (a plain copy of its fields).
+inline Tracer oracle_for(const Scene& scene) { return Tracer(oracle::from_engine(scene)); }
+
 // Eye ray through (x, y) forced to hit string[n], .., string[0] (string order, S0 first).
-inline bool forced_inside(const Scene& scene, const Camera& cam, const std::vector<int>& str,
-                          Vec2 p) {
-  Ray r = cam.eye_ray(p.x, p.y);
-  for (int k = int(str.size()) - 1; k >= 0; --k) {
-    const Sphere& s = scene.spheres[str[k]];
-    const double t = ray_sphere_front(r, s.center, s.radius);
-    if (t == kNoHit) return false;
-    const Vec3 hit = r.origin + t * r.dir;
-    const Vec3 n = (hit - s.center) / s.radius;
-    r = {hit, normalize(reflect_dir(r.dir, n))};
-  }
-  return true;
+inline bool forced_inside(const Tracer& oracle, const std::vector<int>& str, Vec2 p) {
+  return oracle.forced_chain(str, p.x, p.y);
 }
 
 // Signed distance along unit direction n from p to the region's outline, found by bisection
 // on [-reach, reach]; NaN when membership does not change over that interval.
-inline double boundary_offset(const Scene& scene, const Camera& cam, const std::vector<int>& str,
-                              Vec2 p, Vec2 n, double reach) {
+inline double boundary_offset(const Tracer& oracle, const std::vector<int>& str, Vec2 p, Vec2 n,
+                              double reach) {
   double lo = -reach, hi = reach;
-  const bool in_lo = forced_inside(scene, cam, str, p + lo * n);
-  if (in_lo == forced_inside(scene, cam, str, p + hi * n)) return NAN;
+  const bool in_lo = forced_inside(oracle, str, p + lo * n);
+  if (in_lo == forced_inside(oracle, str, p + hi * n)) return NAN;
   for (int i = 0; i < 200 && hi - lo > 1e-17 * (1 + std::abs(lo)); ++i) {
     const double mid = 0.5 * (lo + hi);
-    if (forced_inside(scene, cam, str, p + mid * n) == in_lo)
+    if (forced_inside(oracle, str, p + mid * n) == in_lo)
       lo = mid;
     else
       hi = mid;
@@ -51,21 +47,20 @@ inline double boundary_offset(const Scene& scene, const Camera& cam, const std::
 // offset. NaN when membership does not change within max_reach.
 // A geometric search skips slivers narrower than the current step, so with fine_step > 0 the
 // first 4000 steps are linear (fine_step apart): slivers down to that width are seen.
-inline double nearest_crossing(const Scene& scene, const Camera& cam, const std::vector<int>& str,
-                               Vec2 p, Vec2 n, double scale, double max_reach,
-                               double fine_step = 0) {
-  const bool m0 = forced_inside(scene, cam, str, p);
+inline double nearest_crossing(const Tracer& oracle, const std::vector<int>& str, Vec2 p, Vec2 n,
+                               double scale, double max_reach, double fine_step = 0) {
+  const bool m0 = forced_inside(oracle, str, p);
   double prev = 0;
   int linear = fine_step > 0 ? 4000 : 0;
   auto next = [&](double s) { return linear-- > 0 ? s + fine_step : s * 2; };
   for (double s = fine_step > 0 ? std::min(fine_step, 1e-13 * scale) : 1e-13 * scale;
        s <= max_reach; prev = s, s = next(s)) {
     for (double sign : {1.0, -1.0}) {
-      if (forced_inside(scene, cam, str, p + sign * s * n) == m0) continue;
+      if (forced_inside(oracle, str, p + sign * s * n) == m0) continue;
       double lo = prev, hi = s;  // m0 at lo, not m0 at hi
       for (int i = 0; i < 200 && hi - lo > 1e-17 * (1 + hi); ++i) {
         const double mid = 0.5 * (lo + hi);
-        (forced_inside(scene, cam, str, p + sign * mid * n) == m0 ? lo : hi) = mid;
+        (forced_inside(oracle, str, p + sign * mid * n) == m0 ? lo : hi) = mid;
       }
       return sign * 0.5 * (lo + hi);
     }
@@ -85,7 +80,7 @@ inline bool in_polygon(const std::vector<Vec2>& poly, Vec2 p) {
 
 // Connected groups (4-neighbour) of grid cells whose centre is inside; each group as the
 // list of its cell centres.
-inline std::vector<std::vector<Vec2>> inside_groups(const Scene& scene, const Camera& cam,
+inline std::vector<std::vector<Vec2>> inside_groups(const Tracer& oracle,
                                                     const std::vector<int>& str, Vec2 lo, Vec2 hi,
                                                     int n) {
   std::vector<int> label(size_t(n) * n, -2);
@@ -94,7 +89,7 @@ inline std::vector<std::vector<Vec2>> inside_groups(const Scene& scene, const Ca
   };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i)
-      label[size_t(j) * n + i] = forced_inside(scene, cam, str, centre(i, j)) ? -1 : -2;
+      label[size_t(j) * n + i] = forced_inside(oracle, str, centre(i, j)) ? -1 : -2;
   std::vector<std::vector<Vec2>> groups;
   std::vector<std::pair<int, int>> stack;
   for (int j = 0; j < n; ++j)

@@ -33,8 +33,8 @@ ContourResult trace_checked(const Scene& scene, const std::string& string, doubl
                             double min_feature_rel = 0) {
   const std::vector<int> str = parse_reflection_string(scene, string);
   const ReflectionField field(scene, str);
-  const Camera cam(scene);
-  const double H = 2 * cam.half_height();
+  const test::Tracer oracle = test::oracle_for(scene);
+  const double H = 2 * oracle.basis().h;
   ContourOptions opt;
   opt.eps = eps_rel * H;
   opt.min_feature = min_feature_rel * H;
@@ -46,7 +46,7 @@ ContourResult trace_checked(const Scene& scene, const std::string& string, doubl
     for (size_t i = 0; i < P.size(); ++i) {
       const Vec2 d = P[(i + 1) % P.size()] - P[(i + P.size() - 1) % P.size()];
       const double off =
-          test::nearest_crossing(scene, cam, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
+          test::nearest_crossing(oracle, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
       EXPECT_FALSE(std::isnan(off)) << "point " << i;
       if (!std::isnan(off)) worst = std::max(worst, std::abs(off) / H);
     }
@@ -104,12 +104,12 @@ TEST(ContourStability, ScaleInvariance) {
     // Same picture: every scaled point within 1e-9 of the image height of the unscaled outline
     // (measured with the unscaled scene's oracle).
     const std::vector<int> str = parse_reflection_string(base, "BA");
-    const Camera cam(base);
+    const test::Tracer oracle = test::oracle_for(base);
     const auto& P = r.contours[0].component.points;
     for (size_t i = 0; i < P.size(); ++i) {
       const Vec2 d = P[(i + 1) % P.size()] - P[(i + P.size() - 1) % P.size()];
       const double off =
-          test::nearest_crossing(base, cam, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
+          test::nearest_crossing(oracle, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
       ASSERT_FALSE(std::isnan(off));
       EXPECT_LT(std::abs(off) / H, 1e-9);
     }

@@ -25,8 +25,8 @@ struct PointCheck {
 };
 
 PointCheck check_points(const Scene& scene, const std::vector<int>& str, const ContourResult& r) {
-  const Camera cam(scene);
-  const double H = 2 * cam.half_height();
+  const test::Tracer oracle = test::oracle_for(scene);
+  const double H = 2 * oracle.basis().h;
   PointCheck pc;
   for (const TracedContour& tc : r.contours) {
     const auto& pts = tc.component.points;
@@ -36,7 +36,7 @@ PointCheck check_points(const Scene& scene, const std::vector<int>& str, const C
       const Vec2 nrm = normalize(Vec2(d.y, -d.x));
       double off = NAN;
       for (double reach = 1e-8 * H; reach < 1e-3 * H && std::isnan(off); reach *= 10)
-        off = test::boundary_offset(scene, cam, str, pts[i], nrm, reach);
+        off = test::boundary_offset(oracle, str, pts[i], nrm, reach);
       const bool corner = std::find(tc.corners.begin(), tc.corners.end(), i) != tc.corners.end();
       ++pc.points;
       if (std::isnan(off)) {

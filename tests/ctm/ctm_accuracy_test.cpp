@@ -1,6 +1,7 @@
 // The CTM's picture (its forest rasterised with exact area coverage) against the reference ray
 // tracer with 16 x 16 samples per pixel, at 512 pixels: mean absolute difference at most
-// 1/255 per channel and 99% of pixels within 4/255, on the samples and on random scenes.
+// 1/255 per channel and 99% of pixels within 4/255, on the samples and on random scenes. The
+// references come from tests/reference_cache.hpp (rendered once per ctest run).
 #include <gtest/gtest.h>
 
 #include "methods/ctm/ctm_render.hpp"
@@ -9,7 +10,7 @@
 #include "scene/camera.hpp"
 #include "raster/image_compare.hpp"
 #include "methods/method.hpp"
-#include "methods/rt/rt_method.hpp"
+#include "reference_cache.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
@@ -22,12 +23,11 @@ ImageDiff ctm_against_rt(const Scene& scene, int size, int depth = -1, CtmResult
   req.width = scene.width >= scene.height ? size : size * scene.width / scene.height;
   req.height = scene.width >= scene.height ? size * scene.height / scene.width : size;
   req.max_depth = depth;
-  Image reference(req.width, req.height), ctm(req.width, req.height);
+  Image ctm(req.width, req.height);
   RenderRequest ref = req;
   ref.spp = 16;
-  render_raytrace(scene, ref, reference);
   render_ctm(scene, req, CtmOptions{}, ctm, stats);
-  return compare_images(ctm, reference);
+  return compare_images(ctm, test::rt_reference(scene, ref));  // once per ctest run
 }
 
 void expect_bar(const std::string& name, const ImageDiff& d) {

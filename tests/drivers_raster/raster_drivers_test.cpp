@@ -1,5 +1,7 @@
 // The raster drivers through the CLI, decoded by third-party tools (netpbm, pngcheck, libcups,
-// rastertopdf + pdftoppm) and compared with the rasteriser's in-memory image.
+// rastertopdf + pdftoppm) and compared with a reference computed here without the rasteriser
+// the drivers call: a forest of straight-edged patches whose picture is the exact area of each
+// polygon in each pixel (polygon_forest.hpp).
 #include <cups/raster.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -11,57 +13,49 @@
 
 #include "fixtures/forest_fixtures.hpp"
 #include "forest/file/forest_file.hpp"
-#include "forest/memory_forest_source.hpp"
+#include "polygon_forest.hpp"
 #include "pwg/driver_pwg.hpp"
-#include "raster/band_render.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::drivers {
 namespace {
 
-using namespace catoptric::raster;
 
 using test::run_cli;
 using test::run_shell;
 
-// Reads a binary P6/P5 (maxval 255 or 65535) as written by netpbm tools; values in [0, 1].
-struct Pnm {
-  int w = 0, h = 0, channels = 0;
-  unsigned maxval = 0;
-  std::vector<double> v;
-};
-Pnm parse_pnm(const std::string& data) {
-  Pnm p;
-  std::istringstream in(data);
-  std::string magic;
-  in >> magic >> p.w >> p.h >> p.maxval;
-  in.get();
-  p.channels = magic == "P6" ? 3 : 1;
-  const size_t n = size_t(p.w) * p.h * p.channels;
-  const size_t bytes = p.maxval > 255 ? 2 : 1;
-  const size_t at = size_t(in.tellg());
-  if (data.size() < at + n * bytes) return Pnm{};
-  for (size_t k = 0; k < n; ++k) {
-    unsigned q = uint8_t(data[at + k * bytes]);
-    if (bytes == 2) q = q << 8 | uint8_t(data[at + k * bytes + 1]);
-    p.v.push_back(double(q) / p.maxval);
-  }
-  return p;
+using test::parse_pnm;
+using Pnm = test::Picture;
+
+// The reference at w x h on the default page (the image plane fitted and centred), exact.
+std::vector<double> reference(int w, int h) {
+  const forest::Forest f = test::polygon_forest();
+  const double scale = std::min(w / (2 * f.camera.half_width), h / (2 * f.camera.half_height));
+  return test::exact_polygon_picture(w, h, scale, w / 2.0, h / 2.0);
 }
 
-// The reference: the rasteriser's linear image of the forest at w x h (default page geometry).
-std::vector<double> reference(const forest::Forest& f, int w, int h) {
-  forest::MemoryForestSource src(f);
-  RasterJob job;
-  job.width = w, job.height = h;
-  job.map = {std::min(w / (2 * f.camera.half_width), h / (2 * f.camera.half_height)), w / 2.0,
-             h / 2.0};
-  job.background = f.background;
-  std::vector<double> img;
-  render_bands(src, job, [&](int, int rows, const double* rgb) {
-    img.insert(img.end(), rgb, rgb + size_t(rows) * w * 3);
-  });
-  return img;
+// Rounding to the output's levels, plus the float32 colours and the file's grid (1e-6).
+double rounding(unsigned maxval) { return 0.5 / maxval + 1e-6; }
+
+double clamp01(double v);
+
+// The largest difference of decoded values from the clamped reference (RGB, w pixels a row),
+// and where it is.
+struct Worst {
+  double value = 0;
+  std::string where;
+};
+Worst worst_difference(const std::vector<double>& got, const std::vector<double>& ref, int w) {
+  Worst worst;
+  for (size_t k = 0; k < ref.size() && k < got.size(); ++k) {
+    const double d = std::abs(got[k] - clamp01(ref[k]));
+    if (d <= worst.value) continue;
+    worst.value = d;
+    worst.where = "pixel (" + std::to_string(k / 3 % size_t(w)) + ", " + std::to_string(k / 3 / size_t(w)) +
+                  ") channel " + std::to_string(k % 3) + ": " + std::to_string(got[k]) + " vs " +
+                  std::to_string(ref[k]);
+  }
+  return worst;
 }
 
 double clamp01(double v) {
@@ -71,18 +65,20 @@ double clamp01(double v) {
 struct Files {
   std::string dir, cpf;
 };
-// The fixture written to a .cpf. Drivers are compared with the rasteriser on the forest as the
-// file holds it (coordinates on the file's grid, boundaries cut into x-monotone chains).
-Files discs_file() {
+// A fixture written to a .cpf.
+Files forest_file(const forest::Forest& forest, const char* name) {
   Files f;
   f.dir = test::temp_dir();
-  f.cpf = f.dir + "/discs.cpf";
-  forest::write_forest_file(fixtures::fixture_discs(), f.cpf);
+  f.cpf = f.dir + "/" + name;
+  forest::write_forest_file(forest, f.cpf);
   return f;
 }
+Files discs_file() { return forest_file(fixtures::fixture_discs(), "discs.cpf"); }
+Files polygons_file() { return forest_file(test::polygon_forest(), "polygons.cpf"); }
 
-TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheRasteriser) {
-  const Files f = discs_file();
+TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheExactPicture) {
+  const Files f = polygons_file();
+  const auto ref = reference(640, 480);
   for (int depth : {8, 16}) {
     const std::string png = f.dir + "/d" + std::to_string(depth) + ".png";
     const auto r =
@@ -92,20 +88,18 @@ TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheRasteriser) {
     const auto dec = run_shell("pngtopnm " + png);
     ASSERT_EQ(dec.exit_code, 0);
     const Pnm p = parse_pnm(dec.out);
-    ASSERT_EQ(p.w, 640);
-    ASSERT_EQ(p.h, 480);
+    ASSERT_EQ(p.width, 640);
+    ASSERT_EQ(p.height, 480);
     EXPECT_EQ(p.maxval, depth == 16 ? 65535u : 255u);
-    const auto ref = reference(forest::read_forest_file(f.cpf), 640, 480);
-    double worst = 0;
-    for (size_t k = 0; k < ref.size(); ++k)
-      worst = std::max(worst, std::abs(p.v[k] - clamp01(ref[k])));
-    EXPECT_LE(worst, 0.5 / p.maxval + 1e-9);  // only rounding
+    ASSERT_EQ(p.v.size(), ref.size());
+    const Worst worst = worst_difference(p.v, ref, 640);
+    EXPECT_LE(worst.value, rounding(p.maxval)) << worst.where;
   }
 }
 
 TEST(RasterDrivers, PnmKindsReadByNetpbm) {
-  const Files f = discs_file();
-  const auto ref = reference(forest::read_forest_file(f.cpf), 320, 240);
+  const Files f = polygons_file();
+  const auto ref = reference(320, 240);
   for (const char* kind : {"ppm", "pgm", "pbm"}) {
     const std::string out = f.dir + "/d." + kind;
     const auto r = run_cli("draw " + f.cpf + " -o " + out + " --size 320x240");
@@ -118,7 +112,7 @@ TEST(RasterDrivers, PnmKindsReadByNetpbm) {
         std::string(kind) == "pbm" ? "pbmtopgm 1 1 " + out + " | pamdepth 255" : "pamtopnm " + out);
     ASSERT_EQ(dec.exit_code, 0);
     const Pnm p = parse_pnm(dec.out);
-    ASSERT_EQ(p.w, 320);
+    ASSERT_EQ(p.width, 320);
     double worst = 0;
     int mismatched = 0;
     for (int i = 0; i < 320 * 240; ++i) {
@@ -132,7 +126,7 @@ TEST(RasterDrivers, PnmKindsReadByNetpbm) {
       else
         mismatched += (p.v[i] < 0.5) != (lum < 0.5);  // pbmtopgm: black -> 0
     }
-    EXPECT_LE(worst, 0.5 / 255 + 1e-9) << kind;
+    EXPECT_LE(worst, rounding(255)) << kind;
     EXPECT_EQ(mismatched, 0) << kind;
   }
 }
@@ -163,7 +157,7 @@ TEST(RasterDrivers, PwgLineEncodingDecodes) {
 }
 
 TEST(RasterDrivers, PwgReadByLibcups) {
-  const Files f = discs_file();
+  const Files f = polygons_file();
   const std::string out = f.dir + "/d.pwg";
   const auto r = run_cli("draw " + f.cpf + " -o " + out + " --page a5 --dpi 50 --margin 10");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -181,33 +175,25 @@ TEST(RasterDrivers, PwgReadByLibcups) {
   EXPECT_EQ(h.cupsColorSpace, CUPS_CSPACE_SRGB);
   EXPECT_EQ(h.cupsBitsPerPixel, 24u);
   EXPECT_STREQ(h.cupsPageSizeName, "iso_a5_148x210mm");
-  // Reference: the same page geometry through the rasteriser.
-  const forest::Forest forest = forest::read_forest_file(f.cpf);
-  forest::MemoryForestSource src(forest);
-  RasterJob job;
-  job.width = w, job.height = ht;
+  // Reference: the page geometry (the image plane fitted inside the margins, centred), exact.
   const double margin = 10 / 25.4 * 50;
-  job.map = {std::min((w - 2 * margin) / 2.0, (ht - 2 * margin) / 1.5), w / 2.0, ht / 2.0};
-  job.background = forest.background;
-  std::vector<double> ref;
-  render_bands(src, job, [&](int, int rows, const double* rgb) {
-    ref.insert(ref.end(), rgb, rgb + size_t(rows) * w * 3);
-  });
+  const std::vector<double> ref = test::exact_polygon_picture(
+      w, ht, std::min((w - 2 * margin) / 2.0, (ht - 2 * margin) / 1.5), w / 2.0, ht / 2.0);
   std::vector<unsigned char> line(h.cupsBytesPerLine);
-  double worst = 0;
+  std::vector<double> got;
   for (int j = 0; j < ht; ++j) {
     ASSERT_EQ(cupsRasterReadPixels(ras, line.data(), h.cupsBytesPerLine), h.cupsBytesPerLine);
-    for (int k = 0; k < 3 * w; ++k)
-      worst = std::max(worst, std::abs(line[k] / 255.0 - clamp01(ref[size_t(j) * 3 * w + k])));
+    for (int k = 0; k < 3 * w; ++k) got.push_back(line[k] / 255.0);
   }
-  EXPECT_LE(worst, 0.5 / 255 + 1e-9);
+  const Worst worst = worst_difference(got, ref, w);
+  EXPECT_LE(worst.value, rounding(255)) << worst.where;
   EXPECT_EQ(cupsRasterReadHeader2(ras, &h), 0u);  // one page
   cupsRasterClose(ras);
   close(fd);
 }
 
 TEST(RasterDrivers, Pwg16BitReadByLibcups) {
-  const Files f = discs_file();
+  const Files f = polygons_file();
   const std::string out = f.dir + "/d16.pwg";
   const auto r = run_cli("draw " + f.cpf + " -o " + out + " --size 200x150 --bit-depth 16");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -219,24 +205,25 @@ TEST(RasterDrivers, Pwg16BitReadByLibcups) {
   EXPECT_EQ(h.cupsBitsPerColor, 16u);
   EXPECT_EQ(h.cupsBitsPerPixel, 48u);
   EXPECT_EQ(h.HWResolution[0], 300u);  // the driver's default
-  const auto ref = reference(forest::read_forest_file(f.cpf), 200, 150);
+  const auto ref = reference(200, 150);
   std::vector<unsigned char> line(h.cupsBytesPerLine);
-  double worst = 0;
+  std::vector<double> got;
   for (int j = 0; j < 150; ++j) {
     ASSERT_EQ(cupsRasterReadPixels(ras, line.data(), h.cupsBytesPerLine), h.cupsBytesPerLine);
     for (int k = 0; k < 600; ++k) {
       uint16_t v;  // libcups hands 16-bit samples over in host byte order
       std::memcpy(&v, &line[2 * k], 2);
-      worst = std::max(worst, std::abs(v / 65535.0 - clamp01(ref[size_t(j) * 600 + k])));
+      got.push_back(v / 65535.0);
     }
   }
-  EXPECT_LE(worst, 0.5 / 65535 + 1e-9);
+  const Worst worst = worst_difference(got, ref, 200);
+  EXPECT_LE(worst.value, rounding(65535)) << worst.where;
   cupsRasterClose(ras);
   close(fd);
 }
 
 TEST(RasterDrivers, PwgThroughRastertopdfAndPdftoppm) {
-  const Files f = discs_file();
+  const Files f = polygons_file();
   const std::string pwg = f.dir + "/d.pwg", pdf = f.dir + "/d.pdf";
   ASSERT_EQ(run_cli("draw " + f.cpf + " -o " + pwg + " --size 160x120 --dpi 72").exit_code, 0);
   const auto conv =
@@ -245,9 +232,9 @@ TEST(RasterDrivers, PwgThroughRastertopdfAndPdftoppm) {
   const auto ppm = run_shell("pdftoppm -r 72 " + pdf);
   ASSERT_EQ(ppm.exit_code, 0) << ppm.err;
   const Pnm p = parse_pnm(ppm.out);
-  ASSERT_EQ(p.w, 160);
-  ASSERT_EQ(p.h, 120);
-  const auto ref = reference(forest::read_forest_file(f.cpf), 160, 120);
+  ASSERT_EQ(p.width, 160);
+  ASSERT_EQ(p.height, 120);
+  const auto ref = reference(160, 120);
   double sum = 0;
   for (size_t k = 0; k < ref.size(); ++k) sum += std::abs(p.v[k] - clamp01(ref[k]));
   // The PDF's image is resampled by poppler, so compare the mean difference only.

@@ -1,20 +1,19 @@
-// Shared by the mpa and mzm tests: a method's picture against the reference ray tracer with
-// 16 x 16 samples, each reference rendered once per test process (the two methods are checked
-// on the same scenes), and the scenes: the samples, CtmAccuracy's random scenes, and the scene
-// where the seed's centre-distance order is wrong.
+// Shared by the mpa, mzm and spa tests: a method's picture against the reference ray tracer
+// with 16 x 16 samples, each reference rendered once per ctest run (tests/reference_cache.hpp;
+// the methods are checked on the same scenes), and the scenes: the samples, CtmAccuracy's
+// random scenes, and the scene where the seed's centre-distance order is wrong.
 #pragma once
 
 #include <gtest/gtest.h>
 
 #include <iostream>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "raster/image_compare.hpp"
 #include "methods/method.hpp"
-#include "methods/rt/rt_method.hpp"
+#include "reference_cache.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
@@ -31,19 +30,14 @@ inline RenderRequest sized_request(const Scene& scene, int size) {
   return req;
 }
 
-// rt --spp 16, cached by key (scene name and size).
-inline const Image& reference_image(const std::string& key, const Scene& scene, int size) {
-  static std::map<std::string, Image> cache;
-  const std::string k = key + "@" + std::to_string(size);
-  auto it = cache.find(k);
-  if (it != cache.end()) return it->second;
+// rt --spp 16 at `size`, from the cache (keyed by the scene's content, not by a name).
+inline const Image& reference_image(const Scene& scene, int size) {
   RenderRequest ref = sized_request(scene, size);
   ref.spp = 16;
-  Image img(ref.width, ref.height);
-  render_raytrace(scene, ref, img);
-  return cache.emplace(k, std::move(img)).first->second;
+  return rt_reference(scene, ref);
 }
 
+// `key` names the case in messages only.
 inline ImageDiff method_against_rt(const std::string& key, const Scene& scene, int size,
                                    MethodFn render, RenderRequest tweak) {
   RenderRequest req = sized_request(scene, size);
@@ -53,7 +47,7 @@ inline ImageDiff method_against_rt(const std::string& key, const Scene& scene, i
   req.threads = tweak.threads;
   Image img(req.width, req.height);
   render(scene, req, img);
-  return compare_images(img, reference_image(key, scene, size));
+  return compare_images(img, reference_image(scene, size));
 }
 
 inline void expect_bar(const std::string& name, const ImageDiff& d) {

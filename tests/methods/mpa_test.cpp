@@ -5,6 +5,7 @@
 
 #include "method_accuracy.hpp"
 #include "methods/mpa/mpa.hpp"
+#include "oracle/oracle_picture.hpp"
 
 namespace catoptric {
 namespace {
@@ -82,16 +83,18 @@ TEST(MpaThreads, PictureDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.rgb, two.rgb);
 }
 
+// The CLI's picture, decoded by netpbm, against the independent oracle (tests/oracle/): the bar
+// in either order (the seed's order is right on this scene).
 TEST(MpaCli, RenderWritesThePicture) {
   const std::string dir = test::temp_dir();
-  const auto r = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                               " --method mpa -o " + dir + "/x.png -q --size 128x96");
+  const std::string scene = test::source_path("samples/two-spheres.json");
+  const auto r = test::run_cli("render " + scene + " --method mpa -o " + dir + "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(test::file_exists(dir + "/x.png"));
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/x.png", scene).met());
   const auto seed =
-      test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                    " --method mpa --order seed -o " + dir + "/y.png -q --size 128x96");
-  EXPECT_EQ(seed.exit_code, 0) << seed.err;
+      test::run_cli("render " + scene + " --method mpa --order seed -o " + dir + "/y.png -q --size 128x96");
+  ASSERT_EQ(seed.exit_code, 0) << seed.err;
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/y.png", scene).met());
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "method_accuracy.hpp"
+#include "oracle/oracle_picture.hpp"
 #include "methods/mzm/mzm.hpp"
 #include "region/region_samples.hpp"
 
@@ -107,15 +108,17 @@ TEST(RegionSamples, SpansCountTheCentresInsideAndShareEdgesWithoutOverlap) {
   EXPECT_EQ(inside, 20 * 20 - 4 * 4);
 }
 
+// The CLI's picture, decoded by netpbm, against the independent oracle (tests/oracle/), with
+// the seed's depth and with the ray depth (both right on this scene).
 TEST(MzmCli, RenderWithTheSeedDepth) {
   const std::string dir = test::temp_dir();
-  const auto r = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                               " --method mzm --z seed -o " + dir + "/x.png -q --size 128x96");
+  const std::string scene = test::source_path("samples/two-spheres.json");
+  const auto r = test::run_cli("render " + scene + " --method mzm --z seed --spp 8 -o " + dir + "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(test::file_exists(dir + "/x.png"));
-  const auto ray = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                                 " --method mzm --spp 2 -o " + dir + "/y.png -q --size 128x96");
-  EXPECT_EQ(ray.exit_code, 0) << ray.err;
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/x.png", scene).met());
+  const auto ray = test::run_cli("render " + scene + " --method mzm --spp 8 -o " + dir + "/y.png -q --size 128x96");
+  ASSERT_EQ(ray.exit_code, 0) << ray.err;
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/y.png", scene).met());
 }
 
 }  // namespace

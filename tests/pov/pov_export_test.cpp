@@ -1,5 +1,7 @@
-// The POV-Ray converter: its text for known cameras (worked out by hand below), and, when
-// `povray` is installed (scripts/setup-bench.sh), its pictures against the reference tracer.
+// The POV-Ray converter: its text for known cameras (worked out by hand below), and its pictures
+// through POV-Ray (a third-party tracer, installed by scripts/setup-deps.sh) against the
+// reference tracer. Without povray that check is skipped on a developer's machine but fails
+// under CI=true, so CI can never pass without it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -127,8 +129,10 @@ Image render_pov(const Scene& s, int w, int h, const PovAntialias& aa) {
 // Through POV-Ray: one ray per pixel gives rt --spp 1's picture (the same rays, the same
 // shading), and anti-aliased it meets the mean bar against rt --spp 16.
 TEST(PovExport, PovRayRendersTheSpecsPicture) {
-  if (test::run_shell("command -v povray >/dev/null 2>&1").exit_code != 0)
-    GTEST_SKIP() << "povray is not installed (scripts/setup-bench.sh installs it)";
+  if (test::run_shell("command -v povray >/dev/null 2>&1").exit_code != 0) {
+    if (test::in_ci()) FAIL() << "CI=true but povray is not installed (scripts/setup-deps.sh installs it)";
+    GTEST_SKIP() << "povray is not installed (scripts/setup-deps.sh installs it)";
+  }
   for (const char* name : {"two-spheres", "five-balls", "phong-pair", "orthographic"}) {
     const Scene s = sample(name);
     const int w = s.width >= s.height ? 96 : int(std::lround(96.0 * s.width / s.height));

@@ -1,9 +1,9 @@
 // The reference for level-1 contours, independent of src/reflect: membership of R(SO) from
-// the reference ray tracer (RayTracer::chain on a scene holding only O and S: the eye ray hits
-// O first and its mirror ray hits S next), boundary points by bisection along lines.
-// Where S itself is the tracer's first hit (S hides O there, but R(SO) ignores that
-// occlusion) the forced chain of tests/contour/contour_oracle.hpp decides instead (also
-// independent of src/reflect); `forced_samples()` counts how often.
+// the independent tracer of tests/oracle/ (its own camera, intersection and reflection) on a
+// scene holding only O and S: the eye ray meets O and its mirror ray meets S next. Where S is
+// the eye ray's first hit (S hides O there, but R(SO) ignores that occlusion) the forced chain
+// decides instead (tests/contour/contour_oracle.hpp); `forced_samples()` counts how often.
+// Boundary points by bisection along lines.
 #pragma once
 
 #include <algorithm>
@@ -12,7 +12,6 @@
 
 #include "contour/contour_oracle.hpp"
 #include "core/bezier.hpp"
-#include "methods/rt/raytrace.hpp"
 #include "scene/scene.hpp"
 
 namespace catoptric::test {
@@ -33,23 +32,24 @@ inline Scene two_sphere_scene(const Scene& base, const Sphere& mirror, const Sph
 class Level1Oracle {
  public:
   explicit Level1Oracle(const Scene& two_spheres)
-      : scene_(two_spheres),
-        mirror_only_(mirror_only(two_spheres)),
-        rt_(scene_, 1),
-        rt_mirror_(mirror_only_, 0) {}
+      : scene_(two_spheres), oracle_(oracle_for(two_spheres)) {}
   const Scene& scene() const { return scene_; }
 
   // 1: in R(SO); 0: not.
   int classify(Vec2 p) const {
-    thread_local std::vector<ChainHit> hits;
-    rt_mirror_.chain(p.x, p.y, hits);  // off O's image the answer is "not", whatever S does
-    if (hits.empty()) return 0;
-    rt_.chain(p.x, p.y, hits);
-    if (hits[0].sphere == 1) {
+    const oracle::ORay eye = oracle_.eye_ray(p.x, p.y);
+    const oracle::OSphere& o = oracle_.scene().spheres[0];
+    if (oracle::front_hit(eye, o.center, o.radius) == oracle::kMiss) return 0;  // off O's image
+    double t;
+    if (oracle_.nearest(eye, -1, t) == 1) {
       ++forced_;
-      return forced_inside(scene_, rt_.camera(), {1, 0}, p) ? 1 : 0;
+      return forced_inside(oracle_, {1, 0}, p) ? 1 : 0;
     }
-    return hits.size() >= 2 && hits[1].sphere == 1 ? 1 : 0;
+    // O is the first hit: its mirror ray must meet S.
+    const oracle::V3 hit = eye.origin + t * eye.dir;
+    const oracle::V3 n = (hit - o.center) / o.radius;
+    const oracle::ORay m{hit, glm::normalize(oracle::mirror(eye.dir, n))};
+    return oracle_.nearest(m, 0, t) == 1 ? 1 : 0;
   }
   long forced_samples() const { return forced_; }
 
@@ -100,12 +100,8 @@ class Level1Oracle {
   }
 
  private:
-  static Scene mirror_only(Scene s) {
-    s.spheres.resize(1);
-    return s;
-  }
-  Scene scene_, mirror_only_;
-  RayTracer rt_, rt_mirror_;
+  Scene scene_;
+  Tracer oracle_;
   mutable long forced_ = 0;
 };
 

@@ -1,7 +1,8 @@
 // mirror_point (Alhazen's problem by the planar quartic) against checks that do not use the
 // quartic:
-//  - 10^5 cheap checks: every returned solution satisfies the law of reflection within the
-//    stated tolerance and is visible from both points, and a solution exists exactly when the
+//  - 10^5 cheap checks: every returned solution satisfies the law of reflection (checked here
+//    by vector arithmetic, with a rounding bound derived here, not by the library's residual
+//    or tolerance) and is visible from both points, and a solution exists exactly when the
 //    target is outside the sphere's shadow (an independent segment-ball test);
 //  - 2000 full brute-force comparisons: the sphere is sampled densely where both points are
 //    visible, the best samples are refined by Gauss-Newton on the tangential reflection
@@ -141,6 +142,45 @@ Config make_config(std::mt19937_64& g, int kind_index, double scale) {
 
 constexpr int kKinds = 6;
 const double kScales[] = {1e-6, 1.0, 1e6};
+
+// ---------------------------------------------------------------------------------------
+// The law of reflection at a point m of the ball (c, r), computed here: with the normal
+// n = (m - c) / r taken from the point itself (not the library's normal), the incoming unit
+// direction d (eye to m) mirrored, d - 2 (d.n) n, must be the unit direction from m to p.
+struct LawCheck {
+  double error;  // |mirrored d - unit(p - m)|: about the angle by which the law is missed
+  double bound;  // what double rounding of m allows
+};
+LawCheck reflection_law(const Vec3& c, double r, const Viewpoint& eye, const Vec3& m,
+                        const Vec3& p) {
+  const Vec3 n = (m - c) / r;
+  const Vec3 d = eye.at_infinity ? -eye.toward_eye : normalize(m - eye.point);
+  const Vec3 mirrored = d - 2 * dot(d, n) * n;
+  const double error = length(mirrored - normalize(p - m));
+  // m carries a rounding error of a few ulps of |c| + r. It turns n by about that over r, and
+  // the directions to the eye and the target by that (plus their own rounding) over their
+  // lengths; the mirrored direction moves by the first twice and by the second once.
+  constexpr double kUlp = 2.220446049250313e-16;
+  const double dm = length(c) + r;
+  double turn = 1 + 2 * dm / r + (dm + length(p)) / length(p - m);
+  if (!eye.at_infinity) turn += (dm + length(eye.point)) / length(eye.point - m);
+  return {error, 32 * kUlp * turn};
+}
+
+// The same along a chain eye -> points[0] -> ... -> target: the largest error / bound.
+double chain_law_ratio(const Viewpoint& eye, const std::vector<MirrorSphere>& spheres,
+                       const Vec3& target, const std::vector<Vec3>& points) {
+  EXPECT_EQ(points.size(), spheres.size());
+  double worst = 0;
+  for (size_t i = 0; i < points.size() && i < spheres.size(); ++i) {
+    const Viewpoint from = i == 0 ? eye : Viewpoint::at(points[i - 1]);
+    const Vec3 to = i + 1 < points.size() ? points[i + 1] : target;
+    EXPECT_NEAR(length(points[i] - spheres[i].center), spheres[i].radius, 1e-13 * spheres[i].radius);
+    const LawCheck law = reflection_law(spheres[i].center, spheres[i].radius, from, points[i], to);
+    worst = std::max(worst, law.error / law.bound);
+  }
+  return worst;
+}
 
 // ---------------------------------------------------------------------------------------
 // Brute force: dense sampling of the lens where both points are visible, then Gauss-Newton
@@ -313,12 +353,12 @@ double cos_incidence(const Config& k, const MirrorSolution& s) {
 
 struct Stats {
   int runs = 0, with_solution = 0, mismatches = 0, borderline = 0, unresolved = 0;
-  double worst_ratio = 0;  // residual / tolerance
+  double worst_ratio = 0;  // law error / rounding bound (both computed here)
   double worst_residual = 0;
 };
 
 TEST(MirrorPoint, CheapChecks100kResidualVisibilityExistence) {
-  // The 10^5 cheap checks: residual <= stated tolerance, visibility, and "a solution exists
+  // The 10^5 cheap checks: the law of reflection within rounding, visibility, and "a solution exists
   // iff the target is outside the shadow" (away from the shadow boundary by kBorderline).
   std::mt19937_64 g(20240601);
   std::map<std::string, Stats> stats;
@@ -333,14 +373,15 @@ TEST(MirrorPoint, CheapChecks100kResidualVisibilityExistence) {
     EXPECT_LE(sol.count, 1) << k.kind;
     if (!sol.empty()) ++st.with_solution;
     for (const MirrorSolution& s : sol) {
-      const double tol = reflection_tolerance(k.c, k.r, k.eye, s.point, k.p);
-      st.worst_ratio = std::max(st.worst_ratio, s.residual / tol);
-      st.worst_residual = std::max(st.worst_residual, s.residual);
-      EXPECT_LE(s.residual, tol) << k.kind << " scale " << scale;
+      const LawCheck law = reflection_law(k.c, k.r, k.eye, s.point, k.p);
+      st.worst_ratio = std::max(st.worst_ratio, law.error / law.bound);
+      st.worst_residual = std::max(st.worst_residual, law.error);
+      EXPECT_LE(law.error, law.bound) << k.kind << " scale " << scale;
       EXPECT_NEAR(length(s.point - k.c), k.r, 1e-14 * (length(k.c) + k.r));
+      const Vec3 n = (s.point - k.c) / k.r;  // visibility with the point's own normal
       const Vec3 e = k.eye.at_infinity ? k.eye.toward_eye : k.eye.point - s.point;
-      EXPECT_GT(dot(e, s.normal), -1e-12 * length(e));
-      EXPECT_GT(dot(k.p - s.point, s.normal), -1e-12 * length(k.p - s.point));
+      EXPECT_GT(dot(e, n), -1e-12 * length(e));
+      EXPECT_GT(dot(k.p - s.point, n), -1e-12 * length(k.p - s.point));
     }
     const bool expect_solution = k.margin > 0;
     if (std::fabs(k.margin) < kBorderline) {
@@ -356,7 +397,7 @@ TEST(MirrorPoint, CheapChecks100kResidualVisibilityExistence) {
   }
   std::printf("mirror_point cheap checks (%d configurations):\n", n);
   std::printf("  %-20s %7s %8s %10s %10s %12s %12s\n", "kind", "runs", "solved", "mismatch",
-              "borderline", "max res/tol", "max res");
+              "borderline", "max err/bnd", "max law err");
   for (const auto& [kind, st] : stats)
     std::printf("  %-20s %7d %8d %10d %10d %12.3g %12.3g\n", kind.c_str(), st.runs,
                 st.with_solution, st.mismatches, st.borderline, st.worst_ratio, st.worst_residual);
@@ -452,7 +493,16 @@ TEST(MirrorPoint, KnownSymmetricSolution) {
   // to the mirror point's target; check the law directly.
   const MirrorSolutions o = mirror_point_orthographic({0, 0, 0}, 1.0, {1, 0, 0}, {0, 2, 0});
   ASSERT_EQ(o.count, 1);
-  EXPECT_LT(o[0].residual, 1e-15);
+  const LawCheck law =
+      reflection_law({0, 0, 0}, 1.0, Viewpoint::from_direction({1, 0, 0}), o[0].point, {0, 2, 0});
+  EXPECT_LE(law.error, law.bound);
+  // By hand: M = (cos a, sin a, 0) mirrors the incoming (-1, 0) to (cos 2a, sin 2a), and
+  // the ray M + s (cos 2a, sin 2a) meets (0, 2) when -sin a = 2 cos 2a = 2 - 4 sin^2 a, so
+  // sin a = (1 + sqrt 33) / 8 (the root with s > 0).
+  const double sin_a = (1 + std::sqrt(33.0)) / 8;
+  EXPECT_NEAR(o[0].point.y, sin_a, 1e-15);
+  EXPECT_NEAR(o[0].point.x, std::sqrt(1 - sin_a * sin_a), 1e-15);
+  EXPECT_NEAR(o[0].point.z, 0.0, 1e-15);
 }
 
 TEST(MirrorPoint, PlanarAnglesMatchThe3dSolver) {
@@ -470,16 +520,18 @@ TEST(MirrorChain, TwoAndThreeMirrorsSatisfyTheLawAtEveryPoint) {
   const Viewpoint eye = Viewpoint::at({0, 0, 10});
   const std::vector<MirrorSphere> two = {{{0, 0, 0}, 1.0}, {{2.5, 0.3, 1.0}, 0.8}};
   const ChainSolution s2 = mirror_chain(eye, two, {-1.0, 3.0, 4.0});
-  EXPECT_TRUE(s2.ok) << s2.max_residual;
-  EXPECT_LT(s2.max_residual, 1e-12);
+  ASSERT_TRUE(s2.ok) << s2.max_residual;
+  EXPECT_LE(chain_law_ratio(eye, two, {-1.0, 3.0, 4.0}, s2.points), 1.0);
   const std::vector<MirrorSphere> three = {
       {{0, 0, 0}, 1.0}, {{2.5, 0.3, 1.0}, 0.8}, {{0.5, 2.6, 0.2}, 0.7}};
   const ChainSolution s3 = mirror_chain(eye, three, {-3.0, -1.0, 2.0});
-  EXPECT_TRUE(s3.ok) << s3.max_residual;
+  ASSERT_TRUE(s3.ok) << s3.max_residual;
+  EXPECT_LE(chain_law_ratio(eye, three, {-3.0, -1.0, 2.0}, s3.points), 1.0);
   // Orthographic eye.
   const ChainSolution so =
       mirror_chain(Viewpoint::from_direction({0, 0, 1}), two, {-1.0, 3.0, 4.0});
-  EXPECT_TRUE(so.ok) << so.max_residual;
+  ASSERT_TRUE(so.ok) << so.max_residual;
+  EXPECT_LE(chain_law_ratio(Viewpoint::from_direction({0, 0, 1}), two, {-1.0, 3.0, 4.0}, so.points), 1.0);
   // One mirror: the same point as mirror_point.
   const ChainSolution s1 = mirror_chain(eye, {two[0]}, {3.0, 1.0, 2.0});
   const MirrorSolutions m = mirror_point(two[0].center, two[0].radius, eye, {3.0, 1.0, 2.0});
@@ -500,6 +552,7 @@ TEST(MirrorChain, StartsFromTheParentSolution) {
   start[1] += Vec3(-0.02, 0.01, 0.01);
   const ChainSolution s = mirror_chain(eye, sp, target, start);
   ASSERT_TRUE(s.ok);
+  EXPECT_LE(chain_law_ratio(eye, sp, target, s.points), 1.0);
   for (int i = 0; i < 2; ++i) EXPECT_LT(length(s.points[i] - ref.points[i]), 1e-12);
 }
 
