@@ -5,6 +5,7 @@
 #include "methods/ctm/forest_convert.hpp"
 #include "forest/file/forest_file.hpp"
 #include "forest/file/forest_source_file.hpp"
+#include "forest/forest_equality.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 
@@ -31,11 +32,8 @@ TEST(CtmForestFile, RoundTripKeepsNodesStatisticsAndPatches) {
   // Level 0 of two spheres: both possible, both built.
   EXPECT_EQ(g.build_stats[0].possible, 2u);
   EXPECT_EQ(g.build_stats[0].built, 2u);
-  ASSERT_EQ(g.subdivision.size(), f.subdivision.size());
-  for (size_t i = 0; i < g.subdivision.size(); ++i) {
-    EXPECT_EQ(g.subdivision[i].boundary.size(), f.subdivision[i].boundary.size());
-    EXPECT_EQ(g.subdivision[i].trapezoids.size(), f.subdivision[i].trapezoids.size());
-  }
+  // And every other field of every record (the chains in the file's own order).
+  test::expect_same_forest(f, g, {0, 1e-6, 0, false});
 }
 
 // Flat subdivision colours are stored as derived from the additive tree (kind 3): read back,

@@ -22,6 +22,10 @@ struct ForestTolerance {
   double point = 0;        // control points, trapezoid abscissae, patch boxes
   double colour = 0;       // constant, node and corner colours, background
   double mesh_colour = 0;  // mesh-tree vertex colours (a file stores them in fixed point)
+  // Whether the shared chains' storage counts: their order and direction (Forest::chains and
+  // every ChainRef). A file stores chains in its own order (chain_storage_order), so a forest
+  // written for the first time gets them renumbered; the curves themselves are compared anyway.
+  bool chain_storage = true;
 };
 
 class ForestComparer {
@@ -42,7 +46,7 @@ class ForestComparer {
     same("sphere_names", a.sphere_names, b.sphere_names);
     if (same("nodes.size", a.nodes.size(), b.nodes.size()))
       for (size_t i = 0; i < a.nodes.size(); ++i) node(at("nodes", i), a.nodes[i], b.nodes[i]);
-    if (same("chains.size", a.chains.size(), b.chains.size()))
+    if (tol_.chain_storage && same("chains.size", a.chains.size(), b.chains.size()))
       for (size_t i = 0; i < a.chains.size(); ++i) curves(at("chains", i), a.chains[i], b.chains[i]);
     patches("additive", a.additive, b.additive);
     patches("subdivision", a.subdivision, b.subdivision);
@@ -84,7 +88,7 @@ class ForestComparer {
       for (int k = 0; k < 4; ++k) point(at(path, i) + ".p" + std::to_string(k), a[i].p[k], b[i].p[k]);
   }
   void refs(const Str& path, const std::vector<forest::ChainRef>& a, const std::vector<forest::ChainRef>& b) {
-    if (!same(path + ".size", a.size(), b.size())) return;
+    if (!tol_.chain_storage || !same(path + ".size", a.size(), b.size())) return;
     for (size_t i = 0; i < a.size(); ++i) {
       same(at(path, i) + ".chain", a[i].chain, b[i].chain);
       same(at(path, i) + ".reversed", a[i].reversed, b[i].reversed);

@@ -8,6 +8,7 @@
 
 #include "fixtures/forest_fixtures.hpp"
 #include "forest/file/forest_file.hpp"
+#include "forest/forest_equality.hpp"
 #include "forest/file/forest_source_file.hpp"
 #include "core/error.hpp"
 
@@ -185,10 +186,11 @@ Box control_box(const Patch& p) {
   return b;
 }
 
-// `b` is `a` written and read back: the same nodes and colours (float32), every boundary
-// point within the grid's half step plus sampling slack, and trapezoids tiling the boundary.
+// `b` is `a` written and read back: every boundary point within the grid's half step plus
+// sampling slack, and trapezoids tiling the boundary. (A file re-cuts a hand-built patch's
+// loops into x-monotone chains and derives its trapezoids, so geometry is compared by shape;
+// every other field through expect_same_forest.)
 void expect_close_patch(const Patch& a, const Patch& b, double q) {
-  EXPECT_EQ(a.node, b.node);
   ASSERT_EQ(a.boundary.size(), b.boundary.size());
   double loops_area = 0, traps_area = 0;
   for (size_t i = 0; i < a.boundary.size(); ++i) {
@@ -202,17 +204,6 @@ void expect_close_patch(const Patch& a, const Patch& b, double q) {
     traps_area += trapezoid_area(t);
   }
   EXPECT_NEAR(traps_area, std::abs(loops_area), 1e-9 + 1e-6 * std::abs(loops_area));
-  EXPECT_NEAR(a.colour.constant.r, b.colour.constant.r, 1e-6);
-  EXPECT_NEAR(a.colour.constant.b, b.colour.constant.b, 1e-6);
-  ASSERT_EQ(a.colour.mesh.size(), b.colour.mesh.size());
-  for (size_t i = 0; i < a.colour.mesh.size(); ++i)
-    for (int e = 0; e < 4; ++e) {
-      for (int k = 0; k < 4; ++k) {
-        EXPECT_NEAR(a.colour.mesh[i].edges[e].p[k].x, b.colour.mesh[i].edges[e].p[k].x, q);
-        EXPECT_NEAR(a.colour.mesh[i].edges[e].p[k].y, b.colour.mesh[i].edges[e].p[k].y, q);
-      }
-      EXPECT_NEAR(a.colour.mesh[i].corners[e].g, b.colour.mesh[i].corners[e].g, 1e-6);
-    }
   // The box is not stored: it is the extremes of the control points read back, which lie
   // within q / 2 of those written.
   const Box cb = control_box(b), ca = control_box(a);
@@ -224,21 +215,21 @@ void expect_close_patch(const Patch& a, const Patch& b, double q) {
   EXPECT_NEAR(cb.y1, ca.y1, q);
 }
 
+// The forest without the geometry a file re-cuts (chains, loops, trapezoids, boxes).
+Forest without_recut_geometry(Forest f) {
+  f.chains.clear();
+  for (auto* view : {&f.additive, &f.subdivision})
+    for (Patch& p : *view) {
+      p.boundary.clear();
+      p.trapezoids.clear();
+      p.x_min = p.x_max = p.y_min = p.y_max = 0;
+    }
+  return f;
+}
+
 void expect_close_forest(const Forest& a, const Forest& b, double q) {
-  EXPECT_EQ(a.image_width, b.image_width);
-  EXPECT_EQ(a.image_height, b.image_height);
-  EXPECT_EQ(a.camera.half_width, b.camera.half_width);
-  EXPECT_EQ(a.camera.projection, b.camera.projection);
-  EXPECT_EQ(a.tolerance, b.tolerance);
-  EXPECT_EQ(a.background.b, b.background.b);
-  EXPECT_EQ(a.sphere_names, b.sphere_names);
-  ASSERT_EQ(a.nodes.size(), b.nodes.size());
-  for (size_t i = 0; i < a.nodes.size(); ++i) {
-    EXPECT_EQ(a.nodes[i].parent, b.nodes[i].parent);
-    EXPECT_EQ(a.nodes[i].level, b.nodes[i].level);
-    EXPECT_EQ(a.nodes[i].string, b.nodes[i].string);
-    EXPECT_NEAR(a.nodes[i].own.g, b.nodes[i].own.g, 1e-6);
-  }
+  // Every other field of every record: colours as float32, mesh corners on the grid.
+  test::expect_same_forest(without_recut_geometry(a), without_recut_geometry(b), {q / 2 * (1 + 1e-9), 1e-6, 1e-6});
   ASSERT_EQ(a.additive.size(), b.additive.size());
   for (size_t i = 0; i < a.additive.size(); ++i) expect_close_patch(a.additive[i], b.additive[i], q);
   ASSERT_EQ(a.subdivision.size(), b.subdivision.size());
@@ -358,7 +349,8 @@ TEST(ForestFile, RoundTripsEveryFixture) {
     const Forest back = decode_forest(bytes, "mem.cpf");
     const double q = 2 * f.camera.half_height / std::ldexp(1.0, int(get_u32(bytes, entry(bytes, find_section(bytes, "HEAD")).offset + 184)));
     expect_close_forest(f, back, q);
-    EXPECT_EQ(encode_forest(back), bytes);  // a second trip changes nothing
+    EXPECT_EQ(encode_forest(back), bytes);  // a second trip changes nothing, bit for bit:
+    test::expect_same_forest(back, decode_forest(encode_forest(back), "again.cpf"));  // every field
   }
 }
 

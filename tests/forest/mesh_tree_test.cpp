@@ -6,6 +6,7 @@
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "forest/file/forest_file.hpp"
+#include "forest/forest_equality.hpp"
 #include "forest/mesh_tree.hpp"
 #include "forest/trapezoids.hpp"
 #include "scene/scene_load.hpp"
@@ -73,20 +74,16 @@ TEST(MeshTree, CtmPhongMeshesSurviveTheFile) {
   const Forest f = ctm_to_forest(scene, ctm_build(scene, CtmOptions{}));
   const Forest back = decode_forest(encode_forest(f), "phong.cpf");
   size_t pieces = 0;
-  for (size_t i = 0; i < f.subdivision.size(); ++i) {
-    const ColourField& a = f.subdivision[i].colour;
-    const ColourField& b = back.subdivision[i].colour;
-    ASSERT_FALSE(a.tree.empty());
-    EXPECT_EQ(a.tree, b.tree);
-    ASSERT_EQ(a.mesh.size(), b.mesh.size());
-    pieces += a.mesh.size();
-    for (size_t k = 0; k < a.mesh.size(); ++k)
-      for (int c = 0; c < 4; ++c) {
-        EXPECT_EQ(a.mesh[k].edges[c].p[0].x, b.mesh[k].edges[c].p[0].x);  // same geometry, bit for bit
-        EXPECT_NEAR(a.mesh[k].corners[c].g, b.mesh[k].corners[c].g, 0.5 / 4096 + 1e-12);
-      }
+  for (const Patch& p : f.subdivision) {
+    ASSERT_FALSE(p.colour.tree.empty());
+    pieces += p.colour.mesh.size();
   }
   EXPECT_GT(pieces, 100u);
+  // Every field of every record: geometry bit for bit (the CTM's forest is on the file's grid
+  // already; only the chains' storage order is the file's own), colours as float32, mesh-tree
+  // vertex colours within the file's fixed-point step. A second trip changes nothing at all.
+  test::expect_same_forest(f, back, {0, 1e-6, 0.5 / 4096 + 1e-12, false});
+  test::expect_same_forest(back, decode_forest(encode_forest(back), "again.cpf"));
 }
 
 }  // namespace
