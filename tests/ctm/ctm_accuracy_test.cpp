@@ -10,6 +10,7 @@
 #include "scene/camera.hpp"
 #include "raster/image_compare.hpp"
 #include "methods/method.hpp"
+#include "methods/method_accuracy.hpp"
 #include "reference_cache.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
@@ -18,22 +19,16 @@
 namespace catoptric {
 namespace {
 
+using test::expect_bar;
+
 ImageDiff ctm_against_rt(const Scene& scene, int size, int depth = -1, CtmResult* stats = nullptr) {
-  RenderRequest req;
-  req.width = scene.width >= scene.height ? size : size * scene.width / scene.height;
-  req.height = scene.width >= scene.height ? size * scene.height / scene.width : size;
+  RenderRequest req = test::sized_request(scene, size);
   req.max_depth = depth;
   Image ctm(req.width, req.height);
   RenderRequest ref = req;
   ref.spp = 16;
   render_ctm(scene, req, CtmOptions{}, ctm, stats);
   return compare_images(ctm, test::rt_reference(scene, ref));  // once per ctest run
-}
-
-void expect_bar(const std::string& name, const ImageDiff& d) {
-  EXPECT_LE(d.mean_abs, 1.0 / 255) << name << ": " << d.summary();
-  EXPECT_GE(d.within_4, 0.99) << name << ": " << d.summary();
-  std::cout << "[ accuracy ] " << name << ": " << d.summary() << "\n";
 }
 
 Scene sample(const char* name) { return load_scene_file(test::source_path(std::string("samples/") + name)).scene; }
@@ -45,6 +40,16 @@ TEST(CtmAccuracy, PhongColourFields) { expect_bar("phong-pair", ctm_against_rt(s
 // The kaleidoscope (depth 6, K = 0.88, thin reflections hugging the rims) is the hardest
 // sample for the contour tracer.
 TEST(CtmAccuracy, Kaleidoscope) { expect_bar("kaleidoscope", ctm_against_rt(sample("kaleidoscope.json"), 512)); }
+// A tilted orthographic camera (tests/methods/method_accuracy.hpp).
+// BUG (src/methods/ctm or src/region, reported to the lead; disabled until fixed): the forest
+// has no node for the reflections FE (F seen in E, at pixel (20, 445) of the 384 x 512
+// picture) and JA (at (255, 480)), though `catoptric contour` traces one component of each and
+// rt and the independent oracle both show them: 98.95% of pixels within 4/255 (bar 99%), max
+// 90/255. mpa, mzm and spa miss the same two reflections (max 87-90/255) but stay within the
+// bar at their sizes. Run with --gtest_also_run_disabled_tests.
+TEST(CtmAccuracy, DISABLED_TiltedOrthographic) {
+  expect_bar("tilted orthographic", ctm_against_rt(test::tilted_orthographic_scene(), 512));
+}
 // The molecule meets the bar too (docs/ctm.md: `catoptric accuracy samples/molecule.json`), but
 // its CTM build traces ~80 000 candidate reflections and takes minutes on 2 cores: too slow
 // for the test suite until candidates are culled before tracing.

@@ -13,6 +13,7 @@
 
 #include "raster/image_compare.hpp"
 #include "methods/method.hpp"
+#include "oracle/oracle_random.hpp"
 #include "reference_cache.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
@@ -73,6 +74,15 @@ inline std::vector<std::pair<std::string, Scene>> accuracy_random_scenes() {
                    random_scene(1000 + k, opt)});
   }
   return out;
+}
+
+// A tilted orthographic scene (the oracle's generator: 10 spheres at depth 3 seen along a
+// random direction with `up` rolled and not perpendicular to it), for every method. Its image
+// size is made 4 x the generator's 96 x 128, as the methods' default tolerances follow it.
+inline Scene tilted_orthographic_scene() {
+  oracle::OScene s = oracle::random_scene(8000, true);
+  s.width *= 4, s.height *= 4;
+  return parse_scene(oracle::scene_json(s), "tilted-orthographic.json").scene;
 }
 
 // Whether the radical plane of spheres a and b (where their powers are equal) cuts sphere m:

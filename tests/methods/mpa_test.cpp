@@ -41,6 +41,10 @@ TEST(MpaAccuracy, RandomScenes) {
     expect_bar(name, mpa(name, scene, 256));
 }
 
+TEST(MpaAccuracy, TiltedOrthographic) {
+  expect_bar("tilted orthographic", mpa("tilted orthographic", test::tilted_orthographic_scene(), 256));
+}
+
 TEST(MpaLookupTable, OtherSpheresByDistanceFromTheCentreNearestFirst) {
   Scene s;
   for (double x : {0.0, 10.0, 3.0, -5.0}) {

@@ -44,6 +44,10 @@ TEST(MzmAccuracy, RandomScenes) {
     expect_bar(name, mzm(name, scene, 256, 8));
 }
 
+TEST(MzmAccuracy, TiltedOrthographic) {
+  expect_bar("tilted orthographic", mzm("tilted orthographic", test::tilted_orthographic_scene(), 256, 8));
+}
+
 // A z-buffer is point sampled: one sample a pixel leaves staircase edges that sampling 4 x 4
 // smooths; the error must fall with the samples.
 TEST(MzmSampling, MoreSamplesPerPixelAreMoreAccurate) {

@@ -39,6 +39,10 @@ TEST(SpaAccuracy, RandomScenes) {
     expect_bar("spa " + name, spa(name, scene));
 }
 
+TEST(SpaAccuracy, TiltedOrthographic) {
+  expect_bar("spa tilted orthographic", spa("tilted orthographic", test::tilted_orthographic_scene()));
+}
+
 // Children of the nodes activated together are traced on worker threads and taken in node
 // order: the picture is the same for any thread count.
 TEST(SpaThreads, PictureDoesNotDependOnThreadCount) {

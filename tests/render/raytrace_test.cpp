@@ -232,6 +232,48 @@ TEST(RayTracer, PixelCentresAndCameraBasisFollowTheSpec) {
   EXPECT_NEAR(back.y, g.y_at(7), 1e-14);
 }
 
+// A tilted orthographic camera, worked out by hand: looking down -z with up = 2 (1, 1, 0), so
+// f = (0, 0, -1), r = (1, -1, 0) / sqrt 2, u = r x f = (1, 1, 0) / sqrt 2; height 4 gives
+// h = 2 and w = 3 at 300 x 200. Every eye ray has direction f and starts at eye + x r + y u.
+TEST(RayTracer, TiltedOrthographicCameraBasisFollowsTheSpec) {
+  Scene s = two_spheres();
+  s.camera.projection = Projection::kOrthographic;
+  s.camera.eye = {1, 2, 3};
+  s.camera.look_at = {1, 2, -1};
+  s.camera.up = {2, 2, 0};
+  s.camera.height = 4;
+  s.width = 300;
+  s.height = 200;
+  const Camera cam(s);
+  const double k = 1 / std::sqrt(2.0);
+  expect_rgb_near(cam.forward(), {0, 0, -1}, 1e-15);
+  expect_rgb_near(cam.right(), {k, -k, 0}, 1e-15);
+  expect_rgb_near(cam.up(), {k, k, 0}, 1e-15);
+  EXPECT_NEAR(cam.half_height(), 2.0, 1e-15);
+  EXPECT_NEAR(cam.half_width(), 3.0, 1e-15);
+  // Pixel (0, 0): x = (1/300 - 1) 3 = -2.99, y = (1 - 1/200) 2 = 1.99.
+  const PixelGrid g(300, 200, 3.0, 2.0);
+  EXPECT_NEAR(g.x_at(0), -2.99, 1e-15);
+  EXPECT_NEAR(g.y_at(0), 1.99, 1e-15);
+  const Ray ray = cam.eye_ray(g.x_at(0), g.y_at(0));
+  expect_rgb_near(ray.dir, {0, 0, -1}, 1e-15);
+  expect_rgb_near(ray.origin, {1 + (-2.99 + 1.99) * k, 2 + (2.99 + 1.99) * k, 3}, 1e-14);
+  // project() inverts eye_ray (a parallel projection).
+  const Vec2 back = cam.project(ray.origin + 5.0 * ray.dir);
+  EXPECT_NEAR(back.x, -2.99, 1e-14);
+  EXPECT_NEAR(back.y, 1.99, 1e-14);
+  // A picture through it: a small sphere on the ray of pixel (0, 0), centred 3 units down it,
+  // is hit at that pixel's centre and nowhere near the middle of the image.
+  s.spheres = {make_sphere("A", ray.origin + 3.0 * ray.dir, 0.02, {0.9, 0.1, 0.1}, 0)};
+  s.background = {0, 0, 0};
+  RenderRequest req;
+  req.width = 300, req.height = 200;
+  Image img(300, 200);
+  render_raytrace(s, req, img);
+  EXPECT_NEAR(img.at(0, 0)[0], 0.9, 1e-15);
+  EXPECT_EQ(img.at(150, 100)[0], 0.0);
+}
+
 TEST(RayTracer, StratifiedSamplesAreTheMeanOfSubPixelCentres) {
   const Scene s = two_spheres();
   const RayTracer rt(s);
