@@ -94,9 +94,11 @@ if(CATOPTRIC_TESTS)
   add_dependencies(catoptric_tests catoptric)
   # The layout rules of docs/architecture.md (no engine include of drivers/, no folder cycles).
   add_test(NAME layout_check COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layout.py)
-  # A short libFuzzer run of both targets (its own clang build in build-fuzz).
+  # A short libFuzzer run of both targets (its own clang build in build-fuzz). Skipped (77)
+  # without clang, except under CI=true, where that fails. Its first build takes minutes on 2
+  # cores, so it is started first (COST) and given time.
   add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz-smoke.sh)
-  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77 COST 100000)
   # The reference pictures (tests/reference_cache.hpp) are rendered once per ctest run: this
   # fixture empties their cache before the first test that needs it.
   add_test(NAME reference_cache_reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-cache)

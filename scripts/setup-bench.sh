@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what `catoptric bench` needs beyond scripts/setup-deps.sh: POV-Ray 3.7 (Debian 12's
-# `povray`, 1:3.7.0.10), the outside ray tracer the report compares against. Kept out of the main
-# set-up so the test suite and CI never depend on it (tests/pov/ skip without it).
+# `povray`, 1:3.7.0.10), the outside ray tracer the report compares against. scripts/setup-deps.sh
+# installs it too now (the test suite's POV-Ray cross-check runs in CI); this stays for
+# machines set up before that.
 # Idempotent: does nothing when povray is already installed.
 set -euo pipefail
 if dpkg-query -W -f='${Status}' povray 2>/dev/null | grep -q "install ok installed"; then
