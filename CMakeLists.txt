@@ -68,6 +68,11 @@ target_include_directories(catoptric PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(catoptric PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_drivers
                       CLI11::CLI11)
 
+# The independent oracle (tests/oracle/): its own scene reader, tracer and sampler; the tests
+# and the contour benchmark use it.
+file(GLOB ORACLE_SOURCES CONFIGURE_DEPENDS tests/oracle/*.cpp)
+list(FILTER ORACLE_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
+
 if(CATOPTRIC_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -77,11 +82,8 @@ if(CATOPTRIC_TESTS)
   if(CATOPTRIC_SKIP)
     list(FILTER TEST_SOURCES EXCLUDE REGEX "${CATOPTRIC_SKIP}")
   endif()
-  # The independent oracle (tests/oracle/): its own scene reader, tracer and sampler.
-  file(GLOB ORACLE_SOURCES CONFIGURE_DEPENDS tests/oracle/*.cpp)
-  list(FILTER ORACLE_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
   add_executable(catoptric_tests ${TEST_SOURCES} ${ORACLE_SOURCES} tests/test_support.cpp
-    tests/reference_cache.cpp tests/fixtures/forest_fixtures.cpp)
+    tests/reference_cache.cpp tests/picture_check.cpp tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
   # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
   find_library(CUPS_LIBRARY NAMES cups REQUIRED)
@@ -111,7 +113,7 @@ endif()
 if(CATOPTRIC_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-  add_executable(catoptric_bench ${BENCH_SOURCES} tests/fixtures/forest_fixtures.cpp)
+  add_executable(catoptric_bench ${BENCH_SOURCES} ${ORACLE_SOURCES} tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_bench PRIVATE tests)
   target_link_libraries(catoptric_bench PRIVATE catoptric_methods catoptric_reflect catoptric_drivers benchmark::benchmark)
   target_compile_definitions(catoptric_bench PRIVATE CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

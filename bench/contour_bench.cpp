@@ -34,16 +34,16 @@ struct Accuracy {
   int unresolved = 0;
 };
 
-double oracle_offset(const Scene& scene, const Camera& cam, const std::vector<int>& str, Vec2 p,
-                     Vec2 n, double H, double max_reach) {
+double oracle_offset(const test::Tracer& oracle, const std::vector<int>& str, Vec2 p, Vec2 n,
+                     double H, double max_reach) {
   // Linear steps of 1e-3 of the reach first, so slivers along a rim are not jumped over.
-  return test::nearest_crossing(scene, cam, str, p, n, H, max_reach, 1e-3 * max_reach / 40);
+  return test::nearest_crossing(oracle, str, p, n, H, max_reach, 1e-3 * max_reach / 40);
 }
 
 Accuracy measure(const Scene& scene, const std::vector<int>& str,
                  const std::vector<ContourComponent>& comps, double eps_abs) {
-  const Camera cam(scene);
-  const double H = 2 * cam.half_height();
+  const test::Tracer oracle = test::oracle_for(scene);
+  const double H = 2 * oracle.basis().h;
   Accuracy a;
   for (const ContourComponent& comp : comps) {
     const auto& pts = comp.points;
@@ -51,7 +51,7 @@ Accuracy measure(const Scene& scene, const std::vector<int>& str,
       const Vec2 d = pts[(i + 1) % pts.size()] - pts[(i + pts.size() - 1) % pts.size()];
       if (!(length(d) > 0)) continue;
       const double off =
-          oracle_offset(scene, cam, str, pts[i], normalize(Vec2(d.y, -d.x)), H, 1e-3 * H);
+          oracle_offset(oracle, str, pts[i], normalize(Vec2(d.y, -d.x)), H, 1e-3 * H);
       if (std::isnan(off))
         ++a.unresolved;
       else
@@ -61,7 +61,7 @@ Accuracy measure(const Scene& scene, const std::vector<int>& str,
       for (int i = 0; i <= 64; ++i) {
         const Vec2 d = c.derivative(i / 64.0);
         if (!(length(d) > 0)) continue;
-        const double off = oracle_offset(scene, cam, str, c.eval(i / 64.0),
+        const double off = oracle_offset(oracle, str, c.eval(i / 64.0),
                                          normalize(Vec2(d.y, -d.x)), H, 40 * eps_abs);
         if (std::isnan(off))
           ++a.unresolved;
@@ -260,7 +260,7 @@ void BM_StabilityReport(benchmark::State& state) {
       const Camera cam(c.scene);
       const double H = 2 * cam.half_height();
       const Box2 w = field.window();
-      const auto groups = test::inside_groups(c.scene, cam, str, w.lo, w.hi, 300);
+      const auto groups = test::inside_groups(test::oracle_for(c.scene), str, w.lo, w.hi, 300);
       auto report = [&](const std::string& algorithm, const std::vector<ContourComponent>& comps,
                         const std::vector<std::string>& diagnostics, double ms,
                         const std::string& fallback) {

@@ -14,7 +14,7 @@
 #include "forest/file/forest_source_file.hpp"
 #include "methods/method_accuracy.hpp"
 #include "methods/mpa/mpa.hpp"
-#include "oracle/oracle_picture.hpp"
+#include "picture_check.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 

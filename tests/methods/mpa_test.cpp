@@ -5,7 +5,7 @@
 
 #include "method_accuracy.hpp"
 #include "methods/mpa/mpa.hpp"
-#include "oracle/oracle_picture.hpp"
+#include "picture_check.hpp"
 
 namespace catoptric {
 namespace {

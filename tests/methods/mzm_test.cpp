@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "method_accuracy.hpp"
-#include "oracle/oracle_picture.hpp"
+#include "picture_check.hpp"
 #include "methods/mzm/mzm.hpp"
 #include "region/region_samples.hpp"
 

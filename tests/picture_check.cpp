@@ -1,4 +1,4 @@
-#include "oracle/oracle_picture.hpp"
+#include "picture_check.hpp"
 
 #include <gtest/gtest.h>
 
