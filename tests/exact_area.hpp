@@ -21,8 +21,12 @@ double area_in_box(const std::vector<P>& poly, double x0, double y0, double x1, 
     }
     cur.swap(next);
   };
-  auto at_x = [](double x) { return [x](P a, P b) { return P{x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)}; }; };
-  auto at_y = [](double y) { return [y](P a, P b) { return P{a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y}; }; };
+  auto at_x = [](double x) {
+    return [x](P a, P b) { return P{x, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x)}; };
+  };
+  auto at_y = [](double y) {
+    return [y](P a, P b) { return P{a.x + (b.x - a.x) * (y - a.y) / (b.y - a.y), y}; };
+  };
   clip([&](P p) { return p.x >= x0; }, at_x(x0));
   clip([&](P p) { return p.x <= x1; }, at_x(x1));
   clip([&](P p) { return p.y >= y0; }, at_y(y0));

@@ -16,8 +16,8 @@ oracle::BarCheck picture_against_oracle(const std::string& picture, const std::s
   }
   const oracle::Tracer tracer(oracle::load_scene_json(scene_path));
   const oracle::BarCheck c = oracle::bar_check(p.v, oracle::render(tracer, p.width, p.height, 8));
-  std::printf("[ oracle ] %s (%dx%d): mean %.3f/255, %.2f%% within 4/255, max %.1f/255\n", picture.c_str(),
-              p.width, p.height, c.mean * 255, c.within_4 * 100, c.max * 255);
+  std::printf("[ oracle ] %s (%dx%d): mean %.3f/255, %.2f%% within 4/255, max %.1f/255\n",
+              picture.c_str(), p.width, p.height, c.mean * 255, c.within_4 * 100, c.max * 255);
   return c;
 }
 

@@ -36,7 +36,8 @@ bool read_image(const std::string& path, int width, int height, Image& out) {
   in.read(reinterpret_cast<char*>(wh), sizeof wh);
   if (!in || std::memcmp(magic, kMagic, 8) != 0 || wh[0] != width || wh[1] != height) return false;
   Image img(width, height);
-  in.read(reinterpret_cast<char*>(img.rgb.data()), std::streamsize(img.rgb.size() * sizeof(double)));
+  in.read(reinterpret_cast<char*>(img.rgb.data()),
+          std::streamsize(img.rgb.size() * sizeof(double)));
   if (!in || in.peek() != EOF) return false;
   out = std::move(img);
   return true;
@@ -50,7 +51,8 @@ void write_image(const std::string& path, const Image& img) {
     const int32_t wh[2] = {img.width, img.height};
     out.write(kMagic, 8);
     out.write(reinterpret_cast<const char*>(wh), sizeof wh);
-    out.write(reinterpret_cast<const char*>(img.rgb.data()), std::streamsize(img.rgb.size() * sizeof(double)));
+    out.write(reinterpret_cast<const char*>(img.rgb.data()),
+              std::streamsize(img.rgb.size() * sizeof(double)));
     if (!out) {
       std::remove(tmp.c_str());
       return;  // a full disk only costs a render next time
@@ -72,10 +74,10 @@ std::string stable_hash(const std::string& text) {
 const Image& rt_reference(const Scene& scene, const RenderRequest& request) {
   static std::mutex mutex;
   static std::map<std::string, Image> in_memory;
-  const std::string key = stable_hash(binary_stamp() + "\n" + scene_to_json(scene) + "\n" +
-                                      std::to_string(request.width) + "x" + std::to_string(request.height) +
-                                      " spp " + std::to_string(request.spp) + " depth " +
-                                      std::to_string(request.max_depth));
+  const std::string key =
+      stable_hash(binary_stamp() + "\n" + scene_to_json(scene) + "\n" +
+                  std::to_string(request.width) + "x" + std::to_string(request.height) + " spp " +
+                  std::to_string(request.spp) + " depth " + std::to_string(request.max_depth));
   std::lock_guard<std::mutex> lock(mutex);
   auto it = in_memory.find(key);
   if (it != in_memory.end()) return it->second;

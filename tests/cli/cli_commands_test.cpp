@@ -45,7 +45,8 @@ TEST(CliBuild, BadInputExitsTwoAndLeavesNoCpf) {
   struct Case {
     std::string args, message;  // the message must contain this
   } cases[] = {
-      {"build " + dir + "/typo.json -o " + out, dir + "/typo.json: $.spheres[0].radious: unknown field"},
+      {"build " + dir + "/typo.json -o " + out,
+       dir + "/typo.json: $.spheres[0].radious: unknown field"},
       {"build " + dir + "/touching.json -o " + out, "A"},
       {"build " + dir + "/broken.json -o " + out, "malformed JSON"},
       {"build " + dir + "/missing.json -o " + out, "missing.json"},
@@ -71,8 +72,8 @@ double printed(const std::string& line, const std::string& before, const std::st
 
 TEST(CliAccuracy, PrintsTheMethodsDifferenceFromRtAndWritesTheDiff) {
   const std::string dir = test::temp_dir();
-  const auto r = run_cli("accuracy " + kTwo + " --method mpa --size 128x96 --ref-spp 4 --diff " + dir +
-                         "/d.png -q");
+  const auto r = run_cli("accuracy " + kTwo + " --method mpa --size 128x96 --ref-spp 4 --diff " +
+                         dir + "/d.png -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // The same comparison computed here: mpa and rt --spp 4 in memory, and the oracle's metric.
   const Scene scene = load_scene_file(kTwo).scene;
@@ -85,16 +86,19 @@ TEST(CliAccuracy, PrintsTheMethodsDifferenceFromRtAndWritesTheDiff) {
   const oracle::BarCheck c = oracle::bar_check(mpa.rgb, rt.rgb);
   EXPECT_NE(r.out.find("mpa at 128x96 against rt --spp 4"), std::string::npos) << r.out;
   EXPECT_NEAR(printed(r.out, "mean ", "/255"), c.mean * 255, 0.0005 + 1e-9) << r.out;
-  EXPECT_NEAR(printed(r.out, ", ", "% of pixels within 4/255"), c.within_4 * 100, 0.005 + 1e-9) << r.out;
+  EXPECT_NEAR(printed(r.out, ", ", "% of pixels within 4/255"), c.within_4 * 100, 0.005 + 1e-9)
+      << r.out;
   EXPECT_NEAR(printed(r.out, "max ", "/255"), c.max * 255, 0.05 + 1e-9) << r.out;
-  EXPECT_NE(r.out.find(c.met() ? ": meets the bar" : ": MISSES the bar"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(c.met() ? ": meets the bar" : ": MISSES the bar"), std::string::npos)
+      << r.out;
   // The diff image: 8 |mpa - rt| per channel, clamped and quantised.
   const test::Picture d = test::decode_with_netpbm(dir + "/d.png");
   ASSERT_EQ(d.width, 128);
   ASSERT_EQ(d.height, 96);
   double worst = 0;
   for (size_t k = 0; k < d.v.size(); ++k) {
-    const double want = std::min(1.0, 8 * std::abs(std::clamp(mpa.rgb[k], 0.0, 1.0) - std::clamp(rt.rgb[k], 0.0, 1.0)));
+    const double want = std::min(
+        1.0, 8 * std::abs(std::clamp(mpa.rgb[k], 0.0, 1.0) - std::clamp(rt.rgb[k], 0.0, 1.0)));
     worst = std::max(worst, std::abs(d.v[k] - want));
   }
   EXPECT_LE(worst, 0.5 / 255 + 1e-9);
@@ -103,7 +107,8 @@ TEST(CliAccuracy, PrintsTheMethodsDifferenceFromRtAndWritesTheDiff) {
 TEST(CliAccuracy, SaysWhenAMethodMissesTheBarAndRefusesBadInput) {
   const std::string dir = test::temp_dir(), scene = dir + "/farther.json";
   test::write_file(scene, scene_to_json(test::farther_centre_in_front_scene()));
-  const auto r = run_cli("accuracy " + scene + " --method mpa --order seed --size 128 --ref-spp 4 -q");
+  const auto r =
+      run_cli("accuracy " + scene + " --method mpa --order seed --size 128 --ref-spp 4 -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": MISSES the bar"), std::string::npos) << r.out;
   EXPECT_GT(printed(r.out, "mean ", "/255"), 1.0) << r.out;
@@ -136,7 +141,8 @@ TEST(CliBuild, CpfBytesDoNotDependOnTheThreadCount) {
   std::string first;
   for (int threads : {1, 2, 3}) {
     const std::string out = dir + "/t" + std::to_string(threads) + ".cpf";
-    const auto r = run_cli("build " + json + " -o " + out + " --depth 3 --threads " + std::to_string(threads) + " -q");
+    const auto r = run_cli("build " + json + " -o " + out + " --depth 3 --threads " +
+                           std::to_string(threads) + " -q");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const std::string bytes = test::read_file(out);
     ASSERT_GT(bytes.size(), 1000u);

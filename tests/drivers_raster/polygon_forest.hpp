@@ -50,7 +50,8 @@ inline forest::Patch polygon_patch(const FlatPolygon& poly, uint32_t node) {
   patch.node = node;
   forest::Loop loop;
   const auto& p = poly.points;
-  for (size_t i = 0; i < p.size(); ++i) loop.segments.push_back(fixtures::line_segment(p[i], p[(i + 1) % p.size()]));
+  for (size_t i = 0; i < p.size(); ++i)
+    loop.segments.push_back(fixtures::line_segment(p[i], p[(i + 1) % p.size()]));
   patch.boundary.push_back(loop);
   std::vector<double> xs;
   for (const forest::Point& q : p) xs.push_back(q.x);
@@ -102,7 +103,8 @@ inline std::vector<double> exact_polygon_picture(int w, int h, double scale, dou
       for (const FlatPolygon& poly : polys) {
         double px0 = 1e300, px1 = -1e300, py0 = 1e300, py1 = -1e300;
         for (const forest::Point& q : poly.points)
-          px0 = std::min(px0, q.x), px1 = std::max(px1, q.x), py0 = std::min(py0, q.y), py1 = std::max(py1, q.y);
+          px0 = std::min(px0, q.x), px1 = std::max(px1, q.x), py0 = std::min(py0, q.y),
+          py1 = std::max(py1, q.y);
         if (px1 < x0 || px0 > x1 || py1 < y0 || py0 > y1) continue;  // boxes apart
         const double c = area_in_box(poly.points, x0, y0, x1, y1) * scale * scale;
         covered += c;

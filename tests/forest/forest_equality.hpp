@@ -47,11 +47,13 @@ class ForestComparer {
     if (same("nodes.size", a.nodes.size(), b.nodes.size()))
       for (size_t i = 0; i < a.nodes.size(); ++i) node(at("nodes", i), a.nodes[i], b.nodes[i]);
     if (tol_.chain_storage && same("chains.size", a.chains.size(), b.chains.size()))
-      for (size_t i = 0; i < a.chains.size(); ++i) curves(at("chains", i), a.chains[i], b.chains[i]);
+      for (size_t i = 0; i < a.chains.size(); ++i)
+        curves(at("chains", i), a.chains[i], b.chains[i]);
     patches("additive", a.additive, b.additive);
     patches("subdivision", a.subdivision, b.subdivision);
     if (same("build_stats.size", a.build_stats.size(), b.build_stats.size()))
-      for (size_t i = 0; i < a.build_stats.size(); ++i) stats(at("build_stats", i), a.build_stats[i], b.build_stats[i]);
+      for (size_t i = 0; i < a.build_stats.size(); ++i)
+        stats(at("build_stats", i), a.build_stats[i], b.build_stats[i]);
   }
 
  private:
@@ -65,7 +67,10 @@ class ForestComparer {
   bool same(const Str& path, const T& a, const T& b) {
     if (a == b) return true;
     std::ostringstream m;
-    if constexpr (std::is_arithmetic_v<T>) m << a << " vs " << b; else m << "differ";
+    if constexpr (std::is_arithmetic_v<T>)
+      m << a << " vs " << b;
+    else
+      m << "differ";
     report(path, m.str());
     return false;
   }
@@ -77,17 +82,21 @@ class ForestComparer {
     report(path, m.str());
   }
   void colour(const Str& path, const forest::Colour& a, const forest::Colour& b, double tol) {
-    near(path + ".r", a.r, b.r, tol), near(path + ".g", a.g, b.g, tol), near(path + ".b", a.b, b.b, tol);
+    near(path + ".r", a.r, b.r, tol), near(path + ".g", a.g, b.g, tol),
+        near(path + ".b", a.b, b.b, tol);
   }
   void point(const Str& path, const forest::Point& a, const forest::Point& b) {
     near(path + ".x", a.x, b.x, tol_.point), near(path + ".y", a.y, b.y, tol_.point);
   }
-  void curves(const Str& path, const std::vector<forest::Bezier>& a, const std::vector<forest::Bezier>& b) {
+  void curves(const Str& path, const std::vector<forest::Bezier>& a,
+              const std::vector<forest::Bezier>& b) {
     if (!same(path + ".size", a.size(), b.size())) return;
     for (size_t i = 0; i < a.size(); ++i)
-      for (int k = 0; k < 4; ++k) point(at(path, i) + ".p" + std::to_string(k), a[i].p[k], b[i].p[k]);
+      for (int k = 0; k < 4; ++k)
+        point(at(path, i) + ".p" + std::to_string(k), a[i].p[k], b[i].p[k]);
   }
-  void refs(const Str& path, const std::vector<forest::ChainRef>& a, const std::vector<forest::ChainRef>& b) {
+  void refs(const Str& path, const std::vector<forest::ChainRef>& a,
+            const std::vector<forest::ChainRef>& b) {
     if (!tol_.chain_storage || !same(path + ".size", a.size(), b.size())) return;
     for (size_t i = 0; i < a.size(); ++i) {
       same(at(path, i) + ".chain", a[i].chain, b[i].chain);
@@ -116,7 +125,8 @@ class ForestComparer {
     same(path + ".tree", a.tree, b.tree);
     if (same(path + ".tree_colours.size", a.tree_colours.size(), b.tree_colours.size()))
       for (size_t i = 0; i < a.tree_colours.size(); ++i)
-        colour(at(path + ".tree_colours", i), a.tree_colours[i], b.tree_colours[i], tol_.mesh_colour);
+        colour(at(path + ".tree_colours", i), a.tree_colours[i], b.tree_colours[i],
+               tol_.mesh_colour);
     if (!same(path + ".mesh.size", a.mesh.size(), b.mesh.size())) return;
     // A tree's mesh is expanded from its vertex colours: corners carry their tolerance.
     const double corner_tol = a.tree.empty() ? tol_.colour : tol_.mesh_colour;
@@ -131,7 +141,8 @@ class ForestComparer {
     same(path + ".node", a.node, b.node);
     if (same(path + ".boundary.size", a.boundary.size(), b.boundary.size()))
       for (size_t i = 0; i < a.boundary.size(); ++i) {
-        curves(at(path + ".boundary", i) + ".segments", a.boundary[i].segments, b.boundary[i].segments);
+        curves(at(path + ".boundary", i) + ".segments", a.boundary[i].segments,
+               b.boundary[i].segments);
         refs(at(path + ".boundary", i) + ".chains", a.boundary[i].chains, b.boundary[i].chains);
       }
     if (same(path + ".trapezoids.size", a.trapezoids.size(), b.trapezoids.size()))
@@ -144,10 +155,13 @@ class ForestComparer {
         refs(p + ".top_chains", s.top_chains, t.top_chains);
       }
     field(path + ".colour", a.colour, b.colour);
-    near(path + ".x_min", a.x_min, b.x_min, tol_.point), near(path + ".x_max", a.x_max, b.x_max, tol_.point);
-    near(path + ".y_min", a.y_min, b.y_min, tol_.point), near(path + ".y_max", a.y_max, b.y_max, tol_.point);
+    near(path + ".x_min", a.x_min, b.x_min, tol_.point),
+        near(path + ".x_max", a.x_max, b.x_max, tol_.point);
+    near(path + ".y_min", a.y_min, b.y_min, tol_.point),
+        near(path + ".y_max", a.y_max, b.y_max, tol_.point);
   }
-  void patches(const Str& path, const std::vector<forest::Patch>& a, const std::vector<forest::Patch>& b) {
+  void patches(const Str& path, const std::vector<forest::Patch>& a,
+               const std::vector<forest::Patch>& b) {
     if (same(path + ".size", a.size(), b.size()))
       for (size_t i = 0; i < a.size(); ++i) patch(at(path, i), a[i], b[i]);
   }

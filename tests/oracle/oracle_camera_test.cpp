@@ -24,7 +24,8 @@ TEST(OracleCamera, EngineBasisAndEyeRaysMatchOnTiltedCameras) {
     const Camera cam(parse_scene(oracle::scene_json(os), "camera.json").scene);
     const oracle::Tracer t(os);
     const oracle::Basis& b = t.basis();
-    const std::string name = std::string(ortho ? "orthographic " : "perspective ") + std::to_string(k);
+    const std::string name =
+        std::string(ortho ? "orthographic " : "perspective ") + std::to_string(k);
     ASSERT_EQ(cam.projection() == Projection::kOrthographic, ortho) << name;
     expect_close(cam.forward(), b.f, 1e-15, name + " f");
     expect_close(cam.right(), b.r, 1e-15, name + " r");

@@ -10,7 +10,9 @@ namespace {
 
 struct Dice {
   std::mt19937_64 rng;
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
   V3 colour(double lo, double hi) { return {uniform(lo, hi), uniform(lo, hi), uniform(lo, hi)}; }
   V3 unit() {
@@ -26,7 +28,8 @@ void add_spheres(Dice& d, OScene& s, int count, double side) {
   for (int tries = 0; int(s.spheres.size()) < count && tries < 100000; ++tries) {
     OSphere sp;
     sp.radius = d.uniform(0.3, 1.1);
-    sp.center = {d.uniform(-0.5, 0.5) * side, d.uniform(-0.5, 0.5) * side, d.uniform(-0.5, 0.5) * side};
+    sp.center = {d.uniform(-0.5, 0.5) * side, d.uniform(-0.5, 0.5) * side,
+                 d.uniform(-0.5, 0.5) * side};
     bool apart = true;
     for (const OSphere& o : s.spheres)
       apart = apart && glm::length(o.center - sp.center) > 1.03 * (o.radius + sp.radius);
@@ -47,7 +50,8 @@ void add_spheres(Dice& d, OScene& s, int count, double side) {
 // orthographic camera: in front of the image plane) and outside a ball of `clear` around it.
 bool clear_of(const OScene& s, const V3& eye, const V3& f, double clear) {
   for (const OSphere& sp : s.spheres)
-    if (glm::dot(sp.center - eye, f) <= sp.radius || glm::length(sp.center - eye) <= sp.radius + clear)
+    if (glm::dot(sp.center - eye, f) <= sp.radius ||
+        glm::length(sp.center - eye) <= sp.radius + clear)
       return false;
   return true;
 }
@@ -95,7 +99,8 @@ Content content(const Tracer& t, int w, int h) {
   Content c;
   for (int j = 0; j < h; ++j)
     for (int i = 0; i < w; ++i) {
-      const double x = (2 * (i + 0.5) / w - 1) * t.basis().w, y = (1 - 2 * (j + 0.5) / h) * t.basis().h;
+      const double x = (2 * (i + 0.5) / w - 1) * t.basis().w,
+                   y = (1 - 2 * (j + 0.5) / h) * t.basis().h;
       const ORay eye = t.eye_ray(x, y);
       double d;
       const int k = t.nearest(eye, -1, d);

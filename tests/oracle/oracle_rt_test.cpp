@@ -31,7 +31,8 @@ void small_size(int width, int height, int& w, int& h) {
   h = landscape ? small : big;
 }
 
-oracle::BarCheck rt_against_oracle(const std::string& name, const oracle::OScene& os, const Scene& scene) {
+oracle::BarCheck rt_against_oracle(const std::string& name, const oracle::OScene& os,
+                                   const Scene& scene) {
   int w, h;
   small_size(os.width, os.height, w, h);
   // Not vacuous: spheres fill part of the picture and reflections are seen in them.
@@ -45,11 +46,12 @@ oracle::BarCheck rt_against_oracle(const std::string& name, const oracle::OScene
   render_raytrace(scene, req, rt);
   const std::vector<double> want = oracle::render(tracer, w, h, kSamples);
   const oracle::BarCheck c = oracle::bar_check(rt.rgb, want);
-  std::printf("[ oracle ] %s (%dx%d, %zu spheres, depth %d%s%s; %.0f%% spheres, %.1f%% reflections): "
-              "mean %.2g/255, %.2f%% within 4/255, max %.2g/255\n",
-              name.c_str(), w, h, os.spheres.size(), os.max_depth, os.camera.orthographic ? ", orthographic" : "",
-              os.phong ? ", phong" : "", seen.spheres * 100, seen.reflections * 100, c.mean * 255,
-              c.within_4 * 100, c.max * 255);
+  std::printf(
+      "[ oracle ] %s (%dx%d, %zu spheres, depth %d%s%s; %.0f%% spheres, %.1f%% reflections): "
+      "mean %.2g/255, %.2f%% within 4/255, max %.2g/255\n",
+      name.c_str(), w, h, os.spheres.size(), os.max_depth,
+      os.camera.orthographic ? ", orthographic" : "", os.phong ? ", phong" : "", seen.spheres * 100,
+      seen.reflections * 100, c.mean * 255, c.within_4 * 100, c.max * 255);
   return c;
 }
 
@@ -76,15 +78,21 @@ INSTANTIATE_TEST_SUITE_P(Samples, OracleSample,
 class OracleRandom : public testing::TestWithParam<int> {};
 
 void random_case(int k, bool orthographic) {
-  const oracle::OScene os = oracle::random_scene(uint64_t((orthographic ? 8000 : 7000) + k), orthographic);
+  const oracle::OScene os =
+      oracle::random_scene(uint64_t((orthographic ? 8000 : 7000) + k), orthographic);
   const Scene scene = parse_scene(oracle::scene_json(os), "random.json").scene;
   ASSERT_EQ(scene.camera.projection == Projection::kOrthographic, orthographic);
-  const std::string name = std::string(orthographic ? "tilted orthographic " : "perspective ") + std::to_string(k);
+  const std::string name =
+      std::string(orthographic ? "tilted orthographic " : "perspective ") + std::to_string(k);
   expect_bar(name, rt_against_oracle(name, os, scene));
 }
 
-TEST_P(OracleRandom, Perspective) { random_case(GetParam(), false); }
-TEST_P(OracleRandom, TiltedOrthographic) { random_case(GetParam(), true); }
+TEST_P(OracleRandom, Perspective) {
+  random_case(GetParam(), false);
+}
+TEST_P(OracleRandom, TiltedOrthographic) {
+  random_case(GetParam(), true);
+}
 
 INSTANTIATE_TEST_SUITE_P(Scenes, OracleRandom, testing::Range(0, 20));
 

@@ -13,7 +13,9 @@ using nlohmann::json;
 
 namespace {
 
-V3 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
+V3 vec(const json& j) {
+  return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
+}
 
 template <class T>
 T value_or(const json& j, const char* key, T fallback) {
@@ -23,7 +25,9 @@ V3 vec_or(const json& j, const char* key, V3 fallback) {
   return j.contains(key) ? vec(j.at(key)) : fallback;
 }
 
-json arr(const V3& v) { return json::array({v.x, v.y, v.z}); }
+json arr(const V3& v) {
+  return json::array({v.x, v.y, v.z});
+}
 
 }  // namespace
 
@@ -94,9 +98,13 @@ std::string scene_json(const OScene& s) {
   }
   doc["spheres"] = json::array();
   for (const OSphere& sp : s.spheres) {
-    json j = {{"name", sp.name},           {"center", arr(sp.center)}, {"radius", sp.radius},
-              {"color", arr(sp.color)},    {"reflectance", sp.reflectance}};
-    if (s.phong) j.update({{"diffuse", sp.diffuse}, {"specular", sp.specular}, {"shininess", sp.shininess}});
+    json j = {{"name", sp.name},
+              {"center", arr(sp.center)},
+              {"radius", sp.radius},
+              {"color", arr(sp.color)},
+              {"reflectance", sp.reflectance}};
+    if (s.phong)
+      j.update({{"diffuse", sp.diffuse}, {"specular", sp.specular}, {"shininess", sp.shininess}});
     doc["spheres"].push_back(j);
   }
   // nlohmann writes doubles with the shortest representation that reads back exactly.

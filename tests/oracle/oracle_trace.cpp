@@ -36,7 +36,9 @@ double front_hit(const ORay& ray, const V3& center, double radius) {
   return b - std::sqrt(half_chord2);
 }
 
-V3 mirror(const V3& d, const V3& n) { return d - 2 * dot(d, n) * n; }
+V3 mirror(const V3& d, const V3& n) {
+  return d - 2 * dot(d, n) * n;
+}
 
 Tracer::Tracer(OScene scene) : scene_(std::move(scene)), basis_(camera_basis(scene_)) {
   for (const OLight& l : scene_.lights) light_dirs_.push_back(normalize(l.direction));
@@ -85,7 +87,9 @@ V3 Tracer::trace(const ORay& ray, int level, int skip) const {
   return own + s.reflectance * trace({hit, m}, level + 1, i);
 }
 
-V3 Tracer::colour_at(double x, double y) const { return trace(eye_ray(x, y), 0, -1); }
+V3 Tracer::colour_at(double x, double y) const {
+  return trace(eye_ray(x, y), 0, -1);
+}
 
 bool Tracer::forced_chain(const std::vector<int>& str, double x, double y) const {
   ORay ray = eye_ray(x, y);
@@ -109,7 +113,8 @@ std::vector<double> render(const Tracer& tracer, int width, int height, int n) {
       V3 sum(0.0);
       for (int sj = 0; sj < n; ++sj)
         for (int si = 0; si < n; ++si)
-          sum += tracer.colour_at(cx + ((si + 0.5) / n - 0.5) * side, cy - ((sj + 0.5) / n - 0.5) * side);
+          sum += tracer.colour_at(cx + ((si + 0.5) / n - 0.5) * side,
+                                  cy - ((sj + 0.5) / n - 0.5) * side);
       const V3 mean = sum / double(n * n);
       double* px = &out[(size_t(j) * width + i) * 3];
       px[0] = mean.x, px[1] = mean.y, px[2] = mean.z;
@@ -118,7 +123,8 @@ std::vector<double> render(const Tracer& tracer, int width, int height, int n) {
 }
 
 BarCheck bar_check(const std::vector<double>& a, const std::vector<double>& b) {
-  if (a.size() != b.size() || a.empty() || a.size() % 3) throw std::invalid_argument("bar_check: sizes");
+  if (a.size() != b.size() || a.empty() || a.size() % 3)
+    throw std::invalid_argument("bar_check: sizes");
   BarCheck c;
   double sum = 0;
   size_t within = 0;

@@ -16,11 +16,11 @@ void set(Image& img, int i, double r, double g, double b) {
 
 TEST(ImageCompare, FourPixelsByHand) {
   Image a(2, 2), b(2, 2);
-  set(a, 0, 0.5, 0.5, 0.5), set(b, 0, 0.5, 0.5, 0.5);  // equal
+  set(a, 0, 0.5, 0.5, 0.5), set(b, 0, 0.5, 0.5, 0.5);                          // equal
   set(a, 1, 0.2, 0.4, 0.6), set(b, 1, 0.2 + 2 / 255.0, 0.4, 0.6 - 1 / 255.0);  // worst 2/255
   // Values are clamped to [0, 1] first: 1.5 against 1 and -0.2 against 0 are no difference.
   set(a, 2, 1.5, -0.2, 0.3), set(b, 2, 1.0, 0.0, 0.3 + 10 / 255.0);  // worst 10/255
-  set(a, 3, 0, 0, 0), set(b, 3, 4 / 255.0, 4 / 255.0, 4 / 255.0);     // exactly 4/255: within
+  set(a, 3, 0, 0, 0), set(b, 3, 4 / 255.0, 4 / 255.0, 4 / 255.0);    // exactly 4/255: within
   const ImageDiff d = compare_images(a, b);
   EXPECT_EQ(d.pixels, 4);
   // Sum of absolute differences: 0 + 3/255 + 10/255 + 12/255, over 4 pixels x 3 channels.
