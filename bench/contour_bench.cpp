@@ -61,8 +61,8 @@ Accuracy measure(const Scene& scene, const std::vector<int>& str,
       for (int i = 0; i <= 64; ++i) {
         const Vec2 d = c.derivative(i / 64.0);
         if (!(length(d) > 0)) continue;
-        const double off = oracle_offset(oracle, str, c.eval(i / 64.0),
-                                         normalize(Vec2(d.y, -d.x)), H, 40 * eps_abs);
+        const double off = oracle_offset(oracle, str, c.eval(i / 64.0), normalize(Vec2(d.y, -d.x)),
+                                         H, 40 * eps_abs);
         if (std::isnan(off))
           ++a.unresolved;
         else

@@ -17,7 +17,9 @@ namespace catoptric::test {
 using oracle::Tracer;
 
 // The oracle for an engine scene built in code (a plain copy of its fields).
-inline Tracer oracle_for(const Scene& scene) { return Tracer(oracle::from_engine(scene)); }
+inline Tracer oracle_for(const Scene& scene) {
+  return Tracer(oracle::from_engine(scene));
+}
 
 // Eye ray through (x, y) forced to hit string[n], .., string[0] (string order, S0 first).
 inline bool forced_inside(const Tracer& oracle, const std::vector<int>& str, Vec2 p) {

@@ -17,7 +17,8 @@ namespace {
 
 // Diameter estimate of the oracle's component around p: twice the farthest outline crossing
 // over 16 directions (each found by marching out then bisecting).
-double oracle_extent(const test::Tracer& oracle, const std::vector<int>& str, Vec2 p, double limit) {
+double oracle_extent(const test::Tracer& oracle, const std::vector<int>& str, Vec2 p,
+                     double limit) {
   double far = 0;
   for (int k = 0; k < 16; ++k) {
     const Vec2 d(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8));
@@ -54,7 +55,8 @@ std::vector<Vec2> probe_points(const std::vector<Vec2>& P) {
   }
   std::vector<Vec2> out;
   for (int j = 0; j < 24; ++j)
-    for (int i = 0; i < 24; ++i) out.push_back(lo + Vec2((i + 0.5) / 24, (j + 0.5) / 24) * (hi - lo));
+    for (int i = 0; i < 24; ++i)
+      out.push_back(lo + Vec2((i + 0.5) / 24, (j + 0.5) / 24) * (hi - lo));
   const size_t n = P.size(), step = std::max<size_t>(1, n / 32);
   for (size_t i = 0; i < n; i += step) {
     const Vec2 d = P[(i + 1) % n] - P[(i + n - 1) % n];
@@ -85,7 +87,8 @@ Spurious check_component(const test::Tracer& oracle, const std::vector<int>& str
   for (const Vec2& p : probe_points(c.component.points)) {
     if (!test::in_polygon(c.component.points, p) || near_traced_outline(r, p)) continue;
     bool traced_inside = false;
-    for (const TracedContour& o : r.contours) traced_inside ^= test::in_polygon(o.component.points, p);
+    for (const TracedContour& o : r.contours)
+      traced_inside ^= test::in_polygon(o.component.points, p);
     any = true;
     if (test::forced_inside(oracle, str, p) == traced_inside) return Spurious::kNo;
   }
@@ -169,7 +172,8 @@ SuiteCounts run_suite(bool spurious_check) {
     opt.eps = 1e-3 * H;
     opt.fit_beziers = false;  // finding is under test; fitting has its own tests
     const ContourResult r = trace_contours(field, opt);
-    const std::string config = "config " + std::to_string(n.configs) + " level " + std::to_string(level);
+    const std::string config =
+        "config " + std::to_string(n.configs) + " level " + std::to_string(level);
     check_missed(oracle, str, r, field, H, opt.eps, config, n);
     if (spurious_check) check_spurious(oracle, str, r, H, config, n);
   }

@@ -4,14 +4,14 @@
 // references come from tests/reference_cache.hpp (rendered once per ctest run).
 #include <gtest/gtest.h>
 
-#include "methods/ctm/ctm_render.hpp"
 #include "methods/ctm/ctm_build.hpp"
-#include "region/reflection_region.hpp"
-#include "scene/camera.hpp"
-#include "raster/image_compare.hpp"
+#include "methods/ctm/ctm_render.hpp"
 #include "methods/method.hpp"
 #include "methods/method_accuracy.hpp"
+#include "raster/image_compare.hpp"
 #include "reference_cache.hpp"
+#include "region/reflection_region.hpp"
+#include "scene/camera.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"

@@ -1,11 +1,11 @@
 // A CTM forest through the .cpf file and back: structure, statistics and geometry survive.
 #include <gtest/gtest.h>
 
-#include "methods/ctm/ctm_build.hpp"
-#include "methods/ctm/forest_convert.hpp"
 #include "forest/file/forest_file.hpp"
 #include "forest/file/forest_source_file.hpp"
 #include "forest/forest_equality.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 

@@ -20,7 +20,6 @@
 namespace catoptric::drivers {
 namespace {
 
-
 using test::run_cli;
 using test::run_shell;
 
@@ -35,7 +34,9 @@ std::vector<double> reference(int w, int h) {
 }
 
 // Rounding to the output's levels, plus the float32 colours and the file's grid (1e-6).
-double rounding(unsigned maxval) { return 0.5 / maxval + 1e-6; }
+double rounding(unsigned maxval) {
+  return 0.5 / maxval + 1e-6;
+}
 
 double clamp01(double v);
 
@@ -51,9 +52,9 @@ Worst worst_difference(const std::vector<double>& got, const std::vector<double>
     const double d = std::abs(got[k] - clamp01(ref[k]));
     if (d <= worst.value) continue;
     worst.value = d;
-    worst.where = "pixel (" + std::to_string(k / 3 % size_t(w)) + ", " + std::to_string(k / 3 / size_t(w)) +
-                  ") channel " + std::to_string(k % 3) + ": " + std::to_string(got[k]) + " vs " +
-                  std::to_string(ref[k]);
+    worst.where = "pixel (" + std::to_string(k / 3 % size_t(w)) + ", " +
+                  std::to_string(k / 3 / size_t(w)) + ") channel " + std::to_string(k % 3) + ": " +
+                  std::to_string(got[k]) + " vs " + std::to_string(ref[k]);
   }
   return worst;
 }
@@ -73,8 +74,12 @@ Files forest_file(const forest::Forest& forest, const char* name) {
   forest::write_forest_file(forest, f.cpf);
   return f;
 }
-Files discs_file() { return forest_file(fixtures::fixture_discs(), "discs.cpf"); }
-Files polygons_file() { return forest_file(test::polygon_forest(), "polygons.cpf"); }
+Files discs_file() {
+  return forest_file(fixtures::fixture_discs(), "discs.cpf");
+}
+Files polygons_file() {
+  return forest_file(test::polygon_forest(), "polygons.cpf");
+}
 
 TEST(RasterDrivers, PngDecodedByNetpbmMatchesTheExactPicture) {
   const Files f = polygons_file();

@@ -6,11 +6,11 @@
 #include <cstring>
 #include <random>
 
+#include "core/error.hpp"
 #include "fixtures/forest_fixtures.hpp"
 #include "forest/file/forest_file.hpp"
-#include "forest/forest_equality.hpp"
 #include "forest/file/forest_source_file.hpp"
-#include "core/error.hpp"
+#include "forest/forest_equality.hpp"
 
 namespace catoptric::forest {
 namespace {
@@ -229,7 +229,8 @@ Forest without_recut_geometry(Forest f) {
 
 void expect_close_forest(const Forest& a, const Forest& b, double q) {
   // Every other field of every record: colours as float32, mesh corners on the grid.
-  test::expect_same_forest(without_recut_geometry(a), without_recut_geometry(b), {q / 2 * (1 + 1e-9), 1e-6, 1e-6});
+  test::expect_same_forest(without_recut_geometry(a), without_recut_geometry(b),
+                           {q / 2 * (1 + 1e-9), 1e-6, 1e-6});
   ASSERT_EQ(a.additive.size(), b.additive.size());
   for (size_t i = 0; i < a.additive.size(); ++i) expect_close_patch(a.additive[i], b.additive[i], q);
   ASSERT_EQ(a.subdivision.size(), b.subdivision.size());

@@ -3,12 +3,12 @@
 // fixed-point step.
 #include <gtest/gtest.h>
 
-#include "methods/ctm/ctm_build.hpp"
-#include "methods/ctm/forest_convert.hpp"
 #include "forest/file/forest_file.hpp"
 #include "forest/forest_equality.hpp"
 #include "forest/mesh_tree.hpp"
 #include "forest/trapezoids.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
 

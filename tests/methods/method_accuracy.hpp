@@ -11,9 +11,9 @@
 #include <utility>
 #include <vector>
 
-#include "raster/image_compare.hpp"
 #include "methods/method.hpp"
 #include "oracle/oracle_random.hpp"
+#include "raster/image_compare.hpp"
 #include "reference_cache.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"

@@ -42,7 +42,8 @@ TEST(MpaAccuracy, RandomScenes) {
 }
 
 TEST(MpaAccuracy, TiltedOrthographic) {
-  expect_bar("tilted orthographic", mpa("tilted orthographic", test::tilted_orthographic_scene(), 256));
+  expect_bar("tilted orthographic",
+             mpa("tilted orthographic", test::tilted_orthographic_scene(), 256));
 }
 
 TEST(MpaLookupTable, OtherSpheresByDistanceFromTheCentreNearestFirst) {
@@ -92,11 +93,12 @@ TEST(MpaThreads, PictureDoesNotDependOnTheThreadCount) {
 TEST(MpaCli, RenderWritesThePicture) {
   const std::string dir = test::temp_dir();
   const std::string scene = test::source_path("samples/two-spheres.json");
-  const auto r = test::run_cli("render " + scene + " --method mpa -o " + dir + "/x.png -q --size 128x96");
+  const auto r =
+      test::run_cli("render " + scene + " --method mpa -o " + dir + "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::picture_against_oracle(dir + "/x.png", scene).met());
-  const auto seed =
-      test::run_cli("render " + scene + " --method mpa --order seed -o " + dir + "/y.png -q --size 128x96");
+  const auto seed = test::run_cli("render " + scene + " --method mpa --order seed -o " + dir +
+                                  "/y.png -q --size 128x96");
   ASSERT_EQ(seed.exit_code, 0) << seed.err;
   EXPECT_TRUE(test::picture_against_oracle(dir + "/y.png", scene).met());
 }

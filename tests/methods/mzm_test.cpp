@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "method_accuracy.hpp"
-#include "picture_check.hpp"
 #include "methods/mzm/mzm.hpp"
+#include "picture_check.hpp"
 #include "region/region_samples.hpp"
 
 namespace catoptric {
@@ -45,7 +45,8 @@ TEST(MzmAccuracy, RandomScenes) {
 }
 
 TEST(MzmAccuracy, TiltedOrthographic) {
-  expect_bar("tilted orthographic", mzm("tilted orthographic", test::tilted_orthographic_scene(), 256, 8));
+  expect_bar("tilted orthographic",
+             mzm("tilted orthographic", test::tilted_orthographic_scene(), 256, 8));
 }
 
 // A z-buffer is point sampled: one sample a pixel leaves staircase edges that sampling 4 x 4
@@ -117,10 +118,12 @@ TEST(RegionSamples, SpansCountTheCentresInsideAndShareEdgesWithoutOverlap) {
 TEST(MzmCli, RenderWithTheSeedDepth) {
   const std::string dir = test::temp_dir();
   const std::string scene = test::source_path("samples/two-spheres.json");
-  const auto r = test::run_cli("render " + scene + " --method mzm --z seed --spp 8 -o " + dir + "/x.png -q --size 128x96");
+  const auto r = test::run_cli("render " + scene + " --method mzm --z seed --spp 8 -o " + dir +
+                               "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::picture_against_oracle(dir + "/x.png", scene).met());
-  const auto ray = test::run_cli("render " + scene + " --method mzm --spp 8 -o " + dir + "/y.png -q --size 128x96");
+  const auto ray = test::run_cli("render " + scene + " --method mzm --spp 8 -o " + dir +
+                                 "/y.png -q --size 128x96");
   ASSERT_EQ(ray.exit_code, 0) << ray.err;
   EXPECT_TRUE(test::picture_against_oracle(dir + "/y.png", scene).met());
 }

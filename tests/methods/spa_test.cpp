@@ -40,7 +40,8 @@ TEST(SpaAccuracy, RandomScenes) {
 }
 
 TEST(SpaAccuracy, TiltedOrthographic) {
-  expect_bar("spa tilted orthographic", spa("tilted orthographic", test::tilted_orthographic_scene()));
+  expect_bar("spa tilted orthographic",
+             spa("tilted orthographic", test::tilted_orthographic_scene()));
 }
 
 // Children of the nodes activated together are traced on worker threads and taken in node

@@ -130,7 +130,8 @@ Image render_pov(const Scene& s, int w, int h, const PovAntialias& aa) {
 // shading), and anti-aliased it meets the mean bar against rt --spp 16.
 TEST(PovExport, PovRayRendersTheSpecsPicture) {
   if (test::run_shell("command -v povray >/dev/null 2>&1").exit_code != 0) {
-    if (test::in_ci()) FAIL() << "CI=true but povray is not installed (scripts/setup-deps.sh installs it)";
+    if (test::in_ci())
+      FAIL() << "CI=true but povray is not installed (scripts/setup-deps.sh installs it)";
     GTEST_SKIP() << "povray is not installed (scripts/setup-deps.sh installs it)";
   }
   for (const char* name : {"two-spheres", "five-balls", "phong-pair", "orthographic"}) {

@@ -175,7 +175,8 @@ double chain_law_ratio(const Viewpoint& eye, const std::vector<MirrorSphere>& sp
   for (size_t i = 0; i < points.size() && i < spheres.size(); ++i) {
     const Viewpoint from = i == 0 ? eye : Viewpoint::at(points[i - 1]);
     const Vec3 to = i + 1 < points.size() ? points[i + 1] : target;
-    EXPECT_NEAR(length(points[i] - spheres[i].center), spheres[i].radius, 1e-13 * spheres[i].radius);
+    EXPECT_NEAR(length(points[i] - spheres[i].center), spheres[i].radius,
+                1e-13 * spheres[i].radius);
     const LawCheck law = reflection_law(spheres[i].center, spheres[i].radius, from, points[i], to);
     worst = std::max(worst, law.error / law.bound);
   }
@@ -358,8 +359,8 @@ struct Stats {
 };
 
 TEST(MirrorPoint, CheapChecks100kResidualVisibilityExistence) {
-  // The 10^5 cheap checks: the law of reflection within rounding, visibility, and "a solution exists
-  // iff the target is outside the shadow" (away from the shadow boundary by kBorderline).
+  // The 10^5 cheap checks: the law of reflection within rounding, visibility, and "a solution
+  // exists iff the target is outside the shadow" (away from the shadow boundary by kBorderline).
   std::mt19937_64 g(20240601);
   std::map<std::string, Stats> stats;
   int failures_printed = 0;
@@ -531,7 +532,8 @@ TEST(MirrorChain, TwoAndThreeMirrorsSatisfyTheLawAtEveryPoint) {
   const ChainSolution so =
       mirror_chain(Viewpoint::from_direction({0, 0, 1}), two, {-1.0, 3.0, 4.0});
   ASSERT_TRUE(so.ok) << so.max_residual;
-  EXPECT_LE(chain_law_ratio(Viewpoint::from_direction({0, 0, 1}), two, {-1.0, 3.0, 4.0}, so.points), 1.0);
+  EXPECT_LE(chain_law_ratio(Viewpoint::from_direction({0, 0, 1}), two, {-1.0, 3.0, 4.0}, so.points),
+            1.0);
   // One mirror: the same point as mirror_point.
   const ChainSolution s1 = mirror_chain(eye, {two[0]}, {3.0, 1.0, 2.0});
   const MirrorSolutions m = mirror_point(two[0].center, two[0].radius, eye, {3.0, 1.0, 2.0});
