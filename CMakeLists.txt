@@ -79,6 +79,11 @@ target_include_directories(catoptric PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(catoptric PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers
                       CLI11::CLI11)
 
+# The independent oracle (tests/oracle/): its own scene reader, tracer and sampler; the tests
+# and the contour benchmark use it.
+file(GLOB ORACLE_SOURCES CONFIGURE_DEPENDS tests/oracle/*.cpp)
+list(FILTER ORACLE_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
+
 if(CATOPTRIC_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -88,30 +93,38 @@ if(CATOPTRIC_TESTS)
   if(CATOPTRIC_SKIP)
     list(FILTER TEST_SOURCES EXCLUDE REGEX "${CATOPTRIC_SKIP}")
   endif()
-  add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
-    tests/fixtures/forest_fixtures.cpp)
+  add_executable(catoptric_tests ${TEST_SOURCES} ${ORACLE_SOURCES} tests/test_support.cpp
+    tests/reference_cache.cpp tests/picture_check.cpp tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
   # libcups also reads PWG Raster in the pwg driver's tests.
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
   target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-    CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>")
+    CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>"
+    CATOPTRIC_TEST_CACHE_DIR="${CMAKE_BINARY_DIR}/test-cache")
   add_dependencies(catoptric_tests catoptric)
   # The layout rules of docs/architecture.md (no engine include of drivers/, no folder cycles,
   # file and function sizes).
   add_test(NAME layout_check COMMAND python3 ${CMAKE_SOURCE_DIR}/scripts/check-layout.py --sizes)
-  # A short libFuzzer run of both targets (its own clang build in build-fuzz).
+  # A short libFuzzer run of both targets (its own clang build in build-fuzz). Skipped (77)
+  # without clang, except under CI=true, where that fails. Its first build takes minutes on 2
+  # cores, so it is started first (COST) and given time.
   add_test(NAME fuzz_smoke COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz-smoke.sh)
-  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77)
+  set_tests_properties(fuzz_smoke PROPERTIES TIMEOUT 1200 SKIP_RETURN_CODE 77 COST 100000)
+  # The reference pictures (tests/reference_cache.hpp) are rendered once per ctest run: this
+  # fixture empties their cache before the first test that needs it.
+  add_test(NAME reference_cache_reset COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/test-cache)
+  set_tests_properties(reference_cache_reset PROPERTIES FIXTURES_SETUP reference_cache)
   include(GoogleTest)
-  gtest_discover_tests(catoptric_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  gtest_discover_tests(catoptric_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED reference_cache)
 endif()
 
 if(CATOPTRIC_BENCH)
   find_package(benchmark REQUIRED)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
-  add_executable(catoptric_bench ${BENCH_SOURCES} tests/fixtures/forest_fixtures.cpp)
+  add_executable(catoptric_bench ${BENCH_SOURCES} ${ORACLE_SOURCES} tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_bench PRIVATE tests)
   target_link_libraries(catoptric_bench PRIVATE catoptric_methods catoptric_reflect catoptric_drivers benchmark::benchmark)
   target_compile_definitions(catoptric_bench PRIVATE CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

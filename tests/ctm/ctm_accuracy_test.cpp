@@ -1,15 +1,17 @@
 // The CTM's picture (its forest rasterised with exact area coverage) against the reference ray
 // tracer with 16 x 16 samples per pixel, at 512 pixels: mean absolute difference at most
-// 1/255 per channel and 99% of pixels within 4/255, on the samples and on random scenes.
+// 1/255 per channel and 99% of pixels within 4/255, on the samples and on random scenes. The
+// references come from tests/reference_cache.hpp (rendered once per ctest run).
 #include <gtest/gtest.h>
 
-#include "methods/ctm/ctm_render.hpp"
 #include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/ctm_render.hpp"
+#include "methods/method.hpp"
+#include "methods/method_accuracy.hpp"
+#include "raster/image_compare.hpp"
+#include "reference_cache.hpp"
 #include "region/reflection_region.hpp"
 #include "scene/camera.hpp"
-#include "raster/image_compare.hpp"
-#include "methods/method.hpp"
-#include "methods/rt/rt_method.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
@@ -17,23 +19,16 @@
 namespace catoptric {
 namespace {
 
+using test::expect_bar;
+
 ImageDiff ctm_against_rt(const Scene& scene, int size, int depth = -1, CtmResult* stats = nullptr) {
-  RenderRequest req;
-  req.width = scene.width >= scene.height ? size : size * scene.width / scene.height;
-  req.height = scene.width >= scene.height ? size * scene.height / scene.width : size;
+  RenderRequest req = test::sized_request(scene, size);
   req.max_depth = depth;
-  Image reference(req.width, req.height), ctm(req.width, req.height);
+  Image ctm(req.width, req.height);
   RenderRequest ref = req;
   ref.spp = 16;
-  render_raytrace(scene, ref, reference);
   render_ctm(scene, req, CtmOptions{}, ctm, stats);
-  return compare_images(ctm, reference);
-}
-
-void expect_bar(const std::string& name, const ImageDiff& d) {
-  EXPECT_LE(d.mean_abs, 1.0 / 255) << name << ": " << d.summary();
-  EXPECT_GE(d.within_4, 0.99) << name << ": " << d.summary();
-  std::cout << "[ accuracy ] " << name << ": " << d.summary() << "\n";
+  return compare_images(ctm, test::rt_reference(scene, ref));  // once per ctest run
 }
 
 Scene sample(const char* name) { return load_scene_file(test::source_path(std::string("samples/") + name)).scene; }
@@ -45,6 +40,13 @@ TEST(CtmAccuracy, PhongColourFields) { expect_bar("phong-pair", ctm_against_rt(s
 // The kaleidoscope (depth 6, K = 0.88, thin reflections hugging the rims) is the hardest
 // sample for the contour tracer.
 TEST(CtmAccuracy, Kaleidoscope) { expect_bar("kaleidoscope", ctm_against_rt(sample("kaleidoscope.json"), 512)); }
+// A tilted orthographic camera (tests/methods/method_accuracy.hpp). The exhaustive search this
+// layer had missed two reflections here, FE (F seen in E, at pixel (20, 445) of the 384 x 512
+// picture) and JA (at (255, 480)): 98.95% within 4/255, max 90/255. The certified cell search
+// (region/child_search.hpp) finds both.
+TEST(CtmAccuracy, TiltedOrthographic) {
+  expect_bar("tilted orthographic", ctm_against_rt(test::tilted_orthographic_scene(), 512));
+}
 // The molecule meets the bar too (docs/ctm.md: `catoptric accuracy samples/molecule.json`), but
 // its CTM build traces ~80 000 candidate reflections and takes minutes on 2 cores: too slow
 // for the test suite until candidates are culled before tracing.

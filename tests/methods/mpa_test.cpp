@@ -5,6 +5,7 @@
 
 #include "method_accuracy.hpp"
 #include "methods/mpa/mpa.hpp"
+#include "picture_check.hpp"
 
 namespace catoptric {
 namespace {
@@ -38,6 +39,11 @@ TEST(MpaAccuracy, PhongPair) {
 TEST(MpaAccuracy, RandomScenes) {
   for (const auto& [name, scene] : test::accuracy_random_scenes())
     expect_bar(name, mpa(name, scene, 256));
+}
+
+TEST(MpaAccuracy, TiltedOrthographic) {
+  expect_bar("tilted orthographic",
+             mpa("tilted orthographic", test::tilted_orthographic_scene(), 256));
 }
 
 TEST(MpaLookupTable, OtherSpheresByDistanceFromTheCentreNearestFirst) {
@@ -82,16 +88,19 @@ TEST(MpaThreads, PictureDoesNotDependOnTheThreadCount) {
   EXPECT_EQ(one.rgb, two.rgb);
 }
 
+// The CLI's picture, decoded by netpbm, against the independent oracle (tests/oracle/): the bar
+// in either order (the thesis's order is right on this scene).
 TEST(MpaCli, RenderWritesThePicture) {
   const std::string dir = test::temp_dir();
-  const auto r = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                               " --method mpa -o " + dir + "/x.png -q --size 128x96");
+  const std::string scene = test::source_path("samples/two-spheres.json");
+  const auto r =
+      test::run_cli("render " + scene + " --method mpa -o " + dir + "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(test::file_exists(dir + "/x.png"));
-  const auto thesis =
-      test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                    " --method mpa --order thesis -o " + dir + "/y.png -q --size 128x96");
-  EXPECT_EQ(thesis.exit_code, 0) << thesis.err;
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/x.png", scene).met());
+  const auto thesis = test::run_cli("render " + scene + " --method mpa --order thesis -o " + dir +
+                                  "/y.png -q --size 128x96");
+  ASSERT_EQ(thesis.exit_code, 0) << thesis.err;
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/y.png", scene).met());
 }
 
 }  // namespace

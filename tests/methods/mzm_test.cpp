@@ -5,6 +5,7 @@
 
 #include "method_accuracy.hpp"
 #include "methods/mzm/mzm.hpp"
+#include "picture_check.hpp"
 #include "region/region_samples.hpp"
 
 namespace catoptric {
@@ -41,6 +42,11 @@ TEST(MzmAccuracy, PhongPair) {
 TEST(MzmAccuracy, RandomScenes) {
   for (const auto& [name, scene] : test::accuracy_random_scenes())
     expect_bar(name, mzm(name, scene, 256, 8));
+}
+
+TEST(MzmAccuracy, TiltedOrthographic) {
+  expect_bar("tilted orthographic",
+             mzm("tilted orthographic", test::tilted_orthographic_scene(), 256, 8));
 }
 
 // A z-buffer is point sampled: one sample a pixel leaves staircase edges that sampling 4 x 4
@@ -107,15 +113,19 @@ TEST(RegionSamples, SpansCountTheCentresInsideAndShareEdgesWithoutOverlap) {
   EXPECT_EQ(inside, 20 * 20 - 4 * 4);
 }
 
+// The CLI's picture, decoded by netpbm, against the independent oracle (tests/oracle/), with
+// the thesis's depth and with the ray depth (both right on this scene).
 TEST(MzmCli, RenderWithTheThesisDepth) {
   const std::string dir = test::temp_dir();
-  const auto r = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                               " --method mzm --z thesis -o " + dir + "/x.png -q --size 128x96");
+  const std::string scene = test::source_path("samples/two-spheres.json");
+  const auto r = test::run_cli("render " + scene + " --method mzm --z thesis --spp 8 -o " + dir +
+                               "/x.png -q --size 128x96");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(test::file_exists(dir + "/x.png"));
-  const auto ray = test::run_cli("render " + test::source_path("samples/two-spheres.json") +
-                                 " --method mzm --spp 2 -o " + dir + "/y.png -q --size 128x96");
-  EXPECT_EQ(ray.exit_code, 0) << ray.err;
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/x.png", scene).met());
+  const auto ray = test::run_cli("render " + scene + " --method mzm --spp 8 -o " + dir +
+                                 "/y.png -q --size 128x96");
+  ASSERT_EQ(ray.exit_code, 0) << ray.err;
+  EXPECT_TRUE(test::picture_against_oracle(dir + "/y.png", scene).met());
 }
 
 }  // namespace
