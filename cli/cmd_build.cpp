@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "region/prune_budget.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "forest/file/forest_file.hpp"
@@ -14,7 +15,7 @@ namespace catoptric::cli {
 namespace {
 struct BuildArgs {
   std::string scene, out, format;
-  double tol = 0, min_area = 1.0;
+  double tol = 0, min_area = 1.0, prune_budget = kDefaultPruneBudget * 255;
   int depth = -1, threads = 0;
   bool quiet = false, verbose = false;
 };
@@ -41,6 +42,7 @@ Action add_build(CLI::App& app) {
   cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size)")->check(CLI::PositiveNumber);
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides max_depth)")->check(CLI::Range(0, 16));
   cmd->add_option("--min-area", a->min_area, "Prune visible regions smaller than this many output pixels (pixel = 4 x tol)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--prune-budget", a->prune_budget, "Grey levels (of 255) that regions left out for their size may change any one output pixel by, summed (docs/stability.md)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress or statistics on stderr");
   cmd->add_flag("-v,--verbose", a->verbose, "Print every tracer diagnostic");
@@ -53,6 +55,7 @@ Action add_build(CLI::App& app) {
     if (a->tol > 0) opt.tol = a->tol * 2 * Camera(scene).half_height();
     opt.max_depth = a->depth;
     opt.min_area_px = a->min_area;
+    opt.prune_budget = a->prune_budget / 255;
     opt.threads = a->threads;
     opt.progress = !a->quiet;
     const CtmResult ctm = ctm_build(scene, opt);

@@ -5,7 +5,8 @@
 // contribution times the share of the pixel it covers; but many such reflections crowd into one
 // pixel where mirrors nearly touch (a tight cluster at depth 8), and their errors add up there.
 // The budget keeps, per pixel, the sum of those bounds over every left-out reflection whose box
-// meets the pixel, and a reflection is left out only while every pixel of its box has room;
+// meets the pixel (its share of a pixel: at most its area, and at most its box's part of the
+// pixel), and a reflection is left out only while every pixel of its box has room;
 // otherwise it is built. So in every pixel the change from reflections left out for their area
 // is at most `budget` (per channel), on top of the contribution pruning's own bound (a
 // reflection whose largest contribution is under half a grey level is never traced: at any

@@ -17,6 +17,7 @@ RegionMask::RegionMask(const Region& region, const Box2& box, double cell) : box
     pts.reserve(loop.size());
     // Cell coordinates, rows from the bottom of the box (orientation does not matter here).
     for (const Vec2& v : loop) pts.push_back({(v.x - box.lo.x) / cell, (v.y - box.lo.y) / cell});
+    if (!pts.empty()) pts.push_back(pts.front());  // the accumulator takes closed polylines
     acc.polygon(pts);
   }
   acc.sweep([&](int r, int c, double) { on[size_t(r) * nx_ + c] = 1; });

@@ -108,7 +108,7 @@ TEST(CliAccuracy, SaysWhenAMethodMissesTheBarAndRefusesBadInput) {
   const std::string dir = test::temp_dir(), scene = dir + "/farther.json";
   test::write_file(scene, scene_to_json(test::farther_centre_in_front_scene()));
   const auto r =
-      run_cli("accuracy " + scene + " --method mpa --order seed --size 128 --ref-spp 4 -q");
+      run_cli("accuracy " + scene + " --method mpa --order thesis --size 128 --ref-spp 4 -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": MISSES the bar"), std::string::npos) << r.out;
   EXPECT_GT(printed(r.out, "mean ", "/255"), 1.0) << r.out;

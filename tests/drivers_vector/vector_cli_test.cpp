@@ -78,12 +78,20 @@ TEST(VectorCli, CtmSamplesMatchThePngDriver) {
       EXPECT_EQ(r.exit_code, 0) << out << ": " << r.err;
       return dir + "/" + out;
     };
-    // The forest at the default tolerance is smaller than the PNG of its picture at 1024 x 1024
-    // (issue 4; the full molecule, 55 KB against 58 KB, is measured by command in
-    // docs/forest-format.md).
+    // The encoding is compact (issue 4): the forest of the regions of at least one output pixel
+    // (no pruning budget: --prune-budget 255, as before the budget) is smaller than the PNG of
+    // its picture at 1024 x 1024. With the default budget the forest also holds every smaller
+    // reflection that would change a pixel by more than 4/255, and the kaleidoscope's and the
+    // molecule's are then larger than their PNGs (docs/forest-format.md gives both sizes).
+    const std::string lean = dir + "/" + scene + "-lean.cpf";
+    ASSERT_EQ(run_cli("build '" + source_path(std::string("samples/") + scene + ".json") + "' -o '" + lean +
+                      "' -q --prune-budget 255" + build_args)
+                  .exit_code,
+              0);
     const std::string big = draw("size.png", "--size 1024x1024");
-    EXPECT_LT(std::filesystem::file_size(cpf), std::filesystem::file_size(big));
-    std::printf("  %s: forest %ju bytes, 1024x1024 PNG %ju bytes\n", scene, uintmax_t(std::filesystem::file_size(cpf)),
+    EXPECT_LT(std::filesystem::file_size(lean), std::filesystem::file_size(big));
+    std::printf("  %s: forest %ju bytes (%ju with the default pruning budget), 1024x1024 PNG %ju bytes\n", scene,
+                uintmax_t(std::filesystem::file_size(lean)), uintmax_t(std::filesystem::file_size(cpf)),
                 uintmax_t(std::filesystem::file_size(big)));
     const Image ref = read_image(draw("ref.png", "--size 256x256"));
     for (const char* driver : {"pdf", "pdf-haru"}) {

@@ -73,7 +73,7 @@ TEST_P(OracleSample, RayTracerMeetsTheBar) {
 
 INSTANTIATE_TEST_SUITE_P(Samples, OracleSample,
                          testing::Values("two-spheres", "five-balls", "kaleidoscope", "molecule",
-                                         "orthographic", "phong-pair", "seed-order-failure"));
+                                         "orthographic", "phong-pair", "thesis-order-failure"));
 
 class OracleRandom : public testing::TestWithParam<int> {};
 

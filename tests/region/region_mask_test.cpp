@@ -1,0 +1,69 @@
+// RegionMask (region/region_mask.hpp) against brute force: a box that holds a point of the region
+// must be reported as meeting it, on random polygons, discs with holes and thin slivers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "region/region_mask.hpp"
+
+namespace catoptric {
+namespace {
+
+Polygon disc(Vec2 c, double r, int n, bool clockwise = false) {
+  Polygon p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::acos(-1.0) * (clockwise ? -i : i) / n;
+    p.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
+  }
+  return p;
+}
+
+TEST(RegionMask, NeverMissesABoxThatHoldsAPointOfTheRegion) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Grid grid(1.0);
+  int checked = 0, inside_boxes = 0, rejected = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::vector<Polygon> loops;
+    const int kind = trial % 3;
+    if (kind == 0) {  // a random star-shaped polygon
+      Polygon p;
+      const Vec2 c{0.3 + 0.4 * u(rng), 0.3 + 0.4 * u(rng)};
+      for (int i = 0; i < 12; ++i) {
+        const double a = 2 * std::acos(-1.0) * i / 12, r = 0.05 + 0.25 * u(rng);
+        p.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
+      }
+      loops.push_back(p);
+    } else if (kind == 1) {  // a ring
+      loops.push_back(disc({0.5, 0.5}, 0.3 * u(rng) + 0.1, 40));
+      loops.push_back(disc({0.5, 0.5}, 0.05, 40, true));
+    } else {  // a sliver far thinner than a cell
+      const double y = 0.2 + 0.6 * u(rng);
+      loops.push_back({{0.1, y}, {0.9, y + 1e-5}, {0.9, y + 2e-5}, {0.1, y + 1e-5}});
+    }
+    const Region region = Region::from_loops(grid, loops);
+    const Box2 box{{0, 0}, {1, 1}};
+    const double cell = 0.02 + 0.05 * u(rng);
+    const RegionMask mask(region, box, cell);
+    for (int q = 0; q < 300; ++q) {
+      const double x0 = u(rng), y0 = u(rng), s = 0.2 * u(rng) * u(rng);
+      bool holds = false;
+      for (int i = 0; i <= 12 && !holds; ++i)
+        for (int j = 0; j <= 12 && !holds; ++j) holds = region.contains({x0 + s * i / 12, y0 + s * j / 12});
+      ++checked;
+      if (holds) {
+        ++inside_boxes;
+        EXPECT_TRUE(mask.may_meet(x0, y0, x0 + s, y0 + s)) << "trial " << trial << " box " << x0 << " " << y0 << " " << s;
+      } else if (!mask.may_meet(x0, y0, x0 + s, y0 + s)) {
+        ++rejected;
+      }
+    }
+  }
+  EXPECT_GT(inside_boxes, 500);
+  EXPECT_GT(rejected, 500) << "the mask must also rule boxes out, or it is of no use";
+  EXPECT_EQ(checked, 60 * 300);
+}
+
+}  // namespace
+}  // namespace catoptric
