@@ -6,15 +6,24 @@
 // before anything is allocated, offsets against the file size, floats for finiteness, parents
 // for order (a parent precedes its child, so there are no cycles). Every failure is an
 // InputError "FILE: section TAG at byte N: reason".
+//
+// Files: forest_writer.cpp (encode_forest), forest_reader.cpp (the header, section table and
+// small sections), forest_patch_reader.cpp (patch records and SUBP blocks), byte_sources.cpp,
+// and file_layout.hpp (constants and encodings writer and reader share).
 #pragma once
 
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "forest/forest.hpp"
+
+namespace catoptric::forest::codec {
+class In;
+}
 
 namespace catoptric::forest {
 
@@ -46,9 +55,9 @@ struct SectionInfo {
 
 struct YIndexEntry {
   double y_min = 0, y_max = 0;  // the patch's box rounded outwards to the grid
-  uint64_t offset = 0;  // absolute offset of the compressed SUBP block holding the patch
-  uint32_t slot = 0;    // the patch's place in that block
-  uint32_t index = 0;   // the patch's number: its position in Forest::subdivision
+  uint64_t offset = 0;          // absolute offset of the compressed SUBP block holding the patch
+  uint32_t slot = 0;            // the patch's place in that block
+  uint32_t index = 0;           // the patch's number: its position in Forest::subdivision
 };
 
 class ForestFileReader {
@@ -73,16 +82,33 @@ class ForestFileReader {
   const std::vector<std::vector<Bezier>>& chains() const { return chains_; }
 
  private:
+  // The constructor's steps, one per part of the file, in file order (docs/forest-format.md).
+  struct HeadCounts {
+    uint32_t spheres = 0, nodes = 0;
+  };
+  void read_section_table();
+  HeadCounts read_head();
+  void read_names(uint32_t spheres);
+  void read_nodes(uint32_t nodes, uint32_t spheres);
+  void read_chains();
+  void read_stats();        // optional section STAT
+  void read_block_table();  // SUBP's block headers
+  void read_y_index();
+  // Section access: the table entry, the payload with its CRC checked, a wrapped one inflated.
+  const SectionInfo& section(const char* tag) const;
   std::string section_bytes(const SectionInfo& s);
   std::string inflated_section(const char* tag);
   // The records of the SUBP block at `offset` (the last block is cached); `next` gets the
   // offset of the block after it.
   const std::vector<std::string>& subdivision_block(uint64_t offset, uint64_t* next);
-  Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where, bool subdivision);
+  // Patch records (forest_patch_reader.cpp): the whole record, and its parts.
+  Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where,
+                     bool subdivision);
+  uint64_t decode_loops(codec::In& in, Patch& p);
+  void decode_colour(codec::In& in, Patch& p, bool subdivision, uint64_t& segments);
   // Per node, the flat contribution that derived subdivision colours sum (forest.hpp): from
   // the ADDP records, scanned once on first use (only up to each record's colour).
   const std::vector<std::optional<Colour>>& contributions();
-  const SectionInfo& section(const char* tag) const;
   // The index entry's rows are the patch's box rounded outwards to the grid.
   bool matches_index(const Patch& p, const YIndexEntry& e) const;
   std::unique_ptr<ByteSource> bytes_;
@@ -93,9 +119,9 @@ class ForestFileReader {
   uint32_t additive_count_ = 0, subdivision_count_ = 0;
   double quantum_ = 1;
   std::vector<std::vector<Bezier>> chains_;
-  uint64_t segments_built_ = 0;  // segments assembled so far (bounded: see the .cpp)
-  uint64_t block_offset_ = 0;    // the cached SUBP block (0: none)
-  std::vector<uint64_t> blocks_; // absolute offsets of the SUBP blocks, in order
+  uint64_t segments_built_ = 0;   // segments assembled so far (bounded: see the .cpp)
+  uint64_t block_offset_ = 0;     // the cached SUBP block (0: none)
+  std::vector<uint64_t> blocks_;  // absolute offsets of the SUBP blocks, in order
   std::optional<std::vector<std::optional<Colour>>> contributions_;
   std::vector<std::string> block_;
 };
