@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 
 namespace catoptric::drivers {
@@ -40,12 +41,13 @@ void set_colour(cairo_t* cr, const Colour& c) {
   cairo_set_source_rgb(cr, clamp01(c.r), clamp01(c.g), clamp01(c.b));
 }
 
-void add_loops(cairo_t* cr, const VectorPage& page, const std::vector<forest::Loop>& loops) {
-  for (const forest::Loop& loop : loops) {
-    if (loop.segments.empty()) continue;
-    const Point s = page.map(loop.segments.front().p[0]);
+void add_loops(cairo_t* cr, const VectorPage& page,
+               const std::vector<std::vector<forest::Bezier>>& loops) {
+  for (const std::vector<forest::Bezier>& loop : loops) {
+    if (loop.empty()) continue;
+    const Point s = page.map(loop.front().p[0]);
     cairo_move_to(cr, s.x, s.y);
-    for (const forest::Bezier& b : loop.segments) {
+    for (const forest::Bezier& b : loop) {
       const Point p1 = page.map(b.p[1]), p2 = page.map(b.p[2]), p3 = page.map(b.p[3]);
       cairo_curve_to(cr, p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
     }
@@ -105,18 +107,22 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_source_rgb(cr, 0, 0, 0);
     for (const forest::Patch& patch : f.subdivision) {
-      add_loops(cr, page, patch.boundary);
+      for (const forest::Loop& l : patch.boundary) add_loops(cr, page, {l.segments});
       cairo_stroke(cr);
     }
   } else {
+    // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
+    // anti-aliased once.
     cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-    for (const forest::Patch& patch : f.subdivision) {
-      add_loops(cr, page, patch.boundary);
-      if (patch.colour.is_constant()) {
-        set_colour(cr, patch.colour.constant);
+    const PaintPlan plan = paint_plan(f);
+    if (options.progress) report_plan(plan);
+    for (const PaintShape& shape : plan.shapes) {
+      add_loops(cr, page, shape.loops);
+      if (!shape.cell || shape.cell->colour.is_constant()) {
+        set_colour(cr, shape.colour);
         cairo_fill(cr);
       } else {
-        cairo_pattern_t* mesh = mesh_pattern(page, patch.colour);
+        cairo_pattern_t* mesh = mesh_pattern(page, shape.cell->colour);
         cairo_set_source(cr, mesh);
         cairo_fill(cr);
         cairo_pattern_destroy(mesh);

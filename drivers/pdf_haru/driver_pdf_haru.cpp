@@ -8,8 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "common/vector_page.hpp"
 #include "common/coons_pieces.hpp"
+#include "common/paint_plan.hpp"
+#include "common/vector_page.hpp"
 
 namespace catoptric::drivers {
 
@@ -56,9 +57,10 @@ void add_beziers(HPDF_Page page, const VectorPage& vp, const forest::Bezier* b, 
   HPDF_Page_ClosePath(page);
 }
 
-void add_loops(HPDF_Page page, const VectorPage& vp, const std::vector<forest::Loop>& loops) {
-  for (const forest::Loop& loop : loops)
-    add_beziers(page, vp, loop.segments.data(), loop.segments.size());
+void add_loops(HPDF_Page page, const VectorPage& vp,
+               const std::vector<std::vector<forest::Bezier>>& loops) {
+  for (const std::vector<forest::Bezier>& loop : loops)
+    add_beziers(page, vp, loop.data(), loop.size());
 }
 
 }  // namespace
@@ -92,28 +94,34 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
     HPDF_Page_SetRGBStroke(page, 0, 0, 0);
     for (const forest::Patch& patch : f.subdivision) {
-      add_loops(page, vp, patch.boundary);
+      for (const forest::Loop& l : patch.boundary)
+        add_beziers(page, vp, l.segments.data(), l.segments.size());
       HPDF_Page_Stroke(page);
     }
   } else {
     std::vector<FlatPiece> pieces;
     // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
     const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
-    for (const forest::Patch& patch : f.subdivision) {
-      fill_colour(page, mean_colour(patch.colour));
-      add_loops(page, vp, patch.boundary);
+    // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
+    // anti-aliased once.
+    const PaintPlan plan = paint_plan(f);
+    if (options.progress) report_plan(plan);
+    for (const PaintShape& shape : plan.shapes) {
+      const bool field = shape.cell && !shape.cell->colour.is_constant();
+      fill_colour(page, field ? mean_colour(shape.cell->colour) : shape.colour);
+      add_loops(page, vp, shape.loops);
       HPDF_Page_Fill(page);
-      if (patch.colour.mesh.empty()) continue;
+      if (!field) continue;
       // The pieces, clipped to the patch and each also stroked 1 pt wide in its own colour:
       // viewers anti-alias each piece alone and leave seams where pieces abut (conflation);
       // the stroke covers them with a colour within the tolerance of the neighbour's.
       HPDF_Page_GSave(page);
-      add_loops(page, vp, patch.boundary);
+      add_loops(page, vp, shape.loops);
       HPDF_Page_Clip(page);
       HPDF_Page_EndPath(page);
       HPDF_Page_SetLineWidth(page, 1);
       HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
-      for (const forest::CoonsPatch& cp : patch.colour.mesh) {
+      for (const forest::CoonsPatch& cp : shape.cell->colour.mesh) {
         pieces.clear();
         coons_flat_pieces(cp, tolerance, pieces, min_size);
         for (const FlatPiece& piece : pieces) {

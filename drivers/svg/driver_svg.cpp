@@ -1,14 +1,15 @@
 #include "svg/driver_svg.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
-#include "common/vector_page.hpp"
 #include "common/coons_pieces.hpp"
+#include "common/paint_plan.hpp"
+#include "common/vector_page.hpp"
 
 namespace catoptric::drivers {
 
@@ -116,10 +117,11 @@ void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier
   d += 'Z';
 }
 
-std::string path_data(const VectorPage& page, const std::vector<forest::Loop>& loops) {
+std::string path_data(const VectorPage& page,
+                      const std::vector<std::vector<forest::Bezier>>& loops) {
   std::string d;
-  for (const forest::Loop& loop : loops)
-    append_beziers(d, page, loop.segments.data(), loop.segments.size());
+  for (const std::vector<forest::Bezier>& loop : loops)
+    append_beziers(d, page, loop.data(), loop.size());
   return d;
 }
 
@@ -171,36 +173,49 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   else
     s += "<g clip-path=\"url(#picture)\" fill-rule=\"nonzero\" stroke=\"none\">\n";
 
-  // Patches by level, in the subdivision's order within a level.
-  std::map<uint32_t, std::vector<size_t>> by_level;
-  for (size_t i = 0; i < f.subdivision.size(); ++i)
-    by_level[f.nodes.at(f.subdivision[i].node).level].push_back(i);
+  // The painter's plan (common/paint_plan.hpp) grouped by level; outlines: every cell's boundary.
+  std::vector<PaintShape> shapes;
+  if (options.outlines) {
+    for (const forest::Patch& cell : f.subdivision) {
+      PaintShape o;
+      o.node = cell.node;
+      for (const forest::Loop& l : cell.boundary) o.loops.push_back(l.segments);
+      shapes.push_back(std::move(o));
+    }
+  } else {
+    PaintPlan plan = paint_plan(f);
+    if (options.progress) report_plan(plan);
+    shapes = std::move(plan.shapes);
+  }
+  std::stable_sort(shapes.begin(), shapes.end(), [&](const PaintShape& a, const PaintShape& b) {
+    return f.nodes.at(a.node).level < f.nodes.at(b.node).level;
+  });
   std::set<std::string> used = {"picture", "background"};
   std::vector<FlatPiece> pieces;
   // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
   const double tolerance = piece_tolerance(f), min_size = 1.0 / page.scale;
-  for (const auto& [level, indices] : by_level) {
-    s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
-    for (size_t i : indices) {
-      const forest::Patch& patch = f.subdivision[i];
-      const std::string id = xml_id(f.node_name(patch.node), used);
-      const std::string d = path_data(page, patch.boundary);
-      if (options.outlines || patch.colour.is_constant()) {
-        s += "<path id=\"" + id + "\"";
-        if (!options.outlines) s += " fill=\"" + hex_colour(patch.colour.constant) + "\"";
-        s += " d=\"" + d + "\"/>\n";
-        continue;
-      }
+  for (size_t i = 0; i < shapes.size(); ++i) {
+    const PaintShape& shape = shapes[i];
+    const uint32_t level = f.nodes.at(shape.node).level;
+    if (i == 0 || f.nodes.at(shapes[i - 1].node).level != level)
+      s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
+    const std::string id = xml_id(f.node_name(shape.node), used);
+    const std::string d = path_data(page, shape.loops);
+    if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
+      s += "<path id=\"" + id + "\"";
+      if (!options.outlines) s += " fill=\"" + hex_colour(shape.colour) + "\"";
+      s += " d=\"" + d + "\"/>\n";
+    } else {
       // Phong: the region in its mean colour, then the flat pieces clipped to the region. Each
       // piece is also stroked in its own colour (1 px wide): anti-aliasing renderers leave
       // seams where shapes abut (conflation), and the stroke covers them with a colour
       // within the tolerance of the neighbour's; the clip keeps it inside the patch.
       const std::string clip = xml_id(id + "-clip", used);
       s += "<g id=\"" + id + "\">\n<clipPath id=\"" + clip + "\"><path d=\"" + d +
-           "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(patch.colour)) + "\" d=\"" +
-           d + "\"/>\n<g clip-path=\"url(#" + clip +
+           "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(shape.cell->colour)) +
+           "\" d=\"" + d + "\"/>\n<g clip-path=\"url(#" + clip +
            ")\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
-      for (const forest::CoonsPatch& cp : patch.colour.mesh) {
+      for (const forest::CoonsPatch& cp : shape.cell->colour.mesh) {
         pieces.clear();
         coons_flat_pieces(cp, tolerance, pieces, min_size);
         for (const FlatPiece& piece : pieces) {
@@ -211,9 +226,9 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
         }
       }
       s += "</g>\n</g>\n";
-      if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();
     }
-    s += "</g>\n";
+    if (i + 1 == shapes.size() || f.nodes.at(shapes[i + 1].node).level != level) s += "</g>\n";
+    if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();
   }
   s += "</g>\n</svg>\n";
   out.write(s.data(), s.size());

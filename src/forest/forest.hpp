@@ -114,6 +114,26 @@ struct BuildLevelStats {
   uint64_t pruned_contribution = 0;  // could change no channel by half a grey level
 };
 
+// What the exact colour field of a phong forest needs (optional section SHAD of the file): the
+// spec's shading model (scene/shading.hpp) and the spheres' geometry and materials, so a driver
+// can evaluate any node's field anywhere (forest/shading_field.hpp) instead of only sampling
+// its colour mesh.
+struct ShadingLight {
+  double direction[3] = {0, 0, 1};  // unit, towards the light
+  Colour colour;
+};
+struct ShadingSphere {
+  double centre[3] = {0, 0, 0};
+  double radius = 1;
+  Colour colour;
+  double reflectance = 0, diffuse = 1, specular = 0, shininess = 32;
+};
+struct SceneShading {
+  double ambient = 0;
+  std::vector<ShadingLight> lights;
+  std::vector<ShadingSphere> spheres;  // one per Forest::sphere_names entry
+};
+
 struct Forest {
   CameraFrame camera;
   uint32_t image_width = 512, image_height = 512;  // the scene's default raster, fixes aspect
@@ -135,6 +155,8 @@ struct Forest {
   std::vector<Patch> subdivision;
   // Per level, index = level; empty when the file has no STAT section.
   std::vector<BuildLevelStats> build_stats;
+  // Phong forests from the CTM: the shading model; absent for flat forests and version 3 files.
+  std::optional<SceneShading> shading;
 
   // Spells node i's string with sphere names: single-character names concatenated ("BA"),
   // otherwise dot-separated ("Mol12.Mol3").

@@ -249,7 +249,7 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
   const Forest f = fixtures::fixture_discs();
   const std::string file = encode_forest(f);
   EXPECT_EQ(file.substr(0, 8), std::string("\x89" "CPF\r\n\x1a\n", 8));
-  EXPECT_EQ(get_u32(file, 8), 3u);
+  EXPECT_EQ(get_u32(file, 8), 4u);
   const uint32_t n = get_u32(file, 12);
   EXPECT_EQ(n, 7u);
   EXPECT_EQ(get_u32(file, 16 + 24 * n),

@@ -26,6 +26,12 @@ inline constexpr size_t kBlockPatches = 64;   // subdivision patches per compres
 inline constexpr double kColourScale = 4096;  // fixed point of mesh-tree vertex colours (0.06/255)
 inline constexpr uint32_t kMaxStatLevels = 17;
 inline constexpr size_t kStatLevelBytes = 48;  // six u64 per level
+// SHAD: u32 model (1 = phong), f64 ambient, u32 light count, the lights, then the spheres.
+inline constexpr uint32_t kShadingPhong = 1;
+inline constexpr uint32_t kMaxShadingLights = 1024;
+inline constexpr size_t kShadingLightBytes = 48;  // direction, colour64
+inline constexpr size_t kShadingSphereBytes =
+    88;  // centre, radius, colour64, K, diffuse, specular, shininess
 
 // Colour mesh kinds of a patch record.
 enum MeshKind : uint64_t { kFlat = 0, kExplicitMesh = 1, kMeshTree = 2, kDerivedFlat = 3 };

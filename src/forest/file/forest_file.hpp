@@ -27,7 +27,10 @@ class In;
 
 namespace catoptric::forest {
 
-inline constexpr uint32_t kForestFileVersion = 3;
+// Version 4 adds the optional section SHAD (the shading model of phong forests); version 3
+// files are read as before.
+inline constexpr uint32_t kForestFileVersion = 4;
+inline constexpr uint32_t kOldestForestFileVersion = 3;
 
 // The whole file in memory. Coordinates are stored on a grid of q = 2h / 2^k (h: the image
 // plane's half height, k chosen so q <= tolerance / 4, docs/forest-format.md), so a forest
@@ -75,6 +78,7 @@ class ForestFileReader {
   // Reads one subdivision patch record through the index (its record CRC is checked).
   Patch read_subdivision_patch(const YIndexEntry& entry);
   uint64_t file_size() const { return bytes_->size(); }
+  uint32_t version() const { return version_; }
   uint32_t additive_count() const { return additive_count_; }
   uint32_t subdivision_count() const { return subdivision_count_; }
   // The coordinate grid step q and the shared chains (loaded with the header).
@@ -92,6 +96,7 @@ class ForestFileReader {
   void read_nodes(uint32_t nodes, uint32_t spheres);
   void read_chains();
   void read_stats();        // optional section STAT
+  void read_shading();  // optional section SHAD (version 4)
   void read_block_table();  // SUBP's block headers
   void read_y_index();
   // Section access: the table entry, the payload with its CRC checked, a wrapped one inflated.
@@ -117,6 +122,7 @@ class ForestFileReader {
   Forest header_;
   std::vector<YIndexEntry> y_index_;
   uint32_t additive_count_ = 0, subdivision_count_ = 0;
+  uint32_t version_ = 0;
   double quantum_ = 1;
   std::vector<std::vector<Bezier>> chains_;
   uint64_t segments_built_ = 0;   // segments assembled so far (bounded: see the .cpp)

@@ -23,6 +23,7 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
   read_nodes(counts.nodes, counts.spheres);
   read_chains();
   read_stats();
+  read_shading();
   read_block_table();
   read_y_index();
 }
@@ -39,9 +40,10 @@ void ForestFileReader::read_section_table() {
   if (std::memcmp(start.data(), kMagic, 8) != 0) fail(0, "not a forest file (bad magic)");
   In h(start, 0, name_ + ": header");
   h.bytes(8);
-  const uint32_t version = h.u32();
-  if (version != kForestFileVersion)
-    fail(8, "unsupported version " + std::to_string(version) + " (this reader knows version " +
+  version_ = h.u32();
+  if (version_ < kOldestForestFileVersion || version_ > kForestFileVersion)
+    fail(8, "unsupported version " + std::to_string(version_) + " (this reader knows versions " +
+                std::to_string(kOldestForestFileVersion) + " to " +
                 std::to_string(kForestFileVersion) +
                 "; rebuild the forest with `catoptric build`)");
   const uint32_t n = h.u32();
@@ -200,6 +202,42 @@ void ForestFileReader::read_stats() {
       header_.build_stats.push_back(b);
     }
     st.end();
+  }
+}
+
+// SHAD (version 4, phong forests): the shading model and every sphere's geometry and material.
+void ForestFileReader::read_shading() {
+  if (version_ < 4) return;
+  for (const SectionInfo& ss : sections_) {
+    if (std::memcmp(ss.tag, "SHAD", 4) != 0) continue;
+    const std::string data = section_bytes(ss);
+    In in(data, ss.offset, name_ + ": section SHAD");
+    if (in.u32() != kShadingPhong) in.fail("unknown shading model");
+    SceneShading sh;
+    sh.ambient = in.f64();
+    const uint32_t lights = in.u32();
+    const uint64_t want = 16 + kShadingLightBytes * uint64_t(lights) +
+                          kShadingSphereBytes * header_.sphere_names.size();
+    if (lights > kMaxShadingLights || ss.length != want)
+      in.fail("length " + std::to_string(ss.length) + " does not match " + std::to_string(lights) +
+              " lights and " + std::to_string(header_.sphere_names.size()) + " spheres");
+    for (uint32_t k = 0; k < lights; ++k) {
+      ShadingLight l;
+      for (double& v : l.direction) v = in.f64();
+      l.colour = in.colour64();
+      sh.lights.push_back(l);
+    }
+    for (size_t k = 0; k < header_.sphere_names.size(); ++k) {
+      ShadingSphere s;
+      for (double& v : s.centre) v = in.f64();
+      s.radius = in.f64();
+      if (!(s.radius > 0)) in.fail("sphere radius must be positive");
+      s.colour = in.colour64();
+      s.reflectance = in.f64(), s.diffuse = in.f64(), s.specular = in.f64(), s.shininess = in.f64();
+      sh.spheres.push_back(s);
+    }
+    in.end();
+    header_.shading = std::move(sh);
   }
 }
 

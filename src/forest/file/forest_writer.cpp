@@ -90,6 +90,7 @@ class Writer {
         {"SUBP", sub.b},
         {"YIDX", codec::deflate_payload(yidx.b)}};
     if (!f_.build_stats.empty()) sections.push_back({"STAT", stat_section()});
+    if (f_.shading) sections.push_back({"SHAD", shading_section(*f_.shading)});
     return assemble(sections);
   }
 
@@ -246,6 +247,25 @@ class Writer {
            {l.possible, l.traced, l.built, l.empty, l.pruned_area, l.pruned_contribution})
         stat.u64(v);
     return stat.b;
+  }
+
+  std::string shading_section(const SceneShading& sh) const {
+    Out o;
+    o.u32(layout::kShadingPhong);
+    o.f64(sh.ambient);
+    o.u32(uint32_t(sh.lights.size()));
+    for (const ShadingLight& l : sh.lights) {
+      for (double v : l.direction) o.f64(v);
+      o.colour64(l.colour);
+    }
+    for (size_t k = 0; k < f_.sphere_names.size(); ++k) {
+      const ShadingSphere s = k < sh.spheres.size() ? sh.spheres[k] : ShadingSphere{};
+      for (double v : s.centre) o.f64(v);
+      o.f64(s.radius);
+      o.colour64(s.colour);
+      o.f64(s.reflectance), o.f64(s.diffuse), o.f64(s.specular), o.f64(s.shininess);
+    }
+    return o.b;
   }
 
   // Magic, version, the section table and its CRC, then the payloads back to back.

@@ -47,6 +47,27 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
   return p;
 }
 
+// What drivers need to evaluate a node's exact field (forest/shading_field.hpp).
+forest::SceneShading shading_model(const Scene& scene) {
+  forest::SceneShading sh;
+  sh.ambient = scene.ambient;
+  for (const Light& l : scene.lights) {
+    forest::ShadingLight fl;
+    for (int k = 0; k < 3; ++k) fl.direction[k] = l.direction[k];
+    fl.colour = to_colour(l.color);
+    sh.lights.push_back(fl);
+  }
+  for (const Sphere& s : scene.spheres) {
+    forest::ShadingSphere fs;
+    for (int k = 0; k < 3; ++k) fs.centre[k] = s.center[k];
+    fs.radius = s.radius;
+    fs.colour = to_colour(s.color);
+    fs.reflectance = s.reflectance, fs.diffuse = s.diffuse, fs.specular = s.specular, fs.shininess = s.shininess;
+    sh.spheres.push_back(fs);
+  }
+  return sh;
+}
+
 }  // namespace
 
 forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
@@ -74,6 +95,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   MeshOptions mesh;
   mesh.min_size = 4 * ctm.tol;  // one output pixel: finer pieces change no pixel
   f.colour_tolerance = phong ? mesh.colour_tol : 0;
+  if (phong) f.shading = shading_model(scene);
   // Every patch's polygons first, so that the shared chains see all of them.
   std::vector<std::vector<Polygon>> node_loops(ctm.nodes.size());
   std::vector<std::vector<std::vector<Polygon>>> cell_loops(ctm.nodes.size());  // per component

@@ -1,0 +1,220 @@
+#include "common/paint_plan.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <numeric>
+
+#include "common/chain_detour.hpp"
+#include "common/coons_pieces.hpp"
+
+namespace catoptric::drivers {
+
+namespace {
+
+using forest::Bezier;
+using forest::ChainRef;
+using forest::Forest;
+
+constexpr int32_t kBackground = -1;  // the node "outside every sphere": the page
+
+struct Use {
+  uint32_t cell;
+  bool reversed;
+};
+
+class Planner {
+ public:
+  Planner(const Forest& f, bool whole_fields) : f_(f), whole_fields_(whole_fields) {}
+
+  PaintPlan build() {
+    std::string why = check_tree();
+    if (!why.empty()) return per_cell(why);
+    std::vector<uint32_t> order(f_.nodes.size());
+    std::iota(order.begin(), order.end(), 0u);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t a, uint32_t b) { return f_.nodes[a].level < f_.nodes[b].level; });
+    rank_.resize(order.size());
+    for (uint32_t k = 0; k < order.size(); ++k) rank_[order[k]] = k;
+    for (uint32_t chain = 0; chain < uses_.size(); ++chain) assign(chain);
+    for (uint32_t node : order) shape(node);
+    return std::move(plan_);
+  }
+
+ private:
+  int32_t parent(int32_t n) const { return n < 0 ? kBackground : f_.nodes[size_t(n)].parent; }
+  bool is_ancestor(int32_t a,
+                   int32_t b) const {  // a is b or above it (the background is above all)
+    for (int32_t x = b;; x = parent(x)) {
+      if (x == a) return true;
+      if (x < 0) return false;
+    }
+  }
+  int32_t lowest_common(int32_t a, int32_t b) const {
+    for (int32_t x = a; x >= 0; x = parent(x))
+      if (is_ancestor(x, b)) return x;
+    return kBackground;
+  }
+
+  // The painter's plan needs a planar subdivision on shared chains and an additive view whose
+  // patches are exactly the nodes' subtrees of cells, flat cells in their node's one colour.
+  std::string check_tree() {
+    if (f_.chains.empty()) return "no shared chains";
+    uses_.assign(f_.chains.size(), {});
+    for (uint32_t i = 0; i < f_.subdivision.size(); ++i)
+      for (const forest::Loop& l : f_.subdivision[i].boundary) {
+        if (l.chains.empty()) return "a cell without chain references";
+        for (const ChainRef& r : l.chains) uses_.at(r.chain).push_back({i, r.reversed});
+      }
+    // A chain used otherwise than once from each side (a degenerate spike where a cell's loop
+    // runs out and back) is left alone: it gets no detour and is not checked.
+    for (std::vector<Use>& u : uses_)
+      if (u.size() > 2 || (u.size() == 2 && u[0].reversed == u[1].reversed)) {
+        u.clear();
+        ++plan_.irregular;
+      }
+    additive_of_.assign(f_.nodes.size(), {});
+    for (uint32_t i = 0; i < f_.additive.size(); ++i)
+      additive_of_.at(f_.additive[i].node).push_back(i);
+    colour_.assign(f_.nodes.size(), {});
+    const auto contributions = forest::flat_contributions(f_.additive, f_.nodes.size());
+    for (uint32_t n = 0; n < f_.nodes.size(); ++n) {
+      if (const auto c = forest::derived_cell_colour(f_.nodes, f_.background, contributions, n))
+        colour_[n] = *c;
+      for (uint32_t a : additive_of_[n])
+        for (const forest::Loop& l : f_.additive[a].boundary)
+          for (const ChainRef& r : l.chains)
+            if (!borders_subtree(int32_t(n), r)) ++plan_.unmatched;
+    }
+    for (const forest::Patch& cell : f_.subdivision) {
+      if (!cell.colour.is_constant() && !whole_fields_)
+        return "colour fields the driver paints per cell";
+      if (additive_of_[cell.node].empty()) return "a cell whose node has no additive patch";
+      if (!cell.colour.is_constant()) {
+        colour_[cell.node] = mean_colour(cell.colour);
+      } else {
+        const forest::Colour& a = cell.colour.constant;
+        const forest::Colour& b = colour_[cell.node];
+        if (a.r != b.r || a.g != b.g || a.b != b.b)
+          return "flat cells of one node in different colours";
+      }
+    }
+    return {};
+  }
+
+  // Chain reference `r` of node n's additive loop runs with one of its cells inside n's subtree
+  // on its left, the other (or the page) outside.
+  bool borders_subtree(int32_t n, const ChainRef& r) const {
+    if (uses_.at(r.chain).empty()) return true;  // irregular, or in no cell: not checked
+    int inside = 0;
+    for (const Use& u : uses_.at(r.chain))
+      if (is_ancestor(n, int32_t(f_.subdivision[u.cell].node)))
+        inside += u.reversed == r.reversed ? 1 : 2;
+    return inside == 1;
+  }
+
+  // Which shapes replace the chain by its detour through the later-painted of its two cells.
+  void assign(uint32_t chain) {
+    const std::vector<Use>& u = uses_[chain];
+    if (u.empty()) return;
+    uint32_t owner = u[0].cell;
+    int32_t other = kBackground;
+    if (u.size() == 2) {
+      const int32_t a = int32_t(f_.subdivision[u[0].cell].node),
+                    b = int32_t(f_.subdivision[u[1].cell].node);
+      const bool b_later =
+          is_ancestor(a, b) || (!is_ancestor(b, a) && rank_[size_t(b)] > rank_[size_t(a)]);
+      owner = b_later ? u[1].cell : u[0].cell;
+      other = b_later ? a : b;
+    }
+    const int32_t n = int32_t(f_.subdivision[owner].node);
+    if (other == parent(n)) return;  // a reflection over its mirror: drawn by the reflection alone
+    const int32_t top = lowest_common(other, n);
+    if (other != kBackground && !is_ancestor(other, n)) {
+      replace_[{other, chain}] = owner;  // the earlier neighbour reaches under the owner
+      ++plan_.lips;
+    }
+    for (int32_t x = parent(n); x != top && x >= 0; x = parent(x)) {
+      replace_[{x, chain}] = owner;  // shapes between would paint along the chain: stop short
+      ++plan_.stops;
+    }
+  }
+
+  const std::vector<Bezier>& detour(uint32_t chain, uint32_t cell) {
+    auto [it, fresh] = detours_.try_emplace({chain, cell});
+    if (fresh) {
+      it->second = chain_detour(f_.chains, chain, f_.subdivision[cell]);
+      if (it->second.empty()) ++plan_.missing_detours;
+    }
+    return it->second;
+  }
+
+  void shape(uint32_t node) {
+    if (additive_of_[node].empty()) return;
+    PaintShape s;
+    s.node = node;
+    s.colour = colour_[node];
+    for (uint32_t a : additive_of_[node])
+      for (const forest::Loop& l : f_.additive[a].boundary) {
+        std::vector<Bezier> loop;
+        for (const ChainRef& r : l.chains) {
+          auto it = replace_.find({int32_t(node), r.chain});
+          std::vector<Bezier> part =
+              it == replace_.end() ? std::vector<Bezier>{} : detour(r.chain, it->second);
+          if (part.empty()) {
+            part = forest::oriented_chain(f_.chains, r);
+          } else if (r.reversed) {
+            std::reverse(part.begin(), part.end());
+            for (Bezier& b : part) std::swap(b.p[0], b.p[3]), std::swap(b.p[1], b.p[2]);
+          }
+          loop.insert(loop.end(), part.begin(), part.end());
+        }
+        if (!loop.empty()) s.loops.push_back(std::move(loop));
+      }
+    plan_.shapes.push_back(std::move(s));
+  }
+
+  PaintPlan per_cell(const std::string& why) {
+    PaintPlan p;
+    p.why_per_cell = why;
+    for (const forest::Patch& cell : f_.subdivision) {
+      PaintShape s;
+      s.node = cell.node;
+      s.colour = cell.colour.constant;
+      s.cell = &cell;
+      for (const forest::Loop& l : cell.boundary)
+        if (!l.segments.empty()) s.loops.push_back(l.segments);
+      p.shapes.push_back(std::move(s));
+    }
+    return p;
+  }
+
+  const Forest& f_;
+  const bool whole_fields_;
+  std::vector<std::vector<Use>> uses_;              // per chain: the cells whose loops use it
+  std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
+  std::vector<forest::Colour> colour_;              // per node: its cells' colour
+  std::vector<uint32_t> rank_;                      // per node: its place in the painting order
+  std::map<std::pair<int32_t, uint32_t>, uint32_t> replace_;  // (node, chain) -> cell of the detour
+  std::map<std::pair<uint32_t, uint32_t>, std::vector<Bezier>> detours_;
+  PaintPlan plan_{true, {}, 0, 0, 0, 0, 0, {}};
+};
+
+}  // namespace
+
+void report_plan(const PaintPlan& p) {
+  if (p.painter)
+    std::fprintf(stderr,
+                 "paint plan: %zu shapes in painter's order, %zu lips, %zu stops, %zu chains "
+                 "without a detour, %zu irregular chains, %zu additive chains not on a cell\n",
+                 p.shapes.size(), p.lips, p.stops, p.missing_detours, p.irregular, p.unmatched);
+  else
+    std::fprintf(stderr, "paint plan: %zu cells one by one (%s)\n", p.shapes.size(),
+                 p.why_per_cell.c_str());
+}
+
+PaintPlan paint_plan(const Forest& forest, bool whole_fields) {
+  return Planner(forest, whole_fields).build();
+}
+
+}  // namespace catoptric::drivers

@@ -1,0 +1,55 @@
+// The painter's plan of the vector drivers (pdf, pdf-haru, svg): which shapes to fill, in which
+// order, so that every boundary of the picture is anti-aliased by one fill only, against the
+// colour that really lies beneath it (no conflation rings in viewers; docs/drivers.md).
+//
+// From a CTM forest (shared chains, an additive tree whose patches are the nodes' whole visible
+// regions): one shape per node, its whole region, in level order, so a reflection is painted
+// over its mirror and the boundary between them is drawn once, by the reflection. Where two
+// cells meet that are not parent and child (siblings that hide each other, a reflection that
+// reaches its mirror's limb), the boundary chain belongs to the later-painted cell's shape: the
+// earlier neighbour's shape reaches under that cell by a lip (the chain replaced by its detour
+// through the cell, common/chain_detour.hpp), and shapes in between that would paint along the
+// chain stop short of it the same way.
+//
+// Other forests (hand-built ones whose additive view is not such a tree) get the per-cell plan:
+// every subdivision patch alone, as before (neighbouring fills then conflate in most viewers).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "forest/forest.hpp"
+
+namespace catoptric::drivers {
+
+struct PaintShape {
+  uint32_t node = 0;                               // the forest node it shows
+  std::vector<std::vector<forest::Bezier>> loops;  // closed loops, nonzero rule
+  forest::Colour colour;                           // the node's flat colour (painter plan), or the
+                                                   // cell's constant (per-cell plan)
+  // Per-cell plan only: the subdivision patch drawn (with its colour field). Painter plan:
+  // null, and a phong node's field covers the whole shape (the driver paints it).
+  const forest::Patch* cell = nullptr;
+};
+
+struct PaintPlan {
+  bool painter = false;        // the painter's plan; false: the per-cell plan
+  std::string why_per_cell;    // why the forest got the per-cell plan
+  size_t lips = 0, stops = 0;  // chains replaced by a detour: under a later cell / short of it
+  size_t missing_detours = 0;  // chains that needed a detour and have none (vertical chains)
+  size_t irregular = 0;        // chains not used once from each side (degenerate spikes)
+  // Chains of an additive patch that no cell of its subtree uses: where a reflection's outline
+  // meets its mirror's, the cells' polygons may run on a grid point apart from the region's.
+  size_t unmatched = 0;
+  std::vector<PaintShape> shapes;
+};
+
+// `whole_fields`: the driver can paint a phong node's colour field over the node's whole shape
+// (the field beyond the node's own cells: under its reflections and in lips). Without it a
+// forest with colour meshes gets the per-cell plan.
+PaintPlan paint_plan(const forest::Forest& forest, bool whole_fields = false);
+
+// One line on stderr (--progress): the plan, its lips and stops, or why it is per cell.
+void report_plan(const PaintPlan& plan);
+
+}  // namespace catoptric::drivers
