@@ -43,6 +43,8 @@ endfunction()
 find_library(HPDF_LIBRARY NAMES hpdf REQUIRED)
 find_path(HPDF_INCLUDE_DIR hpdf.h REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg)
+# qpdf's library adds the function shadings Cairo cannot write to the pdf driver's file.
+pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET libqpdf)
 
 # The engine (src/): it never sees drivers/.
 catoptric_module(core     src/core     glm::glm Threads::Threads)
@@ -59,7 +61,7 @@ catoptric_module(report   src/report   catoptric_methods)
 
 # Output drivers: they see only the forest (src/forest), the shared rasteriser (src/raster) and
 # the output file (src/io).
-catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO ${HPDF_LIBRARY})
+catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO PkgConfig::QPDF ${HPDF_LIBRARY})
 target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR})
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

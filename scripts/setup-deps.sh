@@ -7,12 +7,14 @@ PKGS=(
   build-essential cmake ninja-build pkg-config git
   # core libraries
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libglm-dev
-  libcairo2-dev libhpdf-dev libpng-dev zlib1g-dev
+  libcairo2-dev libhpdf-dev libpng-dev zlib1g-dev libqpdf-dev
   nlohmann-json3-dev libcli11-dev libpolyclipping-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
   # third-party readers the driver tests check our files with
   qpdf poppler-utils librsvg2-bin libxml2-utils hp2xx netpbm pngcheck
+  # the viewers the vector drivers' output is checked in (tests/drivers_vector/viewers_test.cpp)
+  mupdf-tools ghostscript chromium
   cups-filters libcups2-dev
 )
 missing=()

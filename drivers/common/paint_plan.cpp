@@ -91,6 +91,7 @@ class Planner {
         return "colour fields the driver paints per cell";
       if (additive_of_[cell.node].empty()) return "a cell whose node has no additive patch";
       if (!cell.colour.is_constant()) {
+        plan_.phong = true;
         colour_[cell.node] = mean_colour(cell.colour);
       } else {
         const forest::Colour& a = cell.colour.constant;
@@ -197,7 +198,7 @@ class Planner {
   std::vector<uint32_t> rank_;                      // per node: its place in the painting order
   std::map<std::pair<int32_t, uint32_t>, uint32_t> replace_;  // (node, chain) -> cell of the detour
   std::map<std::pair<uint32_t, uint32_t>, std::vector<Bezier>> detours_;
-  PaintPlan plan_{true, {}, 0, 0, 0, 0, 0, {}};
+  PaintPlan plan_{true, false, {}, 0, 0, 0, 0, 0, {}};
 };
 
 }  // namespace

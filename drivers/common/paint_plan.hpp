@@ -34,6 +34,8 @@ struct PaintShape {
 
 struct PaintPlan {
   bool painter = false;        // the painter's plan; false: the per-cell plan
+  bool phong = false;          // painter's plan with colour fields: the driver paints each
+                               // shape with its node's whole field
   std::string why_per_cell;    // why the forest got the per-cell plan
   size_t lips = 0, stops = 0;  // chains replaced by a detour: under a later cell / short of it
   size_t missing_detours = 0;  // chains that needed a detour and have none (vertical chains)

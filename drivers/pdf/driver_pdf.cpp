@@ -4,12 +4,14 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
+#include "pdf/function_shadings.hpp"
 
 namespace catoptric::drivers {
 
@@ -29,6 +31,11 @@ cairo_status_t write_to_output(void* closure, const unsigned char* data, unsigne
   } catch (...) {
     return CAIRO_STATUS_WRITE_ERROR;
   }
+}
+
+cairo_status_t write_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
 }
 
 void check(cairo_status_t status, const char* what) {
@@ -75,14 +82,75 @@ cairo_pattern_t* mesh_pattern(const VectorPage& page, const forest::ColourField&
   return mesh;
 }
 
+// A phong shape's placeholder: a mesh over the shape's box in its mean colour, which Cairo
+// writes as a pattern fill that function_shadings.hpp replaces by the node's exact field.
+cairo_pattern_t* placeholder(const VectorPage& page, const FieldFill& fill, const Colour& colour) {
+  cairo_pattern_t* mesh = cairo_pattern_create_mesh();
+  cairo_mesh_pattern_begin_patch(mesh);
+  const Point a = page.map({fill.x0, fill.y0}), b = page.map({fill.x1, fill.y1});
+  cairo_mesh_pattern_move_to(mesh, a.x, a.y);
+  cairo_mesh_pattern_line_to(mesh, b.x, a.y);
+  cairo_mesh_pattern_line_to(mesh, b.x, b.y);
+  cairo_mesh_pattern_line_to(mesh, a.x, b.y);
+  for (int k = 0; k < 4; ++k)
+    cairo_mesh_pattern_set_corner_color_rgb(mesh, k, clamp01(colour.r), clamp01(colour.g),
+                                            clamp01(colour.b));
+  cairo_mesh_pattern_end_patch(mesh);
+  return mesh;
+}
+
+// The shading's domain: the shape's box (its control points), a little grown.
+FieldFill field_fill(const PaintShape& shape) {
+  FieldFill fill{shape.node, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL};
+  for (const auto& loop : shape.loops)
+    for (const forest::Bezier& b : loop)
+      for (const Point& p : b.p)
+        fill.x0 = std::min(fill.x0, p.x), fill.x1 = std::max(fill.x1, p.x),
+        fill.y0 = std::min(fill.y0, p.y), fill.y1 = std::max(fill.y1, p.y);
+  const double m = 1e-3 * std::max(fill.x1 - fill.x0, fill.y1 - fill.y0);
+  fill.x0 -= m, fill.x1 += m, fill.y0 -= m, fill.y1 += m;
+  return fill;
+}
+
+// The picture in the painter's plan (common/paint_plan.hpp): whole regions in order, each
+// boundary anti-aliased once. Phong shapes get placeholders, listed in `fills`.
+void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
+               const DriverOptions& options, std::vector<FieldFill>& fills) {
+  cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
+  const PaintPlan plan = paint_plan(f, f.shading.has_value());
+  if (options.progress) report_plan(plan);
+  for (const PaintShape& shape : plan.shapes) {
+    add_loops(cr, page, shape.loops);
+    cairo_pattern_t* pattern = nullptr;
+    if (shape.cell && !shape.cell->colour.is_constant()) {
+      pattern = mesh_pattern(page, shape.cell->colour);  // per cell: the Coons mesh itself
+    } else if (!shape.cell && plan.phong) {
+      fills.push_back(field_fill(shape));
+      pattern = placeholder(page, fills.back(), shape.colour);
+    }
+    if (pattern) {
+      cairo_set_source(cr, pattern);
+      cairo_fill(cr);
+      cairo_pattern_destroy(pattern);
+    } else {
+      set_colour(cr, shape.colour);
+      cairo_fill(cr);
+    }
+  }
+}
+
 }  // namespace
 
 void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFile& out) {
   const forest::Forest& f = source.forest();
   // PDF user space: points, y up in PDF but Cairo's device space has y down.
   const VectorPage page = vector_page(f, options, {72.0, true, "", 72.0});
+  // Phong forests go through memory: their placeholders are replaced before the file is written.
+  const bool fields = f.shading.has_value() && !options.outlines;
+  std::string held;
   cairo_surface_t* surface =
-      cairo_pdf_surface_create_for_stream(write_to_output, &out, page.page_w, page.page_h);
+      fields ? cairo_pdf_surface_create_for_stream(write_to_string, &held, page.page_w, page.page_h)
+             : cairo_pdf_surface_create_for_stream(write_to_output, &out, page.page_w, page.page_h);
   std::unique_ptr<cairo_surface_t, void (*)(cairo_surface_t*)> surface_guard(surface,
                                                                              cairo_surface_destroy);
   check(cairo_surface_status(surface), "creating the surface");
@@ -101,6 +169,7 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
   cairo_rectangle(cr, page.pic_x0, page.pic_y0, page.pic_x1 - page.pic_x0,
                   page.pic_y1 - page.pic_y0);
   cairo_clip(cr);
+  std::vector<FieldFill> fills;
   if (options.outlines) {
     // Hairlines of 1/4 pt: thin enough for dense forests, visible when zoomed.
     cairo_set_line_width(cr, 0.25);
@@ -111,28 +180,15 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
       cairo_stroke(cr);
     }
   } else {
-    // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
-    // anti-aliased once.
-    cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-    const PaintPlan plan = paint_plan(f);
-    if (options.progress) report_plan(plan);
-    for (const PaintShape& shape : plan.shapes) {
-      add_loops(cr, page, shape.loops);
-      if (!shape.cell || shape.cell->colour.is_constant()) {
-        set_colour(cr, shape.colour);
-        cairo_fill(cr);
-      } else {
-        cairo_pattern_t* mesh = mesh_pattern(page, shape.cell->colour);
-        cairo_set_source(cr, mesh);
-        cairo_fill(cr);
-        cairo_pattern_destroy(mesh);
-      }
-    }
+    draw_plan(cr, f, page, options, fills);
   }
   check(cairo_status(cr), "drawing");
   cr_guard.reset();
   cairo_surface_finish(surface);
   check(cairo_surface_status(surface), "writing");
+  if (!fields) return;
+  const std::string pdf = fills.empty() ? held : add_function_shadings(held, f, fills, page);
+  out.write(pdf.data(), pdf.size());
 }
 
 }  // namespace catoptric::drivers

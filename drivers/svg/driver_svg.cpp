@@ -10,122 +10,10 @@
 #include "common/coons_pieces.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
+#include "svg/svg_fields.hpp"
+#include "svg/svg_text.hpp"
 
 namespace catoptric::drivers {
-
-namespace {
-
-using forest::Colour;
-using forest::Point;
-
-// Fixed two decimals with trailing zeros dropped: "12.5", "3", "-0.25".
-void append_number(std::string& s, double v) {
-  char buf[32];
-  double r = std::round(v * 100) / 100;
-  if (r == 0) r = 0;  // no "-0"
-  int n = std::snprintf(buf, sizeof buf, "%.2f", r);
-  while (n > 0 && buf[n - 1] == '0') --n;
-  if (n > 0 && buf[n - 1] == '.') --n;
-  s.append(buf, n);
-}
-
-void append_point(std::string& s, Point p) {
-  append_number(s, p.x);
-  s += ',';
-  append_number(s, p.y);
-}
-
-std::string hex_colour(const Colour& c) {
-  auto q = [](double v) { return v > 0 ? (v < 1 ? int(v * 255 + 0.5) : 255) : 0; };
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", q(c.r), q(c.g), q(c.b));
-  return buf;
-}
-
-// A cubic whose control points lie on its chord (within 1/100 device unit, the output's
-// precision) is written as a line: trapezoid sides and the pieces of straight Coons patches.
-bool is_straight(const VectorPage& page, const forest::Bezier& b) {
-  const Point a = page.map(b.p[0]), d = page.map(b.p[3]);
-  const double dx = d.x - a.x, dy = d.y - a.y, len = std::hypot(dx, dy);
-  for (int k = 1; k <= 2; ++k) {
-    const Point c = page.map(b.p[k]);
-    const double off = len > 0 ? std::abs((c.x - a.x) * dy - (c.y - a.y) * dx) / len
-                               : std::hypot(c.x - a.x, c.y - a.y);
-    if (off > 0.01) return false;
-    // Control points must also lie between the ends, or the "line" would be traversed twice.
-    const double t = len > 0 ? ((c.x - a.x) * dx + (c.y - a.y) * dy) / (len * len) : 0;
-    if (t < -1e-9 || t > 1 + 1e-9) return false;
-  }
-  return true;
-}
-
-// Path coordinates in whole hundredths of a device unit. After the absolute moveto, segments
-// are relative ("c", "l") to the quantised current point, so the file is shorter and no
-// rounding error accumulates along a loop.
-struct Fixed {
-  long x, y;
-};
-Fixed fixed(Point p) {
-  return {std::lround(p.x * 100), std::lround(p.y * 100)};
-}
-
-void append_hundredths(std::string& s, long v) {
-  if (v < 0) s += '-', v = -v;
-  s += std::to_string(v / 100);
-  const long frac = v % 100;
-  if (frac == 0) return;
-  s += '.';
-  s += char('0' + frac / 10);
-  if (frac % 10) s += char('0' + frac % 10);
-}
-
-void append_delta(std::string& s, Fixed to, Fixed from) {
-  append_hundredths(s, to.x - from.x);
-  s += ',';
-  append_hundredths(s, to.y - from.y);
-}
-
-void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n) {
-  if (n == 0) return;
-  Fixed at = fixed(page.map(b[0].p[0]));
-  d += 'M';
-  append_hundredths(d, at.x);
-  d += ',';
-  append_hundredths(d, at.y);
-  char last = 'M';
-  for (size_t i = 0; i < n; ++i) {
-    const bool line = is_straight(page, b[i]);
-    // The closing segment of a loop is implied by Z when it is a line.
-    if (line && i + 1 == n && n > 1) break;
-    const char cmd = line ? 'l' : 'c';
-    if (cmd != last) {
-      d += cmd;
-    } else {
-      d += ' ';
-    }
-    last = cmd;
-    if (!line) {
-      append_delta(d, fixed(page.map(b[i].p[1])), at);
-      d += ' ';
-      append_delta(d, fixed(page.map(b[i].p[2])), at);
-      d += ' ';
-    }
-    const Fixed end = fixed(page.map(b[i].p[3]));
-    append_delta(d, end, at);
-    at = end;
-  }
-  d += 'Z';
-}
-
-std::string path_data(const VectorPage& page,
-                      const std::vector<std::vector<forest::Bezier>>& loops) {
-  std::string d;
-  for (const std::vector<forest::Bezier>& loop : loops)
-    append_beziers(d, page, loop.data(), loop.size());
-  return d;
-}
-
-}  // namespace
 
 std::string xml_id(const std::string& name, std::set<std::string>& used) {
   std::string id;
@@ -175,6 +63,8 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
 
   // The painter's plan (common/paint_plan.hpp) grouped by level; outlines: every cell's boundary.
   std::vector<PaintShape> shapes;
+  bool fields = false;  // phong shapes painted with their whole fields
+  FieldStats stats;
   if (options.outlines) {
     for (const forest::Patch& cell : f.subdivision) {
       PaintShape o;
@@ -183,9 +73,10 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       shapes.push_back(std::move(o));
     }
   } else {
-    PaintPlan plan = paint_plan(f);
+    PaintPlan plan = paint_plan(f, f.shading.has_value());
     if (options.progress) report_plan(plan);
     shapes = std::move(plan.shapes);
+    fields = plan.phong;
   }
   std::stable_sort(shapes.begin(), shapes.end(), [&](const PaintShape& a, const PaintShape& b) {
     return f.nodes.at(a.node).level < f.nodes.at(b.node).level;
@@ -201,7 +92,9 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
     const std::string d = path_data(page, shape.loops);
-    if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
+    if (fields && !shape.cell) {
+      append_field_shape(s, f, page, shape, id, used, stats);
+    } else if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
       s += "<path id=\"" + id + "\"";
       if (!options.outlines) s += " fill=\"" + hex_colour(shape.colour) + "\"";
       s += " d=\"" + d + "\"/>\n";
@@ -231,6 +124,8 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();
   }
   s += "</g>\n</svg>\n";
+  if (options.progress && fields)
+    std::fprintf(stderr, "svg: %zu gradient tiles, %zu stops\n", stats.tiles, stats.stops);
   out.write(s.data(), s.size());
 }
 

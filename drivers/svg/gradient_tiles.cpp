@@ -1,0 +1,222 @@
+#include "svg/gradient_tiles.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace catoptric::drivers {
+
+namespace {
+
+using forest::Colour;
+using Field = std::function<Colour(double, double)>;
+
+constexpr int kFitGrid = 7;            // samples per side the stops are fitted to
+constexpr int kTestGrid = 10;          // test points per side (between the fit samples)
+constexpr double kDenseTestSize = 24;  // tiles up to this size are tested at every unit cell
+
+struct Sample {
+  double x, y;
+  double c[3];
+  double weight = 1;  // how much its error counts
+};
+
+double channel(const Colour& c, int k) {
+  return k == 0 ? c.r : k == 1 ? c.g : c.b;
+}
+
+std::vector<Sample> samples(const Field& field, double x0, double y0, double x1, double y1, int n,
+                            double inset) {
+  std::vector<Sample> out;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const double x = x0 + (x1 - x0) * (inset + (1 - 2 * inset) * i / (n - 1));
+      const double y = y0 + (y1 - y0) * (inset + (1 - 2 * inset) * j / (n - 1));
+      const Colour c = field(x, y);
+      out.push_back({x, y, {c.r, c.g, c.b}, 1});
+    }
+  return out;
+}
+
+// The image direction along which the colour changes most: the colours' principal axis (power
+// iteration on their covariance), then the least-squares gradient of the colours projected on it.
+forest::Point main_direction(const std::vector<Sample>& s) {
+  double mean[3] = {0, 0, 0}, mx = 0, my = 0;
+  for (const Sample& p : s)
+    for (int k = 0; k < 3; ++k) mean[k] += p.c[k] / double(s.size());
+  for (const Sample& p : s) mx += p.x / double(s.size()), my += p.y / double(s.size());
+  double cov[3][3] = {};
+  for (const Sample& p : s)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) cov[a][b] += (p.c[a] - mean[a]) * (p.c[b] - mean[b]);
+  double v[3] = {0.577, 0.577, 0.577};
+  for (int it = 0; it < 30; ++it) {
+    double w[3] = {0, 0, 0};
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) w[a] += cov[a][b] * v[b];
+    const double n = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+    if (!(n > 1e-300)) break;
+    for (int a = 0; a < 3; ++a) v[a] = w[a] / n;
+  }
+  double sxx = 0, sxy = 0, syy = 0, sxq = 0, syq = 0;
+  for (const Sample& p : s) {
+    const double q =
+        (p.c[0] - mean[0]) * v[0] + (p.c[1] - mean[1]) * v[1] + (p.c[2] - mean[2]) * v[2];
+    const double dx = p.x - mx, dy = p.y - my;
+    sxx += dx * dx, sxy += dx * dy, syy += dy * dy, sxq += dx * q, syq += dy * q;
+  }
+  const double det = sxx * syy - sxy * sxy;
+  double gx = det != 0 ? (syy * sxq - sxy * syq) / det : 1,
+         gy = det != 0 ? (sxx * syq - sxy * sxq) / det : 0;
+  const double n = std::hypot(gx, gy);
+  if (!(n > 1e-300)) return {1, 0};
+  return {gx / n, gy / n};
+}
+
+double offset_of(const GradientTile& t, double x, double y) {
+  const double dx = t.to.x - t.from.x, dy = t.to.y - t.from.y, l2 = dx * dx + dy * dy;
+  if (!(l2 > 0)) return 0;
+  return std::clamp(((x - t.from.x) * dx + (y - t.from.y) * dy) / l2, 0.0, 1.0);
+}
+
+// Stops at equal offsets, their colours fitted to the samples by least squares on the hat
+// functions of the offsets (what a renderer interpolates).
+bool fit_stops(GradientTile& t, const std::vector<Sample>& s, int count) {
+  std::vector<double> ata(size_t(count * count), 0.0), atb(size_t(count * 3), 0.0);
+  for (const Sample& p : s) {
+    const double u = offset_of(t, p.x, p.y) * (count - 1);
+    const int k = std::min(int(u), count - 2);
+    const double w1 = u - k, w0 = 1 - w1;
+    const int idx[2] = {k, k + 1};
+    const double w[2] = {w0, w1};
+    for (int a = 0; a < 2; ++a) {
+      for (int b = 0; b < 2; ++b) ata[size_t(idx[a] * count + idx[b])] += w[a] * w[b];
+      for (int c = 0; c < 3; ++c) atb[size_t(idx[a] * 3 + c)] += w[a] * p.c[c];
+    }
+  }
+  for (int k = 0; k < count; ++k) ata[size_t(k * count + k)] += 1e-9;  // stops no sample reaches
+  // Gaussian elimination (the matrix is tridiagonal, small and positive definite).
+  for (int i = 0; i < count; ++i) {
+    const double piv = ata[size_t(i * count + i)];
+    if (!(std::abs(piv) > 1e-300)) return false;
+    for (int r = i + 1; r < count; ++r) {
+      const double f = ata[size_t(r * count + i)] / piv;
+      if (f == 0) continue;
+      for (int c = i; c < count; ++c) ata[size_t(r * count + c)] -= f * ata[size_t(i * count + c)];
+      for (int c = 0; c < 3; ++c) atb[size_t(r * 3 + c)] -= f * atb[size_t(i * 3 + c)];
+    }
+  }
+  std::vector<double> x(size_t(count * 3));
+  for (int i = count; i-- > 0;)
+    for (int c = 0; c < 3; ++c) {
+      double v = atb[size_t(i * 3 + c)];
+      for (int k = i + 1; k < count; ++k) v -= ata[size_t(i * count + k)] * x[size_t(k * 3 + c)];
+      x[size_t(i * 3 + c)] = v / ata[size_t(i * count + i)];
+    }
+  t.stops.clear();
+  for (int k = 0; k < count; ++k)
+    t.stops.push_back(
+        {double(k) / (count - 1), {x[size_t(k * 3)], x[size_t(k * 3 + 1)], x[size_t(k * 3 + 2)]}});
+  return true;
+}
+
+double worst_error(const GradientTile& t, const std::vector<Sample>& test) {
+  double worst = 0;
+  for (const Sample& p : test) {
+    const Colour c = tile_colour(t, p.x, p.y);
+    // A boundary cell's error shows in proportion to its coverage, and counts half.
+    const double w = p.weight < 1 ? 0.5 * p.weight : 1;
+    for (int k = 0; k < 3; ++k) worst = std::max(worst, w * std::abs(channel(c, k) - p.c[k]));
+  }
+  return worst;
+}
+
+void fit(const Field& field, const TileMask& mask, double x0, double y0, double size,
+         const TileOptions& o, std::vector<GradientTile>& out) {
+  const double x1 = x0 + size, y1 = y0 + size;
+  if (!mask.touches(x0, y0, x1, y1)) return;
+  const std::vector<Sample> fitted = samples(field, x0, y0, x1, y1, kFitGrid, 0);
+  // Test points weighted by the shape's coverage of their cell: in a boundary cell the error
+  // shows mixed with what lies outside, in proportion.
+  // Every unit cell's centre in small tiles; in large ones a grid and the cells the boundary
+  // crosses (where a limb's field bends most).
+  std::vector<Sample> test;
+  if (size <= kDenseTestSize) {
+    test = samples(field, x0, y0, x1, y1, int(size), 0.5 / size);
+  } else {
+    test = samples(field, x0, y0, x1, y1, kTestGrid, 0.5 / kTestGrid);
+    for (double y = y0 + 0.5; y < y1; y += 1)
+      for (double x = x0 + 0.5; x < x1; x += 1) {
+        const double c = mask.at(x, y);
+        if (c <= 0 || c >= 1) continue;
+        const Colour f = field(x, y);
+        test.push_back({x, y, {f.r, f.g, f.b}, 1});
+      }
+  }
+  for (Sample& p : test) p.weight = mask.at(p.x, p.y);
+  GradientTile t{x0, y0, x1, y1, {}, {}, {}};
+  const forest::Point u = main_direction(fitted);
+  const double cx = (x0 + x1) / 2, cy = (y0 + y1) / 2,
+               half = (std::abs(u.x) + std::abs(u.y)) * size / 2;
+  t.from = {cx - half * u.x, cy - half * u.y}, t.to = {cx + half * u.x, cy + half * u.y};
+  GradientTile best = t;
+  double best_error = HUGE_VAL;
+  for (int n = 2; n <= o.max_stops; ++n) {
+    if (!fit_stops(t, fitted, n)) break;
+    const double e = worst_error(t, test);
+    if (e < best_error) best = t, best_error = e;
+    if (e <= o.tolerance) break;
+  }
+  if (best_error <= o.tolerance || size <= o.min_size) {
+    out.push_back(best);
+    return;
+  }
+  const double half_size =
+      std::round(size / 2) > 0 && std::round(size / 2) < size ? std::round(size / 2) : size / 2;
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      // A square of an odd size splits into the four squares of the larger half, overlapping.
+      const double sx = i == 0 ? x0 : x1 - half_size, sy = j == 0 ? y0 : y1 - half_size;
+      fit(field, mask, sx, sy, half_size, o, out);
+    }
+}
+
+}  // namespace
+
+Colour tile_colour(const GradientTile& t, double x, double y) {
+  const double u = offset_of(t, x, y);
+  for (size_t k = 0; k + 1 < t.stops.size(); ++k) {
+    const GradientStop &a = t.stops[k], &b = t.stops[k + 1];
+    if (u > b.offset && k + 2 < t.stops.size()) continue;
+    const double w =
+        b.offset > a.offset ? std::clamp((u - a.offset) / (b.offset - a.offset), 0.0, 1.0) : 0;
+    return {a.colour.r + w * (b.colour.r - a.colour.r), a.colour.g + w * (b.colour.g - a.colour.g),
+            a.colour.b + w * (b.colour.b - a.colour.b)};
+  }
+  return t.stops.empty() ? Colour{} : t.stops.front().colour;
+}
+
+double TileMask::at(double x, double y) const {
+  const int i = int(std::floor(x)) - x0, j = int(std::floor(y)) - y0;
+  if (i < 0 || j < 0 || i >= w || j >= h) return 0;
+  return coverage[size_t(j) * size_t(w) + size_t(i)];
+}
+
+bool TileMask::touches(double bx0, double by0, double bx1, double by1) const {
+  const int i0 = std::max(0, int(std::floor(bx0)) - x0), i1 = std::min(w, int(std::ceil(bx1)) - x0);
+  const int j0 = std::max(0, int(std::floor(by0)) - y0), j1 = std::min(h, int(std::ceil(by1)) - y0);
+  for (int j = j0; j < j1; ++j)
+    for (int i = i0; i < i1; ++i)
+      if (coverage[size_t(j) * size_t(w) + size_t(i)] > 0) return true;
+  return false;
+}
+
+std::vector<GradientTile> gradient_tiles(const Field& field, const TileMask& mask,
+                                         const TileOptions& o) {
+  std::vector<GradientTile> out;
+  for (double y = mask.y0; y < mask.y0 + mask.h; y += o.max_size)
+    for (double x = mask.x0; x < mask.x0 + mask.w; x += o.max_size)
+      fit(field, mask, x, y, o.max_size, o, out);
+  return out;
+}
+
+}  // namespace catoptric::drivers

@@ -1,0 +1,54 @@
+// A phong node's exact field (forest/shading_field.hpp) as SVG linear gradients: the shape's box
+// is cut into square tiles (a quadtree, on the device's whole-unit grid) until one linear
+// gradient per tile, its direction the field's main direction of change there and its stops
+// samples of the field along it, is within the tolerance of the field at every test point of
+// the tile. The driver draws the tiles, each grown to overlap its neighbours, in a group masked
+// by the shape, so the group is anti-aliased once, by the mask, and tile edges fall on colours
+// that agree within the tolerance (docs/drivers.md).
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "forest/forest.hpp"
+
+namespace catoptric::drivers {
+
+struct GradientStop {
+  double offset = 0;  // 0..1 along the gradient vector
+  forest::Colour colour;
+};
+
+struct GradientTile {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // device units: a square on the whole-unit grid
+  forest::Point from, to;                 // the gradient vector, device units
+  std::vector<GradientStop> stops;        // 2 or more, offsets increasing from 0 to 1
+};
+
+struct TileOptions {
+  double tolerance = 2.0 / 255;  // per channel, before the stops' 8-bit rounding
+  double min_size = 2;           // device units: a tile this small is kept as it is
+  double max_size = 256;         // device units
+  int max_stops = 8;
+};
+
+// Where the shape is, per device unit: the coverage of unit cell (x, y) of [x0, x0 + w) x
+// [y0, y0 + h). Tiles are needed only where it is above 0, and must be accurate only in cells
+// wholly inside (in a cell the boundary crosses, the field itself changes by more than the
+// tolerance near a limb, and the cell is a mix with what lies outside anyway).
+struct TileMask {
+  int x0 = 0, y0 = 0, w = 0, h = 0;
+  std::vector<double> coverage;  // h rows of w
+  double at(double x, double y) const;
+  bool touches(double x0, double y0, double x1, double y1) const;  // any coverage in the box
+};
+
+// `field(x, y)`: the colour at device point (x, y). The tiles cover the mask's box on the
+// whole-unit grid, in squares, leaving out those the shape does not touch.
+std::vector<GradientTile> gradient_tiles(const std::function<forest::Colour(double, double)>& field,
+                                         const TileMask& mask, const TileOptions& options = {});
+
+// The colour a tile's gradient gives at device point (x, y) (pad beyond the ends).
+forest::Colour tile_colour(const GradientTile& tile, double x, double y);
+
+}  // namespace catoptric::drivers

@@ -1,0 +1,24 @@
+// Phong shapes of the SVG driver's painter's plan: the node's exact field as gradient tiles
+// (gradient_tiles.hpp) in a group masked by the shape, so the shape's boundary is anti-aliased
+// once (by the mask) and the field extends under the reflections drawn over it.
+#pragma once
+
+#include <set>
+#include <string>
+
+#include "common/paint_plan.hpp"
+#include "common/vector_page.hpp"
+#include "forest/forest.hpp"
+
+namespace catoptric::drivers {
+
+struct FieldStats {
+  size_t tiles = 0, stops = 0;
+};
+
+// Appends the masked group for `shape` with id `id` (needs forest.shading).
+void append_field_shape(std::string& s, const forest::Forest& forest, const VectorPage& page,
+                        const PaintShape& shape, const std::string& id, std::set<std::string>& used,
+                        FieldStats& stats);
+
+}  // namespace catoptric::drivers
