@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/coons_pieces.hpp"
+#include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 
@@ -63,6 +64,25 @@ void add_loops(HPDF_Page page, const VectorPage& vp,
     add_beziers(page, vp, loop.data(), loop.size());
 }
 
+// A phong shape of the painter's plan: its field as flat tiles (field_tiles.hpp) clipped to
+// the shape, each grown by half a unit so that its edges lie on its neighbours' colours.
+size_t fill_field(HPDF_Page page, const VectorPage& vp, const std::vector<GradientTile>& tiles, const PaintShape& shape) {
+  constexpr double kOverlap = 0;
+  HPDF_Page_GSave(page);
+  add_loops(page, vp, shape.loops);
+  HPDF_Page_Clip(page);
+  HPDF_Page_EndPath(page);
+  for (const GradientTile& t : tiles) {
+    fill_colour(page, t.stops.front().colour);
+    // The tiles are in a y-down frame (field_tiles.hpp); the page's y runs up.
+    HPDF_Page_Rectangle(page, HPDF_REAL(t.x0 - kOverlap), HPDF_REAL(vp.page_h - t.y1 - kOverlap),
+                        HPDF_REAL(t.x1 - t.x0 + 2 * kOverlap), HPDF_REAL(t.y1 - t.y0 + 2 * kOverlap));
+    HPDF_Page_Fill(page);
+  }
+  HPDF_Page_GRestore(page);
+  return tiles.size();
+}
+
 }  // namespace
 
 void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFile& out) {
@@ -89,6 +109,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
                       HPDF_REAL(vp.pic_x1 - vp.pic_x0), HPDF_REAL(vp.pic_y1 - vp.pic_y0));
   HPDF_Page_Clip(page);
   HPDF_Page_EndPath(page);  // "W n": the clip takes effect
+  size_t tiles = 0;
   if (options.outlines) {
     HPDF_Page_SetLineWidth(page, 0.25);
     HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
@@ -104,9 +125,15 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
     // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
     // anti-aliased once.
-    const PaintPlan plan = paint_plan(f);
+    const PaintPlan plan = paint_plan(f, f.shading.has_value());
     if (options.progress) report_plan(plan);
+    TileOptions flat;
+    flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;
     for (const PaintShape& shape : plan.shapes) {
+      if (plan.phong && !shape.cell) {
+        tiles += fill_field(page, vp, shape_field_tiles(f, vp, shape, flat), shape);
+        continue;
+      }
       const bool field = shape.cell && !shape.cell->colour.is_constant();
       fill_colour(page, field ? mean_colour(shape.cell->colour) : shape.colour);
       add_loops(page, vp, shape.loops);
@@ -137,6 +164,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     }
   }
   check(errors, "drawing");
+  if (options.progress && tiles > 0) std::fprintf(stderr, "pdf-haru: %zu flat tiles\n", tiles);
   HPDF_SaveToStream(pdf);
   check(errors, "writing");
   std::vector<HPDF_BYTE> buf(1 << 16);

@@ -27,9 +27,11 @@ std::string xml_id(const std::string& name, std::set<std::string>& used) {
   return unique;
 }
 
-void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out) {
-  const forest::Forest& f = source.forest();
-  const VectorPage page = vector_page(f, options, {96.0, true, "", 96.0});
+namespace {
+
+// The document's start: the svg element, the picture's clip rectangle, the background.
+std::string svg_head(const forest::Forest& f, const VectorPage& page,
+                     const DriverOptions& options) {
   std::string s;
   s += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   s += "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"";
@@ -55,16 +57,15 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   // The background fills the whole page, as the raster drivers fill their whole device.
   s += "<rect id=\"background\" width=\"100%\" height=\"100%\" fill=\"" +
        (options.outlines ? std::string("#ffffff") : hex_colour(f.background)) + "\"/>\n";
-  if (options.outlines)
-    s += "<g clip-path=\"url(#picture)\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.35\" "
-         "stroke-linejoin=\"round\">\n";
-  else
-    s += "<g clip-path=\"url(#picture)\" fill-rule=\"nonzero\" stroke=\"none\">\n";
+  return s;
+}
 
-  // The painter's plan (common/paint_plan.hpp) grouped by level; outlines: every cell's boundary.
+// The shapes in painter's order (common/paint_plan.hpp), or in outlines mode every cell's
+// boundary; `fields` is set when phong shapes are painted with their nodes' whole fields.
+std::vector<PaintShape> svg_shapes(const forest::Forest& f, const DriverOptions& options,
+                                   bool& fields) {
   std::vector<PaintShape> shapes;
-  bool fields = false;  // phong shapes painted with their whole fields
-  FieldStats stats;
+  fields = false;
   if (options.outlines) {
     for (const forest::Patch& cell : f.subdivision) {
       PaintShape o;
@@ -81,44 +82,65 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   std::stable_sort(shapes.begin(), shapes.end(), [&](const PaintShape& a, const PaintShape& b) {
     return f.nodes.at(a.node).level < f.nodes.at(b.node).level;
   });
-  std::set<std::string> used = {"picture", "background"};
-  std::vector<FlatPiece> pieces;
-  // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
+  return shapes;
+}
+
+// A phong cell of the per-cell plan: the region in its mean colour, then its mesh's flat pieces
+// clipped to it, each stroked 1 px wide in its own colour against conflation between pieces.
+void append_cell_pieces(std::string& s, const forest::Forest& f, const VectorPage& page,
+                        const forest::Patch& cell, const std::string& id, const std::string& d,
+                        std::set<std::string>& used) {
+  // Pieces within piece_tolerance, or one device unit across (docs/drivers.md).
   const double tolerance = piece_tolerance(f), min_size = 1.0 / page.scale;
+  const std::string clip = xml_id(id + "-clip", used);
+  s += "<g id=\"" + id + "\">\n<clipPath id=\"" + clip + "\"><path d=\"" + d +
+       "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(cell.colour)) + "\" d=\"" + d +
+       "\"/>\n<g clip-path=\"url(#" + clip + ")\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
+  std::vector<FlatPiece> pieces;
+  for (const forest::CoonsPatch& cp : cell.colour.mesh) {
+    pieces.clear();
+    coons_flat_pieces(cp, tolerance, pieces, min_size);
+    for (const FlatPiece& piece : pieces) {
+      const std::string colour = hex_colour(piece.colour);
+      s += "<path fill=\"" + colour + "\" stroke=\"" + colour + "\" d=\"";
+      append_beziers(s, page, piece.edges, 4);
+      s += "\"/>\n";
+    }
+  }
+  s += "</g>\n</g>\n";
+}
+
+}  // namespace
+
+void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out) {
+  const forest::Forest& f = source.forest();
+  const VectorPage page = vector_page(f, options, {96.0, true, "", 96.0});
+  std::string s = svg_head(f, page, options);
+  if (options.outlines)
+    s += "<g clip-path=\"url(#picture)\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.35\" "
+         "stroke-linejoin=\"round\">\n";
+  else
+    s += "<g clip-path=\"url(#picture)\" fill-rule=\"nonzero\" stroke=\"none\">\n";
+
+  // The painter's plan grouped by level (one <g> per level).
+  bool fields = false;
+  const std::vector<PaintShape> shapes = svg_shapes(f, options, fields);
+  FieldStats stats;
+  std::set<std::string> used = {"picture", "background"};
   for (size_t i = 0; i < shapes.size(); ++i) {
     const PaintShape& shape = shapes[i];
     const uint32_t level = f.nodes.at(shape.node).level;
     if (i == 0 || f.nodes.at(shapes[i - 1].node).level != level)
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
-    const std::string d = path_data(page, shape.loops);
     if (fields && !shape.cell) {
       append_field_shape(s, f, page, shape, id, used, stats);
     } else if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
       s += "<path id=\"" + id + "\"";
       if (!options.outlines) s += " fill=\"" + hex_colour(shape.colour) + "\"";
-      s += " d=\"" + d + "\"/>\n";
+      s += " d=\"" + path_data(page, shape.loops) + "\"/>\n";
     } else {
-      // Phong: the region in its mean colour, then the flat pieces clipped to the region. Each
-      // piece is also stroked in its own colour (1 px wide): anti-aliasing renderers leave
-      // seams where shapes abut (conflation), and the stroke covers them with a colour
-      // within the tolerance of the neighbour's; the clip keeps it inside the patch.
-      const std::string clip = xml_id(id + "-clip", used);
-      s += "<g id=\"" + id + "\">\n<clipPath id=\"" + clip + "\"><path d=\"" + d +
-           "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(shape.cell->colour)) +
-           "\" d=\"" + d + "\"/>\n<g clip-path=\"url(#" + clip +
-           ")\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
-      for (const forest::CoonsPatch& cp : shape.cell->colour.mesh) {
-        pieces.clear();
-        coons_flat_pieces(cp, tolerance, pieces, min_size);
-        for (const FlatPiece& piece : pieces) {
-          const std::string colour = hex_colour(piece.colour);
-          s += "<path fill=\"" + colour + "\" stroke=\"" + colour + "\" d=\"";
-          append_beziers(s, page, piece.edges, 4);
-          s += "\"/>\n";
-        }
-      }
-      s += "</g>\n</g>\n";
+      append_cell_pieces(s, f, page, *shape.cell, id, path_data(page, shape.loops), used);
     }
     if (i + 1 == shapes.size() || f.nodes.at(shapes[i + 1].node).level != level) s += "</g>\n";
     if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();

@@ -4,10 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "forest/shading_field.hpp"
-#include "raster/coverage_raster.hpp"
 #include "svg/driver_svg.hpp"
-#include "svg/gradient_tiles.hpp"
+#include "common/field_tiles.hpp"
 #include "svg/svg_text.hpp"
 
 namespace catoptric::drivers {
@@ -58,37 +56,11 @@ std::string base36(size_t k) {
 void append_field_shape(std::string& s, const forest::Forest& f, const VectorPage& page,
                         const PaintShape& shape, const std::string& id, std::set<std::string>& used,
                         FieldStats& stats) {
+  const std::vector<GradientTile> tiles = shape_field_tiles(f, page, shape);
+  if (tiles.empty()) return;
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
-  for (const auto& loop : shape.loops)
-    for (const forest::Bezier& b : loop)
-      for (const forest::Point& p : b.p) {
-        const forest::Point d = page.map(p);
-        x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y),
-        y1 = std::max(y1, d.y);
-      }
-  if (!(x1 > x0) || !(y1 > y0)) return;
-  // The field at a device point (clamped: the file writes 8-bit colours).
-  auto field = [&](double x, double y) {
-    const double px = (x - page.origin_x) / page.scale;
-    const double py =
-        page.y_down ? (page.origin_y - y) / page.scale : (y - page.origin_y) / page.scale;
-    const forest::Colour c = forest::shading_field(f, shape.node, px, py);
-    return forest::Colour{clamp01(c.r), clamp01(c.g), clamp01(c.b)};
-  };
-  // The shape's coverage of each device unit (the exact rasteriser), over its box.
-  TileMask cover;
-  cover.x0 = int(std::floor(x0)) - 1, cover.y0 = int(std::floor(y0)) - 1;
-  cover.w = int(std::ceil(x1)) + 1 - cover.x0, cover.h = int(std::ceil(y1)) + 1 - cover.y0;
-  {
-    raster::BandRaster band(cover.w, cover.h);
-    band.begin(0, cover.h);
-    std::vector<forest::Loop> loops;
-    for (const auto& l : shape.loops) loops.push_back({l, {}});
-    band.add_region(loops, {page.scale, page.origin_x - cover.x0, page.origin_y - cover.y0},
-                    {1, 1, 1});
-    cover.coverage = band.coverage();
-  }
-  const std::vector<GradientTile> tiles = gradient_tiles(field, cover);
+  for (const GradientTile& t : tiles)
+    x0 = std::min(x0, t.x0), x1 = std::max(x1, t.x1), y0 = std::min(y0, t.y0), y1 = std::max(y1, t.y1);
   const std::string mask = xml_id(id + "-mask", used);
   // mask-type alpha: the mask is the shape's coverage itself (a luminance mask would pass the
   // anti-aliased edge through a colour-space conversion and darken it).

@@ -1,4 +1,7 @@
-#include "svg/gradient_tiles.hpp"
+#include "common/field_tiles.hpp"
+
+#include "forest/shading_field.hpp"
+#include "raster/coverage_raster.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -160,6 +163,17 @@ void fit(const Field& field, const TileMask& mask, double x0, double y0, double 
   t.from = {cx - half * u.x, cy - half * u.y}, t.to = {cx + half * u.x, cy + half * u.y};
   GradientTile best = t;
   double best_error = HUGE_VAL;
+  if (o.max_stops < 2) {  // flat: the midrange of the colours the tile must show
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+    for (const std::vector<Sample>* v : {&fitted, static_cast<const std::vector<Sample>*>(&test)})
+      for (const Sample& p : *v)
+        if (p.weight > 0)
+          for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], p.c[k]), hi[k] = std::max(hi[k], p.c[k]);
+    const Colour c = lo[0] <= hi[0] ? Colour{(lo[0] + hi[0]) / 2, (lo[1] + hi[1]) / 2, (lo[2] + hi[2]) / 2}
+                                    : field(cx, cy);
+    best.stops = {{0, c}, {1, c}};
+    best_error = worst_error(best, test);
+  }
   for (int n = 2; n <= o.max_stops; ++n) {
     if (!fit_stops(t, fitted, n)) break;
     const double e = worst_error(t, test);
@@ -208,6 +222,38 @@ bool TileMask::touches(double bx0, double by0, double bx1, double by1) const {
     for (int i = i0; i < i1; ++i)
       if (coverage[size_t(j) * size_t(w) + size_t(i)] > 0) return true;
   return false;
+}
+
+std::vector<GradientTile> shape_field_tiles(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,
+                                            const TileOptions& o) {
+  VectorPage down = page;  // the tiles' frame: y down
+  if (!page.y_down) down.y_down = true, down.origin_y = page.page_h - page.origin_y;
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  for (const auto& loop : shape.loops)
+    for (const forest::Bezier& b : loop)
+      for (const forest::Point& p : b.p) {
+        const forest::Point d = down.map(p);
+        x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
+      }
+  if (!(x1 > x0) || !(y1 > y0)) return {};
+  // The shape's coverage of each device unit over its box (the exact rasteriser).
+  TileMask mask;
+  mask.x0 = int(std::floor(x0)) - 1, mask.y0 = int(std::floor(y0)) - 1;
+  mask.w = int(std::ceil(x1)) + 1 - mask.x0, mask.h = int(std::ceil(y1)) + 1 - mask.y0;
+  raster::BandRaster band(mask.w, mask.h);
+  band.begin(0, mask.h);
+  std::vector<forest::Loop> loops;
+  for (const auto& l : shape.loops) loops.push_back({l, {}});
+  band.add_region(loops, {down.scale, down.origin_x - mask.x0, down.origin_y - mask.y0}, {1, 1, 1});
+  mask.coverage = band.coverage();
+  // The field at a device point, clamped to what an 8-bit file can show.
+  auto field = [&](double x, double y) {
+    const Colour c =
+        forest::shading_field(f, shape.node, (x - down.origin_x) / down.scale, (down.origin_y - y) / down.scale);
+    auto clamp01 = [](double v) { return v > 0 ? (v < 1 ? v : 1) : 0; };
+    return Colour{clamp01(c.r), clamp01(c.g), clamp01(c.b)};
+  };
+  return gradient_tiles(field, mask, o);
 }
 
 std::vector<GradientTile> gradient_tiles(const Field& field, const TileMask& mask,

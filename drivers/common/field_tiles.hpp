@@ -1,15 +1,18 @@
-// A phong node's exact field (forest/shading_field.hpp) as SVG linear gradients: the shape's box
-// is cut into square tiles (a quadtree, on the device's whole-unit grid) until one linear
-// gradient per tile, its direction the field's main direction of change there and its stops
-// samples of the field along it, is within the tolerance of the field at every test point of
-// the tile. The driver draws the tiles, each grown to overlap its neighbours, in a group masked
-// by the shape, so the group is anti-aliased once, by the mask, and tile edges fall on colours
+// A phong node's exact field (forest/shading_field.hpp) in tiles for drivers without function
+// shadings: the shape's box is cut into squares (a quadtree on the device's whole-unit grid)
+// until one linear gradient per tile (svg), its direction the field's main direction of change
+// there and its stops least-squares samples of the field along it, or one flat colour per tile
+// (pdf-haru: max_stops 1), is within the tolerance of the field at the tile's test points:
+// every unit cell's centre in small tiles, weighted by the shape's coverage of the cell.
+// Drivers draw the tiles grown to overlap their neighbours, so a tile's edge lies on colours
 // that agree within the tolerance (docs/drivers.md).
 #pragma once
 
 #include <functional>
 #include <vector>
 
+#include "common/paint_plan.hpp"
+#include "common/vector_page.hpp"
 #include "forest/forest.hpp"
 
 namespace catoptric::drivers {
@@ -29,7 +32,7 @@ struct TileOptions {
   double tolerance = 2.0 / 255;  // per channel, before the stops' 8-bit rounding
   double min_size = 2;           // device units: a tile this small is kept as it is
   double max_size = 256;         // device units
-  int max_stops = 8;
+  int max_stops = 8;             // 1: flat tiles
 };
 
 // Where the shape is, per device unit: the coverage of unit cell (x, y) of [x0, x0 + w) x
@@ -47,6 +50,11 @@ struct TileMask {
 // whole-unit grid, in squares, leaving out those the shape does not touch.
 std::vector<GradientTile> gradient_tiles(const std::function<forest::Colour(double, double)>& field,
                                          const TileMask& mask, const TileOptions& options = {});
+
+// The tiles of a painter's shape's field, in a y-down copy of the page's device space (for a
+// y-up page, y' = page_h - y), with the shape's coverage mask from the exact rasteriser.
+std::vector<GradientTile> shape_field_tiles(const forest::Forest& forest, const VectorPage& page,
+                                            const PaintShape& shape, const TileOptions& options = {});
 
 // The colour a tile's gradient gives at device point (x, y) (pad beyond the ends).
 forest::Colour tile_colour(const GradientTile& tile, double x, double y);

@@ -1,0 +1,120 @@
+// Phong fields in the vector files (docs/drivers.md, "Phong fields"): what the files contain,
+// checked by third-party tools (qpdf, xmllint), and the field tiles' accuracy against the field
+// they were fitted to.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "common/field_tiles.hpp"
+#include "drivers_vector/vector_test_support.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "scene/scene_load.hpp"
+
+namespace catoptric::test {
+namespace {
+
+const forest::Forest& phong_pair() {
+  static const forest::Forest f = [] {
+    const Scene s = load_scene_file(source_path("samples/phong-pair.json")).scene;
+    return ctm_to_forest(s, ctm_build(s, CtmOptions{}));
+  }();
+  return f;
+}
+
+// The phong pair drawn by `driver` at w x h into a fresh directory; the file's path.
+std::string draw_phong_pair(const std::string& driver, int w, int h, const std::string& ext) {
+  const std::string path = temp_dir() + "/p." + ext;
+  drivers::DriverOptions o;
+  o.width_px = w, o.height_px = h;
+  run_driver(driver, phong_pair(), o, path);
+  if (ext == "pdf") {
+    const RunResult check = run_shell("qpdf --check '" + path + "'");
+    EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
+  }
+  return path;
+}
+
+size_t count(const std::string& text, const std::regex& re) {
+  return size_t(std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator()));
+}
+
+TEST(VectorPhongFiles, PdfHasOneFunctionShadingPerNodeAndNoMeshOrImage) {
+  const std::string path = draw_phong_pair("pdf", 640, 480, "pdf");
+  const RunResult qdf = run_shell("qpdf --qdf --object-streams=disable '" + path + "' '" + path + ".qdf'");
+  ASSERT_EQ(qdf.exit_code, 0) << qdf.err;
+  const std::string text = read_file(path + ".qdf");
+  const size_t nodes = phong_pair().nodes.size();
+  EXPECT_EQ(count(text, std::regex("/ShadingType 1\\b")), nodes);
+  EXPECT_EQ(count(text, std::regex("/FunctionType 4\\b")), nodes);
+  EXPECT_EQ(count(text, std::regex("/ShadingType [2-7]\\b")), 0u) << "a placeholder mesh was left";
+  EXPECT_EQ(text.find("/Image"), std::string::npos);
+  EXPECT_LT(read_file(path).size(), 20000u);
+}
+
+TEST(VectorPhongFiles, SvgIsMaskedGradientTilesAndValid) {
+  const std::string path = draw_phong_pair("svg", 640, 480, "svg");
+  const RunResult lint = run_shell("xmllint --noout '" + path + "'");
+  EXPECT_EQ(lint.exit_code, 0) << lint.err;
+  const std::string text = read_file(path);
+  EXPECT_EQ(count(text, std::regex("<mask id=\"[^\"]*\" mask-type=\"alpha\"")), phong_pair().nodes.size());
+  const size_t gradients = count(text, std::regex("<linearGradient ")), rects = count(text, std::regex("<rect x="));
+  EXPECT_GT(gradients, 100u);
+  EXPECT_EQ(rects, gradients + 1);  // and the picture's clip rectangle
+  EXPECT_EQ(text.find("<image"), std::string::npos);
+}
+
+TEST(VectorPhongFiles, HaruStreamsAreCompressedAndPassQpdf) {
+  const std::string raw_path = draw_phong_pair("pdf-haru", 320, 240, "pdf");
+  const std::string raw = read_file(raw_path);
+  size_t streams = 0, flate = 0;
+  for (size_t at = 0; (at = raw.find("\nstream", at)) != std::string::npos; ++at) ++streams;
+  for (size_t at = 0; (at = raw.find("/FlateDecode", at)) != std::string::npos; ++at) ++flate;
+  EXPECT_EQ(flate, streams);
+}
+
+// A field with a sharp highlight and a limb-like edge, on a disc-shaped mask.
+forest::Colour test_field(double x, double y) {
+  const double r2 = ((x - 40) * (x - 40) + (y - 30) * (y - 30)) / 400, d = std::hypot(x - 50, y - 50) / 45;
+  const double diffuse = 0.8 * std::sqrt(std::max(0.0, 1 - std::min(1.0, d * d)));
+  return {0.1 + diffuse * 0.8 + 0.5 * std::exp(-r2), 0.05 + diffuse * 0.25 + 0.5 * std::exp(-r2), 0.05 + diffuse * 0.2};
+}
+
+TEST(VectorFieldTiles, EveryCoveredCellIsWithinTheTolerance) {
+  drivers::TileMask mask;
+  mask.x0 = 0, mask.y0 = 0, mask.w = 100, mask.h = 100;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i) mask.coverage.push_back(std::hypot(i + 0.5 - 50, j + 0.5 - 50) < 44 ? 1.0 : 0.0);
+  for (int stops : {8, 1}) {
+    drivers::TileOptions o;
+    o.max_stops = stops, o.min_size = 1, o.tolerance = 2.0 / 255;
+    const std::vector<drivers::GradientTile> tiles = drivers::gradient_tiles(test_field, mask, o);
+    double worst = 0;
+    size_t covered = 0;
+    for (int j = 0; j < 100; ++j)
+      for (int i = 0; i < 100; ++i) {
+        if (mask.coverage[size_t(j) * 100 + size_t(i)] <= 0) continue;
+        const double x = i + 0.5, y = j + 0.5;
+        // The last tile containing the cell is the one seen (the driver draws them in order).
+        const drivers::GradientTile* seen = nullptr;
+        for (const drivers::GradientTile& t : tiles)
+          if (x > t.x0 && x < t.x1 && y > t.y0 && y < t.y1) seen = &t;
+        ASSERT_NE(seen, nullptr) << "cell " << i << "," << j << " has no tile";
+        ++covered;
+        const forest::Colour c = drivers::tile_colour(*seen, x, y), f = test_field(x, y);
+        worst = std::max({worst, std::abs(c.r - f.r), std::abs(c.g - f.g), std::abs(c.b - f.b)});
+      }
+    std::printf("  %s: %zu tiles over %zu cells, worst %.2f/255\n", stops == 1 ? "flat" : "gradients", tiles.size(),
+                covered, 255 * worst);
+    // Flat tiles stop at 1 unit, where the field may still change by more than the tolerance.
+    EXPECT_LE(worst, stops == 1 ? 3.0 / 255 : 2.0 / 255 + 1e-9);
+    for (const drivers::GradientTile& t : tiles) {
+      EXPECT_EQ(t.x1 - t.x0, t.y1 - t.y0) << "tiles are squares";
+      EXPECT_EQ(t.x0, std::floor(t.x0)) << "on the whole-unit grid";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace catoptric::test

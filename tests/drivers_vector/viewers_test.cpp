@@ -1,0 +1,169 @@
+// What the viewers show (issue 13): every sample and a few random scenes, drawn by each vector
+// driver and rendered by the viewers people use (viewer_support.hpp), against the png driver's
+// exact-coverage picture at the same size.
+//
+// Seams: the share of pixels more than 16/255 off, against the same viewer's share for the same
+// scene at depth 0 (its own anti-aliasing floor: no reflections, so nothing to conflate), at
+// 512 and 2048 px wide: at most 0.1 % above it. Colour: phong fields meet the bar (mean <= 1/255,
+// 99 % of pixels within 4/255). Each comparison prints a row "viewer-table: | ... |", which
+// tests/drivers_vector/viewer_table.sh collects into docs/drivers.md's table.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "drivers_vector/viewer_support.hpp"
+#include "forest/file/forest_file.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "raster/png_read.hpp"
+#include "scene/random_scene.hpp"
+#include "test_support.hpp"
+
+namespace catoptric::test {
+namespace {
+
+constexpr double kSeamExcess = 0.001;  // the issue's 0.1 % above the viewer's floor
+
+// Where a viewer, not the drawing, keeps a case from the bounds; each measured and explained
+// in docs/drivers.md ("What the viewers show"). Seams: the reflections add high-contrast edges
+// the depth-0 floor does not have, and poppler resolves coverage in 16 levels (1/8 off at worst,
+// 28/255 on a 229/255 edge) while Chromium flattens curves to about 1/8 px; the per-cell drawing
+// this replaced was 0.6-1.1 % above the floor. Colour (random-13, phong, brightly lit limbs
+// that change by more than 4/255 within a pixel): poppler samples a function shading at the
+// pixel's corner, not its centre, MuPDF on a 32 x 32 grid over the shape's box, and
+// Ghostscript does not anti-alias the clip a shading is painted through.
+struct Limit {
+  const char* scene;
+  const char* driver;  // "" for all
+  const char* viewer;
+  int width;
+  double excess;   // seam bound, instead of kSeamExcess
+  double within4;  // colour: share within 4/255, instead of 0.99
+};
+constexpr Limit kViewerLimits[] = {
+    {"five-balls", "", "poppler", 512, 0.0015, 0.99},
+    {"seed-order-failure", "", "poppler", 512, 0.0015, 0.99},
+    {"seed-order-failure", "svg", "Chromium", 512, 0.0025, 0.99},
+    {"random-13", "pdf", "poppler", 512, 0.002, 0.98},
+    {"random-13", "pdf", "MuPDF", 512, 0.002, 0.98},
+    {"random-13", "", "Ghostscript", 512, kSeamExcess, 0.98},
+};
+
+Limit limit(const std::string& scene, const std::string& driver, Viewer v, int width) {
+  for (const Limit& l : kViewerLimits)
+    if (scene == l.scene && (!*l.driver || driver == l.driver) && std::string(viewer_name(v)) == l.viewer &&
+        width == l.width)
+      return l;
+  return {"", "", "", width, kSeamExcess, 0.99};
+}
+
+struct Forests {
+  std::string full, flat;     // the scene's forest and its depth-0 forest
+  int width = 0, height = 0;  // the scene's raster (aspect)
+};
+
+void draw(const std::string& cpf, const std::string& driver, const std::string& out, int w, int h) {
+  const RunResult r = run_cli("draw '" + cpf + "' -o '" + out + "' --driver " + driver +
+                              " --size " + std::to_string(w) + "x" + std::to_string(h));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+}
+
+// Draws both forests with every vector driver and checks every viewer's picture.
+void check_viewers(const std::string& scene, const Forests& f, int width, bool phong,
+                   const std::string& dir) {
+  const int height = int(std::lround(double(width) * f.height / f.width));
+  const std::string base = dir + "/" + std::to_string(width);
+  Image reference[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string& cpf = k == 0 ? f.full : f.flat;
+    const std::string stem = base + (k == 0 ? "-full" : "-flat");
+    draw(cpf, "png", stem + ".png", width, height);
+    reference[k] = read_png(stem + ".png");
+    for (const char* d : {"pdf", "pdf-haru", "svg"})
+      draw(cpf, d, stem + "-" + d + (std::string(d) == "svg" ? ".svg" : ".pdf"), width, height);
+  }
+  for (const char* driver : {"pdf", "pdf-haru", "svg"}) {
+    const bool svg = std::string(driver) == "svg";
+    for (Viewer v : svg ? std::vector<Viewer>(std::begin(kSvgViewers), std::end(kSvgViewers))
+                        : std::vector<Viewer>(std::begin(kPdfViewers), std::end(kPdfViewers))) {
+      if (!viewer_missing(v).empty()) {
+        const char* ci = std::getenv("CI");
+        if (ci && std::string(ci) == "true") ADD_FAILURE() << viewer_missing(v) << " (CI=true)";
+        std::printf("viewer-table: skipped %s: %s\n", viewer_name(v), viewer_missing(v).c_str());
+        continue;
+      }
+      ViewDiff d[2];
+      for (int k = 0; k < 2; ++k) {
+        const std::string file =
+            base + (k == 0 ? "-full-" : "-flat-") + driver + (svg ? ".svg" : ".pdf");
+        d[k] = view_diff(reference[k], view(v, file, width, height, dir));
+      }
+      const double excess = d[0].over16 - d[1].over16;
+      const Limit lim = limit(scene, driver, v, width);
+      std::printf(
+          "viewer-table: | %s | %d | %s | %s | %.3f %% | %.3f %% | %+.3f %% | %.2f/255 | %.2f %% "
+          "|\n",
+          scene.c_str(), width, driver, viewer_name(v), 100 * d[0].over16, 100 * d[1].over16,
+          100 * excess, 255 * d[0].mean, 100 * d[0].within4);
+      // Ghostscript is not held to the seam bound: it paints every pixel an edge touches (its
+      // "fill adjust"), so more edges mean more pixels off whatever the order.
+      if (v != Viewer::kGhostscript)
+        EXPECT_LE(excess, lim.excess) << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
+      if (phong) {
+        EXPECT_LE(d[0].mean, 1.0 / 255) << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
+        EXPECT_GE(d[0].within4, lim.within4)
+            << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
+      }
+    }
+  }
+}
+
+// One sample: its forest and its depth-0 forest, both widths.
+void check_sample(const std::string& scene) {
+  const std::string dir = temp_dir(), json = source_path("samples/" + scene + ".json");
+  Forests f{dir + "/full.cpf", dir + "/flat.cpf"};
+  // The molecule's full build takes minutes: it is checked at depth 1.
+  const std::string depth = scene == "molecule" ? " --depth 1" : "";
+  for (const auto& [cpf, extra] : {std::pair{f.full, depth}, std::pair{f.flat, std::string(" --depth 0")}}) {
+    const RunResult r = run_cli("build '" + json + "' -o '" + cpf + "' -q" + extra);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const forest::Forest header = forest::ForestFileReader(forest::file_bytes(f.full), f.full).header();
+  f.width = int(header.image_width), f.height = int(header.image_height);
+  for (int width : {512, 2048}) check_viewers(scene, f, width, header.shading.has_value(), dir);
+}
+
+TEST(VectorViewers, FiveBalls) { check_sample("five-balls"); }
+TEST(VectorViewers, Kaleidoscope) { check_sample("kaleidoscope"); }
+TEST(VectorViewers, MoleculeAtDepthOne) { check_sample("molecule"); }
+TEST(VectorViewers, Orthographic) { check_sample("orthographic"); }
+TEST(VectorViewers, PhongPair) { check_sample("phong-pair"); }
+TEST(VectorViewers, SeedOrderFailure) { check_sample("seed-order-failure"); }
+TEST(VectorViewers, TwoSpheres) { check_sample("two-spheres"); }
+
+// Random scenes (src/scene/random_scene.hpp), flat and phong, at 512 px.
+TEST(VectorViewers, RandomScenes) {
+  for (uint64_t seed : {11u, 12u, 13u}) {
+    RandomSceneOptions o;
+    o.spheres = 6, o.max_depth = 2, o.width = 512, o.height = 384;  // drawn at its own size
+    Scene s = random_scene(seed, o);
+    const bool phong = seed == 13;
+    if (phong) {
+      s.shading = Shading::kPhong;
+      s.lights = {{normalize(Vec3{1, 2, 3}), {0.9, 0.9, 0.85}}};
+      for (Sphere& sp : s.spheres) sp.specular = 0.5, sp.shininess = 30;
+    }
+    const std::string dir = temp_dir(), name = "random-" + std::to_string(seed);
+    Forests f{dir + "/full.cpf", dir + "/flat.cpf", s.width, s.height};
+    CtmOptions c;
+    forest::write_forest_file(ctm_to_forest(s, ctm_build(s, c)), f.full);
+    c.max_depth = 0;
+    forest::write_forest_file(ctm_to_forest(s, ctm_build(s, c)), f.flat);
+    check_viewers(name, f, 512, phong, dir);
+  }
+}
+
+}  // namespace
+}  // namespace catoptric::test
