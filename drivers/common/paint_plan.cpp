@@ -132,13 +132,11 @@ class Planner {
     if (other == parent(n)) return;  // a reflection over its mirror: drawn by the reflection alone
     const int32_t top = lowest_common(other, n);
     if (other != kBackground && !is_ancestor(other, n)) {
-      replace_[{other, chain}] = owner;  // the earlier neighbour reaches under the owner
-      ++plan_.lips;
+      replace_[{other, chain}] = {owner, true};  // the earlier neighbour reaches under the owner
     }
-    for (int32_t x = parent(n); x != top && x >= 0; x = parent(x)) {
-      replace_[{x, chain}] = owner;  // shapes between would paint along the chain: stop short
-      ++plan_.stops;
-    }
+    for (int32_t x = parent(n); x != top && x >= 0; x = parent(x))
+      replace_[{x, chain}] = {owner,
+                              false};  // shapes between would paint along the chain: stop short
   }
 
   const std::vector<Bezier>& detour(uint32_t chain, uint32_t cell) {
@@ -161,7 +159,8 @@ class Planner {
         for (const ChainRef& r : l.chains) {
           auto it = replace_.find({int32_t(node), r.chain});
           std::vector<Bezier> part =
-              it == replace_.end() ? std::vector<Bezier>{} : detour(r.chain, it->second);
+              it == replace_.end() ? std::vector<Bezier>{} : detour(r.chain, it->second.cell);
+          if (!part.empty()) ++(it->second.lip ? plan_.lips : plan_.stops);
           if (part.empty()) {
             part = forest::oriented_chain(f_.chains, r);
           } else if (r.reversed) {
@@ -196,7 +195,11 @@ class Planner {
   std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
   std::vector<forest::Colour> colour_;              // per node: its cells' colour
   std::vector<uint32_t> rank_;                      // per node: its place in the painting order
-  std::map<std::pair<int32_t, uint32_t>, uint32_t> replace_;  // (node, chain) -> cell of the detour
+  struct Detour {
+    uint32_t cell;  // the cell the detour runs through
+    bool lip;       // reaching under it (else stopping short of the chain)
+  };
+  std::map<std::pair<int32_t, uint32_t>, Detour> replace_;  // (node, chain) -> its replacement
   std::map<std::pair<uint32_t, uint32_t>, std::vector<Bezier>> detours_;
   PaintPlan plan_{true, false, {}, 0, 0, 0, 0, 0, {}};
 };

@@ -37,7 +37,7 @@ struct PaintPlan {
   bool phong = false;          // painter's plan with colour fields: the driver paints each
                                // shape with its node's whole field
   std::string why_per_cell;    // why the forest got the per-cell plan
-  size_t lips = 0, stops = 0;  // chains replaced by a detour: under a later cell / short of it
+  size_t lips = 0, stops = 0;  // chains replaced by their detour: under a later cell / short of it
   size_t missing_detours = 0;  // chains that needed a detour and have none (vertical chains)
   size_t irregular = 0;        // chains not used once from each side (degenerate spikes)
   // Chains of an additive patch that no cell of its subtree uses: where a reflection's outline

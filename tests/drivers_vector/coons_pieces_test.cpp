@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "raster/coverage_raster.hpp"
 #include "common/coons_pieces.hpp"
+#include "raster/coverage_raster.hpp"
 
 namespace catoptric::test {
 namespace {

@@ -18,8 +18,8 @@ namespace catoptric::test {
 namespace {
 
 // The shapes composited with "over", from the background up.
-std::vector<double> composite(const forest::Forest& f, const std::vector<drivers::PaintShape>& shapes, int w,
-                              int h) {
+std::vector<double> composite(const forest::Forest& f,
+                              const std::vector<drivers::PaintShape>& shapes, int w, int h) {
   std::vector<double> rgb(size_t(w) * h * 3);
   for (size_t p = 0; p < size_t(w) * h; ++p)
     rgb[3 * p] = f.background.r, rgb[3 * p + 1] = f.background.g, rgb[3 * p + 2] = f.background.b;
@@ -46,7 +46,8 @@ double share_off(const std::vector<double>& a, const std::vector<double>& b) {
   for (size_t p = 0; p < a.size() / 3; ++p) {
     double worst = 0;
     for (int k = 0; k < 3; ++k)
-      worst = std::max(worst, std::abs(std::clamp(a[3 * p + k], 0.0, 1.0) - std::clamp(b[3 * p + k], 0.0, 1.0)));
+      worst = std::max(
+          worst, std::abs(std::clamp(a[3 * p + k], 0.0, 1.0) - std::clamp(b[3 * p + k], 0.0, 1.0)));
     off += worst > 16.0 / 255;
   }
   return double(off) / double(a.size() / 3);
@@ -64,7 +65,8 @@ std::vector<drivers::PaintShape> cells_one_by_one(const forest::Forest& f) {
 }
 
 TEST(VectorPaintPlan, ComposedOverItIsTheExactPictureForEveryFlatSample) {
-  for (const char* name : {"two-spheres", "five-balls", "kaleidoscope", "seed-order-failure", "orthographic"}) {
+  for (const char* name :
+       {"two-spheres", "five-balls", "kaleidoscope", "seed-order-failure", "orthographic"}) {
     const Scene s = load_scene_file(source_path(std::string("samples/") + name + ".json")).scene;
     const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
     const drivers::PaintPlan plan = drivers::paint_plan(f);
@@ -73,13 +75,16 @@ TEST(VectorPaintPlan, ComposedOverItIsTheExactPictureForEveryFlatSample) {
     const std::vector<double> exact = reference_raster(f, w, h);
     const double painter = share_off(composite(f, plan.shapes, w, h), exact);
     const double per_cell = share_off(composite(f, cells_one_by_one(f), w, h), exact);
-    std::printf("  %s: painter's plan %.4f %% of pixels > 16/255 off (%zu lips, %zu stops), cells one by one %.3f %%\n",
-                name, 100 * painter, plan.lips, plan.stops, 100 * per_cell);
+    std::printf(
+        "  %s: painter's plan %.4f %% of pixels > 16/255 off (%zu lips, %zu stops), cells one by "
+        "one %.3f %%\n",
+        name, 100 * painter, plan.lips, plan.stops, 100 * per_cell);
     // What is left (kaleidoscope 0.06 %, the others under 0.02 %) is where three cells meet (a
     // lip ends at its chain's end) and where a reflection's outline runs a grid point inside its
     // mirror's (PaintPlan::unmatched: the cells between are slivers the chains cannot name).
     EXPECT_LT(painter, 0.001) << name;
-    if (std::string(name) != "two-spheres") EXPECT_GT(per_cell, 5 * std::max(painter, 1e-4)) << name;
+    if (std::string(name) != "two-spheres")
+      EXPECT_GT(per_cell, 5 * std::max(painter, 1e-4)) << name;
   }
 }
 

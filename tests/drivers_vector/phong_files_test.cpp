@@ -37,12 +37,14 @@ std::string draw_phong_pair(const std::string& driver, int w, int h, const std::
 }
 
 size_t count(const std::string& text, const std::regex& re) {
-  return size_t(std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator()));
+  return size_t(
+      std::distance(std::sregex_iterator(text.begin(), text.end(), re), std::sregex_iterator()));
 }
 
 TEST(VectorPhongFiles, PdfHasOneFunctionShadingPerNodeAndNoMeshOrImage) {
   const std::string path = draw_phong_pair("pdf", 640, 480, "pdf");
-  const RunResult qdf = run_shell("qpdf --qdf --object-streams=disable '" + path + "' '" + path + ".qdf'");
+  const RunResult qdf =
+      run_shell("qpdf --qdf --object-streams=disable '" + path + "' '" + path + ".qdf'");
   ASSERT_EQ(qdf.exit_code, 0) << qdf.err;
   const std::string text = read_file(path + ".qdf");
   const size_t nodes = phong_pair().nodes.size();
@@ -58,8 +60,10 @@ TEST(VectorPhongFiles, SvgIsMaskedGradientTilesAndValid) {
   const RunResult lint = run_shell("xmllint --noout '" + path + "'");
   EXPECT_EQ(lint.exit_code, 0) << lint.err;
   const std::string text = read_file(path);
-  EXPECT_EQ(count(text, std::regex("<mask id=\"[^\"]*\" mask-type=\"alpha\"")), phong_pair().nodes.size());
-  const size_t gradients = count(text, std::regex("<linearGradient ")), rects = count(text, std::regex("<rect x="));
+  EXPECT_EQ(count(text, std::regex("<mask id=\"[^\"]*\" mask-type=\"alpha\"")),
+            phong_pair().nodes.size());
+  const size_t gradients = count(text, std::regex("<linearGradient ")),
+               rects = count(text, std::regex("<rect x="));
   EXPECT_GT(gradients, 100u);
   EXPECT_EQ(rects, gradients + 1);  // and the picture's clip rectangle
   EXPECT_EQ(text.find("<image"), std::string::npos);
@@ -76,16 +80,19 @@ TEST(VectorPhongFiles, HaruStreamsAreCompressedAndPassQpdf) {
 
 // A field with a sharp highlight and a limb-like edge, on a disc-shaped mask.
 forest::Colour test_field(double x, double y) {
-  const double r2 = ((x - 40) * (x - 40) + (y - 30) * (y - 30)) / 400, d = std::hypot(x - 50, y - 50) / 45;
+  const double r2 = ((x - 40) * (x - 40) + (y - 30) * (y - 30)) / 400,
+               d = std::hypot(x - 50, y - 50) / 45;
   const double diffuse = 0.8 * std::sqrt(std::max(0.0, 1 - std::min(1.0, d * d)));
-  return {0.1 + diffuse * 0.8 + 0.5 * std::exp(-r2), 0.05 + diffuse * 0.25 + 0.5 * std::exp(-r2), 0.05 + diffuse * 0.2};
+  return {0.1 + diffuse * 0.8 + 0.5 * std::exp(-r2), 0.05 + diffuse * 0.25 + 0.5 * std::exp(-r2),
+          0.05 + diffuse * 0.2};
 }
 
 TEST(VectorFieldTiles, EveryCoveredCellIsWithinTheTolerance) {
   drivers::TileMask mask;
   mask.x0 = 0, mask.y0 = 0, mask.w = 100, mask.h = 100;
   for (int j = 0; j < 100; ++j)
-    for (int i = 0; i < 100; ++i) mask.coverage.push_back(std::hypot(i + 0.5 - 50, j + 0.5 - 50) < 44 ? 1.0 : 0.0);
+    for (int i = 0; i < 100; ++i)
+      mask.coverage.push_back(std::hypot(i + 0.5 - 50, j + 0.5 - 50) < 44 ? 1.0 : 0.0);
   for (int stops : {8, 1}) {
     drivers::TileOptions o;
     o.max_stops = stops, o.min_size = 1, o.tolerance = 2.0 / 255;
@@ -105,8 +112,8 @@ TEST(VectorFieldTiles, EveryCoveredCellIsWithinTheTolerance) {
         const forest::Colour c = drivers::tile_colour(*seen, x, y), f = test_field(x, y);
         worst = std::max({worst, std::abs(c.r - f.r), std::abs(c.g - f.g), std::abs(c.b - f.b)});
       }
-    std::printf("  %s: %zu tiles over %zu cells, worst %.2f/255\n", stops == 1 ? "flat" : "gradients", tiles.size(),
-                covered, 255 * worst);
+    std::printf("  %s: %zu tiles over %zu cells, worst %.2f/255\n",
+                stops == 1 ? "flat" : "gradients", tiles.size(), covered, 255 * worst);
     // Flat tiles stop at 1 unit, where the field may still change by more than the tolerance.
     EXPECT_LE(worst, stops == 1 ? 3.0 / 255 : 2.0 / 255 + 1e-9);
     for (const drivers::GradientTile& t : tiles) {

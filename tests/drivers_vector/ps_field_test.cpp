@@ -20,7 +20,8 @@ namespace catoptric::test {
 namespace {
 
 // Evaluates each node's program at `points` with gs; returns r g b per point and node.
-std::vector<double> run_programs(const forest::Forest& f, const std::vector<forest::Point>& points) {
+std::vector<double> run_programs(const forest::Forest& f,
+                                 const std::vector<forest::Point>& points) {
   std::ostringstream ps;
   ps.precision(17);
   for (uint32_t n = 0; n < f.nodes.size(); ++n) {
@@ -77,7 +78,8 @@ TEST(VectorPsField, GhostscriptEvaluatesARandomPhongSceneAsTheForest) {
   o.spheres = 6, o.max_depth = 2, o.width = 512, o.height = 384;
   Scene s = random_scene(13, o);
   s.shading = Shading::kPhong;
-  s.lights = {{normalize(Vec3{1, 2, 3}), {0.9, 0.9, 0.85}}, {normalize(Vec3{-2, 0.5, 1}), {0.2, 0.2, 0.3}}};
+  s.lights = {{normalize(Vec3{1, 2, 3}), {0.9, 0.9, 0.85}},
+              {normalize(Vec3{-2, 0.5, 1}), {0.2, 0.2, 0.3}}};
   for (Sphere& sp : s.spheres) sp.specular = 0.5, sp.shininess = 30;
   expect_programs_match_the_field(ctm_to_forest(s, ctm_build(s, CtmOptions{})));
 }

@@ -64,8 +64,8 @@ TEST(VectorCli, BadPageIsInputErrorAndLeavesNoFile) {
 TEST(VectorCli, CtmSamplesMatchThePngDriver) {
   const std::string dir = temp_dir();
   const std::pair<const char*, const char*> samples[] = {
-      {"two-spheres", ""}, {"phong-pair", ""}, {"five-balls", ""}, {"orthographic", ""},
-      {"kaleidoscope", ""}, {"molecule", " --depth 1"}};
+      {"two-spheres", ""},  {"phong-pair", ""},   {"five-balls", ""},
+      {"orthographic", ""}, {"kaleidoscope", ""}, {"molecule", " --depth 1"}};
   for (const auto& [scene, build_args] : samples) {
     SCOPED_TRACE(scene);
     const std::string cpf = dir + "/" + scene + ".cpf";
@@ -83,7 +83,8 @@ TEST(VectorCli, CtmSamplesMatchThePngDriver) {
     // docs/forest-format.md).
     const std::string big = draw("size.png", "--size 1024x1024");
     EXPECT_LT(std::filesystem::file_size(cpf), std::filesystem::file_size(big));
-    std::printf("  %s: forest %ju bytes, 1024x1024 PNG %ju bytes\n", scene, uintmax_t(std::filesystem::file_size(cpf)),
+    std::printf("  %s: forest %ju bytes, 1024x1024 PNG %ju bytes\n", scene,
+                uintmax_t(std::filesystem::file_size(cpf)),
                 uintmax_t(std::filesystem::file_size(big)));
     const Image ref = read_image(draw("ref.png", "--size 256x256"));
     for (const char* driver : {"pdf", "pdf-haru"}) {
@@ -113,10 +114,11 @@ TEST(VectorCli, CtmSamplesMatchThePngDriver) {
     write_file(ppm + ".png", png.out);
     EXPECT_LE(mean_abs_difference(read_image(ppm + ".png"), ref), 0.5 / 255) << "pnm";
     const std::string pwg = draw("x.pwg", "--size 256x256 --dpi 72");
-    ASSERT_EQ(run_shell("/usr/lib/cups/filter/rastertopdf 1 user title 1 '' '" + pwg + "' > '" + pwg +
-                        ".pdf' && pdftoppm -png -singlefile -r 72 '" + pwg + ".pdf' '" + pwg + "'")
-                  .exit_code,
-              0);
+    ASSERT_EQ(
+        run_shell("/usr/lib/cups/filter/rastertopdf 1 user title 1 '' '" + pwg + "' > '" + pwg +
+                  ".pdf' && pdftoppm -png -singlefile -r 72 '" + pwg + ".pdf' '" + pwg + "'")
+            .exit_code,
+        0);
     const double pwg_mad = mean_abs_difference(read_image(pwg + ".png"), ref);
     EXPECT_LE(pwg_mad, 2.0 / 255) << "pwg: " << pwg_mad * 255 << "/255";
     std::printf("  %s pwg: mean abs difference %.3f/255\n", scene, pwg_mad * 255);

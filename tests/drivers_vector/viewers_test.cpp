@@ -53,8 +53,8 @@ constexpr Limit kViewerLimits[] = {
 
 Limit limit(const std::string& scene, const std::string& driver, Viewer v, int width) {
   for (const Limit& l : kViewerLimits)
-    if (scene == l.scene && (!*l.driver || driver == l.driver) && std::string(viewer_name(v)) == l.viewer &&
-        width == l.width)
+    if (scene == l.scene && (!*l.driver || driver == l.driver) &&
+        std::string(viewer_name(v)) == l.viewer && width == l.width)
       return l;
   return {"", "", "", width, kSeamExcess, 0.99};
 }
@@ -110,9 +110,11 @@ void check_viewers(const std::string& scene, const Forests& f, int width, bool p
       // Ghostscript is not held to the seam bound: it paints every pixel an edge touches (its
       // "fill adjust"), so more edges mean more pixels off whatever the order.
       if (v != Viewer::kGhostscript)
-        EXPECT_LE(excess, lim.excess) << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
+        EXPECT_LE(excess, lim.excess)
+            << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
       if (phong) {
-        EXPECT_LE(d[0].mean, 1.0 / 255) << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
+        EXPECT_LE(d[0].mean, 1.0 / 255)
+            << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
         EXPECT_GE(d[0].within4, lim.within4)
             << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
       }
@@ -126,22 +128,38 @@ void check_sample(const std::string& scene) {
   Forests f{dir + "/full.cpf", dir + "/flat.cpf"};
   // The molecule's full build takes minutes: it is checked at depth 1.
   const std::string depth = scene == "molecule" ? " --depth 1" : "";
-  for (const auto& [cpf, extra] : {std::pair{f.full, depth}, std::pair{f.flat, std::string(" --depth 0")}}) {
+  for (const auto& [cpf, extra] :
+       {std::pair{f.full, depth}, std::pair{f.flat, std::string(" --depth 0")}}) {
     const RunResult r = run_cli("build '" + json + "' -o '" + cpf + "' -q" + extra);
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
-  const forest::Forest header = forest::ForestFileReader(forest::file_bytes(f.full), f.full).header();
+  const forest::Forest header =
+      forest::ForestFileReader(forest::file_bytes(f.full), f.full).header();
   f.width = int(header.image_width), f.height = int(header.image_height);
   for (int width : {512, 2048}) check_viewers(scene, f, width, header.shading.has_value(), dir);
 }
 
-TEST(VectorViewers, FiveBalls) { check_sample("five-balls"); }
-TEST(VectorViewers, Kaleidoscope) { check_sample("kaleidoscope"); }
-TEST(VectorViewers, MoleculeAtDepthOne) { check_sample("molecule"); }
-TEST(VectorViewers, Orthographic) { check_sample("orthographic"); }
-TEST(VectorViewers, PhongPair) { check_sample("phong-pair"); }
-TEST(VectorViewers, SeedOrderFailure) { check_sample("seed-order-failure"); }
-TEST(VectorViewers, TwoSpheres) { check_sample("two-spheres"); }
+TEST(VectorViewers, FiveBalls) {
+  check_sample("five-balls");
+}
+TEST(VectorViewers, Kaleidoscope) {
+  check_sample("kaleidoscope");
+}
+TEST(VectorViewers, MoleculeAtDepthOne) {
+  check_sample("molecule");
+}
+TEST(VectorViewers, Orthographic) {
+  check_sample("orthographic");
+}
+TEST(VectorViewers, PhongPair) {
+  check_sample("phong-pair");
+}
+TEST(VectorViewers, SeedOrderFailure) {
+  check_sample("seed-order-failure");
+}
+TEST(VectorViewers, TwoSpheres) {
+  check_sample("two-spheres");
+}
 
 // Random scenes (src/scene/random_scene.hpp), flat and phong, at 512 px.
 TEST(VectorViewers, RandomScenes) {

@@ -30,7 +30,9 @@ double get_f64(const std::string& s, size_t at) {
   std::memcpy(&v, s.data() + at, 8);
   return v;
 }
-void put_u32(std::string& s, size_t at, uint32_t v) { std::memcpy(s.data() + at, &v, 4); }
+void put_u32(std::string& s, size_t at, uint32_t v) {
+  std::memcpy(s.data() + at, &v, 4);
+}
 uint32_t crc(const std::string& s, size_t at, size_t n) {
   return uint32_t(crc32(0, reinterpret_cast<const Bytef*>(s.data() + at), uInt(n)));
 }
@@ -38,7 +40,8 @@ uint32_t crc(const std::string& s, size_t at, size_t n) {
 // The SHAD table entry: (offset, length), or (0, 0).
 std::pair<uint64_t, uint64_t> shad(const std::string& f) {
   for (uint32_t k = 0; k < get_u32(f, 12); ++k)
-    if (f.substr(16 + 24 * k, 4) == "SHAD") return {get_u64(f, 16 + 24 * k + 8), get_u64(f, 16 + 24 * k + 16)};
+    if (f.substr(16 + 24 * k, 4) == "SHAD")
+      return {get_u64(f, 16 + 24 * k + 8), get_u64(f, 16 + 24 * k + 16)};
   return {0, 0};
 }
 
@@ -46,7 +49,8 @@ std::pair<uint64_t, uint64_t> shad(const std::string& f) {
 void fix_crcs(std::string& f) {
   const uint32_t n = get_u32(f, 12);
   for (uint32_t k = 0; k < n; ++k)
-    if (f.substr(16 + 24 * k, 4) == "SHAD") put_u32(f, 16 + 24 * k + 4, crc(f, shad(f).first, shad(f).second));
+    if (f.substr(16 + 24 * k, 4) == "SHAD")
+      put_u32(f, 16 + 24 * k + 4, crc(f, shad(f).first, shad(f).second));
   put_u32(f, 16 + 24 * n, crc(f, 0, 16 + 24 * n));
 }
 
@@ -92,7 +96,8 @@ TEST(ForestShadingFile, ShadSectionFollowsTheSpecAndRoundTrips) {
   EXPECT_EQ(get_u32(file, at + 12), 1u);
   EXPECT_EQ(get_f64(file, at + 16 + 8), 0.534522483825);
   EXPECT_EQ(get_f64(file, at + 16 + 48 + 88 + 24), 0.6);  // second sphere's radius
-  EXPECT_EQ(get_f64(file, at + 16 + 48 + 88 * (spheres - 1) + 80), 40.0);  // last sphere's shininess
+  EXPECT_EQ(get_f64(file, at + 16 + 48 + 88 * (spheres - 1) + 80),
+            40.0);  // last sphere's shininess
   const Forest g = decode_forest(file, "mem.cpf");
   ASSERT_TRUE(g.shading.has_value());
   ASSERT_EQ(g.shading->spheres.size(), spheres);
@@ -105,7 +110,8 @@ TEST(ForestShadingFile, ShadSectionFollowsTheSpecAndRoundTrips) {
   }
   // A flat forest has none.
   EXPECT_EQ(shad(encode_forest(fixtures::fixture_discs())).first, 0u);
-  EXPECT_FALSE(decode_forest(encode_forest(fixtures::fixture_discs()), "flat.cpf").shading.has_value());
+  EXPECT_FALSE(
+      decode_forest(encode_forest(fixtures::fixture_discs()), "flat.cpf").shading.has_value());
 }
 
 TEST(ForestShadingFile, VersionThreeFilesAreReadAndIgnoreShad) {
