@@ -86,7 +86,7 @@ Action add_info(CLI::App& app) {
     forest::ForestFileReader r(forest::file_bytes(*path), *path);
     const forest::Forest& f = r.header();
     std::printf("file: %s, %llu bytes, catoptric forest version %u\n", path->c_str(),
-                (unsigned long long)r.file_size(), forest::kForestFileVersion);
+                (unsigned long long)r.file_size(), r.version());
     std::printf(
         "image: %ux%u, image plane %.9g x %.9g (half sizes), %s camera\n", f.image_width,
         f.image_height, f.camera.half_width, f.camera.half_height,

@@ -137,6 +137,7 @@ void check_sample(const std::string& scene) {
       forest::ForestFileReader(forest::file_bytes(f.full), f.full).header();
   f.width = int(header.image_width), f.height = int(header.image_height);
   for (int width : {512, 2048}) check_viewers(scene, f, width, header.shading.has_value(), dir);
+  run_shell("rm -rf '" + dir + "'");  // tens of MB of pictures
 }
 
 TEST(VectorViewers, FiveBalls) {
@@ -180,6 +181,7 @@ TEST(VectorViewers, RandomScenes) {
     c.max_depth = 0;
     forest::write_forest_file(ctm_to_forest(s, ctm_build(s, c)), f.flat);
     check_viewers(name, f, 512, phong, dir);
+    run_shell("rm -rf '" + dir + "'");
   }
 }
 
