@@ -49,6 +49,8 @@ endfunction()
 find_library(HPDF_LIBRARY NAMES hpdf REQUIRED)
 find_path(HPDF_INCLUDE_DIR hpdf.h REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-pdf cairo-svg)
+# qpdf's library adds the function shadings Cairo cannot write to the pdf driver's file.
+pkg_check_modules(QPDF REQUIRED IMPORTED_TARGET libqpdf)
 
 # The engine (src/): it never sees drivers/.
 catoptric_module(core     src/core     glm::glm Threads::Threads TBB::tbb)
@@ -66,10 +68,10 @@ catoptric_module(import   src/import   catoptric_scene)
 target_include_directories(catoptric_import SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
 
 # Output drivers: they see only the forest (src/forest), the shared rasteriser (src/raster) and
-# the output file (src/io). libcups writes PWG Raster.
+# the output file (src/io). libcups writes PWG Raster; libqpdf adds the PDF function shadings.
 find_library(CUPS_LIBRARY NAMES cups REQUIRED)
 find_path(CUPS_INCLUDE_DIR cups/raster.h REQUIRED)
-catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO ${HPDF_LIBRARY}
+catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO PkgConfig::QPDF ${HPDF_LIBRARY}
                  ${CUPS_LIBRARY})
 target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR} ${CUPS_INCLUDE_DIR})
 

@@ -6,19 +6,31 @@
 // before anything is allocated, offsets against the file size, floats for finiteness, parents
 // for order (a parent precedes its child, so there are no cycles). Every failure is an
 // InputError "FILE: section TAG at byte N: reason".
+//
+// Files: forest_writer.cpp (encode_forest), forest_reader.cpp (the header, section table and
+// small sections), forest_patch_reader.cpp (patch records and SUBP blocks), byte_sources.cpp,
+// and file_layout.hpp (constants and encodings writer and reader share).
 #pragma once
 
 #include <cstdint>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "forest/forest.hpp"
 
+namespace catoptric::forest::codec {
+class In;
+}
+
 namespace catoptric::forest {
 
-inline constexpr uint32_t kForestFileVersion = 3;
+// Version 4 adds the optional section SHAD (the shading model of phong forests); version 3
+// files are read as before.
+inline constexpr uint32_t kForestFileVersion = 4;
+inline constexpr uint32_t kOldestForestFileVersion = 3;
 
 // The whole file in memory. Coordinates are stored on a grid of q = 2h / 2^k (h: the image
 // plane's half height, k chosen so q <= tolerance / 4, docs/forest-format.md), so a forest
@@ -46,9 +58,9 @@ struct SectionInfo {
 
 struct YIndexEntry {
   double y_min = 0, y_max = 0;  // the patch's box rounded outwards to the grid
-  uint64_t offset = 0;  // absolute offset of the compressed SUBP block holding the patch
-  uint32_t slot = 0;    // the patch's place in that block
-  uint32_t index = 0;   // the patch's number: its position in Forest::subdivision
+  uint64_t offset = 0;          // absolute offset of the compressed SUBP block holding the patch
+  uint32_t slot = 0;            // the patch's place in that block
+  uint32_t index = 0;           // the patch's number: its position in Forest::subdivision
 };
 
 class ForestFileReader {
@@ -66,6 +78,7 @@ class ForestFileReader {
   // Reads one subdivision patch record through the index (its record CRC is checked).
   Patch read_subdivision_patch(const YIndexEntry& entry);
   uint64_t file_size() const { return bytes_->size(); }
+  uint32_t version() const { return version_; }
   uint32_t additive_count() const { return additive_count_; }
   uint32_t subdivision_count() const { return subdivision_count_; }
   // The coordinate grid step q and the shared chains (loaded with the header).
@@ -73,16 +86,34 @@ class ForestFileReader {
   const std::vector<std::vector<Bezier>>& chains() const { return chains_; }
 
  private:
+  // The constructor's steps, one per part of the file, in file order (docs/forest-format.md).
+  struct HeadCounts {
+    uint32_t spheres = 0, nodes = 0;
+  };
+  void read_section_table();
+  HeadCounts read_head();
+  void read_names(uint32_t spheres);
+  void read_nodes(uint32_t nodes, uint32_t spheres);
+  void read_chains();
+  void read_stats();        // optional section STAT
+  void read_shading();  // optional section SHAD (version 4)
+  void read_block_table();  // SUBP's block headers
+  void read_y_index();
+  // Section access: the table entry, the payload with its CRC checked, a wrapped one inflated.
+  const SectionInfo& section(const char* tag) const;
   std::string section_bytes(const SectionInfo& s);
   std::string inflated_section(const char* tag);
   // The records of the SUBP block at `offset` (the last block is cached); `next` gets the
   // offset of the block after it.
   const std::vector<std::string>& subdivision_block(uint64_t offset, uint64_t* next);
-  Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where, bool subdivision);
+  // Patch records (forest_patch_reader.cpp): the whole record, and its parts.
+  Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where,
+                     bool subdivision);
+  uint64_t decode_loops(codec::In& in, Patch& p);
+  void decode_colour(codec::In& in, Patch& p, bool subdivision, uint64_t& segments);
   // Per node, the flat contribution that derived subdivision colours sum (forest.hpp): from
   // the ADDP records, scanned once on first use (only up to each record's colour).
   const std::vector<std::optional<Colour>>& contributions();
-  const SectionInfo& section(const char* tag) const;
   // The index entry's rows are the patch's box rounded outwards to the grid.
   bool matches_index(const Patch& p, const YIndexEntry& e) const;
   std::unique_ptr<ByteSource> bytes_;
@@ -91,11 +122,12 @@ class ForestFileReader {
   Forest header_;
   std::vector<YIndexEntry> y_index_;
   uint32_t additive_count_ = 0, subdivision_count_ = 0;
+  uint32_t version_ = 0;
   double quantum_ = 1;
   std::vector<std::vector<Bezier>> chains_;
-  uint64_t segments_built_ = 0;  // segments assembled so far (bounded: see the .cpp)
-  uint64_t block_offset_ = 0;    // the cached SUBP block (0: none)
-  std::vector<uint64_t> blocks_; // absolute offsets of the SUBP blocks, in order
+  uint64_t segments_built_ = 0;   // segments assembled so far (bounded: see the .cpp)
+  uint64_t block_offset_ = 0;     // the cached SUBP block (0: none)
+  std::vector<uint64_t> blocks_;  // absolute offsets of the SUBP blocks, in order
   std::optional<std::vector<std::optional<Colour>>> contributions_;
   std::vector<std::string> block_;
 };
