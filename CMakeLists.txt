@@ -107,21 +107,41 @@ if(CATOPTRIC_BENCH)
 endif()
 
 # libFuzzer targets, each compiled from the few sources it needs (so a sanitizer build stays
-# fast): the .cpf reader and the scene parser. scripts/fuzz-smoke.sh builds and runs them.
+# fast): the .cpf reader and the scene parser. scripts/fuzz.sh builds (scripts/fuzz-build.sh)
+# and runs one, scripts/fuzz-smoke.sh all briefly, scripts/fuzz-coverage.sh measures their
+# coverage (a build with CATOPTRIC_FUZZ_SANITIZERS empty and CATOPTRIC_FUZZ_COVERAGE=ON).
 if(CATOPTRIC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CATOPTRIC_FUZZ needs clang (CXX=clang++)")
   endif()
-  set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+  set(CATOPTRIC_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz targets (may be empty)")
+  option(CATOPTRIC_FUZZ_COVERAGE "Source-based coverage (llvm-cov) in the fuzz targets" OFF)
+  set(SANITIZE_FLAGS -g -O1)
+  if(CATOPTRIC_FUZZ_SANITIZERS)
+    list(APPEND SANITIZE_FLAGS -fsanitize=${CATOPTRIC_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
+  endif()
+  set(FUZZ_FLAGS -fsanitize=fuzzer ${SANITIZE_FLAGS})
+  if(CATOPTRIC_FUZZ_COVERAGE)
+    list(APPEND FUZZ_FLAGS -fprofile-instr-generate -fcoverage-mapping)
+  endif()
   file(GLOB_RECURSE FOREST_SOURCES src/forest/*.cpp)
-  add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} src/io/output_file.cpp
-    src/raster/coverage_raster.cpp src/raster/flatten.cpp)
+  # The structure-aware mutator is not instrumented: its code is not what is being covered.
+  add_library(cpf_mutator OBJECT fuzz/cpf_mutator.cpp)
+  target_include_directories(cpf_mutator PRIVATE src)
+  target_compile_options(cpf_mutator PRIVATE ${SANITIZE_FLAGS})
+  # forest_fuzz: the .cpf reader, and what `catoptric draw` does with what it accepts (every driver).
+  file(GLOB_RECURSE FUZZ_DRIVER_SOURCES drivers/*.cpp)
+  list(FILTER FUZZ_DRIVER_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
+  add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} ${FUZZ_DRIVER_SOURCES} src/io/output_file.cpp
+    src/io/raster_writer.cpp src/raster/coverage_raster.cpp src/raster/flatten.cpp src/raster/band_render.cpp
+    src/core/progress.cpp $<TARGET_OBJECTS:cpf_mutator>)
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
   foreach(t forest_fuzz scene_fuzz)
     target_include_directories(${t} PRIVATE src)
     target_compile_options(${t} PRIVATE ${FUZZ_FLAGS})
     target_link_options(${t} PRIVATE ${FUZZ_FLAGS})
   endforeach()
-  target_link_libraries(forest_fuzz PRIVATE ZLIB::ZLIB)
+  target_include_directories(forest_fuzz PRIVATE drivers ${HPDF_INCLUDE_DIR})
+  target_link_libraries(forest_fuzz PRIVATE ZLIB::ZLIB PNG::PNG PkgConfig::CAIRO ${HPDF_LIBRARY} Threads::Threads)
   target_link_libraries(scene_fuzz PRIVATE nlohmann_json::nlohmann_json glm::glm)
 endif()

@@ -33,6 +33,7 @@ constexpr uint64_t kMaxSegmentsPerPatch = 1u << 22;
 constexpr uint64_t kMaxSegmentsTotal = 1u << 26;
 constexpr size_t kBlockPatches = 64;  // subdivision patches per compressed SUBP block
 constexpr double kColourScale = 4096;  // fixed point of mesh-tree vertex colours (0.06/255)
+constexpr double kMinGridStep = 1e-150, kMaxCoordinate = 1e150;  // bounds of q and of q * 2^50
 
 uint32_t quant_bits_for(const Forest& f) { return file_grid_bits(f.camera.half_height, f.tolerance); }
 
@@ -497,8 +498,16 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
   const uint32_t bits = in.u32();
   if (bits < 8 || bits > 48) in.fail("grid bits " + std::to_string(bits) + " outside 8..48");
   if (in.u32() != 0) in.fail("reserved field is not zero");
-  in.end();
   quantum_ = 2 * c.half_height / std::ldexp(1.0, int(bits));
+  // Every grid coordinate (|g| <= 2^50) must stay a finite, normal double, with room for the
+  // arithmetic on it: a tiny half height made q zero, a huge one made coordinates infinite.
+  if (!(quantum_ >= kMinGridStep) || quantum_ * double(codec::kMaxGridCoordinate) > kMaxCoordinate) {
+    char q[32];
+    std::snprintf(q, sizeof q, "%g", quantum_);
+    in.fail(std::string("grid step 2h / 2^k = ") + q +
+            " outside 1e-150..1e150 / 2^50 (h: half height, k: grid bits)");
+  }
+  in.end();
 
   // NAME
   {

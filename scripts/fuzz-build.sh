@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Builds libFuzzer targets with clang (CATOPTRIC_FUZZ=ON; ASan + UBSan + libFuzzer) in
+# build-fuzz/, configuring it once. Usage: scripts/fuzz-build.sh TARGET...
+# FUZZ_BUILD_DIR picks another tree and FUZZ_CMAKE_ARGS adds configure arguments (the coverage
+# build of scripts/fuzz-coverage.sh). Honours CMAKE_CXX_COMPILER_LAUNCHER (ccache).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+dir=${FUZZ_BUILD_DIR:-build-fuzz}
+gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
+if [ ! -f "$dir/CMakeCache.txt" ]; then
+  # shellcheck disable=SC2086  # FUZZ_CMAKE_ARGS is a list of arguments
+  CC=clang CXX=clang++ cmake -S . -B "$dir" "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCATOPTRIC_FUZZ=ON -DCATOPTRIC_TESTS=OFF -DCATOPTRIC_BENCH=OFF ${FUZZ_CMAKE_ARGS:-} >/dev/null
+fi
+cmake --build "$dir" --target "$@" --parallel 2

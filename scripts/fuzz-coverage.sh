@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Source coverage of the fuzz corpora (docs/fuzzing.md): builds the targets with llvm's
+# source-based coverage (-fprofile-instr-generate -fcoverage-mapping, no sanitizers) in
+# build-cov/, replays each fuzz/corpus/TARGET (or DIR, e.g. build-fuzz/run-TARGET/corpus after a
+# long run) once, and prints per file the lines covered and per function whether it was reached
+# and which of its lines never ran. Usage:
+#   scripts/fuzz-coverage.sh [TARGET[=DIR]...]     (default: forest_fuzz scene_fuzz)
+# COV_FILES (a regex of source paths, default per target below) picks the files reported; the
+# full report is left in build-cov/TARGET.txt (llvm-cov show, uncovered lines marked).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+specs=("$@")
+[ ${#specs[@]} -gt 0 ] || specs=(forest_fuzz scene_fuzz)
+llvm_cov=$(command -v llvm-cov-14 || command -v llvm-cov)
+llvm_profdata=$(command -v llvm-profdata-14 || command -v llvm-profdata)
+targets=()
+for s in "${specs[@]}"; do targets+=("${s%%=*}"); done
+FUZZ_BUILD_DIR=build-cov FUZZ_CMAKE_ARGS="-DCATOPTRIC_FUZZ_SANITIZERS= -DCATOPTRIC_FUZZ_COVERAGE=ON" \
+  bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
+for s in "${specs[@]}"; do
+  t=${s%%=*}
+  corpus=fuzz/corpus/$t
+  [ "$s" = "$t" ] || corpus=${s#*=}
+  case $t in
+    forest_fuzz) files=${COV_FILES:-src/forest/} ;;
+    scene_fuzz) files=${COV_FILES:-src/scene/} ;;
+    *) files=${COV_FILES:-src/} ;;
+  esac
+  rm -f "build-cov/$t".prof*
+  # -runs=0: every input of the corpus once, nothing mutated.
+  LLVM_PROFILE_FILE="$root/build-cov/$t.profraw" "build-cov/$t" -runs=0 -rss_limit_mb=4096 "$corpus" \
+    >"build-cov/$t.replay.log" 2>&1 || { tail -20 "build-cov/$t.replay.log"; exit 1; }
+  "$llvm_profdata" merge -sparse "build-cov/$t.profraw" -o "build-cov/$t.profdata"
+  "$llvm_cov" export "build-cov/$t" -instr-profile="build-cov/$t.profdata" >"build-cov/$t.json"
+  "$llvm_cov" show "build-cov/$t" -instr-profile="build-cov/$t.profdata" -show-line-counts-or-regions \
+    $(find src -name '*.cpp' | grep -E "$files" | sort) >"build-cov/$t.txt"
+  echo "== $t: $(ls "$corpus" | wc -l) inputs from $corpus"
+  python3 scripts/fuzz-coverage-report.py "build-cov/$t.json" "$root/" "$files"
+done
