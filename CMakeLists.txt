@@ -80,6 +80,9 @@ if(CATOPTRIC_TESTS)
   add_executable(catoptric_tests ${TEST_SOURCES} tests/test_support.cpp
     tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
+  # The forest fuzzer's structure-aware mutator, tested against the reader (tests/fuzz).
+  target_sources(catoptric_tests PRIVATE fuzz/cpf_mutator.cpp)
+  target_include_directories(catoptric_tests PRIVATE fuzz)
   # libcups reads PWG Raster in the pwg driver's tests (a third-party reader).
   find_library(CUPS_LIBRARY NAMES cups REQUIRED)
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})

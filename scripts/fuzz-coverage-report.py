@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Summarises an `llvm-cov export` JSON (scripts/fuzz-coverage.sh) as Markdown: per source file
-the lines covered, then per function its runs and the lines that never ran, functions never
-reached marked. Usage: fuzz-coverage-report.py EXPORT.json ROOT/ FILE_REGEX"""
-import json, re, subprocess, sys
+the lines covered, then per function its runs, its libFuzzer edges covered (from a
+-print_coverage=1 log of the same corpus, when given) and the lines that never ran, functions
+never reached marked. Usage: fuzz-coverage-report.py EXPORT.json ROOT/ FILE_REGEX [PRINT_COVERAGE.log]"""
+import json, os, re, subprocess, sys
 
 
 def demangle(names):
@@ -58,9 +59,25 @@ def lines_never_run(segments):
     return out
 
 
+def fuzzer_edges(log, root):
+    """(file, short name) -> [covered, total] edges from libFuzzer's -print_coverage=1 output."""
+    out = {}
+    pat = re.compile(r'^(?:UN)?COVERED_FUNC: hits: \d+ edges: (\d+)/(\d+) (.*) (\S+):\d+$')
+    for line in open(log, errors='replace'):
+        m = pat.match(line.strip())
+        if not m:
+            continue
+        path = os.path.normpath(m.group(4))
+        e = out.setdefault((path, short(m.group(3))), [0, 0])
+        e[0] += int(m.group(1))
+        e[1] += int(m.group(2))
+    return out
+
+
 def main():
     data = json.load(open(sys.argv[1]))['data'][0]
     root, pattern = sys.argv[2], re.compile(sys.argv[3])
+    edges = fuzzer_edges(sys.argv[4], root) if len(sys.argv) > 4 else {}
     rel = lambda f: f[len(root):] if f.startswith(root) else f
     files = sorted((f for f in data['files'] if pattern.search(rel(f['filename']))), key=lambda f: f['filename'])
     print('| file | lines covered | functions reached |\n| --- | --- | --- |')
@@ -79,7 +96,7 @@ def main():
         for r in g['regions']:
             if r[5] == 0 and r[7] == 0:  # code regions in the function's own file
                 m['first'], m['last'] = min(m['first'], r[0]), max(m['last'], r[2])
-    print('\n| file | function (line) | runs | lines with code never run |\n| --- | --- | --- | --- |')
+    print('\n| file | function (line) | runs | edges | lines with code never run |\n| --- | --- | --- | --- | --- |')
     for (path, name), m in sorted(merged.items(), key=lambda kv: (kv[0][0], kv[1]['first'])):
         # A function's lines, less those of the functions (lambdas) inside it, listed on their own.
         own = set(range(m['first'], m['last'] + 1))
@@ -87,7 +104,9 @@ def main():
             if p2 == path and n2 != name and m['first'] < m2['first'] and m2['last'] <= m['last']:
                 own -= set(range(m2['first'], m2['last'] + 1))
         lines = ranges(never[path] & own) if m['count'] else 'NOT REACHED'
-        print(f"| {rel(path).split('/')[-1]} | {name} ({m['first']}) | {m['count']} | {lines} |")
+        e = edges.get((os.path.normpath(path), name))
+        e = f'{e[0]}/{e[1]}' if e else ''
+        print(f"| {rel(path).split('/')[-1]} | {name} ({m['first']}) | {m['count']} | {e} | {lines} |")
 
 
 main()

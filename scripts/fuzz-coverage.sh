@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
-# Source coverage of the fuzz corpora (docs/fuzzing.md): builds the targets with llvm's
-# source-based coverage (-fprofile-instr-generate -fcoverage-mapping, no sanitizers) in
-# build-cov/, replays each fuzz/corpus/TARGET (or DIR, e.g. build-fuzz/run-TARGET/corpus after a
-# long run) once, and prints per file the lines covered and per function whether it was reached
-# and which of its lines never ran. Usage:
+# Coverage of the fuzz corpora (docs/fuzzing.md). Replays each fuzz/corpus/TARGET (or DIR, e.g.
+# build-fuzz/run-TARGET/corpus after a long run) once through two builds of the target:
+#   build-fuzz/ (scripts/fuzz-build.sh) with -print_coverage=1: libFuzzer's covered edges, the
+#     number a fuzz run reports as cov:, in total and per function;
+#   build-cov/, llvm's source-based coverage (-fprofile-instr-generate -fcoverage-mapping, no
+#     sanitizers): per file the lines covered, per function whether it ran and which of its
+#     lines hold code that never ran.
+# and prints them as Markdown tables. Usage:
 #   scripts/fuzz-coverage.sh [TARGET[=DIR]...]     (default: forest_fuzz scene_fuzz)
 # COV_FILES (a regex of source paths, default per target below) picks the files reported; the
 # full report is left in build-cov/TARGET.txt (llvm-cov show, uncovered lines marked).
@@ -16,6 +19,7 @@ llvm_cov=$(command -v llvm-cov-14 || command -v llvm-cov)
 llvm_profdata=$(command -v llvm-profdata-14 || command -v llvm-profdata)
 targets=()
 for s in "${specs[@]}"; do targets+=("${s%%=*}"); done
+bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
 FUZZ_BUILD_DIR=build-cov FUZZ_CMAKE_ARGS="-DCATOPTRIC_FUZZ_SANITIZERS= -DCATOPTRIC_FUZZ_COVERAGE=ON" \
   bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
 for s in "${specs[@]}"; do
@@ -35,6 +39,10 @@ for s in "${specs[@]}"; do
   "$llvm_cov" export "build-cov/$t" -instr-profile="build-cov/$t.profdata" >"build-cov/$t.json"
   "$llvm_cov" show "build-cov/$t" -instr-profile="build-cov/$t.profdata" -show-line-counts-or-regions \
     $(find src -name '*.cpp' | grep -E "$files" | sort) >"build-cov/$t.txt"
-  echo "== $t: $(ls "$corpus" | wc -l) inputs from $corpus"
-  python3 scripts/fuzz-coverage-report.py "build-cov/$t.json" "$root/" "$files"
+  "build-fuzz/$t" -runs=0 -print_coverage=1 -rss_limit_mb=4096 "$corpus" >"build-cov/$t.edges.log" 2>&1 ||
+    { tail -20 "build-cov/$t.edges.log"; exit 1; }
+  echo "== $t: $(ls "$corpus" | wc -l) inputs from $corpus;" \
+    "libFuzzer: $(grep -o 'cov: [0-9]*' "build-cov/$t.edges.log" | tail -1) of" \
+    "$(grep -o '([0-9]* inline 8-bit counters)' "build-cov/$t.edges.log" | grep -o '[0-9]*') edges"
+  python3 scripts/fuzz-coverage-report.py "build-cov/$t.json" "$root/" "$files" "build-cov/$t.edges.log"
 done

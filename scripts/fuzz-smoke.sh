@@ -1,24 +1,20 @@
 #!/usr/bin/env bash
 # A short fuzz run: builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz, then
 # runs each for FUZZ_SECONDS (default 15; the whole test, build included, stays under 90 s)
-# from the seed corpora (fuzz/corpus/forest and samples/*.json). Registered as the ctest test
+# from the seed corpora (fuzz/corpus/forest_fuzz and scene_fuzz; long runs: scripts/fuzz.sh,
+# docs/fuzzing.md). Registered as the ctest test
 # fuzz_smoke. Exit 77 (skipped) without clang.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
 secs=${FUZZ_SECONDS:-15}
 command -v clang++ >/dev/null || { echo "fuzz_smoke: clang++ not found, skipped"; exit 77; }
-gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
-if [ ! -f build-fuzz/CMakeCache.txt ]; then
-  CC=clang CXX=clang++ cmake -S . -B build-fuzz "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCATOPTRIC_FUZZ=ON -DCATOPTRIC_TESTS=OFF -DCATOPTRIC_BENCH=OFF >/dev/null
-fi
-cmake --build build-fuzz --target forest_fuzz scene_fuzz --parallel 2 >/dev/null
+bash scripts/fuzz-build.sh forest_fuzz scene_fuzz >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/forest" "$work/scene"
-cp fuzz/corpus/forest/* "$work/forest/"
-cp samples/*.json "$work/scene/"
+cp fuzz/corpus/forest_fuzz/* "$work/forest/"
+cp fuzz/corpus/scene_fuzz/* "$work/scene/"
 for t in forest scene; do
   echo "fuzz_smoke: ${t}_fuzz for ${secs} s"
   (cd "$work" && "$root/build-fuzz/${t}_fuzz" -max_total_time="$secs" -rss_limit_mb=1024 \
