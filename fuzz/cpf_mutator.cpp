@@ -216,6 +216,17 @@ CpfSection* find_section(CpfFile& f, const std::string& tag) {
   return nullptr;
 }
 
+// After records were added or dropped, HEAD's count of them follows (NAME: sphere names,
+// ADDP: additive patches), so the file is not refused at the count alone.
+void recount(CpfFile& f, const CpfSection& changed) {
+  CpfSection* head = find_section(f, "HEAD");
+  std::string raw;
+  std::vector<std::string> records;
+  if (!head || head->stored.size() < 192 || !inflate(changed.stored, raw)) return;
+  if (changed.tag == "ADDP" && split_records(raw, records)) put_u32(head->stored, 176, uint32_t(records.size()));
+  if (changed.tag == "NAME" && split_records(raw, records)) put_u32(head->stored, 168, uint32_t(records.size()));
+}
+
 }  // namespace
 
 bool parse_cpf(const std::string& bytes, CpfFile& out) {
@@ -292,7 +303,9 @@ std::string mutate_cpf(const std::string& bytes, size_t max_size, uint32_t seed,
   CpfFile f;
   if (!parse_cpf(bytes, f)) return {};
   Mutation m(seed, max_size, mutate);
-  if (!m.section(f.sections[m.pick(f.sections.size())])) return {};
+  CpfSection& s = f.sections[m.pick(f.sections.size())];
+  if (!m.section(s)) return {};
+  if (m.pick(2) == 0) recount(f, s);
   std::string out = write_cpf(f);
   return out.size() <= max_size ? out : std::string();
 }

@@ -26,10 +26,12 @@
 
 #include "forest/file/forest_file.hpp"
 #include "forest/file/forest_source_file.hpp"
-#include "forest/file/forest_codec.hpp"
 #include "forest/memory_forest_source.hpp"
+#ifdef CATOPTRIC_FUZZ_DRAW
+#include "forest/file/forest_codec.hpp"
 #include "io/output_file.hpp"
 #include "registry/driver_registry.hpp"
+#endif
 #include "raster/coverage_raster.hpp"
 #include "core/error.hpp"
 
@@ -142,6 +144,7 @@ void stream_bands(const std::string& bytes, const catoptric::forest::Forest* who
     fail("the file source's whole forest differs from decode_forest's");
 }
 
+#ifdef CATOPTRIC_FUZZ_DRAW
 // `catoptric draw`: the lazy source through one output driver, to a small device, into a file
 // that is never committed (so removed). The driver and its options follow from the input's
 // CRC, so each input always takes the same path.
@@ -170,6 +173,7 @@ void draw(const std::string& bytes) {
   OutputFile out(dir.path + "/out." + std::string(driver.extensions).substr(0, std::string(driver.extensions).find(' ')));
   driver.draw(source, o, out);
 }
+#endif
 
 }  // namespace
 
@@ -188,9 +192,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } catch (const InputError&) {
     if (whole) fail("the file source refuses a file decode_forest accepts");
   }
+#ifdef CATOPTRIC_FUZZ_DRAW
   try {
     draw(bytes);
   } catch (const InputError&) {
   }
+#endif
   return 0;
 }

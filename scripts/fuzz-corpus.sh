@@ -3,7 +3,8 @@
 #   forest_fuzz: a forest of every sample (samples/*.json), flat and phong, at depth 1, at
 #     depth 2 and at depth 1 with a coarse tolerance (the molecule at depth 1 only), built by
 #     build/catoptric in the version it writes (none over FUZZ_MAX_LEN, 64 KB);
-#   scene_fuzz: every sample and its flat and phong variants.
+#   scene_fuzz: every sample and its flat and phong variants;
+#   structure_fuzz (once the importer's branch is merged): the sample structures, small XYZ/SDF.
 # Each is merged (-merge=1: the smallest set of inputs with the same coverage) with the corpus
 # already there, so inputs found by long runs and forests of older versions the reader still
 # accepts stay as long as they cover something the others do not. Files named fixture-* (the
@@ -17,7 +18,7 @@ max_len=${FUZZ_MAX_LEN:-65536}  # scripts/fuzz.sh's -max_len: longer inputs woul
 [ ${#targets[@]} -gt 0 ] || targets=(forest_fuzz scene_fuzz)
 export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$root}
 [ -x build/catoptric ] || { [ -f build/CMakeCache.txt ] || bash scripts/build.sh; cmake --build build --target catoptric --parallel 2; }
-bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
+FUZZ_CMAKE_ARGS=-DCATOPTRIC_FUZZ_DRAW=ON bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
@@ -83,6 +84,24 @@ seed_forests() {
   done
 }
 
+# structure_fuzz (fuzz/structure_fuzz.cpp, from the importer's branch): its first byte picks the
+# format (0 PDB, 1 mmCIF, 2 XYZ, 3 SDF), the rest is the file: the sample structures and a water
+# molecule in each small-molecule format.
+seed_structures() {
+  mkdir -p "$work/structure_fuzz"
+  for f in samples/*.pdb samples/*.cif; do
+    [ -f "$f" ] || continue
+    case $f in *.pdb) b='\x00' ;; *) b='\x01' ;; esac
+    { printf "$b"; cat "$f"; } >"$work/structure_fuzz/$(basename "$f")"
+  done
+  printf '\x023\nwater\nO 0 0 0\nH 0.757 0.586 0\nH -0.757 0.586 0\n' >"$work/structure_fuzz/water.xyz"
+  printf '\x03water\n  catoptric\n\n  3  2  0  0  0  0  0  0  0  0999 V2000\n%s\n%s\n%s\n%s\n%s\nM  END\n$$$$\n' \
+    '    0.0000    0.0000    0.0000 O   0  0  0  0  0  0  0  0  0  0  0  0' \
+    '    0.7570    0.5860    0.0000 H   0  0  0  0  0  0  0  0  0  0  0  0' \
+    '   -0.7570    0.5860    0.0000 H   0  0  0  0  0  0  0  0  0  0  0  0' \
+    '  1  2  1  0' '  1  3  1  0' >"$work/structure_fuzz/water.sdf"
+}
+
 # Merges the seeds of $1 with its corpus into a fresh minimal corpus, naming each input after
 # the seed it came from where there is one (libFuzzer names merged files by their SHA-1).
 merge() {
@@ -113,6 +132,7 @@ for t in "${targets[@]}"; do
   case $t in
     forest_fuzz) seed_forests; merge forest_fuzz "$work/forest_fuzz" ;;
     scene_fuzz) merge scene_fuzz "$work/scenes" ;;
+    structure_fuzz) seed_structures; merge structure_fuzz "$work/structure_fuzz" ;;
     *) echo "fuzz-corpus: no seeds for $t (its corpus is merged as it is)" >&2
        mkdir -p "$work/none"; merge "$t" "$work/none" ;;
   esac

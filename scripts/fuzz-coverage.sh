@@ -19,7 +19,7 @@ llvm_cov=$(command -v llvm-cov-14 || command -v llvm-cov)
 llvm_profdata=$(command -v llvm-profdata-14 || command -v llvm-profdata)
 targets=()
 for s in "${specs[@]}"; do targets+=("${s%%=*}"); done
-bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
+FUZZ_CMAKE_ARGS=-DCATOPTRIC_FUZZ_DRAW=ON bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
 FUZZ_BUILD_DIR=build-cov FUZZ_CMAKE_ARGS="-DCATOPTRIC_FUZZ_SANITIZERS= -DCATOPTRIC_FUZZ_COVERAGE=ON" \
   bash scripts/fuzz-build.sh "${targets[@]}" >/dev/null
 for s in "${specs[@]}"; do

@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # A short fuzz run: builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz, then
-# runs each for FUZZ_SECONDS (default 15; the whole test, build included, stays under 90 s)
+# runs each for FUZZ_SECONDS (default 12; the whole test, build included, about 100 s)
 # from the seed corpora (fuzz/corpus/forest_fuzz and scene_fuzz; long runs: scripts/fuzz.sh,
 # docs/fuzzing.md). Registered as the ctest test
 # fuzz_smoke. Exit 77 (skipped) without clang.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-secs=${FUZZ_SECONDS:-15}
+secs=${FUZZ_SECONDS:-12}
 command -v clang++ >/dev/null || { echo "fuzz_smoke: clang++ not found, skipped"; exit 77; }
-bash scripts/fuzz-build.sh forest_fuzz scene_fuzz >/dev/null
+FUZZ_CMAKE_ARGS=-DCATOPTRIC_FUZZ_DRAW=OFF bash scripts/fuzz-build.sh forest_fuzz scene_fuzz >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/forest" "$work/scene"

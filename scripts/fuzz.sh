@@ -16,7 +16,7 @@ root=$(pwd)
 target=$1 secs=$2 jobs=${FUZZ_JOBS:-1}
 case $jobs in 1 | 2) ;; *) echo "fuzz.sh: FUZZ_JOBS must be 1 or 2" >&2; exit 2 ;; esac
 [ -d "fuzz/corpus/$target" ] || { echo "fuzz.sh: no corpus fuzz/corpus/$target" >&2; exit 2; }
-bash scripts/fuzz-build.sh "$target" >/dev/null
+FUZZ_CMAKE_ARGS="-DCATOPTRIC_FUZZ_DRAW=ON ${FUZZ_CMAKE_ARGS:-}" bash scripts/fuzz-build.sh "$target" >/dev/null
 bin=$root/build-fuzz/$target
 work=$root/build-fuzz/run-$target
 rm -rf "$work"
