@@ -139,6 +139,11 @@ void stream_bands(const std::string& bytes, const catoptric::forest::Forest* who
       got.erase(it);
     }
   }
+  // What `catoptric info` reads; and bands moving down the page parse each patch at most once.
+  const forest::ForestFileReader& r = src.reader();
+  if (r.sections().size() < 7 || !(r.quantum() >= 1e-150) || r.file_size() != bytes.size() ||
+      r.y_index().size() != r.subdivision_count() || src.patches_parsed() > r.subdivision_count())
+    fail("the lazy reader's sections, grid step, size, index or parse count are wrong");
   const forest::Forest& all = src.forest();
   if (whole && (all.subdivision.size() != whole->subdivision.size() || all.additive.size() != whole->additive.size()))
     fail("the file source's whole forest differs from decode_forest's");
@@ -157,7 +162,10 @@ void draw(const std::string& bytes) {
       if (!mkdtemp(name)) fail("cannot make a temporary directory");
       path = name;
     }
-    ~TempDir() { rmdir(path.c_str()); }
+    ~TempDir() {
+      unlink((path + "/in.cpf").c_str());
+      rmdir(path.c_str());
+    }
   } dir;
   const uint32_t h = forest::codec::crc_of(bytes.data(), bytes.size());
   const auto& table = drivers::driver_registry();
@@ -169,7 +177,14 @@ void draw(const std::string& bytes) {
   o.bit_depth = (h >> 13) & 1 ? 16 : 8;
   o.pnm_kind = std::array<const char*, 4>{"", "pbm", "pgm", "ppm"}[(h >> 14) % 4];
   o.margin_mm = (h >> 16) % 3;
-  forest::FileForestSource source(forest::memory_bytes(bytes), "fuzz.cpf");
+  // As `catoptric draw` reads it: from a file.
+  const std::string input = dir.path + "/in.cpf";
+  {
+    OutputFile in(input);
+    in.write(bytes.data(), bytes.size());
+    in.commit();
+  }
+  forest::FileForestSource source(input);
   OutputFile out(dir.path + "/out." + std::string(driver.extensions).substr(0, std::string(driver.extensions).find(' ')));
   driver.draw(source, o, out);
 }

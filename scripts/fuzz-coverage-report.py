@@ -74,11 +74,29 @@ def fuzzer_edges(log, root):
     return out
 
 
+def edges_by_area(edges, root):
+    """Covered / instrumented edges per folder of the project (system headers together)."""
+    areas = {}
+    for (path, _), (c, t) in edges.items():
+        rel = path[len(root):] if path.startswith(root) else '(system and library headers)'
+        area = os.path.dirname(rel) or rel
+        a = areas.setdefault(area, [0, 0])
+        a[0] += c
+        a[1] += t
+    print('| code | edges covered |\n| --- | --- |')
+    for area, (c, t) in sorted(areas.items(), key=lambda kv: -kv[1][1]):
+        print(f'| {area} | {c}/{t} |')
+    c, t = sum(a[0] for a in areas.values()), sum(a[1] for a in areas.values())
+    print(f'| all | {c}/{t} |\n')
+
+
 def main():
     data = json.load(open(sys.argv[1]))['data'][0]
     root, pattern = sys.argv[2], re.compile(sys.argv[3])
     edges = fuzzer_edges(sys.argv[4], root) if len(sys.argv) > 4 else {}
     rel = lambda f: f[len(root):] if f.startswith(root) else f
+    if edges:
+        edges_by_area(edges, root)
     files = sorted((f for f in data['files'] if pattern.search(rel(f['filename']))), key=lambda f: f['filename'])
     print('| file | lines covered | functions reached |\n| --- | --- | --- |')
     never = {}
