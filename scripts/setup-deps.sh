@@ -11,6 +11,8 @@ PKGS=(
   nlohmann-json3-dev libcli11-dev libpolyclipping-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  # fuzzing: llvm-symbolizer for sanitizer stack traces, llvm-cov and llvm-profdata for coverage
+  llvm-14
   # third-party readers the driver tests check our files with
   qpdf poppler-utils librsvg2-bin libxml2-utils hp2xx netpbm pngcheck
   cups-filters libcups2-dev

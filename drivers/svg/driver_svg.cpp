@@ -19,7 +19,7 @@ using forest::Point;
 
 // Fixed two decimals with trailing zeros dropped: "12.5", "3", "-0.25".
 void append_number(std::string& s, double v) {
-  char buf[32];
+  char buf[320];  // any double: a hostile forest can put a point at 1e300 (309 digits)
   double r = std::round(v * 100) / 100;
   if (r == 0) r = 0;  // no "-0"
   int n = std::snprintf(buf, sizeof buf, "%.2f", r);
