@@ -150,8 +150,8 @@ void stream_bands(const std::string& bytes, const catoptric::forest::Forest* who
 }
 
 #ifdef CATOPTRIC_FUZZ_DRAW
-// `catoptric draw`: the lazy source through one output driver, to a small device, into a file
-// that is never committed (so removed). The driver and its options follow from the input's
+// `catoptric draw`: the lazy source through one output driver, to a small device (plotters
+// refuse a pixel size: their default page), into a file that is never committed (so removed). The driver and its options follow from the input's
 // CRC, so each input always takes the same path.
 void draw(const std::string& bytes) {
   using namespace catoptric;
@@ -171,7 +171,8 @@ void draw(const std::string& bytes) {
   const auto& table = drivers::driver_registry();
   const drivers::DriverInfo& driver = table[h % table.size()];
   drivers::DriverOptions o;
-  o.width_px = 64, o.height_px = 48, o.threads = 1;
+  o.threads = 1;
+  if (!(driver.capabilities & drivers::kPens)) o.width_px = 64, o.height_px = 48;  // plotters: A4
   o.fit = (h >> 8) % 4 != 0;
   o.outlines = (h >> 10) & 1, o.hpgl2 = (h >> 11) & 1, o.hatch = (h >> 12) & 1;
   o.bit_depth = (h >> 13) & 1 ? 16 : 8;

@@ -43,6 +43,6 @@ for s in "${specs[@]}"; do
     { tail -20 "build-cov/$t.edges.log"; exit 1; }
   echo "== $t: $(ls "$corpus" | wc -l) inputs from $corpus;" \
     "libFuzzer: $(grep -o 'cov: [0-9]*' "build-cov/$t.edges.log" | tail -1) of" \
-    "$(grep -o '([0-9]* inline 8-bit counters)' "build-cov/$t.edges.log" | grep -o '[0-9]*') edges"
+    "$(sed -nE 's/.*\(([0-9]+) inline 8-bit counters\).*/\1/p' "build-cov/$t.edges.log" | head -1) edges"
   python3 scripts/fuzz-coverage-report.py "build-cov/$t.json" "$root/" "$files" "build-cov/$t.edges.log"
 done
