@@ -42,7 +42,7 @@ double grid_step(const std::string& file) {
   return 1;
 }
 
-void expect_refused(const std::string& file, const std::string& reason) {
+void expect_refused(const std::string& file, const std::string& section, const std::string& reason) {
   for (int lazy = 0; lazy < 2; ++lazy) {
     try {
       if (lazy) {
@@ -54,7 +54,7 @@ void expect_refused(const std::string& file, const std::string& reason) {
       ADD_FAILURE() << "accepted (lazy: " << lazy << ")";
     } catch (const InputError& e) {
       const std::string msg = e.what();
-      EXPECT_EQ(msg.rfind("regress.cpf: section HEAD at byte ", 0), 0u) << msg;
+      EXPECT_EQ(msg.rfind("regress.cpf: section " + section + " ", 0), 0u) << msg;
       EXPECT_NE(msg.find(reason), std::string::npos) << msg;
     }
   }
@@ -65,7 +65,7 @@ void expect_refused(const std::string& file, const std::string& reason) {
 TEST(ForestFuzzRegression, ZeroGridStepIsRefused) {
   const std::string file = regression_input("regress-zero-grid-step.cpf");
   EXPECT_EQ(grid_step(file), 0.0);
-  expect_refused(file, "grid step 2h / 2^k = 0 outside");
+  expect_refused(file, "HEAD", "grid step 2h / 2^k = 0 outside");
 }
 
 // Half height 1e300 with 8 grid bits and a chain near y = 2^50 grid steps: the coordinate was
@@ -73,7 +73,16 @@ TEST(ForestFuzzRegression, ZeroGridStepIsRefused) {
 TEST(ForestFuzzRegression, InfiniteCoordinatesAreRefused) {
   const std::string file = regression_input("regress-infinite-coordinates.cpf");
   EXPECT_TRUE(std::isinf(grid_step(file) * std::ldexp(1.0, 50)));
-  expect_refused(file, "grid step 2h / 2^k = 7.8125e+297 outside");
+  expect_refused(file, "HEAD", "grid step 2h / 2^k = 7.8125e+297 outside");
+}
+
+// A node whose stored parent + 1 is 2^63: the message computing the parent as a signed number
+// overflowed (UBSan: signed-integer-overflow) before the refusal could be thrown. Without the
+// sanitizers the overflow happened to wrap to the same text, so this test passes on the old
+// code too; fuzz_smoke, which runs every corpus input under UBSan, is what catches a relapse.
+TEST(ForestFuzzRegression, HugeNodeParentIsRefused) {
+  expect_refused(regression_input("regress-node-parent-overflow.cpf"), "NODE (inflated)",
+                 "has parent 9223372036854775807 (a parent must come before its child)");
 }
 
 }  // namespace

@@ -535,7 +535,7 @@ ForestFileReader::ForestFileReader(std::unique_ptr<ByteSource> bytes, std::strin
       Node node;
       const uint64_t p1 = nd.var();
       if (p1 > k)
-        nd.fail("node " + std::to_string(k) + " has parent " + std::to_string(int64_t(p1) - 1) +
+        nd.fail("node " + std::to_string(k) + " has parent " + std::to_string(p1 - 1) +
                 " (a parent must come before its child)");
       node.parent = int32_t(int64_t(p1) - 1);
       node.level = node.parent < 0 ? 0 : header_.nodes[node.parent].level + 1;
