@@ -98,6 +98,9 @@ if(CATOPTRIC_TESTS)
   add_executable(catoptric_tests ${TEST_SOURCES} ${ORACLE_SOURCES} tests/test_support.cpp
     tests/reference_cache.cpp tests/picture_check.cpp tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_tests PRIVATE tests)
+  # The forest fuzzer's structure-aware mutator, tested against the reader (tests/fuzz).
+  target_sources(catoptric_tests PRIVATE fuzz/cpf_mutator.cpp)
+  target_include_directories(catoptric_tests PRIVATE fuzz)
   # libcups also reads PWG Raster in the pwg driver's tests.
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
   target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
@@ -133,15 +136,46 @@ if(CATOPTRIC_BENCH)
 endif()
 
 # libFuzzer targets, each compiled from the few sources it needs (so a sanitizer build stays
-# fast): the .cpf reader and the scene parser. scripts/fuzz-smoke.sh builds and runs them.
+# fast): the .cpf reader and the scene parser. scripts/fuzz.sh builds (scripts/fuzz-build.sh)
+# and runs one, scripts/fuzz-smoke.sh all briefly, scripts/fuzz-coverage.sh measures their
+# coverage (a build with CATOPTRIC_FUZZ_SANITIZERS empty and CATOPTRIC_FUZZ_COVERAGE=ON).
 if(CATOPTRIC_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "CATOPTRIC_FUZZ needs clang (CXX=clang++)")
   endif()
-  set(FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -g -O1)
+  set(CATOPTRIC_FUZZ_SANITIZERS "address,undefined" CACHE STRING "Sanitizers of the fuzz targets (may be empty)")
+  option(CATOPTRIC_FUZZ_COVERAGE "Source-based coverage (llvm-cov) in the fuzz targets" OFF)
+  set(SANITIZE_FLAGS -gline-tables-only -O1)  # line tables are all stack traces need
+  if(CATOPTRIC_FUZZ_SANITIZERS)
+    list(APPEND SANITIZE_FLAGS -fsanitize=${CATOPTRIC_FUZZ_SANITIZERS} -fno-sanitize-recover=all)
+  endif()
+  set(FUZZ_FLAGS -fsanitize=fuzzer ${SANITIZE_FLAGS})
+  if(CATOPTRIC_FUZZ_COVERAGE)
+    list(APPEND FUZZ_FLAGS -fprofile-instr-generate -fcoverage-mapping)
+  endif()
   file(GLOB_RECURSE FOREST_SOURCES src/forest/*.cpp)
-  add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} src/io/output_file.cpp
-    src/raster/coverage_raster.cpp src/raster/flatten.cpp)
+  # The structure-aware mutator is not instrumented: its code is not what is being covered.
+  add_library(cpf_mutator OBJECT fuzz/cpf_mutator.cpp)
+  target_include_directories(cpf_mutator PRIVATE src)
+  target_compile_options(cpf_mutator PRIVATE ${SANITIZE_FLAGS})
+  # forest_fuzz: the .cpf reader, and what `catoptric draw` does with what it accepts (every
+  # driver). fuzz_smoke leaves the drivers out (CATOPTRIC_FUZZ_DRAW=OFF): compiled with the
+  # sanitizers they would double its build time.
+  option(CATOPTRIC_FUZZ_DRAW "forest_fuzz also draws what the reader accepts through every driver" ON)
+  set(FUZZ_DRAW_SOURCES)
+  if(CATOPTRIC_FUZZ_DRAW)
+    file(GLOB_RECURSE FUZZ_DRAW_SOURCES drivers/*.cpp)
+    list(FILTER FUZZ_DRAW_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
+    list(APPEND FUZZ_DRAW_SOURCES src/raster/band_render.cpp src/core/progress.cpp src/core/parallel_for.cpp)
+  endif()
+  add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} ${FUZZ_DRAW_SOURCES} src/io/output_file.cpp
+    src/raster/coverage_raster.cpp src/raster/flatten.cpp $<TARGET_OBJECTS:cpf_mutator>)
+  if(CATOPTRIC_FUZZ_DRAW)
+    target_compile_definitions(forest_fuzz PRIVATE CATOPTRIC_FUZZ_DRAW)
+    target_include_directories(forest_fuzz PRIVATE drivers ${HPDF_INCLUDE_DIR})
+    target_link_libraries(forest_fuzz PRIVATE PNG::PNG PkgConfig::CAIRO PkgConfig::QPDF ${HPDF_LIBRARY} ${CUPS_LIBRARY}
+                          TBB::tbb Threads::Threads)
+  endif()
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
   add_executable(structure_fuzz fuzz/structure_fuzz.cpp src/import/structure_read.cpp src/import/gemmi_reader.cpp
     src/import/small_molecule_readers.cpp src/import/elements.cpp src/import/bonds.cpp src/import/cell_grid.cpp)

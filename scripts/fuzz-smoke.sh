@@ -1,28 +1,24 @@
 #!/usr/bin/env bash
 # A short fuzz run: builds the libFuzzer targets with clang (ASan + UBSan) in build-fuzz, then
-# runs each for FUZZ_SECONDS (default 15; the whole test, build included, stays under 90 s)
-# from the starting corpora (fuzz/corpus/forest and samples/*.json). Registered as the ctest test
-# fuzz_smoke. Exit 77 (skipped) without clang, except under CI=true, where a missing clang is a
-# failure (exit 1): CI must never pass with the fuzzers skipped.
+# runs each for FUZZ_SECONDS (default 12; the whole test, build included, about 100 s)
+# from the starting corpora (fuzz/corpus/forest_fuzz and scene_fuzz; long runs: scripts/fuzz.sh,
+# docs/fuzzing.md). Registered as the ctest test fuzz_smoke. Exit 77 (skipped) without clang,
+# except under CI=true, where a missing clang is a failure (exit 1): CI must never pass with the
+# fuzzers skipped.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$(pwd)
-secs=${FUZZ_SECONDS:-15}
+secs=${FUZZ_SECONDS:-12}
 if ! command -v clang++ >/dev/null; then
   if [ "${CI:-}" = true ]; then echo "fuzz_smoke: CI=true but clang++ is not installed: FAILED"; exit 1; fi
   echo "fuzz_smoke: clang++ not found, skipped"; exit 77
 fi
-gen=(); command -v ninja >/dev/null && gen=(-G Ninja)
-if [ ! -f build-fuzz/CMakeCache.txt ]; then
-  CC=clang CXX=clang++ cmake -S . -B build-fuzz "${gen[@]}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DCATOPTRIC_FUZZ=ON -DCATOPTRIC_TESTS=OFF -DCATOPTRIC_BENCH=OFF >/dev/null
-fi
-cmake --build build-fuzz --target forest_fuzz scene_fuzz --parallel 2 >/dev/null
+FUZZ_CMAKE_ARGS=-DCATOPTRIC_FUZZ_DRAW=OFF bash scripts/fuzz-build.sh forest_fuzz scene_fuzz >/dev/null
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/forest" "$work/scene"
-cp fuzz/corpus/forest/* "$work/forest/"
-cp samples/*.json "$work/scene/"
+cp fuzz/corpus/forest_fuzz/* "$work/forest/"
+cp fuzz/corpus/scene_fuzz/* "$work/scene/"
 for t in forest scene; do
   echo "fuzz_smoke: ${t}_fuzz for ${secs} s"
   (cd "$work" && "$root/build-fuzz/${t}_fuzz" -max_total_time="$secs" -rss_limit_mb=1024 \

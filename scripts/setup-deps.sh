@@ -14,6 +14,8 @@ PKGS=(
   gemmi-dev tao-pegtl-dev gemmi pymol-data
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev
+  # fuzzing: llvm-symbolizer for sanitizer stack traces, llvm-cov and llvm-profdata for coverage
+  llvm-14
   # third-party readers the driver tests check our files with
   qpdf poppler-utils librsvg2-bin libxml2-utils hp2xx netpbm pngcheck
   # the viewers the vector drivers' output is checked in (tests/drivers_vector/viewers_test.cpp)

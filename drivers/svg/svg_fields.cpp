@@ -30,7 +30,7 @@ void attribute(std::string& s, const char* name, double v) {
 
 // Three decimals, no leading zero: ".125", "-.05", "1".
 void unit_attribute(std::string& s, const char* name, double v) {
-  char buf[32];
+  char buf[320];  // any double (309 digits at most)
   double r = std::round(v * 1000) / 1000;
   if (r == 0) r = 0;
   int n = std::snprintf(buf, sizeof buf, "%.3f", r);

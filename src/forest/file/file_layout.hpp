@@ -24,6 +24,7 @@ inline constexpr uint64_t kMaxSegmentsPerPatch = 1u << 22;
 inline constexpr uint64_t kMaxSegmentsTotal = 1u << 26;
 inline constexpr size_t kBlockPatches = 64;   // subdivision patches per compressed SUBP block
 inline constexpr double kColourScale = 4096;  // fixed point of mesh-tree vertex colours (0.06/255)
+inline constexpr double kMinGridStep = 1e-150, kMaxCoordinate = 1e150;  // bounds of q and of q * 2^50
 inline constexpr uint32_t kMaxStatLevels = 17;
 inline constexpr size_t kStatLevelBytes = 48;  // six u64 per level
 // SHAD: u32 model (1 = phong), f64 ambient, u32 light count, the lights, then the spheres.

@@ -103,8 +103,15 @@ ForestFileReader::HeadCounts ForestFileReader::read_head() {
   const uint32_t bits = in.u32();
   if (bits < 8 || bits > 48) in.fail("grid bits " + std::to_string(bits) + " outside 8..48");
   if (in.u32() != 0) in.fail("reserved field is not zero");
-  in.end();
   quantum_ = 2 * c.half_height / std::ldexp(1.0, int(bits));
+  // Every grid coordinate (|g| <= 2^50) must stay a finite, normal double, with room for the
+  // arithmetic on it: a tiny half height made q zero, a huge one made coordinates infinite.
+  if (!(quantum_ >= kMinGridStep) || quantum_ * double(codec::kMaxGridCoordinate) > kMaxCoordinate) {
+    char q[32];
+    std::snprintf(q, sizeof q, "%g", quantum_);
+    in.fail(std::string("grid step 2h / 2^k = ") + q + " outside 1e-150..1e150 / 2^50 (h: half height, k: grid bits)");
+  }
+  in.end();
   return counts;
 }
 
@@ -136,7 +143,7 @@ void ForestFileReader::read_nodes(uint32_t nodes, uint32_t spheres) {
     Node node;
     const uint64_t p1 = nd.var();
     if (p1 > k)
-      nd.fail("node " + std::to_string(k) + " has parent " + std::to_string(int64_t(p1) - 1) +
+      nd.fail("node " + std::to_string(k) + " has parent " + std::to_string(p1 - 1) +
               " (a parent must come before its child)");
     node.parent = int32_t(int64_t(p1) - 1);
     node.level = node.parent < 0 ? 0 : header_.nodes[node.parent].level + 1;
