@@ -14,6 +14,7 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "../tests/contour/contour_oracle.hpp"
@@ -234,6 +235,8 @@ std::vector<StabilityCase> stability_cases() {
   return v;
 }
 
+constexpr const char* kHandWrittenMarker = "<!-- written by hand from here on; kept when the table above is generated -->";
+
 void BM_StabilityReport(benchmark::State& state) {
   std::ostringstream md;
   md << "# Stability of the contour algorithms\n\n"
@@ -348,7 +351,16 @@ void BM_StabilityReport(benchmark::State& state) {
         "here by the same oracle); they do not apply to levels above 1.\n";
   const char* env = std::getenv("CATOPTRIC_STABILITY_MD");
   const std::string path = env ? env : std::string(CATOPTRIC_SOURCE_DIR) + "/docs/stability.md";
-  std::ofstream(path) << md.str();
+  // The sections after the marker are written by hand (the region methods' stability family);
+  // they are kept.
+  std::string tail;
+  {
+    std::ifstream old(path);
+    const std::string text((std::istreambuf_iterator<char>(old)), std::istreambuf_iterator<char>());
+    const size_t at = text.find(kHandWrittenMarker);
+    if (at != std::string::npos) tail = text.substr(at);
+  }
+  std::ofstream(path) << md.str() << (tail.empty() ? "" : "\n") << tail;
 }
 BENCHMARK(BM_StabilityReport)->Iterations(1)->Unit(benchmark::kMillisecond);
 

@@ -66,7 +66,7 @@ std::vector<drivers::PaintShape> cells_one_by_one(const forest::Forest& f) {
 
 TEST(VectorPaintPlan, ComposedOverItIsTheExactPictureForEveryFlatSample) {
   for (const char* name :
-       {"two-spheres", "five-balls", "kaleidoscope", "seed-order-failure", "orthographic"}) {
+       {"two-spheres", "five-balls", "kaleidoscope", "thesis-order-failure", "orthographic"}) {
     const Scene s = load_scene_file(source_path(std::string("samples/") + name + ".json")).scene;
     const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
     const drivers::PaintPlan plan = drivers::paint_plan(f);
@@ -89,9 +89,9 @@ TEST(VectorPaintPlan, ComposedOverItIsTheExactPictureForEveryFlatSample) {
 }
 
 TEST(VectorPaintPlan, SiblingsAndLimbsGetLipsAndStops) {
-  // seed-order-failure: two reflections in one mirror hide each other (a lip), and one reaches
+  // thesis-order-failure: two reflections in one mirror hide each other (a lip), and one reaches
   // the mirror's limb against the sphere behind it (a lip for that sphere, a stop for the mirror).
-  const Scene s = load_scene_file(source_path("samples/seed-order-failure.json")).scene;
+  const Scene s = load_scene_file(source_path("samples/thesis-order-failure.json")).scene;
   const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
   const drivers::PaintPlan plan = drivers::paint_plan(f);
   ASSERT_TRUE(plan.painter);

@@ -44,8 +44,8 @@ struct Limit {
 };
 constexpr Limit kViewerLimits[] = {
     {"five-balls", "", "poppler", 512, 0.0015, 0.99},
-    {"seed-order-failure", "", "poppler", 512, 0.0015, 0.99},
-    {"seed-order-failure", "svg", "Chromium", 512, 0.0025, 0.99},
+    {"thesis-order-failure", "", "poppler", 512, 0.0015, 0.99},
+    {"thesis-order-failure", "svg", "Chromium", 512, 0.0025, 0.99},
     {"random-13", "pdf", "poppler", 512, 0.002, 0.98},
     {"random-13", "pdf", "MuPDF", 512, 0.002, 0.98},
     {"random-13", "", "Ghostscript", 512, kSeamExcess, 0.98},
@@ -155,8 +155,8 @@ TEST(VectorViewers, Orthographic) {
 TEST(VectorViewers, PhongPair) {
   check_sample("phong-pair");
 }
-TEST(VectorViewers, SeedOrderFailure) {
-  check_sample("seed-order-failure");
+TEST(VectorViewers, ThesisOrderFailure) {
+  check_sample("thesis-order-failure");
 }
 TEST(VectorViewers, TwoSpheres) {
   check_sample("two-spheres");

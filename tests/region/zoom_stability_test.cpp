@@ -18,8 +18,11 @@
 namespace catoptric::test {
 namespace {
 
-const int kSize = getenv("ZOOM_SIZE") ? atoi(getenv("ZOOM_SIZE")) : 48;
-const int kCount = getenv("ZOOM_COUNT") ? atoi(getenv("ZOOM_COUNT")) : 200;
+// 128 pixels: at 48 the edge pixels of a zoomed view are several percent of the picture, and
+// rt --spp 16's own sampling error on a high-contrast edge (up to about 4/255) alone misses
+// the bar's 99% there.
+constexpr int kSize = 128;
+constexpr int kCount = 200, kShards = 4;
 
 std::vector<FamilyCase> base_scenes() {
   std::vector<FamilyCase> out;
@@ -75,12 +78,18 @@ void run_family(const std::vector<FamilyCase>& cases, Outcome (&outcome)[4]) {
   }
 }
 
-TEST(StabilityFamily, ZoomedViewsMeetTheBarInEveryRegionMethod) {
-  const std::vector<FamilyCase> cases = zoom_family(base_scenes(), kCount, 12, kSize);
-  ASSERT_EQ(cases.size(), size_t(kCount));
+// 200 views in four shards of 50 (ctest runs them side by side).
+class ZoomFamily : public ::testing::TestWithParam<int> {};
+
+TEST_P(ZoomFamily, ViewsMeetTheBarInEveryRegionMethod) {
+  const std::vector<FamilyCase> all = zoom_family(base_scenes(), kCount, 12, kSize);
+  ASSERT_EQ(all.size(), size_t(kCount));
+  const int shard = GetParam();
+  const std::vector<FamilyCase> cases(all.begin() + shard * kCount / kShards, all.begin() + (shard + 1) * kCount / kShards);
   Outcome outcome[4];
   run_family(cases, outcome);
 }
+INSTANTIATE_TEST_SUITE_P(StabilityFamily, ZoomFamily, ::testing::Range(0, kShards));
 
 TEST(StabilityFamily, TightClustersAtDepthEightMeetTheBar) {
   std::vector<FamilyCase> cases;
