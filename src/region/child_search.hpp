@@ -10,9 +10,9 @@
 //     corners with the exact (extended) chain. A change of sign between two samples gives a
 //     starting point for the tracer; a sample with gap_X < 0 where the chain exists is a point
 //     of X's region, found by exact membership. A leaf where X may be present but no sample
-//     shows it is split further, down to leaf / 8, and then kept as unresolved: X's region
-//     there is thinner than the samples, and its area is at most that of those leaves (the
-//     caller charges it to the pruning budget).
+//     shows it is kept as unresolved: X's region there, if any, is thinner than the samples.
+//     Unresolved leaves are counted in the build's level table; they are not yet certified
+//     (docs/region-culling.md, "What is not certified").
 // A candidate with no evidence at all is certainly absent from the box.
 #pragma once
 

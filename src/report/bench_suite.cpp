@@ -283,7 +283,7 @@ class Planner {
   void plan_sweeps() {
     const bool q = c_.quick;
     if (wants("n")) {
-      for (int n : q ? std::vector<int>{2, 4, 8} : std::vector<int>{2, 4, 8, 16, 32}) {
+      for (int n : q ? std::vector<int>{2, 4, 8} : std::vector<int>{2, 4, 8, 16, 32, 100, 316, 1000}) {
         RandomSceneOptions o;
         o.spheres = n;
         o.max_depth = 2;

@@ -75,14 +75,17 @@ long child_peak_kib(const std::vector<std::string>& args) {
 TEST(RasterStream, MemoryDoesNotGrowWithHeight) {
   const std::string dir = test::temp_dir(), cpf = dir + "/many.cpf";
   forest::write_forest_file(fixtures::fixture_many(400), cpf);
-  const long small = child_peak_kib(
-      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x300", "--threads", "1"});
-  const long tall = child_peak_kib(
-      {"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size", "1500x12000", "--threads", "1"});
-  // One thread in both runs: how many bands are in flight at once then does not depend on how
-  // the pool's threads happen to be scheduled on a loaded machine.
-  // 40x the rows (18 MB of output) for at most 4 MiB more memory: bands, not pages.
-  EXPECT_LT(tall - small, 4 * 1024) << small << " KiB vs " << tall << " KiB";
+  const auto peak = [&](int height) {
+    return child_peak_kib({"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size",
+                           "1500x" + std::to_string(height), "--threads", "1"});
+  };
+  // One thread: how many bands are in flight at once then does not depend on how the pool's
+  // threads happen to be scheduled on a loaded machine. Two tall runs are compared, so that
+  // allocations made once per process (the allocator's arenas, the first bands' buffers) cancel:
+  // 36000 more rows (54 MB more output) may cost at most 4 MiB, so nothing is kept per row.
+  const long small = peak(300), tall = peak(12000), taller = peak(48000);
+  EXPECT_LT(taller - tall, 4 * 1024) << small << " / " << tall << " / " << taller << " KiB";
+  EXPECT_LT(tall - small, 8 * 1024) << small << " / " << tall << " KiB";
 }
 
 }  // namespace

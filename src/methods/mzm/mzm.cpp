@@ -41,6 +41,10 @@ class ZBufferRenderer {
         n_(std::max(1, req.spp)),
         thesis_z_(req.variant(kMzmZ) == "thesis"),
         samples_(req.width * n_, req.height * n_, cam_.half_width(), cam_.half_height()) {
+    // The z-buffer's picture is its sample grid: a region boundary off by a quarter pixel moves
+    // it past a whole row of samples when there are 4 x 4 of them. By default the regions are
+    // therefore traced to a quarter of the sample spacing, not of the pixel.
+    if (req.tol <= 0) setup_.tol /= n_;
     // No sibling clipping: the z-test decides who hides whom.
     tree_ = build_reflection_tree(scene, tree_options(setup_, req, false, "mzm: reflections"));
   }
