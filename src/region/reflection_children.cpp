@@ -16,6 +16,28 @@
 namespace catoptric {
 namespace {
 double max_channel(const Rgb& c) { return std::max(c.x, std::max(c.y, c.z)); }
+
+// The node's children worth tracing: every other sphere whose subtree can add at least
+// `min_contribution` (the rest are counted as pruned); none when the mirror reflects nothing.
+// `w` is set to the children's mirror weight.
+std::vector<int> worth_tracing(const Scene& scene, const std::vector<int>& parent_string,
+                               const Region& parent_region, double weight, int remaining,
+                               const ContributionBounds& bounds, double min_contribution,
+                               ChildRegionStats& st, double& w) {
+  std::vector<int> candidates;
+  const Sphere& mirror = scene.spheres[parent_string[0]];
+  if (mirror.reflectance == 0 || parent_region.empty()) return candidates;
+  st.possible += scene.spheres.size() - 1;
+  w = weight * mirror.reflectance;
+  for (int x = 0; x < int(scene.spheres.size()); ++x) {
+    if (x == parent_string[0]) continue;
+    if (max_channel(bounds.child_bound(x, w, remaining)) < min_contribution)
+      ++st.pruned_contribution;
+    else
+      candidates.push_back(x);
+  }
+  return candidates;
+}
 }  // namespace
 
 ContributionBounds::ContributionBounds(const Scene& scene, int max_depth) : scene_(scene) {
@@ -65,18 +87,9 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   std::vector<ChildRegion> out;
   ChildRegionStats local;
   ChildRegionStats& st = stats ? *stats : local;
-  const Sphere& mirror = scene.spheres[parent_string[0]];
-  if (mirror.reflectance == 0 || parent_region.empty()) return out;
-  st.possible += scene.spheres.size() - 1;
-  const double w = weight * mirror.reflectance;
-  std::vector<int> candidates;
-  for (int x = 0; x < int(scene.spheres.size()); ++x) {
-    if (x == parent_string[0]) continue;
-    if (max_channel(bounds.child_bound(x, w, remaining)) < min_contribution)
-      ++st.pruned_contribution;
-    else
-      candidates.push_back(x);
-  }
+  double w = 0;
+  const std::vector<int> candidates =
+      worth_tracing(scene, parent_string, parent_region, weight, remaining, bounds, min_contribution, st, w);
   if (candidates.empty()) return out;
   const auto t0 = std::chrono::steady_clock::now();
   const BBox2 pb = parent_region.bbox();
@@ -113,18 +126,12 @@ std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Came
   std::vector<ChildRegion> out;
   ChildRegionStats local;
   ChildRegionStats& st = stats ? *stats : local;
-  const Sphere& mirror = scene.spheres[parent_string[0]];
-  if (mirror.reflectance == 0 || parent_region.empty()) return out;
-  st.possible += scene.spheres.size() - 1;
-  const double w = weight * mirror.reflectance;
+  double w = 0;
+  const std::vector<int> candidates =
+      worth_tracing(scene, parent_string, parent_region, weight, remaining, bounds, min_contribution, st, w);
   const BBox2 pb = parent_region.bbox();
   const BBox2 win{pb.x0 - 2 * tol, pb.y0 - 2 * tol, pb.x1 + 2 * tol, pb.y1 + 2 * tol};
-  for (int x = 0; x < int(scene.spheres.size()); ++x) {
-    if (x == parent_string[0]) continue;
-    if (max_channel(bounds.child_bound(x, w, remaining)) < min_contribution) {
-      ++st.pruned_contribution;
-      continue;
-    }
+  for (int x : candidates) {
     RegionStats rs;
     const auto t0 = std::chrono::steady_clock::now();
     Region r = reflection_region(scene, cam, child_string(x, parent_string), win, parent_region.grid(),

@@ -99,7 +99,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   // Every patch's polygons first, so that the shared chains see all of them.
   std::vector<std::vector<Polygon>> node_loops(ctm.nodes.size());
   std::vector<std::vector<std::vector<Polygon>>> cell_loops(ctm.nodes.size());  // per component
-  SharedChains shared(ctm.grid, 0.125 * ctm.tol);
+  SharedChains shared(ctm.grid, 0.25 * ctm.tol);
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     node_loops[i] = ctm.nodes[i].visible.loops();
     shared.add_loops(node_loops[i]);
