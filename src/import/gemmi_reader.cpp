@@ -63,10 +63,33 @@ void read_conect(const std::string& text, const std::unordered_map<int, int>& by
   }
 }
 
+// Every line right-padded with spaces to 80 columns (PDB is fixed-column: trailing blanks mean
+// nothing). gemmi's record readers take some fields at fixed columns past the end of a short
+// line: structure_fuzz found a heap over-read in its CONECT/LINK distance field
+// (fuzz/corpus/structure_fuzz/regress-short-record, StructureFuzzRegression.*).
+std::string padded_pdb(const std::string& text) {
+  std::string out;
+  out.reserve(text.size() + text.size() / 8 + 82);
+  size_t start = 0;
+  while (start <= text.size()) {
+    size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    size_t len = end - start;
+    if (len > 0 && text[start + len - 1] == '\r') --len;
+    out.append(text, start, len);
+    if (len < 80) out.append(80 - len, ' ');
+    out.push_back('\n');
+    start = end + 1;
+  }
+  return out;
+}
+
 gemmi::Structure parse(const std::string& text, const std::string& source, StructureFormat format) {
   try {
-    if (format == StructureFormat::kPdb)
-      return gemmi::read_pdb_from_memory(text.data(), text.size(), source);
+    if (format == StructureFormat::kPdb) {
+      const std::string padded = padded_pdb(text);
+      return gemmi::read_pdb_from_memory(padded.data(), padded.size(), source);
+    }
     const gemmi::cif::Document doc =
         gemmi::cif::read_memory(text.data(), text.size(), source.c_str());
     return gemmi::make_structure(doc);

@@ -111,9 +111,10 @@ void check_viewers(const std::string& scene, const Forests& f, int width, bool p
           100 * excess, 255 * d[0].mean, 100 * d[0].within4);
       // Ghostscript is not held to the seam bound: it paints every pixel an edge touches (its
       // "fill adjust"), so more edges mean more pixels off whatever the order.
-      if (v != Viewer::kGhostscript)
+      if (v != Viewer::kGhostscript) {
         EXPECT_LE(excess, lim.excess)
             << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);
+      }
       if (phong) {
         EXPECT_LE(d[0].mean, 1.0 / 255)
             << scene << " at " << width << " px, " << driver << " in " << viewer_name(v);

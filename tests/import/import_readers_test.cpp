@@ -175,5 +175,21 @@ TEST(ImportReaders, PymolDataEntriesAsPdbAndAsConvertedMmcif) {
   }
 }
 
+// structure_fuzz's first crash (2026-12-18): a PDB whose records end before the columns gemmi
+// reads at fixed offsets (a heap over-read in its CONECT/LINK distance field, under ASan). The
+// reader pads every line to 80 columns; the file must read, or be refused as bad input.
+TEST(StructureFuzzRegression, ShortRecordsAreReadWithoutOverrun) {
+  std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/regress-short-record"));
+  ASSERT_FALSE(bytes.empty());
+  ASSERT_EQ(bytes[0], '\0');  // structure_fuzz's format byte: PDB
+  bytes.erase(0, 1);
+  try {
+    const Structure s = read_structure_text(bytes, "regress-short-record", StructureFormat::kPdb);
+    EXPECT_FALSE(s.atoms.empty());
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("regress-short-record"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace catoptric::import
