@@ -71,7 +71,7 @@ std::string padded_pdb(const std::string& text) {
   std::string out;
   out.reserve(text.size() + text.size() / 8 + 82);
   size_t start = 0;
-  while (start <= text.size()) {
+  while (start < text.size()) {
     size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
     size_t len = end - start;

@@ -173,6 +173,14 @@ std::vector<Region> hidden_by_siblings(const Scene& scene, const Camera& cam,
   return hidden;
 }
 
+void subtract_hidden_by_siblings(const Scene& scene, const Camera& cam,
+                                 const std::vector<int>& parent_string,
+                                 std::vector<ChildRegion>& children) {
+  const std::vector<Region> hidden = hidden_by_siblings(scene, cam, parent_string, children);
+  for (size_t i = 0; i < children.size(); ++i)
+    children[i].region = children[i].region.subtract(hidden[i]);
+}
+
 std::vector<int> base_sphere_order(const Scene& scene) {
   const Camera cam(scene);
   std::vector<double> key(scene.spheres.size());

@@ -85,6 +85,12 @@ std::vector<Region> hidden_by_siblings(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const std::vector<ChildRegion>& children);
 
+// The same applied: each child's region minus the pieces where a sibling hides it. A child may
+// be left empty.
+void subtract_hidden_by_siblings(const Scene& scene, const Camera& cam,
+                                 const std::vector<int>& parent_string,
+                                 std::vector<ChildRegion>& children);
+
 // Front-to-back order of the base spheres (indices into scene.spheres): by the power of the
 // eye |c - e|^2 - r^2, exact for disjoint spheres (orthographic: the centre's depth).
 std::vector<int> base_sphere_order(const Scene& scene);

@@ -89,11 +89,7 @@ class TreeBuilder {
       const TreeNode& p = st.nodes[i];
       kids = child_regions(scene_, cam_, p.string, p.paint, p.weight, opt_.max_depth - p.level - 1,
                            bounds_, opt_.min_contribution, opt_.tol, nullptr);
-      if (opt_.exact_siblings) {
-        const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, p.string, kids);
-        for (size_t k = 0; k < kids.size(); ++k)
-          kids[k].region = kids[k].region.subtract(hidden[k]);
-      }
+      if (opt_.exact_siblings) subtract_hidden_by_siblings(scene_, cam_, p.string, kids);
     }
     for (ChildRegion& k : kids) {
       if (k.region.empty()) continue;

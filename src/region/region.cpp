@@ -40,9 +40,7 @@ Paths execute(ClipperLib::ClipType type, const Paths& a, const Paths& b,
   c.Execute(type, out, fill, fill);
   return out;
 }
-}  // namespace
 
-namespace {
 Paths to_paths(const Grid& grid, const std::vector<Polygon>& loops) {
   Paths in;
   for (const Polygon& loop : loops) {
@@ -62,17 +60,13 @@ Paths to_paths(const Grid& grid, const std::vector<Polygon>& loops) {
 Region Region::from_loops(const Grid& grid, const std::vector<Polygon>& loops) {
   Region r(grid);
   // A union with nothing, even-odd: normalises orientation and resolves self-touching loops.
-  Clipper c;
-  c.AddPaths(to_paths(grid, loops), ClipperLib::ptSubject, true);
-  c.Execute(ClipperLib::ctUnion, r.impl_->paths, ClipperLib::pftEvenOdd, ClipperLib::pftEvenOdd);
+  r.impl_->paths = execute(ClipperLib::ctUnion, to_paths(grid, loops), {}, ClipperLib::pftEvenOdd);
   return r;
 }
 
 Region Region::from_oriented_loops(const Grid& grid, const std::vector<Polygon>& loops) {
   Region r(grid);
-  Clipper c;
-  c.AddPaths(to_paths(grid, loops), ClipperLib::ptSubject, true);
-  c.Execute(ClipperLib::ctUnion, r.impl_->paths, ClipperLib::pftPositive, ClipperLib::pftPositive);
+  r.impl_->paths = execute(ClipperLib::ctUnion, to_paths(grid, loops), {}, ClipperLib::pftPositive);
   return r;
 }
 

@@ -61,7 +61,8 @@ class Mesher {
     const double err_v = std::max(err(0, 0.5), err(1, 0.5));
     // The quarter points too: a field that bends twice across a piece (a limb's fall-off
     // against a highlight) can agree with the bilinear one at the centre and midpoints.
-    const double quarters = std::max(std::max(err(0.25, 0.25), err(0.75, 0.25)), std::max(err(0.25, 0.75), err(0.75, 0.75)));
+    const double quarters = std::max(std::max(err(0.25, 0.25), err(0.75, 0.25)),
+                                     std::max(err(0.25, 0.75), err(0.75, 0.75)));
     const double worst = std::max(std::max(err(0.5, 0.5), quarters), std::max(err_u, err_v));
     const double width = std::max(length(v2(p.bottom.p[3]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.top.p[0])));
     const double height = std::max(length(v2(p.top.p[0]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.bottom.p[3])));

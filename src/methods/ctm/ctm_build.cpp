@@ -110,7 +110,7 @@ class Builder {
   ChildBatch compute_children(const CtmNode& parent) const {
     ChildBatch batch;
     ChildRegionStats cs;
-    const std::vector<ChildRegion> cands =
+    std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
                       bounds_, opt_.min_contribution, tol_, &cs);
     CtmLevelStats& st = batch.stats;
@@ -123,9 +123,9 @@ class Builder {
     st.pruned_contribution = cs.pruned_contribution;
     batch.trace_seconds = cs.trace_seconds;
     batch.diagnostics = std::move(cs.diagnostics);
-    const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, parent.string, cands);
+    subtract_hidden_by_siblings(scene_, cam_, parent.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
-      Region visible = cands[i].region.subtract(hidden[i]);
+      Region& visible = cands[i].region;
       if (visible.empty()) {
         ++st.empty;
         continue;

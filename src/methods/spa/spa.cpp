@@ -155,12 +155,12 @@ class Sweep {
   };
   Children trace_children(const Node& n) const {
     Children out;
-    const std::vector<ChildRegion> cands =
+    std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
                       kMinContribution, tol_, &out.cs);
-    const std::vector<Region> hidden = hidden_by_siblings(scene_, cam_, n.string, cands);
+    subtract_hidden_by_siblings(scene_, cam_, n.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
-      Region visible = cands[i].region.subtract(hidden[i]);
+      Region& visible = cands[i].region;
       if (visible.empty()) {
         ++out.hidden;
         continue;
