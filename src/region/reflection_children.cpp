@@ -101,7 +101,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   st.culled += candidates.size() - search.candidates.size();
   st.cells += search.cells;
   for (const CandidateEvidence& e : search.candidates) {
-    for (const Box2& b : e.unresolved) st.unresolved.push_back({e.sphere, b});
+    st.unresolved += e.unresolved.size();
     if (e.inside.empty() && e.crossings.empty()) continue;
     ++st.candidates;
     TracedRegion tr = trace_region(chain, e, window, parent_region.grid(), tol);

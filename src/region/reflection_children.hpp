@@ -42,12 +42,6 @@ struct ChildRegion {
   double bound = 0;   // the largest colour (per channel) its subtree can add (ContributionBounds)
 };
 
-// A cell of the search where a candidate may be present in a sliver no sample resolved.
-struct UnresolvedCell {
-  int sphere = -1;
-  Box2 cell;
-};
-
 struct ChildRegionStats {
   size_t possible = 0;             // n - 1 per node
   size_t culled = 0;               // ruled out by the certified bounds, never traced
@@ -56,7 +50,7 @@ struct ChildRegionStats {
   size_t cells = 0;                // search cells evaluated
   double trace_seconds = 0;
   std::vector<std::string> diagnostics;  // from the contour tracer
-  std::vector<UnresolvedCell> unresolved;
+  size_t unresolved = 0;           // search leaves where a candidate may lie in an unseen sliver
 };
 
 // The non-empty children of the node (parent_string, parent_region), each clipped to

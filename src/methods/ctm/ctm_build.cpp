@@ -118,7 +118,7 @@ class Builder {
     st.candidates = cs.candidates;
     st.culled = cs.culled;
     st.cells = cs.cells;
-    st.unresolved = cs.unresolved.size();
+    st.unresolved = cs.unresolved;
     st.empty = cs.empty;
     st.pruned_contribution = cs.pruned_contribution;
     batch.trace_seconds = cs.trace_seconds;
