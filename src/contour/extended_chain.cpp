@@ -1,6 +1,7 @@
 #include "contour/extended_chain.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "core/dual.hpp"
 
@@ -68,7 +69,11 @@ T halfline_gap(const V3<T>& o, const V3<T>& d, const Sphere& s) {
 }  // namespace
 
 ExtendedChain::ExtendedChain(const Scene& scene, const Camera& camera, std::vector<int> chain)
-    : scene_(scene), camera_(camera), chain_(std::move(chain)) {}
+    : scene_(scene), camera_(camera), chain_(std::move(chain)) {
+  // outline() keeps one miss term per sphere of the chain on the stack.
+  if (chain_.size() > size_t(kMaxChain))
+    throw std::length_error("ExtendedChain: chain longer than kMaxChain");
+}
 
 Ray ExtendedChain::ray(Vec2 p, bool* exists) const {
   V3<double> o, d;
@@ -85,7 +90,7 @@ double ExtendedChain::gap(const Ray& ray, int sphere) const {
 double ExtendedChain::outline(Vec2 p, int sphere, Vec2& gradient, int* active) const {
   V3<Dual2> o, d;
   Dual2 miss[kMaxChain];
-  const size_t n = std::min(chain_.size(), size_t(kMaxChain));
+  const size_t n = chain_.size();
   trace_chain<Dual2>(camera_, scene_, chain_, Dual2(p.x, 1, 0), Dual2(p.y, 0, 1), o, d, miss);
   const Dual2 g = halfline_gap<Dual2>(o, d, scene_.spheres[sphere]);
   double value = g.v;

@@ -40,7 +40,8 @@ class ExtendedChain {
   // and of the parent's outline. `active` (if given) receives which term is the largest: -1
   // for gap_X, k for the chain's k-th sphere in the order the ray meets them.
   double outline(Vec2 p, int sphere, Vec2& gradient, int* active = nullptr) const;
-  static constexpr int kMaxChain = 17;  // strings of up to 16 levels plus the child
+  // The longest chain (a scene has at most 16 levels); the constructor throws past it.
+  static constexpr int kMaxChain = 17;
 
   const std::vector<int>& chain() const { return chain_; }
   const Scene& scene() const { return scene_; }

@@ -65,10 +65,7 @@ LevelSetTracer::LevelSetTracer(LevelSetFunction f, Box2 window, LevelSetOptions 
   scale_ = std::max(w_.half().x, w_.half().y);
 }
 
-double LevelSetTracer::eval(Vec2 p, Vec2& g) const {
-  ++evaluations_;
-  return f_(p, g);
-}
+double LevelSetTracer::eval(Vec2 p, Vec2& g) const { return f_(p, g); }
 
 double LevelSetTracer::eval(Vec2 p) const {
   Vec2 g;

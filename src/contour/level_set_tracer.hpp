@@ -56,7 +56,6 @@ class LevelSetTracer {
 
   const std::vector<std::vector<Vec2>>& loops() const { return loops_; }
   const std::vector<std::string>& problems() const { return problems_; }
-  size_t evaluations() const { return evaluations_; }
 
  private:
   struct Walk;
@@ -84,7 +83,6 @@ class LevelSetTracer {
   std::vector<std::vector<Vec2>> loops_;
   std::vector<Box2> boxes_;
   std::vector<std::string> problems_;
-  mutable size_t evaluations_ = 0;
 };
 
 }  // namespace catoptric

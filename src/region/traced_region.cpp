@@ -40,7 +40,6 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
     std::snprintf(buf, sizeof buf, "%zu samples disagree with the traced outline", unreconciled);
     out.problems.push_back(buf);
   }
-  out.evaluations = tracer.evaluations();
   // Where the outline runs along the parent's outline it is pushed `tol` outwards: the caller
   // clips the region with the parent's polygon, which then alone decides the outline there (two
   // approximations of one curve would leave slivers between them).
@@ -52,7 +51,6 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
       chain.outline(v, sphere, g, &active);
       if (active >= 0 && length(g) > 0) v += tol * normalize(g);
     }
-  out.evaluations += loops.size();
   out.region = Region::from_oriented_loops(grid, loops);
   return out;
 }

@@ -21,7 +21,6 @@ namespace catoptric {
 struct TracedRegion {
   Region region;
   std::vector<std::string> problems;  // walks that did not close, samples left unreconciled
-  size_t evaluations = 0;             // of the chain, with its gradient or without
 };
 
 // `tol` is the geometric tolerance (chords within tol / 4 of the outline).

@@ -32,8 +32,12 @@ TEST(Interval, OperationsEncloseSampledResults) {
       EXPECT_TRUE((A - B).contains(x - y));
       EXPECT_TRUE((A * B).contains(x * y));
       EXPECT_TRUE(square(A).contains(x * x));
-      if (!B.contains(0)) EXPECT_TRUE((A / B).contains(x / y));
-      if (x >= 0) EXPECT_TRUE(sqrt_nonneg(A).contains(std::sqrt(x)));
+      if (!B.contains(0)) {
+        EXPECT_TRUE((A / B).contains(x / y));
+      }
+      if (x >= 0) {
+        EXPECT_TRUE(sqrt_nonneg(A).contains(std::sqrt(x)));
+      }
     }
   }
   // Rounding is outward: 0.1 + 0.2 is not exactly representable.
@@ -93,8 +97,12 @@ void check_scene(const Scene& scene, int levels, std::mt19937& rng, Tightness& t
         ASSERT_TRUE(rb.exists && natural.exists) << "a point where the chain exists in a box said to miss";
         EXPECT_GE(v, g.lo) << "gap below its lower bound";
         EXPECT_GE(v, gn.lo) << "gap below its natural lower bound";
-        if (natural.everywhere) EXPECT_LE(v, gn.hi) << "gap above its natural upper bound";
-        if (rb.everywhere) EXPECT_LE(v, g.hi) << "gap above its upper bound";
+        if (natural.everywhere) {
+          EXPECT_LE(v, gn.hi) << "gap above its natural upper bound";
+        }
+        if (rb.everywhere) {
+          EXPECT_LE(v, g.hi) << "gap above its upper bound";
+        }
         if (std::isfinite(gb.strip)) {
           // The affine form: within r of its linear part at every point of the cell.
           const double ex = (p.x - (x0 + 0.5 * size)) / (0.5 * size), ey = (p.y - (y0 + 0.5 * size)) / (0.5 * size);
@@ -103,7 +111,9 @@ void check_scene(const Scene& scene, int levels, std::mt19937& rng, Tightness& t
         }
         ++checked;
       }
-    if (rb.everywhere || natural.everywhere) EXPECT_TRUE(all) << "a box said to be inside has a point where the chain misses; chain length " << chain.size() << " box " << x0 << " " << y0 << " " << size << (cam.projection() == Projection::kOrthographic ? " ortho" : "");
+    if (rb.everywhere || natural.everywhere) {
+      EXPECT_TRUE(all) << "a box said to be inside has a point where the chain misses; chain length " << chain.size() << " box " << x0 << " " << y0 << " " << size << (cam.projection() == Projection::kOrthographic ? " ortho" : "");
+    }
     if (any && rb.everywhere && hi > lo) {
       tight.sum_ratio += (g.hi - g.lo) / (hi - lo);
       ++tight.n;
