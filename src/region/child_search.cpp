@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace catoptric {
 
@@ -18,7 +16,7 @@ class Search {
  public:
   Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf,
          const RegionMask* within)
-      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), min_leaf_(leaf), strip_(leaf / 4), within_(within) {
+      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), strip_(leaf / 4), within_(within) {
     out_.candidates.resize(cand.size());
     for (size_t i = 0; i < cand.size(); ++i) out_.candidates[i].sphere = cand[i];
   }
@@ -118,7 +116,6 @@ class Search {
     Ray rays[5];
     bool exists[5];
     for (int i = 0; i < 5; ++i) rays[i] = chain_.ray(p[i], &exists[i]);
-    std::vector<int> unresolved;
     for (int k : open) {
       double f[5];
       for (int i = 0; i < 5; ++i) f[i] = chain_.gap(rays[i], cand_[k]);
@@ -139,20 +136,14 @@ class Search {
       }
       bool any_negative = false;
       for (int i = 0; i < 5; ++i) any_negative = any_negative || f[i] < 0;
-      if (!crossing && !any_negative) unresolved.push_back(k);
+      if (!crossing && !any_negative) e.unresolved.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
     }
-    if (unresolved.empty()) return;
-    if (std::max(c.x1 - c.x0, c.y1 - c.y0) > min_leaf_) {
-      split(c, std::move(unresolved));
-      return;
-    }
-    for (int k : unresolved) out_.candidates[k].unresolved.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
   }
 
   const ChainBounds& bounds_;
   const ExtendedChain& chain_;
   const std::vector<int>& cand_;
-  double leaf_, min_leaf_, strip_;
+  double leaf_, strip_;
   const RegionMask* within_;
   std::vector<Cell> stack_;
   ChildSearch out_;
