@@ -14,10 +14,6 @@ void restrict_value(Interval& a, Interval to) { a = meet(a, to); }
 void restrict_value(Affine&, Interval) {}
 
 template <class N>
-V3<N> lift(const Vec3& v) {
-  return {N(v.x), N(v.y), N(v.z)};
-}
-template <class N>
 N norm2(const V3<N>& a) {
   return square(a.x) + square(a.y) + square(a.z);
 }

@@ -9,11 +9,6 @@ namespace catoptric {
 
 namespace {
 
-template <class T>
-V3<T> lift(const Vec3& v) {
-  return {T(v.x), T(v.y), T(v.z)};
-}
-
 // The extended chain at (x, y): origin and unit direction of the ray leaving S0. `miss`, if
 // given, receives for each sphere of the chain (in the order the ray meets them) how far the
 // ray passes outside it: distance(half-line, centre) - radius, negative where it hits.

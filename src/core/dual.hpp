@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "core/vec.hpp"
+
 namespace catoptric {
 
 struct Dual2 {
@@ -44,7 +46,7 @@ inline double value_of(const Dual2& a) {
   return a.v;
 }
 
-// A 3-vector over double or Dual2.
+// A 3-vector over double, Dual2, or the interval and affine types (core/interval.hpp, affine.hpp).
 template <class T>
 struct V3 {
   T x, y, z;
@@ -64,6 +66,11 @@ V3<T> operator*(const T& s, const V3<T>& a) {
 template <class T>
 T dot3(const V3<T>& a, const V3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+// A double vector as a V3 of constants (of Dual2, or of an interval or affine type).
+template <class T>
+V3<T> lift(const Vec3& v) {
+  return {T(v.x), T(v.y), T(v.z)};
 }
 
 }  // namespace catoptric
