@@ -65,8 +65,9 @@ void read_conect(const std::string& text, const std::unordered_map<int, int>& by
 
 // Every line right-padded with spaces to 80 columns (PDB is fixed-column: trailing blanks mean
 // nothing). gemmi's record readers take some fields at fixed columns past the end of a short
-// line: structure_fuzz found a heap over-read in its CONECT/LINK distance field
-// (fuzz/corpus/structure_fuzz/regress-short-record, StructureFuzzRegression.*).
+// line: structure_fuzz found a heap over-read in its LINK distance field
+// (fuzz/corpus/structure_fuzz/regress-short-record, StructureFuzzRegression.*). NUL bytes,
+// which cut gemmi's stored lines short too, are refused before (read_structure_text).
 std::string padded_pdb(const std::string& text) {
   std::string out;
   out.reserve(text.size() + text.size() / 8 + 82);

@@ -58,6 +58,12 @@ Structure read_structure_text(const std::string& text, const std::string& source
                               StructureFormat format) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)
     throw InputError(source + ": empty file (no atoms to import)");
+  // Every format read here is text. A NUL byte also cuts the lines gemmi keeps as C strings
+  // short of the columns it then reads (structure_fuzz: a heap over-read in a LINK record).
+  if (const size_t nul = text.find('\0'); nul != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + nul, '\n');
+    throw InputError(source + ": line " + std::to_string(line) + ": a NUL byte: not a text file");
+  }
   Structure s;
   switch (format) {
     case StructureFormat::kPdb:

@@ -82,6 +82,7 @@ TEST(ImportCli, BadInputExitsTwoNamesTheFileAndWritesNothing) {
   test::write_file(dir + "/garbage.pdb", std::string("\x7f"
                                                      "ELF\x02\x01\x01 binary junk\n",
                                                      22));
+  test::write_file(dir + "/garbage-text.pdb", "\x7f" "ELF binary junk, but no NUL in it\n");
   test::write_file(dir + "/noatoms.pdb", "HEADER    NO ATOMS\nREMARK   2 NOTHING HERE\nEND\n");
   // Two carbons 0.8 A apart: balls of 0.425 A intersect at the default scale.
   test::write_file(dir + "/touch.pdb",
@@ -94,7 +95,9 @@ TEST(ImportCli, BadInputExitsTwoNamesTheFileAndWritesNothing) {
       {dir + "/adir.pdb", "is a directory"},
       {dir + "/empty.pdb", "empty file"},
       {dir + "/garbage.cif", "not a readable mmCIF file"},
-      {dir + "/garbage.pdb", "no atoms found"},
+      // Its 22 bytes end in a NUL: refused as binary before any reader sees it.
+      {dir + "/garbage.pdb", "line 2: a NUL byte: not a text file"},
+      {dir + "/garbage-text.pdb", "no atoms found"},
       {dir + "/noatoms.pdb", "no atoms found"},
       {dir + "/touch.pdb",
        "the balls of atom C1 of LIG 1 chain A and atom C2 of LIG 1 chain A intersect: distance 0.8 "

@@ -191,5 +191,26 @@ TEST(StructureFuzzRegression, ShortRecordsAreReadWithoutOverrun) {
   }
 }
 
+// structure_fuzz's second crash: a NUL byte in a LINK record, which gemmi keeps as a C string,
+// cut the line short of the distance field it reads. Any NUL is refused, in every format, with
+// the line it is on.
+TEST(StructureFuzzRegression, NulBytesAreRefusedWithTheirLine) {
+  std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/regress-nul-in-record"));
+  ASSERT_FALSE(bytes.empty());
+  ASSERT_EQ(bytes[0], '\0');  // structure_fuzz's format byte: PDB
+  bytes.erase(0, 1);
+  EXPECT_THROW(read_structure_text(bytes, "regress-nul", StructureFormat::kPdb), InputError);
+  const std::string text = tiny_pdb().insert(tiny_pdb().find('\n') + 5, 1, '\0');
+  for (StructureFormat f : {StructureFormat::kPdb, StructureFormat::kMmcif, StructureFormat::kXyz,
+                            StructureFormat::kSdf}) {
+    try {
+      read_structure_text(text, "nul.txt", f);
+      ADD_FAILURE() << "a NUL byte was read as " << format_name(f);
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "nul.txt: line 2: a NUL byte: not a text file");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace catoptric::import
