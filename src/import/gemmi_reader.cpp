@@ -6,7 +6,9 @@
 #include <gemmi/pdb.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
@@ -63,24 +65,34 @@ void read_conect(const std::string& text, const std::unordered_map<int, int>& by
   }
 }
 
-// Every line right-padded with spaces to 80 columns (PDB is fixed-column: trailing blanks mean
-// nothing). gemmi's record readers take some fields at fixed columns past the end of a short
-// line: structure_fuzz found a heap over-read in its LINK distance field
-// (fuzz/corpus/structure_fuzz/regress-short-record, StructureFuzzRegression.*). NUL bytes,
-// which cut gemmi's stored lines short too, are refused before (read_structure_text).
-std::string padded_pdb(const std::string& text) {
+// What gemmi is given of a PDB file: the records the import uses (atoms, models, chain ends,
+// links and disulfides; CRYST1 for the links' symmetry), each right-padded with spaces to 80
+// columns (PDB is fixed-column: trailing blanks mean nothing). The other records (DBREF,
+// SEQRES, ANISOU, REMARK, ...) are never read by the import, and gemmi's readers of them, and of
+// short lines, misbehave on hostile input: structure_fuzz found a heap over-read in the LINK
+// distance field of a short line and a signed overflow in DBREF2's 10-digit fields
+// (fuzz/corpus/structure_fuzz/regress-*, StructureFuzzRegression.*). CONECT is read by
+// read_conect, from the file as it is.
+std::string records_for_gemmi(const std::string& text) {
+  static const char* const kKept[] = {"ATOM  ", "HETATM", "MODEL ", "ENDMDL", "TER   ",
+                                      "END   ", "LINK  ", "SSBOND", "CRYST1"};
   std::string out;
-  out.reserve(text.size() + text.size() / 8 + 82);
+  out.reserve(text.size() + text.size() / 8);
   size_t start = 0;
   while (start < text.size()) {
     size_t end = text.find('\n', start);
     if (end == std::string::npos) end = text.size();
     size_t len = end - start;
     if (len > 0 && text[start + len - 1] == '\r') --len;
-    out.append(text, start, len);
-    if (len < 80) out.append(80 - len, ' ');
-    out.push_back('\n');
+    std::string line = text.substr(start, len);
     start = end + 1;
+    if (line.size() < 80) line.append(80 - line.size(), ' ');
+    std::string name = line.substr(0, 6);
+    for (char& c : name) c = char(std::toupper(static_cast<unsigned char>(c)));
+    if (std::none_of(std::begin(kKept), std::end(kKept), [&](const char* k) { return name == k; }))
+      continue;
+    out += line;
+    out += '\n';
   }
   return out;
 }
@@ -88,8 +100,8 @@ std::string padded_pdb(const std::string& text) {
 gemmi::Structure parse(const std::string& text, const std::string& source, StructureFormat format) {
   try {
     if (format == StructureFormat::kPdb) {
-      const std::string padded = padded_pdb(text);
-      return gemmi::read_pdb_from_memory(padded.data(), padded.size(), source);
+      const std::string records = records_for_gemmi(text);
+      return gemmi::read_pdb_from_memory(records.data(), records.size(), source);
     }
     const gemmi::cif::Document doc =
         gemmi::cif::read_memory(text.data(), text.size(), source.c_str());

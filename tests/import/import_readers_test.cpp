@@ -212,5 +212,32 @@ TEST(StructureFuzzRegression, NulBytesAreRefusedWithTheirLine) {
   }
 }
 
+// structure_fuzz's third find: a DBREF2 record whose 10-digit fields overflow gemmi's int
+// parser (undefined behaviour). The import hands gemmi only the records it uses, so this file
+// reads like any other, or is refused as bad input.
+TEST(StructureFuzzRegression, RecordsTheImportDoesNotUseAreNotParsed) {
+  std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/regress-dbref-overflow"));
+  ASSERT_FALSE(bytes.empty());
+  ASSERT_EQ(bytes[0], '\0');  // structure_fuzz's format byte: PDB
+  bytes.erase(0, 1);
+  try {
+    read_structure_text(bytes, "regress-dbref", StructureFormat::kPdb);
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("regress-dbref"), std::string::npos) << e.what();
+  }
+  // A valid file with such records around its atoms gives the same atoms as without them.
+  const std::string plain = tiny_pdb();
+  const std::string noisy = "DBREF2 1ABC A     P12345      99999999999       99999999999\n"
+                            "SEQRES   1 A    1  SER\nANISOU    1  N   SER A   7 99999999999\n" + plain;
+  const Structure a = read_structure_text(plain, "plain", StructureFormat::kPdb);
+  const Structure b = read_structure_text(noisy, "noisy", StructureFormat::kPdb);
+  ASSERT_EQ(a.atoms.size(), b.atoms.size());
+  for (size_t i = 0; i < a.atoms.size(); ++i) {
+    EXPECT_EQ(a.atoms[i].position, b.atoms[i].position);
+    EXPECT_EQ(a.atoms[i].atom_name, b.atoms[i].atom_name);
+  }
+  EXPECT_EQ(a.file_bonds.size(), b.file_bonds.size());
+}
+
 }  // namespace
 }  // namespace catoptric::import
