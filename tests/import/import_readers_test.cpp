@@ -175,14 +175,19 @@ TEST(ImportReaders, PymolDataEntriesAsPdbAndAsConvertedMmcif) {
   }
 }
 
+// A PDB input of structure_fuzz's corpus, without the byte by which the fuzzer picks the format.
+std::string fuzz_regression_pdb(const std::string& name) {
+  const std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/" + name));
+  EXPECT_FALSE(bytes.empty());
+  EXPECT_EQ(bytes.substr(0, 1), std::string(1, '\0')) << name << ": not a PDB input";
+  return bytes.empty() ? bytes : bytes.substr(1);
+}
+
 // structure_fuzz's first crash (2026-12-18): a PDB whose records end before the columns gemmi
 // reads at fixed offsets (a heap over-read in its CONECT/LINK distance field, under ASan). The
 // reader pads every line to 80 columns; the file must read, or be refused as bad input.
 TEST(StructureFuzzRegression, ShortRecordsAreReadWithoutOverrun) {
-  std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/regress-short-record"));
-  ASSERT_FALSE(bytes.empty());
-  ASSERT_EQ(bytes[0], '\0');  // structure_fuzz's format byte: PDB
-  bytes.erase(0, 1);
+  const std::string bytes = fuzz_regression_pdb("regress-short-record");
   try {
     const Structure s = read_structure_text(bytes, "regress-short-record", StructureFormat::kPdb);
     EXPECT_FALSE(s.atoms.empty());
@@ -195,10 +200,7 @@ TEST(StructureFuzzRegression, ShortRecordsAreReadWithoutOverrun) {
 // cut the line short of the distance field it reads. Any NUL is refused, in every format, with
 // the line it is on.
 TEST(StructureFuzzRegression, NulBytesAreRefusedWithTheirLine) {
-  std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/regress-nul-in-record"));
-  ASSERT_FALSE(bytes.empty());
-  ASSERT_EQ(bytes[0], '\0');  // structure_fuzz's format byte: PDB
-  bytes.erase(0, 1);
+  const std::string bytes = fuzz_regression_pdb("regress-nul-in-record");
   EXPECT_THROW(read_structure_text(bytes, "regress-nul", StructureFormat::kPdb), InputError);
   const std::string text = tiny_pdb().insert(tiny_pdb().find('\n') + 5, 1, '\0');
   for (StructureFormat f : {StructureFormat::kPdb, StructureFormat::kMmcif, StructureFormat::kXyz,
@@ -216,10 +218,7 @@ TEST(StructureFuzzRegression, NulBytesAreRefusedWithTheirLine) {
 // parser (undefined behaviour). The import hands gemmi only the records it uses, so this file
 // reads like any other, or is refused as bad input.
 TEST(StructureFuzzRegression, RecordsTheImportDoesNotUseAreNotParsed) {
-  std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/regress-dbref-overflow"));
-  ASSERT_FALSE(bytes.empty());
-  ASSERT_EQ(bytes[0], '\0');  // structure_fuzz's format byte: PDB
-  bytes.erase(0, 1);
+  const std::string bytes = fuzz_regression_pdb("regress-dbref-overflow");
   try {
     read_structure_text(bytes, "regress-dbref", StructureFormat::kPdb);
   } catch (const InputError& e) {
