@@ -45,8 +45,9 @@ std::uint64_t CellGrid::key(long ix, long iy, long iz) const {
 }
 
 void CellGrid::cell_of(const Vec3& p, long& ix, long& iy, long& iz) const {
+  // Clamped before the conversion: a far-off atom's cell number may not fit a long.
   auto idx = [&](double v, double o) {
-    return std::clamp(long(std::floor((v - o) / cell_)) + 1, 1L, kMaxCells - 1);
+    return long(std::clamp(std::floor((v - o) / cell_), 0.0, double(kMaxCells - 2))) + 1;
   };
   ix = idx(p.x, origin_.x);
   iy = idx(p.y, origin_.y);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -79,6 +80,16 @@ Structure read_structure_text(const std::string& text, const std::string& source
   }
   if (s.atoms.empty())
     throw InputError(source + ": no atoms found (is this a " + format_name(format) + " file?)");
+  // gemmi and strtod read "nan" and "inf" as numbers, and a scene needs finite positions.
+  for (size_t i = 0; i < s.atoms.size(); ++i) {
+    const StructureAtom& a = s.atoms[i];
+    if (std::isfinite(a.position.x) && std::isfinite(a.position.y) && std::isfinite(a.position.z))
+      continue;
+    std::string who = "atom " + std::to_string(i + 1) + " (" + a.atom_name;
+    if (!a.residue_name.empty())
+      who += " of " + a.residue_name + " " + a.residue_id + " chain " + a.chain;
+    throw InputError(source + ": " + who + "): a coordinate is not a finite number");
+  }
   s.source = source;
   s.format = format;
   if (s.connectivity_given.size() != s.atoms.size())

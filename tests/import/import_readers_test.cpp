@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "import/bonds.hpp"
 #include "import/elements.hpp"
@@ -175,11 +176,12 @@ TEST(ImportReaders, PymolDataEntriesAsPdbAndAsConvertedMmcif) {
   }
 }
 
-// A PDB input of structure_fuzz's corpus, without the byte by which the fuzzer picks the format.
+// A PDB input of structure_fuzz's corpus (its first byte, modulo 4, picks the format: 0 is
+// PDB), without that byte.
 std::string fuzz_regression_pdb(const std::string& name) {
   const std::string bytes = test::read_file(test::source_path("fuzz/corpus/structure_fuzz/" + name));
   EXPECT_FALSE(bytes.empty());
-  EXPECT_EQ(bytes.substr(0, 1), std::string(1, '\0')) << name << ": not a PDB input";
+  EXPECT_TRUE(!bytes.empty() && uint8_t(bytes[0]) % 4 == 0) << name << ": not a PDB input";
   return bytes.empty() ? bytes : bytes.substr(1);
 }
 
@@ -236,6 +238,29 @@ TEST(StructureFuzzRegression, RecordsTheImportDoesNotUseAreNotParsed) {
     EXPECT_EQ(a.atoms[i].atom_name, b.atoms[i].atom_name);
   }
   EXPECT_EQ(a.file_bonds.size(), b.file_bonds.size());
+}
+
+// structure_fuzz's fourth find: "nan" in a coordinate column (gemmi, like strtod, reads it as a
+// number), which reached the bond finder's cell grid. Refused with the atom named.
+TEST(StructureFuzzRegression, NonFiniteCoordinatesAreRefusedWithTheAtom) {
+  const std::string bytes = fuzz_regression_pdb("regress-nan-coordinate");
+  EXPECT_THROW(read_structure_text(bytes, "regress-nan", StructureFormat::kPdb), InputError);
+  const std::string pdb = "HEADER    TEST\n" + pdb_atom(false, 1, "N", 0, "SER", 'A', 7, 0.0, 0.0, 0.0, "N");
+  std::string bad = pdb;
+  bad.replace(bad.find("   0.000") , 8, "     nan");
+  try {
+    read_structure_text(bad, "nan.pdb", StructureFormat::kPdb);
+    ADD_FAILURE() << "a nan coordinate was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "nan.pdb: atom 1 (N of SER 7 chain A): a coordinate is not a finite number");
+  }
+  try {
+    read_structure_text("2\nwater\nO 0 0 inf\nH 0.757 0.586 0\n", "inf.xyz", StructureFormat::kXyz);
+    ADD_FAILURE() << "an inf coordinate was read";
+  } catch (const InputError& e) {
+    // The XYZ reader's own number parser refuses it first, with the line.
+    EXPECT_EQ(std::string(e.what()).rfind("inf.xyz: line 3:", 0), 0u) << e.what();
+  }
 }
 
 }  // namespace
