@@ -175,6 +175,10 @@ if(CATOPTRIC_FUZZ)
     target_include_directories(forest_fuzz PRIVATE drivers ${HPDF_INCLUDE_DIR})
     target_link_libraries(forest_fuzz PRIVATE PNG::PNG PkgConfig::CAIRO PkgConfig::QPDF ${HPDF_LIBRARY} ${CUPS_LIBRARY}
                           TBB::tbb Threads::Threads)
+    # qpdf 11's JSON (a vector of an incomplete type, like gemmi's CIF document below) does not
+    # compile with clang 14 and libstdc++ 12 in C++20 mode; the one file that includes qpdf is
+    # C++17-clean. Only in this (clang, fuzz) tree: the gcc build compiles it as C++20.
+    set_source_files_properties(drivers/pdf/function_shadings.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
   endif()
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
   add_executable(structure_fuzz fuzz/structure_fuzz.cpp src/import/structure_read.cpp src/import/gemmi_reader.cpp
