@@ -28,12 +28,27 @@ void hatch_patch(const forest::Patch& patch, const VectorPage& page, double spac
   std::vector<Edge> edges;
   double y_lo = 1e300, y_hi = -1e300;
   std::vector<forest::Point> pts;
+  // A cubic whose control points all lie on one side of the page is replaced by its control
+  // polygon: the two paths differ only inside the control points' hull, so the winding number,
+  // and every hatch line, on the page stays the same, and a curve far off the page costs three
+  // edges instead of its flattening.
+  auto off_page = [&](const forest::Bezier& m) {
+    bool left = true, right = true, below = true, above = true;
+    for (const forest::Point& q : m.p) {
+      left = left && q.x < 0, right = right && q.x > page.page_w;
+      below = below && q.y < 0, above = above && q.y > page.page_h;
+    }
+    return left || right || below || above;
+  };
   for (const forest::Loop& loop : patch.boundary)
     for (const forest::Bezier& b : loop.segments) {
-      forest::Bezier d;
-      for (int k = 0; k < 4; ++k) d.p[k] = rot(page.map(b.p[k]));
+      forest::Bezier m, d;
+      for (int k = 0; k < 4; ++k) m.p[k] = page.map(b.p[k]), d.p[k] = rot(m.p[k]);
       pts.clear();
-      raster::flatten_cubic(d, flatness, pts);
+      if (off_page(m))
+        pts.assign(d.p + 1, d.p + 4);
+      else
+        raster::flatten_cubic(d, flatness, pts);
       forest::Point prev = d.p[0];
       for (const forest::Point& q : pts) {
         edges.push_back({prev, q});
@@ -42,27 +57,49 @@ void hatch_patch(const forest::Patch& patch, const VectorPage& page, double spac
       }
     }
   if (edges.empty()) return;
+  // Lines that lie wholly off the page would never be drawn, and hatch segments are clipped to
+  // the page: a hostile forest with patches far off the page would otherwise cost time and
+  // output without bound (structure-aware fuzzing found a 2.4 KB forest that took seconds).
+  y_lo = std::max(y_lo, -c * page.page_w - spacing);
+  y_hi = std::min(y_hi, c * page.page_h + spacing);
+  // Lines on a global lattice so neighbouring patches' hatches line up.
+  std::vector<double> ys;
+  for (double y = std::ceil(y_lo / spacing) * spacing; y <= y_hi; y += spacing) ys.push_back(y);
   struct Crossing {
     double x;
     int winding;
   };
-  std::vector<Crossing> xs;
-  // Lines on a global lattice so neighbouring patches' hatches line up.
-  for (double y = std::ceil(y_lo / spacing) * spacing; y <= y_hi; y += spacing) {
-    xs.clear();
-    for (const Edge& e : edges) {
-      if ((e.a.y <= y) == (e.b.y <= y)) continue;  // half-open rule: each vertex counted once
-      const double t = (y - e.a.y) / (e.b.y - e.a.y);
-      xs.push_back({e.a.x + t * (e.b.x - e.a.x), e.b.y > e.a.y ? 1 : -1});
+  // Each edge crosses the lines with min(a.y, b.y) <= y < max(a.y, b.y) (half-open: each vertex
+  // counted once), found by bisection; crossings are collected per line in edge order.
+  std::vector<std::vector<Crossing>> xs(ys.size());
+  for (const Edge& e : edges) {
+    const double lo = std::min(e.a.y, e.b.y), hi = std::max(e.a.y, e.b.y);
+    const auto first = std::lower_bound(ys.begin(), ys.end(), lo);
+    const auto last = std::lower_bound(first, ys.end(), hi);
+    for (auto it = first; it != last; ++it) {
+      const double t = (*it - e.a.y) / (e.b.y - e.a.y);
+      xs[size_t(it - ys.begin())].push_back({e.a.x + t * (e.b.x - e.a.x), e.b.y > e.a.y ? 1 : -1});
     }
-    std::sort(xs.begin(), xs.end(), [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
+  }
+  for (size_t k = 0; k < ys.size(); ++k) {
+    std::vector<Crossing>& line = xs[k];
+    // The page's part of this line: device x = c (x - y) in [0, w], y = c (x + y) in [0, h].
+    const double y = ys[k];
+    const double page_lo = std::max(y, -y);
+    const double page_hi = std::min(y + page.page_w / c, page.page_h / c - y);
+    std::sort(line.begin(), line.end(),
+              [](const Crossing& a, const Crossing& b) { return a.x < b.x; });
     int w = 0;
     double start = 0;
-    for (const Crossing& x : xs) {
+    for (const Crossing& x : line) {
       const int before = w;
       w += x.winding;
       if (before == 0 && w != 0) start = x.x;
-      if (before != 0 && w == 0 && x.x > start) out.push_back({unrot({start, y}), unrot({x.x, y})});
+      if (before != 0 && w == 0 && x.x > start) {
+        // Clipped to the page (a no-op for a picture on its page).
+        const double a = std::max(start, page_lo), b = std::min(x.x, page_hi);
+        if (a < b) out.push_back({unrot({a, y}), unrot({b, y})});
+      }
     }
   }
 }

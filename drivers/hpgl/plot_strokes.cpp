@@ -25,18 +25,35 @@ double dist_to_segment(Point p, Point a, Point b) {
   return dist(p, {a.x + t * dx, a.y + t * dy});
 }
 
-// Drawn segments in a uniform grid, for "is this point already inked?".
+// Drawn segments in a uniform grid, for "is this point already inked?". A segment is entered
+// in every cell that holds a point within `pad` of it (found by walking it in steps of at most
+// one cell), not in every cell of its box: a long diagonal would fill the square of its length.
+// Only the part of a segment on the page (widened by `pad`) is entered, so a hostile forest's
+// segment far off the page costs nothing; points off the page are then never "already inked",
+// and the plotter clips what is drawn there.
 class SegmentIndex {
  public:
-  explicit SegmentIndex(double cell) : cell_(cell) {}
+  SegmentIndex(double cell, const VectorPage& page) : cell_(cell), page_(page) {}
 
   void add(Point a, Point b, double pad) {
     const size_t id = segs_.size();
     segs_.push_back({a, b});
-    const long x0 = key(std::min(a.x, b.x) - pad), x1 = key(std::max(a.x, b.x) + pad);
-    const long y0 = key(std::min(a.y, b.y) - pad), y1 = key(std::max(a.y, b.y) + pad);
-    for (long y = y0; y <= y1; ++y)
-      for (long x = x0; x <= x1; ++x) cells_[pack(x, y)].push_back(id);
+    double t0 = 0, t1 = 1;
+    if (!clip(a, b, pad, t0, t1)) return;
+    const Point d{b.x - a.x, b.y - a.y};
+    const double len = std::hypot(d.x, d.y) * (t1 - t0);
+    const int steps = std::max(1, int(std::ceil(len / cell_)));
+    const double reach = pad + 0.5 * len / steps;  // every point within pad of the piece is
+                                                   // within this of a sample
+    for (int k = 0; k <= steps; ++k) {
+      const double t = t0 + (t1 - t0) * k / steps;
+      const Point p{a.x + t * d.x, a.y + t * d.y};
+      for (long y = key(p.y - reach); y <= key(p.y + reach); ++y)
+        for (long x = key(p.x - reach); x <= key(p.x + reach); ++x) {
+          std::vector<size_t>& ids = cells_[pack(x, y)];
+          if (ids.empty() || ids.back() != id) ids.push_back(id);
+        }
+    }
   }
 
   bool near(Point p, double eps) const {
@@ -48,9 +65,27 @@ class SegmentIndex {
   }
 
  private:
+  // The parameters [t0, t1] of a -> b inside the page widened by pad (Liang-Barsky); false if
+  // none.
+  bool clip(Point a, Point b, double pad, double& t0, double& t1) const {
+    const double lo[2] = {-pad, -pad}, hi[2] = {page_.page_w + pad, page_.page_h + pad};
+    const double p0[2] = {a.x, a.y}, dp[2] = {b.x - a.x, b.y - a.y};
+    for (int i = 0; i < 2; ++i) {
+      if (dp[i] == 0) {
+        if (p0[i] < lo[i] || p0[i] > hi[i]) return false;
+        continue;
+      }
+      double u0 = (lo[i] - p0[i]) / dp[i], u1 = (hi[i] - p0[i]) / dp[i];
+      if (u0 > u1) std::swap(u0, u1);
+      t0 = std::max(t0, u0), t1 = std::min(t1, u1);
+      if (t0 > t1) return false;
+    }
+    return true;
+  }
   long key(double v) const { return long(std::floor(v / cell_)); }
   static uint64_t pack(long x, long y) { return (uint64_t(uint32_t(x)) << 32) | uint32_t(y); }
   double cell_;
+  const VectorPage& page_;
   std::vector<std::pair<Point, Point>> segs_;
   std::unordered_map<uint64_t, std::vector<size_t>> cells_;
 };
@@ -124,7 +159,7 @@ std::vector<Stroke> boundary_strokes(const forest::Forest& f, const VectorPage& 
   auto level = [&](size_t i) { return f.nodes.at(f.subdivision[i].node).level; };
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return level(a) > level(b); });
-  SegmentIndex index(std::max(16.0, 8 * o.merge_distance));
+  SegmentIndex index(std::max(16.0, 8 * o.merge_distance), page);
   std::vector<Stroke> out;
   for (size_t i : order) {
     const int pen = 1 + int(level(i) % uint32_t(std::max(o.pens, 1)));

@@ -7,11 +7,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <array>
 #include <map>
+#include <set>
 #include <regex>
 
 #include "drivers_vector/vector_test_support.hpp"
 #include "fixtures/forest_fixtures.hpp"
+#include "forest/file/forest_file.hpp"
 #include "hpgl/driver_hpgl.hpp"
 #include "test_support.hpp"
 
@@ -350,6 +353,50 @@ TEST(VectorHpgl, HatchLinesStayInsideTheirPatches) {
   }
   EXPECT_GT(hatch, 20u);
   EXPECT_EQ(inside, hatch);
+}
+
+// forest_fuzz's slow input (fuzz/corpus/forest_fuzz/regress-hatch-off-page.cpf, 2.4 KB): patches
+// far off the page made the hatch write 20 000 strokes, most of them wholly off the page, and
+// cost seconds. Every hatch line written must now meet the A4 page, and the outlines are the
+// same as without hatching.
+TEST(VectorHpgl, HatchOfPatchesFarOffThePageWritesOnlyLinesThatMeetIt) {
+  const std::string dir = temp_dir();
+  const forest::Forest f =
+      forest::read_forest_file(source_path("fuzz/corpus/forest_fuzz/regress-hatch-off-page.cpf"));
+  drivers::DriverOptions o;
+  o.hatch = true;
+  const Plot plot = parse_hpgl(read_file(hpgl_of(f, dir, "hatched", o)));
+  const Plot bare = parse_hpgl(read_file(hpgl_of(f, dir, "bare")));
+  // Does the segment meet [0, 11880] x [0, 8400]? (Liang-Barsky, with a unit of slack.)
+  auto meets_page = [](const Segment& s) {
+    double t0 = 0, t1 = 1;
+    const double p0[2] = {s.x0, s.y0}, d[2] = {s.x1 - s.x0, s.y1 - s.y0}, hi[2] = {11881, 8401};
+    for (int i = 0; i < 2; ++i) {
+      if (d[i] == 0) {
+        if (p0[i] < -1 || p0[i] > hi[i]) return false;
+        continue;
+      }
+      double u0 = (-1 - p0[i]) / d[i], u1 = (hi[i] - p0[i]) / d[i];
+      if (u0 > u1) std::swap(u0, u1);
+      t0 = std::max(t0, u0), t1 = std::min(t1, u1);
+    }
+    return t0 <= t1;
+  };
+  // The hatch segments: those that are not outline segments (in either direction; the
+  // driver reorders and reverses strokes to shorten pen-up travel).
+  std::set<std::array<double, 4>> outline;
+  for (const Segment& b : bare.segments) {
+    outline.insert({b.x0, b.y0, b.x1, b.y1});
+    outline.insert({b.x1, b.y1, b.x0, b.y0});
+  }
+  size_t hatch = 0, off = 0;
+  for (const Segment& h : plot.segments) {
+    if (outline.count({h.x0, h.y0, h.x1, h.y1})) continue;
+    ++hatch;
+    off += !meets_page(h);
+  }
+  EXPECT_GT(hatch, 0u);
+  EXPECT_EQ(off, 0u) << "of " << hatch << " hatch segments";
 }
 
 }  // namespace
