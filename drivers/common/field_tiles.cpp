@@ -30,10 +30,13 @@ double channel(const Colour& c, int k) {
 std::vector<Sample> samples(const Field& field, double x0, double y0, double x1, double y1, int n,
                             double inset) {
   std::vector<Sample> out;
+  // One sample a side is the centre (a tile of one device unit: n - 1 = 0 made it 0 / 0, and the
+  // NaN reached an integer conversion; forest_fuzz, regress-one-unit-tile-*.cpf).
+  auto at = [&](int k) { return n > 1 ? inset + (1 - 2 * inset) * k / (n - 1) : 0.5; };
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {
-      const double x = x0 + (x1 - x0) * (inset + (1 - 2 * inset) * i / (n - 1));
-      const double y = y0 + (y1 - y0) * (inset + (1 - 2 * inset) * j / (n - 1));
+      const double x = x0 + (x1 - x0) * at(i);
+      const double y = y0 + (y1 - y0) * at(j);
       const Colour c = field(x, y);
       out.push_back({x, y, {c.r, c.g, c.b}, 1});
     }

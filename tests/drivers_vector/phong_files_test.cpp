@@ -87,6 +87,32 @@ forest::Colour test_field(double x, double y) {
           0.05 + diffuse * 0.2};
 }
 
+// forest_fuzz's find (fuzz/corpus/forest_fuzz/regress-one-unit-tile-*.cpf): a tile split down to
+// one device unit sampled itself at 0 / 0 (n - 1 = 0 samples apart), and the NaN position was
+// converted to an integer (undefined; UBSan). A field with a step no larger tile can follow
+// forces such tiles; each must come out with a colour of the field's range (under a sanitizer
+// build, without the undefined conversion).
+TEST(VectorFieldTiles, OneUnitTilesAreFittedWithoutNaN) {
+  drivers::TileMask mask;
+  mask.x0 = 0, mask.y0 = 0, mask.w = 8, mask.h = 8;
+  mask.coverage.assign(64, 1.0);
+  auto step = [](double x, double y) {
+    const double v = (int(std::floor(x)) + int(std::floor(y))) % 2 ? 0.9 : 0.1;
+    return forest::Colour{v, v, v};
+  };
+  drivers::TileOptions o;
+  o.max_stops = 1, o.min_size = 1, o.max_size = 8;
+  const std::vector<drivers::GradientTile> tiles = drivers::gradient_tiles(step, mask, o);
+  size_t unit = 0;
+  for (const drivers::GradientTile& t : tiles) {
+    if (t.x1 - t.x0 != 1) continue;
+    ++unit;
+    const forest::Colour c = drivers::tile_colour(t, (t.x0 + t.x1) / 2, (t.y0 + t.y1) / 2);
+    EXPECT_TRUE(c.r >= 0.1 && c.r <= 0.9) << "tile at " << t.x0 << "," << t.y0 << ": " << c.r;
+  }
+  EXPECT_EQ(unit, 64u);
+}
+
 TEST(VectorFieldTiles, EveryCoveredCellIsWithinTheTolerance) {
   drivers::TileMask mask;
   mask.x0 = 0, mask.y0 = 0, mask.w = 100, mask.h = 100;
