@@ -247,12 +247,12 @@ std::vector<GradientTile> shape_field_tiles(const forest::Forest& f, const Vecto
   band.begin(0, mask.h);
   std::vector<forest::Loop> loops;
   for (const auto& l : shape.loops) loops.push_back({l, {}});
-  band.add_region(loops, {down.scale, down.origin_x - mask.x0, down.origin_y - mask.y0}, {1, 1, 1});
+  band.add_region(loops, {down.scale, down.origin_x - mask.x0, down.origin_y - mask.y0, down.scale_y / down.scale}, {1, 1, 1});
   mask.coverage = band.coverage();
   // The field at a device point, clamped to what an 8-bit file can show.
   auto field = [&](double x, double y) {
     const Colour c =
-        forest::shading_field(f, shape.node, (x - down.origin_x) / down.scale, (down.origin_y - y) / down.scale);
+        forest::shading_field(f, shape.node, (x - down.origin_x) / down.scale, (down.origin_y - y) / down.scale_y);
     auto clamp01 = [](double v) { return v > 0 ? (v < 1 ? v : 1) : 0; };
     return Colour{clamp01(c.r), clamp01(c.g), clamp01(c.b)};
   };

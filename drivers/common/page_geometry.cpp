@@ -96,8 +96,17 @@ PageGeometry resolve_page(const forest::Forest& header, const DriverOptions& opt
   g.map.scale = opt.fit ? fit_scale : native;
   g.map.ox = 0.5 * g.width_px;
   g.map.oy = 0.5 * g.height_px;
+  // A --size device within a pixel of the picture's aspect (what `render --size` accepts) is
+  // filled exactly, as the spec's pixel grid fills a raster of another resolution: letterboxed,
+  // it would leave a sub-pixel sliver of background at two edges and differ from rt there.
+  const bool size_given = opt.width_px > 0 || opt.height_px > 0;
+  if (size_given && opt.fit && margin == 0 &&
+      std::abs(g.width_px - g.height_px * w / h) <= 1.0) {
+    g.map.scale = g.width_px / (2 * w);
+    g.map.y_stretch = (g.height_px / (2 * h)) / g.map.scale;
+  }
   g.pic_x0 = g.map.ox - g.map.scale * w, g.pic_x1 = g.map.ox + g.map.scale * w;
-  g.pic_y0 = g.map.oy - g.map.scale * h, g.pic_y1 = g.map.oy + g.map.scale * h;
+  g.pic_y0 = g.map.oy - g.map.scale_y() * h, g.pic_y1 = g.map.oy + g.map.scale_y() * h;
   return g;
 }
 

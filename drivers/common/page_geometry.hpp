@@ -8,7 +8,9 @@
 //                        is exactly the scene spec's (pixel (i, j) centred at device i+0.5, j+0.5).
 // --margin MM keeps a blank border. With fit (the default) the picture is scaled uniformly to
 // the largest size inside the margins and centred; without fit it keeps its native size (the
-// forest's raster, 1 px per device pixel) and is centred. The map never distorts: one scale.
+// forest's raster, 1 px per device pixel) and is centred. The map does not distort (one scale),
+// except that a --size device within one pixel of the picture's aspect is filled exactly, as the
+// spec's pixel grid fills it: x and y scales then differ by under a pixel over the picture.
 #pragma once
 
 #include <string>

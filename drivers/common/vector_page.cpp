@@ -21,6 +21,7 @@ VectorPage vector_page(const forest::Forest& f, const DriverOptions& o, const De
   p.page_w = g.width_px * k;
   p.page_h = g.height_px * k;
   p.scale = g.map.scale * k;
+  p.scale_y = g.map.scale_y() * k;
   p.origin_x = g.map.ox * k;
   // resolve_page's map has rows growing downwards; flip for y-up devices.
   p.origin_y = u.y_down ? g.map.oy * k : p.page_h - g.map.oy * k;

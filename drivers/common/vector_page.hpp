@@ -1,5 +1,6 @@
-// Where a vector driver puts the picture: the page size in device units and the similarity
-// (uniform scale + translation, never a distortion) from image-plane coordinates to it.
+// Where a vector driver puts the picture: the page size in device units and the map (scale +
+// translation) from image-plane coordinates to it, uniform but for page_geometry.hpp's one
+// exception (a --size device within a pixel of the picture's aspect is filled exactly).
 // Shared by the pdf, pdf-haru, svg and hpgl drivers; the rules (--size, --page, --dpi,
 // --margin, fit) are page_geometry.hpp's, re-expressed in the device's units.
 #pragma once
@@ -10,13 +11,15 @@ namespace catoptric::drivers {
 
 struct VectorPage {
   double page_w = 0, page_h = 0;      // device units
-  double scale = 1;                   // device units per image-plane unit
+  double scale = 1;                   // device units per image-plane unit (x)
+  double scale_y = 1;                 // the same for y: equal to scale but for a --size device
+                                      // of nearly the picture's aspect (page_geometry.hpp)
   double origin_x = 0, origin_y = 0;  // device position of the image-plane origin
   bool y_down = false;                // device y grows downwards (SVG)
   double pic_x0 = 0, pic_y0 = 0, pic_x1 = 0, pic_y1 = 0;  // picture rectangle, device units
 
   forest::Point map(forest::Point p) const {
-    return {origin_x + scale * p.x, y_down ? origin_y - scale * p.y : origin_y + scale * p.y};
+    return {origin_x + scale * p.x, y_down ? origin_y - scale_y * p.y : origin_y + scale_y * p.y};
   }
 };
 

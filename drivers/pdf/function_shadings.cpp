@@ -63,7 +63,7 @@ std::string add_function_shadings(const std::string& cairo_pdf, const forest::Fo
                              " phong shapes");
   QOH patterns = pages[0].getAttribute("/Resources", false).getKey("/Pattern");
   // Image plane to the pattern space Cairo's patterns use (its device space, y down).
-  const QOH matrix = reals({page.scale, 0, 0, -page.scale, page.origin_x, page.origin_y});
+  const QOH matrix = reals({page.scale, 0, 0, -page.scale_y, page.origin_x, page.origin_y});
   std::map<uint32_t, QOH> functions;  // one program per node
   for (size_t k = 0; k < fills.size(); ++k) {
     const FieldFill& fill = fills[k];

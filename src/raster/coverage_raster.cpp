@@ -390,8 +390,8 @@ void BandRaster::resolve(forest::Colour bg, std::vector<double>& rgb) const {
 }
 
 void band_y_range(const DeviceMap& map, int first_row, int rows, double& y_lo, double& y_hi) {
-  y_hi = (map.oy - (first_row - 1.0)) / map.scale;
-  y_lo = (map.oy - (first_row + rows + 1.0)) / map.scale;
+  y_hi = (map.oy - (first_row - 1.0)) / map.scale_y();
+  y_lo = (map.oy - (first_row + rows + 1.0)) / map.scale_y();
 }
 
 }  // namespace catoptric::raster

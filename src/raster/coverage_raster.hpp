@@ -1,6 +1,6 @@
 // Exact area coverage of Bezier-bounded regions, one band of rows at a time.
 //
-// Curves are mapped to device pixels, flattened at kFlattenTolerancePx (1/64 px), and each line
+// Curves are mapped to device pixels, flattened at kFlattenTolerancePx (1/256 px), and each line
 // adds its signed area to the cells it crosses (the font-rs / stb_truetype v2 accumulation).
 // A prefix sum along each row then gives the exact area of the polygon inside each pixel when the
 // winding number is 0 or ±1 everywhere, which holds for the forest's patches (simple loops,
@@ -9,9 +9,9 @@
 // cubics, their polylines coincide and coverages add to exactly 1 across a shared edge: a planar
 // subdivision drawn patch by patch has no seams.
 //
-// Accuracy: coverage per pixel is exact for the polygon; the polygon is within 1/64 px of the
+// Accuracy: coverage per pixel is exact for the polygon; the polygon is within 1/256 px of the
 // curves, so the coverage of a pixel differs from the curved region's by at most
-// (boundary length inside the pixel) * 1/64 px² (about 0.03 for a boundary crossing the pixel
+// (boundary length inside the pixel) * 1/256 px² (about 0.0055 for a boundary crossing the pixel
 // diagonally), and in practice much less: the chord error has a mean of 2/3 of the maximum.
 //
 // Colour: pixel = background * (1 - sum cov) + sum cov_i * colour_i, summed over patches.
@@ -32,15 +32,18 @@
 
 namespace catoptric::raster {
 
-inline constexpr double kFlattenTolerancePx = 1.0 / 64;
+inline constexpr double kFlattenTolerancePx = 1.0 / 256;
 inline constexpr double kMeshLeafPx = 0.5;
 inline constexpr double kMeshFlatPx = 1.0 / 256;
 
-// Image plane to device pixels: px = ox + scale * x, py = oy - scale * y (rows grow downwards).
-// A uniform scale: the picture is never distorted.
+// Image plane to device pixels: px = ox + scale * x, py = oy - y_stretch * scale * y (rows grow
+// downwards). y_stretch is 1 (a uniform scale) except where a pixel device of nearly the
+// picture's aspect is filled exactly, as the spec's pixel grid fills it (page_geometry.hpp).
 struct DeviceMap {
   double scale = 1, ox = 0, oy = 0;
-  forest::Point apply(forest::Point p) const { return {ox + scale * p.x, oy - scale * p.y}; }
+  double y_stretch = 1;
+  double scale_y() const { return scale * y_stretch; }
+  forest::Point apply(forest::Point p) const { return {ox + scale * p.x, oy - scale_y() * p.y}; }
 };
 
 // Signed-area accumulation over `rows` x `width` cells. Coordinates are band-local pixels.

@@ -51,6 +51,25 @@ TEST(CtmAccuracy, TiltedOrthographic) {
 // its CTM build traces ~80 000 candidate reflections and takes minutes on 2 cores: too slow
 // for the test suite until candidates are culled before tracing.
 
+// A size of nearly, not exactly, the scene's aspect (800 x 510 at 512 x 326, what `catoptric
+// accuracy` picks): the forest must be drawn on the spec's pixel grid, as rt samples it. Drawn
+// letterboxed (one scale, centred), every ball was off by up to 0.3 px towards the middle and
+// its outline 4/255 to 70/255 off: 95.9% of pixels within 4/255 on 3AL1 drawn flat. A grid of
+// small white balls on black spans the width, so the outlines near the edges show it.
+TEST(CtmAccuracy, SizeOfNearlyTheScenesAspectUsesTheSpecPixelGrid) {
+  std::string spheres;
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 7; ++j)
+      spheres += std::string(spheres.empty() ? "" : ",") + "{\"center\": [" + std::to_string((i - 7) * 0.52) + ", " +
+                 std::to_string((j - 3) * 0.52) + ", 0], \"radius\": 0.17, \"color\": [1, 1, 1], \"reflectance\": 0}";
+  const Scene scene = parse_scene(R"({"format": "catoptric-scene/1",
+      "camera": {"eye": [0, 0, 10], "look_at": [0, 0, 0], "fov_deg": 45},
+      "image": {"width": 800, "height": 510}, "background": [0, 0, 0], "max_depth": 0,
+      "shading": "flat", "spheres": [)" + spheres + "]}",
+                                  "grid").scene;
+  expect_bar("ball grid at 512 x 326", ctm_against_rt(scene, 512));
+}
+
 TEST(CtmAccuracy, RandomScenes) {
   // 2..12 spheres at depths 1..4, a fixed set.
   const int configs[][2] = {{2, 1}, {3, 4}, {5, 2}, {7, 3}, {12, 1}, {4, 3}};

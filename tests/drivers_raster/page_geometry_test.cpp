@@ -44,6 +44,32 @@ TEST(PageGeometry, SizeFitsAndCentresWithoutDistortion) {
   EXPECT_NEAR((g.pic_x1 - g.pic_x0) / (g.pic_y1 - g.pic_y0), 4.0 / 3.0, 1e-12);  // aspect kept
 }
 
+// A size the CLI accepts as keeping the aspect (within one pixel) but not exactly it: the
+// device is filled as the spec's pixel grid fills it (what rt samples), not letterboxed by a
+// fraction of a pixel. 640 x 480 shown at 511 x 384: letterboxed, the picture would be 511.0 x
+// 383.25 px, leaving 0.375 px of background at the top and bottom.
+TEST(PageGeometry, SizeOfNearlyTheAspectIsFilledAsTheSpecGridFillsIt) {
+  DriverOptions o;
+  o.width_px = 511, o.height_px = 384;
+  const PageGeometry g = resolve_page(header(), o, 96);
+  const double w = 1.0, h = 0.75;
+  for (int i : {0, 200, 510})
+    for (int j : {0, 100, 383}) {
+      const forest::Point p =
+          g.map.apply({(2 * (i + 0.5) / 511 - 1) * w, (1 - 2 * (j + 0.5) / 384) * h});
+      EXPECT_NEAR(p.x, i + 0.5, 1e-9);
+      EXPECT_NEAR(p.y, j + 0.5, 1e-9);
+    }
+  EXPECT_DOUBLE_EQ(g.pic_y0, 0);
+  EXPECT_DOUBLE_EQ(g.pic_y1, 384);
+  EXPECT_NEAR(g.map.y_stretch, (384 / 1.5) / (511 / 2.0), 1e-15);
+  // Off by more than a pixel, or with a margin: uniform and centred, as before.
+  o.width_px = 500, o.height_px = 384;
+  EXPECT_EQ(resolve_page(header(), o, 96).map.y_stretch, 1.0);
+  o.width_px = 511, o.margin_mm = 1;
+  EXPECT_EQ(resolve_page(header(), o, 96).map.y_stretch, 1.0);
+}
+
 TEST(PageGeometry, NamedAndCustomPages) {
   DriverOptions o;
   o.dpi = 300;

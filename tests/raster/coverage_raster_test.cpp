@@ -95,10 +95,11 @@ TEST(CoverageRaster, DiscMatchesIntegratedAreaPerPixel) {
       total += got;
       worst = std::max(worst, std::abs(got - disc_pixel_area(cx, cy, r, i, j)));
     }
-  // Per pixel: the polygon is within 1/64 px of the curve over at most sqrt(2) px of boundary.
-  EXPECT_LT(worst, std::sqrt(2.0) / 64);
-  // The inscribed polygon loses at most perimeter * 1/64 px² in all.
-  EXPECT_NEAR(total, M_PI * r * r, 2 * M_PI * r / 64);
+  // Per pixel: the polygon is within kFlattenTolerancePx (1/256 px) of the curve over at most
+  // sqrt(2) px of boundary.
+  EXPECT_LT(worst, std::sqrt(2.0) * kFlattenTolerancePx);
+  // The inscribed polygon loses at most perimeter * 1/256 px² in all.
+  EXPECT_NEAR(total, M_PI * r * r, 2 * M_PI * r * kFlattenTolerancePx);
   EXPECT_LT(total, M_PI * r * r + 1e-6);
 }
 
@@ -295,7 +296,7 @@ TEST(CoverageRaster, StreamedDiscsMatchTheirAreas) {
           red += img[3 * (size_t(j) * 1024 + i)] - f.background.r;
     const double area_px = M_PI * std::pow(c.r * job.map.scale, 2);
     EXPECT_NEAR(red, (f.nodes[k].own.r - f.background.r) * area_px,
-                2 * M_PI * c.r * job.map.scale / 64 + 1e-6)
+                2 * M_PI * c.r * job.map.scale * kFlattenTolerancePx + 1e-6)
         << k;
   }
 }

@@ -17,7 +17,10 @@ void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& 
   raster::RasterJob job;
   job.width = req.width;
   job.height = req.height;
-  job.map.scale = req.height / (2 * f.camera.half_height);
+  // The spec's pixel grid: [-w, w] x [-h, h] onto the whole raster, as rt and the other
+  // methods sample it (a size of nearly the scene's aspect is stretched by under a pixel).
+  job.map.scale = req.width / (2 * f.camera.half_width);
+  job.map.y_stretch = (req.height / (2 * f.camera.half_height)) / job.map.scale;
   job.map.ox = req.width / 2.0;
   job.map.oy = req.height / 2.0;
   job.background = f.background;
