@@ -142,4 +142,48 @@ ChainBounds::GapBounds ChainBounds::gap(const CellBundle& c, int sphere) const {
   return out;
 }
 
+BundleCone ChainBounds::cone(const CellBundle& c) const {
+  BundleCone out;
+  const Bundle<Affine>& rb = c.affine;
+  const Interval ox = rb.origin.x.range(), oy = rb.origin.y.range(), oz = rb.origin.z.range();
+  const Interval dx = rb.dir.x.range(), dy = rb.dir.y.range(), dz = rb.dir.z.range();
+  using interval_detail::up;
+  out.apex = {ox.mid(), oy.mid(), oz.mid()};
+  // Half-diagonals of the boxes; the apex and direction centres are taken as exact, and the
+  // boxes' half-widths are measured from them (rounded up).
+  auto half = [](const Interval& i, double m) { return up(std::max(i.hi - m, m - i.lo)); };
+  const double hx = half(ox, out.apex.x), hy = half(oy, out.apex.y), hz = half(oz, out.apex.z);
+  out.apex_radius = up(std::sqrt(up(hx * hx + hy * hy + hz * hz)));
+  const Vec3 dc{dx.mid(), dy.mid(), dz.mid()};
+  const double ex = half(dx, dc.x), ey = half(dy, dc.y), ez = half(dz, dc.z);
+  const double eps = up(std::sqrt(up(ex * ex + ey * ey + ez * ez)));
+  const double m = std::sqrt(dc.x * dc.x + dc.y * dc.y + dc.z * dc.z);
+  // Every direction d lies in the ball of radius eps about dc; if the ball misses the origin,
+  // the angle between d and dc is at most asin(eps / m).
+  if (!(m > 0) || !(eps < m * (1 - 1e-9))) return out;
+  out.axis = dc / m;
+  out.sin_spread = std::min(1.0, eps / m * (1 + 1e-12));
+  out.cos_spread = std::sqrt(std::max(0.0, 1 - out.sin_spread * out.sin_spread)) - 1e-12;
+  out.bounded = true;
+  return out;
+}
+
+bool ChainBounds::may_reach(const BundleCone& k, int sphere) const {
+  if (!k.bounded) return true;
+  const Sphere& s = scene_.spheres[sphere];
+  const Vec3 u = s.center - k.apex;
+  const double L = std::sqrt(dot(u, u));
+  const double rho = (s.radius + k.apex_radius) * (1 + 1e-12);
+  if (!(L > rho)) return true;
+  // A ray from within apex_radius of the apex passes within r of c only if the ray from the
+  // apex parallel to it passes within rho = r + apex_radius, which needs its angle to u to be
+  // at most beta = asin(rho / L). Its angle to the axis is at most the spread, so the angle
+  // between u and the axis is at most spread + beta; cull when it is larger (cosines, with
+  // margins far above the rounding of these few operations).
+  const double sin_b = rho / L, cos_b = std::sqrt(std::max(0.0, 1 - sin_b * sin_b));
+  const double cos_sum = k.cos_spread * cos_b - k.sin_spread * sin_b;
+  const double cos_u = dot(u, k.axis) / L;
+  return !(cos_u < cos_sum - 1e-9);
+}
+
 }  // namespace catoptric

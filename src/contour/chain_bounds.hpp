@@ -39,6 +39,16 @@ struct CellBundle {
   double hx = 0, hy = 0;  // the cell's half extents
 };
 
+// A cheaper, looser enclosure of a cell's bundle: every ray starts within `apex_radius` of
+// `apex` and its direction lies within the angle `spread` of `axis` (unit). Sphere against cone
+// costs a dozen flops where the affine gap costs hundreds; the cell search tries it first
+// (docs/region-culling.md, "The cone test").
+struct BundleCone {
+  Vec3 apex{0.0}, axis{0.0};
+  double apex_radius = 0, cos_spread = -1, sin_spread = 0;
+  bool bounded = false;  // false: the directions may point anywhere (nothing is culled)
+};
+
 class ChainBounds {
  public:
   // `chain` in string order (S0 first); empty for the eye rays themselves.
@@ -62,6 +72,10 @@ class ChainBounds {
     Affine form;  // gap_X as an affine form in the cell's coordinates (valid when strip is finite)
   };
   GapBounds gap(const CellBundle& cell, int sphere) const;
+
+  BundleCone cone(const CellBundle& cell) const;
+  // False only when no ray of the cone passes within the sphere: then gap_X > 0 on the cell.
+  bool may_reach(const BundleCone& cone, int sphere) const;
 
   const std::vector<int>& chain() const { return chain_; }
 

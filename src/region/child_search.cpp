@@ -53,7 +53,9 @@ class Search {
     if (!rb.exists) return;
     std::vector<int> open;
     const Vec2 centre{0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1)};
+    const BundleCone cone = bounds_.cone(cb);
     for (int k : c.live) {
+      if (!bounds_.may_reach(cone, cand_[k])) continue;  // X certainly not seen: the cheap test
       const ChainBounds::GapBounds gb = bounds_.gap(cb, cand_[k]);
       const Interval g = gb.value;
       if (g.lo > 0) continue;  // X certainly not seen in this cell

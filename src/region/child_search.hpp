@@ -4,7 +4,8 @@
 // For a node with chain S0 .. Sn and a box around its visible region, each cell gets the
 // interval enclosure of its mirror-ray bundle (contour/chain_bounds.hpp), and each candidate X
 // still possible in the cell gets an interval of gap_X over it:
-//   - gap_X > 0 on the whole cell: X is not seen there (culled, with no tracing);
+//   - the cell's cone (ChainBounds::cone) misses X, or gap_X > 0 on the whole cell: X is not
+//     seen there (culled, with no tracing; the cone test is the cheap one, tried first);
 //   - the chain exists on the whole cell and gap_X < 0: X covers the cell;
 //   - otherwise the cell is split, down to `leaf`, and a leaf is sampled at its centre and
 //     corners with the exact (extended) chain. A change of sign between two samples gives a

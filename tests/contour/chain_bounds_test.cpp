@@ -12,6 +12,7 @@
 #include "contour/chain_bounds.hpp"
 #include "contour/extended_chain.hpp"
 #include "core/interval.hpp"
+#include "region/zoom_family.hpp"
 #include "scene/random_scene.hpp"
 
 namespace catoptric {
@@ -49,6 +50,7 @@ TEST(Interval, OperationsEncloseSampledResults) {
 struct Tightness {
   double sum_ratio = 0;
   int n = 0;
+  int cone_culls = 0, affine_culls = 0, boxes = 0;
 };
 
 // Random strings of the scene up to `levels`, random boxes of the image; dense samples inside.
@@ -81,6 +83,9 @@ void check_scene(const Scene& scene, int levels, std::mt19937& rng, Tightness& t
     const Interval gn = bounds.gap(natural, x);
     const ChainBounds::GapBounds gb = bounds.gap(cell, x);
     const Interval g = gb.value;
+    const BundleCone cone = bounds.cone(cell);
+    const bool cone_culls = !bounds.may_reach(cone, x);
+    tight.cone_culls += cone_culls, tight.affine_culls += g.lo > 0, ++tight.boxes;
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     bool any = false, all = true;
     constexpr int kN = 24;
@@ -95,6 +100,13 @@ void check_scene(const Scene& scene, int levels, std::mt19937& rng, Tightness& t
         const double v = exact.gap(ray, x);
         lo = std::min(lo, v), hi = std::max(hi, v);
         ASSERT_TRUE(rb.exists && natural.exists) << "a point where the chain exists in a box said to miss";
+        // The cone holds the ray (the brute-force check of the cone test): its origin within
+        // apex_radius, its direction within the spread; and a sample that sees X is not culled.
+        if (cone.bounded) {
+          EXPECT_LE(length(ray.origin - cone.apex), cone.apex_radius * (1 + 1e-12) + 1e-300) << "origin outside the cone's ball";
+          EXPECT_GE(dot(normalize(ray.dir), cone.axis), cone.cos_spread - 1e-12) << "direction outside the cone";
+        }
+        if (v < 0) EXPECT_FALSE(cone_culls) << "the cone test culled a sphere that a sample sees";
         EXPECT_GE(v, g.lo) << "gap below its lower bound";
         EXPECT_GE(v, gn.lo) << "gap below its natural lower bound";
         if (natural.everywhere) {
@@ -135,6 +147,63 @@ TEST(ChainBounds, EncloseTheExactChainOnRandomScenesAndBoxes) {
   EXPECT_GT(checked, 10000);
   ASSERT_GT(tight.n, 50);
   std::printf("mean enclosure width / sampled range: %.2f over %d boxes\n", tight.sum_ratio / tight.n, tight.n);
+  // The cone test is looser than the affine gap but must cull something, or it costs for nothing.
+  std::printf("culled: cone %d, affine %d of %d boxes\n", tight.cone_culls, tight.affine_culls, tight.boxes);
+  EXPECT_GT(tight.cone_culls, tight.boxes / 10);
+}
+
+// The cone test where it matters: boxes around a point at which the chain's ray meets X (found
+// by sampling), from 10^-4 to 10^-0.5 of the image height, at random offsets. No such box may
+// be culled. 1 000 configurations: random scenes (tight clusters among them), strings up to
+// level 4, perspective and orthographic; a third are the stability tests' tight clusters
+// (gaps of 1% to 5% of the radius).
+TEST(ChainBounds, ConeTestNeverCullsABoxWhereTheSphereIsSeen) {
+  std::mt19937 rng(7);
+  int configurations = 0, boxes = 0;
+  for (int s = 0; configurations < 1000 && s < 4000; ++s) {
+    RandomSceneOptions o;
+    o.spheres = 3 + s % 8;
+    o.orthographic = s % 5 == 4;
+    const Scene scene = s % 3 == 0 ? test::tight_cluster(0.01 + 0.01 * (s % 5), 500 + s, 256) : random_scene(500 + s, o);
+    const Camera cam(scene);
+    const int n = int(scene.spheres.size());
+    std::uniform_int_distribution<int> pick(0, n - 1);
+    std::uniform_real_distribution<double> ux(-cam.half_width(), cam.half_width()), uy(-cam.half_height(), cam.half_height());
+    std::uniform_real_distribution<double> u01(0, 1), usize(-4, -0.5);
+    std::vector<int> chain;
+    const int len = std::uniform_int_distribution<int>(0, 4)(rng);
+    for (int k = 0; k < len; ++k) {
+      int c;
+      do c = pick(rng);
+      while (!chain.empty() && c == chain.back());
+      chain.push_back(c);
+    }
+    std::reverse(chain.begin(), chain.end());
+    int x;
+    do x = pick(rng);
+    while (!chain.empty() && x == chain.front());
+    const ChainBounds bounds(scene, cam, chain);
+    const ExtendedChain exact(scene, cam, chain);
+    Vec2 seen;
+    bool found = false;
+    for (int t = 0; t < 3000 && !found; ++t) {
+      const Vec2 p{ux(rng), uy(rng)};
+      bool exists;
+      const Ray ray = exact.ray(p, &exists);
+      if (exists && exact.gap(ray, x) < 0) seen = p, found = true;
+    }
+    if (!found) continue;
+    ++configurations;
+    for (int b = 0; b < 10; ++b, ++boxes) {
+      const double size = std::pow(10.0, usize(rng)) * cam.half_height();
+      const double x0 = seen.x - u01(rng) * size, y0 = seen.y - u01(rng) * size;
+      const BundleCone cone = bounds.cone(bounds.cell(x0, y0, x0 + size, y0 + size));
+      ASSERT_TRUE(bounds.may_reach(cone, x)) << "culled a box where the sphere is seen: scene seed " << 500 + s
+                                             << ", chain length " << chain.size() << ", box size " << size;
+    }
+  }
+  EXPECT_EQ(configurations, 1000);
+  std::printf("%d configurations, %d boxes around seen points\n", configurations, boxes);
 }
 
 }  // namespace
