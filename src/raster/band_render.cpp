@@ -46,6 +46,7 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, const Rows
     Slot& s = set[k];
     const int row0 = (first + int(k)) * rows;
     s.raster->begin(row0, std::min(rows, job.height - row0));
+    s.raster->use_exact_field(&source.header());
     for (const forest::Patch& p : s.patches) s.raster->add_patch(p, job.map);
     s.raster->resolve(job.background, s.rgb);
   };

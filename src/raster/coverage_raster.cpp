@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forest/shading_field.hpp"
 #include "raster/flatten.hpp"
 
 namespace catoptric::raster {
@@ -283,7 +284,7 @@ void split4(const Point in[4], Point lo[4], Point hi[4]) {
 
 }  // namespace
 
-void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map) {
+void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, uint32_t node) {
   Net root;
   forest::CoonsPatch dev = cp;
   for (auto& e : dev.edges) e = mapped(e, map, first_row_);
@@ -338,6 +339,11 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map) {
           s = std::clamp(s - (d * fx - b * fy) / det, 0.0, 1.0);
           t = std::clamp(t - (a * fy - c2 * fx) / det, 0.0, 1.0);
         }
+        if (exact_) {  // the field at that point of the piece, back on the image plane
+          const double qx = q00.x + e.x * s + f.x * t + g.x * s * t, qy = q00.y + e.y * s + f.y * t + g.y * s * t;
+          return forest::shading_field(*exact_, node, (qx - map.ox) / map.scale,
+                                       (map.oy - (qy + first_row_)) / map.scale_y());
+        }
         return colour_at(it.u0 + s * (it.u1 - it.u0), it.v0 + t * (it.v1 - it.v0));
       });
       continue;
@@ -364,7 +370,7 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map) {
 
 void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
   if (!patch.colour.is_constant()) {
-    for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map);
+    for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
     return;
   }
   if (!patch.boundary.empty()) {

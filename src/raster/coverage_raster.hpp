@@ -78,6 +78,11 @@ class BandRaster {
   void begin(int first_row, int rows);
   // Adds a patch's coverage times its colour (flat or Coons mesh).
   void add_patch(const forest::Patch& patch, const DeviceMap& map);
+  // Phong forests with their exact field (forest.shading, a subdivision view): each pixel of a
+  // mesh piece gets the field itself, at the same point of the piece where the mesh's bilinear
+  // colour would be taken, instead of the mesh's colour. The mesh then only tiles the region.
+  // Null (the default) or a forest without a shading model: the mesh's colours.
+  void use_exact_field(const forest::Forest* forest) { exact_ = forest && forest->shading ? forest : nullptr; }
   // Adds only coverage of the patch's boundary, times `colour` (tests, outlines of fields).
   void add_region(const std::vector<forest::Loop>& loops, const DeviceMap& map,
                   forest::Colour colour);
@@ -91,13 +96,14 @@ class BandRaster {
 
  private:
   void add_loops(const std::vector<forest::Loop>& loops, const DeviceMap& map);
-  void add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map);
+  void add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, uint32_t node);
   template <class ColourAt>
   void deposit(ColourAt&& colour_at);
   int width_, first_row_ = 0, rows_ = 0;
   CoverageAccumulator acc_;
   std::vector<double> rgb_, cov_;
   std::vector<forest::Point> pts_;
+  const forest::Forest* exact_ = nullptr;
 };
 
 template <class Visit>

@@ -70,6 +70,29 @@ TEST(CtmAccuracy, SizeOfNearlyTheScenesAspectUsesTheSpecPixelGrid) {
   expect_bar("ball grid at 512 x 326", ctm_against_rt(scene, 512));
 }
 
+// Phong balls of a few pixels (the classic molecule figure at figure size): most of each ball
+// is limb, where the field falls off like a square root and a colour mesh of one-pixel
+// pieces is off by up to 40/255. The raster takes the forest's exact field at each piece's
+// pixels (BandRaster::use_exact_field) and the mesh only tiles the region. 253 balls of 3.5 px
+// radius: with the mesh's colours 98.42% of pixels within 4/255 (max 46.5/255), with the
+// field 99.06% (max 29.1/255; what is left is the outlines' geometric tolerance).
+TEST(CtmAccuracy, SmallPhongBallsTakeTheExactField) {
+  std::string spheres;
+  for (int i = 0; i < 23; ++i)
+    for (int j = 0; j < 11; ++j)
+      spheres += std::string(spheres.empty() ? "" : ",") + "{\"center\": [" + std::to_string((i - 11) * 0.34) + ", " +
+                 std::to_string((j - 5) * 0.34) + ", " + std::to_string(0.3 * ((i * 7 + j) % 3)) +
+                 "], \"radius\": 0.11, \"color\": [0.9, 0.5, 0.3], \"reflectance\": 0, \"diffuse\": 0.85, \"specular\": 0.4, \"shininess\": 40}";
+  const Scene scene = parse_scene(R"({"format": "catoptric-scene/1",
+      "camera": {"eye": [0, 0, 10], "look_at": [0, 0, 0], "fov_deg": 45},
+      "image": {"width": 800, "height": 500}, "background": [0.05, 0.05, 0.08], "max_depth": 0,
+      "shading": "phong", "ambient": 0.1,
+      "lights": [{"direction": [1, 0.4, 0.5], "color": [1, 1, 0.95]}, {"direction": [-1, 0, 0.6], "color": [0.25, 0.25, 0.3]}],
+      "spheres": [)" + spheres + "]}",
+                                  "phong grid").scene;
+  expect_bar("small phong balls at 512 x 320", ctm_against_rt(scene, 512));
+}
+
 TEST(CtmAccuracy, RandomScenes) {
   // 2..12 spheres at depths 1..4, a fixed set.
   const int configs[][2] = {{2, 1}, {3, 4}, {5, 2}, {7, 3}, {12, 1}, {4, 3}};
