@@ -43,14 +43,19 @@ struct Limit {
   double within4;  // colour: share within 4/255, instead of 0.99
 };
 constexpr Limit kViewerLimits[] = {
-    {"five-balls", "", "poppler", 512, 0.0015, 0.99},
     {"thesis-order-failure", "", "poppler", 512, 0.0015, 0.99},
     {"thesis-order-failure", "svg", "Chromium", 512, 0.0025, 0.99},
-    // random-13 (phong) misses issue 13's bars in every viewer since the per-pixel pruning
-    // budget builds more of its small reflections (measured 2026-12-18: up to +0.32 % over the
-    // floor in Chromium, 95.8 % to 98.4 % of pixels within 4/255; docs/drivers.md). Issue 13 is
-    // not resolved on it; these limits only keep it from getting worse.
-    {"random-13", "", "", 512, 0.0035, 0.955},
+    // random-13 (phong) misses issue 13's bars in every viewer. Its small, brightly lit
+    // reflections, a few pixels across, are where the viewers' sampling of a function shading
+    // shows (above). Since the png driver takes the exact field (docs/drivers.md) it is within
+    // 4/255 of rt --spp 16 on all but 143 pixels (1 026 with the colour mesh), and the viewers
+    // are measured against that: up to +0.80 % over the floor (Chromium), 95.5 % to 98.1 % of
+    // pixels within 4/255 (measured 2026-12-18). poppler is 121/255 off rt on the worst pixel.
+    // Issue 13 is not resolved on it; these limits only keep it from getting worse.
+    {"random-13", "", "", 512, 0.0085, 0.95},
+    // Ghostscript paints a function shading through its clip without anti-aliasing; against
+    // the exact-field png phong-pair's limbs at 2048 px leave 98.64 % within 4/255.
+    {"phong-pair", "pdf", "Ghostscript", 2048, kSeamExcess, 0.985},
 };
 
 Limit limit(const std::string& scene, const std::string& driver, Viewer v, int width) {
