@@ -28,6 +28,27 @@ Scene pair_scene(Vec3 a, double ra, Vec3 b, double rb) {
   return s;
 }
 
+// The largest offset of the components' points from the true outline, as a fraction of the
+// image height: the oracle's rays along each point's normal find the nearest crossing.
+double worst_point_offset(const Scene& scene, const std::string& string,
+                          const std::vector<ContourComponent>& comps) {
+  const std::vector<int> str = parse_reflection_string(scene, string);
+  const test::Tracer oracle = test::oracle_for(scene);
+  const double H = 2 * oracle.basis().h;
+  double worst = 0;
+  for (const ContourComponent& c : comps) {
+    const auto& P = c.points;
+    for (size_t i = 0; i < P.size(); ++i) {
+      const Vec2 d = P[(i + 1) % P.size()] - P[(i + P.size() - 1) % P.size()];
+      const double off =
+          test::nearest_crossing(oracle, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
+      EXPECT_FALSE(std::isnan(off)) << "point " << i;
+      if (!std::isnan(off)) worst = std::max(worst, std::abs(off) / H);
+    }
+  }
+  return worst;
+}
+
 // Traces and checks every point against the oracle; returns the result.
 ContourResult trace_checked(const Scene& scene, const std::string& string, double eps_rel,
                             double min_feature_rel = 0) {
@@ -40,18 +61,9 @@ ContourResult trace_checked(const Scene& scene, const std::string& string, doubl
   opt.min_feature = min_feature_rel * H;
   ContourResult r = trace_contours(field, opt);
   EXPECT_TRUE(r.diagnostics.empty()) << (r.diagnostics.empty() ? "" : r.diagnostics[0]);
-  double worst = 0;
-  for (const TracedContour& tc : r.contours) {
-    const auto& P = tc.component.points;
-    for (size_t i = 0; i < P.size(); ++i) {
-      const Vec2 d = P[(i + 1) % P.size()] - P[(i + P.size() - 1) % P.size()];
-      const double off =
-          test::nearest_crossing(oracle, str, P[i], normalize(Vec2(d.y, -d.x)), H, 1e-4 * H);
-      EXPECT_FALSE(std::isnan(off)) << "point " << i;
-      if (!std::isnan(off)) worst = std::max(worst, std::abs(off) / H);
-    }
-  }
-  EXPECT_LT(worst, 1e-9);
+  std::vector<ContourComponent> comps;
+  for (const TracedContour& tc : r.contours) comps.push_back(tc.component);
+  EXPECT_LT(worst_point_offset(scene, string, comps), 1e-9);
   return r;
 }
 
@@ -91,6 +103,40 @@ TEST(ContourStability, SubPixelReflectionIsFoundWithAFineLeaf) {
   }
   const double H = 2 * Camera(s).half_height();
   EXPECT_LT((bb.hi.y - bb.lo.y) / H, 1.0 / s.height);  // below one pixel indeed
+}
+
+// Issue 12's grazing configurations: a reflection squeezed against its mirror's limb. Every
+// point the tracer returns is checked against the independent oracle's rays along the local
+// normal (test::nearest_crossing brackets the boundary with the oracle's own ray-sphere chain
+// and bisects it), within 1e-9 of the image height. This is the trace algorithm (catoptric
+// contour's default). The level-1 numerical algorithm puts the crescent's two cusp tips where
+// the oracle cannot bracket the outline (a sliver below 1e-7 of the reach; docs/stability.md
+// calls it degraded there and names trace as its fallback).
+TEST(ContourStability, GrazingRimCrescent) {
+  // B behind A, off the axis: a crescent along A's rim with cusp tips.
+  const Scene s = pair_scene({0, 0, 0}, 1, {0.3, 0, -4}, 1.5);
+  trace_checked(s, "BA", 1e-4);
+}
+
+TEST(ContourStability, SmallSphereJustBehindTheRim) {
+  // A small sphere just behind the rim of a big mirror, as issue 12 found it (a quarter of the
+  // points then lay 1e-3 of the image height off): its reflection is a sliver hugging the limb.
+  for (const Vec3 c : {Vec3{1.08, 0, -0.6}, Vec3{0, 1.05, -1.0}, Vec3{0.8, 0.8, -0.9}}) {
+    SCOPED_TRACE(testing::Message() << c.x << " " << c.y << " " << c.z);
+    const Scene scene = pair_scene({0, 0, 0}, 1, c, 0.12);
+    const ContourResult r = trace_checked(scene, "BA", 1e-4);
+    ASSERT_GE(r.contours.size(), 1u);
+    // It does hug the limb: every point lies within a few percent of A's outline, a circle
+    // about the image of A's centre (on the axis) of radius tan(asin(R / D)).
+    const Camera cam(scene);
+    const double D = length(cam.eye()), rim = std::tan(std::asin(1.0 / D));
+    double lo = HUGE_VAL, hi = 0;
+    for (const TracedContour& tc : r.contours)
+      for (const Vec2& p : tc.component.points) lo = std::min(lo, length(p) / rim), hi = std::max(hi, length(p) / rim);
+    std::printf("points between %.4f and %.4f of A's outline radius\n", lo, hi);
+    EXPECT_GT(lo, 0.9);
+    EXPECT_LT(hi, 1.0 + 1e-9);
+  }
 }
 
 TEST(ContourStability, ScaleInvariance) {
