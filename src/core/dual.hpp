@@ -47,29 +47,31 @@ inline double value_of(const Dual2& a) {
 }
 
 // A 3-vector over double, Dual2, or the interval and affine types (core/interval.hpp, affine.hpp).
+// Its few operations are forced inline: the ray chain's inner loop calls them (GCC left dot3 out
+// of line, 5-7% of a build).
 template <class T>
 struct V3 {
   T x, y, z;
 };
 template <class T>
-V3<T> operator+(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline V3<T> operator+(const V3<T>& a, const V3<T>& b) {
   return {a.x + b.x, a.y + b.y, a.z + b.z};
 }
 template <class T>
-V3<T> operator-(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline V3<T> operator-(const V3<T>& a, const V3<T>& b) {
   return {a.x - b.x, a.y - b.y, a.z - b.z};
 }
 template <class T>
-V3<T> operator*(const T& s, const V3<T>& a) {
+[[gnu::always_inline]] inline V3<T> operator*(const T& s, const V3<T>& a) {
   return {s * a.x, s * a.y, s * a.z};
 }
 template <class T>
-T dot3(const V3<T>& a, const V3<T>& b) {
+[[gnu::always_inline]] inline T dot3(const V3<T>& a, const V3<T>& b) {
   return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 // A double vector as a V3 of constants (of Dual2, or of an interval or affine type).
 template <class T>
-V3<T> lift(const Vec3& v) {
+[[gnu::always_inline]] inline V3<T> lift(const Vec3& v) {
   return {T(v.x), T(v.y), T(v.z)};
 }
 
