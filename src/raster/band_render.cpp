@@ -30,7 +30,10 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, const Rows
   std::vector<Slot> sets[2];
   for (auto& set : sets) {
     set.resize(threads);
-    for (Slot& s : set) s.raster = std::make_unique<BandRaster>(job.width, rows);
+    for (Slot& s : set) {
+      s.raster = std::make_unique<BandRaster>(job.width, rows);
+      s.raster->use_exact_field(&source.header());
+    }
   }
   auto group_size = [&](int first) { return std::min(threads, bands - first); };
   // The source is read on this thread only.
@@ -46,7 +49,6 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, const Rows
     Slot& s = set[k];
     const int row0 = (first + int(k)) * rows;
     s.raster->begin(row0, std::min(rows, job.height - row0));
-    s.raster->use_exact_field(&source.header());
     for (const forest::Patch& p : s.patches) s.raster->add_patch(p, job.map);
     s.raster->resolve(job.background, s.rgb);
   };

@@ -340,9 +340,10 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, ui
           t = std::clamp(t - (a * fy - c2 * fx) / det, 0.0, 1.0);
         }
         if (exact_) {  // the field at that point of the piece, back on the image plane
-          const double qx = q00.x + e.x * s + f.x * t + g.x * s * t, qy = q00.y + e.y * s + f.y * t + g.y * s * t;
-          return forest::shading_field(*exact_, node, (qx - map.ox) / map.scale,
-                                       (map.oy - (qy + first_row_)) / map.scale_y());
+          // The piece's corners are band-local: rows from first_row_.
+          const double qy = q00.y + e.y * s + f.y * t + g.y * s * t;
+          const forest::Point q = map.to_plane({q00.x + e.x * s + f.x * t + g.x * s * t, qy + first_row_});
+          return forest::shading_field(*exact_, node, q.x, q.y);
         }
         return colour_at(it.u0 + s * (it.u1 - it.u0), it.v0 + t * (it.v1 - it.v0));
       });
@@ -396,8 +397,8 @@ void BandRaster::resolve(forest::Colour bg, std::vector<double>& rgb) const {
 }
 
 void band_y_range(const DeviceMap& map, int first_row, int rows, double& y_lo, double& y_hi) {
-  y_hi = (map.oy - (first_row - 1.0)) / map.scale_y();
-  y_lo = (map.oy - (first_row + rows + 1.0)) / map.scale_y();
+  y_hi = map.to_plane({0, first_row - 1.0}).y;
+  y_lo = map.to_plane({0, first_row + rows + 1.0}).y;
 }
 
 }  // namespace catoptric::raster

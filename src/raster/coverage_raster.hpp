@@ -44,6 +44,8 @@ struct DeviceMap {
   double y_stretch = 1;
   double scale_y() const { return scale * y_stretch; }
   forest::Point apply(forest::Point p) const { return {ox + scale * p.x, oy - scale_y() * p.y}; }
+  // The inverse: a device point back on the image plane.
+  forest::Point to_plane(forest::Point d) const { return {(d.x - ox) / scale, (oy - d.y) / scale_y()}; }
 };
 
 // Signed-area accumulation over `rows` x `width` cells. Coordinates are band-local pixels.

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 
 #include "fixtures/forest_fixtures.hpp"
 #include "common/page_geometry.hpp"
@@ -16,20 +17,24 @@ const forest::Forest& header() {
   return f;
 }
 
+// The spec's pixel grid of a W x H raster over the fixture's image plane (w = 1, h = 0.75):
+// pixel (i, j) is centred at x = (2 (i + 0.5) / W - 1) w, y = (1 - 2 (j + 0.5) / H) h, which the
+// map must put at device (i + 0.5, j + 0.5). Checked at three columns and three rows.
+void expect_spec_pixel_grid(const PageGeometry& g, std::initializer_list<int> cols, std::initializer_list<int> rows) {
+  const double W = g.width_px, H = g.height_px, w = 1.0, h = 0.75;
+  for (int i : cols)
+    for (int j : rows) {
+      const forest::Point p = g.map.apply({(2 * (i + 0.5) / W - 1) * w, (1 - 2 * (j + 0.5) / H) * h});
+      EXPECT_NEAR(p.x, i + 0.5, 1e-9);
+      EXPECT_NEAR(p.y, j + 0.5, 1e-9);
+    }
+}
+
 TEST(PageGeometry, DefaultIsTheSpecPixelGrid) {
   const PageGeometry g = resolve_page(header(), DriverOptions{}, 96);
   EXPECT_EQ(g.width_px, 640);
   EXPECT_EQ(g.height_px, 480);
-  const double w = 1.0, h = 0.75;
-  for (int i : {0, 17, 639})
-    for (int j : {0, 250, 479}) {
-      // The spec: pixel (i, j) is centred at x = (2 (i + 0.5) / W - 1) w, y = (1 - 2 (j + 0.5) / H)
-      // h.
-      const forest::Point p =
-          g.map.apply({(2 * (i + 0.5) / 640 - 1) * w, (1 - 2 * (j + 0.5) / 480) * h});
-      EXPECT_NEAR(p.x, i + 0.5, 1e-9);
-      EXPECT_NEAR(p.y, j + 0.5, 1e-9);
-    }
+  expect_spec_pixel_grid(g, {0, 17, 639}, {0, 250, 479});
 }
 
 TEST(PageGeometry, SizeFitsAndCentresWithoutDistortion) {
@@ -52,14 +57,7 @@ TEST(PageGeometry, SizeOfNearlyTheAspectIsFilledAsTheSpecGridFillsIt) {
   DriverOptions o;
   o.width_px = 511, o.height_px = 384;
   const PageGeometry g = resolve_page(header(), o, 96);
-  const double w = 1.0, h = 0.75;
-  for (int i : {0, 200, 510})
-    for (int j : {0, 100, 383}) {
-      const forest::Point p =
-          g.map.apply({(2 * (i + 0.5) / 511 - 1) * w, (1 - 2 * (j + 0.5) / 384) * h});
-      EXPECT_NEAR(p.x, i + 0.5, 1e-9);
-      EXPECT_NEAR(p.y, j + 0.5, 1e-9);
-    }
+  expect_spec_pixel_grid(g, {0, 200, 510}, {0, 100, 383});
   EXPECT_DOUBLE_EQ(g.pic_y0, 0);
   EXPECT_DOUBLE_EQ(g.pic_y1, 384);
   EXPECT_NEAR(g.map.y_stretch, (384 / 1.5) / (511 / 2.0), 1e-15);
