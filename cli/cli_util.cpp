@@ -1,6 +1,7 @@
 #include <cstdlib>
 
 #include "cli/commands.hpp"
+#include "core/aspect.hpp"
 #include "core/error.hpp"
 #include "methods/method.hpp"
 
@@ -36,9 +37,8 @@ void add_format_option(CLI::App* cmd, std::string& format) {
 }
 
 void check_aspect(int scene_w, int scene_h, int w, int h, const std::string& option) {
-  // Width implied by the requested height at the scene's aspect, compared within one pixel.
-  const double implied_w = double(h) * scene_w / scene_h;
-  if (std::abs(double(w) - implied_w) > 1.0)
+  const double aspect = double(scene_w) / scene_h, implied_w = width_for_aspect(h, aspect);
+  if (!keeps_aspect(w, h, aspect))
     throw InputError(option + ": " + std::to_string(w) + "x" + std::to_string(h) +
                      " does not keep the scene's aspect ratio " + std::to_string(scene_w) + ":" +
                      std::to_string(scene_h) + " (a width of " + std::to_string(implied_w) +

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "core/aspect.hpp"
 #include "core/error.hpp"
 
 namespace catoptric::drivers {
@@ -100,8 +101,7 @@ PageGeometry resolve_page(const forest::Forest& header, const DriverOptions& opt
   // filled exactly, as the spec's pixel grid fills a raster of another resolution: letterboxed,
   // it would leave a sub-pixel sliver of background at two edges and differ from rt there.
   const bool size_given = opt.width_px > 0 || opt.height_px > 0;
-  if (size_given && opt.fit && margin == 0 &&
-      std::abs(g.width_px - g.height_px * w / h) <= 1.0) {
+  if (size_given && opt.fit && margin == 0 && keeps_aspect(g.width_px, g.height_px, w / h)) {
     g.map.scale = g.width_px / (2 * w);
     g.map.y_stretch = (g.height_px / (2 * h)) / g.map.scale;
   }
