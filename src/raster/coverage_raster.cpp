@@ -274,6 +274,49 @@ double bilinear_deviation(const Net& P) {
   return worst;
 }
 
+// Centroid of the part of a quad (any simple quadrilateral) inside pixel [col, col+1] x
+// [row, row+1]: Sutherland-Hodgman against the pixel's four sides, then the polygon centroid.
+// A part of no area (the quad only touches the pixel) gives the pixel centre clamped to the
+// quad's box.
+Point centroid_in_pixel(const Point quad[4], int col, int row) {
+  Point a[12], b[12];
+  int n = 4;
+  std::copy(quad, quad + 4, a);
+  const double lim[4] = {double(col), double(col + 1), double(row), double(row + 1)};
+  for (int side = 0; side < 4 && n > 0; ++side) {
+    const bool is_x = side < 2, keep_above = side % 2 == 0;
+    auto inside = [&](Point p) {
+      const double v = is_x ? p.x : p.y;
+      return keep_above ? v >= lim[side] : v <= lim[side];
+    };
+    int m = 0;
+    for (int i = 0; i < n; ++i) {
+      const Point p = a[i], q = a[(i + 1) % n];
+      const bool pin = inside(p), qin = inside(q);
+      if (pin) b[m++] = p;
+      if (pin != qin) {
+        const double pv = is_x ? p.x : p.y, qv = is_x ? q.x : q.y;
+        const double t = (lim[side] - pv) / (qv - pv);
+        b[m++] = {p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)};
+      }
+    }
+    n = m;
+    std::copy(b, b + m, a);
+  }
+  double area = 0, cx = 0, cy = 0;
+  for (int i = 0; i < n; ++i) {
+    const Point p = a[i], q = a[(i + 1) % n];
+    const double w = p.x * q.y - q.x * p.y;
+    area += w, cx += (p.x + q.x) * w, cy += (p.y + q.y) * w;
+  }
+  if (std::abs(area) > 1e-12) return {cx / (3 * area), cy / (3 * area)};
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  for (int i = 0; i < 4; ++i)
+    x0 = std::min(x0, quad[i].x), x1 = std::max(x1, quad[i].x), y0 = std::min(y0, quad[i].y),
+    y1 = std::max(y1, quad[i].y);
+  return {std::clamp(col + 0.5, x0, x1), std::clamp(row + 0.5, y0, y1)};
+}
+
 void split4(const Point in[4], Point lo[4], Point hi[4]) {
   auto mid = [](Point a, Point b) { return Point{0.5 * (a.x + b.x), 0.5 * (a.y + b.y)}; };
   const Point a = mid(in[0], in[1]), b = mid(in[1], in[2]), c = mid(in[2], in[3]);
@@ -323,12 +366,20 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, ui
       acc_.line(q10, q11);
       acc_.line(q11, q01);
       acc_.line(q01, q00);
-      // Each pixel gets the field at its centre: invert the piece's bilinear map (Newton from
-      // the middle, clamped to the piece), then the Coons patch's bilinear colour there.
+      // Each pixel gets the field at the centroid of its part of the piece (the midpoint rule
+      // over pieces of at most half a pixel: the pixel's area mean to second order, where the
+      // pixel centre alone misses highlights and limbs). For the mesh's colour the centroid's
+      // parameters come from inverting the piece's bilinear map (Newton, clamped to the piece).
       const Point e{q10.x - q00.x, q10.y - q00.y}, f{q01.x - q00.x, q01.y - q00.y};
       const Point g{q00.x - q10.x + q11.x - q01.x, q00.y - q10.y + q11.y - q01.y};
+      const Point quad[4] = {q00, q10, q11, q01};
       deposit([&](int r, int col) {
-        const double px = col + 0.5 - q00.x, py = r + 0.5 - q00.y;
+        const Point m = centroid_in_pixel(quad, col, r);
+        if (exact_) {  // the field at that point, back on the image plane (rows from first_row_)
+          const forest::Point q = map.to_plane({m.x, m.y + first_row_});
+          return forest::shading_field(*exact_, node, q.x, q.y);
+        }
+        const double px = m.x - q00.x, py = m.y - q00.y;
         double s = 0.5, t = 0.5;
         for (int k = 0; k < 4; ++k) {
           const double fx = e.x * s + f.x * t + g.x * s * t - px,
@@ -338,12 +389,6 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, ui
           if (!(std::abs(det) > 1e-300)) break;
           s = std::clamp(s - (d * fx - b * fy) / det, 0.0, 1.0);
           t = std::clamp(t - (a * fy - c2 * fx) / det, 0.0, 1.0);
-        }
-        if (exact_) {  // the field at that point of the piece, back on the image plane
-          // The piece's corners are band-local: rows from first_row_.
-          const double qy = q00.y + e.y * s + f.y * t + g.y * s * t;
-          const forest::Point q = map.to_plane({q00.x + e.x * s + f.x * t + g.x * s * t, qy + first_row_});
-          return forest::shading_field(*exact_, node, q.x, q.y);
         }
         return colour_at(it.u0 + s * (it.u1 - it.u0), it.v0 + t * (it.v1 - it.v0));
       });

@@ -19,9 +19,10 @@
 // split by de Casteljau until a piece is within kMeshFlatPx (1/256 px) of the bilinear patch
 // of its corners (or is at most kMeshLeafPx = 0.5 px wide); the piece is drawn as that
 // straight-sided quad, and each pixel it covers gets the Coons patch's bilinear colour at the
-// pixel centre (the centre's parameters found by inverting the piece's bilinear map). So the
-// colour is the field point-sampled at pixel centres (for a linear field: the pixel's area
-// mean) with exact area coverage, on top of the forest's colour_tolerance. Pieces of different
+// centroid of the pixel's part of the quad (its parameters found by inverting the piece's
+// bilinear map). So the colour is the midpoint rule over pieces of at most half a pixel (the
+// pixel's area mean to second order, exactly for a field linear on the image plane) with exact
+// area coverage, on top of the forest's colour_tolerance. Pieces of different
 // depths meet at T-junctions whose gaps are at most 1/256 px wide (< 1/255 of a level of
 // contrast per pixel).
 #pragma once
@@ -81,7 +82,7 @@ class BandRaster {
   // Adds a patch's coverage times its colour (flat or Coons mesh).
   void add_patch(const forest::Patch& patch, const DeviceMap& map);
   // Phong forests with their exact field (forest.shading, a subdivision view): each pixel of a
-  // mesh piece gets the field itself, at the same point of the piece where the mesh's bilinear
+  // mesh piece gets the field itself, at the same point (the centroid) where the mesh's bilinear
   // colour would be taken, instead of the mesh's colour. The mesh then only tiles the region.
   // Null (the default) or a forest without a shading model: the mesh's colours.
   void use_exact_field(const forest::Forest* forest) { exact_ = forest && forest->shading ? forest : nullptr; }

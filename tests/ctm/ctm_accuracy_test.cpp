@@ -4,6 +4,7 @@
 // references come from tests/reference_cache.hpp (rendered once per ctest run).
 #include <gtest/gtest.h>
 
+#include "import/scene_or_structure.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/ctm_render.hpp"
 #include "methods/method.hpp"
@@ -47,9 +48,20 @@ TEST(CtmAccuracy, Kaleidoscope) { expect_bar("kaleidoscope", ctm_against_rt(samp
 TEST(CtmAccuracy, TiltedOrthographic) {
   expect_bar("tilted orthographic", ctm_against_rt(test::tilted_orthographic_scene(), 512));
 }
-// The molecule meets the bar too (docs/ctm.md: `catoptric accuracy samples/molecule.json`), but
-// its CTM build traces ~80 000 candidate reflections and takes minutes on 2 cores: too slow
-// for the test suite until candidates are culled before tracing.
+// The molecule (103 spheres, depth 3) at full depth: its build takes a few seconds since the
+// certified cell search (region/child_search.hpp).
+TEST(CtmAccuracy, Molecule) { expect_bar("molecule", ctm_against_rt(sample("molecule.json"), 512)); }
+
+// A real protein fragment from its PDB file (491 atom balls of 4 to 6 px, phong), with
+// reflections off (depth 0): the figure of issue 14 as far as the CTM certifies it today (at
+// import's depth 1 the limb slivers are not yet certified: docs/import.md, "Open"). Most of
+// each ball is limb or highlight, where the field at a pixel's centre is far from the pixel's
+// mean: the raster gives each mesh piece's part of a pixel the field at that part's centroid
+// (98.56% of pixels within 4/255 with the pixel centre, 99.7% with the centroids).
+TEST(CtmAccuracy, ImportedProteinWithoutReflections) {
+  const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  expect_bar("3al1 at depth 0", ctm_against_rt(scene, 512, 0));
+}
 
 // A size of nearly, not exactly, the scene's aspect (800 x 510 at 512 x 326, what `catoptric
 // accuracy` picks): the forest must be drawn on the spec's pixel grid, as rt samples it. Drawn
