@@ -22,11 +22,12 @@ struct BuildArgs {
 }  // namespace
 
 void print_ctm_stats(const CtmResult& r, std::FILE* to) {
-  std::fprintf(to, "level  possible  culled  traced  built  empty  pruned(area)  pruned(contribution)  cells  unresolved\n");
+  std::fprintf(to, "level  possible  culled  traced  built  empty  pruned(area)  pruned(contribution)  cells  unresolved  estimated\n");
   for (size_t l = 0; l < r.levels.size(); ++l) {
     const CtmLevelStats& s = r.levels[l];
-    std::fprintf(to, "%5zu  %8zu  %6zu  %6zu  %5zu  %5zu  %12zu  %20zu  %5zu  %10zu\n", l, s.possible, s.culled,
-                 s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution, s.cells, s.unresolved);
+    std::fprintf(to, "%5zu  %8zu  %6zu  %6zu  %5zu  %5zu  %12zu  %20zu  %5zu  %10zu  %9zu\n", l, s.possible, s.culled,
+                 s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution, s.cells, s.unresolved,
+                 s.estimated);
   }
   std::fprintf(to, "%zu nodes in %.2f s (%.2f s tracing contours)", r.nodes.size(), r.seconds, r.trace_seconds);
   if (!r.diagnostics.empty()) std::fprintf(to, "; %zu tracer diagnostics", r.diagnostics.size());

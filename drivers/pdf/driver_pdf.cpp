@@ -124,7 +124,7 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
     cairo_pattern_t* pattern = nullptr;
     if (shape.cell && !shape.cell->colour.is_constant()) {
       pattern = mesh_pattern(page, shape.cell->colour);  // per cell: the Coons mesh itself
-    } else if (!shape.cell && plan.phong) {
+    } else if (!shape.cell && plan.phong && !shape.flat) {
       fills.push_back(field_fill(shape));
       pattern = placeholder(page, fills.back(), shape.colour);
     }

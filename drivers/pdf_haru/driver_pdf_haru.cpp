@@ -130,7 +130,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     TileOptions flat;
     flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;
     for (const PaintShape& shape : plan.shapes) {
-      if (plan.phong && !shape.cell) {
+      if (plan.phong && !shape.cell && !shape.flat) {
         tiles += fill_field(page, vp, shape_field_tiles(f, vp, shape, flat), shape);
         continue;
       }

@@ -133,7 +133,7 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     if (i == 0 || f.nodes.at(shapes[i - 1].node).level != level)
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
-    if (fields && !shape.cell) {
+    if (fields && !shape.cell && !shape.flat) {
       append_field_shape(s, f, page, shape, id, used, stats);
     } else if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
       s += "<path id=\"" + id + "\"";

@@ -161,6 +161,12 @@ struct Forest {
   // Spells node i's string with sphere names: single-character names concatenated ("BA"),
   // otherwise dot-separated ("Mol12.Mol3").
   std::string node_name(uint32_t node) const;
+  // A limb estimate (forest-format.md, NODE): its string repeats its mirror's sphere ("AA"). It
+  // has one flat colour in both views; its chain has no colour field.
+  bool is_estimate(uint32_t node) const {
+    const std::vector<uint32_t>& s = nodes.at(node).string;
+    return s.size() >= 2 && s[0] == s[1];
+  }
 };
 
 // The grid a forest file stores coordinates on: q = 2 h / 2^bits, bits the smallest in 8..48

@@ -123,7 +123,9 @@ BandRaster::BandRaster(int width, int max_rows)
     : width_(width),
       acc_(width, max_rows),
       rgb_(size_t(width) * max_rows * 3),
-      cov_(size_t(width) * max_rows) {}
+      cov_(size_t(width) * max_rows),
+      field_rgb_(size_t(width) * max_rows * 3),
+      field_cov_(size_t(width) * max_rows) {}
 
 void BandRaster::begin(int first_row, int rows) {
   first_row_ = first_row;
@@ -175,11 +177,14 @@ void BandRaster::add_loops(const std::vector<forest::Loop>& loops, const DeviceM
 
 template <class ColourAt>
 void BandRaster::deposit(ColourAt&& colour_at) {
-  acc_.sweep([&](int r, int c, double cov) {
+  std::vector<double>& cov = into_field_ ? field_cov_ : cov_;
+  std::vector<double>& rgb = into_field_ ? field_rgb_ : rgb_;
+  acc_.sweep([&](int r, int c, double k) {
     const size_t i = size_t(r) * width_ + c;
     const forest::Colour col = colour_at(r, c);
-    cov_[i] += cov;
-    rgb_[3 * i] += cov * col.r, rgb_[3 * i + 1] += cov * col.g, rgb_[3 * i + 2] += cov * col.b;
+    if (into_field_ && cov[i] == 0) field_touched_.push_back(i);
+    cov[i] += k;
+    rgb[3 * i] += k * col.r, rgb[3 * i + 1] += k * col.g, rgb[3 * i + 2] += k * col.b;
   });
 }
 
@@ -415,8 +420,34 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, ui
 }
 
 void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
-  if (!patch.colour.is_constant()) {
+  if (!patch.colour.is_constant() && patch.boundary.empty()) {
     for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
+    return;
+  }
+  if (!patch.colour.is_constant()) {
+    // The mesh's pieces give each pixel its colour (their coverage-weighted mean), the
+    // boundary its coverage: pieces split to straight-sided quads leave slivers uncovered
+    // along curved edges and where a Coons patch folds (up to 6% of a pixel inside 3AL1's
+    // cells), and the region's own loops cover it exactly, as for a flat patch.
+    into_field_ = true;
+    for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
+    into_field_ = false;
+    forest::Colour mean{0, 0, 0};
+    for (const forest::CoonsPatch& cp : patch.colour.mesh)
+      for (const forest::Colour& c : cp.corners) mean.r += c.r, mean.g += c.g, mean.b += c.b;
+    const double n = 4.0 * double(patch.colour.mesh.size());
+    mean = {mean.r / n, mean.g / n, mean.b / n};
+    add_loops(patch.boundary, map);
+    deposit([&](int r, int c) {
+      const size_t i = size_t(r) * width_ + c;
+      const double k = field_cov_[i];
+      if (k > 0) return forest::Colour{field_rgb_[3 * i] / k, field_rgb_[3 * i + 1] / k, field_rgb_[3 * i + 2] / k};
+      if (!exact_) return mean;  // no piece reaches this pixel: the mesh's mean colour
+      const forest::Point q = map.to_plane({c + 0.5, r + 0.5 + first_row_});
+      return forest::shading_field(*exact_, patch.node, q.x, q.y);
+    });
+    for (size_t i : field_touched_) field_cov_[i] = 0, field_rgb_[3 * i] = field_rgb_[3 * i + 1] = field_rgb_[3 * i + 2] = 0;
+    field_touched_.clear();
     return;
   }
   if (!patch.boundary.empty()) {

@@ -105,6 +105,11 @@ class BandRaster {
   int width_, first_row_ = 0, rows_ = 0;
   CoverageAccumulator acc_;
   std::vector<double> rgb_, cov_;
+  // A mesh patch's pieces are deposited here first (into_field_), then spread over the
+  // coverage of the patch's boundary; field_touched_ lists the entries to clear.
+  std::vector<double> field_rgb_, field_cov_;
+  std::vector<size_t> field_touched_;
+  bool into_field_ = false;
   std::vector<forest::Point> pts_;
   const forest::Forest* exact_ = nullptr;
 };

@@ -118,6 +118,7 @@ class Search {
     Ray rays[5];
     bool exists[5];
     for (int i = 0; i < 5; ++i) rays[i] = chain_.ray(p[i], &exists[i]);
+    bool leaf_open = false;
     for (int k : open) {
       double f[5];
       for (int i = 0; i < 5; ++i) f[i] = chain_.gap(rays[i], cand_[k]);
@@ -138,8 +139,9 @@ class Search {
       }
       bool any_negative = false;
       for (int i = 0; i < 5; ++i) any_negative = any_negative || f[i] < 0;
-      if (!crossing && !any_negative) e.unresolved.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
+      if (!crossing && !any_negative) e.unresolved.push_back({{c.x0, c.y0}, {c.x1, c.y1}}), leaf_open = true;
     }
+    if (leaf_open) out_.open_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
   }
 
   const ChainBounds& bounds_;

@@ -40,6 +40,7 @@ struct ChildSearch {
   std::vector<CandidateEvidence> candidates;  // those not certainly absent, in input order
   size_t cells = 0;                           // quadtree cells evaluated
   size_t leaves = 0;
+  std::vector<Box2> open_leaves;  // the leaves where some candidate is unresolved, once each
 };
 
 // `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell

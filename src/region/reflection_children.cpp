@@ -99,6 +99,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   const RegionMask mask(parent_region, window, 4 * tol);
   const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask);
   st.culled += candidates.size() - search.candidates.size();
+  st.unresolved_leaves.insert(st.unresolved_leaves.end(), search.open_leaves.begin(), search.open_leaves.end());
   st.cells += search.cells;
   for (const CandidateEvidence& e : search.candidates) {
     st.unresolved += e.unresolved.size();

@@ -51,6 +51,9 @@ struct ChildRegionStats {
   double trace_seconds = 0;
   std::vector<std::string> diagnostics;  // from the contour tracer
   size_t unresolved = 0;           // search leaves where a candidate may lie in an unseen sliver
+  // The distinct leaves of those (one box however many candidates it leaves open): where the
+  // node's cell may hold reflections no sample saw.
+  std::vector<Box2> unresolved_leaves;
 };
 
 // The non-empty children of the node (parent_string, parent_region), each clipped to

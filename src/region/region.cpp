@@ -99,6 +99,19 @@ Region Region::subtract(const Region& o) const {
   return r;
 }
 
+Region Region::subtract_all(const std::vector<const Region*>& others) const {
+  if (empty()) return *this;
+  Clipper c;
+  c.AddPaths(impl_->paths, ClipperLib::ptSubject, true);
+  bool any = false;
+  for (const Region* o : others)
+    if (o && !o->empty()) c.AddPaths(o->impl_->paths, ClipperLib::ptClip, true), any = true;
+  if (!any) return *this;
+  Region r(impl_->grid);
+  c.Execute(ClipperLib::ctDifference, r.impl_->paths, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  return r;
+}
+
 Region Region::unite(const Region& o) const {
   if (o.empty()) return *this;
   if (empty()) return o;

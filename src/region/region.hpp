@@ -56,6 +56,8 @@ class Region {
   Region intersect(const Region& other) const;
   Region subtract(const Region& other) const;
   Region unite(const Region& other) const;
+  // This minus the union of `others`, in one pass (null entries are skipped).
+  Region subtract_all(const std::vector<const Region*>& others) const;
 
   // The region without its slivers: loops (strictly simple, so loops touching at a vertex
   // count apart) whose width 2 |area| / perimeter is below `min_width`. A thin outer loop goes

@@ -57,6 +57,10 @@ void expect_programs_match_the_field(const forest::Forest& f) {
   size_t i = 0;
   for (uint32_t n = 0; n < f.nodes.size(); ++n) {
     EXPECT_LE(drivers::ps_field_stack_depth(f, n), 100u) << "viewers allow 100 stack entries";
+    if (f.is_estimate(n)) {  // painted flat: its chain has no field to match
+      i += 3 * points.size();
+      continue;
+    }
     for (const forest::Point& p : points) {
       const forest::Colour c = forest::shading_field(f, n, p.x, p.y);
       for (double want : {c.r, c.g, c.b}) worst = std::max(worst, std::abs(got[i++] - want));

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "core/parallel_for.hpp"
+#include "methods/ctm/limb_estimates.hpp"
+#include "region/chain_shading.hpp"
 #include "region/prune_budget.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
@@ -24,7 +26,7 @@ class Builder {
  public:
   Builder(const Scene& scene, const CtmOptions& opt)
       : scene_(scene), cam_(scene), grid_(cam_.half_height()),
-        bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
+        bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth), bvh_(scene.spheres) {
     pixel_ = 2 * cam_.half_height() / scene.height;
     tol_ = opt.tol > 0 ? opt.tol : 0.25 * pixel_;
     out_pixel_ = 4 * tol_;
@@ -104,11 +106,13 @@ class Builder {
     std::vector<Child> children;
     CtmLevelStats stats;
     std::vector<std::string> diagnostics;
+    std::vector<Box2> open_leaves;  // the search's unresolved leaves (for limb estimates)
     double trace_seconds = 0;
   };
 
   ChildBatch compute_children(const CtmNode& parent) const {
     ChildBatch batch;
+    if (parent.estimate) return batch;
     ChildRegionStats cs;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
@@ -123,6 +127,7 @@ class Builder {
     st.pruned_contribution = cs.pruned_contribution;
     batch.trace_seconds = cs.trace_seconds;
     batch.diagnostics = std::move(cs.diagnostics);
+    batch.open_leaves = std::move(cs.unresolved_leaves);
     subtract_hidden_by_siblings(scene_, cam_, parent.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
       Region& visible = cands[i].region;
@@ -180,6 +185,60 @@ class Builder {
     parallel_for(end - begin, opt_.threads,
                  [&](size_t i) { batches[i] = compute_children(result_.nodes[begin + i]); });
     for (size_t i = begin; i < end; ++i) append_children(int(i), batches[i - begin]);
+    if (opt_.estimate_samples <= 0) return;
+    std::vector<std::vector<LimbEstimate>> estimates(end - begin);
+    parallel_for(end - begin, opt_.threads, [&](size_t i) {
+      if (!batches[i].open_leaves.empty()) estimates[i] = estimate_limb(int(begin + i), batches[i].open_leaves);
+    });
+    for (size_t i = begin; i < end; ++i)
+      for (LimbEstimate& e : estimates[i - begin]) append_estimate(int(i), std::move(e));
+  }
+
+  // The parent's cell as the children left it, sampled over its open leaves.
+  std::vector<LimbEstimate> estimate_limb(int index, const std::vector<Box2>& leaves) const {
+    const CtmNode& node = result_.nodes[size_t(index)];
+    std::vector<int> spheres;
+    std::vector<const Region*> children;
+    for (int c : node.children) {
+      children.push_back(&result_.nodes[size_t(c)].visible);
+      spheres.push_back(result_.nodes[size_t(c)].string[0]);
+    }
+    const Region cell = node.visible.subtract_all(children);
+    const bool phong = scene_.shading == Shading::kPhong;
+    const Rgb flat = node.chain_sum + node.escape;
+    const CellColour shown = [&](Vec2 p, Rgb& c) {
+      if (!phong) return c = flat, true;
+      ChainColour cc;
+      if (!chain_colour(scene_, cam_, node.string, depth_, p.x, p.y, cc)) return false;
+      c = cc.total;
+      return true;
+    };
+    LimbEstimateOptions eo;
+    eo.samples = opt_.estimate_samples;
+    return limb_estimates(scene_, cam_, bvh_, depth_, node.string, spheres, cell, leaves, shown, eo);
+  }
+
+  void append_estimate(int parent_index, LimbEstimate&& e) {
+    // Left out, like a reflection too small to build, while the pixel budget has room for what
+    // it changes (measured here, not bounded): so with the budget off (--prune-budget 255) the
+    // forest holds no estimates.
+    const double change = std::max({std::abs(e.change.x), std::abs(e.change.y), std::abs(e.change.z)});
+    if (budget_.try_leave_out(e.region.bbox(), e.region.area(), change)) return;
+    const CtmNode& parent = result_.nodes[size_t(parent_index)];
+    CtmNode n;
+    n.string = parent.string;
+    n.string.insert(n.string.begin(), parent.string[0]);
+    n.parent = parent_index;
+    n.level = parent.level + 1;
+    n.weight = parent.weight;
+    n.chain_sum = parent.chain_sum;
+    n.estimate = true;
+    n.estimate_total = e.total;
+    n.estimate_change = e.change;
+    n.visible = std::move(e.region);
+    ++result_.levels[size_t(n.level)].estimated;
+    result_.nodes.push_back(std::move(n));
+    result_.nodes[size_t(parent_index)].children.push_back(int(result_.nodes.size()) - 1);
   }
 
   void build_cells() {
@@ -188,10 +247,10 @@ class Builder {
     result_.cell_colour.resize(n);
     for (size_t i = 0; i < n; ++i) {
       const CtmNode& node = result_.nodes[i];
-      Region cell = node.visible;
-      for (int c : node.children) cell = cell.subtract(result_.nodes[c].visible);
-      result_.cells[i] = std::move(cell);
-      result_.cell_colour[i] = node.chain_sum + node.escape;
+      std::vector<const Region*> children;
+      for (int c : node.children) children.push_back(&result_.nodes[size_t(c)].visible);
+      result_.cells[i] = node.visible.subtract_all(children);
+      result_.cell_colour[i] = node.estimate ? node.estimate_total : node.chain_sum + node.escape;
     }
   }
 
@@ -202,6 +261,7 @@ class Builder {
   double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
   int depth_ = 0;
   ContributionBounds bounds_;
+  SphereBvh bvh_;
   PruneBudget budget_{1.0};
   Region image_;
   CtmResult result_;

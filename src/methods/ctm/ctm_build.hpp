@@ -32,6 +32,8 @@ struct CtmOptions {
   double prune_budget = kDefaultPruneBudget;
   int threads = 0;          // 0: all cores; the result does not depend on it
   bool progress = false;
+  // Limb estimates for the leaves the cell search leaves open (limb_estimates.hpp); 0: none.
+  int estimate_samples = 4;
 };
 
 struct CtmNode {
@@ -44,6 +46,12 @@ struct CtmNode {
   Rgb escape{0.0};          // weight * K(S0) * background where S0's mirror ray escapes
   Region visible;
   std::vector<int> children;
+  // A limb estimate (methods/ctm/limb_estimates.hpp): a piece of the parent's cell in one
+  // sampled colour, not a reflection. Its string is the parent's with S0 repeated ("AA": a
+  // sphere cannot reflect itself, so no reflection has that string); it has no children.
+  bool estimate = false;
+  Rgb estimate_total{0.0};   // the colour it shows
+  Rgb estimate_change{0.0};  // that minus what the parent's cell showed there (the additive view)
 };
 
 struct CtmLevelStats {
@@ -56,6 +64,7 @@ struct CtmLevelStats {
   size_t empty = 0;         // reflection region empty or entirely hidden
   size_t pruned_area = 0;
   size_t pruned_contribution = 0;
+  size_t estimated = 0;     // limb estimates (leaves of the level above, sampled)
 };
 
 struct CtmResult {

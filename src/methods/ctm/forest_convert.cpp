@@ -132,8 +132,8 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     fn.parent = n.parent;
     fn.level = uint32_t(n.level);
     for (int s : n.string) fn.string.push_back(uint32_t(s));
-    fn.own = to_colour(n.own);
-    if (phong) {  // representative value: the colour field varies over the node
+    fn.own = to_colour(n.estimate ? n.estimate_change : n.own);
+    if (phong && !n.estimate) {  // representative value: the colour field varies over the node
       ChainColour cc;
       const Vec2 p = n.visible.interior_point();
       if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) fn.own = to_colour(cc.own);
@@ -141,12 +141,14 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
     f.nodes.push_back(fn);
     // Additive view: background + the sum of these over all nodes covering a point gives the
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
+    // A limb estimate is one sampled colour in both views (ctm_build.hpp).
+    const bool field = phong && !n.estimate;
     f.additive.push_back(make_patch(uint32_t(i), node_loops[i],
-                                    n.own + n.escape - parent_escape, shared, f.chains, phong ? &additive : nullptr,
-                                    &mesh));
+                                    n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared,
+                                    f.chains, field ? &additive : nullptr, &mesh));
     for (const std::vector<Polygon>& piece : cell_loops[i])
       f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
-                                         phong ? &total : nullptr, &mesh));
+                                         field ? &total : nullptr, &mesh));
   }
   if (!phong) {
     // A flat cell's colour is the background plus its path's additive contributions (the

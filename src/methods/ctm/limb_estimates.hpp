@@ -1,0 +1,53 @@
+// Estimates for the leaves the certified cell search leaves open (region/child_search.hpp).
+//
+// Where a mirror's limb reflects many spheres in bands thinner than the search's samples, a
+// leaf (one output pixel) may hold reflections that no sample showed: the node's cell there
+// shows only its mirror's escape colour, and the picture is too dark along every limb (on 3AL1
+// at depth 1, 98% of the pixels more than 4/255 off the ray tracer were darker). Such a leaf
+// gets, instead of nothing, its area mean: the leaf is sampled on an N x N grid, each sample's
+// path is followed to the scene's depth (nearest sphere by the BVH, the spec's shading), and
+// the samples that fall in the node's cell (the path runs through the node's string and does
+// not go on to a built child) give the mean colour there. Where that mean differs from what the
+// cell shows by at least `min_change` in a channel, the leaf's part of the cell becomes an
+// estimate: a piece of the node's cell with that constant colour (docs/ctm.md, "Limb
+// estimates"). It is a measurement at the build's output pixel, not a certified region: the
+// forest marks it (forest-format.md, estimate nodes) and `catoptric build` counts them.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "contour/reflection_field.hpp"
+#include "methods/rt/sphere_bvh.hpp"
+#include "region/region.hpp"
+#include "scene/camera.hpp"
+#include "scene/scene.hpp"
+
+namespace catoptric {
+
+struct LimbEstimate {
+  Region region;     // the leaf's part of the node's cell
+  Rgb total{0.0};    // mean colour of the samples in the cell: what the piece shows
+  Rgb change{0.0};   // total minus the mean of what the cell showed at the same samples
+};
+
+struct LimbEstimateOptions {
+  int samples = 4;                      // N: N x N samples per leaf
+  // An estimate that would change its leaf's pixel (the change times the share of the leaf's
+  // samples in the cell) by less than this in every channel is not made.
+  double min_change = 1.0 / 255;
+};
+
+// What the node's cell shows at an image point without estimates (flat: its constant colour;
+// phong: the field along its chain). False where it has no value (the point is not in it).
+using CellColour = std::function<bool(Vec2, Rgb&)>;
+
+// `string`: the node's (S0 first); `children`: the spheres of its built children; `cell`: its
+// visible region minus theirs; `leaves`: the open leaves of its search.
+std::vector<LimbEstimate> limb_estimates(const Scene& scene, const Camera& cam, const SphereBvh& bvh,
+                                         int max_depth, const std::vector<int>& string,
+                                         const std::vector<int>& children, const Region& cell,
+                                         const std::vector<Box2>& leaves, const CellColour& cell_colour,
+                                         const LimbEstimateOptions& options = {});
+
+}  // namespace catoptric

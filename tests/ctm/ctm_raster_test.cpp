@@ -1,0 +1,117 @@
+// The shared rasteriser (src/raster/coverage_raster.hpp) on real phong forests from the CTM:
+// a patch's coverage is its boundary's, whatever its colour mesh looks like, and the limb
+// estimates (methods/ctm/limb_estimates.hpp) are pieces of their mirror's cell.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "raster/coverage_raster.hpp"
+#include "scene/random_scene.hpp"
+#include "scene/scene_load.hpp"
+#include "test_support.hpp"
+
+namespace catoptric {
+namespace {
+
+// A cluster of phong mirrors at depth 1: every ball's cell has holes where its neighbours are
+// reflected, so its colour mesh runs along many curved edges.
+Scene phong_cluster() {
+  return parse_scene(R"({"format": "catoptric-scene/1",
+      "camera": {"eye": [0, 0, 9], "look_at": [0, 0, 0], "fov_deg": 40},
+      "image": {"width": 240, "height": 160}, "background": [0.1, 0.1, 0.12], "max_depth": 1,
+      "shading": "phong", "ambient": 0.15,
+      "lights": [{"direction": [-0.6, 0.7, 1], "color": [1, 1, 0.97]}],
+      "spheres": [
+        {"center": [-1.1, 0, 0], "radius": 1, "color": [0.9, 0.2, 0.2], "reflectance": 0.4, "diffuse": 0.85, "specular": 0.35, "shininess": 40},
+        {"center": [1.1, 0.1, -0.3], "radius": 1, "color": [0.2, 0.3, 0.9], "reflectance": 0.4, "diffuse": 0.85, "specular": 0.35, "shininess": 40},
+        {"center": [0, 1.6, -0.6], "radius": 0.6, "color": [0.9, 0.9, 0.9], "reflectance": 0.4, "diffuse": 0.85, "specular": 0.35, "shininess": 40},
+        {"center": [0.2, -1.5, 0.4], "radius": 0.5, "color": [0.3, 0.8, 0.3], "reflectance": 0.4, "diffuse": 0.85, "specular": 0.35, "shininess": 40}
+      ]})",
+                     "phong cluster")
+      .scene;
+}
+
+std::vector<double> coverage_of(const forest::Forest& f, int width, int height, bool meshes) {
+  raster::BandRaster band(width, height);
+  band.begin(0, height);
+  band.use_exact_field(&f);
+  const double scale = width / (2 * f.camera.half_width);
+  const raster::DeviceMap map{scale, width / 2.0, height / 2.0};
+  for (forest::Patch p : f.subdivision) {
+    if (!meshes) p.colour.mesh.clear(), p.colour.tree.clear();
+    band.add_patch(p, map);
+  }
+  return band.coverage();
+}
+
+// Drawn with its mesh pieces' own coverage, a phong cell left slivers uncovered along curved
+// edges and where a Coons patch folds: the summed coverage inside the picture fell to 0.94 in
+// places, and the background showed through (3AL1 at depth 1: 95.2% of pixels within 4/255 of
+// the ray tracer). The mesh now gives only the colour, and a phong patch covers exactly what
+// its boundary covers, the same as the patch drawn flat.
+TEST(CtmRaster, PhongMeshTakesItsCoverageFromTheBoundary) {
+  const Scene s = phong_cluster();
+  const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
+  ASSERT_TRUE(f.shading.has_value());
+  size_t meshes = 0;
+  for (const forest::Patch& p : f.subdivision) meshes += !p.colour.is_constant();
+  ASSERT_GT(meshes, 4u);
+  const int w = 480, h = 320;
+  const std::vector<double> with_mesh = coverage_of(f, w, h, true), flat = coverage_of(f, w, h, false);
+  double worst = 0;
+  for (size_t i = 0; i < flat.size(); ++i) worst = std::max(worst, std::abs(with_mesh[i] - flat[i]));
+  EXPECT_LT(worst, 1e-12);
+  // The test sees the balls: coverage 1 on a tenth of the pixels. (Not "at most 1": where
+  // cells' fitted chains cross near a junction, neighbouring cells overlap by slivers, up to
+  // 0.04 of a pixel here; that is the chains', drawn flat or not.)
+  size_t full = 0;
+  for (double c : flat) full += c > 1 - 1e-9;
+  EXPECT_GT(full, size_t(w * h / 10));
+}
+
+// Limb estimates are pieces of their mirror's visible region, in one colour, without children;
+// their strings repeat the mirror's sphere, and the forest's patches of them are flat in both
+// views, a phong forest's too. five-balls (flat) and the phong random scene of the viewer tests.
+void expect_estimates_are_pieces_of_their_mirrors_cells(const Scene& s) {
+  const CtmResult ctm = ctm_build(s, CtmOptions{});
+  size_t estimates = 0;
+  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+    const CtmNode& n = ctm.nodes[i];
+    if (!n.estimate) continue;
+    ++estimates;
+    ASSERT_GE(n.parent, 0);
+    const CtmNode& mirror = ctm.nodes[size_t(n.parent)];
+    EXPECT_TRUE(n.children.empty());
+    ASSERT_GE(n.string.size(), 2u);
+    EXPECT_EQ(n.string[0], n.string[1]);
+    EXPECT_EQ(n.level, mirror.level + 1);
+    EXPECT_LE(n.visible.subtract(mirror.visible).area(), 1e-9 * n.visible.area());
+    for (int c : mirror.children)
+      if (size_t(c) != i)
+        EXPECT_LE(n.visible.intersect(ctm.nodes[size_t(c)].visible).area(), 1e-9 * n.visible.area());
+  }
+  EXPECT_GT(estimates, 0u) << "these limbs should need estimates";
+  const forest::Forest f = ctm_to_forest(s, ctm);
+  for (uint32_t i = 0; i < f.nodes.size(); ++i) EXPECT_EQ(f.is_estimate(i), ctm.nodes[i].estimate);
+  for (const forest::Patch& p : f.subdivision)
+    if (ctm.nodes[p.node].estimate) EXPECT_TRUE(p.colour.is_constant());
+  for (const forest::Patch& p : f.additive)
+    if (ctm.nodes[p.node].estimate) EXPECT_TRUE(p.colour.is_constant());
+}
+
+TEST(CtmRaster, LimbEstimatesArePiecesOfTheirMirrorsCell) {
+  expect_estimates_are_pieces_of_their_mirrors_cells(
+      load_scene_file(test::source_path("samples/five-balls.json")).scene);
+  RandomSceneOptions o;
+  o.spheres = 6, o.max_depth = 2, o.width = 512, o.height = 384;
+  Scene s = random_scene(13, o);
+  s.shading = Shading::kPhong;
+  s.lights = {{normalize(Vec3{1, 2, 3}), {0.9, 0.9, 0.85}}};
+  for (Sphere& sp : s.spheres) sp.specular = 0.5, sp.shininess = 30;
+  expect_estimates_are_pieces_of_their_mirrors_cells(s);
+}
+
+}  // namespace
+}  // namespace catoptric
