@@ -16,6 +16,7 @@ namespace {
 struct BuildArgs {
   std::string scene, out, format;
   double tol = 0, min_area = 1.0, prune_budget = kDefaultPruneBudget * 255;
+  int limb_samples = 4;
   int depth = -1, threads = 0;
   bool quiet = false, verbose = false;
 };
@@ -43,6 +44,7 @@ Action add_build(CLI::App& app) {
   cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size)")->check(CLI::PositiveNumber);
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides max_depth)")->check(CLI::Range(0, 16));
   cmd->add_option("--min-area", a->min_area, "Prune visible regions smaller than this many output pixels (pixel = 4 x tol)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--limb-samples", a->limb_samples, "N: open leaves of the cell search are sampled N x N and given their measured colour where it matters (limb estimates, docs/ctm.md); 0: none")->check(CLI::Range(0, 16))->capture_default_str();
   cmd->add_option("--prune-budget", a->prune_budget, "Grey levels (of 255) that regions left out for their size may change any one output pixel by, summed (docs/stability.md)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress or statistics on stderr");
@@ -57,6 +59,7 @@ Action add_build(CLI::App& app) {
     opt.max_depth = a->depth;
     opt.min_area_px = a->min_area;
     opt.prune_budget = a->prune_budget / 255;
+    opt.estimate_samples = a->limb_samples;
     opt.threads = a->threads;
     opt.progress = !a->quiet;
     const CtmResult ctm = ctm_build(scene, opt);

@@ -53,14 +53,27 @@ TEST(CtmAccuracy, TiltedOrthographic) {
 TEST(CtmAccuracy, Molecule) { expect_bar("molecule", ctm_against_rt(sample("molecule.json"), 512)); }
 
 // A real protein fragment from its PDB file (491 atom balls of 4 to 6 px, phong), with
-// reflections off (depth 0): the figure of issue 14 as far as the CTM certifies it today (at
-// import's depth 1 the limb slivers are not yet certified: docs/import.md, "Open"). Most of
-// each ball is limb or highlight, where the field at a pixel's centre is far from the pixel's
-// mean: the raster gives each mesh piece's part of a pixel the field at that part's centroid
-// (98.56% of pixels within 4/255 with the pixel centre, 99.7% with the centroids).
+// reflections off (depth 0). Most of each ball is limb or highlight, where the field at a
+// pixel's centre is far from the pixel's mean: the raster gives each mesh piece's part of a
+// pixel the field at that part's centroid (98.56% of pixels within 4/255 with the pixel centre,
+// 99.65% with the centroids).
 TEST(CtmAccuracy, ImportedProteinWithoutReflections) {
   const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
   expect_bar("3al1 at depth 0", ctm_against_rt(scene, 512, 0));
+}
+
+// The same at import's defaults (depth 1), the figure of issue 14: every ball's limb reflects
+// the neighbours behind it in bands thinner than a pixel. Before the raster took a phong
+// patch's coverage from its boundary and the CTM measured the open leaves of its cell search
+// (limb estimates, docs/ctm.md), 94.0% of pixels were within 4/255; with the first alone 97.7%.
+TEST(CtmAccuracy, ImportedProteinAtImportsDefaults) {
+  const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  ASSERT_EQ(scene.max_depth, 1);
+  CtmResult stats;
+  expect_bar("3al1 at depth 1", ctm_against_rt(scene, 512, -1, &stats));
+  size_t estimates = 0;
+  for (const CtmNode& n : stats.nodes) estimates += n.estimate;
+  EXPECT_GT(estimates, 1000u);
 }
 
 // A size of nearly, not exactly, the scene's aspect (800 x 510 at 512 x 326, what `catoptric

@@ -45,14 +45,15 @@ struct Limit {
 constexpr Limit kViewerLimits[] = {
     {"thesis-order-failure", "", "poppler", 512, 0.0015, 0.99},
     {"thesis-order-failure", "svg", "Chromium", 512, 0.0025, 0.99},
-    // random-13 (phong) misses issue 13's bars in every viewer. Its small, brightly lit
-    // reflections, a few pixels across, are where the viewers' sampling of a function shading
-    // shows (above). Since the png driver takes the exact field (docs/drivers.md) it is within
-    // 4/255 of rt --spp 16 on all but 143 pixels (1 026 with the colour mesh), and the viewers
-    // are measured against that: up to +0.80 % over the floor (Chromium), 95.5 % to 98.1 % of
-    // pixels within 4/255 (measured 2026-12-18). poppler is 121/255 off rt on the worst pixel.
-    // Issue 13 is not resolved on it; these limits only keep it from getting worse.
-    {"random-13", "", "", 512, 0.0085, 0.95},
+    // random-13 (phong) misses issue 13's bars in the PDF viewers. Until 2026-12-18 it was drawn
+    // cell by cell (a few of its cells are flat, and the painter's plan refused flat cells in a
+    // phong forest), +0.80 % over the floor at worst. In the painter's plan now: poppler
+    // +0.14 %, Ghostscript +0.33 % (pdf) and +0.36 % (pdf-haru); MuPDF, rsvg-convert and
+    // Chromium within 0.1 %. Colour: 98.06 % (Cairo's PDF in poppler) to 99.69 % of pixels
+    // within 4/255; its small, brightly lit reflections, a few pixels across, are where the
+    // viewers' sampling of a function shading shows (above). Issue 13 is not resolved on it;
+    // these limits only keep it from getting worse.
+    {"random-13", "", "", 512, 0.0040, 0.98},
     // Ghostscript paints a function shading through its clip without anti-aliasing; against
     // the exact-field png phong-pair's limbs at 2048 px leave 98.64 % within 4/255.
     {"phong-pair", "pdf", "Ghostscript", 2048, kSeamExcess, 0.985},

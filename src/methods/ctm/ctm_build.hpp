@@ -10,6 +10,10 @@
 //   so it is decided exactly by tracing one point of each piece.
 // - A child is not built when its visible area is below the output pixel (4 x tol on a side)
 //   or when its largest possible contribution is under half a grey level (CtmOptions).
+// - Where the cell search leaves a leaf open (a reflection may hide there in a sliver thinner
+//   than its samples), the leaf is sampled and, if what it holds changes its pixel by 1/255 or
+//   more and the pixel budget has no room for it, its part of the node's cell becomes a limb
+//   estimate: a flat child in the measured colour (limb_estimates.hpp, docs/ctm.md).
 #pragma once
 
 #include <string>
