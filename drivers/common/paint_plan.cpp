@@ -77,8 +77,6 @@ class Planner {
     for (uint32_t i = 0; i < f_.additive.size(); ++i)
       additive_of_.at(f_.additive[i].node).push_back(i);
     colour_.assign(f_.nodes.size(), {});
-    flat_.assign(f_.nodes.size(), 0);
-    has_field_.assign(f_.nodes.size(), 0);
     std::vector<char> known(f_.nodes.size(), 0);
     const auto contributions = forest::flat_contributions(f_.additive, f_.nodes.size());
     for (uint32_t n = 0; n < f_.nodes.size(); ++n) {
@@ -89,6 +87,7 @@ class Planner {
           for (const ChainRef& r : l.chains)
             if (!borders_subtree(int32_t(n), r)) ++plan_.unmatched;
     }
+    const bool phong = f_.shading.has_value() && whole_fields_;
     for (const forest::Patch& cell : f_.subdivision) {
       if (!cell.colour.is_constant() && !whole_fields_)
         return "colour fields the driver paints per cell";
@@ -96,16 +95,17 @@ class Planner {
       if (!cell.colour.is_constant()) {
         plan_.phong = true;
         colour_[cell.node] = mean_colour(cell.colour);
-        has_field_[cell.node] = 1;
+      } else if (phong && !f_.is_estimate(cell.node)) {
+        // A flat cell of a phong node (a piece too small for a mesh): the node is painted
+        // with its field, which is exact there too.
+        continue;
       } else {
-        // A flat node under a phong mirror (a limb estimate) has no derived colour: its
-        // first cell gives it.
+        // A limb estimate has no derived colour in a phong forest: its first cell gives it.
         const forest::Colour& a = cell.colour.constant;
         if (!known[cell.node]) colour_[cell.node] = a, known[cell.node] = 1;
         const forest::Colour& b = colour_[cell.node];
         if (a.r != b.r || a.g != b.g || a.b != b.b)
           return "flat cells of one node in different colours";
-        flat_[cell.node] = 1;
       }
     }
     return {};
@@ -161,7 +161,7 @@ class Planner {
     PaintShape s;
     s.node = node;
     s.colour = colour_[node];
-    s.flat = flat_[node] && !has_field_[node];  // a node with a field is painted with it
+    s.flat = f_.is_estimate(node);
     for (uint32_t a : additive_of_[node])
       for (const forest::Loop& l : f_.additive[a].boundary) {
         std::vector<Bezier> loop;
@@ -203,7 +203,6 @@ class Planner {
   std::vector<std::vector<Use>> uses_;              // per chain: the cells whose loops use it
   std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
   std::vector<forest::Colour> colour_;              // per node: its cells' colour
-  std::vector<char> flat_, has_field_;              // per node: it has flat cells, cells with a field
   std::vector<uint32_t> rank_;                      // per node: its place in the painting order
   struct Detour {
     uint32_t cell;  // the cell the detour runs through

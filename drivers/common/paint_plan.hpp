@@ -30,8 +30,8 @@ struct PaintShape {
   // Per-cell plan only: the subdivision patch drawn (with its colour field). Painter plan:
   // null, and a phong node's field covers the whole shape (the driver paints it).
   const forest::Patch* cell = nullptr;
-  // Painter plan: the node's cells are flat (every node of a flat forest; in a phong forest a
-  // limb estimate, which the driver fills with `colour` instead of a field).
+  // Painter plan: a limb estimate (forest-format.md), which a driver fills with `colour` even
+  // in a phong forest, whose other shapes get their nodes' fields.
   bool flat = false;
 };
 

@@ -121,6 +121,14 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
   if (options.progress) report_plan(plan);
   for (const PaintShape& shape : plan.shapes) {
     add_loops(cr, page, shape.loops);
+    // Cairo writes no fill for a path that encloses nothing (a shape of slivers collapsed to a
+    // line on the page), so neither may the plan: the placeholders are matched to fills in order.
+    double x0, y0, x1, y1;
+    cairo_fill_extents(cr, &x0, &y0, &x1, &y1);
+    if (!(x1 > x0 && y1 > y0)) {
+      cairo_new_path(cr);
+      continue;
+    }
     cairo_pattern_t* pattern = nullptr;
     if (shape.cell && !shape.cell->colour.is_constant()) {
       pattern = mesh_pattern(page, shape.cell->colour);  // per cell: the Coons mesh itself
