@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "common/field_tiles.hpp"
+#include "common/paint_plan.hpp"
 #include "drivers_vector/vector_test_support.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
@@ -53,6 +54,44 @@ TEST(VectorPhongFiles, PdfHasOneFunctionShadingPerNodeAndNoMeshOrImage) {
   EXPECT_EQ(count(text, std::regex("/ShadingType [2-7]\\b")), 0u) << "a placeholder mesh was left";
   EXPECT_EQ(text.find("/Image"), std::string::npos);
   EXPECT_LT(read_file(path).size(), 20000u);
+}
+
+// A shape that encloses nothing on the page (here a loop along a horizontal line and back):
+// Cairo writes no fill for it, so the pdf driver must not count a placeholder for it either
+// (the placeholders are matched to Cairo's fills in order). Found on the 76 000-node gallery
+// forest of 3AL1, where the driver stopped with "63468 pattern fills for 63470 phong shapes".
+TEST(VectorPhongFiles, PdfSkipsAShapeThatEnclosesNothing) {
+  forest::Forest f = phong_pair();
+  ASSERT_FALSE(f.chains.empty());
+  forest::Node n;
+  n.parent = 0;
+  n.level = 1;
+  n.string = {1, f.nodes[0].string[0]};
+  f.nodes.push_back(n);
+  const uint32_t node = uint32_t(f.nodes.size() - 1);
+  forest::Patch p;
+  p.node = node;
+  // A horizontal segment inside the picture, there and back: its box has no height.
+  const double y = 0.1 * f.camera.half_height, x0 = -0.2 * f.camera.half_width, x1 = 0.3 * f.camera.half_width;
+  f.chains.push_back({{{{x0, y}, {x0 + (x1 - x0) / 3, y}, {x0 + 2 * (x1 - x0) / 3, y}, {x1, y}}}});
+  const uint32_t chain = uint32_t(f.chains.size() - 1);
+  forest::Loop loop;
+  loop.chains = {{chain, false}, {chain, true}};
+  loop.segments = forest::assemble_loop(f.chains, loop.chains);
+  p.boundary = {loop};
+  p.colour.constant = {0.5, 0.5, 0.5};
+  forest::fit_box_to_geometry(p);
+  f.additive.push_back(p);
+  f.subdivision.push_back(p);
+  const drivers::PaintPlan plan = drivers::paint_plan(f, true);
+  ASSERT_TRUE(plan.painter) << plan.why_per_cell;
+  ASSERT_TRUE(plan.phong);
+  const std::string path = temp_dir() + "/empty-shape.pdf";
+  drivers::DriverOptions o;
+  o.width_px = 640, o.height_px = 480;
+  run_driver("pdf", f, o, path);
+  const RunResult check = run_shell("qpdf --check '" + path + "'");
+  EXPECT_EQ(check.exit_code, 0) << check.out << check.err;
 }
 
 TEST(VectorPhongFiles, SvgIsMaskedGradientTilesAndValid) {
