@@ -6,7 +6,9 @@
 // boundary cubic is flattened by raster/flatten.hpp (uniform parameter steps, so a curve and its
 // reverse give the same points) to within `flatness` device units; a flattened segment is skipped
 // when its ends and midpoint all lie within `merge_distance` of segments already drawn. This also
-// removes a shared edge that the two neighbours split at different points.
+// removes a shared edge that the two neighbours split at different points. A limb estimate
+// (forest-format.md) counts as part of its mirror's cell: same pen, and the chains between them
+// are not drawn.
 #pragma once
 
 #include <cstdint>

@@ -16,6 +16,9 @@
 #include "fixtures/forest_fixtures.hpp"
 #include "forest/file/forest_file.hpp"
 #include "hpgl/driver_hpgl.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+#include "scene/scene_load.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::test {
@@ -258,6 +261,28 @@ TEST(VectorHpgl, EachEdgeDrawnOnce) {
   const double expected = circumferences_units();
   EXPECT_NEAR(length, expected, 0.002 * expected);
   std::printf("  pen-down length %.1f units, circumferences %.1f\n", length, expected);
+}
+
+// Limb estimates (docs/ctm.md) are pieces of their mirror's cell, not edges of the picture: the
+// plot of five-balls with them draws what the plot without them draws (its pen-down length
+// within 0.5%), not a row of small boxes along every limb.
+TEST(VectorHpgl, LimbEstimatesAreNoEdges) {
+  const Scene s = load_scene_file(source_path("samples/five-balls.json")).scene;
+  CtmOptions with, without;
+  without.estimate_samples = 0;
+  const forest::Forest a = ctm_to_forest(s, ctm_build(s, with)), b = ctm_to_forest(s, ctm_build(s, without));
+  size_t estimates = 0;
+  for (uint32_t n = 0; n < a.nodes.size(); ++n) estimates += a.is_estimate(n);
+  ASSERT_GT(estimates, 10u);
+  const std::string dir = temp_dir();
+  auto length = [&](const forest::Forest& f, const char* name) {
+    double sum = 0;
+    for (const Segment& seg : parse_hpgl(read_file(hpgl_of(f, dir, name))).segments) sum += seg.length();
+    return sum;
+  };
+  const double la = length(a, "with"), lb = length(b, "without");
+  EXPECT_NEAR(la / lb, 1.0, 0.005) << estimates << " estimates";
+  std::printf("  pen-down length %.0f units with %zu estimates, %.0f without\n", la, estimates, lb);
 }
 
 TEST(VectorHpgl, PensFollowReflectionLevels) {
