@@ -99,10 +99,17 @@ Action add_info(CLI::App& app) {
     std::printf("tolerance: %.3g (geometry, image-plane units), %.3g (colour)\n", f.tolerance,
                 f.colour_tolerance);
     std::printf("spheres: %zu, max_depth: %u\n", f.sphere_names.size(), f.max_depth);
-    std::map<uint32_t, size_t> per_level;
-    for (const forest::Node& n : f.nodes) ++per_level[n.level];
+    std::map<uint32_t, size_t> per_level, estimates;
+    for (uint32_t k = 0; k < f.nodes.size(); ++k) {
+      ++per_level[f.nodes[k].level];
+      if (f.is_estimate(k)) ++estimates[f.nodes[k].level];
+    }
     std::printf("nodes: %zu\n", f.nodes.size());
-    for (auto [level, count] : per_level) std::printf("  level %u: %zu\n", level, count);
+    for (auto [level, count] : per_level) {
+      std::printf("  level %u: %zu", level, count);
+      if (estimates.count(level)) std::printf(", of which %zu limb estimates (docs/ctm.md)", estimates[level]);
+      std::printf("\n");
+    }
     if (!f.build_stats.empty()) {
       std::printf("build, per level: possible, traced, built, empty, pruned (area), pruned (contribution)\n");
       for (size_t l = 0; l < f.build_stats.size(); ++l) {

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
+#include "forest/file/forest_file.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "raster/coverage_raster.hpp"
@@ -111,6 +113,24 @@ TEST(CtmRaster, LimbEstimatesArePiecesOfTheirMirrorsCell) {
   s.lights = {{normalize(Vec3{1, 2, 3}), {0.9, 0.9, 0.85}}};
   for (Sphere& sp : s.spheres) sp.specular = 0.5, sp.shininess = 30;
   expect_estimates_are_pieces_of_their_mirrors_cells(s);
+}
+
+// `catoptric info` says how many nodes of each level are limb estimates.
+TEST(CtmRaster, InfoCountsLimbEstimates) {
+  const Scene s = load_scene_file(test::source_path("samples/five-balls.json")).scene;
+  const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
+  std::map<uint32_t, size_t> per_level;
+  for (uint32_t n = 0; n < f.nodes.size(); ++n)
+    if (f.is_estimate(n)) ++per_level[f.nodes[n].level];
+  ASSERT_FALSE(per_level.empty());
+  const std::string path = test::temp_dir() + "/five-balls.cpf";
+  forest::write_forest_file(f, path);
+  const test::RunResult r = test::run_cli("info '" + path + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const auto& [level, count] : per_level)
+    EXPECT_NE(r.out.find("level " + std::to_string(level) + ": ") , std::string::npos);
+  for (const auto& [level, count] : per_level)
+    EXPECT_NE(r.out.find(", of which " + std::to_string(count) + " limb estimates"), std::string::npos) << r.out;
 }
 
 }  // namespace
