@@ -202,13 +202,4 @@ double piece_tolerance(const forest::Forest& forest) {
   return std::max(kPieceColourTolerance, forest.colour_tolerance);
 }
 
-Colour mean_colour(const forest::ColourField& field) {
-  if (field.is_constant()) return field.constant;
-  Colour sum;
-  for (const CoonsPatch& p : field.mesh)
-    for (const Colour& c : p.corners) sum.r += c.r, sum.g += c.g, sum.b += c.b;
-  const double n = 4.0 * double(field.mesh.size());
-  return {sum.r / n, sum.g / n, sum.b / n};
-}
-
 }  // namespace catoptric::drivers

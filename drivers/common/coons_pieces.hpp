@@ -37,7 +37,4 @@ void coons_flat_pieces(const forest::CoonsPatch& patch, double tolerance,
 // that is coarser (splitting finer than the mesh's own accuracy buys nothing).
 double piece_tolerance(const forest::Forest& forest);
 
-// The mean of the corner colours of a colour field's mesh (its constant when flat).
-forest::Colour mean_colour(const forest::ColourField& field);
-
 }  // namespace catoptric::drivers

@@ -143,8 +143,7 @@ std::string hpgl_text(const forest::Forest& f, const DriverOptions& options_in, 
       const double spacing = hatch_spacing(mean_colour(patch.colour), 0.4 * kUnitsPerInch / 25.4);
       hatch_patch(patch, page, spacing, so.flatness, lines);
       // A limb estimate hatches with its mirror's pen (forest-format.md).
-      const uint32_t node = f.is_estimate(patch.node) ? uint32_t(f.nodes.at(patch.node).parent) : patch.node;
-      const int pen = 1 + int(f.nodes.at(node).level % kPenCount);
+      const int pen = 1 + int(f.nodes.at(f.cell_owner(patch.node)).level % kPenCount);
       for (const HatchLine& l : lines) strokes.push_back({pen, {l.a, l.b}, {}});
     }
   }

@@ -157,18 +157,17 @@ std::vector<Stroke> boundary_strokes(const forest::Forest& f, const VectorPage& 
   // A limb estimate is a piece of its mirror's cell (forest-format.md): it takes its mirror's
   // pen, and the chains between the two (or between two estimates of one mirror) are no edge
   // of the picture.
-  auto family = [&](uint32_t node) { return f.is_estimate(node) ? uint32_t(f.nodes.at(node).parent) : node; };
   std::vector<std::vector<uint32_t>> users(f.chains.size());
   for (const forest::Patch& p : f.subdivision)
     for (const forest::Loop& loop : p.boundary)
       for (const forest::ChainRef& r : loop.chains)
-        if (r.chain < users.size()) users[r.chain].push_back(family(p.node));
-  auto inside_family = [&](uint32_t chain) {
+        if (r.chain < users.size()) users[r.chain].push_back(f.cell_owner(p.node));
+  auto inside_one_cell = [&](uint32_t chain) {
     return chain < users.size() && users[chain].size() == 2 && users[chain][0] == users[chain][1];
   };
   std::vector<size_t> order(f.subdivision.size());
   for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto level = [&](size_t i) { return f.nodes.at(family(f.subdivision[i].node)).level; };
+  auto level = [&](size_t i) { return f.nodes.at(f.cell_owner(f.subdivision[i].node)).level; };
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return level(a) > level(b); });
   SegmentIndex index(std::max(16.0, 8 * o.merge_distance), page);
@@ -188,7 +187,7 @@ std::vector<Stroke> boundary_strokes(const forest::Forest& f, const VectorPage& 
         while (left_in_chain == 0 && chain_index < loop.chains.size()) {
           const forest::ChainRef& r = loop.chains[chain_index++];
           left_in_chain = r.chain < f.chains.size() ? f.chains[r.chain].size() : 0;
-          skip = inside_family(r.chain);
+          skip = inside_one_cell(r.chain);
         }
         if (left_in_chain > 0) --left_in_chain;
         if (skip) {

@@ -108,6 +108,15 @@ void fit_box_to_geometry(Patch& p) {
   p.x_min = x0, p.x_max = x1, p.y_min = y0, p.y_max = y1;
 }
 
+Colour mean_colour(const ColourField& field) {
+  if (field.is_constant()) return field.constant;
+  Colour sum;
+  for (const CoonsPatch& p : field.mesh)
+    for (const Colour& c : p.corners) sum.r += c.r, sum.g += c.g, sum.b += c.b;
+  const double n = 4.0 * double(field.mesh.size());
+  return {sum.r / n, sum.g / n, sum.b / n};
+}
+
 Colour round_to_f32(const Colour& c) { return {double(float(c.r)), double(float(c.g)), double(float(c.b))}; }
 
 std::vector<std::optional<Colour>> flat_contributions(const std::vector<Patch>& additive, size_t node_count) {

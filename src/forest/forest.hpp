@@ -75,6 +75,9 @@ struct ColourField {
   bool is_constant() const { return mesh.empty(); }
 };
 
+// The mean of the corner colours of a colour field's mesh (its constant when flat).
+Colour mean_colour(const ColourField& field);
+
 // A visible region of one node.
 struct Patch {
   uint32_t node = 0;              // index into Forest::nodes
@@ -166,6 +169,10 @@ struct Forest {
   bool is_estimate(uint32_t node) const {
     const std::vector<uint32_t>& s = nodes.at(node).string;
     return s.size() >= 2 && s[0] == s[1];
+  }
+  // The node whose cell node's patches are part of: a limb estimate's mirror, else the node.
+  uint32_t cell_owner(uint32_t node) const {
+    return is_estimate(node) ? uint32_t(nodes.at(node).parent) : node;
   }
 };
 

@@ -432,17 +432,12 @@ void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
     into_field_ = true;
     for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
     into_field_ = false;
-    forest::Colour mean{0, 0, 0};
-    for (const forest::CoonsPatch& cp : patch.colour.mesh)
-      for (const forest::Colour& c : cp.corners) mean.r += c.r, mean.g += c.g, mean.b += c.b;
-    const double n = 4.0 * double(patch.colour.mesh.size());
-    mean = {mean.r / n, mean.g / n, mean.b / n};
     add_loops(patch.boundary, map);
     deposit([&](int r, int c) {
       const size_t i = size_t(r) * width_ + c;
       const double k = field_cov_[i];
       if (k > 0) return forest::Colour{field_rgb_[3 * i] / k, field_rgb_[3 * i + 1] / k, field_rgb_[3 * i + 2] / k};
-      if (!exact_) return mean;  // no piece reaches this pixel: the mesh's mean colour
+      if (!exact_) return forest::mean_colour(patch.colour);  // no piece reaches this pixel
       const forest::Point q = map.to_plane({c + 0.5, r + 0.5 + first_row_});
       return forest::shading_field(*exact_, patch.node, q.x, q.y);
     });

@@ -26,7 +26,8 @@ class Builder {
  public:
   Builder(const Scene& scene, const CtmOptions& opt)
       : scene_(scene), cam_(scene), grid_(cam_.half_height()),
-        bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth), bvh_(scene.spheres) {
+        bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth),
+        rt_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
     pixel_ = 2 * cam_.half_height() / scene.height;
     tol_ = opt.tol > 0 ? opt.tol : 0.25 * pixel_;
     out_pixel_ = 4 * tol_;
@@ -215,7 +216,7 @@ class Builder {
     };
     LimbEstimateOptions eo;
     eo.samples = opt_.estimate_samples;
-    return limb_estimates(scene_, cam_, bvh_, depth_, node.string, spheres, cell, leaves, shown, eo);
+    return limb_estimates(rt_, node.string, spheres, cell, leaves, shown, eo);
   }
 
   void append_estimate(int parent_index, LimbEstimate&& e) {
@@ -261,7 +262,7 @@ class Builder {
   double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
   int depth_ = 0;
   ContributionBounds bounds_;
-  SphereBvh bvh_;
+  RayTracer rt_;  // samples the open leaves (limb estimates)
   PruneBudget budget_{1.0};
   Region image_;
   CtmResult result_;

@@ -4,47 +4,26 @@
 #include <cmath>
 #include <map>
 
-#include "core/ray.hpp"
-#include "scene/shading.hpp"
 
 namespace catoptric {
 namespace {
 
-// The eye ray through p followed as the ray tracer follows it: the colour, and whether its path
-// runs through `string` (Sn first from the eye) and then not into one of `children`.
-bool sample_in_cell(const Scene& scene, const Camera& cam, const SphereBvh& bvh, int max_depth,
-                    const std::vector<int>& string, const std::vector<int>& children, Vec2 p, Rgb& colour) {
-  Ray ray = cam.eye_ray(p.x, p.y);
-  colour = Rgb(0.0);
-  double weight = 1.0;
-  int from = -1;
-  const int level = int(string.size()) - 1;
-  for (int k = 0;; ++k) {
-    const Hit hit = bvh.nearest(ray, from);
-    if (k <= level && hit.sphere != string[size_t(level - k)]) return false;  // not this node
-    if (k == level + 1 && hit.sphere >= 0 &&
-        std::find(children.begin(), children.end(), hit.sphere) != children.end())
-      return false;  // a built child's region
-    if (hit.sphere < 0) {
-      colour += weight * scene.background;
-      return true;
-    }
-    const Sphere& s = scene.spheres[size_t(hit.sphere)];
-    const Vec3 q = ray.origin + hit.t * ray.dir;
-    const Vec3 n = (q - s.center) / s.radius;
-    const Vec3 m = normalize(reflect_dir(ray.dir, n));
-    colour += weight * surface_term(scene, s, n, m);
-    if (k >= max_depth || s.reflectance == 0.0) return k >= level;
-    weight *= s.reflectance;
-    ray = {q, m};
-    from = hit.sphere;
-  }
+// The eye ray through p as the ray tracer follows it: its colour, and whether its path runs
+// through `string` (Sn first from the eye) and then not into one of `children`.
+bool sample_in_cell(const RayTracer& rt, const std::vector<int>& string, const std::vector<int>& children,
+                    Vec2 p, Rgb& colour, std::vector<int>& path) {
+  colour = rt.trace(rt.camera().eye_ray(p.x, p.y), nullptr, &path);
+  const size_t level = string.size() - 1;
+  if (path.size() <= level) return false;
+  for (size_t k = 0; k <= level; ++k)
+    if (path[k] != string[level - k]) return false;  // not this node
+  // Not into a built child's region.
+  return path.size() == level + 1 || std::find(children.begin(), children.end(), path[level + 1]) == children.end();
 }
 
 }  // namespace
 
-std::vector<LimbEstimate> limb_estimates(const Scene& scene, const Camera& cam, const SphereBvh& bvh,
-                                         int max_depth, const std::vector<int>& string,
+std::vector<LimbEstimate> limb_estimates(const RayTracer& rt, const std::vector<int>& string,
                                          const std::vector<int>& children, const Region& cell,
                                          const std::vector<Box2>& leaves, const CellColour& cell_colour,
                                          const LimbEstimateOptions& opt) {
@@ -52,6 +31,7 @@ std::vector<LimbEstimate> limb_estimates(const Scene& scene, const Camera& cam, 
   if (cell.empty()) return out;
   const BBox2 cb = cell.bbox();
   const int n = std::max(1, opt.samples);
+  std::vector<int> path;  // one sample's spheres, reused
   // The cell cut to tiles of kTile x kTile leaves first, so that each leaf is cut from a small
   // piece instead of the whole cell.
   constexpr int kTile = 8;
@@ -76,7 +56,7 @@ std::vector<LimbEstimate> limb_estimates(const Scene& scene, const Camera& cam, 
         const Vec2 p{leaf.lo.x + (i + 0.5) / n * (leaf.hi.x - leaf.lo.x),
                      leaf.lo.y + (j + 0.5) / n * (leaf.hi.y - leaf.lo.y)};
         Rgb c, s;
-        if (!sample_in_cell(scene, cam, bvh, max_depth, string, children, p, c)) continue;
+        if (!sample_in_cell(rt, string, children, p, c, path)) continue;
         if (!cell_colour(p, s)) continue;
         sum += c, shown += s, ++count;
       }

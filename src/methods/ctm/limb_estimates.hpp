@@ -5,7 +5,7 @@
 // shows only its mirror's escape colour, and the picture is too dark along every limb (on 3AL1
 // at depth 1, 98% of the pixels more than 4/255 off the ray tracer were darker). Such a leaf
 // gets, instead of nothing, its area mean: the leaf is sampled on an N x N grid, each sample's
-// path is followed to the scene's depth (nearest sphere by the BVH, the spec's shading), and
+// path is followed by the ray tracer (methods/rt/raytrace.hpp) to the build's depth, and
 // the samples that fall in the node's cell (the path runs through the node's string and does
 // not go on to a built child) give the mean colour there. Where that mean differs from what the
 // cell shows by at least `min_change` in a channel, the leaf's part of the cell becomes an
@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "contour/reflection_field.hpp"
-#include "methods/rt/sphere_bvh.hpp"
+#include "methods/rt/raytrace.hpp"
 #include "region/region.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -42,10 +42,10 @@ struct LimbEstimateOptions {
 // phong: the field along its chain). False where it has no value (the point is not in it).
 using CellColour = std::function<bool(Vec2, Rgb&)>;
 
-// `string`: the node's (S0 first); `children`: the spheres of its built children; `cell`: its
-// visible region minus theirs; `leaves`: the open leaves of its search.
-std::vector<LimbEstimate> limb_estimates(const Scene& scene, const Camera& cam, const SphereBvh& bvh,
-                                         int max_depth, const std::vector<int>& string,
+// `rt`: the scene's ray tracer at the build's depth; `string`: the node's (S0 first);
+// `children`: the spheres of its built children; `cell`: its visible region minus theirs;
+// `leaves`: the open leaves of its search.
+std::vector<LimbEstimate> limb_estimates(const RayTracer& rt, const std::vector<int>& string,
                                          const std::vector<int>& children, const Region& cell,
                                          const std::vector<Box2>& leaves, const CellColour& cell_colour,
                                          const LimbEstimateOptions& options = {});

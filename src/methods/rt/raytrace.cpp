@@ -11,7 +11,8 @@ RayTracer::RayTracer(const Scene& scene, int max_depth)
       max_depth_(max_depth < 0 ? scene.max_depth : max_depth) {}
 
 // C = C(O_0) + K_0 (C(O_1) + K_1 (...)), unrolled: `weight` is the product of reflectances.
-Rgb RayTracer::trace(const Ray& eye_ray, long* rays) const {
+Rgb RayTracer::trace(const Ray& eye_ray, long* rays, std::vector<int>* path) const {
+  if (path) path->clear();
   Ray ray = eye_ray;
   Rgb colour(0.0);
   double weight = 1.0;
@@ -23,6 +24,7 @@ Rgb RayTracer::trace(const Ray& eye_ray, long* rays) const {
       colour += weight * scene_.background;
       break;
     }
+    if (path) path->push_back(hit.sphere);
     const Sphere& s = scene_.spheres[hit.sphere];
     const Vec3 p = ray.origin + hit.t * ray.dir;
     const Vec3 n = (p - s.center) / s.radius;

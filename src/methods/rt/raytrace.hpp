@@ -27,8 +27,9 @@ class RayTracer {
   int max_depth() const { return max_depth_; }
 
   // Colour of the ray (level 0 when it is an eye ray). If `rays` is given, the number of rays
-  // cast (eye ray plus mirror rays) is added to it.
-  Rgb trace(const Ray& ray, long* rays = nullptr) const;
+  // cast (eye ray plus mirror rays) is added to it; if `path` is given, it is set to the spheres
+  // the ray hits, nearest first.
+  Rgb trace(const Ray& ray, long* rays = nullptr, std::vector<int>* path = nullptr) const;
   // Colour seen at image-plane point (x, y).
   Rgb shade_point(double x, double y) const { return trace(camera_.eye_ray(x, y)); }
   // The chain of spheres the eye ray through (x, y) visits, nearest first, up to max_depth + 1
