@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "cli/commands.hpp"
+#include "core/error.hpp"
 #include "region/prune_budget.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
@@ -17,22 +18,21 @@ struct BuildArgs {
   std::string scene, out, format;
   double tol = 0, min_area = 1.0, prune_budget = kDefaultPruneBudget * 255;
   int limb_samples = 4;
+  size_t lattice_cells = kDefaultLatticeCells;
   int depth = -1, threads = 0;
-  bool quiet = false, verbose = false;
+  bool quiet = false;
 };
 }  // namespace
 
 void print_ctm_stats(const CtmResult& r, std::FILE* to) {
-  std::fprintf(to, "level  possible  culled  traced  built  empty  pruned(area)  pruned(contribution)  cells  unresolved  estimated\n");
+  std::fprintf(to, "level  possible  culled  traced  built  empty  pruned(area)  pruned(contribution)  cells  unresolved  estimated  lattice\n");
   for (size_t l = 0; l < r.levels.size(); ++l) {
     const CtmLevelStats& s = r.levels[l];
-    std::fprintf(to, "%5zu  %8zu  %6zu  %6zu  %5zu  %5zu  %12zu  %20zu  %5zu  %10zu  %9zu\n", l, s.possible, s.culled,
-                 s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution, s.cells, s.unresolved,
-                 s.estimated);
+    std::fprintf(to, "%5zu  %8zu  %6zu  %6zu  %5zu  %5zu  %12zu  %20zu  %5zu  %10zu  %9zu  %7zu\n", l, s.possible,
+                 s.culled, s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution, s.cells,
+                 s.unresolved, s.estimated, s.lattice);
   }
-  std::fprintf(to, "%zu nodes in %.2f s (%.2f s tracing contours)", r.nodes.size(), r.seconds, r.trace_seconds);
-  if (!r.diagnostics.empty()) std::fprintf(to, "; %zu tracer diagnostics", r.diagnostics.size());
-  std::fprintf(to, "\n");
+  std::fprintf(to, "%zu nodes in %.2f s (%.2f s tracing contours)\n", r.nodes.size(), r.seconds, r.trace_seconds);
 }
 
 Action add_build(CLI::App& app) {
@@ -48,7 +48,7 @@ Action add_build(CLI::App& app) {
   cmd->add_option("--prune-budget", a->prune_budget, "Grey levels (of 255) that regions left out for their size may change any one output pixel by, summed (docs/stability.md)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress or statistics on stderr");
-  cmd->add_flag("-v,--verbose", a->verbose, "Print every tracer diagnostic");
+  cmd->add_option("--lattice-cells", a->lattice_cells, "Cells a loop may take on the contour tracer's lattice, where its smooth walk cannot go on; 0: no lattice. A region no walk can trace stops the build (exit 1, naming its string)")->capture_default_str();
   return [a]() {
     const LoadedScene loaded = import::load_scene_or_structure(a->scene, a->format);
     if (!a->quiet)
@@ -60,13 +60,17 @@ Action add_build(CLI::App& app) {
     opt.min_area_px = a->min_area;
     opt.prune_budget = a->prune_budget / 255;
     opt.estimate_samples = a->limb_samples;
+    opt.lattice_cells = a->lattice_cells;
     opt.threads = a->threads;
     opt.progress = !a->quiet;
-    const CtmResult ctm = ctm_build(scene, opt);
+    CtmResult ctm;
+    try {
+      ctm = ctm_build(scene, opt);
+    } catch (const UncertifiedError& e) {
+      throw UncertifiedError(a->scene + ": " + e.what());
+    }
     forest::write_forest_file(ctm_to_forest(scene, ctm), a->out);
     if (!a->quiet) print_ctm_stats(ctm, stderr);
-    if (a->verbose)
-      for (const std::string& d : ctm.diagnostics) std::fprintf(stderr, "diagnostic: %s\n", d.c_str());
     return 0;
   };
 }

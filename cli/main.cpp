@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "catoptric: %s\n", e.what());
     return kExitBadInput;
+  } catch (const UncertifiedError& e) {
+    std::fprintf(stderr, "catoptric: %s\n", e.what());
+    return kExitUncertified;
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "catoptric: out of memory\n");
     return kExitInternal;

@@ -1,5 +1,6 @@
 #include "contour/level_set_tracer.hpp"
 
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -453,7 +454,7 @@ void LevelSetTracer::accept(Walk& w, Vec2 q, Vec2 tq) {
   w.p = q, w.t = tq;
 }
 
-bool LevelSetTracer::walk_from(Vec2 p0) {
+bool LevelSetTracer::walk_smooth(Vec2 p0) {
   Vec2 g;
   eval(p0, g);
   if (!(length(g) > 0) || !finite(g)) {
@@ -518,70 +519,6 @@ bool LevelSetTracer::walk_from(Vec2 p0) {
   boxes_.push_back(bb);
   loops_.push_back(std::move(w.pts));
   return true;
-}
-
-bool LevelSetTracer::trace_from(Vec2 start, double reach) {
-  if (near_traced(start, 2 * opt_.chord_tol + opt_.point_tol)) return true;
-  Vec2 g;
-  eval(start, g);
-  if (!(length(g) > 0) || !finite(g)) return false;
-  Vec2 p0;
-  if (!solve_on_line(start, normalize(g), reach, p0) || !inside_window(p0)) return false;
-  if (near_traced(p0, 2 * opt_.chord_tol + opt_.point_tol)) return true;
-  return walk_from(p0);
-}
-
-bool LevelSetTracer::trace_between(Vec2 inside, Vec2 outside) {
-  const double fi = eval(inside), fo = eval(outside);
-  if (!(fi < 0 && fo >= 0)) return true;  // no change of sign of this function here
-  Vec2 p0;
-  if (!bisect_segment(inside, fi, outside, fo, p0)) return false;
-  if (near_traced(p0, 2 * opt_.chord_tol + opt_.point_tol)) return true;
-  return walk_from(p0);
-}
-
-bool LevelSetTracer::reconcile(Vec2 p) {
-  const double fp = eval(p);
-  const bool in = fp < 0;
-  if ((winding(p) > 0) == in) return true;
-  // Within the chord tolerance of a traced outline either side is right.
-  if (near_traced(p, 2 * opt_.chord_tol + opt_.point_tol)) return true;
-  // March right from p to the first change of sign.
-  const double len = w_.hi.x - p.x;
-  const double step_min = std::max(opt_.chord_tol, 1e-9 * scale_);
-  double s = 0, fs = fp;
-  while (s < len) {
-    Vec2 g;
-    const double fv = eval(p + Vec2(s, 0), g);
-    const double gl = length(g);
-    const double jump = std::clamp(std::isfinite(gl) && gl > 0 ? 0.5 * std::fabs(fv) / gl : step_min,
-                                   step_min, std::max(step_min, 0.05 * len));
-    const double s2 = std::min(len, s + jump);
-    const double f2 = eval(p + Vec2(s2, 0));
-    if ((f2 < 0) != in) {
-      Vec2 q;
-      bisect_segment(p + Vec2(s, 0), fv, p + Vec2(s2, 0), f2, q);
-      // The sample proves a boundary the loops lack (a hole or a component beside a traced
-      // outline, perhaps closer to it than the chord tolerance): trace it unless it is one.
-      if (!near_traced(q, 8 * opt_.point_tol) && !walk_from(q)) return false;
-      return (winding(p) > 0) == in;
-    }
-    s = s2, fs = f2;
-  }
-  if (!in) return false;
-  // Inside up to W's right edge: the outline runs along W from there to its next zero on W.
-  std::vector<Vec2> pts;
-  Vec2 entry;
-  const Vec2 edge{w_.hi.x, p.y};
-  if (follow_window(edge, pts, entry)) {
-    if (!walk_from(entry)) return false;
-  } else {
-    // f < 0 all round W: the whole window is inside.
-    loops_.push_back({w_.lo, {w_.hi.x, w_.lo.y}, w_.hi, {w_.lo.x, w_.hi.y}});
-    boxes_.push_back(w_);
-  }
-  (void)fs;
-  return (winding(p) > 0) == in;
 }
 
 }  // namespace catoptric

@@ -32,6 +32,15 @@ struct LevelSetOptions {
   double point_tol = 1e-9;   // largest distance of a vertex from the curve (along the normal)
   double max_turn = 0.35;    // radians the tangent may turn per step
   size_t max_points = 50000;
+  // Where the walk cannot go on (a corner or cusp it cannot resolve, no gradient, no closing),
+  // the loop is followed instead by signs on a lattice of spacing chord_tol (grid_walk.hpp),
+  // then chord_tol / 4 and / 16 where the region is thinner than that; a loop may pass through
+  // at most this many cells. 0: no fallback, and the walk's failure is a problem.
+  size_t lattice_cells = size_t(1) << 22;
+  // Every loop on the lattice, none by the smooth walk: the second try of a region whose smooth
+  // loops disagree with its samples (region/traced_region.hpp).
+  bool lattice_only = false;
+  double lattice_spacing = 0;  // the lattice's first spacing; 0: chord_tol
 };
 
 class LevelSetTracer {
@@ -55,7 +64,10 @@ class LevelSetTracer {
   bool reconcile(Vec2 p);
 
   const std::vector<std::vector<Vec2>>& loops() const { return loops_; }
+  // Problems left: places where no walk, smooth or on the lattice, could follow the outline.
   const std::vector<std::string>& problems() const { return problems_; }
+  // Loops that the lattice walk followed where the smooth walk could not.
+  size_t lattice_loops() const { return lattice_loops_; }
 
  private:
   struct Walk;
@@ -63,7 +75,11 @@ class LevelSetTracer {
   double eval(Vec2 p) const;
   bool solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2* grad = nullptr) const;
   bool bisect_segment(Vec2 a, double fa, Vec2 b, double fb, Vec2& out) const;
-  bool walk_from(Vec2 p);
+  // `anchor`: the sample the start was found from, if any (the lattice walk starts from it).
+  bool walk_from(Vec2 p, const Vec2* anchor = nullptr);
+  bool walk_smooth(Vec2 p);
+  bool walk_lattice(Vec2 p, const Vec2* anchor, bool anchored_only = false);
+  double lattice_spacing() const { return opt_.lattice_spacing > 0 ? opt_.lattice_spacing : opt_.chord_tol; }
   bool leave_window(Walk& w, Vec2 q, bool& retry);
   bool judge_step(const Walk& w, Vec2 q, Vec2 gq, Vec2& tq, double& turn, double& err) const;
   void accept(Walk& w, Vec2 q, Vec2 tq);
@@ -83,6 +99,7 @@ class LevelSetTracer {
   std::vector<std::vector<Vec2>> loops_;
   std::vector<Box2> boxes_;
   std::vector<std::string> problems_;
+  size_t lattice_loops_ = 0;
 };
 
 }  // namespace catoptric

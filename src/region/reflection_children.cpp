@@ -83,7 +83,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
-                                       double tol, ChildRegionStats* stats) {
+                                       double tol, ChildRegionStats* stats, size_t lattice_cells) {
   std::vector<ChildRegion> out;
   ChildRegionStats local;
   ChildRegionStats& st = stats ? *stats : local;
@@ -105,9 +105,9 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
     st.unresolved += e.unresolved.size();
     if (e.inside.empty() && e.crossings.empty()) continue;
     ++st.candidates;
-    TracedRegion tr = trace_region(chain, e, window, parent_region.grid(), tol);
-    for (std::string& d : tr.problems)
-      st.diagnostics.push_back(format_reflection_string(scene, child_string(e.sphere, parent_string)) + ": " + d);
+    TracedRegion tr = trace_region(chain, e, window, parent_region.grid(), tol, lattice_cells);
+    require_certified(tr, format_reflection_string(scene, child_string(e.sphere, parent_string)));
+    if (tr.lattice_loops > 0 || tr.retraced_on_lattice) ++st.lattice;
     Region r = tr.region.intersect(parent_region);
     if (r.empty()) {
       ++st.empty;
@@ -138,7 +138,6 @@ std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Came
     Region r = reflection_region(scene, cam, child_string(x, parent_string), win, parent_region.grid(),
                                  tol, &rs);
     st.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    for (std::string& d : rs.diagnostics) st.diagnostics.push_back(std::move(d));
     ++st.candidates;
     r = r.intersect(parent_region);
     if (r.empty()) {

@@ -8,6 +8,7 @@
 
 #include "contour/reflection_field.hpp"
 #include "region/region.hpp"
+#include "region/traced_region.hpp"
 #include "core/ray.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -49,7 +50,7 @@ struct ChildRegionStats {
   size_t empty = 0, pruned_contribution = 0;
   size_t cells = 0;                // search cells evaluated
   double trace_seconds = 0;
-  std::vector<std::string> diagnostics;  // from the contour tracer
+  size_t lattice = 0;              // regions with loops the tracer followed on its lattice
   size_t unresolved = 0;           // search leaves where a candidate may lie in an unseen sliver
   // The distinct leaves of those (one box however many candidates it leaves open): where the
   // node's cell may hold reflections no sample saw.
@@ -64,7 +65,8 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
-                                       double tol, ChildRegionStats* stats);
+                                       double tol, ChildRegionStats* stats,
+                                       size_t lattice_cells = kDefaultLatticeCells);
 
 // The same by the exhaustive method this replaced: every candidate traced by the general
 // contour tracer over the parent's box (src/contour/contour_trace.hpp). The tests' oracle.

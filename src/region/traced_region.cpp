@@ -4,29 +4,21 @@
 #include <cstdio>
 
 #include "contour/level_set_tracer.hpp"
+#include "core/error.hpp"
 
 namespace catoptric {
 
-TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e, const Box2& window,
-                          const Grid& grid, double tol) {
-  TracedRegion out;
-  out.region = Region(grid);
-  if (e.inside.empty() && e.crossings.empty()) return out;
-  LevelSetOptions opt;
-  opt.chord_tol = tol / 4;
-  opt.point_tol = 1e-4 * tol;
-  const int sphere = e.sphere;
-  // The window is part of the level set (its signed distance in the max), so the outline runs
-  // along it like any other piece; the tracer's own window, a little larger, is never met.
-  const Vec2 c = window.center(), h = window.half();
-  auto f = [&chain, sphere, c, h](Vec2 p, Vec2& g) {
-    double v = chain.outline(p, sphere, g);
-    const double dx = std::fabs(p.x - c.x) - h.x, dy = std::fabs(p.y - c.y) - h.y;
-    if (dx > v && dx >= dy) v = dx, g = {p.x > c.x ? 1.0 : -1.0, 0.0};
-    else if (dy > v) v = dy, g = {0.0, p.y > c.y ? 1.0 : -1.0};
-    return v;
-  };
-  const Box2 outer{c - 1.1 * h - Vec2(tol), c + 1.1 * h + Vec2(tol)};
+namespace {
+
+struct Pass {
+  std::vector<std::vector<Vec2>> loops;
+  std::vector<std::string> problems;
+  size_t lattice_loops = 0;
+};
+
+// One tracing of the evidence: a walk from every change of sign, then every sample reconciled.
+Pass trace_pass(const LevelSetFunction& f, const CandidateEvidence& e, const Box2& outer,
+                const LevelSetOptions& opt) {
   LevelSetTracer tracer(f, outer, opt);
   for (const auto& [in, outside] : e.crossings) tracer.trace_between(in, outside);
   size_t unreconciled = 0;
@@ -34,29 +26,83 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
     if (!tracer.reconcile(p)) ++unreconciled;
   for (const Vec2& p : e.outside)
     if (!tracer.reconcile(p)) ++unreconciled;
-  out.problems = tracer.problems();
+  Pass out{tracer.loops(), tracer.problems(), tracer.lattice_loops()};
   if (unreconciled > 0) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%zu samples disagree with the traced outline", unreconciled);
     out.problems.push_back(buf);
   }
+  return out;
+}
+
+}  // namespace
+
+TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e, const Box2& window,
+                          const Grid& grid, double tol, size_t lattice_cells) {
+  TracedRegion out;
+  out.region = Region(grid);
+  if (e.inside.empty() && e.crossings.empty()) return out;
+  LevelSetOptions opt;
+  opt.chord_tol = tol / 4;
+  opt.point_tol = 1e-4 * tol;
+  opt.lattice_cells = lattice_cells;
+  const int sphere = e.sphere;
+  // The window is part of the level set (its signed distance in the max), so the outline runs
+  // along it like any other piece; the tracer's own window, a little larger, is never met.
+  const Vec2 c = window.center(), h = window.half();
+  const LevelSetFunction f = [&chain, sphere, c, h](Vec2 p, Vec2& g) {
+    double v = chain.outline(p, sphere, g);
+    const double dx = std::fabs(p.x - c.x) - h.x, dy = std::fabs(p.y - c.y) - h.y;
+    if (dx > v && dx >= dy) v = dx, g = {p.x > c.x ? 1.0 : -1.0, 0.0};
+    else if (dy > v) v = dy, g = {0.0, p.y > c.y ? 1.0 : -1.0};
+    return v;
+  };
+  const Box2 outer{c - 1.1 * h - Vec2(tol), c + 1.1 * h + Vec2(tol)};
+  Pass pass = trace_pass(f, e, outer, opt);
+  // Loops that disagree with the samples, or a walk that found no way on: the whole region
+  // again on one lattice (contour/grid_walk.hpp), whose loops agree with each other by
+  // construction; where they still disagree (a part narrower than the spacing), on a lattice
+  // four times finer.
+  if (!pass.problems.empty() && lattice_cells > 0) {
+    opt.lattice_only = true;
+    std::string why;
+    for (double h = opt.chord_tol; h >= opt.chord_tol / 16; h /= 4) {
+      opt.lattice_spacing = h;
+      Pass again = trace_pass(f, e, outer, opt);
+      if (again.problems.empty()) {
+        pass = std::move(again);
+        out.retraced_on_lattice = true;
+        break;
+      }
+      why = again.problems.front();
+    }
+    if (!out.retraced_on_lattice) pass.problems.push_back("and on the lattice alone: " + why);
+  }
+  out.problems = std::move(pass.problems);
+  out.lattice_loops = pass.lattice_loops;
   // Where the outline runs along the parent's outline it is pushed `tol` outwards: the caller
   // clips the region with the parent's polygon, which then alone decides the outline there (two
   // approximations of one curve would leave slivers between them).
-  std::vector<std::vector<Vec2>> loops = tracer.loops();
-  for (auto& loop : loops)
+  for (auto& loop : pass.loops)
     for (Vec2& v : loop) {
       Vec2 g;
       int active = -1;
       chain.outline(v, sphere, g, &active);
       if (active >= 0 && length(g) > 0) v += tol * normalize(g);
     }
-  out.region = Region::from_oriented_loops(grid, loops);
+  out.region = Region::from_oriented_loops(grid, pass.loops);
   return out;
 }
 
+void require_certified(const TracedRegion& region, const std::string& string) {
+  if (region.problems.empty()) return;
+  std::string why = region.problems.front();
+  if (region.problems.size() > 1) why += " (and " + std::to_string(region.problems.size() - 1) + " more)";
+  throw UncertifiedError("cannot certify the region of " + string + ": " + why);
+}
+
 std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const Box2& window,
-                                 const Grid& grid, double tol, std::vector<std::string>* problems) {
+                                 const Grid& grid, double tol, size_t lattice_cells) {
   const ChainBounds bounds(scene, camera, {});
   const ExtendedChain chain(scene, camera, {});
   std::vector<int> all(scene.spheres.size());
@@ -64,9 +110,8 @@ std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const
   const ChildSearch search = search_children(bounds, chain, window, all, 4 * tol);
   std::vector<Region> out(scene.spheres.size(), Region(grid));
   for (const CandidateEvidence& e : search.candidates) {
-    TracedRegion tr = trace_region(chain, e, window, grid, tol);
-    if (problems)
-      for (const std::string& p : tr.problems) problems->push_back(scene.spheres[e.sphere].name + ": " + p);
+    TracedRegion tr = trace_region(chain, e, window, grid, tol, lattice_cells);
+    require_certified(tr, scene.spheres[e.sphere].name);
     out[e.sphere] = std::move(tr.region);
   }
   return out;

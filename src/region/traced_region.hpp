@@ -7,6 +7,12 @@
 // traced loops: an inside sample outside them, or an outside sample inside them, means a
 // component or a hole the walks missed, and it is traced from the nearest change of sign along
 // a line through the sample. So the region holds every sample point the search classified.
+//
+// Where a walk cannot go on (a corner or cusp of the outline it cannot resolve), the tracer
+// follows that loop on a lattice instead (contour/grid_walk.hpp); where the loops still
+// disagree with the samples, the whole region is traced again on the lattice alone. What is
+// left in `problems` is a region nothing could certify: the build fails on it
+// (docs/region-culling.md, "What is not certified").
 #pragma once
 
 #include <string>
@@ -18,18 +24,31 @@
 
 namespace catoptric {
 
+// The lattice's cell budget per loop by default (LevelSetOptions::lattice_cells).
+inline constexpr size_t kDefaultLatticeCells = size_t(1) << 22;
+
 struct TracedRegion {
   Region region;
   std::vector<std::string> problems;  // walks that did not close, samples left unreconciled
+  size_t lattice_loops = 0;           // loops followed on the lattice
+  bool retraced_on_lattice = false;   // the whole region traced again on the lattice
 };
 
-// `tol` is the geometric tolerance (chords within tol / 4 of the outline).
+// `tol` is the geometric tolerance (chords within tol / 4 of the outline). `lattice_cells`:
+// LevelSetOptions::lattice_cells (0: no lattice fallback).
 TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& evidence,
-                          const Box2& window, const Grid& grid, double tol);
+                          const Box2& window, const Grid& grid, double tol,
+                          size_t lattice_cells = kDefaultLatticeCells);
 
 // The regions R(S) of every sphere S (level 0) within the window, in sphere index order, each
 // clipped to the window: the same search and tracer over the eye rays.
+// Throws UncertifiedError when the region has problems left.
 std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const Box2& window,
-                                 const Grid& grid, double tol, std::vector<std::string>* problems);
+                                 const Grid& grid, double tol,
+                                 size_t lattice_cells = kDefaultLatticeCells);
+
+// Throws UncertifiedError, naming the reflection (`string`) and the first problem, when the
+// traced region has problems left.
+void require_certified(const TracedRegion& region, const std::string& string);
 
 }  // namespace catoptric

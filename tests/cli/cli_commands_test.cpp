@@ -63,6 +63,31 @@ TEST(CliBuild, BadInputExitsTwoAndLeavesNoCpf) {
   }
 }
 
+// Issue 12: a build that cannot certify a region stops with exit 1 and names the string. The
+// kaleidoscope has outlines that run into their mirror's limb at corners the smooth walk cannot
+// resolve; without the lattice walk to fall back on (--lattice-cells 0) nothing can trace them.
+// With it (the default) the build certifies every region and says how many took the lattice.
+TEST(CliBuild, UncertifiedRegionExitsOneAndNamesTheString) {
+  const std::string dir = test::temp_dir(), out = dir + "/k.cpf";
+  const std::string kal = test::source_path("samples/kaleidoscope.json");
+  const auto r = run_cli("build " + kal + " -o " + out + " --lattice-cells 0 -q");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.err, m, std::regex("kaleidoscope.json: cannot certify the region of (K[1-4](\\.K[1-4])+): (.+)")))
+      << r.err;
+  EXPECT_NE(m[3].str().find("walk"), std::string::npos) << r.err;
+  expect_nothing_left(dir, out, "--lattice-cells 0");
+  const auto ok = run_cli("build " + kal + " -o " + out);
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_TRUE(file_exists(out));
+  // The level table's last column: regions with loops followed on the lattice.
+  size_t lattice = 0;
+  const std::regex row("\\n +[0-9]+( +[0-9]+){10} +([0-9]+)");
+  for (std::sregex_iterator it(ok.err.begin(), ok.err.end(), row), end; it != end; ++it)
+    lattice += std::stoul((*it)[2].str());
+  EXPECT_GT(lattice, 0u) << ok.err;
+}
+
 // One number of the accuracy line, "mean 0.31/255" -> 0.31.
 double printed(const std::string& line, const std::string& before, const std::string& after) {
   std::smatch m;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.hpp"
 #include "methods/method.hpp"
 #include "methods/rt/rt_method.hpp"
 #include "raster/image_compare.hpp"
@@ -62,6 +63,17 @@ struct Outcome {
 
 constexpr const char* kMethods[4] = {"ctm", "mpa", "mzm", "spa"};
 
+// CATOPTRIC_FAMILY_DUMP=DIR keeps the scenes that miss, known misses too, to look at
+// (catoptric accuracy --diff).
+void dump(const FamilyCase& c, const char* method) {
+  const char* dir = getenv("CATOPTRIC_FAMILY_DUMP");
+  if (!dir) return;
+  std::string file = c.name;
+  for (char& ch : file)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  write_file(std::string(dir) + "/" + method + "-" + file + ".json", scene_to_json(c.scene));
+}
+
 // One case through the four methods. mzm point-samples 4 x 4; where rt at the same 4 x 4
 // misses the bar too, the miss is the sampling's, not the method's, and is kept apart
 // (reported, and listed in docs/stability.md, but not a failure).
@@ -76,7 +88,15 @@ void run_case(const FamilyCase& c, int size, Outcome (&outcome)[4]) {
     req.width = req.height = size;
     req.spp = std::string(kMethods[m]) == "mzm" ? 4 : 1;
     Image img(size, size);
-    find_render_method(kMethods[m])->render(c.scene, req, img);
+    try {
+      find_render_method(kMethods[m])->render(c.scene, req, img);
+    } catch (const UncertifiedError& e) {
+      // A region the method could not certify: a miss however the picture would have come out.
+      ++outcome[m].cases;
+      outcome[m].misses.push_back(c.name + ": " + e.what());
+      dump(c, kMethods[m]);
+      continue;
+    }
     const ImageDiff d = compare_images(img, reference);
     ++outcome[m].cases;
     if (d.meets_bar()) {
@@ -85,6 +105,7 @@ void run_case(const FamilyCase& c, int size, Outcome (&outcome)[4]) {
       continue;
     }
     const std::string line = c.name + ": " + d.summary();
+    dump(c, kMethods[m]);
     if (kKnownMisses[m].count(c.name)) {
       outcome[m].known.push_back(line);
       continue;
@@ -98,13 +119,6 @@ void run_case(const FamilyCase& c, int size, Outcome (&outcome)[4]) {
       }
     }
     outcome[m].misses.push_back(line);
-    // CATOPTRIC_FAMILY_DUMP=DIR keeps the scenes that miss, to look at (catoptric accuracy --diff).
-    if (const char* dir = getenv("CATOPTRIC_FAMILY_DUMP")) {
-      std::string file = c.name;
-      for (char& ch : file)
-        if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      write_file(std::string(dir) + "/" + kMethods[m] + "-" + file + ".json", scene_to_json(c.scene));
-    }
   }
 }
 

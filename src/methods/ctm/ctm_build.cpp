@@ -80,7 +80,7 @@ class Builder {
     result_.levels[0].possible = n;
     const Box2 win{{-cam_.half_width() - pixel_, -cam_.half_height() - pixel_},
                    {cam_.half_width() + pixel_, cam_.half_height() + pixel_}};
-    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, &result_.diagnostics);
+    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, opt_.lattice_cells);
     for (int s : base_sphere_order(scene_)) {
       const Region r = regions[s].intersect(image_);
       ++result_.levels[0].candidates;
@@ -106,7 +106,6 @@ class Builder {
     };
     std::vector<Child> children;
     CtmLevelStats stats;
-    std::vector<std::string> diagnostics;
     std::vector<Box2> open_leaves;  // the search's unresolved leaves (for limb estimates)
     double trace_seconds = 0;
   };
@@ -117,7 +116,7 @@ class Builder {
     ChildRegionStats cs;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
-                      bounds_, opt_.min_contribution, tol_, &cs);
+                      bounds_, opt_.min_contribution, tol_, &cs, opt_.lattice_cells);
     CtmLevelStats& st = batch.stats;
     st.possible = cs.possible;
     st.candidates = cs.candidates;
@@ -127,7 +126,7 @@ class Builder {
     st.empty = cs.empty;
     st.pruned_contribution = cs.pruned_contribution;
     batch.trace_seconds = cs.trace_seconds;
-    batch.diagnostics = std::move(cs.diagnostics);
+    st.lattice = cs.lattice;
     batch.open_leaves = std::move(cs.unresolved_leaves);
     subtract_hidden_by_siblings(scene_, cam_, parent.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
@@ -155,7 +154,7 @@ class Builder {
     st.unresolved += batch.stats.unresolved;
     st.empty += batch.stats.empty;
     st.pruned_contribution += batch.stats.pruned_contribution;
-    for (std::string& d : batch.diagnostics) result_.diagnostics.push_back(std::move(d));
+    st.lattice += batch.stats.lattice;
     result_.trace_seconds += batch.trace_seconds;
     // In node order, so that what the budget lets go does not depend on the thread count.
     for (auto& [sphere, full, thin, full_area, thin_area, bound] : batch.children) {

@@ -21,6 +21,7 @@
 
 #include "region/prune_budget.hpp"
 #include "region/region.hpp"
+#include "region/traced_region.hpp"
 #include "scene/scene.hpp"
 
 namespace catoptric {
@@ -38,6 +39,10 @@ struct CtmOptions {
   bool progress = false;
   // Limb estimates for the leaves the cell search leaves open (limb_estimates.hpp); 0: none.
   int estimate_samples = 4;
+  // Cells a loop may take on the tracer's lattice, where its smooth walk cannot go on
+  // (contour/grid_walk.hpp); 0: no lattice. A region that still cannot be traced stops the
+  // build with UncertifiedError.
+  size_t lattice_cells = kDefaultLatticeCells;
 };
 
 struct CtmNode {
@@ -69,6 +74,7 @@ struct CtmLevelStats {
   size_t pruned_area = 0;
   size_t pruned_contribution = 0;
   size_t estimated = 0;     // limb estimates (leaves of the level above, sampled)
+  size_t lattice = 0;       // regions with loops followed on the tracer's lattice
 };
 
 struct CtmResult {
@@ -79,7 +85,6 @@ struct CtmResult {
   std::vector<Region> cells;         // cells[i]: node i's visible region minus its children's
   std::vector<Rgb> cell_colour;      // full colour seen in cells[i] (flat shading)
   std::vector<CtmLevelStats> levels; // index: level
-  std::vector<std::string> diagnostics;
   double seconds = 0;
   double trace_seconds = 0;  // of which: finding and tracing reflection contours
 };

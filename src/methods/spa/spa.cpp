@@ -95,9 +95,7 @@ class Sweep {
     const double m = pix_.pixel_size();  // a pixel of margin so edge pixels are fully covered
     const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
     const Region image = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
-    std::vector<std::string> problems;
-    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, &problems);
-    st_.diagnostics += problems.size();
+    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_);
     Region covered(grid_);
     for (int s : base_sphere_order(scene_)) {
       const Region r = regions[s].intersect(image);
@@ -191,7 +189,6 @@ class Sweep {
         st_.pruned_contribution += ch.cs.pruned_contribution;
         st_.hidden += ch.cs.empty + ch.hidden;
 
-        st_.diagnostics += ch.cs.diagnostics.size();
         st_.trace_seconds += ch.cs.trace_seconds;
         for (auto& [sphere, region, area, bound] : ch.visible) {
           // Under a pixel: its parent's escape colour stands in, while the pixel budget lasts
