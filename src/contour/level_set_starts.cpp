@@ -63,6 +63,9 @@ bool LevelSetTracer::trace_from(Vec2 start, double reach) {
 }
 
 bool LevelSetTracer::trace_between(Vec2 inside, Vec2 outside) {
+  // The loops already put both samples on their sides: the pair shows no outline they lack (it
+  // knows only its two signs), so the bisection and the walk are not needed.
+  if (!loops_.empty() && winding(inside) > 0 && winding(outside) <= 0) return true;
   const double fi = eval(inside), fo = eval(outside);
   if (!(fi < 0 && fo >= 0)) return true;  // no change of sign of this function here
   Vec2 p0;

@@ -38,7 +38,7 @@ class Search {
     }
     std::vector<CandidateEvidence> kept;
     for (CandidateEvidence& e : out_.candidates)
-      if (!e.crossings.empty() || !e.inside.empty() || !e.unresolved.empty()) kept.push_back(std::move(e));
+      if (!e.crossings.empty() || !e.inside.empty() || e.unresolved > 0) kept.push_back(std::move(e));
     out_.candidates = std::move(kept);
     return std::move(out_);
   }
@@ -139,7 +139,7 @@ class Search {
       }
       bool any_negative = false;
       for (int i = 0; i < 5; ++i) any_negative = any_negative || f[i] < 0;
-      if (!crossing && !any_negative) e.unresolved.push_back({{c.x0, c.y0}, {c.x1, c.y1}}), leaf_open = true;
+      if (!crossing && !any_negative) ++e.unresolved, leaf_open = true;
     }
     if (leaf_open) out_.open_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
   }

@@ -31,7 +31,7 @@ struct CandidateEvidence {
   std::vector<std::pair<Vec2, Vec2>> crossings;  // (gap < 0, gap >= 0) sample pairs
   std::vector<Vec2> inside;                      // samples in the region (the chain exists)
   std::vector<Vec2> outside;                     // samples out of it where the chain exists
-  std::vector<Box2> unresolved;                  // leaves that may hold a sliver of the region
+  size_t unresolved = 0;                         // leaves that may hold a sliver of the region
   bool covers_a_cell = false;
   bool present() const { return !inside.empty(); }
 };

@@ -102,7 +102,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   st.unresolved_leaves.insert(st.unresolved_leaves.end(), search.open_leaves.begin(), search.open_leaves.end());
   st.cells += search.cells;
   for (const CandidateEvidence& e : search.candidates) {
-    st.unresolved += e.unresolved.size();
+    st.unresolved += e.unresolved;
     if (e.inside.empty() && e.crossings.empty()) continue;
     ++st.candidates;
     TracedRegion tr = trace_region(chain, e, window, parent_region.grid(), tol, lattice_cells);
