@@ -35,7 +35,7 @@ Action add_bench(CLI::App& app) {
   cmd->add_flag("--quick", a->c.quick,
                 "Small sizes and fewer points: every figure in a few minutes");
   cmd->add_option("--only", a->only,
-                  "Sections to run, comma-separated: n,d,R,accuracy,stability (default: all)");
+                  "Sections to run, comma-separated: n,d,R,samples,accuracy,stability (default: all)");
   cmd->add_option("--scenes", a->scenes,
                   "Accuracy scenes, comma-separated sample names (default: "
                   "two-spheres,five-balls,phong-pair,orthographic)");

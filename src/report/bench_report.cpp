@@ -14,7 +14,7 @@ void write_bench_report(const BenchReportInput& input) {
   std::ostringstream md;
   write_header(d, md);
   write_headlines(d, md);
-  if (d.has("n") || d.has("d") || d.has("R")) write_table91(d, md);
+  if (d.has("n") || d.has("d") || d.has("R") || d.has("samples")) write_table91(d, md);
   if (d.has("accuracy")) write_accuracy(d, md);
   if (d.has("stability")) write_stability(d, md);
   write_pov_notes(d, md);

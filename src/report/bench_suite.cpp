@@ -324,6 +324,25 @@ class Planner {
     }
   }
 
+  // Every sample at 512 px (the larger side) through every method at its default, and rt at
+  // 4 x 4 samples (the ray tracer anti-aliased as far as the bar needs): issue 11's comparison,
+  // ratios taken from the same run.
+  void plan_samples() {
+    if (!wants("samples")) return;
+    const int side = c_.quick ? 160 : 512;
+    double x = 0;
+    for (const char* name : kBenchSamples) {
+      const Scene s = sample_scene(c_.samples_dir, name);
+      const int w = s.width >= s.height ? side : int(std::lround(double(side) * s.width / s.height));
+      const int h = s.width >= s.height ? int(std::lround(double(side) * s.height / s.width)) : side;
+      timing_point("samples", name, s, x, w, h, s.max_depth);
+      const std::string& rt = reference_method().name;
+      if (std::find(c_.methods.begin(), c_.methods.end(), rt) != c_.methods.end())
+        add_method("samples", name, s, rt, rt + " spp 4", {"--spp", "4"}, "spp 4", x, w, h, s.max_depth, false);
+      ++x;
+    }
+  }
+
   void plan_accuracy() {
     if (!wants("accuracy")) return;
     const bool q = c_.quick;
@@ -493,7 +512,7 @@ std::string pov_version_text() {
 void check_config(const BenchConfig& c) {
   for (const std::string& s : c.sections)
     if (std::find(kSections.begin(), kSections.end(), s) == kSections.end())
-      throw InputError("--only: unknown section \"" + s + "\" (n, d, R, accuracy, stability)");
+      throw InputError("--only: unknown section \"" + s + "\" (n, d, R, samples, accuracy, stability)");
   if (!fs::exists(c.samples_dir + "/five-balls.json"))
     throw InputError("--samples: " + c.samples_dir +
                      ": no five-balls.json there (run from the source tree or pass --samples DIR)");
@@ -553,6 +572,7 @@ int run_bench(const BenchConfig& config) {
 
   Planner plan(c, tmp, pov);
   plan.plan_sweeps();
+  plan.plan_samples();
   plan.plan_accuracy();
   plan.plan_stability();
   std::vector<ChildSpec> specs;

@@ -14,6 +14,11 @@
 
 namespace catoptric::bench {
 
+// The samples the "samples" section times, in the report's order.
+inline constexpr const char* kBenchSamples[] = {"two-spheres", "five-balls",  "orthographic",
+                                                "phong-pair",  "kaleidoscope", "thesis-order-failure",
+                                                "molecule"};
+
 struct BenchConfig {
   std::string out_dir = "docs/bench";
   std::string samples_dir = "samples";
@@ -34,7 +39,7 @@ struct BenchConfig {
   std::string command_line;  // as typed, for the report
 };
 
-inline const std::vector<std::string> kSections = {"n", "d", "R", "accuracy", "stability"};
+inline const std::vector<std::string> kSections = {"n", "d", "R", "samples", "accuracy", "stability"};
 
 // Runs everything and writes the report; returns the exit code (0 also when some runs failed:
 // failures are results). Throws InputError for bad configuration.

@@ -120,10 +120,10 @@ bool ReportData::is_variant_curve(const std::string& curve) const {
   return false;
 }
 
-double ReportData::loglog_slope(const std::string& section, const std::string& curve) const {
+double ReportData::loglog_slope(const std::string& section, const std::string& curve, double x_min) const {
   std::vector<std::pair<double, double>> p;
   for (const BenchRun* r : select(section, "", curve))
-    if (r->result.ok() && r->result.cpu_s > 0)
+    if (r->result.ok() && r->result.cpu_s > 0 && r->x >= x_min)
       p.push_back({std::log(r->x), std::log(r->result.cpu_s)});
   return slope(p);
 }

@@ -44,7 +44,8 @@ class ReportData {
   // A curve of a method's non-default variant (drawn dashed), e.g. "mpa thesis order".
   bool is_variant_curve(const std::string& curve) const;
 
-  double loglog_slope(const std::string& section, const std::string& curve) const;
+  // Over the points with x >= x_min.
+  double loglog_slope(const std::string& section, const std::string& curve, double x_min = 0) const;
   double growth_per_level(const std::string& curve) const;
   // "`rt` 1.23, `ctm` n/a, ..." over the curves of a section.
   template <class Fn>

@@ -152,13 +152,34 @@ void growth(const ReportData& d, std::ostringstream& md) {
        << d.per_curve(
               "n", [&](const std::string& c) { return d.loglog_slope("n", c); }, "")
        << " (the thesis: n^(d+1) log n = n^3 log n for MPA, n^d = n^2 for MZM and RT, n^(d+2) = "
-          "n^4 for CTM, at d = 2).\n";
+          "n^4 for CTM, at d = 2); from n = 32 on: "
+       << d.per_curve(
+              "n", [&](const std::string& c) { return d.loglog_slope("n", c, 32); }, "")
+       << " (issue 11 asks at most 1.3 for ctm, mpa, mzm and spa).\n";
   if (d.has("R"))
     md << "- **Cost against R** (five-balls): log-log slope of time against R: "
        << d.per_curve(
               "R", [&](const std::string& c) { return d.loglog_slope("R", c); }, "")
        << " (2 = proportional to the pixel count; the CTM's forest does not depend on R, only "
           "its rasteriser does).\n";
+}
+
+// The CTM's CPU time over rt's at 4 x 4 samples on every sample, from the same run.
+void samples_headline(const ReportData& d, std::ostringstream& md) {
+  md << "- **CTM against rt at 4 x 4 samples on every sample** (section 1's last table, the same "
+        "run; ctm / rt spp 4 CPU time, under 1 means the CTM is faster): ";
+  bool first = true;
+  for (const std::string& s : d.scenes("samples")) {
+    const std::vector<const BenchRun*> ctm = d.select("samples", s, "ctm");
+    const std::vector<const BenchRun*> rt4 = d.select("samples", s, reference_method().name + " spp 4");
+    md << (first ? "" : ", ") << "*" << s << "* ";
+    first = false;
+    if (!ctm.empty() && !rt4.empty() && ctm[0]->result.ok() && rt4[0]->result.ok() && rt4[0]->result.cpu_s > 0)
+      md << f("%.2f", ctm[0]->result.cpu_s / rt4[0]->result.cpu_s);
+    else
+      md << "n/a";
+  }
+  md << ".\n";
 }
 
 void stability_headline(const ReportData& d, std::ostringstream& md) {
@@ -191,6 +212,7 @@ void write_headlines(const ReportData& d, std::ostringstream& md) {
   }
   if (rs.size() > 1) memory_against_r(d, rs, md);
   growth(d, md);
+  if (d.has("samples")) samples_headline(d, md);
   if (d.has("stability")) stability_headline(d, md);
   md << "\n";
 }

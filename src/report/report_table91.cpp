@@ -1,5 +1,7 @@
 // Section 1 of the report: Table 9.1 of the thesis, measured: time and peak memory against n,
 // d and R, as tables and charts.
+#include <cmath>
+
 #include "methods/method.hpp"
 #include "report/report_data.hpp"
 #include "report/svg_chart.hpp"
@@ -62,6 +64,40 @@ void sweep(const ReportData& d, std::ostringstream& md, const std::string& sec,
   sweep_charts(d, sec, xname, what, log_x);
 }
 
+// Every sample at 512 px: each method's CPU time, and the CTM's over rt's at 4 x 4 samples.
+void samples_table(const ReportData& d, std::ostringstream& md) {
+  if (!d.has("samples")) return;
+  const std::vector<std::string> cs = d.curves("samples");
+  const std::string rt4 = reference_method().name + " spp 4";
+  md << "### The samples, each method at its default\n\n"
+        "Each sample at its own depth and aspect, 512 px on the larger side (160 with --quick). The last column is the CTM's CPU time over rt's at 4 x 4 "
+        "samples per pixel, from the same run (issue 11 asks it under 1 on every sample).\n\n| "
+        "sample | size |";
+  for (const std::string& c : cs) md << " " << c << " |";
+  md << " ctm / " << rt4 << " |\n|---|---|";
+  for (size_t k = 0; k <= cs.size(); ++k) md << "---|";
+  md << "\n";
+  for (const std::string& sc : d.scenes("samples")) {
+    const std::vector<const BenchRun*> runs = d.select("samples", sc);
+    md << "| " << sc << " | " << runs.front()->width << " x " << runs.front()->height << " |";
+    double ctm = NAN, rt = NAN;
+    for (const std::string& c : cs) {
+      const std::vector<const BenchRun*> r = d.select("samples", sc, c);
+      if (r.empty()) {
+        md << " |";
+      } else if (r[0]->result.ok()) {
+        md << " " << secs(r[0]->result.cpu_s) << " s |";
+        if (c == "ctm") ctm = r[0]->result.cpu_s;
+        if (c == rt4) rt = r[0]->result.cpu_s;
+      } else {
+        md << " **" << r[0]->result.status() << "** |";
+      }
+    }
+    md << " " << (std::isfinite(ctm) && rt > 0 ? f("%.2f", ctm / rt) : std::string("n/a")) << " |\n";
+  }
+  md << "\n";
+}
+
 }  // namespace
 
 void write_table91(const ReportData& d, std::ostringstream& md) {
@@ -81,6 +117,7 @@ void write_table91(const ReportData& d, std::ostringstream& md) {
         "random scenes (src/scene/random_scene.hpp, random seed 1000 + n), d = 2", true);
   sweep(d, md, "d", "d (levels)", "five-balls", false);
   sweep(d, md, "R", "R (pixels per side)", "five-balls, d = 4", true);
+  samples_table(d, md);
 }
 
 }  // namespace catoptric::bench

@@ -2,8 +2,13 @@
 // the report and SVG charts that parse; bad options exit 2 and write nothing.
 #include <gtest/gtest.h>
 
+#include <map>
+#include <regex>
+#include <sstream>
+
 #include <filesystem>
 
+#include "report/bench_suite.hpp"
 #include "test_support.hpp"
 
 namespace catoptric {
@@ -37,6 +42,31 @@ TEST(CliBench, TinyRunWritesReportAndCharts) {
   EXPECT_EQ(svgs, 4);  // time-d, memory-d; two-spheres' mean and over-4/255 charts
   for (const auto& e : std::filesystem::directory_iterator(dir))
     EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+// Issue 11: every sample through the CTM and rt at 4 x 4 in one run, and the report's ratio is
+// the two CPU times of results.csv divided.
+TEST(CliBench, SamplesSectionPrintsCtmOverRtFromTheSameRun) {
+  const std::string dir = test::temp_dir() + "/report";
+  const auto r = run_cli("bench --quick --out " + dir + " --samples " + source_path("samples") +
+                         " --only samples --methods rt,ctm --no-pov --jobs 2 --timeout 60");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string md = test::read_file(dir + "/README.md");
+  EXPECT_NE(md.find("CTM against rt at 4 x 4 samples on every sample"), std::string::npos);
+  std::map<std::string, std::map<std::string, double>> cpu;  // scene -> curve -> CPU s
+  std::istringstream csv(test::read_file(dir + "/results.csv"));
+  const std::regex row("samples,\"([^\"]+)\",\"([^\"]+)\",[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,[^,]*,\"ok\",([0-9.]+),.*");
+  std::smatch m;
+  for (std::string line; std::getline(csv, line);)
+    if (std::regex_match(line, m, row)) cpu[m[1]][m[2]] = std::stod(m[3]);
+  for (const char* sample : bench::kBenchSamples) {
+    ASSERT_TRUE(cpu[sample].count("ctm") && cpu[sample].count("rt spp 4")) << sample;
+    const std::regex table("\\| " + std::string(sample) + " \\|[^\\n]* ([0-9.]+) \\|\\n");
+    ASSERT_TRUE(std::regex_search(md, m, table)) << sample;
+    // The CSV keeps four decimals of each time: the ratio within 1 % and the table's rounding.
+    const double ratio = cpu[sample]["ctm"] / cpu[sample]["rt spp 4"];
+    EXPECT_NEAR(std::stod(m[1]), ratio, 0.006 + 0.01 * ratio) << sample;
+  }
 }
 
 TEST(CliBench, HelpAndBadOptions) {
