@@ -82,7 +82,7 @@ TEST(CliBuild, UncertifiedRegionExitsOneAndNamesTheString) {
   EXPECT_TRUE(file_exists(out));
   // The level table's last column: regions with loops followed on the lattice.
   size_t lattice = 0;
-  const std::regex row("\\n +[0-9]+( +[0-9]+){10} +([0-9]+)");
+  const std::regex row("\\n +[0-9]+( +[0-9]+){11} +([0-9]+)");
   for (std::sregex_iterator it(ok.err.begin(), ok.err.end(), row), end; it != end; ++it)
     lattice += std::stoul((*it)[2].str());
   EXPECT_GT(lattice, 0u) << ok.err;

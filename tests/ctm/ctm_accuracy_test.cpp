@@ -22,13 +22,14 @@ namespace {
 
 using test::expect_bar;
 
-ImageDiff ctm_against_rt(const Scene& scene, int size, int depth = -1, CtmResult* stats = nullptr) {
+ImageDiff ctm_against_rt(const Scene& scene, int size, int depth = -1, CtmResult* stats = nullptr,
+                         const CtmOptions& options = CtmOptions{}) {
   RenderRequest req = test::sized_request(scene, size);
   req.max_depth = depth;
   Image ctm(req.width, req.height);
   RenderRequest ref = req;
   ref.spp = 16;
-  render_ctm(scene, req, CtmOptions{}, ctm, stats);
+  render_ctm(scene, req, options, ctm, stats);
   return compare_images(ctm, test::rt_reference(scene, ref));  // once per ctest run
 }
 
@@ -172,6 +173,33 @@ TEST(CtmStability, HugeSphereBesideTheEye) {
   expect_bar("huge sphere beside the eye", ctm_against_rt(s, 512));
 }
 
+// Reflections under 4 output pixels are sampled for what they reflect instead of searched
+// (CtmOptions::sample_below_px, docs/ctm.md): a sampled node has no children but limb
+// estimates, and the picture meets the bar as the fully searched one does, on the samples where
+// most nodes are small (the molecule: 1 600 of its 1 900 level-1 reflections) and deepest (the
+// kaleidoscope, depth 6), each within 0.2 % of the searched build's share of pixels off.
+TEST(CtmSampling, SmallReflectionsAreSampledAndThePictureHolds) {
+  for (const char* name : {"molecule.json", "kaleidoscope.json"}) {
+    const Scene s = sample(name);
+    CtmResult sampled, searched;
+    CtmOptions off;
+    off.sample_below_px = 0;
+    const ImageDiff a = ctm_against_rt(s, 512, -1, &sampled), b = ctm_against_rt(s, 512, -1, &searched, off);
+    expect_bar(name, a);
+    std::printf("[ sampling ] %s: %.3f%% of pixels within 4/255 sampled, %.3f%% searched\n", name,
+                100 * a.within_4, 100 * b.within_4);
+    EXPECT_GE(a.within_4, b.within_4 - 0.002) << name;
+    size_t n_sampled = 0;
+    for (const CtmLevelStats& l : sampled.levels) n_sampled += l.sampled;
+    EXPECT_GT(n_sampled, 10u) << name;
+    const double px = 4 * sampled.tol;
+    for (const CtmNode& n : sampled.nodes) {
+      if (n.estimate || n.visible.area() >= 4 * px * px) continue;
+      for (int c : n.children) EXPECT_TRUE(sampled.nodes[size_t(c)].estimate) << name;
+    }
+  }
+}
+
 TEST(CtmPruning, DepthEightFiveBallsBuildsASmallFractionAndStaysAccurate) {
   CtmResult stats;
   const ImageDiff d = ctm_against_rt(sample("five-balls.json"), 512, 8, &stats);
@@ -180,11 +208,12 @@ TEST(CtmPruning, DepthEightFiveBallsBuildsASmallFractionAndStaysAccurate) {
   for (int l = 0; l <= 8; ++l) possible += 5 * std::pow(4.0, l);
   std::cout << "[ pruning ] " << stats.nodes.size() << " nodes built of " << possible << " possible\n";
   EXPECT_LT(double(stats.nodes.size()), 0.01 * possible);
-  // Pruning, not emptiness, is what stops the tree: nodes were cut for size or contribution.
+  // Pruning and sampling, not emptiness, are what stop the tree: nodes were cut for size or
+  // contribution, or were too small to search for reflections (their regions sampled).
   ASSERT_EQ(stats.levels.size(), 9u);
-  size_t pruned = 0;
-  for (const CtmLevelStats& l : stats.levels) pruned += l.pruned_area + l.pruned_contribution;
-  EXPECT_GT(pruned, 100u);
+  size_t stopped = 0;
+  for (const CtmLevelStats& l : stats.levels) stopped += l.pruned_area + l.pruned_contribution + l.sampled;
+  EXPECT_GT(stopped, 100u);
 }
 
 }  // namespace

@@ -265,10 +265,12 @@ TEST(VectorHpgl, EachEdgeDrawnOnce) {
 
 // Limb estimates (docs/ctm.md) are pieces of their mirror's cell, not edges of the picture: the
 // plot of five-balls with them draws what the plot without them draws (its pen-down length
-// within 0.5%), not a row of small boxes along every limb.
+// within 0.5%), not a row of small boxes along every limb. (Small reflections are searched in
+// both: sampled instead, their own reflections would not be drawn, and the plot is shorter.)
 TEST(VectorHpgl, LimbEstimatesAreNoEdges) {
   const Scene s = load_scene_file(source_path("samples/five-balls.json")).scene;
   CtmOptions with, without;
+  with.sample_below_px = without.sample_below_px = 0;
   without.estimate_samples = 0;
   const forest::Forest a = ctm_to_forest(s, ctm_build(s, with)), b = ctm_to_forest(s, ctm_build(s, without));
   size_t estimates = 0;

@@ -113,6 +113,17 @@ class Builder {
   ChildBatch compute_children(const CtmNode& parent) const {
     ChildBatch batch;
     if (parent.estimate) return batch;
+    // Smaller than the output can show in detail: the region sampled per output pixel instead.
+    if (opt_.sample_below_px > 0 && opt_.estimate_samples > 0 &&
+        scene_.spheres[parent.string[0]].reflectance > 0 &&
+        parent.visible.area() < opt_.sample_below_px * out_pixel_ * out_pixel_) {
+      const BBox2 b = parent.visible.bbox();
+      for (double y = b.y0; y < b.y1; y += out_pixel_)
+        for (double x = b.x0; x < b.x1; x += out_pixel_)
+          batch.open_leaves.push_back({{x, y}, {x + out_pixel_, y + out_pixel_}});
+      batch.stats.sampled = 1;
+      return batch;
+    }
     ChildRegionStats cs;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
@@ -155,6 +166,7 @@ class Builder {
     st.empty += batch.stats.empty;
     st.pruned_contribution += batch.stats.pruned_contribution;
     st.lattice += batch.stats.lattice;
+    st.sampled += batch.stats.sampled;
     result_.trace_seconds += batch.trace_seconds;
     // In node order, so that what the budget lets go does not depend on the thread count.
     for (auto& [sphere, full, thin, full_area, thin_area, bound] : batch.children) {

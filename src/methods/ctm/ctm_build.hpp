@@ -39,6 +39,11 @@ struct CtmOptions {
   bool progress = false;
   // Limb estimates for the leaves the cell search leaves open (limb_estimates.hpp); 0: none.
   int estimate_samples = 4;
+  // A reflection whose visible region is under this many output pixels (and that could have
+  // reflections of its own) is not searched for them: its region is sampled instead, as the
+  // limb estimates sample an open leaf (limb_estimates.hpp), one output pixel at a time. 0:
+  // every node is searched. Needs estimate_samples > 0.
+  double sample_below_px = 4;
   // Cells a loop may take on the tracer's lattice, where its smooth walk cannot go on
   // (contour/grid_walk.hpp); 0: no lattice. A region that still cannot be traced stops the
   // build with UncertifiedError.
@@ -75,6 +80,7 @@ struct CtmLevelStats {
   size_t pruned_contribution = 0;
   size_t estimated = 0;     // limb estimates (leaves of the level above, sampled)
   size_t lattice = 0;       // regions with loops followed on the tracer's lattice
+  size_t sampled = 0;       // nodes of the level above whose regions were sampled, not searched
 };
 
 struct CtmResult {
