@@ -72,7 +72,7 @@ Action add_build(CLI::App& app) {
     } catch (const UncertifiedError& e) {
       throw UncertifiedError(a->scene + ": " + e.what());
     }
-    forest::write_forest_file(ctm_to_forest(scene, ctm), a->out);
+    forest::write_forest_file(ctm_to_forest(scene, ctm, a->threads), a->out);
     if (!a->quiet) print_ctm_stats(ctm, stderr);
     return 0;
   };

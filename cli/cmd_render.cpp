@@ -50,7 +50,7 @@ int render_through_driver(RenderArgs& a) {
   copt.max_depth = a.depth;
   copt.threads = a.threads;
   copt.progress = !a.quiet;
-  forest::MemoryForestSource source(ctm_to_forest(scene, ctm_build(scene, copt)));
+  forest::MemoryForestSource source(ctm_to_forest(scene, ctm_build(scene, copt), copt.threads));
   OutputFile out(a.out);
   info.draw(source, opt, out);
   out.commit();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/parallel_for.hpp"
 #include "region/chain_shading.hpp"
 #include "methods/ctm/colour_mesh.hpp"
 #include "methods/ctm/forest_values.hpp"
@@ -70,7 +71,7 @@ forest::SceneShading shading_model(const Scene& scene) {
 
 }  // namespace
 
-forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
+forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads) {
   forest::Forest f;
   const Camera cam(scene);
   f.camera.projection = cam.projection() == Projection::kPerspective ? forest::Projection::kPerspective
@@ -100,20 +101,25 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
   std::vector<std::vector<Polygon>> node_loops(ctm.nodes.size());
   std::vector<std::vector<std::vector<Polygon>>> cell_loops(ctm.nodes.size());  // per component
   SharedChains shared(ctm.grid, 0.25 * ctm.tol);
-  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+  parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     node_loops[i] = ctm.nodes[i].visible.loops();
+    for (const Region& piece : ctm.cells[i].components()) cell_loops[i].push_back(piece.loops());
+  });
+  // In node order, so that the chains do not depend on the thread count.
+  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     shared.add_loops(node_loops[i]);
-    for (const Region& piece : ctm.cells[i].components()) {
-      cell_loops[i].push_back(piece.loops());
-      shared.add_loops(cell_loops[i].back());
-    }
+    for (const std::vector<Polygon>& piece : cell_loops[i]) shared.add_loops(piece);
   }
   shared.build();
   // On the file's grid already, so that a forest read back has the same trapezoids (and so
   // the same colour-mesh columns) as this one.
   f.chains = shared.chains();
   forest::snap_chains(f.chains, forest::file_grid_step(f.camera.half_height, f.tolerance));
-  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+  // The patches of each node on the worker threads (each reads only the chains), appended in
+  // node order.
+  std::vector<forest::Patch> additive(ctm.nodes.size());
+  std::vector<std::vector<forest::Patch>> cells(ctm.nodes.size());
+  parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     const CtmNode& n = ctm.nodes[i];
     const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
     const ColourSample total = [&](Vec2 p, Rgb& c) {
@@ -122,12 +128,25 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
       c = cc.total;
       return true;
     };
-    const ColourSample additive = [&](Vec2 p, Rgb& c) {
+    const ColourSample additive_field = [&](Vec2 p, Rgb& c) {
       ChainColour cc;
       if (!chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) return false;
       c = cc.own + cc.escape - parent_escape;
       return true;
     };
+    // Additive view: background + the sum of these over all nodes covering a point gives the
+    // picture; the escape terms telescope so that a point shows its deepest node's escape.
+    // A limb estimate is one sampled colour in both views (ctm_build.hpp).
+    const bool field = phong && !n.estimate;
+    additive[i] = make_patch(uint32_t(i), node_loops[i],
+                             n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared, f.chains,
+                             field ? &additive_field : nullptr, &mesh);
+    for (const std::vector<Polygon>& piece : cell_loops[i])
+      cells[i].push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
+                                    field ? &total : nullptr, &mesh));
+  });
+  for (size_t i = 0; i < ctm.nodes.size(); ++i) {
+    const CtmNode& n = ctm.nodes[i];
     forest::Node fn;
     fn.parent = n.parent;
     fn.level = uint32_t(n.level);
@@ -139,16 +158,8 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm) {
       if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) fn.own = to_colour(cc.own);
     }
     f.nodes.push_back(fn);
-    // Additive view: background + the sum of these over all nodes covering a point gives the
-    // picture; the escape terms telescope so that a point shows its deepest node's escape.
-    // A limb estimate is one sampled colour in both views (ctm_build.hpp).
-    const bool field = phong && !n.estimate;
-    f.additive.push_back(make_patch(uint32_t(i), node_loops[i],
-                                    n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared,
-                                    f.chains, field ? &additive : nullptr, &mesh));
-    for (const std::vector<Polygon>& piece : cell_loops[i])
-      f.subdivision.push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
-                                         field ? &total : nullptr, &mesh));
+    f.additive.push_back(std::move(additive[i]));
+    for (forest::Patch& p : cells[i]) f.subdivision.push_back(std::move(p));
   }
   if (!phong) {
     // A flat cell's colour is the background plus its path's additive contributions (the

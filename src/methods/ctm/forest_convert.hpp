@@ -8,6 +8,7 @@
 
 namespace catoptric {
 
-forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm);
+// `threads`: worker threads for the patches (0: all cores); the forest does not depend on it.
+forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads = 0);
 
 }  // namespace catoptric
