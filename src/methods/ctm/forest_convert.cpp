@@ -110,7 +110,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     shared.add_loops(node_loops[i]);
     for (const std::vector<Polygon>& piece : cell_loops[i]) shared.add_loops(piece);
   }
-  shared.build();
+  shared.build(threads);
   // On the file's grid already, so that a forest read back has the same trapezoids (and so
   // the same colour-mesh columns) as this one.
   f.chains = shared.chains();

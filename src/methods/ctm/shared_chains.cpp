@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/bezier_fit.hpp"
+#include "core/parallel_for.hpp"
 #include "methods/ctm/forest_values.hpp"
 
 namespace catoptric {
@@ -82,7 +83,8 @@ bool SharedChains::is_break(int v) const {
   return dot(u, w) < std::cos(M_PI / 6) * length(u) * length(w);  // a corner
 }
 
-void SharedChains::build() {
+void SharedChains::build(int threads) {
+  std::vector<std::vector<int>> chains;  // each chain's vertices, in id order
   std::vector<char> brk(pos_.size());
   for (size_t v = 0; v < pos_.size(); ++v) brk[v] = is_break(int(v));
   for (size_t s = 0; s < pos_.size(); ++s) {
@@ -94,18 +96,21 @@ void SharedChains::build() {
         const std::vector<int>& nb = nbr_[verts.back()];
         verts.push_back(nb[0] == verts[verts.size() - 2] ? nb[1] : nb[0]);
       }
-      const uint32_t id = uint32_t(fitted_.size());
+      const uint32_t id = uint32_t(chains.size());
       const uint32_t edges = uint32_t(verts.size() - 1);
       for (size_t i = 0; i + 1 < verts.size(); ++i) {
         edge_chain_[edge_key(verts[i], verts[i + 1])] = {id, false, edges};
         edge_chain_[edge_key(verts[i + 1], verts[i])] = {id, true, edges};
       }
-      fit_chain(verts);
+      chains.push_back(std::move(verts));
     }
   }
+  // The fits are independent: on the worker threads, each into its own slot.
+  fitted_.assign(chains.size(), {});
+  parallel_for(chains.size(), threads, [&](size_t k) { fitted_[k] = fit_chain(chains[k]); });
 }
 
-void SharedChains::fit_chain(const std::vector<int>& verts) {
+std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& verts) const {
   std::vector<Vec2> pts;
   for (int v : verts) pts.push_back(pos_[v]);
   auto straight = [&]() {
@@ -113,10 +118,7 @@ void SharedChains::fit_chain(const std::vector<int>& verts) {
     for (size_t i = 0; i + 1 < pts.size(); ++i) out.push_back(straight_cubic(pts[i], pts[i + 1]));
     return out;
   };
-  if (pts.size() <= 2 || pts.front().x == pts.back().x) {
-    fitted_.push_back(straight());
-    return;
-  }
+  if (pts.size() <= 2 || pts.front().x == pts.back().x) return straight();
   // Within the fit tolerance of its chord, a chain is one straight segment: the file stores
   // that as one point where a cubic takes three.
   {
@@ -124,17 +126,11 @@ void SharedChains::fit_chain(const std::vector<int>& verts) {
     const double len = length(d);
     double worst = 0;
     for (const Vec2& q : pts) worst = std::max(worst, std::fabs(d.x * (q.y - a.y) - d.y * (q.x - a.x)) / len);
-    if (worst <= fit_tol_) {
-      fitted_.push_back({straight_cubic(a, pts.back())});
-      return;
-    }
+    if (worst <= fit_tol_) return {straight_cubic(a, pts.back())};
   }
   const ProjectToCurve project = [&](Vec2 q) { return nearest_on_polyline(pts, q); };
   CubicChain fit = fit_cubic_chain(pts, false, fit_tol_, project);
-  if (fit.empty()) {
-    fitted_.push_back(straight());
-    return;
-  }
+  if (fit.empty()) return straight();
   fit.front().p[0] = pts.front();
   fit.back().p[3] = pts.back();
   // x-monotone: inner control points' x clamped between the segment's ends, in order.
@@ -145,13 +141,10 @@ void SharedChains::fit_chain(const std::vector<int>& verts) {
     const bool up = c.p[3].x >= c.p[0].x;
     if (up ? c.p[1].x > c.p[2].x : c.p[1].x < c.p[2].x) c.p[1].x = c.p[2].x = 0.5 * (c.p[1].x + c.p[2].x);
   }
-  if (chain_error(fit, project) > 1.5 * fit_tol_) {
-    fitted_.push_back(straight());
-    return;
-  }
+  if (chain_error(fit, project) > 1.5 * fit_tol_) return straight();
   std::vector<forest::Bezier> out;
   for (const Cubic& c : fit) out.push_back(to_bezier(c));
-  fitted_.push_back(std::move(out));
+  return out;
 }
 
 std::vector<forest::ChainRef> SharedChains::loop_refs(const Polygon& loop) const {

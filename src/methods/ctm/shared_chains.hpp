@@ -32,7 +32,8 @@ class SharedChains {
   // Registers the loops of a patch. Call for every patch before build().
   void add_loops(const std::vector<Polygon>& loops);
   // Splits the registered polygons into chains and fits them.
-  void build();
+  // `threads` fit the chains (0: all cores); the chains do not depend on it.
+  void build(int threads = 0);
   // The chains a registered loop runs along, in its order.
   std::vector<forest::ChainRef> loop_refs(const Polygon& loop) const;
   const std::vector<std::vector<forest::Bezier>>& chains() const { return fitted_; }
@@ -42,7 +43,7 @@ class SharedChains {
   int vertex(const Vec2& p);
   int find_vertex(const Vec2& p) const;
   bool is_break(int v) const;
-  void fit_chain(const std::vector<int>& verts);
+  std::vector<forest::Bezier> fit_chain(const std::vector<int>& verts) const;
   static uint64_t edge_key(int a, int b) { return uint64_t(uint32_t(a)) << 32 | uint32_t(b); }
 
   Grid grid_;
