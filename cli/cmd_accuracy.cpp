@@ -78,7 +78,7 @@ Action add_accuracy(CLI::App& app) {
     ref.spp = a->ref_spp;
     const Image reference = render_in_memory(scene, reference_method().name, ref, 0);
     req.spp = a->spp;
-    const Image img = render_in_memory(scene, a->method, req, a->tol);
+    const Image img = naming_the_scene(a->scene, [&] { return render_in_memory(scene, a->method, req, a->tol); });
     const ImageDiff d = compare_images(img, reference);
     if (!a->diff.empty()) {
       Image out(img.width, img.height);

@@ -66,12 +66,7 @@ Action add_build(CLI::App& app) {
     opt.sample_below_px = a->sample_below;
     opt.threads = a->threads;
     opt.progress = !a->quiet;
-    CtmResult ctm;
-    try {
-      ctm = ctm_build(scene, opt);
-    } catch (const UncertifiedError& e) {
-      throw UncertifiedError(a->scene + ": " + e.what());
-    }
+    const CtmResult ctm = naming_the_scene(a->scene, [&] { return ctm_build(scene, opt); });
     forest::write_forest_file(ctm_to_forest(scene, ctm, a->threads), a->out);
     if (!a->quiet) print_ctm_stats(ctm, stderr);
     return 0;

@@ -120,8 +120,9 @@ Action add_render(CLI::App& app) {
     const bool rows_default =
         a->drv.driver.empty() && (a->out == "-" || ext == "png" || ext == "ppm");
     if (a->method.empty()) a->method = rows_default ? "rt" : "ctm";
-    if (a->method == "ctm" && !rows_default) return render_through_driver(*a);
-    return render_rows(*a);
+    return naming_the_scene(a->scene, [&] {
+      return a->method == "ctm" && !rows_default ? render_through_driver(*a) : render_rows(*a);
+    });
   };
 }
 

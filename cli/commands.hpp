@@ -6,6 +6,8 @@
 #include <map>
 #include <string>
 
+#include "core/error.hpp"
+
 namespace catoptric::cli {
 
 // Each subcommand adds itself to the app and returns the action to run when it was chosen.
@@ -37,5 +39,16 @@ void add_format_option(CLI::App* cmd, std::string& format);
 
 // Checks that W' x H' keeps the scene's aspect ratio within one pixel.
 void check_aspect(int scene_w, int scene_h, int w, int h, const std::string& option);
+
+// Runs `body`; a region it cannot certify (UncertifiedError) is reported with the scene's file
+// in front, as every other error about the scene is.
+template <class F>
+auto naming_the_scene(const std::string& scene, F&& body) -> decltype(body()) {
+  try {
+    return body();
+  } catch (const UncertifiedError& e) {
+    throw UncertifiedError(scene + ": " + e.what());
+  }
+}
 
 }  // namespace catoptric::cli
