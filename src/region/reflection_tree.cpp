@@ -84,6 +84,11 @@ class TreeBuilder {
   // Depth first: the children of nodes[i], then theirs.
   void expand(Subtree& st, size_t i, PruneBudget& budget) const {
     if (st.nodes[i].level >= opt_.max_depth) return;
+    if (opt_.sample_below_area > 0 && scene_.spheres[st.nodes[i].string[0]].reflectance > 0 &&
+        st.nodes[i].paint.area() < opt_.sample_below_area) {
+      st.nodes[i].sampled = true;
+      return;
+    }
     std::vector<ChildRegion> kids;
     {
       const TreeNode& p = st.nodes[i];

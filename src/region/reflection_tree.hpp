@@ -29,6 +29,10 @@ struct TreeOptions {
   // hides it (hidden_by_siblings, exact), so siblings are disjoint. false: the whole region,
   // for methods that resolve siblings themselves (painter's thesis order, z-buffer).
   bool exact_siblings = true;
+  // A node whose painted region is under this area (image-plane units squared; 0: none) is not
+  // searched for reflections: it is marked `sampled`, and the method samples what its mirror
+  // reflects (mzm: the ray tracer along each sample's mirror ray).
+  double sample_below_area = 0;
   int threads = 0;
   bool progress = false;
   const char* label = "tree";
@@ -44,6 +48,7 @@ struct TreeNode {
   Region paint;               // the region the method paints: base sphere: its whole outline
                               // (hidden parts are painted over); child: see exact_siblings
   std::vector<int> children;  // indices into the same subtree, in sphere index order
+  bool sampled = false;       // not searched for reflections (TreeOptions::sample_below_area)
 };
 
 // One base sphere's reflections; nodes[0] is the base sphere, children after their parents.

@@ -6,7 +6,9 @@
 #include "method_accuracy.hpp"
 #include "methods/mzm/mzm.hpp"
 #include "picture_check.hpp"
+#include "region/reflection_tree.hpp"
 #include "region/region_samples.hpp"
+#include "scene/camera.hpp"
 
 namespace catoptric {
 namespace {
@@ -31,6 +33,39 @@ TEST(MzmAccuracy, TwoSpheres) {
 }
 TEST(MzmAccuracy, FiveBalls) {
   expect_bar("five-balls", mzm("five-balls", sample_scene("five-balls"), 512));
+}
+// The molecule (103 atoms, depth 3), in the suite since its small reflections are traced along
+// their mirror rays instead of searched (docs/mzm.md; 10.6 s -> 1.8 s).
+TEST(MzmAccuracy, Molecule) {
+  expect_bar("molecule", mzm("molecule", sample_scene("molecule"), 512));
+}
+// The tree mzm builds marks every reflection under 4 output pixels as sampled, with no
+// reflections of its own, and traces the rest as before.
+TEST(MzmSampling, SmallReflectionsAreMarkedAndNotSearched) {
+  const Scene s = sample_scene("molecule");
+  TreeOptions o;
+  const PixelGrid grid(512, 320, Camera(s).half_width(), Camera(s).half_height());
+  o.tol = default_region_tol(s, grid) / 4;
+  o.max_depth = s.max_depth;
+  o.min_area = grid.pixel_size() * grid.pixel_size();
+  o.exact_siblings = false;
+  o.sample_below_area = 4 * o.min_area;
+  const ReflectionTree t = build_reflection_tree(s, o);
+  size_t sampled = 0, searched = 0;
+  for (const Subtree& st : t.bases)
+    for (const TreeNode& n : st.nodes) {
+      if (n.level >= s.max_depth) continue;
+      if (n.sampled) {
+        ++sampled;
+        EXPECT_TRUE(n.children.empty());
+        EXPECT_LT(n.paint.area(), o.sample_below_area);
+      } else if (s.spheres[n.string[0]].reflectance > 0) {
+        ++searched;
+        EXPECT_GE(n.paint.area(), o.sample_below_area);
+      }
+    }
+  EXPECT_GT(sampled, 100u);
+  EXPECT_GT(searched, 10u);
 }
 TEST(MzmAccuracy, Orthographic) {
   expect_bar("orthographic", mzm("orthographic", sample_scene("orthographic"), 512));

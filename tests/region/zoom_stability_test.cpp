@@ -45,15 +45,15 @@ std::vector<FamilyCase> base_scenes() {
 
 // Misses that issue 12 leaves open (it is not resolved on them): the CTM on one zoom of
 // kaleidoscope (98.7% to 98.9% of pixels within 4/255: its chains' fit error,
-// docs/stability.md), and mzm at
-// 4 x 4 on one, with 98.98% where rt at 4 x 4 has 99.04%. Any other miss fails, and so does one
-// of these once it meets the bar (then strike it from the list). The CTM's three cluster views
-// (5, 6 and 9) meet the bar since 2026-12-18: the limb estimates (docs/ctm.md) and the
-// raster's phong coverage taken from the boundary (docs/drivers.md).
+// docs/stability.md). Any other miss fails, and so does this one once it meets the bar (then
+// strike it from the list). The CTM's three cluster views (5, 6 and 9) meet the bar since
+// 2026-12-18 (the limb estimates, docs/ctm.md, and the raster's phong coverage taken from the
+// boundary, docs/drivers.md), and so does mzm's cluster view 6 (98.98% before; its small
+// reflections are traced along their mirror rays since, docs/mzm.md).
 const std::set<std::string> kKnownMisses[4] = {
     {"kaleidoscope, contour at (-0.0338, 0.0508), zoom 0.085"},
     {},
-    {"cluster, gap 0.037, view 6"},
+    {},
     {}};
 
 struct Outcome {

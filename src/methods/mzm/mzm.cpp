@@ -4,6 +4,7 @@
 #include <atomic>
 #include <cstdio>
 
+#include "methods/rt/raytrace.hpp"
 #include "region/chain_shading.hpp"
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"
@@ -45,8 +46,13 @@ class ZBufferRenderer {
     // it past a whole row of samples when there are 4 x 4 of them. By default the regions are
     // therefore traced to a quarter of the sample spacing, not of the pixel.
     if (req.tol <= 0) setup_.tol /= n_;
-    // No sibling clipping: the z-test decides who hides whom.
-    tree_ = build_reflection_tree(scene, tree_options(setup_, req, false, "mzm: reflections"));
+    // No sibling clipping: the z-test decides who hides whom. A reflection under 4 output
+    // pixels is not searched for reflections of its own: what its mirror reflects is traced
+    // along each sample's mirror ray instead (beyond_, with the levels left).
+    TreeOptions to = tree_options(setup_, req, false, "mzm: reflections");
+    to.sample_below_area = 4 * setup_.pixel_area;
+    tree_ = build_reflection_tree(scene, to);
+    for (int k = 0; k < setup_.max_depth; ++k) beyond_.emplace_back(scene, k);
   }
 
   void render(RowSink& sink) const {
@@ -107,6 +113,22 @@ class ZBufferRenderer {
     region_sample_spans(node.paint, samples_, out.box, out.spans);
     out.colour.assign(out.box.size(), Rgb(0.0));
     live += out.box.size() * sizeof(Rgb);
+    Vec2 fallback{0, 0};
+    bool have_fallback = false;
+    if (node.sampled) {
+      const RayTracer& rt = beyond_[size_t(setup_.max_depth - node.level - 1)];
+      const double k = node.weight * scene_.spheres[node.string[0]].reflectance;
+      for_samples(out, [&](int r, int c) {
+        const double x = samples_.x_at(c), y = samples_.y_at(r);
+        Ray m;
+        const Rgb below = forced_mirror_ray(scene_, cam_, node.string, {x, y}, m)
+                              ? k * rt.trace(m, nullptr, nullptr, node.string[0])
+                              : node.escape;
+        out.colour[out.at(r, c)] = own_at(node, x, y, fallback, have_fallback) + below;
+      });
+      note_peak(live);
+      return out;
+    }
     std::vector<double> z;  // the mirror's z-buffer, for the next level only
     if (node.level < setup_.max_depth && !node.children.empty() && !out.box.empty()) {
       z.assign(out.box.size(), kNoHit);
@@ -128,8 +150,6 @@ class ZBufferRenderer {
     }
     note_peak(live);
     // Merge: the pair's winners are added to this reflection's own colour.
-    Vec2 fallback{0, 0};
-    bool have_fallback = false;
     for_samples(out, [&](int r, int c) {
       const size_t k = out.at(r, c);
       const Rgb below = !z.empty() && z[k] != kNoHit ? out.colour[k] : node.escape;
@@ -177,6 +197,7 @@ class ZBufferRenderer {
   bool thesis_z_;
   PixelGrid samples_;  // the output grid refined N times in each direction
   ReflectionTree tree_;
+  std::vector<RayTracer> beyond_;  // [k]: the ray tracer with k levels of reflection left
   mutable std::atomic<size_t> peak_{0};
 };
 

@@ -11,12 +11,11 @@ RayTracer::RayTracer(const Scene& scene, int max_depth)
       max_depth_(max_depth < 0 ? scene.max_depth : max_depth) {}
 
 // C = C(O_0) + K_0 (C(O_1) + K_1 (...)), unrolled: `weight` is the product of reflectances.
-Rgb RayTracer::trace(const Ray& eye_ray, long* rays, std::vector<int>* path) const {
+Rgb RayTracer::trace(const Ray& eye_ray, long* rays, std::vector<int>* path, int from) const {
   if (path) path->clear();
   Ray ray = eye_ray;
   Rgb colour(0.0);
   double weight = 1.0;
-  int from = -1;
   for (int level = 0;; ++level) {
     if (rays) ++*rays;
     const Hit hit = bvh_.nearest(ray, from);

@@ -28,8 +28,8 @@ class RayTracer {
 
   // Colour of the ray (level 0 when it is an eye ray). If `rays` is given, the number of rays
   // cast (eye ray plus mirror rays) is added to it; if `path` is given, it is set to the spheres
-  // the ray hits, nearest first.
-  Rgb trace(const Ray& ray, long* rays = nullptr, std::vector<int>* path = nullptr) const;
+  // the ray hits, nearest first. `from`: the sphere the ray leaves (a mirror ray), not hit first.
+  Rgb trace(const Ray& ray, long* rays = nullptr, std::vector<int>* path = nullptr, int from = -1) const;
   // Colour seen at image-plane point (x, y).
   Rgb shade_point(double x, double y) const { return trace(camera_.eye_ray(x, y)); }
   // The chain of spheres the eye ray through (x, y) visits, nearest first, up to max_depth + 1
