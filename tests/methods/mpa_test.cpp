@@ -29,6 +29,13 @@ TEST(MpaAccuracy, TwoSpheres) {
 TEST(MpaAccuracy, FiveBalls) {
   expect_bar("five-balls", mpa("five-balls", sample_scene("five-balls"), 512));
 }
+// The molecule (103 atoms, depth 3) and the kaleidoscope (depth 6): most of their reflections
+// are under 4 output pixels, and what those reflect is traced along their mirror rays, 4 x 4 per
+// pixel, instead of searched (docs/mpa.md).
+TEST(MpaAccuracy, MoleculeAndKaleidoscope) {
+  expect_bar("molecule", mpa("molecule", sample_scene("molecule"), 512));
+  expect_bar("kaleidoscope", mpa("kaleidoscope", sample_scene("kaleidoscope"), 512));
+}
 TEST(MpaAccuracy, Orthographic) {
   expect_bar("orthographic", mpa("orthographic", sample_scene("orthographic"), 512));
 }

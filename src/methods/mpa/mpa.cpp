@@ -7,6 +7,7 @@
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"
 #include "methods/region_method.hpp"
+#include "methods/rt/raytrace.hpp"
 #include "region/region_coverage.hpp"
 #include "core/error.hpp"
 
@@ -36,8 +37,12 @@ class Painter {
         req_(req),
         thesis_order_(req.variant(kMpaOrder) == "thesis"),
         table_(painter_lookup_table(scene)) {
-    tree_ =
-        build_reflection_tree(scene, tree_options(setup_, req, !thesis_order_, "mpa: reflections"));
+    // A reflection under 4 output pixels is not searched for reflections of its own: what its
+    // mirror reflects is traced along 4 x 4 mirror rays per pixel instead (beyond_).
+    TreeOptions to = tree_options(setup_, req, !thesis_order_, "mpa: reflections");
+    to.sample_below_area = 4 * setup_.pixel_area;
+    tree_ = build_reflection_tree(scene, to);
+    for (int k = 0; k < setup_.max_depth; ++k) beyond_.emplace_back(scene, k);
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());
   }
@@ -107,13 +112,14 @@ class Painter {
         for (int c : node.children)
           if (st.nodes[c].string[0] == *it) paint(st, c, box, lbox, local, node.escape, nullptr);
     }
-    // [5] Add this reflection's own colour (and its escape term below max_depth).
+    // [5] Add this reflection's own colour (and its escape term below max_depth; for a sampled
+    // node, what its mirror reflects, traced).
     const Rgb extra = node.escape - parent_escape;
     for (int j = box.y0; j < box.y1; ++j)
       for (int x = box.x0; x < box.x1; ++x) {
         const float a = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
         if (a <= 0) continue;
-        const Rgb col = own_at(node, x, j) + extra;
+        const Rgb col = own_at(node, x, j) + (node.sampled ? reflected(node, x, j) - parent_escape : extra);
         for (int c = 0; c < 3; ++c) local[3 * at(j, x) + c] += a * col[c];
       }
     if (cov_out) {  // the base: its coverage over the whole local box, for the overlay
@@ -122,6 +128,26 @@ class Painter {
         for (int x = box.x0; x < box.x1; ++x)
           (*cov_out)[at(j, x)] = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
     }
+  }
+
+  // What a sampled node's mirror reflects at pixel (i, j): the mean of the ray tracer along the
+  // mirror rays of 4 x 4 points of the pixel (those where the node's chain exists), times the
+  // node's weight and the mirror's reflectance; the escape term where none does.
+  Rgb reflected(const TreeNode& node, int i, int j) const {
+    const RayTracer& rt = beyond_[size_t(setup_.max_depth - node.level - 1)];
+    const double k = node.weight * scene_.spheres[node.string[0]].reflectance;
+    const PixelGrid& g = setup_.pixels;
+    Rgb sum(0.0);
+    int n = 0;
+    for (int b = 0; b < 4; ++b)
+      for (int a = 0; a < 4; ++a) {
+        Ray m;
+        if (!forced_mirror_ray(scene_, cam_, node.string, {g.x_at(i + (a - 1.5) / 4), g.y_at(j + (b - 1.5) / 4)}, m))
+          continue;
+        sum += rt.trace(m, nullptr, nullptr, node.string[0]);
+        ++n;
+      }
+    return n > 0 ? k * sum / double(n) : node.escape;
   }
 
   // The node's own term at pixel (i, j): flat is constant; phong is the forced chain's shading
@@ -150,6 +176,7 @@ class Painter {
   bool thesis_order_;
   std::vector<std::vector<int>> table_;
   ReflectionTree tree_;
+  std::vector<RayTracer> beyond_;  // [k]: the ray tracer with k levels of reflection left
   std::vector<int> back_to_front_;
 };
 
