@@ -27,6 +27,13 @@ TEST(SpaAccuracy, TwoSpheres) {
 TEST(SpaAccuracy, FiveBalls) {
   expect_bar("spa five-balls", spa("five-balls", sample_scene("five-balls")));
 }
+// The molecule and the kaleidoscope: most of their reflections are under 4 output pixels, and
+// what those reflect is traced along their mirror rays, 4 x 4 per pixel, instead of searched
+// (docs/spa.md).
+TEST(SpaAccuracy, MoleculeAndKaleidoscope) {
+  expect_bar("molecule", spa("molecule", sample_scene("molecule")));
+  expect_bar("kaleidoscope", spa("kaleidoscope", sample_scene("kaleidoscope")));
+}
 TEST(SpaAccuracy, Orthographic) {
   expect_bar("spa orthographic", spa("orthographic", sample_scene("orthographic")));
 }

@@ -7,7 +7,7 @@
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"
 #include "methods/region_method.hpp"
-#include "methods/rt/raytrace.hpp"
+#include "methods/mirror_sampler.hpp"
 #include "region/region_coverage.hpp"
 #include "core/error.hpp"
 
@@ -42,7 +42,6 @@ class Painter {
     TreeOptions to = tree_options(setup_, req, !thesis_order_, "mpa: reflections");
     to.sample_below_area = 4 * setup_.pixel_area;
     tree_ = build_reflection_tree(scene, to);
-    for (int k = 0; k < setup_.max_depth; ++k) beyond_.emplace_back(scene, k);
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());
   }
@@ -130,24 +129,10 @@ class Painter {
     }
   }
 
-  // What a sampled node's mirror reflects at pixel (i, j): the mean of the ray tracer along the
-  // mirror rays of 4 x 4 points of the pixel (those where the node's chain exists), times the
-  // node's weight and the mirror's reflectance; the escape term where none does.
+  // What a sampled node's mirror reflects at pixel (i, j) (the escape term where its chain
+  // misses the whole pixel).
   Rgb reflected(const TreeNode& node, int i, int j) const {
-    const RayTracer& rt = beyond_[size_t(setup_.max_depth - node.level - 1)];
-    const double k = node.weight * scene_.spheres[node.string[0]].reflectance;
-    const PixelGrid& g = setup_.pixels;
-    Rgb sum(0.0);
-    int n = 0;
-    for (int b = 0; b < 4; ++b)
-      for (int a = 0; a < 4; ++a) {
-        Ray m;
-        if (!forced_mirror_ray(scene_, cam_, node.string, {g.x_at(i + (a - 1.5) / 4), g.y_at(j + (b - 1.5) / 4)}, m))
-          continue;
-        sum += rt.trace(m, nullptr, nullptr, node.string[0]);
-        ++n;
-      }
-    return n > 0 ? k * sum / double(n) : node.escape;
+    return mirrors_.pixel_mean(node.string, node.level, node.weight, setup_.pixels, i, j, node.escape);
   }
 
   // The node's own term at pixel (i, j): flat is constant; phong is the forced chain's shading
@@ -176,7 +161,7 @@ class Painter {
   bool thesis_order_;
   std::vector<std::vector<int>> table_;
   ReflectionTree tree_;
-  std::vector<RayTracer> beyond_;  // [k]: the ray tracer with k levels of reflection left
+  MirrorSampler mirrors_{scene_, setup_.max_depth};
   std::vector<int> back_to_front_;
 };
 

@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cstdio>
 
-#include "methods/rt/raytrace.hpp"
+#include "methods/mirror_sampler.hpp"
 #include "region/chain_shading.hpp"
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"
@@ -52,7 +52,6 @@ class ZBufferRenderer {
     TreeOptions to = tree_options(setup_, req, false, "mzm: reflections");
     to.sample_below_area = 4 * setup_.pixel_area;
     tree_ = build_reflection_tree(scene, to);
-    for (int k = 0; k < setup_.max_depth; ++k) beyond_.emplace_back(scene, k);
   }
 
   void render(RowSink& sink) const {
@@ -116,14 +115,10 @@ class ZBufferRenderer {
     Vec2 fallback{0, 0};
     bool have_fallback = false;
     if (node.sampled) {
-      const RayTracer& rt = beyond_[size_t(setup_.max_depth - node.level - 1)];
-      const double k = node.weight * scene_.spheres[node.string[0]].reflectance;
       for_samples(out, [&](int r, int c) {
         const double x = samples_.x_at(c), y = samples_.y_at(r);
-        Ray m;
-        const Rgb below = forced_mirror_ray(scene_, cam_, node.string, {x, y}, m)
-                              ? k * rt.trace(m, nullptr, nullptr, node.string[0])
-                              : node.escape;
+        Rgb below;
+        if (!mirrors_.at(node.string, node.level, node.weight, {x, y}, below)) below = node.escape;
         out.colour[out.at(r, c)] = own_at(node, x, y, fallback, have_fallback) + below;
       });
       note_peak(live);
@@ -197,7 +192,7 @@ class ZBufferRenderer {
   bool thesis_z_;
   PixelGrid samples_;  // the output grid refined N times in each direction
   ReflectionTree tree_;
-  std::vector<RayTracer> beyond_;  // [k]: the ray tracer with k levels of reflection left
+  MirrorSampler mirrors_{scene_, setup_.max_depth};
   mutable std::atomic<size_t> peak_{0};
 };
 

@@ -12,6 +12,7 @@
 #include "raster/pixel_render.hpp"
 #include "region/chain_shading.hpp"
 #include "region/prune_budget.hpp"
+#include "methods/mirror_sampler.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
 #include "region/reflection_tree.hpp"
@@ -37,6 +38,7 @@ struct Node {
   RowEdges edges;          // from activation until retirement
   int top_row = 0, bottom_row = 0;
   size_t vertices = 0;  // as counted in the pending total
+  bool sampled = false;  // under 4 pixels: not searched; its mirror's rays traced (mirror_sampler.hpp)
 };
 using NodePtr = std::unique_ptr<Node>;
 
@@ -177,7 +179,11 @@ class Sweep {
     while (!wave.empty()) {
       std::vector<Children> children(wave.size());
       parallel_for(wave.size(), threads_, [&](size_t i) {
-        if (wave[i]->level < depth_) children[i] = trace_children(*wave[i]);
+        Node& n = *wave[i];
+        if (n.level >= depth_) return;
+        // Under 4 pixels: what its mirror reflects is traced per pixel instead of searched.
+        n.sampled = scene_.spheres[n.string[0]].reflectance > 0 && n.visible.area() < 4 * min_area_;
+        if (!n.sampled) children[i] = trace_children(n);
       });
       std::vector<NodePtr> next;
       for (size_t i = 0; i < wave.size(); ++i) {
@@ -230,7 +236,7 @@ class Sweep {
       n->edges.add_band(acc_, r0);
       acc_.sweep([&](int r, int c, double cov) {
         if (r >= rows) return;  // the last band may be short
-        const Rgb col = phong_ ? shade(*n, r0 + r, c) : n->colour;
+        const Rgb col = n->sampled ? sampled_colour(*n, r0 + r, c) : phong_ ? shade(*n, r0 + r, c) : n->colour;
         double* p = &band_[(size_t(r) * w + c) * 3];
         p[0] += cov * col.x, p[1] += cov * col.y, p[2] += cov * col.z;
       });
@@ -248,6 +254,14 @@ class Sweep {
     if (chain_colour(scene_, cam_, n.string, depth_, pix_.x_at(col), pix_.y_at(row), cc))
       n.last = cc.own + cc.escape - n.parent_escape;
     return n.last;
+  }
+
+  // A sampled node at the pixel: its own term (flat, or phong at the pixel centre) plus what its
+  // mirror reflects there, traced, in place of its escape term.
+  Rgb sampled_colour(Node& n, int row, int col) {
+    Rgb own = n.colour - n.escape + n.parent_escape;
+    if (phong_) own = shade(n, row, col) - n.escape + n.parent_escape;
+    return own + mirrors_.pixel_mean(n.string, n.level, n.weight, pix_, col, row, n.escape) - n.parent_escape;
   }
 
   // Nodes whose region ends above `band_end` are finished: their edge tables are freed.
@@ -279,6 +293,7 @@ class Sweep {
   SpaStats& st_;
   int depth_;
   ContributionBounds bounds_;
+  MirrorSampler mirrors_{scene_, depth_};
   double min_area_;
   PruneBudget budget_;
   bool phong_;

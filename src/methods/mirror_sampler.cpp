@@ -1,0 +1,30 @@
+#include "methods/mirror_sampler.hpp"
+
+#include "region/reflection_children.hpp"
+
+namespace catoptric {
+
+MirrorSampler::MirrorSampler(const Scene& scene, int max_depth)
+    : scene_(scene), cam_(scene), max_depth_(max_depth) {
+  for (int k = 0; k < max_depth; ++k) beyond_.emplace_back(scene, k);
+}
+
+bool MirrorSampler::at(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out) const {
+  Ray m;
+  if (level >= max_depth_ || !forced_mirror_ray(scene_, cam_, string, p, m)) return false;
+  const double k = weight * scene_.spheres[string[0]].reflectance;
+  out = k * beyond_[size_t(max_depth_ - level - 1)].trace(m, nullptr, nullptr, string[0]);
+  return true;
+}
+
+Rgb MirrorSampler::pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid,
+                              int i, int j, const Rgb& fallback) const {
+  Rgb sum(0.0), c;
+  int n = 0;
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 4; ++a)
+      if (at(string, level, weight, {grid.x_at(i + (a - 1.5) / 4), grid.y_at(j + (b - 1.5) / 4)}, c)) sum += c, ++n;
+  return n > 0 ? sum / double(n) : fallback;
+}
+
+}  // namespace catoptric

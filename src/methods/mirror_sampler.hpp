@@ -1,0 +1,34 @@
+// What a small reflection's mirror reflects, traced instead of searched: the region methods
+// (mpa, mzm, spa) do not search a reflection under a few output pixels for reflections of its
+// own (TreeOptions::sample_below_area); they follow its mirror rays with the ray tracer instead,
+// with the levels of reflection left below it.
+#pragma once
+
+#include <vector>
+
+#include "methods/rt/raytrace.hpp"
+#include "scene/camera.hpp"
+
+namespace catoptric {
+
+class MirrorSampler {
+ public:
+  MirrorSampler(const Scene& scene, int max_depth);
+
+  // At image point p, for the node with `string` (S0 first) at `level` with mirror weight
+  // `weight`: weight K(S0) times the ray tracer's colour along S0's mirror ray, which does not
+  // hit S0 again. False where the node's chain misses at p.
+  bool at(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out) const;
+  // The mean of `at` over 4 x 4 points of pixel (i, j) of `grid` (those where the chain
+  // exists); `fallback` where it exists at none.
+  Rgb pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid, int i,
+                 int j, const Rgb& fallback) const;
+
+ private:
+  const Scene& scene_;
+  Camera cam_;
+  int max_depth_;
+  std::vector<RayTracer> beyond_;  // [k]: the ray tracer with k levels of reflection left
+};
+
+}  // namespace catoptric
