@@ -7,7 +7,7 @@
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"
 #include "methods/region_method.hpp"
-#include "methods/mirror_sampler.hpp"
+#include "methods/rt/mirror_sampler.hpp"
 #include "region/region_coverage.hpp"
 #include "core/error.hpp"
 

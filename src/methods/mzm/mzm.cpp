@@ -4,7 +4,7 @@
 #include <atomic>
 #include <cstdio>
 
-#include "methods/mirror_sampler.hpp"
+#include "methods/rt/mirror_sampler.hpp"
 #include "region/chain_shading.hpp"
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"

@@ -12,7 +12,7 @@
 #include "raster/pixel_render.hpp"
 #include "region/chain_shading.hpp"
 #include "region/prune_budget.hpp"
-#include "methods/mirror_sampler.hpp"
+#include "methods/rt/mirror_sampler.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
 #include "region/reflection_tree.hpp"

@@ -1,4 +1,4 @@
-#include "methods/mirror_sampler.hpp"
+#include "methods/rt/mirror_sampler.hpp"
 
 #include "region/reflection_children.hpp"
 
