@@ -18,7 +18,7 @@ struct BuildArgs {
   std::string scene, out, format;
   double tol = 0, min_area = 1.0, prune_budget = kDefaultPruneBudget * 255;
   int limb_samples = 4;
-  double sample_below = 4;
+  double sample_below = kSampleBelowPixels;
   size_t lattice_cells = kDefaultLatticeCells;
   int depth = -1, threads = 0;
   bool quiet = false;

@@ -9,6 +9,17 @@
 
 namespace catoptric::test {
 
+// Signed area of a closed polygon (positive when counter-clockwise).
+template <class P>
+double signed_area(const std::vector<P>& l) {
+  double twice = 0;
+  for (size_t i = 0; i < l.size(); ++i) {
+    const P a = l[i], b = l[(i + 1) % l.size()];
+    twice += a.x * b.y - a.y * b.x;
+  }
+  return twice / 2;
+}
+
 template <class P>
 double area_in_box(const std::vector<P>& poly, double x0, double y0, double x1, double y1) {
   std::vector<P> cur(poly.begin(), poly.end()), next;
@@ -31,12 +42,7 @@ double area_in_box(const std::vector<P>& poly, double x0, double y0, double x1, 
   clip([&](P p) { return p.x <= x1; }, at_x(x1));
   clip([&](P p) { return p.y >= y0; }, at_y(y0));
   clip([&](P p) { return p.y <= y1; }, at_y(y1));
-  double twice = 0;
-  for (size_t i = 0; i < cur.size(); ++i) {
-    const P a = cur[i], b = cur[(i + 1) % cur.size()];
-    twice += a.x * b.y - a.y * b.x;
-  }
-  return std::abs(twice) / 2;
+  return std::abs(signed_area(cur));
 }
 
 }  // namespace catoptric::test

@@ -28,10 +28,9 @@ bool LevelSetTracer::walk_lattice(Vec2 p0, const Vec2* anchor, bool anchored_onl
     const GridWalkOptions go{h, w_.lo, opt_.point_tol, opt_.lattice_cells};
     // Alone on the lattice, every loop is on one lattice (so they agree with each other) where
     // it can be; a walk after the smooth one failed starts from its sample.
-    const bool found = anchored_only ? grid_walk_from_anchor(f, *anchor, p0, go, loop, why)
-        : opt_.lattice_only
-        ? grid_walk(f, p0, go, loop, why) || (anchor && grid_walk_from_anchor(f, *anchor, p0, go, loop, why))
-        : (anchor && grid_walk_from_anchor(f, *anchor, p0, go, loop, why)) || grid_walk(f, p0, go, loop, why);
+    const auto anchored = [&] { return anchor && grid_walk_from_anchor(f, *anchor, p0, go, loop, why); };
+    const auto shared = [&] { return !anchored_only && grid_walk(f, p0, go, loop, why); };
+    const bool found = opt_.lattice_only ? shared() || anchored() : anchored() || shared();
     if (!found) continue;
     ++lattice_loops_;
     // A start on a loop closed from elsewhere gives that loop again (not so on a lattice
@@ -49,7 +48,6 @@ bool LevelSetTracer::walk_lattice(Vec2 p0, const Vec2* anchor, bool anchored_onl
   else problems_.back() += lattice;
   return false;
 }
-
 
 bool LevelSetTracer::trace_from(Vec2 start, double reach) {
   if (near_traced(start, 2 * opt_.chord_tol + opt_.point_tol)) return true;

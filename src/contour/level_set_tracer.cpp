@@ -1,6 +1,5 @@
 #include "contour/level_set_tracer.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>

@@ -27,6 +27,9 @@ namespace catoptric {
 // f at p, with its gradient.
 using LevelSetFunction = std::function<double(Vec2 p, Vec2& gradient)>;
 
+// The lattice's cell budget per loop by default (LevelSetOptions::lattice_cells).
+inline constexpr size_t kDefaultLatticeCells = size_t(1) << 22;
+
 struct LevelSetOptions {
   double chord_tol = 1e-4;   // largest distance of the curve from a chord
   double point_tol = 1e-9;   // largest distance of a vertex from the curve (along the normal)
@@ -36,7 +39,7 @@ struct LevelSetOptions {
   // the loop is followed instead by signs on a lattice of spacing chord_tol (grid_walk.hpp),
   // then chord_tol / 4 and / 16 where the region is thinner than that; a loop may pass through
   // at most this many cells. 0: no fallback, and the walk's failure is a problem.
-  size_t lattice_cells = size_t(1) << 22;
+  size_t lattice_cells = kDefaultLatticeCells;
   // Every loop on the lattice, none by the smooth walk: the second try of a region whose smooth
   // loops disagree with its samples (region/traced_region.hpp).
   bool lattice_only = false;

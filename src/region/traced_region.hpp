@@ -19,13 +19,11 @@
 #include <vector>
 
 #include "contour/extended_chain.hpp"
+#include "contour/level_set_tracer.hpp"
 #include "region/child_search.hpp"
 #include "region/region.hpp"
 
 namespace catoptric {
-
-// The lattice's cell budget per loop by default (LevelSetOptions::lattice_cells).
-inline constexpr size_t kDefaultLatticeCells = size_t(1) << 22;
 
 struct TracedRegion {
   Region region;

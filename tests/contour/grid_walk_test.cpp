@@ -9,20 +9,14 @@
 
 #include "contour/grid_walk.hpp"
 #include "contour/level_set_tracer.hpp"
+#include "exact_area.hpp"
 
 namespace catoptric {
 namespace {
 
 const double kPi = std::acos(-1.0);
 
-double signed_area(const std::vector<Vec2>& l) {
-  double a = 0;
-  for (size_t i = 0; i < l.size(); ++i) {
-    const Vec2 p = l[i], q = l[(i + 1) % l.size()];
-    a += p.x * q.y - q.x * p.y;
-  }
-  return 0.5 * a;
-}
+using test::signed_area;
 
 double disc(Vec2 p, Vec2 c, double r) { return length(p - c) - r; }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "contour/level_set_tracer.hpp"
+#include "exact_area.hpp"
 
 namespace catoptric {
 namespace {
@@ -20,14 +21,7 @@ LevelSetFunction circle(Vec2 c, double r) {
   };
 }
 
-double signed_area(const std::vector<Vec2>& l) {
-  double a = 0;
-  for (size_t i = 0; i < l.size(); ++i) {
-    const Vec2 p = l[i], q = l[(i + 1) % l.size()];
-    a += p.x * q.y - q.x * p.y;
-  }
-  return 0.5 * a;
-}
+using test::signed_area;
 
 // Largest distance of a vertex from the circle, and of a chord's midpoint from it.
 void circle_errors(const std::vector<Vec2>& l, Vec2 c, double r, double& vertex, double& chord) {

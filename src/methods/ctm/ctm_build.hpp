@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "methods/rt/mirror_sampler.hpp"
 #include "region/prune_budget.hpp"
 #include "region/region.hpp"
 #include "region/traced_region.hpp"
@@ -43,7 +44,7 @@ struct CtmOptions {
   // reflections of its own) is not searched for them: its region is sampled instead, as the
   // limb estimates sample an open leaf (limb_estimates.hpp), one output pixel at a time. 0:
   // every node is searched. Needs estimate_samples > 0.
-  double sample_below_px = 4;
+  double sample_below_px = kSampleBelowPixels;
   // Cells a loop may take on the tracer's lattice, where its smooth walk cannot go on
   // (contour/grid_walk.hpp); 0: no lattice. A region that still cannot be traced stops the
   // build with UncertifiedError.

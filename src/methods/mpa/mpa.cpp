@@ -40,7 +40,7 @@ class Painter {
     // A reflection under 4 output pixels is not searched for reflections of its own: what its
     // mirror reflects is traced along 4 x 4 mirror rays per pixel instead (beyond_).
     TreeOptions to = tree_options(setup_, req, !thesis_order_, "mpa: reflections");
-    to.sample_below_area = 4 * setup_.pixel_area;
+    to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
     tree_ = build_reflection_tree(scene, to);
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());

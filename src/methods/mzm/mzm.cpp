@@ -50,7 +50,7 @@ class ZBufferRenderer {
     // pixels is not searched for reflections of its own: what its mirror reflects is traced
     // along each sample's mirror ray instead (beyond_, with the levels left).
     TreeOptions to = tree_options(setup_, req, false, "mzm: reflections");
-    to.sample_below_area = 4 * setup_.pixel_area;
+    to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
     tree_ = build_reflection_tree(scene, to);
   }
 

@@ -11,6 +11,10 @@
 
 namespace catoptric {
 
+// Reflections under this many output pixels are sampled, not searched, by every region method
+// (ctm through its limb estimates, CtmOptions::sample_below_px; mpa, mzm, spa here).
+inline constexpr double kSampleBelowPixels = 4;
+
 class MirrorSampler {
  public:
   MirrorSampler(const Scene& scene, int max_depth);

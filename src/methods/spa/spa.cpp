@@ -182,7 +182,7 @@ class Sweep {
         Node& n = *wave[i];
         if (n.level >= depth_) return;
         // Under 4 pixels: what its mirror reflects is traced per pixel instead of searched.
-        n.sampled = scene_.spheres[n.string[0]].reflectance > 0 && n.visible.area() < 4 * min_area_;
+        n.sampled = scene_.spheres[n.string[0]].reflectance > 0 && n.visible.area() < kSampleBelowPixels * min_area_;
         if (!n.sampled) children[i] = trace_children(n);
       });
       std::vector<NodePtr> next;
