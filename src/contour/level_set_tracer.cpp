@@ -423,9 +423,17 @@ bool LevelSetTracer::judge_step(const Walk& w, Vec2 q, Vec2 gq, Vec2& tq, double
   const double gml = length(gm);
   err = gml > 0 && std::isfinite(gml) ? std::fabs(fm) / gml : INFINITY;
   // Near a kink the gradient misleads: judge by the curve point on the chord's normal.
+  // Near a kink the gradient misleads: judge by where f changes sign on the chord's normal,
+  // within chord_tol / 4 of the midpoint (the step may grow) or within chord_tol (it may be
+  // taken): four values at most, where locating the curve there would take a dozen or more.
   if (err > opt_.chord_tol) {
-    Vec2 m;
-    if (solve_on_line(mid, rot_ccw(normalize(q - w.p)), chord, m)) err = std::min(err, length(m - mid));
+    const Vec2 n = rot_ccw(normalize(q - w.p));
+    auto crosses_within = [&](double d) {
+      return (eval(mid + d * n) < 0) != (fm < 0) || (eval(mid - d * n) < 0) != (fm < 0);
+    };
+    // (Within chord_tol / 4 counts as under it, so that the step may grow as it would have.)
+    if (crosses_within(0.25 * opt_.chord_tol)) err = 0.2 * opt_.chord_tol;
+    else if (crosses_within(opt_.chord_tol)) err = opt_.chord_tol;
   }
   return err <= opt_.chord_tol && turn <= opt_.max_turn;
 }
