@@ -28,7 +28,7 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
 forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const Rgb& colour,
                          const SharedChains& shared, const std::vector<std::vector<forest::Bezier>>& chains,
                          const ColourSample* field = nullptr,
-                         const MeshOptions* mesh = nullptr) {
+                         const MeshOptions* mesh = nullptr, bool trapezoids = true) {
   forest::Patch p;
   p.node = node;
   for (const Polygon& l : loops) {
@@ -40,7 +40,7 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
       loop.segments = forest::assemble_loop(chains, loop.chains);
     p.boundary.push_back(std::move(loop));
   }
-  p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
+  if (trapezoids || field) p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
   // Stored as float32: rounded here so that the forest in memory is the one a reader gets.
   p.colour.constant = forest::round_to_f32(to_colour(colour));
   if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour);
@@ -71,7 +71,7 @@ forest::SceneShading shading_model(const Scene& scene) {
 
 }  // namespace
 
-forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads) {
+forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads, ForestUse use) {
   forest::Forest f;
   const Camera cam(scene);
   f.camera.projection = cam.projection() == Projection::kPerspective ? forest::Projection::kPerspective
@@ -138,12 +138,13 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
     // A limb estimate is one sampled colour in both views (ctm_build.hpp).
     const bool field = phong && !n.estimate;
+    const bool trapezoids = use == ForestUse::kDrawing;
     additive[i] = make_patch(uint32_t(i), node_loops[i],
                              n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared, f.chains,
-                             field ? &additive_field : nullptr, &mesh);
+                             field ? &additive_field : nullptr, &mesh, trapezoids);
     for (const std::vector<Polygon>& piece : cell_loops[i])
       cells[i].push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
-                                    field ? &total : nullptr, &mesh));
+                                    field ? &total : nullptr, &mesh, trapezoids));
   });
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];

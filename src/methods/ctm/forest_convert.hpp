@@ -8,7 +8,15 @@
 
 namespace catoptric {
 
+// What the forest is for. kDrawing: every patch has its trapezoids (drivers and the rasteriser
+// read them). kFile: a flat patch's trapezoids are left empty, since the file does not store
+// them (a reader derives them from the boundary, src/forest/file/forest_patch_reader.cpp) and
+// `catoptric build` only writes the file; a phong patch has them, its colour mesh is laid on
+// them. The file written is the same byte for byte.
+enum class ForestUse { kDrawing, kFile };
+
 // `threads`: worker threads for the patches (0: all cores); the forest does not depend on it.
-forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads = 0);
+forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads = 0,
+                             ForestUse use = ForestUse::kDrawing);
 
 }  // namespace catoptric
