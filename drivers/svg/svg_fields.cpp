@@ -16,10 +16,6 @@ namespace {
 // lies over its neighbour's colour, within the tolerance, at any zoom.
 constexpr double kOverlap = 0.5;
 
-double clamp01(double v) {
-  return v > 0 ? (v < 1 ? v : 1) : 0;
-}
-
 void attribute(std::string& s, const char* name, double v) {
   s += ' ';
   s += name;
