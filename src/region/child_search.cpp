@@ -75,12 +75,26 @@ class Search {
     }
     if (open.empty()) return;
     const double size = std::max(c.x1 - c.x0, c.y1 - c.y0);
+    if (size > leaf_ && size <= 2 * leaf_ && open.size() > kCrowded) {
+      // A crowded cell just above the leaf size (a mirror's limb, where a pixel's mirror rays
+      // fan out over many spheres): its four leaves are sampled without bounds of their own,
+      // which at that scale decide almost nothing (docs/region-culling.md, "Crowded cells").
+      const double xm = 0.5 * (c.x0 + c.x1), ym = 0.5 * (c.y0 + c.y1);
+      const Cell quarters[4] = {{c.x0, c.y0, xm, ym, {}}, {xm, c.y0, c.x1, ym, {}},
+                                {c.x0, ym, xm, c.y1, {}}, {xm, ym, c.x1, c.y1, {}}};
+      for (const Cell& q : quarters)
+        if (!within_ || within_->may_meet(q.x0, q.y0, q.x1, q.y1)) ++out_.cells, sample(q, open);
+      return;
+    }
     if (size > leaf_) {
       split(c, std::move(open));
       return;
     }
     sample(c, open);
   }
+
+  // Candidates still open in a cell of two leaves above which its leaves are sampled directly.
+  static constexpr size_t kCrowded = 8;
 
   // The zero set of gap_X in the cell lies within a strip about a line narrower than the
   // tolerance: a line through a square has corners on both sides, so the corners' signs show

@@ -69,21 +69,27 @@ forest::SceneShading shading_model(const Scene& scene) {
   return sh;
 }
 
+forest::CameraFrame forest_camera(const Camera& cam) {
+  forest::CameraFrame c;
+  c.projection = cam.projection() == Projection::kPerspective ? forest::Projection::kPerspective
+                                                               : forest::Projection::kOrthographic;
+  for (int k = 0; k < 3; ++k) {
+    c.eye[k] = cam.eye()[k];
+    c.forward[k] = cam.forward()[k];
+    c.right[k] = cam.right()[k];
+    c.up[k] = cam.up()[k];
+  }
+  c.half_width = cam.half_width();
+  c.half_height = cam.half_height();
+  return c;
+}
+
 }  // namespace
 
 forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads, ForestUse use) {
   forest::Forest f;
   const Camera cam(scene);
-  f.camera.projection = cam.projection() == Projection::kPerspective ? forest::Projection::kPerspective
-                                                                      : forest::Projection::kOrthographic;
-  for (int k = 0; k < 3; ++k) {
-    f.camera.eye[k] = cam.eye()[k];
-    f.camera.forward[k] = cam.forward()[k];
-    f.camera.right[k] = cam.right()[k];
-    f.camera.up[k] = cam.up()[k];
-  }
-  f.camera.half_width = cam.half_width();
-  f.camera.half_height = cam.half_height();
+  f.camera = forest_camera(cam);
   f.image_width = uint32_t(scene.width);
   f.image_height = uint32_t(scene.height);
   f.tolerance = ctm.tol;
