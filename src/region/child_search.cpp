@@ -15,8 +15,8 @@ struct Cell {
 class Search {
  public:
   Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf,
-         const RegionMask* within)
-      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), strip_(leaf / 4), within_(within) {
+         const RegionMask* within, size_t crowded)
+      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), strip_(leaf / 4), within_(within), crowded_(crowded) {
     out_.candidates.resize(cand.size());
     for (size_t i = 0; i < cand.size(); ++i) out_.candidates[i].sphere = cand[i];
   }
@@ -75,15 +75,12 @@ class Search {
     }
     if (open.empty()) return;
     const double size = std::max(c.x1 - c.x0, c.y1 - c.y0);
-    if (size > leaf_ && size <= 2 * leaf_ && open.size() > kCrowded) {
+    if (size > leaf_ && size <= 2 * leaf_ && open.size() > crowded_) {
+      ++out_.crowded_cells;
       // A crowded cell just above the leaf size (a mirror's limb, where a pixel's mirror rays
-      // fan out over many spheres): its four leaves are sampled without bounds of their own,
-      // which at that scale decide almost nothing (docs/region-culling.md, "Crowded cells").
-      const double xm = 0.5 * (c.x0 + c.x1), ym = 0.5 * (c.y0 + c.y1);
-      const Cell quarters[4] = {{c.x0, c.y0, xm, ym, {}}, {xm, c.y0, c.x1, ym, {}},
-                                {c.x0, ym, xm, c.y1, {}}, {xm, ym, c.x1, c.y1, {}}};
-      for (const Cell& q : quarters)
-        if (!within_ || within_->may_meet(q.x0, q.y0, q.x1, q.y1)) ++out_.cells, sample(q, open);
+      // fan out over many spheres): its leaves are sampled without bounds of their own, which
+      // at that scale decide almost nothing (docs/region-culling.md, "Crowded cells").
+      sample_down(c, open);
       return;
     }
     if (size > leaf_) {
@@ -93,8 +90,21 @@ class Search {
     sample(c, open);
   }
 
-  // Candidates still open in a cell of two leaves above which its leaves are sampled directly.
-  static constexpr size_t kCrowded = 8;
+
+  // The leaves under c, as split() and visit() would make them, each sampled for `open`.
+  void sample_down(const Cell& c, const std::vector<int>& open) {
+    if (within_ && !within_->may_meet(c.x0, c.y0, c.x1, c.y1)) return;
+    if (std::max(c.x1 - c.x0, c.y1 - c.y0) <= leaf_) {
+      ++out_.cells;
+      sample(c, open);
+      return;
+    }
+    const double xm = 0.5 * (c.x0 + c.x1), ym = 0.5 * (c.y0 + c.y1);
+    sample_down({c.x0, c.y0, xm, ym, {}}, open);
+    sample_down({xm, c.y0, c.x1, ym, {}}, open);
+    sample_down({c.x0, ym, xm, c.y1, {}}, open);
+    sample_down({xm, ym, c.x1, c.y1, {}}, open);
+  }
 
   // The zero set of gap_X in the cell lies within a strip about a line narrower than the
   // tolerance: a line through a square has corners on both sides, so the corners' signs show
@@ -163,6 +173,7 @@ class Search {
   const std::vector<int>& cand_;
   double leaf_, strip_;
   const RegionMask* within_;
+  size_t crowded_;
   std::vector<Cell> stack_;
   ChildSearch out_;
   size_t cell_id_ = 0;                 // counts the cells visited
@@ -174,8 +185,9 @@ class Search {
 }  // namespace
 
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
-                            const std::vector<int>& candidates, double leaf, const RegionMask* within) {
-  return Search(bounds, chain, candidates, leaf, within).run(box);
+                            const std::vector<int>& candidates, double leaf, const RegionMask* within,
+                            size_t crowded) {
+  return Search(bounds, chain, candidates, leaf, within, crowded).run(box);
 }
 
 }  // namespace catoptric

@@ -42,14 +42,21 @@ struct ChildSearch {
   std::vector<CandidateEvidence> candidates;  // those not certainly absent, in input order
   size_t cells = 0;                           // quadtree cells evaluated
   size_t leaves = 0;
+  size_t crowded_cells = 0;  // cells whose leaves were sampled without bounds (see below)
   std::vector<Box2> open_leaves;  // the leaves where some candidate is unresolved, once each
 };
+
+// A cell at most two leaves across in which more than this many candidates are still open has
+// its leaves sampled directly, without bounds of their own (docs/region-culling.md, "Crowded
+// cells").
+inline constexpr size_t kCrowdedCandidates = 8;
 
 // `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell
 // size at which sampling starts (the output pixel).
 // `within`, if given, limits the search to cells that may meet it (the parent's visible region).
+// `crowded`: the crowded-cell threshold (SIZE_MAX: bounds down to every leaf).
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
                             const std::vector<int>& candidates, double leaf,
-                            const RegionMask* within = nullptr);
+                            const RegionMask* within = nullptr, size_t crowded = kCrowdedCandidates);
 
 }  // namespace catoptric

@@ -1,0 +1,87 @@
+// The cell search's crowded cells (region/child_search.hpp, docs/region-culling.md "Crowded
+// cells") against the search with bounds down to every leaf: sampling a crowded cell's leaves
+// without bounds of their own may only add evidence and open leaves, never lose any. On the
+// molecule's mirrors (whose limbs are crowded) and on random scenes of 30 spheres.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <set>
+#include <tuple>
+
+#include "contour/chain_bounds.hpp"
+#include "contour/extended_chain.hpp"
+#include "region/child_search.hpp"
+#include "scene/random_scene.hpp"
+#include "scene/scene_load.hpp"
+#include "test_support.hpp"
+
+namespace catoptric {
+namespace {
+
+bool has_evidence(const CandidateEvidence& e) { return !e.crossings.empty() || !e.inside.empty(); }
+
+using LeafKey = std::tuple<double, double, double, double>;
+
+std::set<LeafKey> leaf_set(const std::vector<Box2>& leaves) {
+  std::set<LeafKey> out;
+  for (const Box2& b : leaves) out.insert({b.lo.x, b.lo.y, b.hi.x, b.hi.y});
+  return out;
+}
+
+struct Totals {
+  size_t crowded_cells = 0, cells_with = 0, cells_without = 0, evidence_with = 0, evidence_without = 0;
+};
+
+// The level-1 search of every mirror in `mirrors` over the whole image, with and without
+// crowded cells.
+void compare_for(const Scene& scene, const std::vector<int>& mirrors, Totals& t) {
+  const Camera cam(scene);
+  const Box2 image{{-cam.half_width(), -cam.half_height()}, {cam.half_width(), cam.half_height()}};
+  const double leaf = 2 * cam.half_height() / scene.height;  // one output pixel
+  for (int m : mirrors) {
+    const ChainBounds bounds(scene, cam, {m});
+    const ExtendedChain chain(scene, cam, {m});
+    std::vector<int> candidates;
+    for (int s = 0; s < int(scene.spheres.size()); ++s)
+      if (s != m) candidates.push_back(s);
+    const ChildSearch with = search_children(bounds, chain, image, candidates, leaf);
+    const ChildSearch without = search_children(bounds, chain, image, candidates, leaf, nullptr, SIZE_MAX);
+    EXPECT_EQ(without.crowded_cells, 0u);
+    t.crowded_cells += with.crowded_cells;
+    t.cells_with += with.cells, t.cells_without += without.cells;
+    std::set<int> found;
+    for (const CandidateEvidence& e : with.candidates)
+      if (has_evidence(e)) found.insert(e.sphere), ++t.evidence_with;
+    for (const CandidateEvidence& e : without.candidates)
+      if (has_evidence(e)) {
+        ++t.evidence_without;
+        EXPECT_TRUE(found.count(e.sphere)) << "mirror " << m << ": candidate " << e.sphere
+                                           << " has evidence only with bounds at every leaf";
+      }
+    const std::set<LeafKey> open_with = leaf_set(with.open_leaves);
+    for (const LeafKey& k : leaf_set(without.open_leaves))
+      EXPECT_TRUE(open_with.count(k)) << "mirror " << m << ": an open leaf is lost";
+  }
+}
+
+TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
+  Totals t;
+  const Scene molecule = load_scene_file(test::source_path("samples/molecule.json")).scene;
+  compare_for(molecule, {0, 17, 40, 63, 86, 102}, t);
+  const size_t molecule_crowded = t.crowded_cells;
+  for (int s = 0; s < 3; ++s) {
+    RandomSceneOptions o;
+    o.spheres = 30;
+    o.width = o.height = 256;
+    o.min_gap = 0.02;
+    compare_for(random_scene(500 + s, o), {0, 7, 14}, t);
+  }
+  std::printf("crowded cells %zu (molecule %zu); cells %zu with, %zu without; candidates with evidence %zu, %zu\n",
+              t.crowded_cells, molecule_crowded, t.cells_with, t.cells_without, t.evidence_with, t.evidence_without);
+  // The rule must act where it is meant to, or this test checks nothing.
+  EXPECT_GT(molecule_crowded, 100u);
+  EXPECT_GE(t.evidence_with, t.evidence_without);
+}
+
+}  // namespace
+}  // namespace catoptric
