@@ -422,7 +422,6 @@ bool LevelSetTracer::judge_step(const Walk& w, Vec2 q, Vec2 gq, Vec2& tq, double
   const double fm = eval(mid, gm);
   const double gml = length(gm);
   err = gml > 0 && std::isfinite(gml) ? std::fabs(fm) / gml : INFINITY;
-  // Near a kink the gradient misleads: judge by the curve point on the chord's normal.
   // Near a kink the gradient misleads: judge by where f changes sign on the chord's normal,
   // within chord_tol / 4 of the midpoint (the step may grow) or within chord_tol (it may be
   // taken): four values at most, where locating the curve there would take a dozen or more.

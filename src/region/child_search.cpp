@@ -1,6 +1,7 @@
 #include "region/child_search.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace catoptric {
@@ -11,6 +12,12 @@ struct Cell {
   double x0, y0, x1, y1;
   std::vector<int> live;  // indices into the candidate list still possible here
 };
+
+// The four quarters of c (no candidates yet), in the order the search visits them.
+std::array<Cell, 4> quarters(const Cell& c) {
+  const double xm = 0.5 * (c.x0 + c.x1), ym = 0.5 * (c.y0 + c.y1);
+  return {{{c.x0, c.y0, xm, ym, {}}, {xm, c.y0, c.x1, ym, {}}, {c.x0, ym, xm, c.y1, {}}, {xm, ym, c.x1, c.y1, {}}}};
+}
 
 class Search {
  public:
@@ -90,7 +97,6 @@ class Search {
     sample(c, open);
   }
 
-
   // The leaves under c, as split() and visit() would make them, each sampled for `open`.
   void sample_down(const Cell& c, const std::vector<int>& open) {
     if (within_ && !within_->may_meet(c.x0, c.y0, c.x1, c.y1)) return;
@@ -99,11 +105,7 @@ class Search {
       sample(c, open);
       return;
     }
-    const double xm = 0.5 * (c.x0 + c.x1), ym = 0.5 * (c.y0 + c.y1);
-    sample_down({c.x0, c.y0, xm, ym, {}}, open);
-    sample_down({xm, c.y0, c.x1, ym, {}}, open);
-    sample_down({c.x0, ym, xm, c.y1, {}}, open);
-    sample_down({xm, ym, c.x1, c.y1, {}}, open);
+    for (const Cell& q : quarters(c)) sample_down(q, open);
   }
 
   // The zero set of gap_X in the cell lies within a strip about a line narrower than the
@@ -128,11 +130,10 @@ class Search {
   }
 
   void split(const Cell& c, std::vector<int> open) {
-    const double xm = 0.5 * (c.x0 + c.x1), ym = 0.5 * (c.y0 + c.y1);
-    stack_.push_back({c.x0, c.y0, xm, ym, open});
-    stack_.push_back({xm, c.y0, c.x1, ym, open});
-    stack_.push_back({c.x0, ym, xm, c.y1, open});
-    stack_.push_back({xm, ym, c.x1, c.y1, std::move(open)});
+    std::array<Cell, 4> q = quarters(c);
+    for (int i = 0; i < 3; ++i) q[i].live = open;
+    q[3].live = std::move(open);
+    for (Cell& cell : q) stack_.push_back(std::move(cell));
   }
 
   // A leaf: the exact chain at its centre and corners.

@@ -13,9 +13,9 @@
 //     of X's region, found by exact membership. A leaf where X may be present but no sample
 //     shows it is kept as unresolved: X's region there, if any, is thinner than the samples.
 //     Unresolved leaves are counted in the build's level table; they are not yet certified
-//     (docs/region-culling.md, "What is not certified"). A crowded cell of two leaves (more
-//     than kCrowded candidates open) has its four leaves sampled without bounds of their own
-//     (docs/region-culling.md, "Crowded cells").
+//     (docs/region-culling.md, "What is not certified"). A crowded cell two leaves across (more
+//     than kCrowdedCandidates candidates open) has its leaves sampled without bounds of their
+//     own (docs/region-culling.md, "Crowded cells").
 // A candidate with no evidence at all is certainly absent from the box.
 #pragma once
 

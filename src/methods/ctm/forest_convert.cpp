@@ -125,6 +125,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
   // node order.
   std::vector<forest::Patch> additive(ctm.nodes.size());
   std::vector<std::vector<forest::Patch>> cells(ctm.nodes.size());
+  const bool trapezoids = use == ForestUse::kDrawing;
   parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     const CtmNode& n = ctm.nodes[i];
     const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
@@ -144,7 +145,6 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
     // A limb estimate is one sampled colour in both views (ctm_build.hpp).
     const bool field = phong && !n.estimate;
-    const bool trapezoids = use == ForestUse::kDrawing;
     additive[i] = make_patch(uint32_t(i), node_loops[i],
                              n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared, f.chains,
                              field ? &additive_field : nullptr, &mesh, trapezoids);

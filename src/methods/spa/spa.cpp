@@ -259,9 +259,8 @@ class Sweep {
   // A sampled node at the pixel: its own term (flat, or phong at the pixel centre) plus what its
   // mirror reflects there, traced, in place of its escape term.
   Rgb sampled_colour(Node& n, int row, int col) {
-    Rgb own = n.colour - n.escape + n.parent_escape;
-    if (phong_) own = shade(n, row, col) - n.escape + n.parent_escape;
-    return own + mirrors_.pixel_mean(n.string, n.level, n.weight, pix_, col, row, n.escape) - n.parent_escape;
+    const Rgb shown = phong_ ? shade(n, row, col) : n.colour;  // own + escape - parent's escape
+    return shown - n.escape + mirrors_.pixel_mean(n.string, n.level, n.weight, pix_, col, row, n.escape);
   }
 
   // Nodes whose region ends above `band_end` are finished: their edge tables are freed.
