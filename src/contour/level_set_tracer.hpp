@@ -33,7 +33,7 @@ inline constexpr size_t kDefaultLatticeCells = size_t(1) << 22;
 struct LevelSetOptions {
   double chord_tol = 1e-4;   // largest distance of the curve from a chord
   double point_tol = 1e-9;   // largest distance of a vertex from the curve (along the normal)
-  double max_turn = 0.35;    // radians the tangent may turn per step
+  double max_turn = 0.5;     // radians the tangent may turn per step
   size_t max_points = 50000;
   // Where the walk cannot go on (a corner or cusp it cannot resolve, no gradient, no closing),
   // the loop is followed instead by signs on a lattice of spacing chord_tol (grid_walk.hpp),
