@@ -1,3 +1,4 @@
+#include <cmath>
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -87,5 +88,13 @@ Picture decode_with_netpbm(const std::string& path) {
 
 RunResult run_cli(const std::string& args) { return run_shell(std::string(CATOPTRIC_BINARY) + " " + args); }
 
+Polygon disc(Vec2 c, double r, int n, bool clockwise) {
+  Polygon p;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * std::acos(-1.0) * (clockwise ? -i : i) / n;
+    p.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
+  }
+  return p;
+}
 
 }  // namespace catoptric::test

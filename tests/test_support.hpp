@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "region/region.hpp"
 #include "scene/scene.hpp"
 
 namespace catoptric::test {
@@ -18,6 +19,9 @@ struct RunResult {
 // Runs the catoptric binary with the given argument string (shell-quoted by the caller).
 RunResult run_cli(const std::string& args);
 RunResult run_shell(const std::string& command);
+
+// A regular n-gon inscribed in the circle (c, r), counter-clockwise unless `clockwise`.
+Polygon disc(Vec2 c, double r, int n, bool clockwise = false);
 
 // A sphere for scenes built in code (phong fields at their defaults).
 using catoptric::make_sphere;  // src/scene/scene.hpp

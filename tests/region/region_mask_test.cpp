@@ -6,18 +6,12 @@
 #include <random>
 
 #include "region/region_mask.hpp"
+#include "test_support.hpp"
 
 namespace catoptric {
 namespace {
 
-Polygon disc(Vec2 c, double r, int n, bool clockwise = false) {
-  Polygon p;
-  for (int i = 0; i < n; ++i) {
-    const double a = 2 * std::acos(-1.0) * (clockwise ? -i : i) / n;
-    p.push_back(c + r * Vec2(std::cos(a), std::sin(a)));
-  }
-  return p;
-}
+using test::disc;
 
 TEST(RegionMask, NeverMissesABoxThatHoldsAPointOfTheRegion) {
   std::mt19937 rng(5);

@@ -27,7 +27,7 @@ class Builder {
   Builder(const Scene& scene, const CtmOptions& opt)
       : scene_(scene), cam_(scene), grid_(cam_.half_height()),
         bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth),
-        rt_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
+        mirrors_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
     pixel_ = 2 * cam_.half_height() / scene.height;
     tol_ = opt.tol > 0 ? opt.tol : 0.25 * pixel_;
     out_pixel_ = 4 * tol_;
@@ -217,17 +217,17 @@ class Builder {
     }
     const Region cell = node.visible.subtract_all(children);
     const bool phong = scene_.shading == Shading::kPhong;
-    const Rgb flat = node.chain_sum + node.escape;
-    const CellColour shown = [&](Vec2 p, Rgb& c) {
-      if (!phong) return c = flat, true;
+    // Own: what the whole chain adds itself; shown: that plus the escape term.
+    const CellColour shade = [&](Vec2 p, CellShade& c) {
+      if (!phong) return c = {node.chain_sum, node.chain_sum + node.escape}, true;
       ChainColour cc;
       if (!chain_colour(scene_, cam_, node.string, depth_, p.x, p.y, cc)) return false;
-      c = cc.total;
+      c = {cc.total - cc.escape, cc.total};
       return true;
     };
     LimbEstimateOptions eo;
     eo.samples = opt_.estimate_samples;
-    return limb_estimates(rt_, node.string, spheres, cell, leaves, shown, eo);
+    return limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves, shade, eo);
   }
 
   void append_estimate(int parent_index, LimbEstimate&& e) {
@@ -273,7 +273,7 @@ class Builder {
   double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
   int depth_ = 0;
   ContributionBounds bounds_;
-  RayTracer rt_;  // samples the open leaves (limb estimates)
+  MirrorSampler mirrors_;  // samples the open leaves (limb estimates)
   PruneBudget budget_{1.0};
   Region image_;
   CtmResult result_;

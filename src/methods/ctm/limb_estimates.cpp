@@ -4,34 +4,18 @@
 #include <cmath>
 #include <map>
 
+#include "region/region_locator.hpp"
 
 namespace catoptric {
-namespace {
 
-// The eye ray through p as the ray tracer follows it: its colour, and whether its path runs
-// through `string` (Sn first from the eye) and then not into one of `children`.
-bool sample_in_cell(const RayTracer& rt, const std::vector<int>& string, const std::vector<int>& children,
-                    Vec2 p, Rgb& colour, std::vector<int>& path) {
-  colour = rt.trace(rt.camera().eye_ray(p.x, p.y), nullptr, &path);
-  const size_t level = string.size() - 1;
-  if (path.size() <= level) return false;
-  for (size_t k = 0; k <= level; ++k)
-    if (path[k] != string[level - k]) return false;  // not this node
-  // Not into a built child's region.
-  return path.size() == level + 1 || std::find(children.begin(), children.end(), path[level + 1]) == children.end();
-}
-
-}  // namespace
-
-std::vector<LimbEstimate> limb_estimates(const RayTracer& rt, const std::vector<int>& string,
-                                         const std::vector<int>& children, const Region& cell,
+std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const SampledNode& node, const Region& cell,
                                          const std::vector<Box2>& leaves, const CellColour& cell_colour,
                                          const LimbEstimateOptions& opt) {
   std::vector<LimbEstimate> out;
   if (cell.empty()) return out;
   const BBox2 cb = cell.bbox();
   const int n = std::max(1, opt.samples);
-  std::vector<int> path;  // one sample's spheres, reused
+  std::vector<int> path;  // the spheres one sample's mirror ray hits, reused
   // The cell cut to tiles of kTile x kTile leaves first, so that each leaf is cut from a small
   // piece instead of the whole cell.
   constexpr int kTile = 8;
@@ -47,6 +31,8 @@ std::vector<LimbEstimate> limb_estimates(const RayTracer& rt, const std::vector<
     }
     return it->second;
   };
+  // Which samples lie in the cell: its edges bucketed by rows of leaves.
+  const RegionLocator in_cell(cell, leaves.empty() ? 1.0 : leaves.front().hi.y - leaves.front().lo.y);
   for (const Box2& leaf : leaves) {
     if (leaf.hi.x < cb.x0 || leaf.lo.x > cb.x1 || leaf.hi.y < cb.y0 || leaf.lo.y > cb.y1) continue;
     Rgb sum(0.0), shown(0.0);
@@ -55,10 +41,14 @@ std::vector<LimbEstimate> limb_estimates(const RayTracer& rt, const std::vector<
       for (int i = 0; i < n; ++i) {
         const Vec2 p{leaf.lo.x + (i + 0.5) / n * (leaf.hi.x - leaf.lo.x),
                      leaf.lo.y + (j + 0.5) / n * (leaf.hi.y - leaf.lo.y)};
-        Rgb c, s;
-        if (!sample_in_cell(rt, string, children, p, c, path)) continue;
-        if (!cell_colour(p, s)) continue;
-        sum += c, shown += s, ++count;
+        if (!in_cell.contains(p)) continue;
+        Rgb below;
+        CellShade shade;
+        if (!mirrors.at(node.string, node.level, node.weight, p, below, &path)) continue;
+        if (!path.empty() && std::find(node.children.begin(), node.children.end(), path[0]) != node.children.end())
+          continue;  // into a built child's region
+        if (!cell_colour(p, shade)) continue;
+        sum += shade.own + below, shown += shade.shown, ++count;
       }
     if (count == 0) continue;
     const Rgb total = sum / double(count), change = (sum - shown) / double(count);

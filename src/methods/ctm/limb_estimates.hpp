@@ -4,10 +4,12 @@
 // leaf (one output pixel) may hold reflections that no sample showed: the node's cell there
 // shows only its mirror's escape colour, and the picture is too dark along every limb (on 3AL1
 // at depth 1, 98% of the pixels more than 4/255 off the ray tracer were darker). Such a leaf
-// gets, instead of nothing, its area mean: the leaf is sampled on an N x N grid, each sample's
-// path is followed by the ray tracer (methods/rt/raytrace.hpp) to the build's depth, and
-// the samples that fall in the node's cell (the path runs through the node's string and does
-// not go on to a built child) give the mean colour there. Where that mean differs from what the
+// gets, instead of nothing, its area mean: the leaf is sampled on an N x N grid, and each
+// sample in the node's cell (its polygon) follows the node's chain to its mirror S0 and then
+// the ray tracer (methods/rt/mirror_sampler.hpp) with the levels left. The samples whose chain
+// exists and whose mirror ray does not go on to a built child give the mean colour there. (The
+// cell is the node's visible region, so no other sphere hides the chain in it: the ray tracer
+// is not asked again for the part of the path the node already knows.) Where that mean differs from what the
 // cell shows by at least `min_change` in a channel, the leaf's part of the cell becomes an
 // estimate: a piece of the node's cell with that constant colour (docs/ctm.md, "Limb
 // estimates"). It is a measurement at the build's output pixel, not a certified region: the
@@ -18,7 +20,7 @@
 #include <vector>
 
 #include "contour/reflection_field.hpp"
-#include "methods/rt/raytrace.hpp"
+#include "methods/rt/mirror_sampler.hpp"
 #include "region/region.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -38,15 +40,26 @@ struct LimbEstimateOptions {
   double min_change = 1.0 / 255;
 };
 
-// What the node's cell shows at an image point without estimates (flat: its constant colour;
-// phong: the field along its chain). False where it has no value (the point is not in it).
-using CellColour = std::function<bool(Vec2, Rgb&)>;
+// The node at an image point: `own`, its chain's own colour there, and `shown`, what its cell
+// shows without estimates (own plus the escape term). Flat: constants; phong: the field along
+// its chain. False where it has no value.
+struct CellShade {
+  Rgb own{0.0}, shown{0.0};
+};
+using CellColour = std::function<bool(Vec2, CellShade&)>;
 
-// `rt`: the scene's ray tracer at the build's depth; `string`: the node's (S0 first);
-// `children`: the spheres of its built children; `cell`: its visible region minus theirs;
-// `leaves`: the open leaves of its search.
-std::vector<LimbEstimate> limb_estimates(const RayTracer& rt, const std::vector<int>& string,
-                                         const std::vector<int>& children, const Region& cell,
+// The node to sample: its string (S0 first), level and mirror weight, and the spheres of its
+// built children.
+struct SampledNode {
+  const std::vector<int>& string;
+  int level = 0;
+  double weight = 1;
+  const std::vector<int>& children;
+};
+
+// `mirrors`: the scene's mirror sampler at the build's depth; `cell`: the node's visible region
+// minus its children's; `leaves`: the open leaves of its search.
+std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const SampledNode& node, const Region& cell,
                                          const std::vector<Box2>& leaves, const CellColour& cell_colour,
                                          const LimbEstimateOptions& options = {});
 

@@ -9,11 +9,12 @@ MirrorSampler::MirrorSampler(const Scene& scene, int max_depth)
   for (int k = 0; k < max_depth; ++k) beyond_.emplace_back(scene, k);
 }
 
-bool MirrorSampler::at(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out) const {
+bool MirrorSampler::at(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out,
+                       std::vector<int>* path) const {
   Ray m;
   if (level >= max_depth_ || !forced_mirror_ray(scene_, cam_, string, p, m)) return false;
   const double k = weight * scene_.spheres[string[0]].reflectance;
-  out = k * beyond_[size_t(max_depth_ - level - 1)].trace(m, nullptr, nullptr, string[0]);
+  out = k * beyond_[size_t(max_depth_ - level - 1)].trace(m, nullptr, path, string[0]);
   return true;
 }
 

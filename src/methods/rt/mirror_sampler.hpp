@@ -21,8 +21,10 @@ class MirrorSampler {
 
   // At image point p, for the node with `string` (S0 first) at `level` with mirror weight
   // `weight`: weight K(S0) times the ray tracer's colour along S0's mirror ray, which does not
-  // hit S0 again. False where the node's chain misses at p.
-  bool at(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out) const;
+  // hit S0 again. False where the node's chain misses at p. `path`, if given, is set to the
+  // spheres the mirror ray goes on to hit, nearest first.
+  bool at(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out,
+          std::vector<int>* path = nullptr) const;
   // The mean of `at` over 4 x 4 points of pixel (i, j) of `grid` (those where the chain
   // exists); `fallback` where it exists at none.
   Rgb pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid, int i,

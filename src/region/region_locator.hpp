@@ -1,0 +1,28 @@
+// Many point-in-region queries against one Region without a polygon pass per query: the
+// region's edges bucketed into horizontal strips, so a query looks only at the edges of its
+// strip. Used where a cell is sampled at many points (the CTM's limb estimates).
+#pragma once
+
+#include <vector>
+
+#include "region/region.hpp"
+
+namespace catoptric {
+
+class RegionLocator {
+ public:
+  // `strip`: the strips' height (image-plane units), about the spacing of the queries' rows.
+  RegionLocator(const Region& region, double strip);
+  // p lies in the region: the winding number of its loops about p is positive (as Region's own
+  // fill rule). A point on an edge may fall either side.
+  bool contains(Vec2 p) const;
+
+ private:
+  struct Edge {
+    Vec2 a, b;
+  };
+  std::vector<std::vector<Edge>> strips_;
+  double y0_ = 0, strip_ = 1;
+};
+
+}  // namespace catoptric
