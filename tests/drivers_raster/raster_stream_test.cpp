@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fixtures/forest_fixtures.hpp"
@@ -75,9 +76,12 @@ long child_peak_kib(const std::vector<std::string>& args) {
 TEST(RasterStream, MemoryDoesNotGrowWithHeight) {
   const std::string dir = test::temp_dir(), cpf = dir + "/many.cpf";
   forest::write_forest_file(fixtures::fixture_many(400), cpf);
+  // The smaller of two runs: once in a clean-clone CI run (2026-12-18, with compiles running
+  // beside it) one run's peak came out 10 MB above the others', which no rerun reproduced.
   const auto peak = [&](int height) {
-    return child_peak_kib({"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size",
-                           "1500x" + std::to_string(height), "--threads", "1"});
+    const std::vector<std::string> args{"draw", cpf, "-o", "-", "--driver", "pnm", "--pnm-kind", "pgm", "--size",
+                                        "1500x" + std::to_string(height), "--threads", "1"};
+    return std::min(child_peak_kib(args), child_peak_kib(args));
   };
   // One thread: how many bands are in flight at once then does not depend on how the pool's
   // threads happen to be scheduled on a loaded machine. Two tall runs are compared, so that
