@@ -180,12 +180,7 @@ int LevelSetTracer::winding(Vec2 p) const {
     const Box2& bb = boxes_[k];
     if (p.x < bb.lo.x || p.x > bb.hi.x || p.y < bb.lo.y || p.y > bb.hi.y) continue;
     const auto& l = loops_[k];
-    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++) {
-      const Vec2 a = l[j], b = l[i];
-      const double side = (b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y);
-      if (a.y <= p.y && b.y > p.y && side > 0) ++w;
-      if (a.y > p.y && b.y <= p.y && side < 0) --w;
-    }
+    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++) w += winding_crossing(l[j], l[i], p);
   }
   return w;
 }

@@ -27,11 +27,7 @@ bool RegionLocator::contains(Vec2 p) const {
   const double k = std::floor((p.y - y0_) / strip_);
   if (k < 0 || k >= double(strips_.size())) return false;
   int w = 0;
-  for (const Edge& e : strips_[size_t(k)]) {
-    const double side = (e.b.x - e.a.x) * (p.y - e.a.y) - (p.x - e.a.x) * (e.b.y - e.a.y);
-    if (e.a.y <= p.y && e.b.y > p.y && side > 0) ++w;
-    if (e.a.y > p.y && e.b.y <= p.y && side < 0) --w;
-  }
+  for (const Edge& e : strips_[size_t(k)]) w += winding_crossing(e.a, e.b, p);
   return w > 0;
 }
 
