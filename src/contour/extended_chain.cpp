@@ -104,6 +104,21 @@ double ExtendedChain::outline(Vec2 p, int sphere, Vec2& gradient, int* active) c
   return value;
 }
 
+double ExtendedChain::outline_sign(Vec2 p, int sphere) const {
+  // outline() is the largest of gap_X and each miss over its gradient's length. Where every
+  // miss is negative (the chain exists) and has a usable gradient, that largest term is
+  // negative exactly where gap_X is; the gap and the misses are Dual2's values bit for bit.
+  V3<Dual0> o, d;
+  Dual0 miss[kMaxChain];
+  trace_chain<Dual0>(camera_, scene_, chain_, Dual0(p.x), Dual0(p.y), o, d, miss);
+  for (size_t k = 0; k < chain_.size(); ++k)
+    if (!(miss[k].v < 0)) {
+      Vec2 g;
+      return outline(p, sphere, g);
+    }
+  return halfline_gap<Dual0>(o, d, scene_.spheres[sphere]).v;
+}
+
 double ExtendedChain::gap(Vec2 p, int sphere, Vec2& gradient) const {
   V3<Dual2> o, d;
   trace_chain<Dual2>(camera_, scene_, chain_, Dual2(p.x, 1, 0), Dual2(p.y, 0, 1), o, d);

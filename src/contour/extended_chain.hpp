@@ -40,6 +40,9 @@ class ExtendedChain {
   // and of the parent's outline. `active` (if given) receives which term is the largest: -1
   // for gap_X, k for the chain's k-th sphere in the order the ray meets them.
   double outline(Vec2 p, int sphere, Vec2& gradient, int* active = nullptr) const;
+  // A value with the sign of outline(p, sphere, ...) (negative exactly where it is), without
+  // the gradient: a third of its cost where the chain exists at p, outline() itself elsewhere.
+  double outline_sign(Vec2 p, int sphere) const;
   // The longest chain (a scene has at most 16 levels); the constructor throws past it.
   static constexpr int kMaxChain = 17;
 

@@ -60,14 +60,15 @@ class VertexHash {
 
 }  // namespace
 
-LevelSetTracer::LevelSetTracer(LevelSetFunction f, Box2 window, LevelSetOptions options)
-    : f_(std::move(f)), w_(window), opt_(options) {
+LevelSetTracer::LevelSetTracer(LevelSetFunction f, Box2 window, LevelSetOptions options, LevelSetSign sign)
+    : f_(std::move(f)), sign_(std::move(sign)), w_(window), opt_(options) {
   scale_ = std::max(w_.half().x, w_.half().y);
 }
 
 double LevelSetTracer::eval(Vec2 p, Vec2& g) const { return f_(p, g); }
 
 double LevelSetTracer::eval(Vec2 p) const {
+  if (sign_) return sign_(p);
   Vec2 g;
   return eval(p, g);
 }

@@ -26,6 +26,9 @@ namespace catoptric {
 
 // f at p, with its gradient.
 using LevelSetFunction = std::function<double(Vec2 p, Vec2& gradient)>;
+// A value with f's sign at p (negative exactly where f is), for the questions that ask only
+// that: cheaper where f's gradient costs as much again as its value.
+using LevelSetSign = std::function<double(Vec2 p)>;
 
 // The lattice's cell budget per loop by default (LevelSetOptions::lattice_cells).
 inline constexpr size_t kDefaultLatticeCells = size_t(1) << 22;
@@ -48,7 +51,8 @@ struct LevelSetOptions {
 
 class LevelSetTracer {
  public:
-  LevelSetTracer(LevelSetFunction f, Box2 window, LevelSetOptions options);
+  // `sign`, if given, answers every question about f's sign alone (see LevelSetSign).
+  LevelSetTracer(LevelSetFunction f, Box2 window, LevelSetOptions options, LevelSetSign sign = {});
 
   // Traces the loop through the curve near `start` (within `reach` along the gradient) unless a
   // traced loop already passes there. False (with a reason in problems()) when the walk could
@@ -96,6 +100,7 @@ class LevelSetTracer {
   bool inside_window(Vec2 p) const;
 
   LevelSetFunction f_;
+  LevelSetSign sign_;
   Box2 w_;
   LevelSetOptions opt_;
   double scale_;

@@ -36,6 +36,22 @@ inline Dual2 sqrt(Dual2 a) {
   const double s = std::sqrt(a.v), k = s > 0 ? 0.5 / s : 0.0;
   return {s, a.dx * k, a.dy * k};
 }
+// Dual2's value part alone, rounded operation for operation as Dual2 rounds it (its quotient is
+// a product with the reciprocal): the same code on Dual0 gives bit for bit Dual2's values at a
+// third of the cost, where only a value's sign is asked (the contour tracer's bisections).
+struct Dual0 {
+  double v = 0;
+  Dual0() = default;
+  Dual0(double value) : v(value) {}  // NOLINT: constants promote implicitly
+};
+inline Dual0 operator+(Dual0 a, Dual0 b) { return {a.v + b.v}; }
+inline Dual0 operator-(Dual0 a, Dual0 b) { return {a.v - b.v}; }
+inline Dual0 operator-(Dual0 a) { return {-a.v}; }
+inline Dual0 operator*(Dual0 a, Dual0 b) { return {a.v * b.v}; }
+inline Dual0 operator/(Dual0 a, Dual0 b) { return {a.v * (1.0 / b.v)}; }
+inline Dual0 sqrt(Dual0 a) { return {std::sqrt(a.v)}; }
+inline double value_of(const Dual0& a) { return a.v; }
+
 inline double sqrt(double a) {
   return std::sqrt(a);
 }  // so templates find both

@@ -1,5 +1,6 @@
 #include "region/traced_region.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -17,9 +18,9 @@ struct Pass {
 };
 
 // One tracing of the evidence: a walk from every change of sign, then every sample reconciled.
-Pass trace_pass(const LevelSetFunction& f, const CandidateEvidence& e, const Box2& outer,
-                const LevelSetOptions& opt) {
-  LevelSetTracer tracer(f, outer, opt);
+Pass trace_pass(const LevelSetFunction& f, const LevelSetSign& sign, const CandidateEvidence& e,
+                const Box2& outer, const LevelSetOptions& opt) {
+  LevelSetTracer tracer(f, outer, opt, sign);
   for (const auto& [in, outside] : e.crossings) tracer.trace_between(in, outside);
   size_t unreconciled = 0;
   for (const Vec2& p : e.inside)
@@ -57,8 +58,13 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
     else if (dy > v) v = dy, g = {0.0, p.y > c.y ? 1.0 : -1.0};
     return v;
   };
+  // f's sign alone: the largest of terms is negative exactly where each is.
+  const LevelSetSign sign = [&chain, sphere, c, h](Vec2 p) {
+    const double dx = std::fabs(p.x - c.x) - h.x, dy = std::fabs(p.y - c.y) - h.y;
+    return std::max({chain.outline_sign(p, sphere), dx, dy});
+  };
   const Box2 outer{c - 1.1 * h - Vec2(tol), c + 1.1 * h + Vec2(tol)};
-  Pass pass = trace_pass(f, e, outer, opt);
+  Pass pass = trace_pass(f, sign, e, outer, opt);
   // Loops that disagree with the samples, or a walk that found no way on: the whole region
   // again on one lattice (contour/grid_walk.hpp), whose loops agree with each other by
   // construction; where they still disagree (a part narrower than the spacing), on a lattice
@@ -68,7 +74,7 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
     std::string why;
     for (double h = opt.chord_tol; h >= opt.chord_tol / 16; h /= 4) {
       opt.lattice_spacing = h;
-      Pass again = trace_pass(f, e, outer, opt);
+      Pass again = trace_pass(f, sign, e, outer, opt);
       if (again.problems.empty()) {
         pass = std::move(again);
         out.retraced_on_lattice = true;
