@@ -14,6 +14,10 @@ void add_driver_options(CLI::App* cmd, DriverArgs& a) {
   cmd->add_flag("--no-fit", a.no_fit, "Keep the forest's native raster size, centred, instead of fitting the page");
   cmd->add_option("--pnm-kind", a.opt.pnm_kind, "pnm driver: pbm, pgm or ppm (default: by extension)");
   cmd->add_flag("--outlines", a.opt.outlines, "Outlines only (vector drivers that support it)");
+  cmd->add_option("--svg-flatness", a.opt.svg_flatness,
+                  "svg driver: write curves as lines within this many pixels of them (0: as cubics)")
+      ->check(CLI::Range(0.0, 16.0))
+      ->capture_default_str();
   cmd->add_flag("--hpgl2", a.opt.hpgl2, "HP-GL/2 instead of HP-GL/1 (hpgl driver)");
   cmd->add_flag("--hatch", a.opt.hatch, "Hatch fills (hpgl driver)");
 }

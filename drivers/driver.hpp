@@ -50,6 +50,10 @@ struct DriverOptions {
   double margin_mm = 0;             // --margin
   bool fit = true;                  // scale the picture to fit the page (else 1 px = 1/dpi in)
   bool outlines = false;            // outlines-only preview (PDF, SVG)
+  // SVG: curves written as lines within this many device units of the cubics (0: as cubics).
+  // Chromium flattens a cubic itself only to about 1/8 px, always inside a convex curve
+  // (docs/drivers.md, "What the viewers show").
+  double svg_flatness = 1.0 / 16;
   int bit_depth = 8;                // raster drivers
   bool hpgl2 = false;               // HP-GL/2 (PE, BZ) instead of HP-GL/1
   bool hatch = false;               // HP-GL hatch fills

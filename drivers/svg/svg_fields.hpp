@@ -16,9 +16,10 @@ struct FieldStats {
   size_t tiles = 0, stops = 0;
 };
 
-// Appends the masked group for `shape` with id `id` (needs forest.shading).
+// Appends the masked group for `shape` with id `id` (needs forest.shading); the mask's outline
+// is written with `flatness` (svg_text.hpp).
 void append_field_shape(std::string& s, const forest::Forest& forest, const VectorPage& page,
-                        const PaintShape& shape, const std::string& id, std::set<std::string>& used,
-                        FieldStats& stats);
+                        const PaintShape& shape, const std::string& id, double flatness,
+                        std::set<std::string>& used, FieldStats& stats);
 
 }  // namespace catoptric::drivers

@@ -1,5 +1,6 @@
 #include "svg/svg_text.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -73,7 +74,15 @@ std::string hex_colour(const Colour& c) {
   return buf;
 }
 
-void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n) {
+int flat_segments(const Point (&q)[4], double flatness) {
+  const double m = std::max(std::hypot(q[0].x - 2 * q[1].x + q[2].x, q[0].y - 2 * q[1].y + q[2].y),
+                            std::hypot(q[1].x - 2 * q[2].x + q[3].x, q[1].y - 2 * q[2].y + q[3].y));
+  const double n = std::ceil(std::sqrt(0.75 * m / flatness));
+  return n >= 1 ? (n < 4096 ? int(n) : 4096) : 1;  // 4096: a hostile forest's huge cubic
+}
+
+void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n,
+                    double flatness) {
   if (n == 0) return;
   Fixed at = fixed(page.map(b[0].p[0]));
   d += 'M';
@@ -85,6 +94,24 @@ void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier
     const bool line = is_straight(page, b[i]);
     // The closing segment of a loop is implied by Z when it is a line.
     if (line && i + 1 == n && n > 1) break;
+    if (!line && flatness > 0) {
+      const Point q[4] = {page.map(b[i].p[0]), page.map(b[i].p[1]), page.map(b[i].p[2]), page.map(b[i].p[3])};
+      const int steps = flat_segments(q, flatness);
+      // The last point of a loop's last cubic is its start again: Z draws that chord.
+      const int emit = i + 1 == n && n > 1 ? steps - 1 : steps;
+      for (int k = 1; k <= emit; ++k) {
+        const double t = double(k) / steps, u = 1 - t;
+        const double w0 = u * u * u, w1 = 3 * u * u * t, w2 = 3 * u * t * t, w3 = t * t * t;
+        const Point p{w0 * q[0].x + w1 * q[1].x + w2 * q[2].x + w3 * q[3].x,
+                      w0 * q[0].y + w1 * q[1].y + w2 * q[2].y + w3 * q[3].y};
+        const Fixed to = k == steps ? fixed(q[3]) : fixed(p);
+        d += last == 'l' ? ' ' : 'l';
+        last = 'l';
+        append_delta(d, to, at);
+        at = to;
+      }
+      continue;
+    }
     const char cmd = line ? 'l' : 'c';
     if (cmd != last) {
       d += cmd;
@@ -105,11 +132,11 @@ void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier
   d += 'Z';
 }
 
-std::string path_data(const VectorPage& page,
-                      const std::vector<std::vector<forest::Bezier>>& loops) {
+std::string path_data(const VectorPage& page, const std::vector<std::vector<forest::Bezier>>& loops,
+                      double flatness) {
   std::string d;
   for (const std::vector<forest::Bezier>& loop : loops)
-    append_beziers(d, page, loop.data(), loop.size());
+    append_beziers(d, page, loop.data(), loop.size(), flatness);
   return d;
 }
 

@@ -3,6 +3,8 @@
 // and ids follow the reflection tree, and phong fields become flat pieces (no bitmap).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <regex>
 #include <set>
@@ -10,6 +12,7 @@
 #include "drivers_vector/vector_test_support.hpp"
 #include "fixtures/forest_fixtures.hpp"
 #include "svg/driver_svg.hpp"
+#include "svg/svg_text.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::test {
@@ -110,6 +113,85 @@ TEST(VectorSvg, OutlinesAreStrokedNotFilled) {
   EXPECT_EQ(run_shell("xmllint --noout '" + path + "'").exit_code, 0);
   EXPECT_EQ(xpath(path, "count(//*[local-name()='g'][@fill='none'][@stroke])"), "1");
   EXPECT_EQ(xpath(path, "count(//*[local-name()='path'][@fill])"), "0");
+}
+
+forest::Point bezier_point(const forest::Bezier& b, double t) {
+  const double u = 1 - t, w[4] = {u * u * u, 3 * u * u * t, 3 * u * t * t, t * t * t};
+  forest::Point p{0, 0};
+  for (int i = 0; i < 4; ++i) p.x += w[i] * b.p[i].x, p.y += w[i] * b.p[i].y;
+  return p;
+}
+
+// Curves as lines (DriverOptions::svg_flatness): the polyline written for a loop of cubics lies
+// within the flatness (plus the hundredth its points are rounded to) of the curve, both ways:
+// every vertex near the curve and every point of the curve near the polyline.
+TEST(VectorSvg, CurvesAreWrittenAsLinesWithinTheFlatness) {
+  drivers::VectorPage page;  // identity: device units are image-plane units
+  // A circle of radius 100 from four cubics, and a loop with an S-bend and a sharp hairpin.
+  const double k = 0.5522847498 * 100;
+  using forest::Bezier;
+  const std::vector<std::vector<Bezier>> loops = {
+      {{{{100, 0}, {100, k}, {k, 100}, {0, 100}}},
+       {{{0, 100}, {-k, 100}, {-100, k}, {-100, 0}}},
+       {{{-100, 0}, {-100, -k}, {-k, -100}, {0, -100}}},
+       {{{0, -100}, {k, -100}, {100, -k}, {100, 0}}}},
+      {{{{300, 0}, {420, 90}, {180, 110}, {300, 200}}},
+       {{{300, 200}, {500, 200}, {250, -30}, {300, 0}}}},
+  };
+  for (double flatness : {1.0 / 16, 0.25, 2.0}) {
+    SCOPED_TRACE(flatness);
+    const std::string d = drivers::path_data(page, loops, flatness);
+    EXPECT_EQ(d.find('c'), std::string::npos) << "a cubic left in " << d.substr(0, 80);
+    // The polylines back from "M x,y l dx,dy dx,dy ... Z".
+    std::vector<std::vector<forest::Point>> polys;
+    const std::regex num(R"([MlZ]|-?[0-9]+(\.[0-9]+)?)");
+    std::vector<std::string> tok;
+    for (auto it = std::sregex_iterator(d.begin(), d.end(), num); it != std::sregex_iterator(); ++it)
+      tok.push_back(it->str());
+    forest::Point at{0, 0};
+    for (size_t i = 0; i < tok.size();) {
+      if (tok[i] == "M") {
+        at = {std::stod(tok[i + 1]), std::stod(tok[i + 2])};
+        polys.push_back({at});
+        i += 3;
+      } else if (tok[i] == "Z") {
+        polys.back().push_back(polys.back().front());
+        ++i;
+      } else if (tok[i] == "l") {
+        ++i;
+      } else {
+        at = {at.x + std::stod(tok[i]), at.y + std::stod(tok[i + 1])};
+        polys.back().push_back(at);
+        i += 2;
+      }
+    }
+    ASSERT_EQ(polys.size(), loops.size());
+    const double slack = 0.0071 + 1e-9;  // each vertex rounded to hundredths
+    for (size_t l = 0; l < loops.size(); ++l) {
+      std::vector<forest::Point> curve;
+      for (const Bezier& b : loops[l])
+        for (int j = 0; j <= 4000; ++j) curve.push_back(bezier_point(b, j / 4000.0));
+      auto distance = [](forest::Point q, const std::vector<forest::Point>& pl) {
+        double best = HUGE_VAL;
+        for (size_t e = 0; e + 1 < pl.size(); ++e) {
+          const double dx = pl[e + 1].x - pl[e].x, dy = pl[e + 1].y - pl[e].y, len2 = dx * dx + dy * dy;
+          const double t = len2 > 0 ? std::clamp(((q.x - pl[e].x) * dx + (q.y - pl[e].y) * dy) / len2, 0.0, 1.0) : 0;
+          best = std::min(best, std::hypot(q.x - pl[e].x - t * dx, q.y - pl[e].y - t * dy));
+        }
+        return best;
+      };
+      double worst = 0;
+      for (const forest::Point& q : curve) worst = std::max(worst, distance(q, polys[l]));
+      EXPECT_LE(worst, flatness + slack) << "loop " << l;
+      // Not far finer than asked either (the bound is within a factor of a few of the truth).
+      EXPECT_GE(worst, flatness / 8) << "loop " << l;
+      // The dense samples' own chords are within 1e-5 of the curve.
+      for (const forest::Point& v : polys[l])
+        EXPECT_LE(distance(v, curve), slack + 1e-5) << "vertex off the curve in loop " << l;
+    }
+  }
+  // 0 keeps the cubics.
+  EXPECT_NE(drivers::path_data(page, loops, 0).find('c'), std::string::npos);
 }
 
 }  // namespace

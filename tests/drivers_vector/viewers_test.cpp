@@ -29,8 +29,9 @@ constexpr double kSeamExcess = 0.001;  // the issue's 0.1 % above the viewer's f
 // Where a viewer, not the drawing, keeps a case from the bounds; each measured and explained
 // in docs/drivers.md ("What the viewers show"). Seams: the reflections add high-contrast edges
 // the depth-0 floor does not have, and poppler resolves coverage in 16 levels (1/8 off at worst,
-// 28/255 on a 229/255 edge) while Chromium flattens curves to about 1/8 px; the per-cell drawing
-// this replaced was 0.6-1.1 % above the floor. Colour (random-13, phong, brightly lit limbs
+// 28/255 on a 229/255 edge); the per-cell drawing this replaced was 0.6-1.1 % above the floor.
+// (Chromium, which flattens a cubic only to about 1/8 px, gets lines within 1/16 px instead:
+// DriverOptions::svg_flatness.) Colour (random-13, phong, brightly lit limbs
 // that change by more than 4/255 within a pixel): poppler samples a function shading at the
 // pixel's corner, not its centre, MuPDF on a 32 x 32 grid over the shape's box, and
 // Ghostscript does not anti-alias the clip a shading is painted through.
@@ -44,7 +45,6 @@ struct Limit {
 };
 constexpr Limit kViewerLimits[] = {
     {"thesis-order-failure", "", "poppler", 512, 0.0015, 0.99},
-    {"thesis-order-failure", "svg", "Chromium", 512, 0.0025, 0.99},
     // random-13 (phong) misses issue 13's bars in the PDF viewers. Until 2026-12-18 it was drawn
     // cell by cell (a few of its cells are flat, and the painter's plan refused flat cells in a
     // phong forest), +0.80 % over the floor at worst. In the painter's plan now: poppler
