@@ -62,6 +62,9 @@ int SharedChains::vertex(const Vec2& p) {
 }
 
 void SharedChains::add_loops(const std::vector<Polygon>& loops) {
+  size_t more = 0;
+  for (const Polygon& loop : loops) more += loop.size();
+  if (ids_.size() + more > ids_.bucket_count() * ids_.max_load_factor()) ids_.reserve(2 * (ids_.size() + more));
   for (const Polygon& loop : loops) {
     const size_t n = loop.size();
     for (size_t i = 0; i < n; ++i) {
@@ -98,10 +101,10 @@ void SharedChains::build(int threads) {
       }
       const uint32_t id = uint32_t(chains.size());
       const uint32_t edges = uint32_t(verts.size() - 1);
-      for (size_t i = 0; i + 1 < verts.size(); ++i) {
-        edge_chain_[edge_key(verts[i], verts[i + 1])] = {id, false, edges};
-        edge_chain_[edge_key(verts[i + 1], verts[i])] = {id, true, edges};
-      }
+      // Only a chain's end edges are ever looked up: every walk along chains (here and in
+      // loop_refs) steps from one break vertex to the next.
+      edge_chain_[edge_key(verts[0], verts[1])] = {id, false, edges};
+      edge_chain_[edge_key(verts[edges], verts[edges - 1])] = {id, true, edges};
       chains.push_back(std::move(verts));
     }
   }

@@ -56,7 +56,8 @@ class SharedChains {
     bool reversed;   // the edge runs against the chain's stored order
     uint32_t edges;  // edges in the chain
   };
-  std::unordered_map<uint64_t, EdgeChain> edge_chain_;  // directed edge (a, b) -> its chain
+  // A chain's first edge, (a, b) with a a break vertex, in both directions -> the chain.
+  std::unordered_map<uint64_t, EdgeChain> edge_chain_;
   std::vector<std::vector<forest::Bezier>> fitted_;
 };
 
