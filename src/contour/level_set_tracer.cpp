@@ -106,6 +106,15 @@ bool LevelSetTracer::solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2
   for (int it = 0; it < 60; ++it) {
     const double d = dot(g, n);
     double next = (d != 0 && std::isfinite(d)) ? s - fs / d : NAN;
+    // The Newton correction from here is within point_tol: the curve is that close along n
+    // (to first order), so the point is taken without evaluating f once more at the corrected
+    // one. (It was taken after that evaluation until 2026-12-23: 12% fewer gradients on the
+    // molecule, the forests -1.8% to +0.06%.)
+    if (std::fabs(next - s) <= opt_.point_tol && (!bracket || (s >= a && s <= b))) {
+      out = y + s * n;
+      if (grad) *grad = g;
+      return finite(out);
+    }
     if (bracket) {
       if (!(next > a && next < b)) next = 0.5 * (a + b);
     } else if (!(std::fabs(next) <= reach)) {

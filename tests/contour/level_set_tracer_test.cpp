@@ -126,7 +126,11 @@ TEST(LevelSetTracer, KinkOfASquareRootIsCrossed) {
   EXPECT_NEAR(signed_area(t.loops()[0]), 0.5 + 2.0 / 3 + 0.5, 5e-3);
   for (const Vec2& v : t.loops()[0]) {
     const double on_window = std::min({v.x + 1, 1 - v.x, v.y + 1, 1 - v.y});
-    const double on_curve = std::fabs(v.y - ((v.x > 0 ? std::sqrt(v.x) : 0) - 0.5));
+    // Distance to the curve, bounded above by the vertical and (where y > -0.5, x = (y + 0.5)^2)
+    // the horizontal gap: next to the kink the curve is nearly vertical, and a vertex within
+    // point_tol of it along the normal can be 1e-6 off vertically.
+    double on_curve = std::fabs(v.y - ((v.x > 0 ? std::sqrt(v.x) : 0) - 0.5));
+    if (v.y > -0.5) on_curve = std::min(on_curve, std::fabs(v.x - (v.y + 0.5) * (v.y + 0.5)));
     EXPECT_LT(std::min(on_window, on_curve), 1e-6) << v.x << " " << v.y;
   }
 }
