@@ -106,8 +106,8 @@ double ExtendedChain::outline(Vec2 p, int sphere, Vec2& gradient, int* active) c
 
 double ExtendedChain::outline_sign(Vec2 p, int sphere) const {
   // outline() is the largest of gap_X and each miss over its gradient's length. Where every
-  // miss is negative (the chain exists) and has a usable gradient, that largest term is
-  // negative exactly where gap_X is; the gap and the misses are Dual2's values bit for bit.
+  // miss is negative (the chain exists), that largest term is negative exactly where gap_X is;
+  // the gap and the misses are Dual2's values bit for bit.
   V3<Dual0> o, d;
   Dual0 miss[kMaxChain];
   trace_chain<Dual0>(camera_, scene_, chain_, Dual0(p.x), Dual0(p.y), o, d, miss);

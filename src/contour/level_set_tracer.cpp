@@ -110,7 +110,7 @@ bool LevelSetTracer::solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2
     // (to first order), so the point is taken without evaluating f once more at the corrected
     // one. (It was taken after that evaluation until 2026-12-23: 12% fewer gradients on the
     // molecule, the forests -1.8% to +0.06%.)
-    if (std::fabs(next - s) <= opt_.point_tol && (!bracket || (s >= a && s <= b))) {
+    if (std::fabs(next - s) <= opt_.point_tol) {  // (with a bracket, s is always one of its ends)
       out = y + s * n;
       if (grad) *grad = g;
       return finite(out);

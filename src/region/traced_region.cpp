@@ -51,17 +51,19 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
   // The window is part of the level set (its signed distance in the max), so the outline runs
   // along it like any other piece; the tracer's own window, a little larger, is never met.
   const Vec2 c = window.center(), h = window.half();
-  const LevelSetFunction f = [&chain, sphere, c, h](Vec2 p, Vec2& g) {
+  // The window's signed distance per axis (outside where positive).
+  const auto past_window = [c, h](Vec2 p) { return Vec2(std::fabs(p.x - c.x) - h.x, std::fabs(p.y - c.y) - h.y); };
+  const LevelSetFunction f = [&chain, sphere, c, past_window](Vec2 p, Vec2& g) {
     double v = chain.outline(p, sphere, g);
-    const double dx = std::fabs(p.x - c.x) - h.x, dy = std::fabs(p.y - c.y) - h.y;
-    if (dx > v && dx >= dy) v = dx, g = {p.x > c.x ? 1.0 : -1.0, 0.0};
-    else if (dy > v) v = dy, g = {0.0, p.y > c.y ? 1.0 : -1.0};
+    const Vec2 w = past_window(p);
+    if (w.x > v && w.x >= w.y) v = w.x, g = {p.x > c.x ? 1.0 : -1.0, 0.0};
+    else if (w.y > v) v = w.y, g = {0.0, p.y > c.y ? 1.0 : -1.0};
     return v;
   };
   // f's sign alone: the largest of terms is negative exactly where each is.
-  const LevelSetSign sign = [&chain, sphere, c, h](Vec2 p) {
-    const double dx = std::fabs(p.x - c.x) - h.x, dy = std::fabs(p.y - c.y) - h.y;
-    return std::max({chain.outline_sign(p, sphere), dx, dy});
+  const LevelSetSign sign = [&chain, sphere, past_window](Vec2 p) {
+    const Vec2 w = past_window(p);
+    return std::max({chain.outline_sign(p, sphere), w.x, w.y});
   };
   const Box2 outer{c - 1.1 * h - Vec2(tol), c + 1.1 * h + Vec2(tol)};
   Pass pass = trace_pass(f, sign, e, outer, opt);

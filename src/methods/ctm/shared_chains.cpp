@@ -62,9 +62,6 @@ int SharedChains::vertex(const Vec2& p) {
 }
 
 void SharedChains::add_loops(const std::vector<Polygon>& loops) {
-  size_t more = 0;
-  for (const Polygon& loop : loops) more += loop.size();
-  if (ids_.size() + more > ids_.bucket_count() * ids_.max_load_factor()) ids_.reserve(2 * (ids_.size() + more));
   for (const Polygon& loop : loops) {
     const size_t n = loop.size();
     for (size_t i = 0; i < n; ++i) {
