@@ -8,6 +8,7 @@
 #include "hpgl/plot_strokes.hpp"
 #include "common/vector_page.hpp"
 #include "common/coons_pieces.hpp"
+#include "common/device_path.hpp"
 #include "core/error.hpp"
 
 namespace catoptric::drivers {
@@ -56,15 +57,6 @@ void emit_polyline(std::string& s, const Stroke& st, IPoint& at, bool& pen_down)
   pen_down = true;
 }
 
-bool is_straight(const Bezier& b, double tol) {
-  auto off_chord = [&](Point p) {
-    const double dx = b.p[3].x - b.p[0].x, dy = b.p[3].y - b.p[0].y, len = std::hypot(dx, dy);
-    if (len == 0) return std::hypot(p.x - b.p[0].x, p.y - b.p[0].y);
-    return std::abs((p.x - b.p[0].x) * dy - (p.y - b.p[0].y) * dx) / len;
-  };
-  return off_chord(b.p[1]) <= tol && off_chord(b.p[2]) <= tol;
-}
-
 // HP-GL/2: straight cubics and hatch segments as PE relative runs, curved cubics as BZ.
 void emit_hpgl2(std::string& s, const Stroke& st, IPoint& at, bool& pen_down, double flatness) {
   const IPoint start = round_point(st.points.front());
@@ -93,7 +85,7 @@ void emit_hpgl2(std::string& s, const Stroke& st, IPoint& at, bool& pen_down, do
   }
   bool in_bz = false;
   for (const Bezier& b : st.curves) {
-    if (is_straight(b, flatness)) {
+    if (is_straight(b.p, flatness)) {
       if (in_bz) s += ";\n", in_bz = false;
       pe_to(round_point(b.p[3]));
       continue;

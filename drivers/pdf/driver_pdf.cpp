@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/device_path.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "pdf/function_shadings.hpp"
@@ -19,6 +20,9 @@ namespace {
 
 using forest::Colour;
 using forest::Point;
+
+// Cairo writes points to 1/256 pt; paths may be simplified by no less than that.
+constexpr double kPathFloor = 1.0 / 256;  // pt
 
 double clamp01(double v) {
   return v > 0 ? (v < 1 ? v : 1) : 0;
@@ -48,15 +52,20 @@ void set_colour(cairo_t* cr, const Colour& c) {
   cairo_set_source_rgb(cr, clamp01(c.r), clamp01(c.g), clamp01(c.b));
 }
 
-void add_loops(cairo_t* cr, const VectorPage& page,
+// Loops as the device sees them (common/device_path.hpp), within `tol` pt; a line that
+// closes a loop is implied by the close.
+void add_loops(cairo_t* cr, const VectorPage& page, double tol,
                const std::vector<std::vector<forest::Bezier>>& loops) {
-  for (const std::vector<forest::Bezier>& loop : loops) {
-    if (loop.empty()) continue;
-    const Point s = page.map(loop.front().p[0]);
-    cairo_move_to(cr, s.x, s.y);
-    for (const forest::Bezier& b : loop) {
-      const Point p1 = page.map(b.p[1]), p2 = page.map(b.p[2]), p3 = page.map(b.p[3]);
-      cairo_curve_to(cr, p1.x, p1.y, p2.x, p2.y, p3.x, p3.y);
+  for (const std::vector<forest::Bezier>& l : loops) {
+    if (l.empty()) continue;
+    const DeviceLoop loop = device_loop(page, l.data(), l.size(), tol);
+    cairo_move_to(cr, loop.start.x, loop.start.y);
+    for (size_t i = 0; i < loop.segments.size(); ++i) {
+      const DeviceSegment& s = loop.segments[i];
+      if (!s.line)
+        cairo_curve_to(cr, s.c1.x, s.c1.y, s.c2.x, s.c2.y, s.end.x, s.end.y);
+      else if (i + 1 < loop.segments.size())
+        cairo_line_to(cr, s.end.x, s.end.y);
     }
     cairo_close_path(cr);
   }
@@ -118,9 +127,10 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
                const DriverOptions& options, std::vector<FieldFill>& fills) {
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
   const PaintPlan plan = paint_plan(f, f.shading.has_value());
+  const double tol = path_tolerance(f, page, kPathFloor);
   if (options.progress) report_plan(plan);
   for (const PaintShape& shape : plan.shapes) {
-    add_loops(cr, page, shape.loops);
+    add_loops(cr, page, tol, shape.loops);
     // Cairo writes no fill for a path that encloses nothing (a shape of slivers collapsed to a
     // line on the page), so neither may the plan: the placeholders are matched to fills in order.
     double x0, y0, x1, y1;
@@ -184,7 +194,8 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_source_rgb(cr, 0, 0, 0);
     for (const forest::Patch& patch : f.subdivision) {
-      for (const forest::Loop& l : patch.boundary) add_loops(cr, page, {l.segments});
+      for (const forest::Loop& l : patch.boundary)
+        add_loops(cr, page, path_tolerance(f, page, kPathFloor), {l.segments});
       cairo_stroke(cr);
     }
   } else {

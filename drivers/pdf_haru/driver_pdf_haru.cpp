@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/coons_pieces.hpp"
+#include "common/device_path.hpp"
 #include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
@@ -46,30 +47,40 @@ void fill_colour(HPDF_Page page, const Colour& c) {
                        HPDF_REAL(clamp01(c.b)));
 }
 
-void add_beziers(HPDF_Page page, const VectorPage& vp, const forest::Bezier* b, size_t n) {
+// libharu writes points to 1/10 000 pt; paths are simplified by no less than 1/100.
+constexpr double kPathFloor = 0.01;  // pt
+
+// A loop as the device sees it (common/device_path.hpp), within `tol` pt; a line that closes it
+// is implied by the close.
+void add_beziers(HPDF_Page page, const VectorPage& vp, double tol, const forest::Bezier* b,
+                 size_t n) {
   if (n == 0) return;
-  const Point s = vp.map(b[0].p[0]);
-  HPDF_Page_MoveTo(page, HPDF_REAL(s.x), HPDF_REAL(s.y));
-  for (size_t i = 0; i < n; ++i) {
-    const Point p1 = vp.map(b[i].p[1]), p2 = vp.map(b[i].p[2]), p3 = vp.map(b[i].p[3]);
-    HPDF_Page_CurveTo(page, HPDF_REAL(p1.x), HPDF_REAL(p1.y), HPDF_REAL(p2.x), HPDF_REAL(p2.y),
-                      HPDF_REAL(p3.x), HPDF_REAL(p3.y));
+  const DeviceLoop loop = device_loop(vp, b, n, tol);
+  HPDF_Page_MoveTo(page, HPDF_REAL(loop.start.x), HPDF_REAL(loop.start.y));
+  for (size_t i = 0; i < loop.segments.size(); ++i) {
+    const DeviceSegment& s = loop.segments[i];
+    if (!s.line)
+      HPDF_Page_CurveTo(page, HPDF_REAL(s.c1.x), HPDF_REAL(s.c1.y), HPDF_REAL(s.c2.x),
+                        HPDF_REAL(s.c2.y), HPDF_REAL(s.end.x), HPDF_REAL(s.end.y));
+    else if (i + 1 < loop.segments.size())
+      HPDF_Page_LineTo(page, HPDF_REAL(s.end.x), HPDF_REAL(s.end.y));
   }
   HPDF_Page_ClosePath(page);
 }
 
-void add_loops(HPDF_Page page, const VectorPage& vp,
+void add_loops(HPDF_Page page, const VectorPage& vp, double tol,
                const std::vector<std::vector<forest::Bezier>>& loops) {
   for (const std::vector<forest::Bezier>& loop : loops)
-    add_beziers(page, vp, loop.data(), loop.size());
+    add_beziers(page, vp, tol, loop.data(), loop.size());
 }
 
 // A phong shape of the painter's plan: its field as flat tiles (field_tiles.hpp) clipped to
 // the shape, each grown by half a unit so that its edges lie on its neighbours' colours.
-size_t fill_field(HPDF_Page page, const VectorPage& vp, const std::vector<GradientTile>& tiles, const PaintShape& shape) {
+size_t fill_field(HPDF_Page page, const VectorPage& vp, double tol,
+                  const std::vector<GradientTile>& tiles, const PaintShape& shape) {
   constexpr double kOverlap = 0;
   HPDF_Page_GSave(page);
-  add_loops(page, vp, shape.loops);
+  add_loops(page, vp, tol, shape.loops);
   HPDF_Page_Clip(page);
   HPDF_Page_EndPath(page);
   for (const GradientTile& t : tiles) {
@@ -88,6 +99,7 @@ size_t fill_field(HPDF_Page page, const VectorPage& vp, const std::vector<Gradie
 void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFile& out) {
   const forest::Forest& f = source.forest();
   const VectorPage vp = vector_page(f, options, {72.0, false, "", 72.0});
+  const double tol = path_tolerance(f, vp, kPathFloor);
   HaruErrors errors;
   std::unique_ptr<std::remove_pointer_t<HPDF_Doc>, void (*)(HPDF_Doc)> doc(
       HPDF_New(on_error, &errors), HPDF_Free);
@@ -116,7 +128,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     HPDF_Page_SetRGBStroke(page, 0, 0, 0);
     for (const forest::Patch& patch : f.subdivision) {
       for (const forest::Loop& l : patch.boundary)
-        add_beziers(page, vp, l.segments.data(), l.segments.size());
+        add_beziers(page, vp, tol, l.segments.data(), l.segments.size());
       HPDF_Page_Stroke(page);
     }
   } else {
@@ -131,19 +143,19 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;
     for (const PaintShape& shape : plan.shapes) {
       if (plan.phong && !shape.cell && !shape.flat) {
-        tiles += fill_field(page, vp, shape_field_tiles(f, vp, shape, flat), shape);
+        tiles += fill_field(page, vp, tol, shape_field_tiles(f, vp, shape, flat), shape);
         continue;
       }
       const bool field = shape.cell && !shape.cell->colour.is_constant();
       fill_colour(page, field ? mean_colour(shape.cell->colour) : shape.colour);
-      add_loops(page, vp, shape.loops);
+      add_loops(page, vp, tol, shape.loops);
       HPDF_Page_Fill(page);
       if (!field) continue;
       // The pieces, clipped to the patch and each also stroked 1 pt wide in its own colour:
       // viewers anti-alias each piece alone and leave seams where pieces abut (conflation);
       // the stroke covers them with a colour within the tolerance of the neighbour's.
       HPDF_Page_GSave(page);
-      add_loops(page, vp, shape.loops);
+      add_loops(page, vp, tol, shape.loops);
       HPDF_Page_Clip(page);
       HPDF_Page_EndPath(page);
       HPDF_Page_SetLineWidth(page, 1);
@@ -156,7 +168,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
           HPDF_Page_SetRGBStroke(page, HPDF_REAL(clamp01(piece.colour.r)),
                                  HPDF_REAL(clamp01(piece.colour.g)),
                                  HPDF_REAL(clamp01(piece.colour.b)));
-          add_beziers(page, vp, piece.edges, 4);
+          add_beziers(page, vp, tol, piece.edges, 4);
           HPDF_Page_FillStroke(page);
         }
       }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/coons_pieces.hpp"
+#include "common/device_path.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "svg/svg_fields.hpp"
@@ -124,6 +125,7 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
 
   // Outlines-only previews keep their cubics (they are for looking at the curves).
   const double flatness = options.outlines ? 0.0 : options.svg_flatness;
+  const double tol = path_tolerance(f, page, kSvgPathFloor);
   // The painter's plan grouped by level (one <g> per level).
   bool fields = false;
   const std::vector<PaintShape> shapes = svg_shapes(f, options, fields);
@@ -136,13 +138,13 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
     if (fields && !shape.cell && !shape.flat) {
-      append_field_shape(s, f, page, shape, id, flatness, used, stats);
+      append_field_shape(s, f, page, shape, id, flatness, tol, used, stats);
     } else if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
       s += "<path id=\"" + id + "\"";
       if (!options.outlines) s += " fill=\"" + hex_colour(shape.colour) + "\"";
-      s += " d=\"" + path_data(page, shape.loops, flatness) + "\"/>\n";
+      s += " d=\"" + path_data(page, shape.loops, flatness, tol) + "\"/>\n";
     } else {
-      append_cell_pieces(s, f, page, *shape.cell, id, path_data(page, shape.loops, flatness), used);
+      append_cell_pieces(s, f, page, *shape.cell, id, path_data(page, shape.loops, flatness, tol), used);
     }
     if (i + 1 == shapes.size() || f.nodes.at(shapes[i + 1].node).level != level) s += "</g>\n";
     if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();

@@ -50,7 +50,7 @@ std::string base36(size_t k) {
 }  // namespace
 
 void append_field_shape(std::string& s, const forest::Forest& f, const VectorPage& page,
-                        const PaintShape& shape, const std::string& id, double flatness,
+                        const PaintShape& shape, const std::string& id, double flatness, double tol,
                         std::set<std::string>& used, FieldStats& stats) {
   const std::vector<GradientTile> tiles = shape_field_tiles(f, page, shape);
   if (tiles.empty()) return;
@@ -64,7 +64,7 @@ void append_field_shape(std::string& s, const forest::Forest& f, const VectorPag
   attribute(s, "x", std::floor(x0) - 2), attribute(s, "y", std::floor(y0) - 2);
   attribute(s, "width", std::ceil(x1) - std::floor(x0) + 4),
       attribute(s, "height", std::ceil(y1) - std::floor(y0) + 4);
-  s += "><path fill=\"#ffffff\" d=\"" + path_data(page, shape.loops, flatness) + "\"/></mask>\n";
+  s += "><path fill=\"#ffffff\" d=\"" + path_data(page, shape.loops, flatness, tol) + "\"/></mask>\n";
   s += "<g id=\"" + id + "\" mask=\"url(#" + mask + ")\">\n";
   for (const GradientTile& t : tiles) {
     const std::string g = xml_id("g" + base36(stats.tiles++), used);

@@ -17,9 +17,9 @@ struct FieldStats {
 };
 
 // Appends the masked group for `shape` with id `id` (needs forest.shading); the mask's outline
-// is written with `flatness` (svg_text.hpp).
+// is written with `flatness` and `tol` (svg_text.hpp).
 void append_field_shape(std::string& s, const forest::Forest& forest, const VectorPage& page,
-                        const PaintShape& shape, const std::string& id, double flatness,
+                        const PaintShape& shape, const std::string& id, double flatness, double tol,
                         std::set<std::string>& used, FieldStats& stats);
 
 }  // namespace catoptric::drivers

@@ -4,29 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "common/device_path.hpp"
+
 namespace catoptric::drivers {
 
 using forest::Colour;
 using forest::Point;
 
 namespace {
-
-// A cubic whose control points lie on its chord (within 1/100 device unit, the output's
-// precision) is written as a line: trapezoid sides and the pieces of straight Coons patches.
-bool is_straight(const VectorPage& page, const forest::Bezier& b) {
-  const Point a = page.map(b.p[0]), d = page.map(b.p[3]);
-  const double dx = d.x - a.x, dy = d.y - a.y, len = std::hypot(dx, dy);
-  for (int k = 1; k <= 2; ++k) {
-    const Point c = page.map(b.p[k]);
-    const double off = len > 0 ? std::abs((c.x - a.x) * dy - (c.y - a.y) * dx) / len
-                               : std::hypot(c.x - a.x, c.y - a.y);
-    if (off > 0.01) return false;
-    // Control points must also lie between the ends, or the "line" would be traversed twice.
-    const double t = len > 0 ? ((c.x - a.x) * dx + (c.y - a.y) * dy) / (len * len) : 0;
-    if (t < -1e-9 || t > 1 + 1e-9) return false;
-  }
-  return true;
-}
 
 // Path coordinates in whole hundredths of a device unit. After the absolute moveto, segments
 // are relative ("c", "l") to the quantised current point, so the file is shorter and no
@@ -82,23 +67,26 @@ int flat_segments(const Point (&q)[4], double flatness) {
 }
 
 void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n,
-                    double flatness) {
+                    double flatness, double tol) {
   if (n == 0) return;
-  Fixed at = fixed(page.map(b[0].p[0]));
+  const DeviceLoop loop = device_loop(page, b, n, tol);
+  Fixed at = fixed(loop.start);
   d += 'M';
   append_hundredths(d, at.x);
   d += ',';
   append_hundredths(d, at.y);
   char last = 'M';
-  for (size_t i = 0; i < n; ++i) {
-    const bool line = is_straight(page, b[i]);
+  Point from = loop.start;
+  const size_t m = loop.segments.size();
+  for (size_t i = 0; i < m; ++i) {
+    const DeviceSegment& s = loop.segments[i];
     // The closing segment of a loop is implied by Z when it is a line.
-    if (line && i + 1 == n && n > 1) break;
-    if (!line && flatness > 0) {
-      const Point q[4] = {page.map(b[i].p[0]), page.map(b[i].p[1]), page.map(b[i].p[2]), page.map(b[i].p[3])};
+    if (s.line && i + 1 == m && m > 1) break;
+    if (!s.line && flatness > 0) {
+      const Point q[4] = {from, s.c1, s.c2, s.end};
       const int steps = flat_segments(q, flatness);
       // The last point of a loop's last cubic is its start again: Z draws that chord.
-      const int emit = i + 1 == n && n > 1 ? steps - 1 : steps;
+      const int emit = i + 1 == m && m > 1 ? steps - 1 : steps;
       for (int k = 1; k <= emit; ++k) {
         const double t = double(k) / steps, u = 1 - t;
         const double w0 = u * u * u, w1 = 3 * u * u * t, w2 = 3 * u * t * t, w3 = t * t * t;
@@ -110,33 +98,31 @@ void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier
         append_delta(d, to, at);
         at = to;
       }
+      from = s.end;
       continue;
     }
-    const char cmd = line ? 'l' : 'c';
-    if (cmd != last) {
-      d += cmd;
-    } else {
-      d += ' ';
-    }
+    const char cmd = s.line ? 'l' : 'c';
+    d += cmd != last ? cmd : ' ';
     last = cmd;
-    if (!line) {
-      append_delta(d, fixed(page.map(b[i].p[1])), at);
+    if (!s.line) {
+      append_delta(d, fixed(s.c1), at);
       d += ' ';
-      append_delta(d, fixed(page.map(b[i].p[2])), at);
+      append_delta(d, fixed(s.c2), at);
       d += ' ';
     }
-    const Fixed end = fixed(page.map(b[i].p[3]));
+    const Fixed end = fixed(s.end);
     append_delta(d, end, at);
     at = end;
+    from = s.end;
   }
   d += 'Z';
 }
 
 std::string path_data(const VectorPage& page, const std::vector<std::vector<forest::Bezier>>& loops,
-                      double flatness) {
+                      double flatness, double tol) {
   std::string d;
   for (const std::vector<forest::Bezier>& loop : loops)
-    append_beziers(d, page, loop.data(), loop.size(), flatness);
+    append_beziers(d, page, loop.data(), loop.size(), flatness, tol);
   return d;
 }
 
