@@ -65,6 +65,15 @@ std::string add_function_shadings(const std::string& cairo_pdf, const forest::Fo
   // Image plane to the pattern space Cairo's patterns use (its device space, y down).
   const QOH matrix = reals({page.scale, 0, 0, -page.scale_y, page.origin_x, page.origin_y});
   std::map<uint32_t, QOH> functions;  // one program per node
+  // The smoothness a viewer may approximate the shading to (a fraction of the colour range):
+  // about 1/255, Ghostscript's own floor. Ghostscript paints a function shading as patches of
+  // linear colour within the smoothness, and uses its default of 0.02 (5/255, over the bar)
+  // unless the pattern's own graphics state says otherwise: a content stream's /SM does not
+  // reach a pattern. poppler and MuPDF evaluate the function themselves and ignore it.
+  QOH smooth = QOH::newDictionary();
+  smooth.replaceKey("/Type", QOH::newName("/ExtGState"));
+  smooth.replaceKey("/SM", QOH::newReal(kShadingSmoothness, 4));
+  smooth = pdf.makeIndirectObject(smooth);
   for (size_t k = 0; k < fills.size(); ++k) {
     const FieldFill& fill = fills[k];
     const QOH domain = reals({fill.x0, fill.x1, fill.y0, fill.y1});
@@ -86,6 +95,7 @@ std::string add_function_shadings(const std::string& cairo_pdf, const forest::Fo
     if (!pattern.isDictionary())
       throw std::runtime_error("pdf driver: pattern " + found.names[k] + " not found");
     pattern.replaceKey("/Shading", pdf.makeIndirectObject(shading));
+    pattern.replaceKey("/ExtGState", smooth);
   }
   QPDFWriter w(pdf);
   w.setOutputMemory();

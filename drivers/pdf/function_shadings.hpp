@@ -2,7 +2,8 @@
 // (ShadingType 1) with a PostScript calculator function, so the driver fills each phong shape
 // with a placeholder pattern and this pass, with qpdf's library, swaps each placeholder's
 // shading for the node's ShadingType 1 shading over the shape's box, its Function the node's
-// field program (ps_field.hpp). One function object per node; everything else in Cairo's file
+// field program (ps_field.hpp), and gives each pattern a graphics state asking for colour within
+// kShadingSmoothness. One function object per node; everything else in Cairo's file
 // stays as Cairo wrote it (qpdf rewrites it with object streams and compressed streams).
 #pragma once
 
@@ -13,6 +14,9 @@
 #include "forest/forest.hpp"
 
 namespace catoptric::drivers {
+
+// The smoothness (PDF's /SM) each shading pattern asks of the viewer: see the .cpp.
+inline constexpr double kShadingSmoothness = 0.004;
 
 // One phong fill, in the order Cairo's page content uses the placeholders.
 struct FieldFill {

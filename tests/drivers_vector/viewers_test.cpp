@@ -54,9 +54,6 @@ constexpr Limit kViewerLimits[] = {
     // viewers' sampling of a function shading shows (above). Issue 13 is not resolved on it;
     // these limits only keep it from getting worse.
     {"random-13", "", "", 512, 0.0040, 0.98},
-    // Ghostscript paints a function shading through its clip without anti-aliasing; against
-    // the exact-field png phong-pair's limbs at 2048 px leave 98.64 % within 4/255.
-    {"phong-pair", "pdf", "Ghostscript", 2048, kSeamExcess, 0.985},
 };
 
 Limit limit(const std::string& scene, const std::string& driver, Viewer v, int width) {
