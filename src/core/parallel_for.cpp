@@ -7,6 +7,8 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <memory>
+#include <mutex>
 #include <thread>
 
 namespace catoptric {
@@ -17,6 +19,29 @@ int resolve_threads(int requested) {
   return hw == 0 ? 1 : int(hw);
 }
 
+namespace {
+
+// TBB caps its workers at the core count less one unless told otherwise, and --threads N means
+// N threads even beyond the cores (as the pools this replaced gave). The cap is raised to the
+// widest loop asked for so far, never to more: with no cap, TBB's pool grows by a thread now
+// and then when one loop's arena is made while the last one's workers are still leaving it
+// (a streaming raster calls a loop per group of bands: 8 threads for 12 000 rows, 10 for
+// 48 000), and each new thread brings its own stack and malloc arena. Lowering the cap does
+// the opposite, so it only ever rises.
+void allow_parallelism(int width) {
+  static std::mutex mutex;
+  static std::unique_ptr<tbb::global_control> cap;
+  static int allowed = 0;
+  const int wanted = std::max(width, resolve_threads(0));
+  std::lock_guard<std::mutex> lock(mutex);
+  if (wanted <= allowed) return;
+  cap = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                              size_t(wanted));
+  allowed = wanted;
+}
+
+}  // namespace
+
 void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body) {
   const int t = resolve_threads(threads);
   if (n == 0) return;
@@ -25,12 +50,11 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
     return;
   }
   // TBB's workers get 4 MiB stacks by default; the hand-written pools this replaced ran on
-  // std::thread's 8 MiB, and the region code recurses, so keep that. And TBB caps its workers
-  // at the core count less one (warning on stderr past it), while --threads N means N threads
-  // even beyond the cores (as the pools gave); workers are still made only when asked for.
+  // std::thread's 8 MiB, and the region code recurses, so keep that.
   static const tbb::global_control stack(tbb::global_control::thread_stack_size, 8u << 20);
-  static const tbb::global_control workers(tbb::global_control::max_allowed_parallelism, 1025);
-  tbb::task_arena arena(int(std::min<size_t>(size_t(t), n)));
+  const int width = int(std::min<size_t>(size_t(t), n));
+  allow_parallelism(width);
+  tbb::task_arena arena(width);
   arena.execute([&] {
     // Grain 1 with the simple partitioner: every index is its own task, taken as threads free
     // up, so uneven bodies (a deep subtree, a busy band) balance.

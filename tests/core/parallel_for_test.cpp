@@ -1,10 +1,14 @@
 // parallel_for (src/core/parallel_for.hpp): every index once, exceptions reach the caller
-// (also through the pools built on it), several threads really run, nesting works.
+// (also through the pools built on it), several threads really run, nesting works, and many
+// short loops do not grow the thread pool.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -113,6 +117,40 @@ TEST(ParallelFor, AnExceptionInAColourFunctionReachesTheCaller) {
                    },
                    img),
                InputError);
+}
+
+}  // namespace
+}  // namespace catoptric
+
+namespace catoptric {
+namespace {
+
+// Threads of this process, from /proc/self/status.
+int process_threads() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  while (status >> key) {
+    if (key == "Threads:") {
+      int n = 0;
+      status >> n;
+      return n;
+    }
+    status.ignore(1 << 20, '\n');
+  }
+  return -1;
+}
+
+// A streaming raster calls a short loop per group of bands, thousands of times. TBB's pool
+// must not grow with the number of calls (it did, by a thread now and then, when its worker
+// cap was lifted to 1025: each call's arena could come before the last one's worker was back).
+TEST(ParallelFor, ManyShortLoopsDoNotGrowThePool) {
+  std::atomic<long> sum{0};
+  for (int k = 0; k < 50; ++k) parallel_for(2, 2, [&](size_t i) { sum += long(i); });
+  const int before = process_threads();
+  ASSERT_GT(before, 0);
+  for (int k = 0; k < 4000; ++k) parallel_for(2, 2, [&](size_t i) { sum += long(i); });
+  EXPECT_EQ(sum.load(), 4050);
+  EXPECT_LE(process_threads(), std::max(before, resolve_threads(0) + 1));
 }
 
 }  // namespace

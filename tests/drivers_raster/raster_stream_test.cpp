@@ -87,9 +87,9 @@ TEST(RasterStream, MemoryDoesNotGrowWithHeight) {
   // threads happen to be scheduled on a loaded machine. Two tall runs are compared, so that
   // allocations made once per process (the allocator's arenas, the first bands' buffers) cancel.
   // 36000 more rows are 54 MB more output; a driver that kept the page would grow by as much.
-  // What is measured is far less, but not nothing: under 20 bytes a row in a development build,
-  // about 130 in a clean Release build on a loaded machine (4.7 MiB; cause not found yet,
-  // docs/drivers.md). The bound is an eighth of the output.
+  // What grew until 2026-12-23 (0.7 to 7 MiB, more on a loaded machine) was TBB's thread pool,
+  // a thread now and then per band group (core/parallel_for.cpp); now nothing measurable. The
+  // bound is an eighth of the output.
   const long small = peak(300), tall = peak(12000), taller = peak(48000);
   EXPECT_LT(taller - tall, 54000 / 8) << small << " / " << tall << " / " << taller << " KiB";
 }
