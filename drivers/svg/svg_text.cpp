@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "common/device_path.hpp"
+#include "raster/flatten.hpp"
 
 namespace catoptric::drivers {
 
@@ -12,6 +13,8 @@ using forest::Colour;
 using forest::Point;
 
 namespace {
+
+constexpr int kMaxSvgSteps = 4096;
 
 // Path coordinates in whole hundredths of a device unit. After the absolute moveto, segments
 // are relative ("c", "l") to the quantised current point, so the file is shorter and no
@@ -59,13 +62,6 @@ std::string hex_colour(const Colour& c) {
   return buf;
 }
 
-int flat_segments(const Point (&q)[4], double flatness) {
-  const double m = std::max(std::hypot(q[0].x - 2 * q[1].x + q[2].x, q[0].y - 2 * q[1].y + q[2].y),
-                            std::hypot(q[1].x - 2 * q[2].x + q[3].x, q[1].y - 2 * q[2].y + q[3].y));
-  const double n = std::ceil(std::sqrt(0.75 * m / flatness));
-  return n >= 1 ? (n < 4096 ? int(n) : 4096) : 1;  // 4096: a hostile forest's huge cubic
-}
-
 void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n,
                     double flatness, double tol) {
   if (n == 0) return;
@@ -84,7 +80,9 @@ void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier
     if (s.line && i + 1 == m && m > 1) break;
     if (!s.line && flatness > 0) {
       const Point q[4] = {from, s.c1, s.c2, s.end};
-      const int steps = flat_segments(q, flatness);
+      // A hostile forest's huge cubic is cut into at most kMaxSvgSteps lines.
+      const int steps =
+          std::min(raster::flatten_steps({{q[0], q[1], q[2], q[3]}}, flatness), kMaxSvgSteps);
       // The last point of a loop's last cubic is its start again: Z draws that chord.
       const int emit = i + 1 == m && m > 1 ? steps - 1 : steps;
       for (int k = 1; k <= emit; ++k) {

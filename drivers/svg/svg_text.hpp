@@ -17,15 +17,12 @@ std::string hex_colour(const forest::Colour& c);
 // A closed loop of cubics as path data ("M... c... l... Z"), straight cubics and runs of them
 // as lines within `tol` device units (common/device_path.hpp). With `flatness` > 0 every curved
 // cubic is written as lines within `flatness` device units of it (plus the hundredth the points
-// are rounded to); 0 keeps the cubics.
+// are rounded to; the steps are raster::flatten_steps's, at most 4096 per cubic); 0 keeps the
+// cubics.
 constexpr double kSvgPathFloor = 0.01;  // the hundredth of a device unit the points are written to
 void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier* b, size_t n,
                     double flatness = 0, double tol = kSvgPathFloor);
 std::string path_data(const VectorPage& page, const std::vector<std::vector<forest::Bezier>>& loops,
                       double flatness = 0, double tol = kSvgPathFloor);
-// Equal parameter steps that keep the chords of cubic q within `flatness` of it: a chord over a
-// parameter step h is within h^2/8 max|B''| of the curve, and |B''| <= 6 max(|q0 - 2 q1 + q2|,
-// |q1 - 2 q2 + q3|).
-int flat_segments(const forest::Point (&q)[4], double flatness);
 
 }  // namespace catoptric::drivers
