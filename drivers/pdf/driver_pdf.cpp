@@ -193,9 +193,9 @@ void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFi
     cairo_set_line_width(cr, 0.25);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
     cairo_set_source_rgb(cr, 0, 0, 0);
+    const double tol = path_tolerance(f, page, kPathFloor);
     for (const forest::Patch& patch : f.subdivision) {
-      for (const forest::Loop& l : patch.boundary)
-        add_loops(cr, page, path_tolerance(f, page, kPathFloor), {l.segments});
+      for (const forest::Loop& l : patch.boundary) add_loops(cr, page, tol, {l.segments});
       cairo_stroke(cr);
     }
   } else {

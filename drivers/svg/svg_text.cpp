@@ -79,18 +79,14 @@ void append_beziers(std::string& d, const VectorPage& page, const forest::Bezier
     // The closing segment of a loop is implied by Z when it is a line.
     if (s.line && i + 1 == m && m > 1) break;
     if (!s.line && flatness > 0) {
-      const Point q[4] = {from, s.c1, s.c2, s.end};
+      const forest::Bezier q{{from, s.c1, s.c2, s.end}};
       // A hostile forest's huge cubic is cut into at most kMaxSvgSteps lines.
-      const int steps =
-          std::min(raster::flatten_steps({{q[0], q[1], q[2], q[3]}}, flatness), kMaxSvgSteps);
+      const int steps = std::min(raster::flatten_steps(q, flatness), kMaxSvgSteps);
       // The last point of a loop's last cubic is its start again: Z draws that chord.
       const int emit = i + 1 == m && m > 1 ? steps - 1 : steps;
       for (int k = 1; k <= emit; ++k) {
-        const double t = double(k) / steps, u = 1 - t;
-        const double w0 = u * u * u, w1 = 3 * u * u * t, w2 = 3 * u * t * t, w3 = t * t * t;
-        const Point p{w0 * q[0].x + w1 * q[1].x + w2 * q[2].x + w3 * q[3].x,
-                      w0 * q[0].y + w1 * q[1].y + w2 * q[2].y + w3 * q[3].y};
-        const Fixed to = k == steps ? fixed(q[3]) : fixed(p);
+        const Fixed to =
+            k == steps ? fixed(q.p[3]) : fixed(forest::bezier_point(q, double(k) / steps));
         d += last == 'l' ? ' ' : 'l';
         last = 'l';
         append_delta(d, to, at);

@@ -15,7 +15,8 @@ namespace catoptric {
 
 int resolve_threads(int requested) {
   if (requested > 0) return requested;
-  const unsigned hw = std::thread::hardware_concurrency();
+  // Read once: glibc reads /sys/devices/system/cpu/online on every call, and every loop asks.
+  static const unsigned hw = std::thread::hardware_concurrency();
   return hw == 0 ? 1 : int(hw);
 }
 

@@ -184,6 +184,14 @@ inline Point snap_to_grid(const Point& p, double q) {
   return {double(int64_t(std::llround(p.x / q))) * q, double(int64_t(std::llround(p.y / q))) * q};
 }
 
+// The segment's point at parameter t (Bernstein form).
+inline Point bezier_point(const Bezier& b, double t) {
+  const double s = 1 - t;
+  const double c0 = s * s * s, c1 = 3 * s * s * t, c2 = 3 * s * t * t, c3 = t * t * t;
+  return {c0 * b.p[0].x + c1 * b.p[1].x + c2 * b.p[2].x + c3 * b.p[3].x,
+          c0 * b.p[0].y + c1 * b.p[1].y + c2 * b.p[2].y + c3 * b.p[3].y};
+}
+
 // de Casteljau split of a segment at parameter t.
 void split_bezier(const Bezier& c, double t, Bezier& left, Bezier& right);
 

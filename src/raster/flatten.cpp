@@ -16,14 +16,8 @@ int flatten_steps(const forest::Bezier& b, double tolerance) {
 
 void flatten_cubic(const forest::Bezier& b, double tolerance, std::vector<forest::Point>& out) {
   const int n = flatten_steps(b, tolerance);
-  const auto& p = b.p;
-  for (int i = 1; i < n; ++i) {
-    const double t = double(i) / n, s = 1 - t;
-    const double c0 = s * s * s, c1 = 3 * s * s * t, c2 = 3 * s * t * t, c3 = t * t * t;
-    out.push_back({c0 * p[0].x + c1 * p[1].x + c2 * p[2].x + c3 * p[3].x,
-                   c0 * p[0].y + c1 * p[1].y + c2 * p[2].y + c3 * p[3].y});
-  }
-  out.push_back(p[3]);
+  for (int i = 1; i < n; ++i) out.push_back(forest::bezier_point(b, double(i) / n));
+  out.push_back(b.p[3]);
 }
 
 void flatten_loop(const forest::Loop& loop, double tolerance, std::vector<forest::Point>& out) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/device_path.hpp"
+#include "drivers_vector/vector_test_support.hpp"
 
 namespace catoptric::test {
 namespace {
@@ -25,18 +26,11 @@ Point lerp(Point a, Point b, double t) {
   return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
 }
 
-Point eval(const Point (&q)[4], double t) {
-  const double u = 1 - t;
-  const double w0 = u * u * u, w1 = 3 * u * u * t, w2 = 3 * u * t * t, w3 = t * t * t;
-  return {w0 * q[0].x + w1 * q[1].x + w2 * q[2].x + w3 * q[3].x,
-          w0 * q[0].y + w1 * q[1].y + w2 * q[2].y + w3 * q[3].y};
-}
-
 // Dense samples of a loop: 400 per cubic, whose chords are far within any tolerance tested.
 std::vector<Point> samples_of(const std::vector<Bezier>& loop) {
   std::vector<Point> out;
   for (const Bezier& b : loop)
-    for (int k = 0; k < 400; ++k) out.push_back(eval(b.p, k / 400.0));
+    for (int k = 0; k < 400; ++k) out.push_back(forest::bezier_point(b, k / 400.0));
   return out;
 }
 
@@ -70,7 +64,8 @@ class PolylineGrid {
       for (long y = cell(p.y) - 1; y <= cell(p.y) + 1; ++y) {
         const auto it = cells_.find(key(x, y));
         if (it == cells_.end()) continue;
-        for (size_t i : it->second) best = std::min(best, to_segment(p, i));
+        for (size_t i : it->second)
+          best = std::min(best, distance_to_segment(p, poly_[i], poly_[(i + 1) % poly_.size()]));
       }
     return best;
   }
@@ -78,13 +73,6 @@ class PolylineGrid {
  private:
   static long cell(double v) { return long(std::floor(v)); }
   static long long key(long x, long y) { return (long long)(x)*1000003 + y; }
-  double to_segment(Point p, size_t i) const {
-    const Point a = poly_[i], b = poly_[(i + 1) % poly_.size()];
-    const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
-    const double t =
-        len2 > 0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
-    return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
-  }
   std::vector<Point> poly_;
   std::unordered_map<long long, std::vector<size_t>> cells_;
 };

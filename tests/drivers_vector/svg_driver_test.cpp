@@ -115,13 +115,6 @@ TEST(VectorSvg, OutlinesAreStrokedNotFilled) {
   EXPECT_EQ(xpath(path, "count(//*[local-name()='path'][@fill])"), "0");
 }
 
-forest::Point bezier_point(const forest::Bezier& b, double t) {
-  const double u = 1 - t, w[4] = {u * u * u, 3 * u * u * t, 3 * u * t * t, t * t * t};
-  forest::Point p{0, 0};
-  for (int i = 0; i < 4; ++i) p.x += w[i] * b.p[i].x, p.y += w[i] * b.p[i].y;
-  return p;
-}
-
 // Curves as lines (DriverOptions::svg_flatness): the polyline written for a loop of cubics lies
 // within the flatness (plus the hundredth its points are rounded to) of the curve, both ways:
 // every vertex near the curve and every point of the curve near the polyline.
@@ -170,14 +163,11 @@ TEST(VectorSvg, CurvesAreWrittenAsLinesWithinTheFlatness) {
     for (size_t l = 0; l < loops.size(); ++l) {
       std::vector<forest::Point> curve;
       for (const Bezier& b : loops[l])
-        for (int j = 0; j <= 4000; ++j) curve.push_back(bezier_point(b, j / 4000.0));
+        for (int j = 0; j <= 4000; ++j) curve.push_back(forest::bezier_point(b, j / 4000.0));
       auto distance = [](forest::Point q, const std::vector<forest::Point>& pl) {
         double best = HUGE_VAL;
-        for (size_t e = 0; e + 1 < pl.size(); ++e) {
-          const double dx = pl[e + 1].x - pl[e].x, dy = pl[e + 1].y - pl[e].y, len2 = dx * dx + dy * dy;
-          const double t = len2 > 0 ? std::clamp(((q.x - pl[e].x) * dx + (q.y - pl[e].y) * dy) / len2, 0.0, 1.0) : 0;
-          best = std::min(best, std::hypot(q.x - pl[e].x - t * dx, q.y - pl[e].y - t * dy));
-        }
+        for (size_t e = 0; e + 1 < pl.size(); ++e)
+          best = std::min(best, distance_to_segment(q, pl[e], pl[e + 1]));
         return best;
       };
       double worst = 0;

@@ -29,6 +29,14 @@ struct Case {
   int width, height;
 };
 
+// Distance from p to the segment a -> b (to a when they coincide).
+inline double distance_to_segment(forest::Point p, forest::Point a, forest::Point b) {
+  const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0.0;
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  return std::hypot(p.x - a.x - t * dx, p.y - a.y - t * dy);
+}
+
 inline forest::Forest many64() { return fixtures::fixture_many(64); }
 
 inline const Case kCases[] = {{"discs", fixtures::fixture_discs, 320, 240},
@@ -149,15 +157,7 @@ inline std::vector<forest::Point> boundary_samples(const forest::Forest& f, int 
   for (const forest::Patch& p : f.subdivision)
     for (const forest::Loop& loop : p.boundary)
       for (const forest::Bezier& b : loop.segments) {
-        auto at = [&](double t) {
-          const double s = 1 - t;
-          forest::Point q;
-          q.x = s * s * s * b.p[0].x + 3 * s * s * t * b.p[1].x + 3 * s * t * t * b.p[2].x +
-                t * t * t * b.p[3].x;
-          q.y = s * s * s * b.p[0].y + 3 * s * s * t * b.p[1].y + 3 * s * t * t * b.p[2].y +
-                t * t * t * b.p[3].y;
-          return map.apply(q);
-        };
+        auto at = [&](double t) { return map.apply(forest::bezier_point(b, t)); };
         // Chord length at 64 steps is a good enough estimate for the sample count.
         double len = 0;
         forest::Point prev = at(0);
