@@ -1,6 +1,6 @@
 // The shared rasteriser (src/raster/coverage_raster.hpp) on real phong forests from the CTM:
 // a patch's coverage is its boundary's, whatever its colour mesh looks like, and the limb
-// estimates (methods/ctm/limb_estimates.hpp) are pieces of their mirror's cell.
+// estimates (methods/shared/limb_estimates.hpp) are pieces of their mirror's cell.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -3,6 +3,7 @@
 // order on the samples and random scenes, and the thesis's order failing where it is wrong.
 #include <gtest/gtest.h>
 
+#include "import/scene_or_structure.hpp"
 #include "method_accuracy.hpp"
 #include "methods/mpa/mpa.hpp"
 #include "picture_check.hpp"
@@ -41,6 +42,21 @@ TEST(MpaAccuracy, Orthographic) {
 }
 TEST(MpaAccuracy, PhongPair) {
   expect_bar("phong-pair", mpa("phong-pair", sample_scene("phong-pair"), 512));
+}
+
+// 3AL1 (491 phong atoms a few pixels across) at depth 0 and at import's default depth 1.
+// Before 2026-12-23 mpa missed the bar on both (512 x 326: 96.4% and 95.0% of pixels within
+// 4/255 at 400 px wide): each pixel took the phong field at its centre, which near a ball's limb
+// and at a highlight narrower than the pixel is far from the pixel's mean; the base spheres were
+// laid over each other with their coverage as alpha, which darkens the pixels where two outlines
+// meet; and the limbs showed only their mirror's escape colour where the search's open leaves
+// hide reflections in bands thinner than a pixel (docs/mpa.md, "3AL1").
+TEST(MpaAccuracy, ImportedProtein) {
+  Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  ASSERT_EQ(scene.max_depth, 1);
+  expect_bar("3al1 at depth 1", mpa("3al1", scene, 512));
+  scene.max_depth = 0;
+  expect_bar("3al1 at depth 0", mpa("3al1 at depth 0", scene, 512));
 }
 
 TEST(MpaAccuracy, RandomScenes) {

@@ -6,7 +6,7 @@
 #include "method_accuracy.hpp"
 #include "methods/mzm/mzm.hpp"
 #include "picture_check.hpp"
-#include "region/reflection_tree.hpp"
+#include "methods/shared/reflection_tree.hpp"
 #include "region/region_samples.hpp"
 #include "scene/camera.hpp"
 

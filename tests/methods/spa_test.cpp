@@ -4,6 +4,7 @@
 // and an active set far smaller than the tree on a tall render.
 #include <gtest/gtest.h>
 
+#include "import/scene_or_structure.hpp"
 #include "method_accuracy.hpp"
 #include "methods/spa/spa.hpp"
 
@@ -39,6 +40,17 @@ TEST(SpaAccuracy, Orthographic) {
 }
 TEST(SpaAccuracy, PhongPair) {
   expect_bar("spa phong-pair", spa("phong-pair", sample_scene("phong-pair")));
+}
+
+// 3AL1 at depth 0 and 1, as MpaAccuracy.ImportedProtein: before 2026-12-23 spa took the phong
+// field at each pixel's centre and made no limb estimates (95.1% and 93.9% of pixels within
+// 4/255 at 400 px wide).
+TEST(SpaAccuracy, ImportedProtein) {
+  Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  ASSERT_EQ(scene.max_depth, 1);
+  expect_bar("spa 3al1 at depth 1", spa("3al1", scene));
+  scene.max_depth = 0;
+  expect_bar("spa 3al1 at depth 0", spa("3al1 at depth 0", scene));
 }
 
 TEST(SpaAccuracy, RandomScenes) {

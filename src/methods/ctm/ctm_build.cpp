@@ -5,8 +5,7 @@
 #include <cmath>
 
 #include "core/parallel_for.hpp"
-#include "methods/ctm/limb_estimates.hpp"
-#include "region/chain_shading.hpp"
+#include "methods/shared/limb_estimates.hpp"
 #include "region/prune_budget.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
@@ -218,13 +217,8 @@ class Builder {
     const Region cell = node.visible.subtract_all(children);
     const bool phong = scene_.shading == Shading::kPhong;
     // Own: what the whole chain adds itself; shown: that plus the escape term.
-    const CellColour shade = [&](Vec2 p, CellShade& c) {
-      if (!phong) return c = {node.chain_sum, node.chain_sum + node.escape}, true;
-      ChainColour cc;
-      if (!chain_colour(scene_, cam_, node.string, depth_, p.x, p.y, cc)) return false;
-      c = {cc.total - cc.escape, cc.total};
-      return true;
-    };
+    const CellColour flat = [&](Vec2, CellShade& c) { return c = {node.chain_sum, node.chain_sum + node.escape}, true; };
+    const CellColour shade = phong ? chain_cell_colour(scene_, cam_, node.string, depth_) : flat;
     LimbEstimateOptions eo;
     eo.samples = opt_.estimate_samples;
     return limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves, shade, eo);

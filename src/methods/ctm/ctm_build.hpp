@@ -19,7 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "methods/rt/mirror_sampler.hpp"
+#include "methods/shared/mirror_sampler.hpp"
+#include "methods/shared/limb_estimates.hpp"
 #include "region/prune_budget.hpp"
 #include "region/region.hpp"
 #include "region/traced_region.hpp"
@@ -38,11 +39,11 @@ struct CtmOptions {
   double prune_budget = kDefaultPruneBudget;
   int threads = 0;          // 0: all cores; the result does not depend on it
   bool progress = false;
-  // Limb estimates for the leaves the cell search leaves open (limb_estimates.hpp); 0: none.
-  int estimate_samples = 4;
+  // Limb estimates for the leaves the cell search leaves open (methods/shared/limb_estimates.hpp); 0: none.
+  int estimate_samples = kEstimateSamples;
   // A reflection whose visible region is under this many output pixels (and that could have
   // reflections of its own) is not searched for them: its region is sampled instead, as the
-  // limb estimates sample an open leaf (limb_estimates.hpp), one output pixel at a time. 0:
+  // limb estimates sample an open leaf (methods/shared/limb_estimates.hpp), one output pixel at a time. 0:
   // every node is searched. Needs estimate_samples > 0.
   double sample_below_px = kSampleBelowPixels;
   // Cells a loop may take on the tracer's lattice, where its smooth walk cannot go on
@@ -61,7 +62,7 @@ struct CtmNode {
   Rgb escape{0.0};          // weight * K(S0) * background where S0's mirror ray escapes
   Region visible;
   std::vector<int> children;
-  // A limb estimate (methods/ctm/limb_estimates.hpp): a piece of the parent's cell in one
+  // A limb estimate (methods/shared/limb_estimates.hpp): a piece of the parent's cell in one
   // sampled colour, not a reflection. Its string is the parent's with S0 repeated ("AA": a
   // sphere cannot reflect itself, so no reflection has that string); it has no children.
   bool estimate = false;

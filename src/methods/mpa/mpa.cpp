@@ -1,14 +1,18 @@
 #include "methods/mpa/mpa.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 
 #include "region/chain_shading.hpp"
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"
-#include "methods/region_method.hpp"
-#include "methods/rt/mirror_sampler.hpp"
+#include "methods/shared/region_method.hpp"
+#include "methods/shared/limb_estimates.hpp"
+#include "methods/shared/mirror_sampler.hpp"
+#include "region/pixel_field_mean.hpp"
 #include "region/region_coverage.hpp"
+#include "region/region_locator.hpp"
 #include "core/error.hpp"
 
 namespace catoptric {
@@ -41,6 +45,7 @@ class Painter {
     // mirror reflects is traced along 4 x 4 mirror rays per pixel instead (beyond_).
     TreeOptions to = tree_options(setup_, req, !thesis_order_, "mpa: reflections");
     to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
+    to.estimate_samples = kEstimateSamples;
     tree_ = build_reflection_tree(scene, to);
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());
@@ -75,7 +80,10 @@ class Painter {
         for (int i = box.x0; i < box.x1; ++i) {
           const size_t l = size_t(j - box.y0) * box.width() + (i - box.x0);
           double* px = &rgb[(size_t(j - y0) * W + i) * 3];
-          for (int c = 0; c < 3; ++c) px[c] = px[c] * (1.0 - cov[l]) + local[3 * l + c];
+          if (thesis_order_)
+            for (int c = 0; c < 3; ++c) px[c] = px[c] * (1.0 - cov[l]) + local[3 * l + c];
+          else  // disjoint bases: each takes its share of the background
+            for (int c = 0; c < 3; ++c) px[c] += local[3 * l + c] - cov[l] * scene_.background[c];
         }
     }
   }
@@ -109,16 +117,22 @@ class Painter {
       const std::vector<int>& order = table_[node.string[0]];
       for (auto it = order.rbegin(); it != order.rend(); ++it)
         for (int c : node.children)
-          if (st.nodes[c].string[0] == *it) paint(st, c, box, lbox, local, node.escape, nullptr);
+          if (st.nodes[c].string[0] == *it && !st.nodes[c].estimate) paint(st, c, box, lbox, local, node.escape, nullptr);
+      // Limb estimates: pieces of this node's cell, disjoint from its children.
+      for (int c : node.children)
+        if (st.nodes[c].estimate) paint(st, c, box, lbox, local, node.escape, nullptr);
     }
     // [5] Add this reflection's own colour (and its escape term below max_depth; for a sampled
     // node, what its mirror reflects, traced).
     const Rgb extra = node.escape - parent_escape;
+    std::unique_ptr<RegionLocator> part;  // phong: made at the first partly covered pixel
     for (int j = box.y0; j < box.y1; ++j)
       for (int x = box.x0; x < box.x1; ++x) {
         const float a = cov[size_t(j - box.y0) * box.width() + (x - box.x0)];
         if (a <= 0) continue;
-        const Rgb col = own_at(node, x, j) + (node.sampled ? reflected(node, x, j) - parent_escape : extra);
+        const Rgb col = node.estimate ? node.estimate_change
+                                      : own_at(node, x, j, a >= 1, part) +
+                                            (node.sampled ? reflected(node, x, j) - parent_escape : extra);
         for (int c = 0; c < 3; ++c) local[3 * at(j, x) + c] += a * col[c];
       }
     if (cov_out) {  // the base: its coverage over the whole local box, for the overlay
@@ -136,19 +150,21 @@ class Painter {
   }
 
   // The node's own term at pixel (i, j): flat is constant; phong is the forced chain's shading
-  // at the pixel centre (chain_colour). A partly covered pixel's centre may lie where the chain
-  // misses its spheres; the nearest of a few points towards the pixel corners is used then.
-  Rgb own_at(const TreeNode& node, int i, int j) const {
+  // (chain_colour) averaged over the pixel's part in the node (region/pixel_field_mean.hpp).
+  // Where the chain misses at every point tried, its colour at an interior point of the node.
+  Rgb own_at(const TreeNode& node, int i, int j, bool covered_whole, std::unique_ptr<RegionLocator>& part) const {
     if (scene_.shading == Shading::kFlat) return node.own;
     const PixelGrid& g = setup_.pixels;
-    static const double kOffsets[][2] = {{0, 0},        {0.25, 0.25},   {-0.25, 0.25},
-                                         {0.25, -0.25}, {-0.25, -0.25}, {0.45, 0.45},
-                                         {-0.45, 0.45}, {0.45, -0.45},  {-0.45, -0.45}};
+    if (!covered_whole && !part) part = std::make_unique<RegionLocator>(node.paint, g.pixel_size());
+    const FieldAt field = [&](Vec2 p, Rgb& c) {
+      ChainColour cc;
+      if (!chain_colour(scene_, cam_, node.string, setup_.max_depth, p.x, p.y, cc)) return false;
+      c = cc.own;
+      return true;
+    };
+    Rgb mean;
+    if (pixel_field_mean(field, g, i, j, covered_whole, part.get(), mean)) return mean;
     ChainColour cc;
-    for (const auto& o : kOffsets)
-      if (chain_colour(scene_, cam_, node.string, setup_.max_depth, g.x_at(i + o[0]),
-                       g.y_at(j + o[1]), cc))
-        return cc.own;
     const Vec2 p = node.paint.interior_point();
     if (chain_colour(scene_, cam_, node.string, setup_.max_depth, p.x, p.y, cc)) return cc.own;
     return node.own;

@@ -7,7 +7,7 @@
 //     [5] add in the colour of this reflection
 //
 // Base spheres are painted back to front by the power of the eye. Regions are the contour
-// primitives' polygons (src/region/reflection_tree.hpp); anti-aliasing uses their exact area
+// primitives' polygons (src/methods/shared/reflection_tree.hpp); anti-aliasing uses their exact area
 // coverage as alpha: clear is pixel *= (1 - cov), add is pixel += cov * colour. Two orders for
 // the reflections inside one mirror (--order, kMpaOrder):
 //   "thesis": the thesis's look-up table: the other spheres sorted by distance from the

@@ -4,11 +4,11 @@
 #include <atomic>
 #include <cstdio>
 
-#include "methods/rt/mirror_sampler.hpp"
+#include "methods/shared/mirror_sampler.hpp"
 #include "region/chain_shading.hpp"
 #include "region/reflection_children.hpp"
 #include "raster/band_loop.hpp"
-#include "methods/region_method.hpp"
+#include "methods/shared/region_method.hpp"
 #include "region/region_samples.hpp"
 #include "core/error.hpp"
 

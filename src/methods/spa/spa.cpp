@@ -10,12 +10,15 @@
 #include "core/progress.hpp"
 #include "methods/spa/spa_edges.hpp"
 #include "raster/pixel_render.hpp"
+#include "methods/shared/limb_estimates.hpp"
+#include "region/pixel_field_mean.hpp"
+#include "region/region_locator.hpp"
 #include "region/chain_shading.hpp"
 #include "region/prune_budget.hpp"
-#include "methods/rt/mirror_sampler.hpp"
+#include "methods/shared/mirror_sampler.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
-#include "region/reflection_tree.hpp"
+#include "methods/shared/reflection_tree.hpp"
 
 namespace catoptric {
 namespace {
@@ -36,9 +39,11 @@ struct Node {
   Rgb last{0.0};           // phong: the last colour computed, for pixels the chain misses
   Region visible;          // held from creation until activation
   RowEdges edges;          // from activation until retirement
+  std::unique_ptr<RegionLocator> part;  // phong: the region's polygon, for partly covered pixels
   int top_row = 0, bottom_row = 0;
   size_t vertices = 0;  // as counted in the pending total
   bool sampled = false;  // under 4 pixels: not searched; its mirror's rays traced (mirror_sampler.hpp)
+  bool estimate = false;  // a limb estimate: adds `colour` (its measured change) over its region
 };
 using NodePtr = std::unique_ptr<Node>;
 
@@ -180,12 +185,13 @@ class Sweep {
       std::vector<Children> children(wave.size());
       parallel_for(wave.size(), threads_, [&](size_t i) {
         Node& n = *wave[i];
-        if (n.level >= depth_) return;
+        if (n.level >= depth_ || n.estimate) return;
         // Under 4 pixels: what its mirror reflects is traced per pixel instead of searched.
         n.sampled = scene_.spheres[n.string[0]].reflectance > 0 && n.visible.area() < kSampleBelowPixels * min_area_;
         if (!n.sampled) children[i] = trace_children(n);
       });
       std::vector<NodePtr> next;
+      std::vector<std::vector<const Node*>> built(wave.size());  // each node's children, for its cell
       for (size_t i = 0; i < wave.size(); ++i) {
         Node& n = *wave[i];
         Children& ch = children[i];
@@ -206,10 +212,29 @@ class Sweep {
           NodePtr c = make_node(child_string(sphere, n.string), &n, std::move(region));
           if (!on_raster(*c)) continue;
           ++st_.nodes_created;
-          if (c->top_row < band_end)
-            next.push_back(std::move(c));
-          else
-            to_bucket(std::move(c));
+          built[i].push_back(c.get());
+          queue(std::move(c), band_end, next);
+        }
+      }
+      // The open leaves of each node's search, sampled in its cell (methods/shared/limb_estimates.hpp),
+      // on the workers; kept in wave order while the pixel budget lasts, as the CTM does.
+      std::vector<std::vector<LimbEstimate>> estimates(wave.size());
+      parallel_for(wave.size(), threads_, [&](size_t i) {
+        if (!children[i].cs.unresolved_leaves.empty())
+          estimates[i] = estimate_limb(*wave[i], built[i], children[i].cs.unresolved_leaves);
+      });
+      for (size_t i = 0; i < wave.size(); ++i) {
+        Node& n = *wave[i];
+        for (LimbEstimate& e : estimates[i]) {
+          const double change = std::max({std::abs(e.change.x), std::abs(e.change.y), std::abs(e.change.z)});
+          if (budget_.try_leave_out(e.region.bbox(), e.region.area(), change)) continue;
+          NodePtr c = make_node(n.string, &n, std::move(e.region));
+          c->level = n.level + 1;
+          c->estimate = true;
+          c->colour = c->last = e.change;
+          if (!on_raster(*c)) continue;
+          ++st_.estimates;
+          queue(std::move(c), band_end, next);
         }
         if (phong_) {  // a first colour for pixels where the chain misses before it ever hits
           ChainColour cc;
@@ -218,11 +243,31 @@ class Sweep {
             n.last = cc.own + cc.escape - n.parent_escape;
         }
         n.edges = RowEdges(n.visible, pix_);
+        if (phong_) n.part = std::make_unique<RegionLocator>(n.visible, pix_.pixel_size());
         n.visible = Region();  // the polygon is now only its edge table
         active_.push_back(std::move(wave[i]));
       }
       wave = std::move(next);
     }
+  }
+
+  // A new node joins this band's next wave, or waits in the bucket of its top row.
+  void queue(NodePtr c, int band_end, std::vector<NodePtr>& next) {
+    if (c->top_row < band_end)
+      next.push_back(std::move(c));
+    else
+      to_bucket(std::move(c));
+  }
+
+  // The node's cell (its visible region minus its built children's) sampled over `leaves`.
+  std::vector<LimbEstimate> estimate_limb(const Node& n, const std::vector<const Node*>& built,
+                                          const std::vector<Box2>& leaves) const {
+    std::vector<int> spheres;
+    std::vector<const Region*> regions;
+    for (const Node* c : built) spheres.push_back(c->string[0]), regions.push_back(&c->visible);
+    const Region cell = n.visible.subtract_all(regions);
+    return limb_estimates(mirrors_, {n.string, n.level, n.weight, spheres}, cell, leaves,
+                          chain_cell_colour(scene_, cam_, n.string, depth_));
   }
 
   // Background plus, from each active node, coverage times its additive colour. Each pixel of
@@ -236,7 +281,9 @@ class Sweep {
       n->edges.add_band(acc_, r0);
       acc_.sweep([&](int r, int c, double cov) {
         if (r >= rows) return;  // the last band may be short
-        const Rgb col = n->sampled ? sampled_colour(*n, r0 + r, c) : phong_ ? shade(*n, r0 + r, c) : n->colour;
+        const Rgb col = n->sampled                 ? sampled_colour(*n, r0 + r, c, cov)
+                        : phong_ && !n->estimate ? shade(*n, r0 + r, c, cov)
+                                                 : n->colour;
         double* p = &band_[(size_t(r) * w + c) * 3];
         p[0] += cov * col.x, p[1] += cov * col.y, p[2] += cov * col.z;
       });
@@ -246,20 +293,26 @@ class Sweep {
     st_.rows_emitted += rows;
   }
 
-  // Phong: the chain's own colour at the pixel centre. Where the forced chain misses (an edge
-  // pixel whose centre lies outside the node), the node's last colour stands in: such a pixel
-  // is only partly covered, and the neighbouring colour is within the field's variation.
-  Rgb shade(Node& n, int row, int col) {
-    ChainColour cc;
-    if (chain_colour(scene_, cam_, n.string, depth_, pix_.x_at(col), pix_.y_at(row), cc))
-      n.last = cc.own + cc.escape - n.parent_escape;
+  // Phong: the chain's own colour averaged over the pixel's part in the node, covered `cov`
+  // (region/pixel_field_mean.hpp). Where the forced chain misses at every point tried, the
+  // node's last colour stands in: such a pixel is only partly covered, and the neighbouring
+  // colour is within the field's variation.
+  Rgb shade(Node& n, int row, int col, double cov) {
+    const FieldAt field = [&](Vec2 p, Rgb& c) {
+      ChainColour cc;
+      if (!chain_colour(scene_, cam_, n.string, depth_, p.x, p.y, cc)) return false;
+      c = cc.own + cc.escape - n.parent_escape;
+      return true;
+    };
+    Rgb mean;
+    if (pixel_field_mean(field, pix_, col, row, cov >= 1, n.part.get(), mean)) n.last = mean;
     return n.last;
   }
 
-  // A sampled node at the pixel: its own term (flat, or phong at the pixel centre) plus what its
+  // A sampled node at the pixel: its own term (flat, or phong over the pixel) plus what its
   // mirror reflects there, traced, in place of its escape term.
-  Rgb sampled_colour(Node& n, int row, int col) {
-    const Rgb shown = phong_ ? shade(n, row, col) : n.colour;  // own + escape - parent's escape
+  Rgb sampled_colour(Node& n, int row, int col, double cov) {
+    const Rgb shown = phong_ ? shade(n, row, col, cov) : n.colour;  // own + escape - parent's escape
     return shown - n.escape + mirrors_.pixel_mean(n.string, n.level, n.weight, pix_, col, row, n.escape);
   }
 

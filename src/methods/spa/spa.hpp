@@ -29,6 +29,7 @@ struct SpaStats {
   size_t pruned_area = 0;        // visible region under one output pixel
   size_t pruned_contribution = 0;
   size_t hidden = 0;       // traced but empty once clipped and hidden by siblings
+  size_t estimates = 0;    // limb estimates made (methods/shared/limb_estimates.hpp)
   // Active: activated and not yet retired. Resident: active plus waiting in a bucket (every
   // polygon held). Vertices: polygon vertices (remaining edges for active nodes).
   size_t active_nodes = 0, resident_nodes = 0, resident_vertices = 0;

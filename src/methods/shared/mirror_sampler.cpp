@@ -1,4 +1,4 @@
-#include "methods/rt/mirror_sampler.hpp"
+#include "methods/shared/mirror_sampler.hpp"
 
 #include "region/reflection_children.hpp"
 

@@ -1,4 +1,4 @@
-#include "methods/region_method.hpp"
+#include "methods/shared/region_method.hpp"
 
 namespace catoptric {
 

@@ -1,12 +1,23 @@
-#include "methods/ctm/limb_estimates.hpp"
+#include "methods/shared/limb_estimates.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
+#include "region/chain_shading.hpp"
 #include "region/region_locator.hpp"
 
 namespace catoptric {
+
+CellColour chain_cell_colour(const Scene& scene, const Camera& camera, const std::vector<int>& string,
+                             int max_depth) {
+  return [&scene, camera, &string, max_depth](Vec2 p, CellShade& c) {
+    ChainColour cc;
+    if (!chain_colour(scene, camera, string, max_depth, p.x, p.y, cc)) return false;
+    c = {cc.total - cc.escape, cc.total};
+    return true;
+  };
+}
 
 std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const SampledNode& node, const Region& cell,
                                          const std::vector<Box2>& leaves, const CellColour& cell_colour,

@@ -25,14 +25,19 @@ struct TreeOptions {
   int max_depth = 0;
   double min_area = 0;  // image-plane units squared: one output pixel
   double min_contribution = 0.5 / 255;
-  // true: each child's painted region is its region minus the overlap pieces where a sibling
-  // hides it (hidden_by_siblings, exact), so siblings are disjoint. false: the whole region,
-  // for methods that resolve siblings themselves (painter's thesis order, z-buffer).
+  // true: each node's painted region is its region minus the overlap pieces where a sibling
+  // hides it (hidden_by_siblings, exact), so siblings are disjoint; the base spheres too (the
+  // eye's children). false: the whole region, for methods that resolve siblings themselves
+  // (painter's thesis order, z-buffer).
   bool exact_siblings = true;
   // A node whose painted region is under this area (image-plane units squared; 0: none) is not
   // searched for reflections: it is marked `sampled`, and the method samples what its mirror
   // reflects (mzm: the ray tracer along each sample's mirror ray).
   double sample_below_area = 0;
+  // N > 0 (with exact_siblings): the open leaves of each node's child search are sampled N x N
+  // and given their measured colour where it matters, as the CTM's limb estimates
+  // (methods/shared/limb_estimates.hpp): estimate nodes. 0: none.
+  int estimate_samples = 0;
   int threads = 0;
   bool progress = false;
   const char* label = "tree";
@@ -45,10 +50,15 @@ struct TreeNode {
   Rgb own{0.0};               // flat shading's own term: weight * C(S0)
   Rgb escape{0.0};            // weight * K(S0) * background where S0's mirror ray escapes, below
                               // max_depth (the ray tracer's escape term)
-  Region paint;               // the region the method paints: base sphere: its whole outline
-                              // (hidden parts are painted over); child: see exact_siblings
+  Region paint;               // the region the method paints: see exact_siblings (for a base
+                              // sphere, the whole outline when false: hidden parts are painted over)
   std::vector<int> children;  // indices into the same subtree, in sphere index order
   bool sampled = false;       // not searched for reflections (TreeOptions::sample_below_area)
+  // A limb estimate (TreeOptions::estimate_samples): `paint` is a piece of the parent's cell that
+  // adds `estimate_change`, its measured colour minus what the cell showed; no own term, no
+  // children.
+  bool estimate = false;
+  Rgb estimate_change{0.0};
 };
 
 // One base sphere's reflections; nodes[0] is the base sphere, children after their parents.

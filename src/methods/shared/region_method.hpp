@@ -3,7 +3,7 @@
 #pragma once
 
 #include "methods/method.hpp"
-#include "region/reflection_tree.hpp"
+#include "methods/shared/reflection_tree.hpp"
 
 namespace catoptric {
 

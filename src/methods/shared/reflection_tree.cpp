@@ -1,4 +1,4 @@
-#include "region/reflection_tree.hpp"
+#include "methods/shared/reflection_tree.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,6 +6,7 @@
 
 #include "core/parallel_for.hpp"
 #include "core/progress.hpp"
+#include "methods/shared/limb_estimates.hpp"
 #include "region/prune_budget.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
@@ -32,7 +33,8 @@ class TreeBuilder {
         cam_(scene),
         grid_(cam_.half_height()),
         opt_(opt),
-        bounds_(scene, opt.max_depth) {}
+        bounds_(scene, opt.max_depth),
+        mirrors_(scene, opt.max_depth) {}
 
   ReflectionTree run() {
     ReflectionTree tree;
@@ -44,6 +46,7 @@ class TreeBuilder {
     const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
     image_ = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
     base_ = base_regions(scene_, cam_, win, grid_, opt_.tol);
+    if (opt_.exact_siblings) visible_bases();
     // Whole base subtrees per worker: no shared state while tracing, and the tree is the same
     // for any thread count.
     Progress progress(opt_.label, double(n), opt_.progress);
@@ -57,6 +60,15 @@ class TreeBuilder {
   }
 
  private:
+  // Exact siblings: each base sphere's region becomes the part no other base sphere hides (the
+  // eye's overlap pieces, resolved as a node's children are), so the bases are disjoint too.
+  void visible_bases() {
+    std::vector<ChildRegion> bases;
+    for (size_t s = 0; s < base_.size(); ++s) bases.push_back({int(s), base_[s].intersect(image_), 0.0});
+    subtract_hidden_by_siblings(scene_, cam_, {}, bases);
+    for (ChildRegion& b : bases) base_[size_t(b.sphere)] = std::move(b.region);
+  }
+
   Subtree build_base(int s) const {
     Subtree st;
     st.sphere = s;
@@ -83,17 +95,18 @@ class TreeBuilder {
 
   // Depth first: the children of nodes[i], then theirs.
   void expand(Subtree& st, size_t i, PruneBudget& budget) const {
-    if (st.nodes[i].level >= opt_.max_depth) return;
+    if (st.nodes[i].level >= opt_.max_depth || st.nodes[i].estimate) return;
     if (opt_.sample_below_area > 0 && scene_.spheres[st.nodes[i].string[0]].reflectance > 0 &&
         st.nodes[i].paint.area() < opt_.sample_below_area) {
       st.nodes[i].sampled = true;
       return;
     }
     std::vector<ChildRegion> kids;
+    ChildRegionStats search;
     {
       const TreeNode& p = st.nodes[i];
       kids = child_regions(scene_, cam_, p.string, p.paint, p.weight, opt_.max_depth - p.level - 1,
-                           bounds_, opt_.min_contribution, opt_.tol, nullptr);
+                           bounds_, opt_.min_contribution, opt_.tol, &search);
       if (opt_.exact_siblings) subtract_hidden_by_siblings(scene_, cam_, p.string, kids);
     }
     for (ChildRegion& k : kids) {
@@ -108,9 +121,43 @@ class TreeBuilder {
       st.nodes.push_back(std::move(child));
       st.nodes[i].children.push_back(int(st.nodes.size()) - 1);
     }
+    if (opt_.estimate_samples > 0 && opt_.exact_siblings && !search.unresolved_leaves.empty())
+      add_estimates(st, i, search.unresolved_leaves, budget);
     // Copy: expanding a child appends to st.nodes.
     const std::vector<int> children = st.nodes[i].children;
     for (int c : children) expand(st, size_t(c), budget);
+  }
+
+  // The node's cell (its painted region minus its children's, which are disjoint), sampled over
+  // the open leaves of its search: estimate children where what the leaves hold changes their
+  // pixel (limb_estimates), each while the pixel budget has room for its change (as the CTM).
+  void add_estimates(Subtree& st, size_t i, const std::vector<Box2>& leaves, PruneBudget& budget) const {
+    const TreeNode& node = st.nodes[i];
+    std::vector<int> spheres;
+    std::vector<const Region*> children;
+    for (int c : node.children) {
+      children.push_back(&st.nodes[size_t(c)].paint);
+      spheres.push_back(st.nodes[size_t(c)].string[0]);
+    }
+    const Region cell = node.paint.subtract_all(children);
+    LimbEstimateOptions eo;
+    eo.samples = opt_.estimate_samples;
+    std::vector<LimbEstimate> estimates =
+        limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves,
+                       chain_cell_colour(scene_, cam_, node.string, opt_.max_depth), eo);
+    for (LimbEstimate& e : estimates) {
+      const double change = std::max({std::abs(e.change.x), std::abs(e.change.y), std::abs(e.change.z)});
+      if (budget.try_leave_out(e.region.bbox(), e.region.area(), change)) continue;
+      TreeNode n;
+      n.string = st.nodes[i].string;
+      n.level = st.nodes[i].level + 1;
+      n.weight = st.nodes[i].weight;
+      n.estimate = true;
+      n.estimate_change = e.change;
+      n.paint = std::move(e.region);
+      st.nodes.push_back(std::move(n));
+      st.nodes[i].children.push_back(int(st.nodes.size()) - 1);
+    }
   }
 
   const Scene& scene_;
@@ -118,6 +165,7 @@ class TreeBuilder {
   Grid grid_;
   TreeOptions opt_;
   ContributionBounds bounds_;
+  MirrorSampler mirrors_;
   Region image_;
   std::vector<Region> base_;  // R(S) of every sphere, within the image
 };

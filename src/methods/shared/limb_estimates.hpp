@@ -6,7 +6,7 @@
 // at depth 1, 98% of the pixels more than 4/255 off the ray tracer were darker). Such a leaf
 // gets, instead of nothing, its area mean: the leaf is sampled on an N x N grid, and each
 // sample in the node's cell (its polygon) follows the node's chain to its mirror S0 and then
-// the ray tracer (methods/rt/mirror_sampler.hpp) with the levels left. The samples whose chain
+// the ray tracer (methods/shared/mirror_sampler.hpp) with the levels left. The samples whose chain
 // exists and whose mirror ray does not go on to a built child give the mean colour there. (The
 // cell is the node's visible region, so no other sphere hides the chain in it: the ray tracer
 // is not asked again for the part of the path the node already knows.) Where that mean differs from what the
@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "contour/reflection_field.hpp"
-#include "methods/rt/mirror_sampler.hpp"
+#include "methods/shared/mirror_sampler.hpp"
 #include "region/region.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
@@ -33,8 +33,11 @@ struct LimbEstimate {
   Rgb change{0.0};   // total minus the mean of what the cell showed at the same samples
 };
 
+// The default N of N x N samples per open leaf, for every region method that makes estimates.
+inline constexpr int kEstimateSamples = 4;
+
 struct LimbEstimateOptions {
-  int samples = 4;                      // N: N x N samples per leaf
+  int samples = kEstimateSamples;       // N: N x N samples per leaf
   // An estimate that would change its leaf's pixel (the change times the share of the leaf's
   // samples in the cell) by less than this in every channel is not made.
   double min_change = 1.0 / 255;
@@ -47,6 +50,11 @@ struct CellShade {
   Rgb own{0.0}, shown{0.0};
 };
 using CellColour = std::function<bool(Vec2, CellShade&)>;
+
+// What a node's cell shows at a point, from the node's forced chain (region/chain_shading.hpp):
+// own, the chain's own terms; shown, those plus the escape term. Flat or phong.
+CellColour chain_cell_colour(const Scene& scene, const Camera& camera, const std::vector<int>& string,
+                             int max_depth);
 
 // The node to sample: its string (S0 first), level and mirror weight, and the spheres of its
 // built children.
