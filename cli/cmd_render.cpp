@@ -7,6 +7,7 @@
 #include "methods/ctm/ctm_render.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "methods/method.hpp"
+#include "methods/shared/region_method.hpp"
 #include "scene/camera.hpp"
 #include "import/scene_or_structure.hpp"
 #include "scene/scene_load.hpp"
@@ -46,7 +47,11 @@ int render_through_driver(RenderArgs& a) {
   drivers::DriverOptions opt = driver_options(a);
   if (!a.size.empty()) parse_size(a.size, "--size", opt.width_px, opt.height_px);
   CtmOptions copt;
-  if (a.tol > 0) copt.tol = a.tol * 2 * Camera(scene).half_height();
+  const Camera cam(scene);
+  if (a.tol > 0)
+    copt.tol = a.tol * 2 * cam.half_height();
+  else if (opt.width_px > 0 && opt.height_px > 0)  // at a size: its pixel, when finer than the scene's
+    copt.tol = default_region_tol(scene, PixelGrid(opt.width_px, opt.height_px, cam.half_width(), cam.half_height()));
   copt.max_depth = a.depth;
   copt.threads = a.threads;
   copt.progress = !a.quiet;
@@ -109,7 +114,7 @@ Action add_render(CLI::App& app) {
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides the scene's max_depth)")->check(CLI::Range(0, 16));
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024))->capture_default_str();
   cmd->add_option("--bit-depth", a->bit_depth, "Bits per channel: 8 or 16")->check(CLI::IsMember({8, 16}))->capture_default_str();
-  cmd->add_option("--tol", a->tol, "ctm, mpa, spa: geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image)")->check(CLI::PositiveNumber);
+  cmd->add_option("--tol", a->tol, "ctm, mpa, spa: geometric tolerance as a fraction of the image height (default: a quarter of the output pixel or of the scene's, whichever is finer)")->check(CLI::PositiveNumber);
   add_method_options(cmd, a->variants);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress line on stderr");
   add_driver_options(cmd, a->drv);

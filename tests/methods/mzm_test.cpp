@@ -7,6 +7,7 @@
 #include "methods/mzm/mzm.hpp"
 #include "picture_check.hpp"
 #include "methods/shared/reflection_tree.hpp"
+#include "methods/shared/region_method.hpp"
 #include "region/region_samples.hpp"
 #include "scene/camera.hpp"
 

@@ -59,10 +59,13 @@ class Painter {
 
  private:
   // One band of rows: background, then each base sphere back to front. A base sphere and its
-  // reflections are painted into a buffer of their own (zero at the start) and laid over the
-  // band with the base's coverage as alpha: frame = frame * (1 - cov) + buffer. For point
-  // samples that is the thesis's clear-then-add on the frame itself; with coverage it keeps the
-  // base's clear from scaling its own reflections at the rim pixels they share with it.
+  // reflections are painted into a buffer of their own (zero at the start). The thesis order
+  // lays it over the band with the base's coverage as alpha: frame = frame * (1 - cov) + buffer
+  // (for point samples the thesis's clear-then-add on the frame itself; with coverage it keeps
+  // the base's clear from scaling its own reflections at the rim pixels they share with it). In
+  // the exact order the bases are disjoint (TreeOptions::exact_siblings), so the buffer is added
+  // with the base's share of the background taken off: alpha would darken every pixel where two
+  // outlines meet.
   void band(int y0, int rows, double* rgb) const {
     const int W = setup_.pixels.width;
     for (size_t p = 0; p < size_t(W) * rows; ++p)

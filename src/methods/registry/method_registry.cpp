@@ -5,6 +5,7 @@
 #include "methods/method.hpp"
 #include "methods/mpa/mpa.hpp"
 #include "methods/mzm/mzm.hpp"
+#include "methods/shared/region_method.hpp"
 #include "methods/rt/rt_method.hpp"
 #include "methods/spa/spa.hpp"
 
@@ -13,7 +14,9 @@ namespace {
 
 void render_ctm_method(const Scene& scene, const RenderRequest& req, RowSink& sink) {
   CtmOptions opt;
-  opt.tol = req.tol;
+  const Camera cam(scene);
+  opt.tol = req.tol > 0 ? req.tol
+                        : default_region_tol(scene, PixelGrid(req.width, req.height, cam.half_width(), cam.half_height()));
   opt.threads = req.threads;
   render_ctm(scene, req, opt, sink);
 }

@@ -19,11 +19,6 @@ size_t ReflectionTree::node_count() const {
   return n;
 }
 
-double default_region_tol(const Scene& scene, const PixelGrid& output) {
-  const double scene_pixel = 2 * Camera(scene).half_height() / scene.height;
-  return 0.25 * std::min(output.pixel_size(), scene_pixel);
-}
-
 namespace {
 
 class TreeBuilder {

@@ -73,12 +73,6 @@ struct ReflectionTree {
   size_t node_count() const;
 };
 
-// The default geometric tolerance of the region methods: a quarter of the output pixel or of
-// the scene's own pixel, whichever is finer (as the CTM's forest is built at the scene's). A
-// picture drawn smaller than the scene still traces the scene's reflections: hundreds of
-// sub-pixel reflections (the molecule) add up to more than the bar allows when traced coarser.
-double default_region_tol(const Scene& scene, const PixelGrid& output);
-
 ReflectionTree build_reflection_tree(const Scene& scene, const TreeOptions& options);
 
 }  // namespace catoptric

@@ -1,6 +1,13 @@
 #include "methods/shared/region_method.hpp"
 
+#include <algorithm>
+
 namespace catoptric {
+
+double default_region_tol(const Scene& scene, const PixelGrid& output) {
+  const double scene_pixel = 2 * Camera(scene).half_height() / scene.height;
+  return 0.25 * std::min(output.pixel_size(), scene_pixel);
+}
 
 MethodSetup method_setup(const Scene& scene, const RenderRequest& req) {
   const Camera cam(scene);

@@ -7,6 +7,14 @@
 
 namespace catoptric {
 
+// The default geometric tolerance of every region method, the CTM's included when it renders at
+// a size: a quarter of the output pixel or of the scene's own pixel, whichever is finer. A
+// picture drawn smaller than the scene still traces the scene's reflections: hundreds of
+// sub-pixel reflections (the molecule) add up to more than the bar allows when traced coarser.
+// A picture drawn larger is traced at its own pixel: the scene's would put its boundaries up to
+// 3/16 of a scene pixel off, several output pixels at 8 times the size.
+double default_region_tol(const Scene& scene, const PixelGrid& output);
+
 // The settings every region method shares: the output pixel grid, tol (RenderRequest::tol, or
 // default_region_tol), max_depth (the request's or the scene's), the area of an output pixel.
 struct MethodSetup {

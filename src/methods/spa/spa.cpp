@@ -18,7 +18,7 @@
 #include "methods/shared/mirror_sampler.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
-#include "methods/shared/reflection_tree.hpp"
+#include "methods/shared/region_method.hpp"
 
 namespace catoptric {
 namespace {
