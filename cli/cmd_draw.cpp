@@ -1,4 +1,5 @@
 // `catoptric draw F.cpf -o OUT`: a forest file through one output driver (docs/drivers.md).
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <iterator>
@@ -22,6 +23,21 @@ std::unique_ptr<forest::FileForestSource> open_forest(const std::string& path) {
   std::string data((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
   return std::make_unique<forest::FileForestSource>(forest::memory_bytes(std::move(data)),
                                                      "<stdin>");
+}
+
+// A forest drawn much larger than it was built for: its boundaries are within 3/4 of its
+// tolerance of the true curves (docs/ctm.md), which at this size is more than the quarter pixel
+// a build at this size would keep to. Said once on stderr, with the --tol that would.
+void warn_if_coarse(const forest::Forest& h, const std::string& path, int width, int height) {
+  if (width <= 0 || height <= 0 || !(h.tolerance > 0)) return;
+  // The picture is scaled to fit the device: one device pixel, in image-plane units.
+  const double pixel = std::max(2 * h.camera.half_width / width, 2 * h.camera.half_height / height);
+  if (h.tolerance <= 0.5 * pixel) return;
+  std::fprintf(stderr,
+               "warning: %s: built to a tolerance of %.3g pixels at %dx%d, so its edges may be up "
+               "to %.2g pixels off; for a quarter pixel, build it with --tol %.3g\n",
+               path.c_str(), h.tolerance / pixel, width, height, 0.75 * h.tolerance / pixel,
+               0.25 * pixel / (2 * h.camera.half_height));
 }
 
 }  // namespace
@@ -53,6 +69,7 @@ Action add_draw(CLI::App& app) {
     OutputFile out(a->output);
     info->draw(*source, opt, out);
     out.commit();
+    warn_if_coarse(source->header(), a->input, opt.width_px, opt.height_px);
     return 0;
   };
 }

@@ -178,6 +178,25 @@ TEST(CliBuild, CpfBytesDoNotDependOnTheThreadCount) {
   }
 }
 
+// A forest drawn far larger than it was built for says so, with the --tol that would do;
+// drawn at its own size it says nothing.
+TEST(CliDraw, ForestDrawnBeyondItsToleranceWarns) {
+  const std::string dir = test::temp_dir();
+  const std::string json = test::source_path("samples/two-spheres.json");
+  ASSERT_EQ(run_cli("build " + json + " -o " + dir + "/coarse.cpf --tol 0.01 -q").exit_code, 0);
+  ASSERT_EQ(run_cli("build " + json + " -o " + dir + "/fine.cpf -q").exit_code, 0);
+  // 0.01 of the height is 3.84 pixels at 384 rows.
+  const auto coarse = run_cli("draw " + dir + "/coarse.cpf -o " + dir + "/c.png --size 512x384");
+  EXPECT_EQ(coarse.exit_code, 0) << coarse.err;
+  EXPECT_NE(coarse.err.find("warning: " + dir + "/coarse.cpf: built to a tolerance of 3.84 pixels"),
+            std::string::npos) << coarse.err;
+  EXPECT_NE(coarse.err.find("--tol 0.000651"), std::string::npos) << coarse.err;  // 1/4 / 384
+  EXPECT_TRUE(test::file_exists(dir + "/c.png"));
+  const auto fine = run_cli("draw " + dir + "/fine.cpf -o " + dir + "/f.png --size 512x384");
+  EXPECT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_EQ(fine.err.find("warning"), std::string::npos) << fine.err;
+}
+
 // ---- a forest damaged only in its last SUBP block, with every CRC made valid again ----
 
 uint32_t get_u32(const std::string& s, size_t at) {
