@@ -51,6 +51,19 @@ TEST(CtmAccuracy, TiltedOrthographic) {
 }
 // The molecule (103 spheres, depth 3) at full depth: its build takes a few seconds since the
 // certified cell search (region/child_search.hpp).
+// `render --method ctm --size` larger than the scene's image (the registry's ctm, as the CLI and
+// the bench call it): the forest is traced at a quarter of the output pixel, not of the scene's
+// (default_region_tol). Until 2026-12-23 it was the scene's: five-balls with a 128-row image
+// drawn at 512 had 98.91% of pixels within 4/255 (a miss) and 48/255 at worst; now 99.74%, 16/255.
+TEST(CtmAccuracy, RenderedLargerThanTheSceneTracesAtTheOutputPixel) {
+  Scene scene = sample("five-balls.json");
+  scene.width = scene.height = 128;
+  const ImageDiff d = test::method_against_rt("five-balls at 128 drawn at 512", scene, 512,
+                                              find_render_method("ctm")->render, RenderRequest{});
+  expect_bar("five-balls at 128 drawn at 512", d);
+  EXPECT_LT(d.max_abs, 30.0 / 255) << d.summary();
+}
+
 TEST(CtmAccuracy, Molecule) { expect_bar("molecule", ctm_against_rt(sample("molecule.json"), 512)); }
 
 // A real protein fragment from its PDB file (491 atom balls of 4 to 6 px, phong), with
