@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/device_path.hpp"
+#include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "pdf/function_shadings.hpp"
@@ -121,6 +122,35 @@ FieldFill field_fill(const PaintShape& shape) {
   return fill;
 }
 
+// A small phong shape's field as one linear gradient, when one is within the tiles' tolerance
+// (2/255) of the field over the shape (common/field_tiles.hpp: the fit the SVG driver makes per
+// tile); null otherwise, and for shapes over kGradientShapeMax device units across, which get
+// the exact function shading. A molecule's reflections are thousands of shapes a few points
+// across, where a PostScript program costs about 900 bytes and MuPDF samples each on a 32 x 32
+// grid; a gradient costs a fraction of that and every viewer draws it natively
+// (docs/drivers.md, "Small phong shapes").
+constexpr double kGradientShapeMax = 24;
+cairo_pattern_t* small_shape_gradient(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
+  double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  for (const auto& loop : shape.loops)
+    for (const forest::Bezier& b : loop)
+      for (const Point& p : b.p) {
+        const Point d = page.map(p);
+        x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
+      }
+  if (!(x1 - x0 <= kGradientShapeMax && y1 - y0 <= kGradientShapeMax)) return nullptr;
+  TileOptions o;
+  o.max_stops = 2;
+  const std::vector<GradientTile> tiles = shape_field_tiles(f, page, shape, o);
+  if (tiles.size() != 1) return nullptr;
+  const GradientTile& t = tiles[0];
+  cairo_pattern_t* g = cairo_pattern_create_linear(t.from.x, t.from.y, t.to.x, t.to.y);
+  for (const GradientStop& s : t.stops)
+    cairo_pattern_add_color_stop_rgb(g, s.offset, clamp01(s.colour.r), clamp01(s.colour.g), clamp01(s.colour.b));
+  cairo_pattern_set_extend(g, CAIRO_EXTEND_PAD);
+  return g;
+}
+
 // The picture in the painter's plan (common/paint_plan.hpp): whole regions in order, each
 // boundary anti-aliased once. Phong shapes get placeholders, listed in `fills`.
 void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
@@ -143,8 +173,13 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
     if (shape.cell && !shape.cell->colour.is_constant()) {
       pattern = mesh_pattern(page, shape.cell->colour);  // per cell: the Coons mesh itself
     } else if (!shape.cell && plan.phong && !shape.flat) {
-      fills.push_back(field_fill(shape));
-      pattern = placeholder(page, fills.back(), shape.colour);
+      // (Cairo writes a gradient fill with the `sh` operator, not as a pattern fill, so the
+      // placeholders stay matched to `fills` in order.)
+      pattern = small_shape_gradient(f, page, shape);
+      if (!pattern) {
+        fills.push_back(field_fill(shape));
+        pattern = placeholder(page, fills.back(), shape.colour);
+      }
     }
     if (pattern) {
       cairo_set_source(cr, pattern);

@@ -88,8 +88,19 @@ PsExpr ps_near_root(const PsExpr& disc, const PsExpr& b, const PsExpr& c) {
 std::string ps_number(double v) {
   if (!std::isfinite(v))
     throw std::runtime_error("pdf driver: a non-finite number in a shading function");
+  // At most kPsNumberChars characters: Ghostscript (10.0) drops a whole shading, with only
+  // "error in pattern", when a number in its function has 17 or more (2435.820023479206, a
+  // molecule's eye distance squared, did: 3AL1 drew 50 of its 483 balls). Twelve decimals at
+  // most, fewer as the integer part grows; a number this large the field never needs.
+  const double mag = std::fabs(v);
+  if (mag >= 1e12) throw std::runtime_error("pdf driver: a number too large for a shading function");
+  const int int_digits = mag < 1 ? 1 : int(std::floor(std::log10(mag))) + 1;
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.12f", v);
+  // (Rounding may add an integer digit, 9.9999999999999 -> 10.000000000000: then one fewer.)
+  for (int decimals = std::clamp(kPsNumberChars - 2 - int_digits, 0, 12);; --decimals) {
+    const int n = std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
+    if (n <= kPsNumberChars || decimals == 0) break;
+  }
   std::string s = buf;
   while (s.back() == '0') s.pop_back();
   if (s.back() == '.') s.pop_back();

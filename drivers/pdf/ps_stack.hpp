@@ -33,7 +33,9 @@ PsExpr ps_pow(const PsExpr& a, double exponent);  // a^exponent, a >= 0
 // or the point of closest approach where the ray misses.
 PsExpr ps_near_root(const PsExpr& disc, const PsExpr& b, const PsExpr& c);
 
-// PDF number syntax: no exponent, at most 12 decimals, trailing zeros dropped.
+// PDF number syntax: no exponent, at most 12 decimals and kPsNumberChars characters (fewer
+// decimals as the integer part grows; Ghostscript rejects 17 or more), trailing zeros dropped.
+inline constexpr int kPsNumberChars = 15;
 std::string ps_number(double v);
 
 class PsStack {

@@ -12,6 +12,7 @@
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "pdf/ps_field.hpp"
+#include "pdf/ps_stack.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
@@ -68,6 +69,29 @@ void expect_programs_match_the_field(const forest::Forest& f) {
   }
   // gs computes in single precision.
   EXPECT_LT(worst, 2e-4) << "over " << f.nodes.size() << " nodes";
+}
+
+// Numbers as the PDF interpreters take them: no exponent, at most kPsNumberChars characters
+// (Ghostscript's PDF interpreter drops a function with one of 17), and as close to the value as
+// that allows: 12 decimals, fewer only as the integer part grows.
+TEST(VectorPsField, NumbersFitThePdfInterpreters) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> exponent(-9, 11.9), sign(-1, 1);
+  for (int k = 0; k < 20000; ++k) {
+    const double v = std::copysign(std::pow(10.0, exponent(rng)), sign(rng));
+    const std::string s = drivers::ps_number(v);
+    ASSERT_LE(int(s.size()), drivers::kPsNumberChars) << s;
+    ASSERT_EQ(s.find_first_of("eE"), std::string::npos) << s;
+    const double back = std::stod(s);
+    const double mag = std::fabs(v);
+    const int int_digits = mag < 1 ? 1 : int(std::floor(std::log10(mag))) + 1;
+    // Half the last decimal, plus the doubles' own rounding of v and of the text read back.
+    ASSERT_LE(std::fabs(back - v), 0.5 * std::pow(10.0, -std::min(12, 13 - int_digits)) + 1e-15 * mag)
+        << v << " written " << s;
+  }
+  EXPECT_EQ(drivers::ps_number(2435.820023479206), "2435.820023479");
+  EXPECT_EQ(drivers::ps_number(-9.9999999999999), "-10");
+  EXPECT_EQ(drivers::ps_number(-0.0), "0");
 }
 
 TEST(VectorPsField, GhostscriptEvaluatesThePhongPairFieldsAsTheForest) {

@@ -15,6 +15,7 @@
 
 #include "drivers_vector/viewer_support.hpp"
 #include "forest/file/forest_file.hpp"
+#include "import/scene_or_structure.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "raster/png_read.hpp"
@@ -189,6 +190,27 @@ TEST(VectorViewers, RandomScenes) {
     check_viewers(name, f, 512, phong, dir);
     run_shell("rm -rf '" + dir + "'");
   }
+}
+
+// 3AL1 at depth 0 through the pdf driver, in Ghostscript. Its PostScript functions carry
+// numbers as long as the eye's distance squared (2435.820023479206): Ghostscript 10 drops a
+// shading whose function has a number of 17 characters or more, with only "error in pattern",
+// and drew 50 of the 483 balls (mean 14.9/255 off the png driver at 800 x 510; 3.0/255 with
+// the numbers cut to 15 characters, drivers/pdf/ps_stack.hpp). The bound is far from both:
+// what it catches is balls missing, not the viewer's sampling of the fields.
+TEST(VectorViewers, GhostscriptDrawsEveryBallOfAMolecule) {
+  require_viewer(Viewer::kGhostscript);
+  Scene s = import::load_scene_or_structure(source_path("samples/3al1.pdb")).scene;
+  CtmOptions c;
+  c.max_depth = 0;
+  const std::string dir = temp_dir(), cpf = dir + "/3al1.cpf";
+  forest::write_forest_file(ctm_to_forest(s, ctm_build(s, c)), cpf);
+  const int w = 400, h = 255;
+  draw(cpf, "png", dir + "/3al1.png", w, h);
+  draw(cpf, "pdf", dir + "/3al1.pdf", w, h);
+  const ViewDiff d = view_diff(read_png(dir + "/3al1.png"), view(Viewer::kGhostscript, dir + "/3al1.pdf", w, h, dir));
+  EXPECT_LT(255 * d.mean, 6.0) << "Ghostscript's picture is " << 255 * d.mean << "/255 off on average";
+  run_shell("rm -rf '" + dir + "'");
 }
 
 }  // namespace
