@@ -10,11 +10,9 @@ namespace {
 using forest::Bezier;
 using forest::Colour;
 using forest::CoonsPatch;
+using forest::lerp;
 using forest::Point;
 
-Point lerp(Point a, Point b, double t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
-}
 Point add(Point a, Point b) {
   return {a.x + b.x, a.y + b.y};
 }

@@ -22,10 +22,6 @@ std::string Forest::node_name(uint32_t node) const {
 namespace catoptric::forest {
 namespace {
 
-Point lerp(const Point& a, const Point& b, double t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
-}
-
 double x_at(const Bezier& c, double t) {
   const double s = 1 - t;
   return s * s * s * c.p[0].x + 3 * s * s * t * c.p[1].x + 3 * s * t * t * c.p[2].x + t * t * t * c.p[3].x;

@@ -184,6 +184,11 @@ inline Point snap_to_grid(const Point& p, double q) {
   return {double(int64_t(std::llround(p.x / q))) * q, double(int64_t(std::llround(p.y / q))) * q};
 }
 
+// The point a fraction t of the way from a to b.
+inline Point lerp(const Point& a, const Point& b, double t) {
+  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+}
+
 // The segment's point at parameter t (Bernstein form).
 inline Point bezier_point(const Bezier& b, double t) {
   const double s = 1 - t;

@@ -20,11 +20,8 @@ namespace {
 using drivers::DeviceLoop;
 using drivers::VectorPage;
 using forest::Bezier;
+using forest::lerp;
 using forest::Point;
-
-Point lerp(Point a, Point b, double t) {
-  return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
-}
 
 // Dense samples of a loop: 400 per cubic, whose chords are far within any tolerance tested.
 std::vector<Point> samples_of(const std::vector<Bezier>& loop) {

@@ -228,8 +228,7 @@ class Builder {
     // Left out, like a reflection too small to build, while the pixel budget has room for what
     // it changes (measured here, not bounded): so with the budget off (--prune-budget 255) the
     // forest holds no estimates.
-    const double change = std::max({std::abs(e.change.x), std::abs(e.change.y), std::abs(e.change.z)});
-    if (budget_.try_leave_out(e.region.bbox(), e.region.area(), change)) return;
+    if (budget_.try_leave_out(e.region.bbox(), e.region.area(), e.largest_change())) return;
     const CtmNode& parent = result_.nodes[size_t(parent_index)];
     CtmNode n;
     n.string = parent.string;

@@ -16,6 +16,8 @@
 // forest marks it (forest-format.md, estimate nodes) and `catoptric build` counts them.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <vector>
 
@@ -31,6 +33,8 @@ struct LimbEstimate {
   Region region;     // the leaf's part of the node's cell
   Rgb total{0.0};    // mean colour of the samples in the cell: what the piece shows
   Rgb change{0.0};   // total minus the mean of what the cell showed at the same samples
+  // What the estimate changes its piece by, in its most changed channel (for the pixel budget).
+  double largest_change() const { return std::max({std::abs(change.x), std::abs(change.y), std::abs(change.z)}); }
 };
 
 // The default N of N x N samples per open leaf, for every region method that makes estimates.

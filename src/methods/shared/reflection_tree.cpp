@@ -141,8 +141,7 @@ class TreeBuilder {
         limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves,
                        chain_cell_colour(scene_, cam_, node.string, opt_.max_depth), eo);
     for (LimbEstimate& e : estimates) {
-      const double change = std::max({std::abs(e.change.x), std::abs(e.change.y), std::abs(e.change.z)});
-      if (budget.try_leave_out(e.region.bbox(), e.region.area(), change)) continue;
+      if (budget.try_leave_out(e.region.bbox(), e.region.area(), e.largest_change())) continue;
       TreeNode n;
       n.string = st.nodes[i].string;
       n.level = st.nodes[i].level + 1;

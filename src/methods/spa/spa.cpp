@@ -226,8 +226,7 @@ class Sweep {
       for (size_t i = 0; i < wave.size(); ++i) {
         Node& n = *wave[i];
         for (LimbEstimate& e : estimates[i]) {
-          const double change = std::max({std::abs(e.change.x), std::abs(e.change.y), std::abs(e.change.z)});
-          if (budget_.try_leave_out(e.region.bbox(), e.region.area(), change)) continue;
+          if (budget_.try_leave_out(e.region.bbox(), e.region.area(), e.largest_change())) continue;
           NodePtr c = make_node(n.string, &n, std::move(e.region));
           c->level = n.level + 1;
           c->estimate = true;
