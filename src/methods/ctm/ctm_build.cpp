@@ -73,24 +73,38 @@ class Builder {
     return n;
   }
 
+  // A base sphere's visible region is its outline minus the outlines of the spheres in front of
+  // it. Only those whose boxes meet its own can take anything away, so each is cut by its few
+  // neighbours in one Clipper call (on the worker threads) instead of by the growing union of
+  // everything in front, which made the level quadratic in the number of spheres.
   void build_base() {
-    Region covered(grid_);
     const size_t n = scene_.spheres.size();
     result_.levels[0].possible = n;
     const Box2 win{{-cam_.half_width() - pixel_, -cam_.half_height() - pixel_},
                    {cam_.half_width() + pixel_, cam_.half_height() + pixel_}};
     const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, opt_.lattice_cells);
-    for (int s : base_sphere_order(scene_)) {
-      const Region r = regions[s].intersect(image_);
+    const std::vector<int> order = base_sphere_order(scene_);
+    std::vector<Region> outline(order.size(), Region(grid_)), visible(order.size(), Region(grid_));
+    std::vector<BBox2> box(order.size());
+    parallel_for(order.size(), opt_.threads, [&](size_t k) {
+      outline[k] = regions[size_t(order[k])].intersect(image_);
+      box[k] = outline[k].bbox();
+    });
+    parallel_for(order.size(), opt_.threads, [&](size_t k) {
+      if (outline[k].empty()) return;
+      std::vector<const Region*> front;
+      for (size_t j = 0; j < k; ++j)
+        if (!outline[j].empty() && box[j].overlaps(box[k])) front.push_back(&outline[j]);
+      visible[k] = outline[k].subtract_all(front);
+    });
+    for (size_t k = 0; k < order.size(); ++k) {
       ++result_.levels[0].candidates;
-      const Region visible = r.subtract(covered);
-      covered = covered.unite(r);
-      if (visible.empty()) {
+      if (visible[k].empty()) {
         ++result_.levels[0].empty;
         continue;
       }
       ++result_.levels[0].built;
-      result_.nodes.push_back(make_node({s}, -1, visible));
+      result_.nodes.push_back(make_node({order[k]}, -1, std::move(visible[k])));
     }
   }
 
