@@ -86,16 +86,70 @@ Region Region::rectangle(const Grid& grid, double x0, double y0, double x1, doub
   return from_loops(grid, {{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}});
 }
 
+namespace {
+struct IntBox {
+  ClipperLib::cInt x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  bool meets(const IntBox& o) const { return x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1; }
+};
+IntBox box_of(const Path& p) {
+  IntBox b{p[0].X, p[0].Y, p[0].X, p[0].Y};
+  for (const IntPoint& q : p)
+    b.x0 = std::min(b.x0, q.X), b.y0 = std::min(b.y0, q.Y), b.x1 = std::max(b.x1, q.X), b.y1 = std::max(b.y1, q.Y);
+  return b;
+}
+IntBox box_of(const std::vector<IntBox>& boxes) {
+  IntBox b = boxes[0];
+  for (const IntBox& q : boxes)
+    b.x0 = std::min(b.x0, q.x0), b.y0 = std::min(b.y0, q.y0), b.x1 = std::max(b.x1, q.x1), b.y1 = std::max(b.y1, q.y1);
+  return b;
+}
+// The loops whose boxes meet `box`. A loop whose box misses it has winding number 0 at every
+// point of `box`, so the region these give agrees with the whole region there, vertex for vertex.
+Paths meeting(const Paths& paths, const std::vector<IntBox>& boxes, const IntBox& box) {
+  Paths out;
+  for (size_t i = 0; i < paths.size(); ++i)
+    if (boxes[i].meets(box)) out.push_back(paths[i]);
+  return out;
+}
+// Of the subtracted loops, those that miss the subject's box change nothing (as in intersect).
+IntBox box_of(const Paths& paths) {
+  std::vector<IntBox> boxes;
+  for (const Path& p : paths) boxes.push_back(box_of(p));
+  return box_of(boxes);
+}
+Paths loops_meeting(const Paths& clip, const IntBox& box) {
+  Paths out;
+  for (const Path& p : clip)
+    if (box_of(p).meets(box)) out.push_back(p);
+  return out;
+}
+}  // namespace
+
+// The intersection lies in both regions' boxes, so each operand's loops that miss the other's
+// box are left out before the sweep (Clipper's cost grows with all the edges it is given).
 Region Region::intersect(const Region& o) const {
   Region r(impl_->grid);
-  if (!empty() && !o.empty()) r.impl_->paths = execute(ClipperLib::ctIntersection, impl_->paths, o.impl_->paths);
+  if (empty() || o.empty()) return r;
+  const Paths &a = impl_->paths, &b = o.impl_->paths;
+  if (a.size() + b.size() <= 2) {
+    r.impl_->paths = execute(ClipperLib::ctIntersection, a, b);
+    return r;
+  }
+  std::vector<IntBox> ba, bb;
+  for (const Path& p : a) ba.push_back(box_of(p));
+  for (const Path& p : b) bb.push_back(box_of(p));
+  const IntBox box_a = box_of(ba), box_b = box_of(bb);
+  if (!box_a.meets(box_b)) return r;
+  r.impl_->paths = execute(ClipperLib::ctIntersection, meeting(a, ba, box_b), meeting(b, bb, box_a));
   return r;
 }
 
 Region Region::subtract(const Region& o) const {
   if (o.empty() || empty()) return *this;
+  const Paths clip = loops_meeting(o.impl_->paths, box_of(impl_->paths));
+  if (clip.empty()) return *this;
   Region r(impl_->grid);
-  r.impl_->paths = execute(ClipperLib::ctDifference, impl_->paths, o.impl_->paths);
+  r.impl_->paths = execute(ClipperLib::ctDifference, impl_->paths, clip);
   return r;
 }
 
@@ -104,8 +158,12 @@ Region Region::subtract_all(const std::vector<const Region*>& others) const {
   Clipper c;
   c.AddPaths(impl_->paths, ClipperLib::ptSubject, true);
   bool any = false;
+  const IntBox box = box_of(impl_->paths);
   for (const Region* o : others)
-    if (o && !o->empty()) c.AddPaths(o->impl_->paths, ClipperLib::ptClip, true), any = true;
+    if (o && !o->empty()) {
+      const Paths clip = loops_meeting(o->impl_->paths, box);
+      if (!clip.empty()) c.AddPaths(clip, ClipperLib::ptClip, true), any = true;
+    }
   if (!any) return *this;
   Region r(impl_->grid);
   c.Execute(ClipperLib::ctDifference, r.impl_->paths, ClipperLib::pftNonZero, ClipperLib::pftNonZero);

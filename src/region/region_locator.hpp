@@ -16,12 +16,15 @@ class RegionLocator {
   // p lies in the region: the winding number of its loops about p is positive (as Region's own
   // fill rule). A point on an edge may fall either side.
   bool contains(Vec2 p) const;
+  // Some edge of the region meets the closed box (touching counts). Where none does,
+  // the box lies wholly inside the region or wholly outside it, as any one point of it does.
+  bool meets_edges(const BBox2& box) const;
 
  private:
   struct Edge {
     Vec2 a, b;
   };
-  std::vector<std::vector<Edge>> strips_;
+  std::vector<std::vector<Edge>> strips_;  // horizontal edges too (they cross no row)
   double y0_ = 0, strip_ = 1;
 };
 

@@ -73,6 +73,38 @@ TEST(RegionLocator, AgreesWithRegionContains) {
   EXPECT_GT(inside, queries / 10);  // the queries are not all outside
 }
 
+// meets_edges against the exact overlap area (Clipper): where no edge meets a box, the box is
+// wholly inside or wholly outside; where the overlap is partial, some edge meets it. Boxes of
+// all sizes, axis-aligned edges among them (the ring's and the sliver's are not, the rectangle
+// fixture's are).
+TEST(RegionLocator, MeetsEdgesExactlyWhereABoxIsCut) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  const Grid grid(1.0);
+  int clear = 0, cut = 0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Region region = trial % 5 == 4 ? Region::rectangle(grid, 0.25, 0.3, 0.75, 0.6)
+                                         : random_region(trial, rng, grid);
+    const RegionLocator locator(region, 0.01 + 0.1 * u(rng));
+    for (int q = 0; q < 200; ++q) {
+      const double side = std::pow(10.0, -3 + 2.5 * u(rng));
+      const double x = 1.2 * u(rng) - 0.1, y = 1.2 * u(rng) - 0.1;
+      const BBox2 box{x, y, x + side, y + side};
+      const double overlap = Region::rectangle(grid, box.x0, box.y0, box.x1, box.y1).intersect(region).area();
+      const double share = overlap / (side * side);  // within 1e-8: the box is rounded to the grid
+      if (!locator.meets_edges(box)) {
+        ++clear;
+        EXPECT_TRUE(share < 1e-7 || share > 1 - 1e-7) << trial << " " << q << ": " << share;
+        EXPECT_EQ(share > 0.5, region.contains({x + side / 2, y + side / 2})) << trial << " " << q;
+      } else if (share > 1e-6 && share < 1 - 1e-6) {
+        ++cut;
+      }
+    }
+  }
+  EXPECT_GT(clear, 1000);  // both kinds occur
+  EXPECT_GT(cut, 1000);
+}
+
 TEST(RegionLocator, EmptyRegionHoldsNothing) {
   const Grid grid(1.0);
   const RegionLocator locator(Region(grid), 0.1);

@@ -77,6 +77,58 @@ TEST(Region, BooleanOperationsMatchCgal) {
   }
 }
 
+// Many loops a side, as the CTM's cells have (a mirror with dozens of holes): intersect and
+// subtract leave out the loops that miss the other operand's box before Clipper runs, which
+// must change nothing. Loops are scattered over a jittered lattice, some with holes, and
+// sometimes inside one big loop (so the small ones become holes), filled even-odd; CGAL's
+// symmetric difference of the same loops is the same set.
+TEST(Region, ManyLoopBooleanOperationsMatchCgal) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Grid g(1.0);
+  auto scatter = [&](int trial, double offset, std::vector<Polygon>& loops, CgalSet& set) {
+    if (trial % 3 == 0) loops.push_back({{-1.2 + offset, -1.1}, {0.9, -1.2 + offset}, {1.1, 1.0}, {-1.0, 0.8 + offset}});
+    for (int i = 0; i < 8; ++i)
+      for (int j = 0; j < 8; ++j) {
+        if (rng() % 3 == 0) continue;
+        const Vec2 c{-0.875 + 0.25 * i + offset + 0.03 * u(rng), -0.875 + 0.25 * j + 0.03 * u(rng)};
+        loops.push_back(star(rng, c, 0.1, 5 + int(rng() % 12)));
+        if (rng() % 2) loops.push_back(star(rng, c, 0.025, 5 + int(rng() % 6)));
+      }
+    for (const Polygon& l : loops) set.symmetric_difference(CgalSet(to_cgal(g, l)));
+  };
+  for (int trial = 0; trial < 30; ++trial) {
+    std::vector<Polygon> la, lb, lc;
+    CgalSet ca, cb, cc;
+    scatter(trial, 0.0, la, ca);
+    scatter(trial + 1, 0.11 + 0.01 * (trial % 7), lb, cb);
+    scatter(trial + 2, -0.3, lc, cc);
+    // A third operand far off for subtract_all: every one of its loops misses A's box.
+    if (trial % 2) {
+      lc.clear(), cc.clear();
+      lc.push_back(star(rng, {5, 5}, 0.5, 9));
+      cc = CgalSet(to_cgal(g, lc[0]));
+    }
+    const Region ra = Region::from_loops(g, la), rb = Region::from_loops(g, lb), rc = Region::from_loops(g, lc);
+    ASSERT_NEAR(ra.area(), cgal_area(ca), 1e-9) << trial;
+    CgalSet ci = ca, cd = ca, cdd = ca;
+    ci.intersection(cb);
+    cd.difference(cb);
+    cdd.difference(cb);
+    cdd.difference(cc);
+    EXPECT_NEAR(ra.intersect(rb).area(), cgal_area(ci), 1e-9) << trial;
+    EXPECT_NEAR(rb.intersect(ra).area(), cgal_area(ci), 1e-9) << trial;
+    EXPECT_NEAR(ra.subtract(rb).area(), cgal_area(cd), 1e-9) << trial;
+    EXPECT_NEAR(ra.subtract_all({&rb, &rc}).area(), cgal_area(cdd), 1e-9) << trial;
+    // A small window onto A, as the limb estimates cut their tiles: most of A's loops miss it.
+    const Region w = Region::rectangle(g, -0.3, -0.2, 0.05, 0.1);
+    CgalSet cw(to_cgal(g, {{-0.3, -0.2}, {0.05, -0.2}, {0.05, 0.1}, {-0.3, 0.1}}));
+    cw.intersection(ca);
+    EXPECT_NEAR(w.intersect(ra).area(), cgal_area(cw), 1e-12) << trial;
+    EXPECT_NEAR(ra.intersect(w).area(), cgal_area(cw), 1e-12) << trial;
+  }
+}
+
 TEST(Region, ComponentsAndInteriorPoints) {
   const Grid g(1.0);
   // A square with a square hole and an island in the hole: two components.

@@ -66,7 +66,12 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     // What the estimate changes in the leaf's pixel: the change over the leaf's share in the cell.
     const double share = double(count) / (n * n);
     if (share * std::max({std::abs(change.x), std::abs(change.y), std::abs(change.z)}) < opt.min_change) continue;
-    Region piece = Region::rectangle(cell.grid(), leaf.lo.x, leaf.lo.y, leaf.hi.x, leaf.hi.y).intersect(tile_of(leaf));
+    // A leaf that no edge of the cell meets, with its samples inside, lies wholly in the cell.
+    Region piece = Region::rectangle(cell.grid(), leaf.lo.x, leaf.lo.y, leaf.hi.x, leaf.hi.y);
+    // (The box widened by a grid step: the rectangle's corners are rounded to the grid.)
+    const double g = cell.grid().unit;
+    if (share < 1 || in_cell.meets_edges({leaf.lo.x - g, leaf.lo.y - g, leaf.hi.x + g, leaf.hi.y + g}))
+      piece = piece.intersect(tile_of(leaf));
     if (piece.empty()) continue;
     out.push_back({std::move(piece), total, change});
   }
