@@ -7,10 +7,19 @@ namespace catoptric {
 
 void region_sample_spans(const Region& region, const PixelGrid& grid, const PixelBox& box,
                          SampleSpans& spans) {
+  if (box.empty()) {
+    spans.assign(std::max(0, box.height()), {});
+    return;
+  }
+  region_sample_spans(region.loops(), grid, box, spans);
+}
+
+void region_sample_spans(const std::vector<Polygon>& loops, const PixelGrid& grid, const PixelBox& box,
+                         SampleSpans& spans) {
   spans.assign(std::max(0, box.height()), {});
   if (box.empty()) return;
   std::vector<std::vector<double>> xs(box.height());  // crossings per row, in column units
-  for (const Polygon& loop : region.loops()) {
+  for (const Polygon& loop : loops) {
     const size_t n = loop.size();
     for (size_t k = 0; k < n; ++k) {
       const Vec2& p = loop[k];

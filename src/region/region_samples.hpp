@@ -20,5 +20,8 @@ namespace catoptric {
 using SampleSpans = std::vector<std::vector<std::pair<int, int>>>;
 void region_sample_spans(const Region& region, const PixelGrid& grid, const PixelBox& box,
                          SampleSpans& spans);
+// The same from the region's loops (Region::loops()), for callers that sample one region often.
+void region_sample_spans(const std::vector<Polygon>& loops, const PixelGrid& grid, const PixelBox& box,
+                         SampleSpans& spans);
 
 }  // namespace catoptric

@@ -22,10 +22,11 @@ using test::sample_scene;
 // samples meet the bar at 512 pixels; at 256 a pixel is twice as large on the scene and the
 // edges need 8 x 8 (rt --spp 4 itself only just meets it there: 99.0% on five-balls).
 ImageDiff mzm(const std::string& key, const Scene& scene, int size, int spp = 4,
-              const std::string& z = "ray") {
+              const std::string& z = "ray", const std::string& aa = "adaptive") {
   RenderRequest t;
   t.spp = spp;
   t.variants["z"] = z;
+  t.variants["aa"] = aa;
   return method_against_rt(key, scene, size, render_mzm, t);
 }
 
@@ -86,14 +87,53 @@ TEST(MzmAccuracy, TiltedOrthographic) {
 }
 
 // A z-buffer is point sampled: one sample a pixel leaves staircase edges that sampling 4 x 4
-// smooths; the error must fall with the samples.
+// smooths; the error must fall with the samples (without the adaptive refinement, which would
+// hide the difference).
 TEST(MzmSampling, MoreSamplesPerPixelAreMoreAccurate) {
   const Scene s = sample_scene("two-spheres");
-  const ImageDiff one = mzm("two-spheres", s, 512, 1), four = mzm("two-spheres", s, 512, 4);
+  const ImageDiff one = mzm("two-spheres", s, 512, 1, "ray", "none"),
+                  four = mzm("two-spheres", s, 512, 4, "ray", "none");
   std::cout << "[ accuracy ] spp 1: " << one.summary() << "\n[ accuracy ] spp 4: " << four.summary()
             << "\n";
   EXPECT_GT(one.mean_abs, 2 * four.mean_abs);
   EXPECT_LT(one.within_4, four.within_4);
+}
+
+// The adaptive anti-aliasing renders a pixel whose 4 x 4 samples differ by more than 3/255
+// again with 16 x 16: that pixel is then exactly the z-buffer's at --spp 16 (same tree: the
+// tolerance is fixed here, as it otherwise follows the samples), every other pixel exactly the
+// plain 4 x 4 one. And it is closer to the ray tracer than the plain 4 x 4 on a small picture,
+// where edges are many of the pixels (five-balls at 64 px).
+TEST(MzmAdaptive, RefinedPixelsAreTheZBufferAtFourTimesTheSamples) {
+  const Scene s = sample_scene("five-balls");
+  RenderRequest req = test::sized_request(s, 96);
+  req.tol = 2 * Camera(s).half_height() / 96 / 64;
+  auto render = [&](int spp, const char* aa) {
+    RenderRequest r = req;
+    r.spp = spp;
+    r.variants["aa"] = aa;
+    Image img(r.width, r.height);
+    render_mzm(s, r, img);
+    return img;
+  };
+  const Image adaptive = render(4, "adaptive"), plain = render(4, "none"), fine = render(16, "none");
+  size_t refined = 0, pixels = size_t(req.width) * req.height;
+  for (size_t p = 0; p < pixels; ++p) {
+    bool is_fine = true, is_plain = true;
+    for (int k = 0; k < 3; ++k) {
+      is_fine = is_fine && adaptive.rgb[3 * p + k] == fine.rgb[3 * p + k];
+      is_plain = is_plain && adaptive.rgb[3 * p + k] == plain.rgb[3 * p + k];
+    }
+    EXPECT_TRUE(is_fine || is_plain) << "pixel " << p;
+    refined += is_fine && !is_plain;
+  }
+  EXPECT_GT(refined, pixels / 50);  // the edges
+  EXPECT_LT(refined, pixels / 2);   // not everything
+
+  const ImageDiff a = mzm("five-balls", s, 64, 4), n = mzm("five-balls", s, 64, 4, "ray", "none");
+  std::cout << "[ accuracy ] 64 px, adaptive: " << a.summary() << "\n[ accuracy ] 64 px, none: " << n.summary() << "\n";
+  EXPECT_LT(a.mean_abs, 0.5 * n.mean_abs);
+  EXPECT_GT(a.within_4, n.within_4);
 }
 
 TEST(MzmThesisDepth, FailsWhereTheRadicalPlaneCutsTheMirror) {

@@ -58,7 +58,7 @@ const std::set<std::string> kKnownMisses[4] = {
 
 struct Outcome {
   int cases = 0;
-  std::vector<std::string> misses, known, sampling;
+  std::vector<std::string> misses, known;
 };
 
 constexpr const char* kMethods[4] = {"ctm", "mpa", "mzm", "spa"};
@@ -74,9 +74,9 @@ void dump(const FamilyCase& c, const char* method) {
   write_file(std::string(dir) + "/" + method + "-" + file + ".json", scene_to_json(c.scene));
 }
 
-// One case through the four methods. mzm point-samples 4 x 4; where rt at the same 4 x 4
-// misses the bar too, the miss is the sampling's, not the method's, and is kept apart
-// (reported, and listed in docs/stability.md, but not a failure).
+// One case through the four methods, mzm at 4 x 4 with its default adaptive anti-aliasing.
+// (Until 2026-12-23 mzm's misses where rt at the same 4 x 4 missed too were kept apart as the
+// point sampling's; since mzm refines the pixels whose samples disagree, every miss fails.)
 void run_case(const FamilyCase& c, int size, Outcome (&outcome)[4]) {
   RenderRequest ref;
   ref.width = ref.height = size;
@@ -110,14 +110,6 @@ void run_case(const FamilyCase& c, int size, Outcome (&outcome)[4]) {
       outcome[m].known.push_back(line);
       continue;
     }
-    if (req.spp > 1) {
-      Image rt(size, size);
-      render_raytrace(c.scene, req, rt);
-      if (!compare_images(rt, reference).meets_bar()) {
-        outcome[m].sampling.push_back(line);
-        continue;
-      }
-    }
     outcome[m].misses.push_back(line);
   }
 }
@@ -125,12 +117,9 @@ void run_case(const FamilyCase& c, int size, Outcome (&outcome)[4]) {
 void report(const char* what, const Outcome (&outcome)[4]) {
   for (int m = 0; m < 4; ++m) {
     const Outcome& o = outcome[m];
-    std::printf("[ %s ] %s: %d of %d cases meet the bar (%zu known misses, %zu where rt at 4 x 4 misses too)\n",
-                what, kMethods[m], o.cases - int(o.misses.size() + o.known.size() + o.sampling.size()), o.cases,
-                o.known.size(), o.sampling.size());
+    std::printf("[ %s ] %s: %d of %d cases meet the bar (%zu known misses)\n", what, kMethods[m],
+                o.cases - int(o.misses.size() + o.known.size()), o.cases, o.known.size());
     for (const std::string& s : o.known) std::printf("[ %s ]   %s known miss: %s\n", what, kMethods[m], s.c_str());
-    for (const std::string& s : o.sampling)
-      std::printf("[ %s ]   %s, like rt at 4 x 4, misses: %s\n", what, kMethods[m], s.c_str());
     for (const std::string& s : o.misses) std::printf("[ %s ]   %s misses: %s\n", what, kMethods[m], s.c_str());
     EXPECT_TRUE(o.misses.empty()) << kMethods[m] << " missed the bar on " << o.misses.size()
                                   << " cases (listed above)";

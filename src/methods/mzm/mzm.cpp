@@ -32,6 +32,19 @@ double depth_along(const Ray& ray, const Sphere& s) {
   return t != kNoHit ? t : std::max(0.0, dot(s.center - ray.origin, ray.dir));
 }
 
+// The node shapes of one sample grid, taken once (the refinement's grid).
+struct NodeShape {
+  std::vector<Polygon> loops;
+  PixelBox box;
+};
+
+// One sample grid to render on: the band's (N x N a pixel) or the refinement's (4N x 4N), with
+// the node shapes taken for it (null: from the regions, per call).
+struct SampleGrid {
+  const PixelGrid& grid;
+  const std::vector<std::vector<NodeShape>>* shapes = nullptr;
+};
+
 class ZBufferRenderer {
  public:
   ZBufferRenderer(const Scene& scene, const RenderRequest& req)
@@ -41,7 +54,10 @@ class ZBufferRenderer {
         req_(req),
         n_(std::max(1, req.spp)),
         thesis_z_(req.variant(kMzmZ) == "thesis"),
-        samples_(req.width * n_, req.height * n_, cam_.half_width(), cam_.half_height()) {
+        adaptive_(req.variant(kMzmAa) == "adaptive"),
+        samples_(req.width * n_, req.height * n_, cam_.half_width(), cam_.half_height()),
+        fine_(req.width * n_ * kMzmRefineFactor, req.height * n_ * kMzmRefineFactor, cam_.half_width(),
+              cam_.half_height()) {
     // The z-buffer's picture is its sample grid: a region boundary off by a quarter pixel moves
     // it past a whole row of samples when there are 4 x 4 of them. By default the regions are
     // therefore traced to a quarter of the sample spacing, not of the pixel.
@@ -52,6 +68,14 @@ class ZBufferRenderer {
     TreeOptions to = tree_options(setup_, req, false, "mzm: reflections");
     to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
     tree_ = build_reflection_tree(scene, to);
+    // The refinement renders one pixel at a time: each node's loops and box on the fine grid
+    // are taken once here, not per pixel.
+    if (adaptive_) {
+      fine_shapes_.resize(tree_.bases.size());
+      for (size_t b = 0; b < tree_.bases.size(); ++b)
+        for (const TreeNode& node : tree_.bases[b].nodes)
+          fine_shapes_[b].push_back({node.paint.loops(), region_pixel_box(node.paint, fine_)});
+    }
   }
 
   void render(RowSink& sink) const {
@@ -66,33 +90,56 @@ class ZBufferRenderer {
   size_t peak_bytes() const { return peak_.load(); }
 
  private:
-  // The frame buffer of the eye for one band: base spheres in scene order (no sorting: the
-  // z-test by eye distance does it), background where none wins; then the N x N box filter.
-  void band_rows(int y0, int rows, double* rgb) const {
-    const int W = setup_.pixels.width;
-    const PixelBox band{0, y0 * n_, W * n_, (y0 + rows) * n_};
-    std::vector<Rgb> frame(band.size(), scene_.background);
-    std::vector<double> z(band.size(), kNoHit);
-    for (const Subtree& st : tree_.bases) {
+  // The frame buffer of the eye over `clip` (samples of `g`): base spheres in scene order (no
+  // sorting: the z-test by eye distance does it), background where none wins.
+  std::vector<Rgb> eye_frame(const SampleGrid& g, const PixelBox& clip) const {
+    std::vector<Rgb> frame(clip.size(), scene_.background);
+    std::vector<double> z(clip.size(), kNoHit);
+    for (size_t b = 0; b < tree_.bases.size(); ++b) {
+      const Subtree& st = tree_.bases[b];
       if (st.nodes.empty()) continue;
-      const Layer base = render_node(st, 0, band, band.size() * (sizeof(Rgb) + sizeof(double)));
+      const Layer base = render_node(g, b, 0, clip, clip.size() * (sizeof(Rgb) + sizeof(double)));
       const Sphere& s = scene_.spheres[st.sphere];
       for_samples(base, [&](int r, int c) {
-        const double d = depth_along(cam_.eye_ray(samples_.x_at(c), samples_.y_at(r)), s);
-        const size_t k = size_t(r - band.y0) * band.width() + c;
+        const double d = depth_along(cam_.eye_ray(g.grid.x_at(c), g.grid.y_at(r)), s);
+        const size_t k = size_t(r - clip.y0) * clip.width() + (c - clip.x0);
         if (d < z[k]) z[k] = d, frame[k] = base.colour[base.at(r, c)];
       });
     }
+    return frame;
+  }
+
+  // One band: the eye's frame buffer, the N x N box filter, and (adaptive) every pixel whose
+  // samples differ by more than kMzmRefineRange rendered again on the fine grid.
+  void band_rows(int y0, int rows, double* rgb) const {
+    const int W = setup_.pixels.width;
+    const PixelBox band{0, y0 * n_, W * n_, (y0 + rows) * n_};
+    const std::vector<Rgb> frame = eye_frame({samples_}, band);
     const double inv = 1.0 / (double(n_) * n_);
     for (int j = 0; j < rows; ++j)
       for (int i = 0; i < W; ++i) {
-        Rgb sum(0.0);
+        Rgb sum(0.0), lo(HUGE_VAL), hi(-HUGE_VAL);
         for (int b = 0; b < n_; ++b)
-          for (int a = 0; a < n_; ++a) sum += frame[size_t(j * n_ + b) * band.width() + i * n_ + a];
+          for (int a = 0; a < n_; ++a) {
+            const Rgb& c = frame[size_t(j * n_ + b) * band.width() + i * n_ + a];
+            sum += c, lo = glm::min(lo, c), hi = glm::max(hi, c);
+          }
         sum *= inv;
+        const Rgb range = hi - lo;
+        if (adaptive_ && std::max({range.x, range.y, range.z}) > kMzmRefineRange) sum = refined_pixel(i, y0 + j);
         double* px = &rgb[(size_t(j) * W + i) * 3];
         px[0] = sum.x, px[1] = sum.y, px[2] = sum.z;
       }
+  }
+
+  // Pixel (i, j) as the z-buffer renders it at 4N x 4N samples, box filtered.
+  Rgb refined_pixel(int i, int j) const {
+    const int f = n_ * kMzmRefineFactor;
+    const PixelBox clip{i * f, j * f, (i + 1) * f, (j + 1) * f};
+    const std::vector<Rgb> frame = eye_frame({fine_, &fine_shapes_}, clip);
+    Rgb sum(0.0);
+    for (const Rgb& c : frame) sum += c;
+    return sum / double(frame.size());
   }
 
   template <class F>
@@ -105,18 +152,26 @@ class ZBufferRenderer {
   // Node i rendered into a new buffer: its reflections into the mirror's pair (this node's
   // box) with the z-test, then own term + winner (or escape) at its samples. `live` counts the
   // bytes held by the buffers of the ancestors, for the peak-memory figure.
-  Layer render_node(const Subtree& st, int i, const PixelBox& clip, size_t live) const {
+  Layer render_node(const SampleGrid& g, size_t base, int i, const PixelBox& clip, size_t live) const {
+    const Subtree& st = tree_.bases[base];
     const TreeNode& node = st.nodes[i];
+    const PixelGrid& grid = g.grid;
     Layer out;
-    out.box = intersect(region_pixel_box(node.paint, samples_), clip);
-    region_sample_spans(node.paint, samples_, out.box, out.spans);
+    if (g.shapes) {
+      const NodeShape& shape = (*g.shapes)[base][size_t(i)];
+      out.box = intersect(shape.box, clip);
+      region_sample_spans(shape.loops, grid, out.box, out.spans);
+    } else {
+      out.box = intersect(region_pixel_box(node.paint, grid), clip);
+      region_sample_spans(node.paint, grid, out.box, out.spans);
+    }
     out.colour.assign(out.box.size(), Rgb(0.0));
     live += out.box.size() * sizeof(Rgb);
     Vec2 fallback{0, 0};
     bool have_fallback = false;
     if (node.sampled) {
       for_samples(out, [&](int r, int c) {
-        const double x = samples_.x_at(c), y = samples_.y_at(r);
+        const double x = grid.x_at(c), y = grid.y_at(r);
         Rgb below;
         if (!mirrors_.at(node.string, node.level, node.weight, {x, y}, below)) below = node.escape;
         out.colour[out.at(r, c)] = own_at(node, x, y, fallback, have_fallback) + below;
@@ -130,10 +185,10 @@ class ZBufferRenderer {
       live += out.box.size() * (sizeof(double) + (thesis_z_ ? 0 : sizeof(Ray) + 1));
       std::vector<Ray> rays;  // this node's mirror ray per sample (ray z), shared by children
       std::vector<char> ray_ok;
-      if (!thesis_z_) mirror_rays(node, out, rays, ray_ok);
+      if (!thesis_z_) mirror_rays(grid, node, out, rays, ray_ok);
       const Sphere& mirror = scene_.spheres[node.string[0]];
       for (int c : node.children) {
-        const Layer child = render_node(st, c, out.box, live);
+        const Layer child = render_node(g, base, c, out.box, live);
         const Sphere& s = scene_.spheres[st.nodes[c].string[0]];
         const double seed_depth = length(s.center - mirror.center);
         for_samples(child, [&](int r, int col) {
@@ -149,19 +204,18 @@ class ZBufferRenderer {
       const size_t k = out.at(r, c);
       const Rgb below = !z.empty() && z[k] != kNoHit ? out.colour[k] : node.escape;
       out.colour[k] =
-          own_at(node, samples_.x_at(c), samples_.y_at(r), fallback, have_fallback) + below;
+          own_at(node, grid.x_at(c), grid.y_at(r), fallback, have_fallback) + below;
     });
     return out;
   }
 
-  void mirror_rays(const TreeNode& node, const Layer& l, std::vector<Ray>& rays,
+  void mirror_rays(const PixelGrid& grid, const TreeNode& node, const Layer& l, std::vector<Ray>& rays,
                    std::vector<char>& ok) const {
     rays.resize(l.box.size());
     ok.assign(l.box.size(), 0);
     for_samples(l, [&](int r, int c) {
       const size_t k = l.at(r, c);
-      ok[k] = forced_mirror_ray(scene_, cam_, node.string, {samples_.x_at(c), samples_.y_at(r)},
-                                rays[k]);
+      ok[k] = forced_mirror_ray(scene_, cam_, node.string, {grid.x_at(c), grid.y_at(r)}, rays[k]);
     });
   }
 
@@ -190,7 +244,10 @@ class ZBufferRenderer {
   RenderRequest req_;
   int n_;
   bool thesis_z_;
+  bool adaptive_;
   PixelGrid samples_;  // the output grid refined N times in each direction
+  PixelGrid fine_;     // and kMzmRefineFactor times more, for the pixels refined
+  std::vector<std::vector<NodeShape>> fine_shapes_;  // per base subtree, per node
   ReflectionTree tree_;
   MirrorSampler mirrors_{scene_, setup_.max_depth};
   mutable std::atomic<size_t> peak_{0};

@@ -11,7 +11,9 @@
 //             per reflection (section 6.2). Not exact: a far big sphere can hide a nearer
 //             small one.
 // A z-buffer is point sampled: RenderRequest::spp = N renders every buffer at N x N samples per
-// output pixel, box filtered at the end. Memory: the pairs on the current recursion path only,
+// output pixel, box filtered at the end. Anti-aliasing (--aa, kMzmAa): "adaptive" (default)
+// renders a pixel whose N x N samples differ by more than kMzmRefineRange again at 4N x 4N, the
+// same z-buffer over that pixel only; "none" keeps the N x N samples. Memory: the pairs on the current recursion path only,
 // each clipped to the band of rows being rendered (docs/mzm.md gives the peak).
 #pragma once
 
@@ -24,6 +26,16 @@ inline const MethodOption kMzmZ = {
     {"ray", "thesis"},
     "mzm: depth for the z-test: ray (along the mirror ray) or thesis (from the mirror's "
     "centre, ch. 6)"};
+
+inline const MethodOption kMzmAa = {
+    "aa",
+    {"adaptive", "none"},
+    "mzm: anti-aliasing: adaptive (a pixel whose samples differ by more than 3/255 is sampled "
+    "again 4 times finer each way) or none (N x N point samples)"};
+
+// A pixel whose samples' colours span more than this (largest channel, 0..1) is refined.
+inline constexpr double kMzmRefineRange = 3.0 / 255;
+inline constexpr int kMzmRefineFactor = 4;  // per axis
 
 void render_mzm(const Scene& scene, const RenderRequest& request, RowSink& sink);
 

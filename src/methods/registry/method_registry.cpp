@@ -50,7 +50,7 @@ const std::vector<RenderMethod>& render_methods() {
        "modified z-buffer (thesis ch. 6): nested frame/z-buffer pairs per mirror; --z, --spp",
        render_mzm,
        K::kSpp,
-       {kMzmZ},
+       {kMzmZ, kMzmAa},
        {"modified z-buffer method (ch. 6)", "O(n^d)", "O(n + d + R^2)"}},
       {"spa",
        "scan-plane algorithm (thesis ch. 7): Y-buckets, lazy reflections, exact coverage, streamed "
