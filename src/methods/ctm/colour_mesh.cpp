@@ -50,6 +50,12 @@ class Mesher {
 
   void node(const forest::MeshPiece& p, double u0, double u1, double v0, double v1, int du, int dv) {
     const Rgb c0 = colour(u0, v0), c1 = colour(u1, v0), c2 = colour(u1, v1), c3 = colour(u0, v1);
+    const double width = std::max(length(v2(p.bottom.p[3]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.top.p[0])));
+    const double height = std::max(length(v2(p.top.p[0]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.bottom.p[3])));
+    const bool can_u = du < o_.max_depth && width > o_.min_size;
+    const bool can_v = dv < o_.max_depth && height > o_.min_size;
+    // A piece that may not split is a leaf whatever its error: its check points are not sampled.
+    if (!can_u && !can_v) return leaf(u0, u1, v0, v1);
     const Vec2 inner = at(0.5 * (u0 + u1), 0.5 * (v0 + v1));
     auto err = [&](double s, double t) {
       const Rgb want = sample(at(u0 + s * (u1 - u0), v0 + t * (v1 - v0)), inner);
@@ -64,11 +70,7 @@ class Mesher {
     const double quarters = std::max(std::max(err(0.25, 0.25), err(0.75, 0.25)),
                                      std::max(err(0.25, 0.75), err(0.75, 0.75)));
     const double worst = std::max(std::max(err(0.5, 0.5), quarters), std::max(err_u, err_v));
-    const double width = std::max(length(v2(p.bottom.p[3]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.top.p[0])));
-    const double height = std::max(length(v2(p.top.p[0]) - v2(p.bottom.p[0])), length(v2(p.top.p[3]) - v2(p.bottom.p[3])));
-    const bool can_u = du < o_.max_depth && width > o_.min_size;
-    const bool can_v = dv < o_.max_depth && height > o_.min_size;
-    if (worst > o_.colour_tol && (can_u || can_v)) {
+    if (worst > o_.colour_tol) {
       if (can_u && (err_u >= err_v || !can_v)) {
         out_.tree.push_back(1);
         forest::MeshPiece l, r;
@@ -86,6 +88,10 @@ class Mesher {
       }
       return;
     }
+    leaf(u0, u1, v0, v1);
+  }
+
+  void leaf(double u0, double u1, double v0, double v1) {
     out_.tree.push_back(0);
     // Vertex colours in the order leaves first meet them (mesh_tree.hpp).
     for (auto [u, v] : {std::pair{u0, v0}, {u1, v0}, {u1, v1}, {u0, v1}})
