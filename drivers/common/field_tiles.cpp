@@ -150,8 +150,12 @@ void fit(const Field& field, const TileMask& mask, double x0, double y0, double 
     test = samples(field, x0, y0, x1, y1, int(size), 0.5 / size);
   } else {
     test = samples(field, x0, y0, x1, y1, kTestGrid, 0.5 / kTestGrid);
-    for (double y = y0 + 0.5; y < y1; y += 1)
-      for (double x = x0 + 0.5; x < x1; x += 1) {
+    // Only the cells of the mask's box can be partly covered (a large tile over a small shape
+    // is mostly outside it). Tiles lie on the whole-unit grid, as the mask does.
+    const double ys = std::max(y0, double(mask.y0)), ye = std::min(y1, double(mask.y0 + mask.h));
+    const double xs = std::max(x0, double(mask.x0)), xe = std::min(x1, double(mask.x0 + mask.w));
+    for (double y = ys + 0.5; y < ye; y += 1)
+      for (double x = xs + 0.5; x < xe; x += 1) {
         const double c = mask.at(x, y);
         if (c <= 0 || c >= 1) continue;
         const Colour f = field(x, y);
