@@ -49,10 +49,9 @@ std::string base36(size_t k) {
 
 }  // namespace
 
-void append_field_shape(std::string& s, const forest::Forest& f, const VectorPage& page,
-                        const PaintShape& shape, const std::string& id, double flatness, double tol,
-                        std::set<std::string>& used, FieldStats& stats) {
-  const std::vector<GradientTile> tiles = shape_field_tiles(f, page, shape);
+void append_field_shape(std::string& s, const VectorPage& page, const PaintShape& shape,
+                        const std::vector<GradientTile>& tiles, const std::string& id, double flatness,
+                        double tol, std::set<std::string>& used, FieldStats& stats) {
   if (tiles.empty()) return;
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
   for (const GradientTile& t : tiles)

@@ -1,11 +1,14 @@
 // Phong shapes of the SVG driver's painter's plan: the node's exact field as gradient tiles
-// (gradient_tiles.hpp) in a group masked by the shape, so the shape's boundary is anti-aliased
+// (common/field_tiles.hpp) in a group masked by the shape, so the shape's boundary is anti-aliased
 // once (by the mask) and the field extends under the reflections drawn over it.
 #pragma once
 
 #include <set>
 #include <string>
 
+#include <vector>
+
+#include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "forest/forest.hpp"
@@ -16,10 +19,11 @@ struct FieldStats {
   size_t tiles = 0, stops = 0;
 };
 
-// Appends the masked group for `shape` with id `id` (needs forest.shading); the mask's outline
-// is written with `flatness` and `tol` (svg_text.hpp).
-void append_field_shape(std::string& s, const forest::Forest& forest, const VectorPage& page,
-                        const PaintShape& shape, const std::string& id, double flatness, double tol,
-                        std::set<std::string>& used, FieldStats& stats);
+// Appends the masked group for `shape` with id `id`, filled with `tiles` (shape_field_tiles of
+// the shape, field_tiles.hpp); the mask's outline is written with `flatness` and `tol`
+// (svg_text.hpp).
+void append_field_shape(std::string& s, const VectorPage& page, const PaintShape& shape,
+                        const std::vector<GradientTile>& tiles, const std::string& id, double flatness,
+                        double tol, std::set<std::string>& used, FieldStats& stats);
 
 }  // namespace catoptric::drivers
