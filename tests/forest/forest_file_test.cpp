@@ -390,6 +390,44 @@ void expect_input_error(const std::string& bytes, const std::string& must_contai
   }
 }
 
+// read_all decodes its records on several threads: the forest is the one read on one thread,
+// field for field, and a bad file gets the same message either way (the first bad record's,
+// as a read in order finds it), here for flips in many places of a file of several blocks.
+TEST(ForestFile, ReadOnSeveralThreadsIsTheReadInOrder) {
+  Forest many = fixtures::fixture_many(300);
+  many.subdivision[7].colour.mesh = fixtures::fixture_phong().subdivision[0].colour.mesh;
+  const std::string bytes = encode_forest(many);
+  auto read = [&](const std::string& b, int threads) {
+    forest::ForestFileReader r(memory_bytes(b), "bad.cpf");
+    return r.read_all(threads);
+  };
+  test::expect_same_forest(read(bytes, 1), read(bytes, 3));
+  std::mt19937_64 rng(7);
+  int refused = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    std::string bad = bytes;
+    // Two flips: a parallel read may meet either first.
+    for (int k = 0; k < 2; ++k) {
+      const size_t at = rng() % bad.size();
+      bad[at] = char(bad[at] ^ (1 << (rng() % 8)));
+    }
+    std::string one, three;
+    try {
+      (void)read(bad, 1);
+    } catch (const InputError& e) {
+      one = e.what();
+    }
+    try {
+      (void)read(bad, 3);
+    } catch (const InputError& e) {
+      three = e.what();
+    }
+    EXPECT_EQ(one, three) << trial;
+    refused += !one.empty();
+  }
+  EXPECT_GT(refused, 30);
+}
+
 TEST(ForestFile, EveryTruncationIsRefused) {
   Forest f = fixtures::fixture_many(2);
   f.subdivision[1].colour.mesh = fixtures::fixture_phong().subdivision[0].colour.mesh;

@@ -12,6 +12,8 @@
 // and file_layout.hpp (constants and encodings writer and reader share).
 #pragma once
 
+#include <atomic>
+
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -73,8 +75,10 @@ class ForestFileReader {
   const std::vector<SectionInfo>& sections() const { return sections_; }
   // Subdivision index, sorted by y_max descending (top of the picture first).
   const std::vector<YIndexEntry>& y_index() const { return y_index_; }
-  // Loads and checks both patch sections (section CRCs too).
-  Forest read_all();
+  // Loads and checks both patch sections (section CRCs too). The records are decoded on up to
+  // `threads` threads (0: all cores); the forest, and the error a bad file gets, do not depend
+  // on it (a file that fails is read again on one thread, so the first bad record is named).
+  Forest read_all(int threads = 0);
   // Reads one subdivision patch record through the index (its record CRC is checked).
   Patch read_subdivision_patch(const YIndexEntry& entry);
   uint64_t file_size() const { return bytes_->size(); }
@@ -106,6 +110,7 @@ class ForestFileReader {
   // The records of the SUBP block at `offset` (the last block is cached); `next` gets the
   // offset of the block after it.
   const std::vector<std::string>& subdivision_block(uint64_t offset, uint64_t* next);
+  Forest read_all_on(int threads);
   // Patch records (forest_patch_reader.cpp): the whole record, and its parts.
   Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where,
                      bool subdivision);
@@ -125,7 +130,7 @@ class ForestFileReader {
   uint32_t version_ = 0;
   double quantum_ = 1;
   std::vector<std::vector<Bezier>> chains_;
-  uint64_t segments_built_ = 0;   // segments assembled so far (bounded: see the .cpp)
+  std::atomic<uint64_t> segments_built_{0};  // segments assembled so far (bounded: see the .cpp)
   uint64_t block_offset_ = 0;     // the cached SUBP block (0: none)
   std::vector<uint64_t> blocks_;  // absolute offsets of the SUBP blocks, in order
   std::optional<std::vector<std::optional<Colour>>> contributions_;

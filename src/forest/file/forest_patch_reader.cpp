@@ -1,9 +1,11 @@
 // The .cpf reader's patch records: ADDP's records, SUBP's compressed blocks, and the whole-file
 // and one-patch reads built on them.
 #include <algorithm>
+#include <functional>
 #include <map>
 
 #include "core/error.hpp"
+#include "core/parallel_for.hpp"
 #include "forest/file/file_layout.hpp"
 #include "forest/file/forest_codec.hpp"
 #include "forest/file/forest_file.hpp"
@@ -205,46 +207,75 @@ const std::vector<std::string>& ForestFileReader::subdivision_block(uint64_t off
   return block_;
 }
 
-Forest ForestFileReader::read_all() {
+Forest ForestFileReader::read_all(int threads) {
+  if (resolve_threads(threads) == 1) return read_all_on(1);
+  try {
+    return read_all_on(threads);
+  } catch (const InputError&) {
+    // Which of several bad records a parallel read meets first depends on the threads; read
+    // again in order, so that the message names the first.
+    return read_all_on(1);
+  }
+}
+
+// Decodes every record: on `threads` threads, each into its own slot, or in order on one.
+// segments_built_ is one atomic total, so the limit on what a file may make holds across the
+// threads (each record checks it before assembling; threads at once may pass it by at most one
+// record's limit each).
+Forest ForestFileReader::read_all_on(int threads) {
   Forest f = header_;
   segments_built_ = 0;
+  auto each = [&](size_t n, const std::function<void(size_t)>& body) {
+    if (threads == 1)
+      for (size_t k = 0; k < n; ++k) body(k);
+    else
+      parallel_for(n, threads, body);
+  };
   const SectionInfo& a = section("ADDP");
   const std::string add_where = name_ + ": section ADDP (inflated)";
-  for (const std::string& r :
-       split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_))
-    f.additive.push_back(decode_patch(r, a.offset, add_where, false));
+  const std::vector<std::string> add_records =
+      split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_);
+  f.additive.resize(add_records.size());
+  each(add_records.size(), [&](size_t k) { f.additive[k] = decode_patch(add_records[k], a.offset, add_where, false); });
   // The patches just decoded give the contributions derived colours sum: no second scan.
   if (!contributions_) contributions_ = flat_contributions(f.additive, header_.nodes.size());
-  // SUBP: every block in turn; each record goes where its index entry says.
+  // SUBP: every block in turn (CRC, inflate, records); each record goes where its index entry
+  // says.
   const SectionInfo& s = section("SUBP");
   std::map<std::pair<uint64_t, uint32_t>, const YIndexEntry*> where_is;
   for (const YIndexEntry& e : y_index_) where_is[{e.offset, e.slot}] = &e;
-  f.subdivision.resize(subdivision_count_);
-  uint64_t at = s.offset, found = 0;
-  while (at < s.offset + s.length) {
+  struct Record {
+    std::string bytes;
+    uint64_t at;
+    const YIndexEntry* entry;
+  };
+  std::vector<Record> records;
+  for (uint64_t at = s.offset; at < s.offset + s.length;) {
     uint64_t next = 0;
-    const std::vector<std::string>& records = subdivision_block(at, &next);
-    for (uint32_t k = 0; k < records.size(); ++k) {
+    const std::vector<std::string>& block = subdivision_block(at, &next);
+    for (uint32_t k = 0; k < block.size(); ++k) {
       auto it = where_is.find({at, k});
       if (it == where_is.end())
         throw InputError(name_ + ": section SUBP at byte " + std::to_string(at) + ": patch " +
                          std::to_string(k) + " of the block is not in the y-index");
-      const YIndexEntry& e = *it->second;
-      Patch p = decode_patch(records[k], at,
-                             name_ + ": section SUBP patch " + std::to_string(e.index), true);
-      if (!matches_index(p, e))
-        throw InputError(name_ + ": section YIDX at byte " +
-                         std::to_string(section("YIDX").offset) + ": entry for patch " +
-                         std::to_string(e.index) + " does not match the patch");
-      f.subdivision[e.index] = std::move(p);
-      ++found;
+      records.push_back({block[k], at, it->second});
     }
     at = next;
   }
-  if (found != subdivision_count_)
+  if (records.size() != subdivision_count_)
     throw InputError(name_ + ": section SUBP at byte " + std::to_string(s.offset) + ": holds " +
-                     std::to_string(found) + " patches, the index " +
+                     std::to_string(records.size()) + " patches, the index " +
                      std::to_string(subdivision_count_));
+  f.subdivision.resize(subdivision_count_);
+  each(records.size(), [&](size_t k) {
+    const Record& r = records[k];
+    const YIndexEntry& e = *r.entry;
+    Patch p = decode_patch(r.bytes, r.at, name_ + ": section SUBP patch " + std::to_string(e.index), true);
+    if (!matches_index(p, e))
+      throw InputError(name_ + ": section YIDX at byte " + std::to_string(section("YIDX").offset) +
+                       ": entry for patch " + std::to_string(e.index) + " does not match the patch");
+    f.subdivision[e.index] = std::move(p);
+  });
   return f;
 }
 
