@@ -166,15 +166,16 @@ if(CATOPTRIC_FUZZ)
   if(CATOPTRIC_FUZZ_DRAW)
     file(GLOB_RECURSE FUZZ_DRAW_SOURCES drivers/*.cpp)
     list(FILTER FUZZ_DRAW_SOURCES EXCLUDE REGEX ".*_test\\.cpp$")
-    list(APPEND FUZZ_DRAW_SOURCES src/raster/band_render.cpp src/core/progress.cpp src/core/parallel_for.cpp)
+    list(APPEND FUZZ_DRAW_SOURCES src/raster/band_render.cpp src/core/progress.cpp)
   endif()
+  # The reader decodes records on worker threads (core/parallel_for, on TBB).
   add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} ${FUZZ_DRAW_SOURCES} src/io/output_file.cpp
-    src/raster/coverage_raster.cpp src/raster/flatten.cpp $<TARGET_OBJECTS:cpf_mutator>)
+    src/raster/coverage_raster.cpp src/raster/flatten.cpp src/core/parallel_for.cpp $<TARGET_OBJECTS:cpf_mutator>)
+  target_link_libraries(forest_fuzz PRIVATE TBB::tbb Threads::Threads)
   if(CATOPTRIC_FUZZ_DRAW)
     target_compile_definitions(forest_fuzz PRIVATE CATOPTRIC_FUZZ_DRAW)
     target_include_directories(forest_fuzz PRIVATE drivers ${HPDF_INCLUDE_DIR})
-    target_link_libraries(forest_fuzz PRIVATE PNG::PNG PkgConfig::CAIRO PkgConfig::QPDF ${HPDF_LIBRARY} ${CUPS_LIBRARY}
-                          TBB::tbb Threads::Threads)
+    target_link_libraries(forest_fuzz PRIVATE PNG::PNG PkgConfig::CAIRO PkgConfig::QPDF ${HPDF_LIBRARY} ${CUPS_LIBRARY})
     # qpdf 11's JSON (a vector of an incomplete type, like gemmi's CIF document below) does not
     # compile with clang 14 and libstdc++ 12 in C++20 mode; the one file that includes qpdf is
     # C++17-clean. Only in this (clang, fuzz) tree: the gcc build compiles it as C++20.
