@@ -42,7 +42,7 @@ Action add_build(CLI::App& app) {
   cmd->add_option("SCENE", a->scene, "Scene file (JSON), or - for stdin; or a structure file (.pdb .cif .xyz .sdf ...: imported with import's defaults)")->required();
   add_format_option(cmd, a->format);
   cmd->add_option("-o,--output", a->out, "Forest file to write (.cpf), - for stdout")->required();
-  cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size)")->check(CLI::PositiveNumber);
+  cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size, or of 256 rows if it is smaller)")->check(CLI::PositiveNumber);
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides max_depth)")->check(CLI::Range(0, 16));
   cmd->add_option("--min-area", a->min_area, "Prune visible regions smaller than this many output pixels (pixel = 4 x tol)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--limb-samples", a->limb_samples, "N: open leaves of the cell search are sampled N x N and given their measured colour where it matters (limb estimates, docs/ctm.md); 0: none")->check(CLI::Range(0, 16))->capture_default_str();

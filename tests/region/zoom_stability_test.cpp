@@ -43,18 +43,15 @@ std::vector<FamilyCase> base_scenes() {
   return out;
 }
 
-// Misses that issue 12 leaves open (it is not resolved on them): the CTM on one zoom of
-// kaleidoscope (98.7% to 98.9% of pixels within 4/255: its chains' fit error,
-// docs/stability.md). Any other miss fails, and so does this one once it meets the bar (then
-// strike it from the list). The CTM's three cluster views (5, 6 and 9) meet the bar since
-// 2026-12-18 (the limb estimates, docs/ctm.md, and the raster's phong coverage taken from the
-// boundary, docs/drivers.md), and so does mzm's cluster view 6 (98.98% before; its small
-// reflections are traced along their mirror rays since, docs/mzm.md).
-const std::set<std::string> kKnownMisses[4] = {
-    {"kaleidoscope, contour at (-0.0338, 0.0508), zoom 0.085"},
-    {},
-    {},
-    {}};
+// Misses that issue 12 leaves open: none since 2026-12-23. A miss fails; a case listed here
+// fails once it meets the bar (then strike it). The last one, the CTM on a zoom of kaleidoscope
+// (`kaleidoscope, contour at (-0.0338, 0.0508), zoom 0.085`, 98.62% of pixels within 4/255 at
+// 128 px), meets it since the default tolerance stops growing below 256 rows (99.85%;
+// quarter_pixel_tol, docs/stability.md). The CTM's three cluster views (5, 6 and 9) meet the
+// bar since 2026-12-18 (the limb estimates, docs/ctm.md, and the raster's phong coverage taken
+// from the boundary, docs/drivers.md), and so does mzm's cluster view 6 (98.98% before; its
+// small reflections are traced along their mirror rays since, docs/mzm.md).
+const std::set<std::string> kKnownMisses[4] = {{}, {}, {}, {}};
 
 struct Outcome {
   int cases = 0;

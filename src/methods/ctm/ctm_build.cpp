@@ -6,6 +6,7 @@
 
 #include "core/parallel_for.hpp"
 #include "methods/shared/limb_estimates.hpp"
+#include "methods/shared/region_method.hpp"
 #include "region/prune_budget.hpp"
 #include "region/reflection_children.hpp"
 #include "region/traced_region.hpp"
@@ -28,7 +29,7 @@ class Builder {
         bounds_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth),
         mirrors_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
     pixel_ = 2 * cam_.half_height() / scene.height;
-    tol_ = opt.tol > 0 ? opt.tol : 0.25 * pixel_;
+    tol_ = opt.tol > 0 ? opt.tol : quarter_pixel_tol(cam_.half_height(), scene.height);
     out_pixel_ = 4 * tol_;
     depth_ = opt.max_depth >= 0 ? opt.max_depth : scene.max_depth;
     opt_ = opt;

@@ -30,7 +30,7 @@ namespace catoptric {
 
 struct CtmOptions {
   double tol = 0;           // geometric tolerance, image-plane units; 0: a quarter pixel of the
-                            // scene's image size
+                            // scene's image size (of 256 rows if it is smaller: quarter_pixel_tol)
   int max_depth = -1;       // -1: the scene's
   double min_area_px = 1.0; // prune visible regions smaller than this many output pixels
   double min_contribution = 0.5 / 255;  // prune subtrees that cannot change a channel by more

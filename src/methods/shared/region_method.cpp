@@ -5,8 +5,8 @@
 namespace catoptric {
 
 double default_region_tol(const Scene& scene, const PixelGrid& output) {
-  const double scene_pixel = 2 * Camera(scene).half_height() / scene.height;
-  return 0.25 * std::min(output.pixel_size(), scene_pixel);
+  const double half_height = Camera(scene).half_height();
+  return std::min(quarter_pixel_tol(half_height, scene.height), quarter_pixel_tol(half_height, output.height));
 }
 
 MethodSetup method_setup(const Scene& scene, const RenderRequest& req) {

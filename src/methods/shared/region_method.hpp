@@ -13,7 +13,21 @@ namespace catoptric {
 // sub-pixel reflections (the molecule) add up to more than the bar allows when traced coarser.
 // A picture drawn larger is traced at its own pixel: the scene's would put its boundaries up to
 // 3/16 of a scene pixel off, several output pixels at 8 times the size.
+//
+// And at most a quarter of the pixel of a picture kToleranceMinRows high: the bar counts the
+// share of pixels off, and the smaller the picture the larger its share of edge pixels (a 128 px
+// zoom onto a kaleidoscope's reflections has several percent), so a boundary a sixth of a
+// pixel off, which a 512 px picture absorbs, puts a small one over the 1% (docs/stability.md).
 double default_region_tol(const Scene& scene, const PixelGrid& output);
+
+// The rows below which the default tolerance stops growing (above).
+inline constexpr int kToleranceMinRows = 256;
+// A quarter pixel of a picture `rows` high over an image plane 2 half_height high, or of one
+// kToleranceMinRows high if that is finer: the default tolerance for `rows` (the CTM's build at
+// the scene's size uses it directly).
+inline double quarter_pixel_tol(double half_height, int rows) {
+  return 0.25 * 2 * half_height / (rows > kToleranceMinRows ? rows : kToleranceMinRows);
+}
 
 // The settings every region method shares: the output pixel grid, tol (RenderRequest::tol, or
 // default_region_tol), max_depth (the request's or the scene's), the area of an output pixel.
