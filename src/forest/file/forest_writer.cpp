@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "core/parallel_for.hpp"
 #include "forest/file/file_layout.hpp"
 #include "forest/file/forest_codec.hpp"
 #include "forest/file/forest_file.hpp"
@@ -73,23 +74,35 @@ class Writer {
     chains_ = f.chains;
   }
 
+  // The patch records and the compressed sections are made on the worker threads, each into
+  // its own slot, and put together in order: the file does not depend on the thread count.
   std::string encode() {
     prepare_chains();
+    std::vector<std::string> add_payloads(f_.additive.size());
+    parallel_for(f_.additive.size(), 0,
+                 [&](size_t i) { add_payloads[i] = payload(f_.additive[i], add_refs_[i], false); });
     Out add;
-    for (size_t i = 0; i < f_.additive.size(); ++i)
-      put_record(add, payload(f_.additive[i], add_refs_[i], false));
+    for (const std::string& p : add_payloads) put_record(add, p);
     contributions_ = flat_contributions(f_.additive, f_.nodes.size());
-    Out sub, yidx;
-    subdivision_sections(sub, yidx);
+    Out yidx;
+    std::vector<std::string> blocks = subdivision_blocks(yidx);
+    // Raw payloads to deflate: five sections, then SUBP's blocks.
+    std::vector<std::string> raw = {names_section(), nodes_section(), chains_section(), std::move(add.b), yidx.b};
+    const size_t first_block = raw.size();
+    for (std::string& b : blocks) raw.push_back(std::move(b));
+    std::vector<std::string> z(raw.size());
+    parallel_for(raw.size(), 0, [&](size_t k) { z[k] = codec::deflate_payload(raw[k]); });
+    Out sub;
+    for (size_t k = first_block; k < z.size(); ++k) {
+      sub.u32(uint32_t(z[k].size()));
+      sub.u32(crc_of(z[k].data(), z[k].size()));
+      sub.b += z[k];
+    }
     std::vector<std::pair<const char*, std::string>> sections = {
-        {"HEAD", head_section()},
-        {"NAME", codec::deflate_payload(names_section())},
-        {"NODE", codec::deflate_payload(nodes_section())},
-        {"CHNS", codec::deflate_payload(chains_section())},
-        {"ADDP", codec::deflate_payload(add.b)},
-        {"SUBP", sub.b},
-        {"YIDX", codec::deflate_payload(yidx.b)}};
-    if (!f_.build_stats.empty()) sections.push_back({"STAT", stat_section()});
+        {"HEAD", head_section()}, {"NAME", std::move(z[0])}, {"NODE", std::move(z[1])},
+        {"CHNS", std::move(z[2])}, {"ADDP", std::move(z[3])}, {"SUBP", std::move(sub.b)},
+        {"YIDX", std::move(z[4])}};
+  if (!f_.build_stats.empty()) sections.push_back({"STAT", stat_section()});
     if (f_.shading) sections.push_back({"SHAD", shading_section(*f_.shading)});
     return assemble(sections);
   }
@@ -205,28 +218,28 @@ class Writer {
 
   // SUBP: the patches top of the page first, in compressed blocks of kBlockPatches, so a
   // streaming reader inflates one block at a time as it moves down the page; YIDX: its index.
-  void subdivision_sections(Out& sub, Out& yidx) const {
+  // Returns the blocks' raw records (encode deflates them).
+  std::vector<std::string> subdivision_blocks(Out& yidx) const {
     struct Entry {
       int64_t y0, y1;
       uint32_t index;
     };
-    std::vector<Entry> index;
-    std::vector<std::string> payloads;
-    for (size_t i = 0; i < f_.subdivision.size(); ++i) {
-      payloads.push_back(payload(f_.subdivision[i], sub_refs_[i], true));
+    const size_t n = f_.subdivision.size();
+    std::vector<Entry> index(n);
+    std::vector<std::string> payloads(n);
+    parallel_for(n, 0, [&](size_t i) {
+      payloads[i] = payload(f_.subdivision[i], sub_refs_[i], true);
       const auto [y0, y1] = index_rows(f_.subdivision[i], sub_refs_[i]);
-      index.push_back({y0, y1, uint32_t(i)});
-    }
+      index[i] = {y0, y1, uint32_t(i)};
+    });
     std::stable_sort(index.begin(), index.end(),
                      [](const Entry& a, const Entry& b) { return a.y1 > b.y1; });
+    std::vector<std::string> blocks;
     for (size_t k = 0; k < index.size(); k += layout::kBlockPatches) {
       Out raw;
       for (size_t j = k; j < std::min(index.size(), k + layout::kBlockPatches); ++j)
         put_record(raw, payloads[index[j].index]);
-      const std::string z = codec::deflate_payload(raw.b);
-      sub.u32(uint32_t(z.size()));
-      sub.u32(crc_of(z.data(), z.size()));
-      sub.b += z;
+      blocks.push_back(std::move(raw.b));
     }
     yidx.var(index.size());
     // Entry j is record j % B of block j / B; y_max descending as deltas, the height, and the
@@ -237,6 +250,7 @@ class Writer {
           yidx.zig(int64_t(e.index) - last_index - 1);
       last_y1 = e.y1, last_index = e.index;
     }
+    return blocks;
   }
 
   std::string stat_section() const {
