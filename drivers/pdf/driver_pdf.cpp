@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -14,6 +15,7 @@
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "pdf/function_shadings.hpp"
+#include "core/parallel_for.hpp"
 
 namespace catoptric::drivers {
 
@@ -130,7 +132,7 @@ FieldFill field_fill(const PaintShape& shape) {
 // grid; a gradient costs a fraction of that and every viewer draws it natively
 // (docs/drivers.md, "Small phong shapes").
 constexpr double kGradientShapeMax = 24;
-cairo_pattern_t* small_shape_gradient(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
+std::optional<GradientTile> small_shape_tile(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
   for (const auto& loop : shape.loops)
     for (const forest::Bezier& b : loop)
@@ -138,12 +140,15 @@ cairo_pattern_t* small_shape_gradient(const forest::Forest& f, const VectorPage&
         const Point d = page.map(p);
         x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
       }
-  if (!(x1 - x0 <= kGradientShapeMax && y1 - y0 <= kGradientShapeMax)) return nullptr;
+  if (!(x1 - x0 <= kGradientShapeMax && y1 - y0 <= kGradientShapeMax)) return std::nullopt;
   TileOptions o;
   o.max_stops = 2;
-  const std::vector<GradientTile> tiles = shape_field_tiles(f, page, shape, o);
-  if (tiles.size() != 1) return nullptr;
-  const GradientTile& t = tiles[0];
+  std::vector<GradientTile> tiles = shape_field_tiles(f, page, shape, o);
+  if (tiles.size() != 1) return std::nullopt;
+  return std::move(tiles[0]);
+}
+
+cairo_pattern_t* gradient_pattern(const GradientTile& t) {
   cairo_pattern_t* g = cairo_pattern_create_linear(t.from.x, t.from.y, t.to.x, t.to.y);
   for (const GradientStop& s : t.stops)
     cairo_pattern_add_color_stop_rgb(g, s.offset, clamp01(s.colour.r), clamp01(s.colour.g), clamp01(s.colour.b));
@@ -159,7 +164,20 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
   const PaintPlan plan = paint_plan(f, f.shading.has_value());
   const double tol = path_tolerance(f, page, kPathFloor);
   if (options.progress) report_plan(plan);
-  for (const PaintShape& shape : plan.shapes) {
+  // The small phong shapes' gradients are fitted on the worker threads, a batch of shapes at a
+  // time, and drawn in order (the file does not depend on the thread count).
+  auto field_shape = [&](const PaintShape& sh) { return !sh.cell && plan.phong && !sh.flat; };
+  constexpr size_t kBatch = 2048;
+  std::vector<std::optional<GradientTile>> small;
+  for (size_t i = 0; i < plan.shapes.size(); ++i) {
+    const PaintShape& shape = plan.shapes[i];
+    if (i % kBatch == 0) {
+      const size_t n = std::min(kBatch, plan.shapes.size() - i);
+      small.assign(n, std::nullopt);
+      parallel_for(n, options.threads, [&](size_t k) {
+        if (field_shape(plan.shapes[i + k])) small[k] = small_shape_tile(f, page, plan.shapes[i + k]);
+      });
+    }
     add_loops(cr, page, tol, shape.loops);
     // Cairo writes no fill for a path that encloses nothing (a shape of slivers collapsed to a
     // line on the page), so neither may the plan: the placeholders are matched to fills in order.
@@ -172,10 +190,11 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
     cairo_pattern_t* pattern = nullptr;
     if (shape.cell && !shape.cell->colour.is_constant()) {
       pattern = mesh_pattern(page, shape.cell->colour);  // per cell: the Coons mesh itself
-    } else if (!shape.cell && plan.phong && !shape.flat) {
+    } else if (field_shape(shape)) {
       // (Cairo writes a gradient fill with the `sh` operator, not as a pattern fill, so the
       // placeholders stay matched to `fills` in order.)
-      pattern = small_shape_gradient(f, page, shape);
+      const std::optional<GradientTile>& t = small[i % kBatch];
+      if (t) pattern = gradient_pattern(*t);
       if (!pattern) {
         fills.push_back(field_fill(shape));
         pattern = placeholder(page, fills.back(), shape.colour);
