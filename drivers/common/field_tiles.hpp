@@ -8,8 +8,12 @@
 // that agree within the tolerance (docs/drivers.md).
 #pragma once
 
+#include <algorithm>
 #include <functional>
+#include <utility>
 #include <vector>
+
+#include "core/parallel_for.hpp"
 
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
@@ -58,5 +62,31 @@ std::vector<GradientTile> shape_field_tiles(const forest::Forest& forest, const 
 
 // The colour a tile's gradient gives at device point (x, y) (pad beyond the ends).
 forest::Colour tile_colour(const GradientTile& tile, double x, double y);
+
+// `make(shape)` for a painter's plan's shapes, made on the worker threads a batch of shapes at a
+// time as `at(i)` asks for them in increasing i: memory stays bounded, and what a driver writes
+// from them in order does not depend on the thread count.
+template <class T>
+class ShapeBatches {
+ public:
+  static constexpr size_t kBatch = 2048;
+  ShapeBatches(const std::vector<PaintShape>& shapes, int threads, std::function<T(const PaintShape&)> make)
+      : shapes_(shapes), threads_(threads), make_(std::move(make)) {}
+  const T& at(size_t i) {
+    if (i < first_ || i >= first_ + batch_.size()) {
+      first_ = i - i % kBatch;
+      batch_.assign(std::min(kBatch, shapes_.size() - first_), T{});
+      parallel_for(batch_.size(), threads_, [&](size_t k) { batch_[k] = make_(shapes_[first_ + k]); });
+    }
+    return batch_[i - first_];
+  }
+
+ private:
+  const std::vector<PaintShape>& shapes_;
+  int threads_;
+  std::function<T(const PaintShape&)> make_;
+  size_t first_ = 0;
+  std::vector<T> batch_;
+};
 
 }  // namespace catoptric::drivers

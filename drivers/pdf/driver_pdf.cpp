@@ -4,9 +4,9 @@
 #include <cairo.h>
 
 #include <algorithm>
-#include <optional>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -15,7 +15,6 @@
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "pdf/function_shadings.hpp"
-#include "core/parallel_for.hpp"
 
 namespace catoptric::drivers {
 
@@ -164,20 +163,13 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
   const PaintPlan plan = paint_plan(f, f.shading.has_value());
   const double tol = path_tolerance(f, page, kPathFloor);
   if (options.progress) report_plan(plan);
-  // The small phong shapes' gradients are fitted on the worker threads, a batch of shapes at a
-  // time, and drawn in order (the file does not depend on the thread count).
+  // The small phong shapes' gradients, fitted on the worker threads.
   auto field_shape = [&](const PaintShape& sh) { return !sh.cell && plan.phong && !sh.flat; };
-  constexpr size_t kBatch = 2048;
-  std::vector<std::optional<GradientTile>> small;
+  ShapeBatches<std::optional<GradientTile>> small(plan.shapes, options.threads, [&](const PaintShape& sh) {
+    return field_shape(sh) ? small_shape_tile(f, page, sh) : std::nullopt;
+  });
   for (size_t i = 0; i < plan.shapes.size(); ++i) {
     const PaintShape& shape = plan.shapes[i];
-    if (i % kBatch == 0) {
-      const size_t n = std::min(kBatch, plan.shapes.size() - i);
-      small.assign(n, std::nullopt);
-      parallel_for(n, options.threads, [&](size_t k) {
-        if (field_shape(plan.shapes[i + k])) small[k] = small_shape_tile(f, page, plan.shapes[i + k]);
-      });
-    }
     add_loops(cr, page, tol, shape.loops);
     // Cairo writes no fill for a path that encloses nothing (a shape of slivers collapsed to a
     // line on the page), so neither may the plan: the placeholders are matched to fills in order.
@@ -193,7 +185,7 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
     } else if (field_shape(shape)) {
       // (Cairo writes a gradient fill with the `sh` operator, not as a pattern fill, so the
       // placeholders stay matched to `fills` in order.)
-      const std::optional<GradientTile>& t = small[i % kBatch];
+      const std::optional<GradientTile>& t = small.at(i);
       if (t) pattern = gradient_pattern(*t);
       if (!pattern) {
         fills.push_back(field_fill(shape));

@@ -8,13 +8,12 @@
 #include <vector>
 
 #include "common/coons_pieces.hpp"
-#include "common/field_tiles.hpp"
 #include "common/device_path.hpp"
+#include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "svg/svg_fields.hpp"
 #include "svg/svg_text.hpp"
-#include "core/parallel_for.hpp"
 
 namespace catoptric::drivers {
 
@@ -133,26 +132,19 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   const std::vector<PaintShape> shapes = svg_shapes(f, options, fields);
   FieldStats stats;
   std::set<std::string> used = {"picture", "background"};
-  // The phong shapes' tiles are fitted on the worker threads, a batch of shapes at a time (so
-  // that memory stays bounded), then written in order: the file does not depend on the threads.
-  constexpr size_t kTileBatch = 2048;
-  std::vector<std::vector<GradientTile>> tiles;
+  // The phong shapes' tiles, fitted on the worker threads.
   auto is_field = [&](const PaintShape& sh) { return fields && !sh.cell && !sh.flat; };
+  ShapeBatches<std::vector<GradientTile>> tiles(shapes, options.threads, [&](const PaintShape& sh) {
+    return is_field(sh) ? shape_field_tiles(f, page, sh) : std::vector<GradientTile>{};
+  });
   for (size_t i = 0; i < shapes.size(); ++i) {
-    if (i % kTileBatch == 0) {
-      const size_t n = std::min(kTileBatch, shapes.size() - i);
-      tiles.assign(n, {});
-      parallel_for(n, options.threads, [&](size_t k) {
-        if (is_field(shapes[i + k])) tiles[k] = shape_field_tiles(f, page, shapes[i + k]);
-      });
-    }
     const PaintShape& shape = shapes[i];
     const uint32_t level = f.nodes.at(shape.node).level;
     if (i == 0 || f.nodes.at(shapes[i - 1].node).level != level)
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
     if (is_field(shape)) {
-      append_field_shape(s, page, shape, tiles[i % kTileBatch], id, flatness, tol, used, stats);
+      append_field_shape(s, page, shape, tiles.at(i), id, flatness, tol, used, stats);
     } else if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
       s += "<path id=\"" + id + "\"";
       if (!options.outlines) s += " fill=\"" + hex_colour(shape.colour) + "\"";

@@ -5,7 +5,6 @@
 
 #include <set>
 #include <string>
-
 #include <vector>
 
 #include "common/field_tiles.hpp"

@@ -97,6 +97,11 @@ IntBox box_of(const Path& p) {
     b.x0 = std::min(b.x0, q.X), b.y0 = std::min(b.y0, q.Y), b.x1 = std::max(b.x1, q.X), b.y1 = std::max(b.y1, q.Y);
   return b;
 }
+std::vector<IntBox> boxes_of(const Paths& paths) {
+  std::vector<IntBox> boxes;
+  for (const Path& p : paths) boxes.push_back(box_of(p));
+  return boxes;
+}
 IntBox box_of(const std::vector<IntBox>& boxes) {
   IntBox b = boxes[0];
   for (const IntBox& q : boxes)
@@ -111,18 +116,7 @@ Paths meeting(const Paths& paths, const std::vector<IntBox>& boxes, const IntBox
     if (boxes[i].meets(box)) out.push_back(paths[i]);
   return out;
 }
-// Of the subtracted loops, those that miss the subject's box change nothing (as in intersect).
-IntBox box_of(const Paths& paths) {
-  std::vector<IntBox> boxes;
-  for (const Path& p : paths) boxes.push_back(box_of(p));
-  return box_of(boxes);
-}
-Paths loops_meeting(const Paths& clip, const IntBox& box) {
-  Paths out;
-  for (const Path& p : clip)
-    if (box_of(p).meets(box)) out.push_back(p);
-  return out;
-}
+Paths meeting(const Paths& paths, const IntBox& box) { return meeting(paths, boxes_of(paths), box); }
 }  // namespace
 
 // The intersection lies in both regions' boxes, so each operand's loops that miss the other's
@@ -131,13 +125,7 @@ Region Region::intersect(const Region& o) const {
   Region r(impl_->grid);
   if (empty() || o.empty()) return r;
   const Paths &a = impl_->paths, &b = o.impl_->paths;
-  if (a.size() + b.size() <= 2) {
-    r.impl_->paths = execute(ClipperLib::ctIntersection, a, b);
-    return r;
-  }
-  std::vector<IntBox> ba, bb;
-  for (const Path& p : a) ba.push_back(box_of(p));
-  for (const Path& p : b) bb.push_back(box_of(p));
+  const std::vector<IntBox> ba = boxes_of(a), bb = boxes_of(b);
   const IntBox box_a = box_of(ba), box_b = box_of(bb);
   if (!box_a.meets(box_b)) return r;
   r.impl_->paths = execute(ClipperLib::ctIntersection, meeting(a, ba, box_b), meeting(b, bb, box_a));
@@ -146,7 +134,8 @@ Region Region::intersect(const Region& o) const {
 
 Region Region::subtract(const Region& o) const {
   if (o.empty() || empty()) return *this;
-  const Paths clip = loops_meeting(o.impl_->paths, box_of(impl_->paths));
+  // Of the subtracted loops, those that miss this region's box change nothing (as in intersect).
+  const Paths clip = meeting(o.impl_->paths, box_of(boxes_of(impl_->paths)));
   if (clip.empty()) return *this;
   Region r(impl_->grid);
   r.impl_->paths = execute(ClipperLib::ctDifference, impl_->paths, clip);
@@ -158,10 +147,10 @@ Region Region::subtract_all(const std::vector<const Region*>& others) const {
   Clipper c;
   c.AddPaths(impl_->paths, ClipperLib::ptSubject, true);
   bool any = false;
-  const IntBox box = box_of(impl_->paths);
+  const IntBox box = box_of(boxes_of(impl_->paths));
   for (const Region* o : others)
     if (o && !o->empty()) {
-      const Paths clip = loops_meeting(o->impl_->paths, box);
+      const Paths clip = meeting(o->impl_->paths, box);
       if (!clip.empty()) c.AddPaths(clip, ClipperLib::ptClip, true), any = true;
     }
   if (!any) return *this;

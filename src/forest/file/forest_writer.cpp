@@ -102,7 +102,7 @@ class Writer {
         {"HEAD", head_section()}, {"NAME", std::move(z[0])}, {"NODE", std::move(z[1])},
         {"CHNS", std::move(z[2])}, {"ADDP", std::move(z[3])}, {"SUBP", std::move(sub.b)},
         {"YIDX", std::move(z[4])}};
-  if (!f_.build_stats.empty()) sections.push_back({"STAT", stat_section()});
+    if (!f_.build_stats.empty()) sections.push_back({"STAT", stat_section()});
     if (f_.shading) sections.push_back({"SHAD", shading_section(*f_.shading)});
     return assemble(sections);
   }

@@ -13,8 +13,9 @@
 // A z-buffer is point sampled: RenderRequest::spp = N renders every buffer at N x N samples per
 // output pixel, box filtered at the end. Anti-aliasing (--aa, kMzmAa): "adaptive" (default)
 // renders a pixel whose N x N samples differ by more than kMzmRefineRange again at 4N x 4N, the
-// same z-buffer over that pixel only; "none" keeps the N x N samples. Memory: the pairs on the current recursion path only,
-// each clipped to the band of rows being rendered (docs/mzm.md gives the peak).
+// same z-buffer over that pixel only; "none" keeps the N x N samples. Memory: the pairs on the
+// current recursion path only, each clipped to the band of rows being rendered (docs/mzm.md
+// gives the peak).
 #pragma once
 
 #include "methods/method.hpp"
