@@ -44,33 +44,40 @@ namespace affine_detail {
 // margin), plus the smallest normal-range term.
 inline double err(double v) { return std::fabs(v) * 0x1p-51 + 0x1p-1000; }
 inline double up(double v) { return v + err(v); }  // rounds a non-negative bound upwards
+// A sum of a dozen or so non-negative terms, each computed with a few roundings, rounded
+// upwards: its computed value is within 16 units of the last place of the exact one
+// (each of at most 15 operations on non-negative numbers adds at most 2^-53 relative).
+inline double up_sum(double v) { return v * (1 + 0x1p-49) + 0x1p-1000; }
 
 // f over [lo, hi] as the Chebyshev line alpha x + zeta, within delta (f convex or concave on the
 // range): the secant through the end points, shifted half way towards the tangent parallel to it.
 inline Affine linearise(const Affine& x, double alpha, double zeta, double delta) {
-  const double c = alpha * x.c + zeta, a = alpha * x.a, b = alpha * x.b;
-  const double r = up(up(std::fabs(alpha) * x.r) + up(delta) + err(c) + err(a) + err(b) + err(alpha * x.c) + err(zeta));
-  return {c, a, b, r};
+  const double ax = alpha * x.c, c = ax + zeta, a = alpha * x.a, b = alpha * x.b;
+  // The roundings of alpha x.c, of its sum with zeta and of a and b: each at most 2^-53 of its
+  // result's magnitude (2^-51 here), and of the two terms of c.
+  const double rounding = 0x1p-51 * (std::fabs(c) + std::fabs(a) + std::fabs(b) + std::fabs(ax) + std::fabs(zeta));
+  return {c, a, b, up_sum(std::fabs(alpha) * x.r + delta + rounding)};
 }
 }  // namespace affine_detail
 
 inline Affine operator+(const Affine& x, const Affine& y) {
-  using affine_detail::err;
   const double c = x.c + y.c, a = x.a + y.a, b = x.b + y.b;
-  return {c, a, b, affine_detail::up(x.r + y.r + err(c) + err(a) + err(b))};
+  // Each sum rounds by at most 2^-53 of its magnitude (2^-51 here).
+  return {c, a, b, affine_detail::up_sum(x.r + y.r + 0x1p-51 * (std::fabs(c) + std::fabs(a) + std::fabs(b)))};
 }
 inline Affine operator-(const Affine& x) { return {-x.c, -x.a, -x.b, x.r}; }
 inline Affine operator-(const Affine& x, const Affine& y) { return x + (-y); }
 
 inline Affine operator*(const Affine& x, const Affine& y) {
-  using affine_detail::err;
-  using affine_detail::up;
   const double c = x.c * y.c, a = x.c * y.a + y.c * x.a, b = x.c * y.b + y.c * x.b;
-  // The product of the two non-constant parts is bounded by the product of their radii.
-  const double quad = up(x.radius()) * up(y.radius());
-  const double r = up(up(std::fabs(x.c) * y.r) + up(std::fabs(y.c) * x.r) + up(quad) + err(c) + err(a) + err(b) +
-                      err(x.c * y.a) + err(y.c * x.a) + err(x.c * y.b) + err(y.c * x.b));
-  return {c, a, b, r};
+  const double xc = std::fabs(x.c), yc = std::fabs(y.c);
+  const double xl = std::fabs(x.a) + std::fabs(x.b), yl = std::fabs(y.a) + std::fabs(y.b);
+  // The product of the two non-constant parts is bounded by the product of their radii; each
+  // constant times the other's remainder; and the roundings: c's product, and a's and b's two
+  // products and a sum each, each at most 2^-53 of the magnitudes involved (2^-51 here), which
+  // for a and b together are at most 2 (|x.c| yl + |y.c| xl).
+  const double rounding = 0x1p-51 * (std::fabs(c) + 2 * (xc * yl + yc * xl));
+  return {c, a, b, affine_detail::up_sum(xc * y.r + yc * x.r + (xl + x.r) * (yl + y.r) + rounding)};
 }
 
 inline Affine square(const Affine& x) { return x * x; }

@@ -11,6 +11,7 @@
 
 #include "contour/chain_bounds.hpp"
 #include "contour/extended_chain.hpp"
+#include "core/affine.hpp"
 #include "core/interval.hpp"
 #include "region/zoom_family.hpp"
 #include "scene/random_scene.hpp"
@@ -45,6 +46,50 @@ TEST(Interval, OperationsEncloseSampledResults) {
   const Interval s = Interval(0.1) + Interval(0.2);
   EXPECT_LT(s.lo, 0.1 + 0.2);
   EXPECT_GT(s.hi, 0.1 + 0.2);
+}
+
+// Every operation's form encloses the operation's exact result at every point of the box and
+// for every value of the operands' remainders, rounding included: the results are checked in
+// long double (64-bit mantissa, so their own rounding is 2^-11 of the forms' margins) on forms
+// with large and tiny linear parts, exact constants (where only rounding makes the remainder)
+// and magnitudes from 1e-75 to 1e75.
+TEST(Affine, OperationsEncloseSampledResults) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1), mag(-300, 300), rel(-16, 0);
+  using L = long double;
+  auto value = [](const Affine& f, L ex, L ey, L e) { return L(f.c) + L(f.a) * ex + L(f.b) * ey + L(f.r) * e; };
+  // |exact - linear part| <= r: the form's remainder covers what its linear part misses.
+  auto encloses = [](const Affine& f, L exact, L ex, L ey) {
+    const L lin = L(f.c) + L(f.a) * ex + L(f.b) * ey;
+    return std::fabs(exact - lin) <= L(f.r) * (1 + 0x1p-60L);
+  };
+  auto random_form = [&](bool constant) {
+    const double scale = std::pow(10.0, mag(rng) / 4), spread = constant ? 0 : std::pow(10.0, rel(rng)) * scale;
+    return Affine(u(rng) * scale, u(rng) * spread, u(rng) * spread, constant ? 0.0 : std::fabs(u(rng)) * spread * 1e-3);
+  };
+  int checked = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const Affine x = random_form(trial % 3 == 0), y = random_form(trial % 5 == 0);
+    const Affine sum = x + y, diff = x - y, prod = x * y, sq = square(x);
+    for (int s = 0; s < 16; ++s) {
+      const L ex = u(rng), ey = u(rng), e1 = u(rng), e2 = u(rng);
+      const L X = value(x, ex, ey, e1), Y = value(y, ex, ey, e2);
+      EXPECT_TRUE(encloses(sum, X + Y, ex, ey)) << trial;
+      EXPECT_TRUE(encloses(diff, X - Y, ex, ey)) << trial;
+      EXPECT_TRUE(encloses(prod, X * Y, ex, ey)) << trial;
+      EXPECT_TRUE(encloses(sq, X * X, ex, ey)) << trial;
+      const Interval rx = x.range(), ry = y.range();
+      if (rx.lo > 0) EXPECT_TRUE(encloses(sqrt_nonneg(x), std::sqrt(X), ex, ey)) << trial;
+      if (ry.lo > 0 || ry.hi < 0) EXPECT_TRUE(encloses(reciprocal(y), 1 / Y, ex, ey)) << trial;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 4000 * 16);
+  // A product of exact constants has a remainder of its rounding only: 0.1 * 0.3 is inexact.
+  const Affine p = Affine(0.1) * Affine(0.3);
+  EXPECT_GT(p.r, 0);
+  EXPECT_LT(p.r, 1e-15);
+  EXPECT_TRUE(encloses(p, L(0.1) * L(0.3), 0, 0));
 }
 
 struct Tightness {
