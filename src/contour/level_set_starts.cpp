@@ -72,6 +72,10 @@ bool LevelSetTracer::trace_between(Vec2 inside, Vec2 outside) {
   return walk_from(p0, &inside);
 }
 
+bool LevelSetTracer::reconcile(Vec2 p, bool inside) {
+  return (winding(p) > 0) == inside || reconcile(p);
+}
+
 bool LevelSetTracer::reconcile(Vec2 p) {
   const double fp = eval(p);
   const bool in = fp < 0;

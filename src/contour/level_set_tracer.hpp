@@ -69,6 +69,9 @@ class LevelSetTracer {
   // horizontal line and traces it; the whole window becomes a loop when no boundary meets that
   // line inside W. False if it could not.
   bool reconcile(Vec2 p);
+  // The same for a sample whose side is known (f(p) < 0 exactly when `inside`, by the same
+  // exact evaluation): where the loops agree with it, f is not evaluated again.
+  bool reconcile(Vec2 p, bool inside);
 
   const std::vector<std::vector<Vec2>>& loops() const { return loops_; }
   // Problems left: places where no walk, smooth or on the lattice, could follow the outline.

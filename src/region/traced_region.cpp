@@ -23,10 +23,11 @@ Pass trace_pass(const LevelSetFunction& f, const LevelSetSign& sign, const Candi
   LevelSetTracer tracer(f, outer, opt, sign);
   for (const auto& [in, outside] : e.crossings) tracer.trace_between(in, outside);
   size_t unreconciled = 0;
+  // The search classified every sample with the exact chain (child_search.hpp), as f does.
   for (const Vec2& p : e.inside)
-    if (!tracer.reconcile(p)) ++unreconciled;
+    if (!tracer.reconcile(p, true)) ++unreconciled;
   for (const Vec2& p : e.outside)
-    if (!tracer.reconcile(p)) ++unreconciled;
+    if (!tracer.reconcile(p, false)) ++unreconciled;
   Pass out{tracer.loops(), tracer.problems(), tracer.lattice_loops()};
   if (unreconciled > 0) {
     char buf[96];
