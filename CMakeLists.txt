@@ -28,6 +28,10 @@ find_library(POLYCLIPPING_LIBRARY NAMES polyclipping REQUIRED)
 # needs PEGTL (tao-pegtl-dev), which gemmi-dev does not pull in.
 find_path(GEMMI_INCLUDE_DIR gemmi/pdb.hpp REQUIRED)
 find_path(PEGTL_INCLUDE_DIR tao/pegtl.hpp REQUIRED)
+# jemalloc replaces glibc's malloc in the programs (not in the fuzz targets, whose sanitizers
+# bring their own): the build makes millions of small allocations (regions, cell lists,
+# evidence), 6-8% of the molecule's build in glibc's allocator (docs/ctm.md).
+pkg_check_modules(JEMALLOC REQUIRED IMPORTED_TARGET jemalloc)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
@@ -79,7 +83,7 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)
 add_executable(catoptric ${CLI_SOURCES})
 target_include_directories(catoptric PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(catoptric PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers
-                      CLI11::CLI11)
+                      CLI11::CLI11 PkgConfig::JEMALLOC)
 
 # The independent oracle (tests/oracle/): its own scene reader, tracer and sampler; the tests
 # and the contour benchmark use it.
@@ -103,7 +107,7 @@ if(CATOPTRIC_TESTS)
   target_include_directories(catoptric_tests PRIVATE fuzz)
   # libcups also reads PWG Raster in the pwg driver's tests.
   target_link_libraries(catoptric_tests PRIVATE ${CUPS_LIBRARY})
-  target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL)
+  target_link_libraries(catoptric_tests PRIVATE catoptric_methods catoptric_report catoptric_reflect catoptric_import catoptric_drivers GTest::gtest_main GTest::gmock CGAL::CGAL PkgConfig::JEMALLOC)
   target_compile_definitions(catoptric_tests PRIVATE
     CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     CATOPTRIC_BINARY="$<TARGET_FILE:catoptric>"
@@ -131,7 +135,7 @@ if(CATOPTRIC_BENCH)
   file(GLOB BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
   add_executable(catoptric_bench ${BENCH_SOURCES} ${ORACLE_SOURCES} tests/fixtures/forest_fixtures.cpp)
   target_include_directories(catoptric_bench PRIVATE tests)
-  target_link_libraries(catoptric_bench PRIVATE catoptric_methods catoptric_reflect catoptric_drivers benchmark::benchmark)
+  target_link_libraries(catoptric_bench PRIVATE catoptric_methods catoptric_reflect catoptric_drivers benchmark::benchmark PkgConfig::JEMALLOC)
   target_compile_definitions(catoptric_bench PRIVATE CATOPTRIC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 

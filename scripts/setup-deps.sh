@@ -8,7 +8,7 @@ PKGS=(
   # core libraries
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libglm-dev
   libcairo2-dev libhpdf-dev libpng-dev zlib1g-dev libqpdf-dev
-  nlohmann-json3-dev libcli11-dev libpolyclipping-dev libtbb-dev
+  nlohmann-json3-dev libcli11-dev libpolyclipping-dev libtbb-dev libjemalloc-dev
   # structure files (src/import): gemmi and the PEGTL its CIF parser needs; the gemmi CLI;
   # PyMOL's data files (real PDB entries the import tests read)
   gemmi-dev tao-pegtl-dev gemmi pymol-data
