@@ -48,11 +48,14 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     if (leaf.hi.x < cb.x0 || leaf.lo.x > cb.x1 || leaf.hi.y < cb.y0 || leaf.lo.y > cb.y1) continue;
     Rgb sum(0.0), shown(0.0);
     int count = 0;
+    // A leaf no edge of the cell meets lies wholly inside it or wholly outside: one point tells.
+    const bool cut = in_cell.meets_edges({leaf.lo.x, leaf.lo.y, leaf.hi.x, leaf.hi.y});
+    if (!cut && !in_cell.contains(leaf.center())) continue;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
         const Vec2 p{leaf.lo.x + (i + 0.5) / n * (leaf.hi.x - leaf.lo.x),
                      leaf.lo.y + (j + 0.5) / n * (leaf.hi.y - leaf.lo.y)};
-        if (!in_cell.contains(p)) continue;
+        if (cut && !in_cell.contains(p)) continue;
         Rgb below;
         CellShade shade;
         if (!mirrors.at(node.string, node.level, node.weight, p, below, &path)) continue;
