@@ -231,8 +231,16 @@ bool TileMask::touches(double bx0, double by0, double bx1, double by1) const {
   return false;
 }
 
-std::vector<GradientTile> shape_field_tiles(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,
-                                            const TileOptions& o) {
+namespace {
+
+// A painter's shape's field in the tiles' frame (y down) and its coverage of each device unit.
+struct ShapeField {
+  TileMask mask;
+  Field field;
+  bool empty = true;
+};
+
+ShapeField shape_field(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
   VectorPage down = page;  // the tiles' frame: y down
   if (!page.y_down) down.y_down = true, down.origin_y = page.page_h - page.origin_y;
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
@@ -242,9 +250,11 @@ std::vector<GradientTile> shape_field_tiles(const forest::Forest& f, const Vecto
         const forest::Point d = down.map(p);
         x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
       }
-  if (!(x1 > x0) || !(y1 > y0)) return {};
+  ShapeField out;
+  if (!(x1 > x0) || !(y1 > y0)) return out;
+  out.empty = false;
   // The shape's coverage of each device unit over its box (the exact rasteriser).
-  TileMask mask;
+  TileMask& mask = out.mask;
   mask.x0 = int(std::floor(x0)) - 1, mask.y0 = int(std::floor(y0)) - 1;
   mask.w = int(std::ceil(x1)) + 1 - mask.x0, mask.h = int(std::ceil(y1)) + 1 - mask.y0;
   raster::BandRaster band(mask.w, mask.h);
@@ -254,13 +264,56 @@ std::vector<GradientTile> shape_field_tiles(const forest::Forest& f, const Vecto
   band.add_region(loops, {down.scale, down.origin_x - mask.x0, down.origin_y - mask.y0, down.scale_y / down.scale}, {1, 1, 1});
   mask.coverage = band.coverage();
   // The field at a device point, clamped to what an 8-bit file can show.
-  auto field = [&](double x, double y) {
+  out.field = [&f, node = shape.node, down](double x, double y) {
     const Colour c =
-        forest::shading_field(f, shape.node, (x - down.origin_x) / down.scale, (down.origin_y - y) / down.scale_y);
+        forest::shading_field(f, node, (x - down.origin_x) / down.scale, (down.origin_y - y) / down.scale_y);
     auto clamp01 = [](double v) { return v > 0 ? (v < 1 ? v : 1) : 0; };
     return Colour{clamp01(c.r), clamp01(c.g), clamp01(c.b)};
   };
-  return gradient_tiles(field, mask, o);
+  return out;
+}
+
+}  // namespace
+
+std::vector<GradientTile> shape_field_tiles(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,
+                                            const TileOptions& o) {
+  const ShapeField sf = shape_field(f, page, shape);
+  if (sf.empty) return {};
+  return gradient_tiles(sf.field, sf.mask, o);
+}
+
+std::vector<GradientTile> shape_fast_cells(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,
+                                           double range) {
+  const ShapeField sf = shape_field(f, page, shape);
+  if (sf.empty) return {};
+  return fast_cells(sf.field, sf.mask, range);
+}
+
+std::vector<GradientTile> fast_cells(const Field& field, const TileMask& mask, double range) {
+  TileOptions o;
+  o.max_stops = 1, o.tolerance = range / 2, o.min_size = 1;
+  std::vector<GradientTile> out;
+  constexpr int kGrid = 7;  // per side, the cell's edges included
+  for (GradientTile& t : gradient_tiles(field, mask, o)) {
+    if (t.x1 - t.x0 > 1 || mask.at(t.x0 + 0.5, t.y0 + 0.5) < 1 - 1e-9) continue;
+    double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL}, sum[3] = {0, 0, 0};
+    for (int j = 0; j < kGrid; ++j)
+      for (int i = 0; i < kGrid; ++i) {
+        const Colour c = field(t.x0 + double(i) / (kGrid - 1), t.y0 + double(j) / (kGrid - 1));
+        const double w = (i == 0 || i == kGrid - 1 ? 0.5 : 1) * (j == 0 || j == kGrid - 1 ? 0.5 : 1);
+        for (int k = 0; k < 3; ++k) {
+          const double v = channel(c, k);
+          lo[k] = std::min(lo[k], v), hi[k] = std::max(hi[k], v), sum[k] += w * v;
+        }
+      }
+    if (!(hi[0] - lo[0] > range || hi[1] - lo[1] > range || hi[2] - lo[2] > range)) continue;
+    const double n = (kGrid - 1) * (kGrid - 1);
+    const Colour mean{sum[0] / n, sum[1] / n, sum[2] / n};
+    t.from = {t.x0, t.y0}, t.to = {t.x1, t.y0};
+    t.stops = {{0, mean}, {1, mean}};
+    out.push_back(std::move(t));
+  }
+  return out;
 }
 
 std::vector<GradientTile> gradient_tiles(const Field& field, const TileMask& mask,

@@ -5,7 +5,8 @@
 // (pdf-haru: max_stops 1), is within the tolerance of the field at the tile's test points:
 // every unit cell's centre in small tiles, weighted by the shape's coverage of the cell.
 // Drivers draw the tiles grown to overlap their neighbours, so a tile's edge lies on colours
-// that agree within the tolerance (docs/drivers.md).
+// that agree within the tolerance (docs/drivers.md). The same flat quadtree finds the pdf
+// driver's fast cells (below).
 #pragma once
 
 #include <algorithm>
@@ -59,6 +60,22 @@ std::vector<GradientTile> gradient_tiles(const std::function<forest::Colour(doub
 // y-up page, y' = page_h - y), with the shape's coverage mask from the exact rasteriser.
 std::vector<GradientTile> shape_field_tiles(const forest::Forest& forest, const VectorPage& page,
                                             const PaintShape& shape, const TileOptions& options = {});
+
+// Fast cells: the unit cells of the mask's whole-unit grid that the shape covers wholly and
+// across which the field changes by more than `range` (per channel, the extremes of a 7 x 7 grid
+// over the cell, its edges included: exact for a field linear on the cell), each as a flat tile
+// of the cell's mean (the trapezoid rule on that grid: the area mean to second order). A viewer
+// that point-samples a smooth representation of the field at the pixel's corner (poppler, a
+// function shading) misses the cell's mean by half the cell's range, for a field linear on it:
+// by more than range / 2 in a fast cell, by at most that elsewhere. Found through the
+// flat quadtree at tolerance range / 2, which splits down to one unit where a cell's range is
+// over `range` (for a field linear on the cell; the quadtree's own test points decide).
+std::vector<GradientTile> fast_cells(const std::function<forest::Colour(double, double)>& field,
+                                     const TileMask& mask, double range);
+
+// A painter's shape's fast cells, in shape_field_tiles' frame and with its mask.
+std::vector<GradientTile> shape_fast_cells(const forest::Forest& forest, const VectorPage& page,
+                                           const PaintShape& shape, double range);
 
 // The colour a tile's gradient gives at device point (x, y) (pad beyond the ends).
 forest::Colour tile_colour(const GradientTile& tile, double x, double y);

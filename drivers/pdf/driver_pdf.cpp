@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -52,6 +53,14 @@ void check(cairo_status_t status, const char* what) {
 
 void set_colour(cairo_t* cr, const Colour& c) {
   cairo_set_source_rgb(cr, clamp01(c.r), clamp01(c.g), clamp01(c.b));
+}
+
+// To 1/1000 (within 0.13/255 of the colour), which Cairo writes in at most five characters
+// instead of eight: for the fast cells, thousands of one-unit squares of a phong field, that
+// makes the file 40 % smaller (phong-pair at 640 x 480: 66 -> 42 KB).
+void set_colour_thousandths(cairo_t* cr, const Colour& c) {
+  auto round = [](double v) { return std::round(clamp01(v) * 1000) / 1000; };
+  cairo_set_source_rgb(cr, round(c.r), round(c.g), round(c.b));
 }
 
 // Loops as the device sees them (common/device_path.hpp), within `tol` pt; a line that
@@ -126,10 +135,10 @@ FieldFill field_fill(const PaintShape& shape) {
 // A small phong shape's field as one linear gradient, when one is within the tiles' tolerance
 // (2/255) of the field over the shape (common/field_tiles.hpp: the fit the SVG driver makes per
 // tile); null otherwise, and for shapes over kGradientShapeMax device units across, which get
-// the exact function shading. A molecule's reflections are thousands of shapes a few points
-// across, where a PostScript program costs about 900 bytes and MuPDF samples each on a 32 x 32
-// grid; a gradient costs a fraction of that and every viewer draws it natively
-// (docs/drivers.md, "Small phong shapes").
+// the exact function shading (and the fast cells, below). A molecule's reflections are
+// thousands of shapes a few points across, where a PostScript program costs about 900 bytes and
+// MuPDF samples each on a 32 x 32 grid; a gradient costs a fraction of that and every viewer
+// draws it natively (docs/drivers.md, "pdf, small phong shapes").
 constexpr double kGradientShapeMax = 24;
 std::optional<GradientTile> small_shape_tile(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
@@ -145,6 +154,32 @@ std::optional<GradientTile> small_shape_tile(const forest::Forest& f, const Vect
   std::vector<GradientTile> tiles = shape_field_tiles(f, page, shape, o);
   if (tiles.size() != 1) return std::nullopt;
   return std::move(tiles[0]);
+}
+
+// Where a phong shape's field changes by more than this across a device unit (per channel), the
+// unit is also painted flat in its mean colour over the function shading (field_tiles.hpp's
+// fast cells). poppler samples a shading at the pixel's corner, which for a field linear on the
+// pixel is half its range from the pixel's mean, and MuPDF interpolates it from a 32 x 32 grid
+// over the shape; so where the field is left to the shading, poppler at the page's own
+// resolution is within 3/255 of the pixel's mean, and with the forest's colour tolerance (1/255,
+// which the png driver's picture has) within the 4/255 of issue 13's colour bar. Only cells
+// wholly inside the shape: the shape's outline is anti-aliased once, by the shading's fill, and
+// a cell's edges lie over the field itself (docs/drivers.md, "pdf, fast cells"; random-13 in
+// poppler 98.07 -> 99.43 % of pixels within 4/255, MuPDF 98.77 -> 99.62 %).
+constexpr double kFastCellRange = 6.0 / 255;
+
+// How a phong shape is drawn: one linear gradient (a small shape that one fits), or the function
+// shading with the shape's fast cells over it.
+struct FieldDrawing {
+  std::optional<GradientTile> gradient;
+  std::vector<GradientTile> fast_cells;
+};
+
+FieldDrawing field_drawing(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
+  FieldDrawing d;
+  d.gradient = small_shape_tile(f, page, shape);
+  if (!d.gradient) d.fast_cells = shape_fast_cells(f, page, shape, kFastCellRange);
+  return d;
 }
 
 cairo_pattern_t* gradient_pattern(const GradientTile& t) {
@@ -163,11 +198,12 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
   const PaintPlan plan = paint_plan(f, f.shading.has_value());
   const double tol = path_tolerance(f, page, kPathFloor);
   if (options.progress) report_plan(plan);
-  // The small phong shapes' gradients, fitted on the worker threads.
+  // The small phong shapes' gradients and the others' fast cells, found on the worker threads.
   auto field_shape = [&](const PaintShape& sh) { return !sh.cell && plan.phong && !sh.flat; };
-  ShapeBatches<std::optional<GradientTile>> small(plan.shapes, options.threads, [&](const PaintShape& sh) {
-    return field_shape(sh) ? small_shape_tile(f, page, sh) : std::nullopt;
+  ShapeBatches<FieldDrawing> drawings(plan.shapes, options.threads, [&](const PaintShape& sh) {
+    return field_shape(sh) ? field_drawing(f, page, sh) : FieldDrawing{};
   });
+  size_t fast_cells = 0;
   for (size_t i = 0; i < plan.shapes.size(); ++i) {
     const PaintShape& shape = plan.shapes[i];
     add_loops(cr, page, tol, shape.loops);
@@ -185,7 +221,7 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
     } else if (field_shape(shape)) {
       // (Cairo writes a gradient fill with the `sh` operator, not as a pattern fill, so the
       // placeholders stay matched to `fills` in order.)
-      const std::optional<GradientTile>& t = small.at(i);
+      const std::optional<GradientTile>& t = drawings.at(i).gradient;
       if (t) pattern = gradient_pattern(*t);
       if (!pattern) {
         fills.push_back(field_fill(shape));
@@ -200,7 +236,18 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
       set_colour(cr, shape.colour);
       cairo_fill(cr);
     }
+    // Solid fills: no pattern, so the placeholders stay matched to `fills`. Tiles are in a y-down
+    // frame (field_tiles.hpp), as Cairo's device space is.
+    if (field_shape(shape))
+      for (const GradientTile& c : drawings.at(i).fast_cells) {
+        set_colour_thousandths(cr, c.stops.front().colour);
+        cairo_rectangle(cr, c.x0, c.y0, c.x1 - c.x0, c.y1 - c.y0);
+        cairo_fill(cr);
+        ++fast_cells;
+      }
   }
+  if (options.progress && fast_cells > 0)
+    std::fprintf(stderr, "pdf: %zu fast cells painted flat over their shadings\n", fast_cells);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // they were fitted to.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <regex>
 
@@ -53,7 +54,13 @@ TEST(VectorPhongFiles, PdfHasOneFunctionShadingPerNodeAndNoMeshOrImage) {
   EXPECT_EQ(count(text, std::regex("/FunctionType 4\\b")), nodes);
   EXPECT_EQ(count(text, std::regex("/ShadingType [2-7]\\b")), 0u) << "a placeholder mesh was left";
   EXPECT_EQ(text.find("/Image"), std::string::npos);
-  EXPECT_LT(read_file(path).size(), 20000u);
+  // The fast cells (docs/drivers.md): one-unit squares painted flat over the shadings where
+  // the field changes by more than 6/255 across a unit, 3 822 of them here (41 KB of the file;
+  // without them it is 10 KB).
+  const size_t squares = count(text, std::regex("\\b\\d+ \\d+ 1 1 re f\\b"));
+  EXPECT_GT(squares, 3000u);
+  EXPECT_LT(squares, 5000u);
+  EXPECT_LT(read_file(path).size(), 60000u);
 }
 
 // A shape that encloses nothing on the page (here a loop along a horizontal line and back):
@@ -186,6 +193,70 @@ TEST(VectorFieldTiles, EveryCoveredCellIsWithinTheTolerance) {
       EXPECT_EQ(t.x0, std::floor(t.x0)) << "on the whole-unit grid";
     }
   }
+}
+
+// Fast cells (the pdf driver paints them flat over its function shadings): every cell wholly
+// inside the shape across which the field changes by more than the range, and no other, each in
+// the cell's mean colour. Partly covered cells are left to the shading, whose fill anti-aliases
+// the outline once.
+TEST(VectorFieldTiles, FastCellsAreTheWhollyCoveredCellsWhereTheFieldChangesFast) {
+  drivers::TileMask mask;
+  mask.x0 = 0, mask.y0 = 0, mask.w = 100, mask.h = 100;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i)
+      mask.coverage.push_back(std::clamp(44.5 - std::hypot(i + 0.5 - 50, j + 0.5 - 50), 0.0, 1.0));
+  const double range = 6.0 / 255;
+  const std::vector<drivers::GradientTile> cells = drivers::fast_cells(test_field, mask, range);
+  std::vector<int> listed(100 * 100, 0);
+  for (const drivers::GradientTile& t : cells) {
+    ASSERT_EQ(t.x1 - t.x0, 1.0);
+    ASSERT_EQ(t.y1 - t.y0, 1.0);
+    ASSERT_EQ(t.x0, std::floor(t.x0));
+    ASSERT_TRUE(t.x0 >= 0 && t.x0 < 100 && t.y0 >= 0 && t.y0 < 100);
+    ++listed[size_t(t.y0) * 100 + size_t(t.x0)];
+  }
+  size_t fast = 0, partial_fast = 0;
+  for (int j = 0; j < 100; ++j)
+    for (int i = 0; i < 100; ++i) {
+      // The cell's range, densely (33 x 33 points, edges included).
+      double lo[3] = {1e9, 1e9, 1e9}, hi[3] = {-1e9, -1e9, -1e9};
+      for (int b = 0; b <= 32; ++b)
+        for (int a = 0; a <= 32; ++a) {
+          const forest::Colour c = test_field(i + a / 32.0, j + b / 32.0);
+          const double v[3] = {c.r, c.g, c.b};
+          for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], v[k]), hi[k] = std::max(hi[k], v[k]);
+        }
+      const double r = std::max({hi[0] - lo[0], hi[1] - lo[1], hi[2] - lo[2]});
+      const double cover = mask.coverage[size_t(j) * 100 + size_t(i)];
+      const int n = listed[size_t(j) * 100 + size_t(i)];
+      if (cover < 1) {
+        EXPECT_EQ(n, 0) << "cell " << i << "," << j << " is not wholly covered";
+        partial_fast += r > range;
+        continue;
+      }
+      // The 7 x 7 grid the cells are found by sees a little less than the dense one.
+      if (r > range * 1.02) {
+        EXPECT_EQ(n, 1) << "cell " << i << "," << j << ": range " << 255 * r << "/255";
+      }
+      if (r <= range) {
+        EXPECT_EQ(n, 0) << "cell " << i << "," << j << ": range " << 255 * r << "/255";
+      }
+      fast += n;
+    }
+  for (const drivers::GradientTile& t : cells) {
+    const forest::Colour c = t.stops.front().colour;
+    double m[3] = {0, 0, 0};
+    for (int b = 0; b < 32; ++b)
+      for (int a = 0; a < 32; ++a) {
+        const forest::Colour f = test_field(t.x0 + (a + 0.5) / 32, t.y0 + (b + 0.5) / 32);
+        m[0] += f.r / 1024, m[1] += f.g / 1024, m[2] += f.b / 1024;
+      }
+    EXPECT_LT(std::max({std::abs(c.r - m[0]), std::abs(c.g - m[1]), std::abs(c.b - m[2])}), 0.5 / 255)
+        << "cell " << t.x0 << "," << t.y0 << " is not painted in its mean";
+  }
+  std::printf("  %zu fast cells wholly covered, %zu fast cells on the outline left to the shading\n", fast,
+              partial_fast);
+  EXPECT_GT(fast, 100u);
 }
 
 }  // namespace

@@ -32,10 +32,10 @@ constexpr double kSeamExcess = 0.001;  // the issue's 0.1 % above the viewer's f
 // the depth-0 floor does not have, and poppler resolves coverage in 16 levels (1/8 off at worst,
 // 28/255 on a 229/255 edge); the per-cell drawing this replaced was 0.6-1.1 % above the floor.
 // (Chromium, which flattens a cubic only to about 1/8 px, gets lines within 1/16 px instead:
-// DriverOptions::svg_flatness.) Colour (random-13, phong, brightly lit limbs
-// that change by more than 4/255 within a pixel): poppler samples a function shading at the
-// pixel's corner, not its centre, MuPDF on a 32 x 32 grid over the shape's box, and
-// Ghostscript does not anti-alias the clip a shading is painted through.
+// DriverOptions::svg_flatness.) Colour (random-13, phong, small and brightly lit reflections):
+// Ghostscript does not anti-alias the clip a shading or a tile is painted through. (poppler
+// samples a function shading at the pixel's corner, not its centre, and MuPDF on a 32 x 32 grid
+// over the shape's box; where that matters, the pdf driver paints fast cells over the shading.)
 struct Limit {
   const char* scene;
   const char* driver;  // "" for all
@@ -46,15 +46,14 @@ struct Limit {
 };
 constexpr Limit kViewerLimits[] = {
     {"thesis-order-failure", "", "poppler", 512, 0.0015, 0.99},
-    // random-13 (phong) misses issue 13's bars in the PDF viewers. Until 2026-12-18 it was drawn
-    // cell by cell (a few of its cells are flat, and the painter's plan refused flat cells in a
-    // phong forest), +0.80 % over the floor at worst. In the painter's plan now: poppler
-    // +0.14 %, Ghostscript +0.33 % (pdf) and +0.36 % (pdf-haru); MuPDF, rsvg-convert and
-    // Chromium within 0.1 %. Colour: 98.06 % (Cairo's PDF in poppler) to 99.69 % of pixels
-    // within 4/255; its small, brightly lit reflections, a few pixels across, are where the
-    // viewers' sampling of a function shading shows (above). Issue 13 is not resolved on it;
-    // these limits only keep it from getting worse.
-    {"random-13", "", "", 512, 0.0040, 0.98},
+    // random-13 (phong) in Ghostscript, either PDF driver: 98.64 % (pdf) and 98.41 % (pdf-haru) of
+    // pixels within 4/255, mean 0.26-0.29/255. Ghostscript paints a shading through its clip
+    // without anti-aliasing and fills every pixel an edge touches, and random-13's reflections
+    // are small and brightly lit (docs/drivers.md, "What the viewers show"). Until 2026-12-23 the
+    // pdf driver missed the colour bar in poppler (98.07 %) and MuPDF (98.77 %) too, on the
+    // bright limbs of its large spheres; the fast cells (drivers/common/field_tiles.hpp) made it
+    // 99.43 % and 99.62 %, and every viewer but Ghostscript meets both bars on it now.
+    {"random-13", "", "Ghostscript", 512, kSeamExcess, 0.98},
 };
 
 Limit limit(const std::string& scene, const std::string& driver, Viewer v, int width) {
