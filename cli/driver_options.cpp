@@ -18,6 +18,9 @@ void add_driver_options(CLI::App* cmd, DriverArgs& a) {
                   "svg driver: write curves as lines within this many pixels of them (0: as cubics)")
       ->check(CLI::Range(0.0, 16.0))
       ->capture_default_str();
+  cmd->add_flag("--pdf-fast-cells", a.opt.pdf_fast_cells,
+               "pdf driver: where a phong field changes fast, paint each device unit flat in its mean too: "
+               "closer at the drawn size in poppler and MuPDF, blocky when zoomed or printed finer");
   cmd->add_flag("--hpgl2", a.opt.hpgl2, "HP-GL/2 instead of HP-GL/1 (hpgl driver)");
   cmd->add_flag("--hatch", a.opt.hatch, "Hatch fills (hpgl driver)");
 }

@@ -54,6 +54,11 @@ struct DriverOptions {
   // Chromium flattens a cubic itself only to about 1/8 px, always inside a convex curve
   // (docs/drivers.md, "What the viewers show").
   double svg_flatness = 1.0 / 16;
+  // pdf: device units where a phong field changes by more than 6/255 are also painted flat in
+  // their mean over the function shading. Closer at the drawn size in viewers that point-sample
+  // a shading (poppler, MuPDF); blocky where the page is zoomed or printed finer (docs/drivers.md,
+  // "pdf, fast cells").
+  bool pdf_fast_cells = false;
   int bit_depth = 8;                // raster drivers
   bool hpgl2 = false;               // HP-GL/2 (PE, BZ) instead of HP-GL/1
   bool hatch = false;               // HP-GL hatch fills

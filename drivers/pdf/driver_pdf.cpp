@@ -165,20 +165,24 @@ std::optional<GradientTile> small_shape_tile(const forest::Forest& f, const Vect
 // which the png driver's picture has) within the 4/255 of issue 13's colour bar. Only cells
 // wholly inside the shape: the shape's outline is anti-aliased once, by the shading's fill, and
 // a cell's edges lie over the field itself (docs/drivers.md, "pdf, fast cells"; random-13 in
-// poppler 98.07 -> 99.43 % of pixels within 4/255, MuPDF 98.77 -> 99.62 %).
+// poppler 98.07 -> 99.43 % of pixels within 4/255, MuPDF 98.77 -> 99.62 %). Only with
+// --pdf-fast-cells: drawn finer than the page's own resolution (zoomed, on a high-density screen,
+// printed) the cells show as steps, where the shading alone is smooth and the viewers' sampling
+// error shrinks with the pixel.
 constexpr double kFastCellRange = 6.0 / 255;
 
 // How a phong shape is drawn: one linear gradient (a small shape that one fits), or the function
-// shading with the shape's fast cells over it.
+// shading (with the shape's fast cells over it, if asked for).
 struct FieldDrawing {
   std::optional<GradientTile> gradient;
   std::vector<GradientTile> fast_cells;
 };
 
-FieldDrawing field_drawing(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
+FieldDrawing field_drawing(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,
+                           bool fast_cells) {
   FieldDrawing d;
   d.gradient = small_shape_tile(f, page, shape);
-  if (!d.gradient) d.fast_cells = shape_fast_cells(f, page, shape, kFastCellRange);
+  if (!d.gradient && fast_cells) d.fast_cells = shape_fast_cells(f, page, shape, kFastCellRange);
   return d;
 }
 
@@ -201,7 +205,7 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
   // The small phong shapes' gradients and the others' fast cells, found on the worker threads.
   auto field_shape = [&](const PaintShape& sh) { return !sh.cell && plan.phong && !sh.flat; };
   ShapeBatches<FieldDrawing> drawings(plan.shapes, options.threads, [&](const PaintShape& sh) {
-    return field_shape(sh) ? field_drawing(f, page, sh) : FieldDrawing{};
+    return field_shape(sh) ? field_drawing(f, page, sh, options.pdf_fast_cells) : FieldDrawing{};
   });
   size_t fast_cells = 0;
   for (size_t i = 0; i < plan.shapes.size(); ++i) {

@@ -26,10 +26,12 @@ const forest::Forest& phong_pair() {
 }
 
 // The phong pair drawn by `driver` at w x h into a fresh directory; the file's path.
-std::string draw_phong_pair(const std::string& driver, int w, int h, const std::string& ext) {
+std::string draw_phong_pair(const std::string& driver, int w, int h, const std::string& ext,
+                            bool pdf_fast_cells = false) {
   const std::string path = temp_dir() + "/p." + ext;
   drivers::DriverOptions o;
   o.width_px = w, o.height_px = h;
+  o.pdf_fast_cells = pdf_fast_cells;
   run_driver(driver, phong_pair(), o, path);
   if (ext == "pdf") {
     const RunResult check = run_shell("qpdf --check '" + path + "'");
@@ -44,23 +46,30 @@ size_t count(const std::string& text, const std::regex& re) {
 }
 
 TEST(VectorPhongFiles, PdfHasOneFunctionShadingPerNodeAndNoMeshOrImage) {
-  const std::string path = draw_phong_pair("pdf", 640, 480, "pdf");
-  const RunResult qdf =
-      run_shell("qpdf --qdf --object-streams=disable '" + path + "' '" + path + ".qdf'");
-  ASSERT_EQ(qdf.exit_code, 0) << qdf.err;
-  const std::string text = read_file(path + ".qdf");
-  const size_t nodes = phong_pair().nodes.size();
-  EXPECT_EQ(count(text, std::regex("/ShadingType 1\\b")), nodes);
-  EXPECT_EQ(count(text, std::regex("/FunctionType 4\\b")), nodes);
-  EXPECT_EQ(count(text, std::regex("/ShadingType [2-7]\\b")), 0u) << "a placeholder mesh was left";
-  EXPECT_EQ(text.find("/Image"), std::string::npos);
-  // The fast cells (docs/drivers.md): one-unit squares painted flat over the shadings where
-  // the field changes by more than 6/255 across a unit, 3 822 of them here (41 KB of the file;
-  // without them it is 10 KB).
-  const size_t squares = count(text, std::regex("\\b\\d+ \\d+ 1 1 re f\\b"));
-  EXPECT_GT(squares, 3000u);
-  EXPECT_LT(squares, 5000u);
-  EXPECT_LT(read_file(path).size(), 60000u);
+  for (const bool fast : {false, true}) {
+    const std::string path = draw_phong_pair("pdf", 640, 480, "pdf", fast);
+    const RunResult qdf =
+        run_shell("qpdf --qdf --object-streams=disable '" + path + "' '" + path + ".qdf'");
+    ASSERT_EQ(qdf.exit_code, 0) << qdf.err;
+    const std::string text = read_file(path + ".qdf");
+    const size_t nodes = phong_pair().nodes.size();
+    EXPECT_EQ(count(text, std::regex("/ShadingType 1\\b")), nodes);
+    EXPECT_EQ(count(text, std::regex("/FunctionType 4\\b")), nodes);
+    EXPECT_EQ(count(text, std::regex("/ShadingType [2-7]\\b")), 0u) << "a placeholder mesh was left";
+    EXPECT_EQ(text.find("/Image"), std::string::npos);
+    // The fast cells (--pdf-fast-cells, docs/drivers.md): one-unit squares painted flat over the
+    // shadings where the field changes by more than 6/255 across a unit, 3 822 of them here
+    // (41 KB of the file; without them it is 10 KB).
+    const size_t squares = count(text, std::regex("\\b\\d+ \\d+ 1 1 re f\\b"));
+    if (fast) {
+      EXPECT_GT(squares, 3000u);
+      EXPECT_LT(squares, 5000u);
+      EXPECT_LT(read_file(path).size(), 60000u);
+    } else {
+      EXPECT_EQ(squares, 0u);
+      EXPECT_LT(read_file(path).size(), 20000u);
+    }
+  }
 }
 
 // A shape that encloses nothing on the page (here a loop along a horizontal line and back):

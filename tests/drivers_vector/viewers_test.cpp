@@ -32,10 +32,11 @@ constexpr double kSeamExcess = 0.001;  // the issue's 0.1 % above the viewer's f
 // the depth-0 floor does not have, and poppler resolves coverage in 16 levels (1/8 off at worst,
 // 28/255 on a 229/255 edge); the per-cell drawing this replaced was 0.6-1.1 % above the floor.
 // (Chromium, which flattens a cubic only to about 1/8 px, gets lines within 1/16 px instead:
-// DriverOptions::svg_flatness.) Colour (random-13, phong, small and brightly lit reflections):
-// Ghostscript does not anti-alias the clip a shading or a tile is painted through. (poppler
-// samples a function shading at the pixel's corner, not its centre, and MuPDF on a 32 x 32 grid
-// over the shape's box; where that matters, the pdf driver paints fast cells over the shading.)
+// DriverOptions::svg_flatness.) Colour (random-13, phong, brightly lit limbs that change by more
+// than 4/255 within a pixel): poppler samples a function shading at the pixel's corner, not its
+// centre, and MuPDF on a 32 x 32 grid over the shape's box (--pdf-fast-cells paints those pixels
+// flat over the shading: "pdf-fast" below); Ghostscript does not anti-alias the clip a shading or
+// a tile is painted through.
 struct Limit {
   const char* scene;
   const char* driver;  // "" for all
@@ -46,13 +47,14 @@ struct Limit {
 };
 constexpr Limit kViewerLimits[] = {
     {"thesis-order-failure", "", "poppler", 512, 0.0015, 0.99},
-    // random-13 (phong) in Ghostscript, either PDF driver: 98.64 % (pdf) and 98.41 % (pdf-haru) of
-    // pixels within 4/255, mean 0.26-0.29/255. Ghostscript paints a shading through its clip
-    // without anti-aliasing and fills every pixel an edge touches, and random-13's reflections
-    // are small and brightly lit (docs/drivers.md, "What the viewers show"). Until 2026-12-23 the
-    // pdf driver missed the colour bar in poppler (98.07 %) and MuPDF (98.77 %) too, on the
-    // bright limbs of its large spheres; the fast cells (drivers/common/field_tiles.hpp) made it
-    // 99.43 % and 99.62 %, and every viewer but Ghostscript meets both bars on it now.
+    // random-13 (phong) misses issue 13's colour bar in the PDF viewers: Cairo's PDF in poppler
+    // 98.07 % and MuPDF 98.77 % of pixels within 4/255, on the bright limbs of its large spheres
+    // (above), and poppler +0.13 % over the seam floor; both PDF drivers in Ghostscript (98.3-98.6 %),
+    // which paints a shading through its clip without anti-aliasing and fills every pixel an
+    // edge touches. With --pdf-fast-cells ("pdf-fast") poppler has 99.43 % and MuPDF 99.62 %,
+    // within both bars; Ghostscript 98.64 % (docs/drivers.md, "What the viewers show"). Issue 13
+    // is not resolved on it; these limits keep it from getting worse.
+    {"random-13", "pdf", "", 512, 0.0040, 0.98},
     {"random-13", "", "Ghostscript", 512, kSeamExcess, 0.98},
 };
 
@@ -69,8 +71,10 @@ struct Forests {
   int width = 0, height = 0;  // the scene's raster (aspect)
 };
 
+// `driver` is a driver's name, or "pdf-fast": the pdf driver with --pdf-fast-cells.
 void draw(const std::string& cpf, const std::string& driver, const std::string& out, int w, int h) {
-  const RunResult r = run_cli("draw '" + cpf + "' -o '" + out + "' --driver " + driver +
+  const std::string name = driver == "pdf-fast" ? "pdf --pdf-fast-cells" : driver;
+  const RunResult r = run_cli("draw '" + cpf + "' -o '" + out + "' --driver " + name +
                               " --size " + std::to_string(w) + "x" + std::to_string(h));
   ASSERT_EQ(r.exit_code, 0) << r.err;
 }
@@ -80,17 +84,20 @@ void check_viewers(const std::string& scene, const Forests& f, int width, bool p
                    const std::string& dir) {
   const int height = int(std::lround(double(width) * f.height / f.width));
   const std::string base = dir + "/" + std::to_string(width);
+  // Phong forests also through the pdf driver's fast cells.
+  std::vector<std::string> drivers{"pdf", "pdf-haru", "svg"};
+  if (phong) drivers.push_back("pdf-fast");
   Image reference[2];
   for (int k = 0; k < 2; ++k) {
     const std::string& cpf = k == 0 ? f.full : f.flat;
     const std::string stem = base + (k == 0 ? "-full" : "-flat");
     draw(cpf, "png", stem + ".png", width, height);
     reference[k] = read_png(stem + ".png");
-    for (const char* d : {"pdf", "pdf-haru", "svg"})
-      draw(cpf, d, stem + "-" + d + (std::string(d) == "svg" ? ".svg" : ".pdf"), width, height);
+    for (const std::string& d : drivers)
+      draw(cpf, d, stem + "-" + d + (d == "svg" ? ".svg" : ".pdf"), width, height);
   }
-  for (const char* driver : {"pdf", "pdf-haru", "svg"}) {
-    const bool svg = std::string(driver) == "svg";
+  for (const std::string& driver : drivers) {
+    const bool svg = driver == "svg";
     for (Viewer v : svg ? std::vector<Viewer>(std::begin(kSvgViewers), std::end(kSvgViewers))
                         : std::vector<Viewer>(std::begin(kPdfViewers), std::end(kPdfViewers))) {
       if (!viewer_missing(v).empty()) {
@@ -110,7 +117,7 @@ void check_viewers(const std::string& scene, const Forests& f, int width, bool p
       std::printf(
           "viewer-table: | %s | %d | %s | %s | %.3f %% | %.3f %% | %+.3f %% | %.2f/255 | %.2f %% "
           "|\n",
-          scene.c_str(), width, driver, viewer_name(v), 100 * d[0].over16, 100 * d[1].over16,
+          scene.c_str(), width, driver.c_str(), viewer_name(v), 100 * d[0].over16, 100 * d[1].over16,
           100 * excess, 255 * d[0].mean, 100 * d[0].within4);
       // Ghostscript is not held to the seam bound: it paints every pixel an edge touches (its
       // "fill adjust"), so more edges mean more pixels off whatever the order.
