@@ -22,10 +22,13 @@ std::array<Cell, 4> quarters(const Cell& c) {
 class Search {
  public:
   Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf,
-         const RegionMask* within, size_t crowded)
-      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), strip_(leaf / 4), within_(within), crowded_(crowded) {
+         const RegionMask* within, size_t crowded, const SphereBvh* spheres)
+      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), strip_(leaf / 4), within_(within), crowded_(crowded),
+        spheres_(spheres) {
     out_.candidates.resize(cand.size());
-    for (size_t i = 0; i < cand.size(); ++i) out_.candidates[i].sphere = cand[i];
+    int most = -1;
+    for (size_t i = 0; i < cand.size(); ++i) out_.candidates[i].sphere = cand[i], most = std::max(most, cand[i]);
+    slot_.assign(size_t(most + 1), -1);
   }
 
   ChildSearch run(const Box2& box) {
@@ -143,11 +146,37 @@ class Search {
     Ray rays[5];
     bool exists[5];
     for (int i = 0; i < 5; ++i) rays[i] = chain_.ray(p[i], &exists[i]);
+    // Where many are open (a mirror's limb, where a leaf's rays fan out), the samples each
+    // candidate's ray hits (gap < 0) are found through the spheres' boxes each ray meets: a
+    // candidate none of the five rays hits has gap >= 0 at all five, and gets what the pairs
+    // below would give it, without its five gaps.
+    hit_.assign(open.size(), 0);
+    const bool indexed = spheres_ && open.size() > crowded_;
+    if (indexed) {
+      for (size_t j = 0; j < open.size(); ++j) slot_[size_t(cand_[open[j]])] = int(j);
+      for (int i = 0; i < 5; ++i) {
+        met_.clear();
+        spheres_->boxes_met(rays[i], met_);
+        for (int s : met_)
+          if (size_t(s) < slot_.size() && slot_[size_t(s)] >= 0 && chain_.gap(rays[i], s) < 0)
+            hit_[size_t(slot_[size_t(s)])] |= uint8_t(1u << i);
+      }
+      for (int k : open) slot_[size_t(cand_[k])] = -1;
+    }
+    int first_existing = -1;
+    for (int i = 0; i < 5 && first_existing < 0; ++i)
+      if (exists[i]) first_existing = i;
     bool leaf_open = false;
-    for (int k : open) {
+    for (size_t j = 0; j < open.size(); ++j) {
+      const int k = open[j];
+      CandidateEvidence& e = out_.candidates[k];
+      if (indexed && hit_[j] == 0) {
+        if (first_existing >= 0) e.outside.push_back(p[first_existing]);
+        ++e.unresolved, leaf_open = true;
+        continue;
+      }
       double f[5];
       for (int i = 0; i < 5; ++i) f[i] = chain_.gap(rays[i], cand_[k]);
-      CandidateEvidence& e = out_.candidates[k];
       bool in_found = false, out_found = false, crossing = false;
       // Pairs: the centre with each corner, and the cell's edges.
       static constexpr int kPairs[8][2] = {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 2}, {2, 3}, {3, 4}, {4, 1}};
@@ -175,6 +204,10 @@ class Search {
   double leaf_, strip_;
   const RegionMask* within_;
   size_t crowded_;
+  const SphereBvh* spheres_;
+  std::vector<int> slot_;     // sphere -> its place in a leaf's open list, -1 elsewhere
+  std::vector<int> met_;      // the spheres whose boxes one ray meets
+  std::vector<uint8_t> hit_;  // per open candidate: the samples whose rays hit it
   std::vector<Cell> stack_;
   ChildSearch out_;
   size_t cell_id_ = 0;                 // counts the cells visited
@@ -187,8 +220,8 @@ class Search {
 
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
                             const std::vector<int>& candidates, double leaf, const RegionMask* within,
-                            size_t crowded) {
-  return Search(bounds, chain, candidates, leaf, within, crowded).run(box);
+                            size_t crowded, const SphereBvh* spheres) {
+  return Search(bounds, chain, candidates, leaf, within, crowded, spheres).run(box);
 }
 
 }  // namespace catoptric

@@ -25,6 +25,7 @@
 #include "contour/chain_bounds.hpp"
 #include "contour/extended_chain.hpp"
 #include "region/region_mask.hpp"
+#include "scene/sphere_bvh.hpp"
 
 namespace catoptric {
 
@@ -55,8 +56,11 @@ inline constexpr size_t kCrowdedCandidates = 8;
 // size at which sampling starts (the output pixel).
 // `within`, if given, limits the search to cells that may meet it (the parent's visible region).
 // `crowded`: the crowded-cell threshold (SIZE_MAX: bounds down to every leaf).
+// `spheres`, if given (the scene's spheres), finds which candidates a leaf's sample rays may hit
+// where many are open, instead of testing each: the same evidence, bit for bit.
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
                             const std::vector<int>& candidates, double leaf,
-                            const RegionMask* within = nullptr, size_t crowded = kCrowdedCandidates);
+                            const RegionMask* within = nullptr, size_t crowded = kCrowdedCandidates,
+                            const SphereBvh* spheres = nullptr);
 
 }  // namespace catoptric

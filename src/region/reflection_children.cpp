@@ -83,7 +83,8 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
-                                       double tol, ChildRegionStats* stats, size_t lattice_cells) {
+                                       double tol, ChildRegionStats* stats, size_t lattice_cells,
+                                       const SphereBvh* spheres) {
   std::vector<ChildRegion> out;
   ChildRegionStats local;
   ChildRegionStats& st = stats ? *stats : local;
@@ -97,7 +98,8 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   const ChainBounds chain_bounds(scene, cam, parent_string);
   const ExtendedChain chain(scene, cam, parent_string);
   const RegionMask mask(parent_region, window, 4 * tol);
-  const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask);
+  const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask,
+                                             kCrowdedCandidates, spheres);
   st.culled += candidates.size() - search.candidates.size();
   st.unresolved_leaves.insert(st.unresolved_leaves.end(), search.open_leaves.begin(), search.open_leaves.end());
   st.cells += search.cells;

@@ -8,6 +8,7 @@
 
 #include "contour/reflection_field.hpp"
 #include "region/region.hpp"
+#include "scene/sphere_bvh.hpp"
 #include "region/traced_region.hpp"
 #include "core/ray.hpp"
 #include "scene/camera.hpp"
@@ -66,7 +67,8 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
                                        double tol, ChildRegionStats* stats,
-                                       size_t lattice_cells = kDefaultLatticeCells);
+                                       size_t lattice_cells = kDefaultLatticeCells,
+                                       const SphereBvh* spheres = nullptr);
 
 // The same by the exhaustive method this replaced: every candidate traced by the general
 // contour tracer over the parent's box (src/contour/contour_trace.hpp). The tests' oracle.

@@ -64,6 +64,51 @@ void compare_for(const Scene& scene, const std::vector<int>& mirrors, Totals& t)
   }
 }
 
+// The crowded leaves' samples through the spheres' boxes (search_children's `spheres`) give
+// the same evidence, sample for sample, and the same open leaves as testing every candidate.
+void compare_indexed(const Scene& scene, const std::vector<int>& mirrors, size_t& leaves) {
+  const Camera cam(scene);
+  const Box2 image{{-cam.half_width(), -cam.half_height()}, {cam.half_width(), cam.half_height()}};
+  const double leaf = 2 * cam.half_height() / scene.height;
+  const SphereBvh spheres(scene.spheres);
+  for (int m : mirrors) {
+    const ChainBounds bounds(scene, cam, {m});
+    const ExtendedChain chain(scene, cam, {m});
+    std::vector<int> candidates;
+    for (int s = 0; s < int(scene.spheres.size()); ++s)
+      if (s != m) candidates.push_back(s);
+    const ChildSearch plain = search_children(bounds, chain, image, candidates, leaf);
+    const ChildSearch indexed = search_children(bounds, chain, image, candidates, leaf, nullptr,
+                                                kCrowdedCandidates, &spheres);
+    leaves += indexed.leaves;
+    ASSERT_EQ(plain.candidates.size(), indexed.candidates.size()) << "mirror " << m;
+    for (size_t i = 0; i < plain.candidates.size(); ++i) {
+      const CandidateEvidence &a = plain.candidates[i], &b = indexed.candidates[i];
+      EXPECT_EQ(a.sphere, b.sphere);
+      EXPECT_EQ(a.crossings, b.crossings) << "mirror " << m << ", candidate " << a.sphere;
+      EXPECT_EQ(a.inside, b.inside) << "mirror " << m << ", candidate " << a.sphere;
+      EXPECT_EQ(a.outside, b.outside) << "mirror " << m << ", candidate " << a.sphere;
+      EXPECT_EQ(a.unresolved, b.unresolved) << "mirror " << m << ", candidate " << a.sphere;
+    }
+    EXPECT_EQ(leaf_set(plain.open_leaves), leaf_set(indexed.open_leaves)) << "mirror " << m;
+    EXPECT_EQ(plain.cells, indexed.cells);
+  }
+}
+
+TEST(ChildSearch, CrowdedLeavesThroughTheSpheresBoxesGiveTheSameEvidence) {
+  size_t leaves = 0;
+  compare_indexed(load_scene_file(test::source_path("samples/molecule.json")).scene, {0, 17, 40, 63, 86, 102}, leaves);
+  for (int s = 0; s < 3; ++s) {
+    RandomSceneOptions o;
+    o.spheres = 30;
+    o.width = o.height = 256;
+    o.min_gap = 0.02;
+    compare_indexed(random_scene(500 + s, o), {0, 7, 14}, leaves);
+  }
+  std::printf("  %zu leaves sampled\n", leaves);
+  EXPECT_GT(leaves, 1000u);
+}
+
 TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
   Totals t;
   const Scene molecule = load_scene_file(test::source_path("samples/molecule.json")).scene;

@@ -4,9 +4,11 @@
 // checked against the independent oracle's intersection (tests/oracle/).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 
-#include "methods/rt/sphere_bvh.hpp"
+#include "scene/sphere_bvh.hpp"
 #include "oracle/oracle_trace.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
@@ -70,6 +72,52 @@ TEST(SphereBvh, MatchesBruteForceOnTheMolecule) {
   }
   EXPECT_GT(hits, 5000);
   EXPECT_LT(disagreements, 5);
+}
+
+// boxes_met (the region search's crowded leaves use it to skip candidates no sample ray hits):
+// every sphere the half-line passes through (it hits the sphere's front at a positive distance,
+// or passes within the radius of the centre ahead of an origin outside) is among the boxes met,
+// for rays from outside, grazing rays, axis-parallel rays and rays leaving a surface.
+TEST(SphereBvh, BoxesMetHoldEverySphereTheHalfLineCrosses) {
+  const Scene s = load_scene_file(test::source_path("samples/molecule.json")).scene;
+  const SphereBvh bvh(s.spheres);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  size_t crossed = 0, met = 0;
+  std::vector<int> boxes;
+  for (int k = 0; k < 20000; ++k) {
+    Ray ray;
+    const Sphere& target = s.spheres[size_t(k) % s.spheres.size()];
+    if (k % 3 == 0) {  // towards a sphere, grazing its outline
+      ray.origin = Vec3(u(rng) * 20, u(rng) * 20, u(rng) * 20);
+      const Vec3 to = target.center - ray.origin, side = normalize(cross(to, Vec3(u(rng), u(rng), u(rng))));
+      ray.dir = normalize(to + target.radius * (1 - 1e-9 * std::fabs(u(rng))) * side);
+    } else if (k % 3 == 1) {  // axis-parallel through a sphere
+      ray.origin = target.center + Vec3(0.9 * target.radius * u(rng), 0.9 * target.radius * u(rng), 30);
+      ray.dir = Vec3(0, 0, -1);
+      if (k % 2) std::swap(ray.dir.x, ray.dir.z), std::swap(ray.origin.x, ray.origin.z);
+    } else {  // leaving a surface
+      const Vec3 n = normalize(Vec3(u(rng), u(rng), u(rng)));
+      ray.origin = target.center + target.radius * n;
+      Vec3 d = normalize(Vec3(u(rng), u(rng), u(rng)));
+      if (dot(d, n) < 0) d = -d;
+      ray.dir = d;
+    }
+    boxes.clear();
+    bvh.boxes_met(ray, boxes);
+    met += boxes.size();
+    for (int i = 0; i < int(s.spheres.size()); ++i) {
+      const Vec3 oc = s.spheres[size_t(i)].center - ray.origin;
+      const double b = dot(oc, ray.dir), r = s.spheres[size_t(i)].radius;
+      const Vec3 q = oc - b * ray.dir;
+      if (!(dot(oc, oc) > r * r && b > 0 && dot(q, q) < r * r)) continue;
+      ++crossed;
+      EXPECT_NE(std::find(boxes.begin(), boxes.end(), i), boxes.end()) << "ray " << k << ", sphere " << i;
+    }
+  }
+  std::printf("  %zu crossings, %zu boxes met, of %zu spheres x 20000 rays\n", crossed, met, s.spheres.size());
+  EXPECT_GT(crossed, 15000u);
+  EXPECT_LT(met, 20000 * s.spheres.size() / 4);  // it is a filter
 }
 
 TEST(SphereBvh, AxisParallelRaysAndOriginInsideDoNotSeeTheSphere) {

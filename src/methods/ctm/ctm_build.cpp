@@ -141,7 +141,7 @@ class Builder {
     ChildRegionStats cs;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
-                      bounds_, opt_.min_contribution, tol_, &cs, opt_.lattice_cells);
+                      bounds_, opt_.min_contribution, tol_, &cs, opt_.lattice_cells, &spheres_);
     CtmLevelStats& st = batch.stats;
     st.possible = cs.possible;
     st.candidates = cs.candidates;
@@ -281,6 +281,7 @@ class Builder {
   double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
   int depth_ = 0;
   ContributionBounds bounds_;
+  SphereBvh spheres_{scene_.spheres};  // for the search's crowded leaves
   MirrorSampler mirrors_;  // samples the open leaves (limb estimates)
   PruneBudget budget_{1.0};
   Region image_;

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "methods/rt/sphere_bvh.hpp"
+#include "scene/sphere_bvh.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 

@@ -101,7 +101,7 @@ class TreeBuilder {
     {
       const TreeNode& p = st.nodes[i];
       kids = child_regions(scene_, cam_, p.string, p.paint, p.weight, opt_.max_depth - p.level - 1,
-                           bounds_, opt_.min_contribution, opt_.tol, &search);
+                           bounds_, opt_.min_contribution, opt_.tol, &search, kDefaultLatticeCells, &spheres_);
       if (opt_.exact_siblings) subtract_hidden_by_siblings(scene_, cam_, p.string, kids);
     }
     for (ChildRegion& k : kids) {
@@ -159,6 +159,7 @@ class TreeBuilder {
   Grid grid_;
   TreeOptions opt_;
   ContributionBounds bounds_;
+  SphereBvh spheres_{scene_.spheres};  // for the search's crowded leaves
   MirrorSampler mirrors_;
   Region image_;
   std::vector<Region> base_;  // R(S) of every sphere, within the image

@@ -162,7 +162,7 @@ class Sweep {
     Children out;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
-                      kMinContribution, tol_, &out.cs);
+                      kMinContribution, tol_, &out.cs, kDefaultLatticeCells, &spheres_);
     subtract_hidden_by_siblings(scene_, cam_, n.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
       Region& visible = cands[i].region;
@@ -344,6 +344,7 @@ class Sweep {
   SpaStats& st_;
   int depth_;
   ContributionBounds bounds_;
+  SphereBvh spheres_{scene_.spheres};  // for the search's crowded leaves
   MirrorSampler mirrors_{scene_, depth_};
   double min_area_;
   PruneBudget budget_;

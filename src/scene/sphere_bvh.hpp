@@ -1,5 +1,6 @@
 // Nearest-hit queries against the scene's spheres: a bounding-volume hierarchy whose answers
-// are identical to a brute-force scan (tests/render/sphere_bvh_test.cpp checks this).
+// are identical to a brute-force scan (tests/render/sphere_bvh_test.cpp checks this). Used by
+// the ray tracer and by the region search's leaf samples (region/child_search.cpp).
 #pragma once
 
 #include <vector>
@@ -24,6 +25,11 @@ class SphereBvh {
 
   // The same answer by scanning every sphere: the oracle for nearest().
   Hit nearest_brute_force(const Ray& ray, int exclude) const;
+
+  // Appends to `out` every sphere whose box (the sphere grown by a margin far above rounding)
+  // the half-line from ray.origin along ray.dir meets: every sphere the half-line passes
+  // through, and some it misses. In no particular order.
+  void boxes_met(const Ray& ray, std::vector<int>& out) const;
 
  private:
   struct Node {

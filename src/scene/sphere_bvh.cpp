@@ -1,4 +1,4 @@
-#include "methods/rt/sphere_bvh.hpp"
+#include "scene/sphere_bvh.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -99,6 +99,24 @@ Hit SphereBvh::nearest(const Ray& ray, int exclude) const {
     }
   }
   return best;
+}
+
+void SphereBvh::boxes_met(const Ray& ray, std::vector<int>& out) const {
+  if (nodes_.empty()) return;
+  const Vec3 inv(1.0 / ray.dir.x, 1.0 / ray.dir.y, 1.0 / ray.dir.z);
+  int stack[64];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
+    if (box_entry(n.lo, n.hi, ray.origin, inv, INFINITY) == kNoHit) continue;
+    if (n.count > 0) {
+      for (int i = n.first; i < n.first + n.count; ++i) out.push_back(order_[i]);
+      continue;
+    }
+    stack[top++] = n.right;
+    stack[top++] = n.left;
+  }
 }
 
 Hit SphereBvh::nearest_brute_force(const Ray& ray, int exclude) const {
