@@ -265,13 +265,13 @@ class Builder {
     const size_t n = result_.nodes.size();
     result_.cells.resize(n, Region(grid_));
     result_.cell_colour.resize(n);
-    for (size_t i = 0; i < n; ++i) {
+    parallel_for(n, opt_.threads, [&](size_t i) {
       const CtmNode& node = result_.nodes[i];
       std::vector<const Region*> children;
       for (int c : node.children) children.push_back(&result_.nodes[size_t(c)].visible);
       result_.cells[i] = node.visible.subtract_all(children);
       result_.cell_colour[i] = node.estimate ? node.estimate_total : node.chain_sum + node.escape;
-    }
+    });
   }
 
   const Scene& scene_;
