@@ -32,20 +32,30 @@ struct Totals {
   size_t crowded_cells = 0, cells_with = 0, cells_without = 0, evidence_with = 0, evidence_without = 0;
 };
 
-// The level-1 search of every mirror in `mirrors` over the whole image, with and without
-// crowded cells.
-void compare_for(const Scene& scene, const std::vector<int>& mirrors, Totals& t) {
+// `search(m, options...)` runs the level-1 search of mirror m over the whole image, its leaf
+// one output pixel, every other sphere a candidate; `f(m, search)` for each mirror.
+template <class F>
+void for_each_mirror(const Scene& scene, const std::vector<int>& mirrors, F f) {
   const Camera cam(scene);
   const Box2 image{{-cam.half_width(), -cam.half_height()}, {cam.half_width(), cam.half_height()}};
-  const double leaf = 2 * cam.half_height() / scene.height;  // one output pixel
+  const double leaf = 2 * cam.half_height() / scene.height;
   for (int m : mirrors) {
     const ChainBounds bounds(scene, cam, {m});
     const ExtendedChain chain(scene, cam, {m});
     std::vector<int> candidates;
     for (int s = 0; s < int(scene.spheres.size()); ++s)
       if (s != m) candidates.push_back(s);
-    const ChildSearch with = search_children(bounds, chain, image, candidates, leaf);
-    const ChildSearch without = search_children(bounds, chain, image, candidates, leaf, nullptr, SIZE_MAX);
+    f(m, [&](size_t crowded, const SphereBvh* spheres) {
+      return search_children(bounds, chain, image, candidates, leaf, nullptr, crowded, spheres);
+    });
+  }
+}
+
+// With and without crowded cells.
+void compare_for(const Scene& scene, const std::vector<int>& mirrors, Totals& t) {
+  for_each_mirror(scene, mirrors, [&](int m, const auto& search) {
+    const ChildSearch with = search(kCrowdedCandidates, nullptr);
+    const ChildSearch without = search(SIZE_MAX, nullptr);
     EXPECT_EQ(without.crowded_cells, 0u);
     t.crowded_cells += with.crowded_cells;
     t.cells_with += with.cells, t.cells_without += without.cells;
@@ -61,25 +71,16 @@ void compare_for(const Scene& scene, const std::vector<int>& mirrors, Totals& t)
     const std::set<LeafKey> open_with = leaf_set(with.open_leaves);
     for (const LeafKey& k : leaf_set(without.open_leaves))
       EXPECT_TRUE(open_with.count(k)) << "mirror " << m << ": an open leaf is lost";
-  }
+  });
 }
 
 // The crowded leaves' samples through the spheres' boxes (search_children's `spheres`) give
 // the same evidence, sample for sample, and the same open leaves as testing every candidate.
 void compare_indexed(const Scene& scene, const std::vector<int>& mirrors, size_t& leaves) {
-  const Camera cam(scene);
-  const Box2 image{{-cam.half_width(), -cam.half_height()}, {cam.half_width(), cam.half_height()}};
-  const double leaf = 2 * cam.half_height() / scene.height;
   const SphereBvh spheres(scene.spheres);
-  for (int m : mirrors) {
-    const ChainBounds bounds(scene, cam, {m});
-    const ExtendedChain chain(scene, cam, {m});
-    std::vector<int> candidates;
-    for (int s = 0; s < int(scene.spheres.size()); ++s)
-      if (s != m) candidates.push_back(s);
-    const ChildSearch plain = search_children(bounds, chain, image, candidates, leaf);
-    const ChildSearch indexed = search_children(bounds, chain, image, candidates, leaf, nullptr,
-                                                kCrowdedCandidates, &spheres);
+  for_each_mirror(scene, mirrors, [&](int m, const auto& search) {
+    const ChildSearch plain = search(kCrowdedCandidates, nullptr);
+    const ChildSearch indexed = search(kCrowdedCandidates, &spheres);
     leaves += indexed.leaves;
     ASSERT_EQ(plain.candidates.size(), indexed.candidates.size()) << "mirror " << m;
     for (size_t i = 0; i < plain.candidates.size(); ++i) {
@@ -92,19 +93,22 @@ void compare_indexed(const Scene& scene, const std::vector<int>& mirrors, size_t
     }
     EXPECT_EQ(leaf_set(plain.open_leaves), leaf_set(indexed.open_leaves)) << "mirror " << m;
     EXPECT_EQ(plain.cells, indexed.cells);
-  }
+  });
+}
+
+// Three random scenes of 30 spheres a little apart, 256 px: where many candidates meet.
+Scene crowded_random_scene(int s) {
+  RandomSceneOptions o;
+  o.spheres = 30;
+  o.width = o.height = 256;
+  o.min_gap = 0.02;
+  return random_scene(uint64_t(500 + s), o);
 }
 
 TEST(ChildSearch, CrowdedLeavesThroughTheSpheresBoxesGiveTheSameEvidence) {
   size_t leaves = 0;
   compare_indexed(load_scene_file(test::source_path("samples/molecule.json")).scene, {0, 17, 40, 63, 86, 102}, leaves);
-  for (int s = 0; s < 3; ++s) {
-    RandomSceneOptions o;
-    o.spheres = 30;
-    o.width = o.height = 256;
-    o.min_gap = 0.02;
-    compare_indexed(random_scene(500 + s, o), {0, 7, 14}, leaves);
-  }
+  for (int s = 0; s < 3; ++s) compare_indexed(crowded_random_scene(s), {0, 7, 14}, leaves);
   std::printf("  %zu leaves sampled\n", leaves);
   EXPECT_GT(leaves, 1000u);
 }
@@ -114,13 +118,7 @@ TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
   const Scene molecule = load_scene_file(test::source_path("samples/molecule.json")).scene;
   compare_for(molecule, {0, 17, 40, 63, 86, 102}, t);
   const size_t molecule_crowded = t.crowded_cells;
-  for (int s = 0; s < 3; ++s) {
-    RandomSceneOptions o;
-    o.spheres = 30;
-    o.width = o.height = 256;
-    o.min_gap = 0.02;
-    compare_for(random_scene(500 + s, o), {0, 7, 14}, t);
-  }
+  for (int s = 0; s < 3; ++s) compare_for(crowded_random_scene(s), {0, 7, 14}, t);
   std::printf("crowded cells %zu (molecule %zu); cells %zu with, %zu without; candidates with evidence %zu, %zu\n",
               t.crowded_cells, molecule_crowded, t.cells_with, t.cells_without, t.evidence_with, t.evidence_without);
   // The rule must act where it is meant to, or this test checks nothing.
