@@ -110,12 +110,13 @@ class Mesher {
 }  // namespace
 
 void colour_mesh(const std::vector<forest::Trapezoid>& traps, const ColourSample& colour,
-                 const MeshOptions& options, forest::ColourField& field) {
+                 const MeshOptions& options, forest::ColourField& field, bool expand) {
   field.tree.clear();
   field.tree_colours.clear();
   const std::vector<forest::MeshPiece> columns = forest::mesh_columns(traps);
   Mesher m(colour, options, field);
   for (size_t i = 0; i < columns.size(); ++i) m.column(i, columns[i]);
+  if (!expand) return;
   std::string error;
   if (!forest::expand_mesh_tree(columns, field.tree, field.tree_colours, SIZE_MAX, field.mesh, &error))
     throw std::logic_error("colour_mesh: " + error);  // the tree was built just above

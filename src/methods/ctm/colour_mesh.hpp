@@ -26,8 +26,9 @@ struct MeshOptions {
   int max_depth = 8;              // subdivisions per column and direction
 };
 
-// Fills field.tree, field.tree_colours and field.mesh (the tree expanded).
+// Fills field.tree, field.tree_colours and, if `expand`, field.mesh (the tree expanded, as a
+// reader of the file expands it: forest/mesh_tree.hpp).
 void colour_mesh(const std::vector<forest::Trapezoid>& traps, const ColourSample& colour,
-                 const MeshOptions& options, forest::ColourField& field);
+                 const MeshOptions& options, forest::ColourField& field, bool expand = true);
 
 }  // namespace catoptric

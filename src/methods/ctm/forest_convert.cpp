@@ -43,7 +43,9 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
   if (trapezoids || field) p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
   // Stored as float32: rounded here so that the forest in memory is the one a reader gets.
   p.colour.constant = forest::round_to_f32(to_colour(colour));
-  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour);
+  // (For the file the tree alone: a reader expands it, and the expanded pieces lie within the
+  // trapezoids, so the patch's box and index rows are the boundary's.)
+  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour, trapezoids);
   forest::fit_box_to_geometry(p);  // as a reader derives it
   return p;
 }

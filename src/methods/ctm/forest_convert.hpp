@@ -12,7 +12,8 @@ namespace catoptric {
 // read them). kFile: a flat patch's trapezoids are left empty, since the file does not store
 // them (a reader derives them from the boundary, src/forest/file/forest_patch_reader.cpp) and
 // `catoptric build` only writes the file; a phong patch has them, its colour mesh is laid on
-// them. The file written is the same byte for byte.
+// them, and keeps only the mesh's split tree and vertex colours (what the file stores; a reader
+// expands the mesh from them). The file written is the same byte for byte.
 enum class ForestUse { kDrawing, kFile };
 
 // `threads`: worker threads for the patches (0: all cores); the forest does not depend on it.
