@@ -67,7 +67,7 @@ Action add_build(CLI::App& app) {
     opt.threads = a->threads;
     opt.progress = !a->quiet;
     const CtmResult ctm = naming_the_scene(a->scene, [&] { return ctm_build(scene, opt); });
-    forest::write_forest_file(ctm_to_forest(scene, ctm, a->threads, ForestUse::kFile), a->out);
+    forest::write_forest_file(ctm_to_forest(scene, ctm, a->threads, ForestUse::kFile), a->out, a->threads);
     if (!a->quiet) print_ctm_stats(ctm, stderr);
     return 0;
   };

@@ -17,12 +17,12 @@ namespace catoptric::cli {
 
 namespace {
 
-std::unique_ptr<forest::FileForestSource> open_forest(const std::string& path) {
-  if (path != "-") return std::make_unique<forest::FileForestSource>(path);
+std::unique_ptr<forest::FileForestSource> open_forest(const std::string& path, int threads) {
+  if (path != "-") return std::make_unique<forest::FileForestSource>(path, threads);
   // stdin is not seekable: hold the file in memory.
   std::string data((std::istreambuf_iterator<char>(std::cin)), std::istreambuf_iterator<char>());
   return std::make_unique<forest::FileForestSource>(forest::memory_bytes(std::move(data)),
-                                                     "<stdin>");
+                                                     "<stdin>", threads);
 }
 
 // A forest drawn much larger than it was built for: its boundaries are within 3/4 of its
@@ -56,7 +56,7 @@ Action add_draw(CLI::App& app) {
       ->required();
   cmd->add_option("--size", a->size, "Device size WxH in pixels");
   cmd->add_option("--bit-depth", a->drv.opt.bit_depth, "Raster bits per channel: 8 or 16 (pbm: 1)");
-  cmd->add_option("--threads", a->drv.opt.threads, "Rasteriser threads (0: all cores)");
+  cmd->add_option("--threads", a->drv.opt.threads, "Threads reading the forest and drawing it (0: all cores)");
   cmd->add_flag("--progress", a->drv.opt.progress, "Progress on stderr");
   add_driver_options(cmd, a->drv);
   return [a]() {
@@ -65,7 +65,7 @@ Action add_draw(CLI::App& app) {
     if (!a->size.empty()) parse_size(a->size, "--size", opt.width_px, opt.height_px);
     if (opt.threads < 0) throw InputError("--threads: must be >= 0");
     opt.fit = !a->drv.no_fit;
-    auto source = open_forest(a->input);  // before the output exists: a bad input leaves nothing
+    auto source = open_forest(a->input, opt.threads);  // before the output exists: a bad input leaves nothing
     OutputFile out(a->output);
     info->draw(*source, opt, out);
     out.commit();

@@ -397,6 +397,9 @@ TEST(ForestFile, ReadOnSeveralThreadsIsTheReadInOrder) {
   Forest many = fixtures::fixture_many(300);
   many.subdivision[7].colour.mesh = fixtures::fixture_phong().subdivision[0].colour.mesh;
   const std::string bytes = encode_forest(many);
+  // The writer's bytes do not depend on its threads either.
+  EXPECT_EQ(encode_forest(many, 1), bytes);
+  EXPECT_EQ(encode_forest(many, 3), bytes);
   auto read = [&](const std::string& b, int threads) {
     forest::ForestFileReader r(memory_bytes(b), "bad.cpf");
     return r.read_all(threads);

@@ -36,9 +36,11 @@ inline constexpr uint32_t kOldestForestFileVersion = 3;
 // The whole file in memory. Coordinates are stored on a grid of q = 2h / 2^k (h: the image
 // plane's half height, k chosen so q <= tolerance / 4, docs/forest-format.md), so a forest
 // read back differs from the one written by at most q / 2 per coordinate.
-std::string encode_forest(const Forest& forest);
+// `threads` encode the records and deflate the sections (0: all cores); the bytes do not
+// depend on it.
+std::string encode_forest(const Forest& forest, int threads = 0);
 // Writes encode_forest(forest) to `path` through OutputFile (no partial file on error).
-void write_forest_file(const Forest& forest, const std::string& path);
+void write_forest_file(const Forest& forest, const std::string& path, int threads = 0);
 
 // Where the reader's bytes come from.
 class ByteSource {

@@ -11,14 +11,15 @@ std::unique_ptr<ByteSource> open_bytes(const std::string& path) {
 }
 }  // namespace
 
-FileForestSource::FileForestSource(const std::string& path) : reader_(open_bytes(path), path) {}
+FileForestSource::FileForestSource(const std::string& path, int threads)
+    : reader_(open_bytes(path), path), threads_(threads) {}
 
-FileForestSource::FileForestSource(std::unique_ptr<ByteSource> bytes,
-                                   const std::string& name)
-    : reader_(std::move(bytes), name) {}
+FileForestSource::FileForestSource(std::unique_ptr<ByteSource> bytes, const std::string& name,
+                                   int threads)
+    : reader_(std::move(bytes), name), threads_(threads) {}
 
 const Forest& FileForestSource::forest() {
-  if (!all_) all_ = reader_.read_all();
+  if (!all_) all_ = reader_.read_all(threads_);
   return *all_;
 }
 

@@ -15,8 +15,9 @@ namespace catoptric::forest {
 
 class FileForestSource : public ForestSource {
  public:
-  explicit FileForestSource(const std::string& path);  // "-": not seekable, refused
-  FileForestSource(std::unique_ptr<ByteSource> bytes, const std::string& name);
+  // `threads` decode the whole forest when forest() is asked for (0: all cores).
+  explicit FileForestSource(const std::string& path, int threads = 0);  // "-": not seekable, refused
+  FileForestSource(std::unique_ptr<ByteSource> bytes, const std::string& name, int threads = 0);
   const Forest& header() const override { return reader_.header(); }
   const Forest& forest() override;
   void subdivision_band(double y_lo, double y_hi, std::vector<Patch>& out) override;
@@ -26,6 +27,7 @@ class FileForestSource : public ForestSource {
 
  private:
   ForestFileReader reader_;
+  int threads_ = 0;
   std::optional<Forest> all_;
   size_t next_ = 0;
   std::map<uint32_t, Patch> active_;  // by patch number: deterministic order

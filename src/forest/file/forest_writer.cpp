@@ -70,7 +70,8 @@ struct PatchRefs {
 
 class Writer {
  public:
-  explicit Writer(const Forest& f) : f_(f), Q_{file_grid_step(f.camera.half_height, f.tolerance)} {
+  Writer(const Forest& f, int threads)
+      : f_(f), Q_{file_grid_step(f.camera.half_height, f.tolerance)}, threads_(threads) {
     chains_ = f.chains;
   }
 
@@ -79,7 +80,7 @@ class Writer {
   std::string encode() {
     prepare_chains();
     std::vector<std::string> add_payloads(f_.additive.size());
-    parallel_for(f_.additive.size(), 0,
+    parallel_for(f_.additive.size(), threads_,
                  [&](size_t i) { add_payloads[i] = payload(f_.additive[i], add_refs_[i], false); });
     Out add;
     for (const std::string& p : add_payloads) put_record(add, p);
@@ -91,7 +92,7 @@ class Writer {
     const size_t first_block = raw.size();
     for (std::string& b : blocks) raw.push_back(std::move(b));
     std::vector<std::string> z(raw.size());
-    parallel_for(raw.size(), 0, [&](size_t k) { z[k] = codec::deflate_payload(raw[k]); });
+    parallel_for(raw.size(), threads_, [&](size_t k) { z[k] = codec::deflate_payload(raw[k]); });
     Out sub;
     for (size_t k = first_block; k < z.size(); ++k) {
       sub.u32(uint32_t(z[k].size()));
@@ -227,7 +228,7 @@ class Writer {
     const size_t n = f_.subdivision.size();
     std::vector<Entry> index(n);
     std::vector<std::string> payloads(n);
-    parallel_for(n, 0, [&](size_t i) {
+    parallel_for(n, threads_, [&](size_t i) {
       payloads[i] = payload(f_.subdivision[i], sub_refs_[i], true);
       const auto [y0, y1] = index_rows(f_.subdivision[i], sub_refs_[i]);
       index[i] = {y0, y1, uint32_t(i)};
@@ -363,16 +364,17 @@ class Writer {
   Quantizer Q_;
   std::vector<std::vector<Bezier>> chains_;
   std::vector<PatchRefs> add_refs_, sub_refs_;
+  int threads_;  // the worker threads (0: all cores)
 };
 
 }  // namespace
 
-std::string encode_forest(const Forest& f) {
-  return Writer(f).encode();
+std::string encode_forest(const Forest& f, int threads) {
+  return Writer(f, threads).encode();
 }
 
-void write_forest_file(const Forest& forest, const std::string& path) {
-  const std::string data = encode_forest(forest);
+void write_forest_file(const Forest& forest, const std::string& path, int threads) {
+  const std::string data = encode_forest(forest, threads);
   OutputFile out(path);
   out.write(data.data(), data.size());
   out.commit();

@@ -49,7 +49,10 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     Rgb sum(0.0), shown(0.0);
     int count = 0;
     // A leaf no edge of the cell meets lies wholly inside it or wholly outside: one point tells.
-    const bool cut = in_cell.meets_edges({leaf.lo.x, leaf.lo.y, leaf.hi.x, leaf.hi.y});
+    // (The box widened by a grid step: the leaf's rectangle below has its corners rounded to
+    // the grid.)
+    const double g = cell.grid().unit;
+    const bool cut = in_cell.meets_edges({leaf.lo.x - g, leaf.lo.y - g, leaf.hi.x + g, leaf.hi.y + g});
     if (!cut && !in_cell.contains(leaf.center())) continue;
     for (int j = 0; j < n; ++j)
       for (int i = 0; i < n; ++i) {
@@ -71,10 +74,7 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     if (share * std::max({std::abs(change.x), std::abs(change.y), std::abs(change.z)}) < opt.min_change) continue;
     // A leaf that no edge of the cell meets, with its samples inside, lies wholly in the cell.
     Region piece = Region::rectangle(cell.grid(), leaf.lo.x, leaf.lo.y, leaf.hi.x, leaf.hi.y);
-    // (The box widened by a grid step: the rectangle's corners are rounded to the grid.)
-    const double g = cell.grid().unit;
-    if (share < 1 || in_cell.meets_edges({leaf.lo.x - g, leaf.lo.y - g, leaf.hi.x + g, leaf.hi.y + g}))
-      piece = piece.intersect(tile_of(leaf));
+    if (share < 1 || cut) piece = piece.intersect(tile_of(leaf));
     if (piece.empty()) continue;
     out.push_back({std::move(piece), total, change});
   }
