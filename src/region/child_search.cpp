@@ -150,9 +150,9 @@ class Search {
     // candidate's ray hits (gap < 0) are found through the spheres' boxes each ray meets: a
     // candidate none of the five rays hits has gap >= 0 at all five, and gets what the pairs
     // below would give it, without its five gaps.
-    hit_.assign(open.size(), 0);
     const bool indexed = spheres_ && open.size() > crowded_;
     if (indexed) {
+      hit_.assign(open.size(), 0);
       for (size_t j = 0; j < open.size(); ++j) slot_[size_t(cand_[open[j]])] = int(j);
       for (int i = 0; i < 5; ++i) {
         met_.clear();
