@@ -1,7 +1,6 @@
 // The .cpf reader's patch records: ADDP's records, SUBP's compressed blocks, and the whole-file
 // and one-patch reads built on them.
 #include <algorithm>
-#include <functional>
 #include <map>
 
 #include "core/error.hpp"
@@ -225,18 +224,13 @@ Forest ForestFileReader::read_all(int threads) {
 Forest ForestFileReader::read_all_on(int threads) {
   Forest f = header_;
   segments_built_ = 0;
-  auto each = [&](size_t n, const std::function<void(size_t)>& body) {
-    if (threads == 1)
-      for (size_t k = 0; k < n; ++k) body(k);
-    else
-      parallel_for(n, threads, body);
-  };
+  // (parallel_for on one thread is the loop in index order, on the calling thread.)
   const SectionInfo& a = section("ADDP");
   const std::string add_where = name_ + ": section ADDP (inflated)";
   const std::vector<std::string> add_records =
       split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_);
   f.additive.resize(add_records.size());
-  each(add_records.size(), [&](size_t k) { f.additive[k] = decode_patch(add_records[k], a.offset, add_where, false); });
+  parallel_for(add_records.size(), threads, [&](size_t k) { f.additive[k] = decode_patch(add_records[k], a.offset, add_where, false); });
   // The patches just decoded give the contributions derived colours sum: no second scan.
   if (!contributions_) contributions_ = flat_contributions(f.additive, header_.nodes.size());
   // SUBP: every block in turn (CRC, inflate, records); each record goes where its index entry
@@ -267,7 +261,7 @@ Forest ForestFileReader::read_all_on(int threads) {
                      std::to_string(records.size()) + " patches, the index " +
                      std::to_string(subdivision_count_));
   f.subdivision.resize(subdivision_count_);
-  each(records.size(), [&](size_t k) {
+  parallel_for(records.size(), threads, [&](size_t k) {
     const Record& r = records[k];
     const YIndexEntry& e = *r.entry;
     Patch p = decode_patch(r.bytes, r.at, name_ + ": section SUBP patch " + std::to_string(e.index), true);
