@@ -174,7 +174,7 @@ if(CATOPTRIC_FUZZ)
   endif()
   # The reader decodes records on worker threads (core/parallel_for, on TBB).
   add_executable(forest_fuzz fuzz/forest_fuzz.cpp ${FOREST_SOURCES} ${FUZZ_DRAW_SOURCES} src/io/output_file.cpp
-    src/raster/coverage_raster.cpp src/raster/flatten.cpp src/core/parallel_for.cpp $<TARGET_OBJECTS:cpf_mutator>)
+    src/raster/coverage_raster.cpp src/raster/sample_rows.cpp src/raster/flatten.cpp src/core/parallel_for.cpp $<TARGET_OBJECTS:cpf_mutator>)
   target_link_libraries(forest_fuzz PRIVATE TBB::tbb Threads::Threads)
   if(CATOPTRIC_FUZZ_DRAW)
     target_compile_definitions(forest_fuzz PRIVATE CATOPTRIC_FUZZ_DRAW)

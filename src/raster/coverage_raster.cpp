@@ -154,7 +154,7 @@ bool outside_rows(const forest::Bezier& b, int rows) {
 }  // namespace
 
 // Lines of all loops go into one accumulation, so holes cancel (nonzero rule).
-void BandRaster::add_loops(const std::vector<forest::Loop>& loops, const DeviceMap& map) {
+void BandRaster::add_loops(const std::vector<forest::Loop>& loops, const DeviceMap& map, SampleRows* inside) {
   for (const forest::Loop& loop : loops) {
     if (loop.segments.empty()) continue;
     for (const forest::Bezier& seg : loop.segments) {
@@ -164,6 +164,7 @@ void BandRaster::add_loops(const std::vector<forest::Loop>& loops, const DeviceM
       pts_.push_back(b.p[0]);
       flatten_cubic(b, kFlattenTolerancePx, pts_);
       acc_.polygon(pts_);
+      if (inside) inside->add_polyline(pts_);
     }
     // Close a loop whose ends differ by rounding.
     const Point a = loop.segments.back().p[3], b = loop.segments.front().p[0];
@@ -171,8 +172,17 @@ void BandRaster::add_loops(const std::vector<forest::Loop>& loops, const DeviceM
       Point pa = map.apply(a), pb = map.apply(b);
       pa.y -= first_row_, pb.y -= first_row_;
       acc_.line(pa, pb);
+      if (inside) inside->add_line(pa, pb);
     }
   }
+}
+
+forest::Colour BandRaster::field_mean(uint32_t node, const DeviceMap& map, int row, int col) {
+  inside_.pieces(row, col, pieces_);
+  return pixel_mean(pieces_, row, col, [&](double x, double y) {  // band-local device point
+    const forest::Point q = map.to_plane({x, y + first_row_});
+    return forest::shading_field(*exact_, node, q.x, q.y);
+  });
 }
 
 template <class ColourAt>
@@ -420,6 +430,14 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, ui
 }
 
 void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
+  if (!patch.colour.is_constant() && exact_ && !patch.boundary.empty()) {
+    // The boundary's coverage, and the exact field's mean over each pixel's part inside.
+    inside_.begin(rows_);
+    add_loops(patch.boundary, map, &inside_);
+    inside_.finish();
+    deposit([&](int r, int c) { return field_mean(patch.node, map, r, c); });
+    return;
+  }
   if (!patch.colour.is_constant() && patch.boundary.empty()) {
     for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
     return;

@@ -15,21 +15,24 @@
 // diagonally), and in practice much less: the chord error has a mean of 2/3 of the maximum.
 //
 // Colour: pixel = background * (1 - sum cov) + sum cov_i * colour_i, summed over patches.
-// Phong fields (Coons meshes): each Coons patch is converted to its bicubic Bezier form and
-// split by de Casteljau until a piece is within kMeshFlatPx (1/256 px) of the bilinear patch
-// of its corners (or is at most kMeshLeafPx = 0.5 px wide); the piece is drawn as that
-// straight-sided quad, and each pixel it covers gets the Coons patch's bilinear colour at the
-// centroid of the pixel's part of the quad (its parameters found by inverting the piece's
-// bilinear map). So the colour is the midpoint rule over pieces of at most half a pixel (the
-// pixel's area mean to second order, exactly for a field linear on the image plane) with exact
-// area coverage, on top of the forest's colour_tolerance. Pieces of different
-// depths meet at T-junctions whose gaps are at most 1/256 px wide (< 1/255 of a level of
-// contrast per pixel).
+// Phong fields with their exact field (use_exact_field): the boundary's coverage, and each pixel
+// the field's mean over its part of the patch (raster/sample_rows.hpp, pixel_mean).
+// Phong fields without it (Coons meshes only): each Coons patch is converted to its bicubic
+// Bezier form and split by de Casteljau until a piece is within kMeshFlatPx (1/256 px) of the
+// bilinear patch of its corners (or is at most kMeshLeafPx = 0.5 px wide); the piece is drawn
+// as that straight-sided quad, and each pixel it covers gets the Coons patch's bilinear colour
+// at the centroid of the pixel's part of the quad (its parameters found by inverting the
+// piece's bilinear map). So the colour is the midpoint rule over pieces of at most half a pixel
+// (the pixel's area mean to second order, exactly for a field linear on the image plane), on
+// top of the forest's colour_tolerance; the pieces' coverage-weighted colours are spread over
+// the coverage of the patch's boundary. Pieces of different depths meet at T-junctions whose
+// gaps are at most 1/256 px wide (< 1/255 of a level of contrast per pixel).
 #pragma once
 
 #include <vector>
 
 #include "forest/forest.hpp"
+#include "raster/sample_rows.hpp"
 
 namespace catoptric::raster {
 
@@ -81,10 +84,9 @@ class BandRaster {
   void begin(int first_row, int rows);
   // Adds a patch's coverage times its colour (flat or Coons mesh).
   void add_patch(const forest::Patch& patch, const DeviceMap& map);
-  // Phong forests with their exact field (forest.shading, a subdivision view): each pixel of a
-  // mesh piece gets the field itself, at the same point (the centroid) where the mesh's bilinear
-  // colour would be taken, instead of the mesh's colour. The mesh then only tiles the region.
-  // Null (the default) or a forest without a shading model: the mesh's colours.
+  // Phong forests with their exact field (forest.shading, a subdivision view): a patch with a
+  // boundary gets the field's mean over each pixel's part of it, and its colour mesh is not
+  // used. Null (the default) or a forest without a shading model: the mesh's colours.
   void use_exact_field(const forest::Forest* forest) { exact_ = forest && forest->shading ? forest : nullptr; }
   // Adds only coverage of the patch's boundary, times `colour` (tests, outlines of fields).
   void add_region(const std::vector<forest::Loop>& loops, const DeviceMap& map,
@@ -98,7 +100,11 @@ class BandRaster {
   int width() const { return width_; }
 
  private:
-  void add_loops(const std::vector<forest::Loop>& loops, const DeviceMap& map);
+  // `inside`, when given, also gets the flattened loops (the sample points they hold).
+  void add_loops(const std::vector<forest::Loop>& loops, const DeviceMap& map, SampleRows* inside = nullptr);
+  // The exact field's mean over the part of pixel (row, col) inside the patch whose loops
+  // `inside_` holds.
+  forest::Colour field_mean(uint32_t node, const DeviceMap& map, int row, int col);
   void add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, uint32_t node);
   template <class ColourAt>
   void deposit(ColourAt&& colour_at);
@@ -112,6 +118,8 @@ class BandRaster {
   bool into_field_ = false;
   std::vector<forest::Point> pts_;
   const forest::Forest* exact_ = nullptr;
+  SampleRows inside_;
+  std::vector<SampleRows::Piece> pieces_;
 };
 
 template <class Visit>

@@ -68,9 +68,10 @@ TEST(CtmAccuracy, Molecule) { expect_bar("molecule", ctm_against_rt(sample("mole
 
 // A real protein fragment from its PDB file (491 atom balls of 4 to 6 px, phong), with
 // reflections off (depth 0). Most of each ball is limb or highlight, where the field at a
-// pixel's centre is far from the pixel's mean: the raster gives each mesh piece's part of a
-// pixel the field at that part's centroid (98.56% of pixels within 4/255 with the pixel centre,
-// 99.65% with the centroids).
+// pixel's centre is far from the pixel's mean: the raster gives each pixel the field's mean
+// over its part of the patch (98.56% of pixels within 4/255 with
+// the pixel centre, 99.65% at the centroids of mesh pieces' parts, 99.72% with the rows' means of
+// raster/sample_rows.hpp).
 TEST(CtmAccuracy, ImportedProteinWithoutReflections) {
   const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
   expect_bar("3al1 at depth 0", ctm_against_rt(scene, 512, 0));
@@ -111,10 +112,10 @@ TEST(CtmAccuracy, SizeOfNearlyTheScenesAspectUsesTheSpecPixelGrid) {
 
 // Phong balls of a few pixels (the classic molecule figure at figure size): most of each ball
 // is limb, where the field falls off like a square root and a colour mesh of one-pixel
-// pieces is off by up to 40/255. The raster takes the forest's exact field at each piece's
-// pixels (BandRaster::use_exact_field) and the mesh only tiles the region. 253 balls of 3.5 px
-// radius: with the mesh's colours 98.42% of pixels within 4/255 (max 46.5/255), with the
-// field 99.06% (max 29.1/255; what is left is the outlines' geometric tolerance).
+// pieces is off by up to 40/255. The raster takes the mean of the forest's exact field over each
+// pixel's part of a patch (BandRaster::use_exact_field). 253 balls of 3.5 px radius: with the
+// mesh's colours 98.42% of pixels within 4/255 (max 46.5/255), with the field at the mesh
+// pieces' centroids 99.06% (max 29.1/255), with the field's means 99.63% (max 10.2/255).
 TEST(CtmAccuracy, SmallPhongBallsTakeTheExactField) {
   std::string spheres;
   for (int i = 0; i < 23; ++i)
