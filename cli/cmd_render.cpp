@@ -55,7 +55,9 @@ int render_through_driver(RenderArgs& a) {
   copt.max_depth = a.depth;
   copt.threads = a.threads;
   copt.progress = !a.quiet;
-  forest::MemoryForestSource source(ctm_to_forest(scene, ctm_build(scene, copt), copt.threads));
+  // A raster driver draws the subdivision view alone (raster/band_render.hpp).
+  const ForestUse use = info.raster ? ForestUse::kRaster : ForestUse::kDrawing;
+  forest::MemoryForestSource source(ctm_to_forest(scene, ctm_build(scene, copt), copt.threads, use));
   OutputFile out(a.out);
   info.draw(source, opt, out);
   out.commit();

@@ -9,6 +9,8 @@
 #include "forest/file/forest_file.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
+#include "forest/memory_forest_source.hpp"
+#include "raster/band_render.hpp"
 #include "raster/coverage_raster.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
@@ -131,6 +133,39 @@ TEST(CtmRaster, InfoCountsLimbEstimates) {
     EXPECT_NE(r.out.find("level " + std::to_string(level) + ": ") , std::string::npos);
   for (const auto& [level, count] : per_level)
     EXPECT_NE(r.out.find(", of which " + std::to_string(count) + " limb estimates"), std::string::npos) << r.out;
+}
+
+// The forest made for the exact rasteriser alone (ForestUse::kRaster: no trapezoids for flat
+// patches, an additive view without meshes) draws the same picture, bit for bit, as the
+// forest made for every driver: phong and flat, at two sizes.
+TEST(CtmRaster, RasterForestDrawsTheDrawingForestsPicture) {
+  for (const Scene& s : {phong_cluster(), load_scene_file(test::source_path("samples/five-balls.json")).scene}) {
+    const CtmResult ctm = ctm_build(s, CtmOptions{});
+    const forest::Forest drawing = ctm_to_forest(s, ctm, 0, ForestUse::kDrawing);
+    const forest::Forest raster = ctm_to_forest(s, ctm, 0, ForestUse::kRaster);
+    size_t trapezoids = 0;
+    for (const forest::Patch& p : raster.subdivision) trapezoids += p.trapezoids.size();
+    if (!raster.shading) EXPECT_EQ(trapezoids, 0u);  // the test sees a lighter forest
+    for (int width : {240, 613}) {
+      std::vector<std::vector<double>> pictures;
+      for (const forest::Forest* f : {&drawing, &raster}) {
+        forest::MemoryForestSource source(*f);
+        raster::RasterJob job;
+        job.width = width;
+        job.height = width * s.height / s.width;
+        job.map.scale = job.width / (2 * f->camera.half_width);
+        job.map.ox = job.width / 2.0, job.map.oy = job.height / 2.0;
+        job.background = f->background;
+        job.threads = 2;
+        std::vector<double> rgb(size_t(job.width) * job.height * 3);
+        raster::render_bands(source, job, [&](int first, int rows, const double* band) {
+          std::copy(band, band + size_t(rows) * job.width * 3, rgb.begin() + size_t(first) * job.width * 3);
+        });
+        pictures.push_back(std::move(rgb));
+      }
+      EXPECT_TRUE(pictures[0] == pictures[1]) << "width " << width;
+    }
+  }
 }
 
 }  // namespace

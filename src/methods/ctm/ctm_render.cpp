@@ -12,7 +12,7 @@ void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& 
   if (req.max_depth >= 0) opt.max_depth = req.max_depth;
   opt.progress = req.progress;
   CtmResult ctm = ctm_build(scene, opt);
-  forest::MemoryForestSource source(ctm_to_forest(scene, ctm, opt.threads));
+  forest::MemoryForestSource source(ctm_to_forest(scene, ctm, opt.threads, ForestUse::kRaster));
   const forest::Forest& f = source.header();
   raster::RasterJob job;
   job.width = req.width;

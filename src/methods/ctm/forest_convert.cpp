@@ -28,7 +28,7 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
 forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const Rgb& colour,
                          const SharedChains& shared, const std::vector<std::vector<forest::Bezier>>& chains,
                          const ColourSample* field = nullptr,
-                         const MeshOptions* mesh = nullptr, bool trapezoids = true) {
+                         const MeshOptions* mesh = nullptr, bool trapezoids = true, bool expand_mesh = true) {
   forest::Patch p;
   p.node = node;
   for (const Polygon& l : loops) {
@@ -45,7 +45,7 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
   p.colour.constant = forest::round_to_f32(to_colour(colour));
   // (For the file the tree alone: a reader expands it, and the expanded pieces lie within the
   // trapezoids, so the patch's box and index rows are the boundary's.)
-  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour, trapezoids);
+  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour, expand_mesh);
   forest::fit_box_to_geometry(p);  // as a reader derives it
   return p;
 }
@@ -127,7 +127,8 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
   // node order.
   std::vector<forest::Patch> additive(ctm.nodes.size());
   std::vector<std::vector<forest::Patch>> cells(ctm.nodes.size());
-  const bool trapezoids = use == ForestUse::kDrawing;
+  const bool trapezoids = use == ForestUse::kDrawing, expand_meshes = use != ForestUse::kFile;
+  const bool additive_view = use != ForestUse::kRaster;  // the rasteriser reads cells alone
   parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     const CtmNode& n = ctm.nodes[i];
     const Rgb parent_escape = n.parent < 0 ? scene.background : ctm.nodes[n.parent].escape;
@@ -149,10 +150,10 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     const bool field = phong && !n.estimate;
     additive[i] = make_patch(uint32_t(i), node_loops[i],
                              n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared, f.chains,
-                             field ? &additive_field : nullptr, &mesh, trapezoids);
+                             field && additive_view ? &additive_field : nullptr, &mesh, trapezoids, expand_meshes);
     for (const std::vector<Polygon>& piece : cell_loops[i])
       cells[i].push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
-                                    field ? &total : nullptr, &mesh, trapezoids));
+                                    field ? &total : nullptr, &mesh, trapezoids, expand_meshes));
   });
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];

@@ -13,8 +13,11 @@ namespace catoptric {
 // them (a reader derives them from the boundary, src/forest/file/forest_patch_reader.cpp) and
 // `catoptric build` only writes the file; a phong patch has them, its colour mesh is laid on
 // them, and keeps only the mesh's split tree and vertex colours (what the file stores; a reader
-// expands the mesh from them). The file written is the same byte for byte.
-enum class ForestUse { kDrawing, kFile };
+// expands the mesh from them). The file written is the same byte for byte. kRaster: what the
+// exact rasteriser (raster/band_render.hpp) reads, the subdivision view with its boundaries
+// (phong patches with their trapezoids and expanded meshes, as kDrawing); the additive view has
+// only its boundaries and flat colours. The picture is the same pixel for pixel.
+enum class ForestUse { kDrawing, kFile, kRaster };
 
 // `threads`: worker threads for the patches (0: all cores); the forest does not depend on it.
 forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads = 0,
