@@ -12,17 +12,20 @@ void SampleRows::begin(int rows) {
 }
 
 void SampleRows::add_line(forest::Point a, forest::Point b) {
-  if (!(a.y != b.y)) return;  // horizontal (or NaN): crosses no sample row
+  // Horizontal lines cross no sample row; lines with a coordinate that is not finite (a forest
+  // file's garbage, which the coverage accumulator also drops) none either.
+  if (a.y == b.y || !std::isfinite(a.x) || !std::isfinite(a.y) || !std::isfinite(b.x) || !std::isfinite(b.y)) return;
   const int dir = b.y > a.y ? 1 : -1;
   const double lo = std::min(a.y, b.y), hi = std::max(a.y, b.y);
   // Sample rows s with lo <= (s + 0.5) / kSampleSub < hi, within the band.
-  const int total = rows_ * kSampleSub;
+  const double total = double(rows_) * kSampleSub;
   const double s_lo = std::max(std::ceil(lo * kSampleSub - 0.5), 0.0);
-  const double s_hi = std::min(std::ceil(hi * kSampleSub - 0.5) - 1, double(total - 1));
+  const double s_hi = std::min(std::ceil(hi * kSampleSub - 0.5) - 1, total - 1);
+  if (!(s_lo <= s_hi)) return;
   const double slope = (b.x - a.x) / (b.y - a.y);
-  for (int s = int(s_lo); s <= int(s_hi) && s_lo <= s_hi; ++s) {
-    const double y = (s + 0.5) / kSampleSub;
-    crossings_.push_back({s, a.x + (y - a.y) * slope, dir});
+  for (int s = int(s_lo); s <= int(s_hi); ++s) {
+    const double y = (s + 0.5) / kSampleSub, x = a.x + (y - a.y) * slope;
+    if (std::isfinite(x)) crossings_.push_back({s, x, dir});
   }
 }
 

@@ -102,10 +102,17 @@ TEST(SampleRows, VerticesOnSampleRowsCountOnce) {
   const double y0 = 0.5 / kSampleSub, y1 = 1 + 0.5 / kSampleSub, ym = 0.5 * (y0 + y1);
   sr.add_polyline({{0.5, y0}, {0.9, ym}, {0.5, y1}, {0.1, ym}, {0.5, y0}});
   sr.add_polyline({{-5, -3}, {5, -3}, {5, -1}, {-5, -1}, {-5, -3}});  // above the band
+  // What a damaged forest file may hold: not finite, or far out (no crossing, no overflow).
+  sr.add_line({NAN, 0.3}, {0.5, 0.9});
+  sr.add_line({0.2, -INFINITY}, {0.5, 0.9});
+  sr.add_line({0.95, -1e300}, {0.95, 1e300});
+  sr.add_line({0.95, 1e300}, {0.95, -1e300});
   sr.finish();
   std::vector<SampleRows::Piece> pieces;
   sr.pieces(0, 0, pieces);
   // Rows 1 .. kSampleSub - 1 of pixel row 0 cut the diamond; row 0 only touches its top corner.
+  // (The line from -1e300 to 1e300 at x = 0.95 and its way back cancel: every row crosses both
+  // at one point, an empty interval.)
   ASSERT_EQ(pieces.size(), size_t(kSampleSub - 1));
   for (const SampleRows::Piece& p : pieces) {
     const double half = 0.4 * (1 - std::abs(p.y - ym) / (ym - y0));
