@@ -29,13 +29,25 @@ double x_at(const Bezier& c, double t) {
 
 }  // namespace
 
-double segment_t_at_x(const Bezier& c, double x) {
-  double lo = 0, hi = 1;
-  for (int k = 0; k < 60; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (x_at(c, mid) < x ? lo : hi) = mid;
+// Once a midpoint rounds to lo or hi (they are adjacent doubles), every later halving either
+// leaves [lo, hi] as it is or collapses it onto that midpoint, so the full run returns that
+// midpoint: the search collapses onto it at once.
+void narrow_t_at_x(const Bezier& c, double x, TAtXSearch& s, int halvings) {
+  for (const int end = std::min(s.halvings + halvings, TAtXSearch::kHalvings); s.halvings < end; ++s.halvings) {
+    const double mid = 0.5 * (s.lo + s.hi);
+    if (mid == s.lo || mid == s.hi) {
+      s.lo = s.hi = mid;
+      s.halvings = TAtXSearch::kHalvings;
+      return;
+    }
+    (x_at(c, mid) < x ? s.lo : s.hi) = mid;
   }
-  return 0.5 * (lo + hi);
+}
+
+double segment_t_at_x(const Bezier& c, double x) {
+  TAtXSearch s;
+  narrow_t_at_x(c, x, s, TAtXSearch::kHalvings);
+  return s.t();
 }
 
 namespace {

@@ -239,6 +239,16 @@ std::optional<Colour> derived_cell_colour(const std::vector<Node>& nodes, const 
 // The parameter where a segment whose x increases along it reaches x (bisection: robust on
 // any input).
 double segment_t_at_x(const Bezier& c, double x);
+// segment_t_at_x's bisection, a few halvings at a time: after any number of them the parameter
+// it returns lies in [lo, hi], and narrowing on to kHalvings gives it bit for bit.
+struct TAtXSearch {
+  static constexpr int kHalvings = 60;
+  double lo = 0, hi = 1;
+  int halvings = 0;  // done so far
+  bool done() const { return halvings >= kHalvings; }
+  double t() const { return 0.5 * (lo + hi); }  // segment_t_at_x's result once done()
+};
+void narrow_t_at_x(const Bezier& c, double x, TAtXSearch& s, int halvings);
 
 // The chain walked in the reference's direction.
 std::vector<Bezier> oriented_chain(const std::vector<std::vector<Bezier>>& chains, ChainRef ref);
