@@ -25,17 +25,19 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
 // come from the forest's shared chains (always, for the CTM's own polygons; the polygon itself
 // is the fallback), and the trapezoids are the canonical decomposition of those chains, the
 // same a file reader derives (src/forest/trapezoids.hpp).
-forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const Rgb& colour,
-                         const SharedChains& shared, const std::vector<std::vector<forest::Bezier>>& chains,
+// `vertices`: each loop's vertices as shared.add_loops registered them.
+forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const std::vector<std::vector<int>>& vertices,
+                         const Rgb& colour, const SharedChains& shared,
+                         const std::vector<std::vector<forest::Bezier>>& chains,
                          const ColourSample* field = nullptr,
                          const MeshOptions* mesh = nullptr, bool trapezoids = true) {
   forest::Patch p;
   p.node = node;
-  for (const Polygon& l : loops) {
+  for (size_t k = 0; k < loops.size(); ++k) {
     forest::Loop loop;
-    loop.chains = shared.loop_refs(l);
+    loop.chains = shared.loop_refs(vertices[k]);
     if (loop.chains.empty())
-      loop.segments = polyline(l, true);
+      loop.segments = polyline(loops[k], true);
     else
       loop.segments = forest::assemble_loop(chains, loop.chains);
     p.boundary.push_back(std::move(loop));
@@ -114,9 +116,11 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     for (const Region& piece : ctm.cells[i].components()) cell_loops[i].push_back(piece.loops());
   });
   // In node order, so that the chains do not depend on the thread count.
+  std::vector<std::vector<std::vector<int>>> node_vertices(ctm.nodes.size());
+  std::vector<std::vector<std::vector<std::vector<int>>>> cell_vertices(ctm.nodes.size());
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
-    shared.add_loops(node_loops[i]);
-    for (const std::vector<Polygon>& piece : cell_loops[i]) shared.add_loops(piece);
+    node_vertices[i] = shared.add_loops(node_loops[i]);
+    for (const std::vector<Polygon>& piece : cell_loops[i]) cell_vertices[i].push_back(shared.add_loops(piece));
   }
   shared.build(threads);
   // On the file's grid already, so that a forest read back has the same trapezoids (and so
@@ -147,12 +151,12 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
     // A limb estimate is one sampled colour in both views (ctm_build.hpp).
     const bool field = phong && !n.estimate;
-    additive[i] = make_patch(uint32_t(i), node_loops[i],
+    additive[i] = make_patch(uint32_t(i), node_loops[i], node_vertices[i],
                              n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared, f.chains,
                              field ? &additive_field : nullptr, &mesh, trapezoids);
-    for (const std::vector<Polygon>& piece : cell_loops[i])
-      cells[i].push_back(make_patch(uint32_t(i), piece, ctm.cell_colour[i], shared, f.chains,
-                                    field ? &total : nullptr, &mesh, trapezoids));
+    for (size_t k = 0; k < cell_loops[i].size(); ++k)
+      cells[i].push_back(make_patch(uint32_t(i), cell_loops[i][k], cell_vertices[i][k], ctm.cell_colour[i], shared,
+                                    f.chains, field ? &total : nullptr, &mesh, trapezoids));
   });
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];

@@ -61,18 +61,24 @@ int SharedChains::vertex(const Vec2& p) {
   }
 }
 
-void SharedChains::add_loops(const std::vector<Polygon>& loops) {
+std::vector<std::vector<int>> SharedChains::add_loops(const std::vector<Polygon>& loops) {
+  std::vector<std::vector<int>> out;
+  out.reserve(loops.size());
   for (const Polygon& loop : loops) {
     const size_t n = loop.size();
+    std::vector<int> ids(n);
+    for (size_t i = 0; i < n; ++i) ids[i] = vertex(loop[i]);
     for (size_t i = 0; i < n; ++i) {
-      const int a = vertex(loop[i]), b = vertex(loop[(i + 1) % n]);
+      const int a = ids[i], b = ids[(i + 1) % n];
       if (a == b) continue;
       auto link = [&](int u, int w) {
         if (std::find(nbr_[u].begin(), nbr_[u].end(), w) == nbr_[u].end()) nbr_[u].push_back(w);
       };
       link(a, b), link(b, a);
     }
+    out.push_back(std::move(ids));
   }
+  return out;
 }
 
 bool SharedChains::is_break(int v) const {
@@ -148,9 +154,12 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
 }
 
 std::vector<forest::ChainRef> SharedChains::loop_refs(const Polygon& loop) const {
-  const size_t n = loop.size();
-  std::vector<int> ids(n);
-  for (size_t i = 0; i < n; ++i) ids[i] = find_vertex(loop[i]);
+  std::vector<int> ids(loop.size());
+  for (size_t i = 0; i < loop.size(); ++i) ids[i] = find_vertex(loop[i]);
+  return loop_refs(std::move(ids));
+}
+
+std::vector<forest::ChainRef> SharedChains::loop_refs(std::vector<int> ids) const {
   // Drop repeated vertices (zero-length edges are not in the graph).
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   while (ids.size() > 1 && ids.front() == ids.back()) ids.pop_back();

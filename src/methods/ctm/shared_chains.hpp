@@ -29,13 +29,16 @@ namespace catoptric {
 class SharedChains {
  public:
   SharedChains(const Grid& grid, double fit_tol);
-  // Registers the loops of a patch. Call for every patch before build().
-  void add_loops(const std::vector<Polygon>& loops);
+  // Registers the loops of a patch. Call for every patch before build(). Returns each loop's
+  // vertices (for loop_refs, which then need not look them up again).
+  std::vector<std::vector<int>> add_loops(const std::vector<Polygon>& loops);
   // Splits the registered polygons into chains and fits them.
   // `threads` fit the chains (0: all cores); the chains do not depend on it.
   void build(int threads = 0);
-  // The chains a registered loop runs along, in its order.
+  // The chains a registered loop runs along, in its order: of the loop, or of its vertices as
+  // add_loops returned them.
   std::vector<forest::ChainRef> loop_refs(const Polygon& loop) const;
+  std::vector<forest::ChainRef> loop_refs(std::vector<int> vertices) const;
   const std::vector<std::vector<forest::Bezier>>& chains() const { return fitted_; }
   size_t vertex_count() const { return pos_.size(); }
 
