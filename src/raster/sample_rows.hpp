@@ -38,7 +38,8 @@ class SampleRows {
   };
   // Starts a region over `rows` pixel rows (band-local): no crossings.
   void begin(int rows);
-  // Adds a closed polyline's lines, a[i] -> a[i + 1] (band-local device coordinates).
+  // Adds the lines pts[i] -> pts[i + 1] (band-local device coordinates); the loops they belong
+  // to must be closed by all the lines added.
   void add_polyline(const std::vector<forest::Point>& pts);
   void add_line(forest::Point a, forest::Point b);
   // Sorts the crossings; call after the last add and before the first query.
