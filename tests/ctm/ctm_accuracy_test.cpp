@@ -147,6 +147,37 @@ TEST(CtmAccuracy, RandomScenes) {
   }
 }
 
+// Phong forests beyond phong-pair: random scenes lit by two lights, shininess up to 400 (highlights
+// a few pixels wide), each seen whole and zoomed in on a sphere's limb (a fifth of the field of
+// view), where the raster's pixel means (raster/sample_rows.hpp) meet limbs, highlights and
+// thin reflections at once.
+TEST(CtmAccuracy, RandomPhongScenesWholeAndZoomed) {
+  const double shininess[] = {10, 40, 120, 400};
+  for (int k = 0; k < 3; ++k) {
+    RandomSceneOptions opt;
+    opt.spheres = 4 + 2 * k;
+    opt.max_depth = 2;
+    opt.width = 320, opt.height = 240;
+    Scene s = random_scene(2000 + k, opt);
+    s.shading = Shading::kPhong;
+    s.lights = {{normalize(Vec3(-0.5, 0.7, 1)), {1, 1, 0.95}}, {normalize(Vec3(0.8, -0.2, 0.6)), {0.3, 0.3, 0.35}}};
+    for (size_t i = 0; i < s.spheres.size(); ++i) {
+      Sphere& sp = s.spheres[i];
+      sp.diffuse = 0.8, sp.specular = 0.6, sp.shininess = shininess[(i + k) % 4];
+    }
+    expect_bar("random phong " + std::to_string(k), ctm_against_rt(s, 320));
+    const Sphere& target = s.spheres[size_t(k) % s.spheres.size()];
+    const Vec3 limb = target.center + target.radius * Vec3(0.7, 0.7, 0);
+    s.camera.look_at = limb;
+    s.camera.fov_deg /= 5;
+    CtmResult zoomed;
+    expect_bar("random phong " + std::to_string(k) + " zoomed on a limb", ctm_against_rt(s, 320, -1, &zoomed));
+    size_t reflections = 0;  // the view holds the limb and what it reflects, not background
+    for (const CtmNode& n : zoomed.nodes) reflections += n.level > 0;
+    EXPECT_GE(reflections, 3u) << "random phong " << k;
+  }
+}
+
 // A sphere centred on the eye-mirror axis: symmetric, so its reflection's contour is a circle
 // concentric with the mirror's outline. Behind the mirror that reflection is a hairline annulus
 // at the limb (about 0.1 pixel wide here), thinner than the tracer's quadtree leaf; the tracer
