@@ -165,12 +165,12 @@ TEST(TrapezoidDecompose, IsTheDecompositionByExactHeights) {
     r = r.subtract(Region::from_loops(g, {random_loop(rng, {u(rng) * 0.2, u(rng) * 0.2}, 0.2, 6, false)}));
     SharedChains shared(g, trial % 3 == 0 ? 1e-9 : 1e-3);  // straight chains, or fitted cubics
     const std::vector<Polygon> loops = r.loops();
-    shared.add_loops(loops);
+    const std::vector<std::vector<int>> vertices = shared.add_loops(loops);
     shared.build(1);
     std::vector<forest::Loop> boundary;
-    for (const Polygon& l : loops) {
+    for (const std::vector<int>& v : vertices) {
       forest::Loop fl;
-      fl.chains = shared.loop_refs(l);
+      fl.chains = shared.loop_refs(v);
       boundary.push_back(std::move(fl));
     }
     const std::vector<forest::Trapezoid> got = forest::decompose_trapezoids(shared.chains(), boundary);

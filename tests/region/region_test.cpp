@@ -156,12 +156,12 @@ TEST(Region, ComponentsAndInteriorPoints) {
 std::vector<forest::Trapezoid> trapezoids_of(const Region& r) {
   SharedChains shared(r.grid(), 1e-9);
   const std::vector<Polygon> loops = r.loops();
-  shared.add_loops(loops);
+  const std::vector<std::vector<int>> vertices = shared.add_loops(loops);
   shared.build();
   std::vector<forest::Loop> boundary;
-  for (const Polygon& l : loops) {
+  for (const std::vector<int>& v : vertices) {
     forest::Loop fl;
-    fl.chains = shared.loop_refs(l);
+    fl.chains = shared.loop_refs(v);
     fl.segments = forest::assemble_loop(shared.chains(), fl.chains);
     boundary.push_back(std::move(fl));
   }

@@ -40,15 +40,6 @@ static uint64_t position_key(const Grid& g, const Vec2& p) {
   return x * 0x9E3779B97F4A7C15ull ^ (y + 0x632BE59BD9B4E019ull + (x << 6) + (x >> 2));
 }
 
-int SharedChains::find_vertex(const Vec2& p) const {
-  // Collisions of the 64-bit hash are resolved by probing successive keys.
-  for (uint64_t k = position_key(grid_, p);; ++k) {
-    auto it = ids_.find(k);
-    if (it == ids_.end()) return -1;
-    if (pos_[it->second] == p) return it->second;
-  }
-}
-
 int SharedChains::vertex(const Vec2& p) {
   for (uint64_t k = position_key(grid_, p);; ++k) {
     auto [it, fresh] = ids_.try_emplace(k, int(pos_.size()));
@@ -151,12 +142,6 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
   std::vector<forest::Bezier> out;
   for (const Cubic& c : fit) out.push_back(to_bezier(c));
   return out;
-}
-
-std::vector<forest::ChainRef> SharedChains::loop_refs(const Polygon& loop) const {
-  std::vector<int> ids(loop.size());
-  for (size_t i = 0; i < loop.size(); ++i) ids[i] = find_vertex(loop[i]);
-  return loop_refs(std::move(ids));
 }
 
 std::vector<forest::ChainRef> SharedChains::loop_refs(std::vector<int> ids) const {

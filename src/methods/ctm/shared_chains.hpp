@@ -30,21 +30,19 @@ class SharedChains {
  public:
   SharedChains(const Grid& grid, double fit_tol);
   // Registers the loops of a patch. Call for every patch before build(). Returns each loop's
-  // vertices (for loop_refs, which then need not look them up again).
+  // vertices, for loop_refs.
   std::vector<std::vector<int>> add_loops(const std::vector<Polygon>& loops);
   // Splits the registered polygons into chains and fits them.
   // `threads` fit the chains (0: all cores); the chains do not depend on it.
   void build(int threads = 0);
-  // The chains a registered loop runs along, in its order: of the loop, or of its vertices as
-  // add_loops returned them.
-  std::vector<forest::ChainRef> loop_refs(const Polygon& loop) const;
+  // The chains a registered loop runs along, in its order, from its vertices as add_loops
+  // returned them.
   std::vector<forest::ChainRef> loop_refs(std::vector<int> vertices) const;
   const std::vector<std::vector<forest::Bezier>>& chains() const { return fitted_; }
   size_t vertex_count() const { return pos_.size(); }
 
  private:
   int vertex(const Vec2& p);
-  int find_vertex(const Vec2& p) const;
   bool is_break(int v) const;
   std::vector<forest::Bezier> fit_chain(const std::vector<int>& verts) const;
   static uint64_t edge_key(int a, int b) { return uint64_t(uint32_t(a)) << 32 | uint32_t(b); }
