@@ -32,7 +32,7 @@ inline constexpr double kFieldCheck = 1.5 / 255;
 
 class SampleRows {
  public:
-  // One inside interval [x0, x1] of sample row y (band-local device coordinates).
+  // One inside interval [x0, x1] of sample row y (band-local device coordinates), x0 < x1.
   struct Piece {
     double y, x0, x1;
   };
@@ -103,8 +103,7 @@ forest::Colour pixel_mean(const std::vector<SampleRows::Piece>& pieces, int row,
       }
     length += len;
   }
-  if (!(length > 0)) return at(pieces[0].x0, pieces[0].y);
-  return {sum.r / length, sum.g / length, sum.b / length};
+  return {sum.r / length, sum.g / length, sum.b / length};  // (pieces are never empty intervals)
 }
 
 }  // namespace catoptric::raster
