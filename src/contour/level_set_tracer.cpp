@@ -11,6 +11,8 @@
 namespace catoptric {
 
 namespace {
+// Newton steps the corrector takes without a change of sign before it searches the line.
+constexpr int kUnbracketedNewton = 8;
 
 Vec2 rot_ccw(Vec2 v) { return {-v.y, v.x}; }
 
@@ -83,6 +85,7 @@ bool LevelSetTracer::inside_window(Vec2 p) const {
 bool LevelSetTracer::solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2* grad) const {
   Vec2 g;
   double s = 0, fs = eval(y, g);
+  const double f0 = fs;
   if (fs == 0) {
     out = y;
     if (grad) *grad = g;
@@ -117,7 +120,10 @@ bool LevelSetTracer::solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2
     }
     if (bracket) {
       if (!(next > a && next < b)) next = 0.5 * (a + b);
-    } else if (!(std::fabs(next) <= reach)) {
+    } else if (!(std::fabs(next) <= reach) || it >= kUnbracketedNewton) {
+      // Left the line's reach, or wandering without a change of sign: on the molecule a solve
+      // that had found no bracket in 8 Newton steps never converged in the 52 more it was
+      // allowed until 2026-12-24 (forests byte-identical; 23% fewer gradients).
       break;
     }
     Vec2 gn;
@@ -132,8 +138,8 @@ bool LevelSetTracer::solve_on_line(Vec2 y, Vec2 n, double reach, Vec2& out, Vec2
     }
   }
   if (!bracket) {
-    // Geometric search outwards from the start on both sides.
-    const double f0 = eval(y);
+    // Geometric search outwards from the start on both sides (f0: f at the start, whose sign
+    // is all it needs).
     for (double t = std::max(opt_.point_tol, 1e-3 * reach); t <= reach * 1.0001 && !bracket; t *= 2)
       for (double sign : {1.0, -1.0}) {
         const double ft = eval(y + sign * t * n);
