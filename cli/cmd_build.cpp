@@ -19,6 +19,7 @@ struct BuildArgs {
   double tol = 0, min_area = 1.0, prune_budget = kDefaultPruneBudget * 255;
   int limb_samples = 4;
   double sample_below = kSampleBelowPixels;
+  size_t measure_below = kMeasureBelowPixels;
   size_t lattice_cells = kDefaultLatticeCells;
   int depth = -1, threads = 0;
   bool quiet = false;
@@ -26,11 +27,11 @@ struct BuildArgs {
 }  // namespace
 
 void print_ctm_stats(const CtmResult& r, std::FILE* to) {
-  std::fprintf(to, "level  possible  culled  traced  built  empty  pruned(area)  pruned(contribution)  cells  unresolved  estimated  sampled  lattice\n");
+  std::fprintf(to, "level  possible  culled  measured  traced  built  empty  pruned(area)  pruned(contribution)  cells  unresolved  estimated  sampled  lattice\n");
   for (size_t l = 0; l < r.levels.size(); ++l) {
     const CtmLevelStats& s = r.levels[l];
-    std::fprintf(to, "%5zu  %8zu  %6zu  %6zu  %5zu  %5zu  %12zu  %20zu  %5zu  %10zu  %9zu  %7zu  %7zu\n", l,
-                 s.possible, s.culled, s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution,
+    std::fprintf(to, "%5zu  %8zu  %6zu  %8zu  %6zu  %5zu  %5zu  %12zu  %20zu  %5zu  %10zu  %9zu  %7zu  %7zu\n", l,
+                 s.possible, s.culled, s.measured, s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution,
                  s.cells, s.unresolved, s.estimated, s.sampled, s.lattice);
   }
   std::fprintf(to, "%zu nodes in %.2f s (%.2f s tracing contours)\n", r.nodes.size(), r.seconds, r.trace_seconds);
@@ -48,6 +49,7 @@ Action add_build(CLI::App& app) {
   cmd->add_option("--limb-samples", a->limb_samples, "N: open leaves of the cell search are sampled N x N and given their measured colour where it matters (limb estimates, docs/ctm.md); 0: none")->check(CLI::Range(0, 16))->capture_default_str();
   cmd->add_option("--prune-budget", a->prune_budget, "Grey levels (of 255) that regions left out for their size may change any one output pixel by, summed (docs/stability.md)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--sample-below", a->sample_below, "A reflection smaller than this many output pixels is sampled for what it reflects (as a limb estimate) instead of searched; 0: none")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--measure-below", a->measure_below, "A reflection the cell search sees in at most this many output pixels is sampled per pixel (as a limb estimate) instead of traced; 0: every one traced")->capture_default_str();
   cmd->add_option("--threads", a->threads, "Worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("-q,--quiet", a->quiet, "No progress or statistics on stderr");
   cmd->add_option("--lattice-cells", a->lattice_cells, "Cells a loop may take on the contour tracer's lattice, where its smooth walk cannot go on; 0: no lattice. A region no walk can trace stops the build (exit 1, naming its string)")->capture_default_str();
@@ -64,6 +66,7 @@ Action add_build(CLI::App& app) {
     opt.estimate_samples = a->limb_samples;
     opt.lattice_cells = a->lattice_cells;
     opt.sample_below_px = a->sample_below;
+    opt.measure_below_px = a->measure_below;
     opt.threads = a->threads;
     opt.progress = !a->quiet;
     const CtmResult ctm = naming_the_scene(a->scene, [&] { return ctm_build(scene, opt); });

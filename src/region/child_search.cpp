@@ -23,7 +23,8 @@ class Search {
  public:
   Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf,
          const RegionMask* within, size_t crowded, const SphereBvh* spheres)
-      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), strip_(leaf / 4), within_(within), crowded_(crowded),
+      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), split_above_(leaf * (1 + 1e-9)), strip_(leaf / 4),
+        within_(within), crowded_(crowded),
         spheres_(spheres) {
     out_.candidates.resize(cand.size());
     int most = -1;
@@ -31,10 +32,11 @@ class Search {
     slot_.assign(size_t(most + 1), -1);
   }
 
-  ChildSearch run(const Box2& box) {
+  ChildSearch run(const Box2& box, double root_side) {
     const double w = box.hi.x - box.lo.x, h = box.hi.y - box.lo.y;
-    const double side = std::max(std::max(w, h) / 4, leaf_);
-    const int nx = std::max(1, int(std::ceil(w / side))), ny = std::max(1, int(std::ceil(h / side)));
+    const double side = root_side > 0 ? root_side : std::max(std::max(w, h) / 4, leaf_);
+    const int nx = std::max(1, int(root_side > 0 ? std::lround(w / side) : std::ceil(w / side)));
+    const int ny = std::max(1, int(root_side > 0 ? std::lround(h / side) : std::ceil(h / side)));
     std::vector<int> all(cand_.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
     for (int j = 0; j < ny; ++j)
@@ -71,7 +73,7 @@ class Search {
       if (g.lo > 0) continue;  // X certainly not seen in this cell
       if (rb.everywhere && g.hi < 0) {
         CandidateEvidence& e = out_.candidates[k];
-        e.covers_a_cell = true;
+        e.covers_a_cell = e.seen_beyond_leaves = true;
         e.inside.push_back(centre);
         continue;
       }
@@ -85,7 +87,7 @@ class Search {
     }
     if (open.empty()) return;
     const double size = std::max(c.x1 - c.x0, c.y1 - c.y0);
-    if (size > leaf_ && size <= 2 * leaf_ && open.size() > crowded_) {
+    if (size > split_above_ && size <= 2 * split_above_ && open.size() > crowded_) {
       ++out_.crowded_cells;
       // A crowded cell just above the leaf size (a mirror's limb, where a pixel's mirror rays
       // fan out over many spheres): its leaves are sampled without bounds of their own, which
@@ -93,7 +95,7 @@ class Search {
       sample_down(c, open);
       return;
     }
-    if (size > leaf_) {
+    if (size > split_above_) {
       split(c, std::move(open));
       return;
     }
@@ -103,7 +105,7 @@ class Search {
   // The leaves under c, as split() and visit() would make them, each sampled for `open`.
   void sample_down(const Cell& c, const std::vector<int>& open) {
     if (within_ && !within_->may_meet(c.x0, c.y0, c.x1, c.y1)) return;
-    if (std::max(c.x1 - c.x0, c.y1 - c.y0) <= leaf_) {
+    if (std::max(c.x1 - c.x0, c.y1 - c.y0) <= split_above_) {
       ++out_.cells;
       sample(c, open);
       return;
@@ -130,6 +132,14 @@ class Search {
         e.crossings.push_back(f[i] < 0 ? std::make_pair(corner_p_[i], corner_p_[j]) : std::make_pair(corner_p_[j], corner_p_[i]));
       if (f[i] < 0 && !any_in) e.inside.push_back(corner_p_[i]), any_in = true;
     }
+    if (any_in) seen(c, e);
+  }
+
+  void seen(const Cell& c, CandidateEvidence& e) const {
+    if (std::max(c.x1 - c.x0, c.y1 - c.y0) > split_above_)
+      e.seen_beyond_leaves = true;
+    else
+      e.seen_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
   }
 
   void split(const Cell& c, std::vector<int> open) {
@@ -194,6 +204,7 @@ class Search {
       bool any_negative = false;
       for (int i = 0; i < 5; ++i) any_negative = any_negative || f[i] < 0;
       if (!crossing && !any_negative) ++e.unresolved, leaf_open = true;
+      else seen(c, e);
     }
     if (leaf_open) out_.open_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
   }
@@ -201,7 +212,9 @@ class Search {
   const ChainBounds& bounds_;
   const ExtendedChain& chain_;
   const std::vector<int>& cand_;
-  double leaf_, strip_;
+  // A cell is split while larger than this: the leaf, with room for the rounding of halved
+  // coordinates (an aligned leaf is the grid's square to within an ulp or two).
+  double leaf_, split_above_, strip_;
   const RegionMask* within_;
   size_t crowded_;
   const SphereBvh* spheres_;
@@ -220,8 +233,21 @@ class Search {
 
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
                             const std::vector<int>& candidates, double leaf, const RegionMask* within,
-                            size_t crowded, const SphereBvh* spheres) {
-  return Search(bounds, chain, candidates, leaf, within, crowded, spheres).run(box);
+                            size_t crowded, const SphereBvh* spheres, double root_side) {
+  return Search(bounds, chain, candidates, leaf, within, crowded, spheres).run(box, root_side);
+}
+
+AlignedBox aligned_search_box(const Box2& box, Vec2 origin, double leaf) {
+  const double larger = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
+  double side = leaf;
+  while (side < larger / 4) side *= 2;
+  const double i0 = std::floor((box.lo.x - origin.x) / side), i1 = std::ceil((box.hi.x - origin.x) / side);
+  const double j0 = std::floor((box.lo.y - origin.y) / side), j1 = std::ceil((box.hi.y - origin.y) / side);
+  AlignedBox out;
+  out.box = {{origin.x + i0 * side, origin.y + j0 * side},
+             {origin.x + std::max(i1, i0 + 1) * side, origin.y + std::max(j1, j0 + 1) * side}};
+  out.root_side = side;
+  return out;
 }
 
 }  // namespace catoptric

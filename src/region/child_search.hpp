@@ -36,6 +36,11 @@ struct CandidateEvidence {
   std::vector<Vec2> outside;                     // samples out of it where the chain exists
   size_t unresolved = 0;                         // leaves that may hold a sliver of the region
   bool covers_a_cell = false;
+  // The leaves whose samples show the region (a crossing or a sample inside), once each, and
+  // whether any cell larger than a leaf does (a covered cell, or a strip's corners): with the
+  // unresolved leaves, where the region can be at all.
+  std::vector<Box2> seen_leaves;
+  bool seen_beyond_leaves = false;
   bool present() const { return !inside.empty(); }
 };
 
@@ -58,9 +63,22 @@ inline constexpr size_t kCrowdedCandidates = 8;
 // `crowded`: the crowded-cell threshold (SIZE_MAX: bounds down to every leaf).
 // `spheres`, if given (the scene's spheres), finds which candidates a leaf's sample rays may hit
 // where many are open, instead of testing each: the same evidence, bit for bit.
+// `root_side`, if positive, is the side of the square root cells that tile `box` exactly (a
+// power of two times `leaf`, so that every leaf is a `leaf` square: aligned_search_box);
+// otherwise the box is cut into about four cells across.
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
                             const std::vector<int>& candidates, double leaf,
                             const RegionMask* within = nullptr, size_t crowded = kCrowdedCandidates,
-                            const SphereBvh* spheres = nullptr);
+                            const SphereBvh* spheres = nullptr, double root_side = 0);
+
+// The box that a search aligned to a grid of `leaf` squares with a corner at `origin` covers
+// for `box`: root cells of a power of two leaves (about four across the box's larger side),
+// on that grid. Its leaves are then the grid's squares (the output pixels, when the grid is
+// the image's), so what is sampled per leaf is the pixel's own mean.
+struct AlignedBox {
+  Box2 box;
+  double root_side = 0;
+};
+AlignedBox aligned_search_box(const Box2& box, Vec2 origin, double leaf);
 
 }  // namespace catoptric

@@ -1,6 +1,8 @@
 #include "region/reflection_children.hpp"
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -84,7 +86,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
                                        double tol, ChildRegionStats* stats, size_t lattice_cells,
-                                       const SphereBvh* spheres) {
+                                       const SphereBvh* spheres, size_t measured_leaves) {
   std::vector<ChildRegion> out;
   ChildRegionStats local;
   ChildRegionStats& st = stats ? *stats : local;
@@ -94,18 +96,35 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   if (candidates.empty()) return out;
   const auto t0 = std::chrono::steady_clock::now();
   const BBox2 pb = parent_region.bbox();
-  const Box2 window{{pb.x0 - 2 * tol, pb.y0 - 2 * tol}, {pb.x1 + 2 * tol, pb.y1 + 2 * tol}};
+  // The search's leaves are the squares of the output pixel grid (from the image's corner), so
+  // that a leaf sampled for its colour (a limb estimate) is a pixel's own mean at the build's
+  // size; the tracer's window is the search's box.
+  const AlignedBox aligned =
+      aligned_search_box({{pb.x0 - 2 * tol, pb.y0 - 2 * tol}, {pb.x1 + 2 * tol, pb.y1 + 2 * tol}},
+                         {-cam.half_width(), -cam.half_height()}, 4 * tol);
+  const Box2& window = aligned.box;
   const ChainBounds chain_bounds(scene, cam, parent_string);
   const ExtendedChain chain(scene, cam, parent_string);
   const RegionMask mask(parent_region, window, 4 * tol);
   const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask,
-                                             kCrowdedCandidates, spheres);
+                                             kCrowdedCandidates, spheres, aligned.root_side);
   st.culled += candidates.size() - search.candidates.size();
   st.unresolved_leaves.insert(st.unresolved_leaves.end(), search.open_leaves.begin(), search.open_leaves.end());
   st.cells += search.cells;
+  // Leaves of candidates left to be measured, not already among the open leaves.
+  std::set<std::array<double, 4>> open;
+  const auto key = [](const Box2& b) { return std::array<double, 4>{b.lo.x, b.lo.y, b.hi.x, b.hi.y}; };
+  if (measured_leaves > 0)
+    for (const Box2& b : search.open_leaves) open.insert(key(b));
   for (const CandidateEvidence& e : search.candidates) {
     st.unresolved += e.unresolved;
     if (e.inside.empty() && e.crossings.empty()) continue;
+    if (!e.seen_beyond_leaves && e.seen_leaves.size() <= measured_leaves) {
+      ++st.measured;
+      for (const Box2& b : e.seen_leaves)
+        if (open.insert(key(b)).second) st.unresolved_leaves.push_back(b);
+      continue;
+    }
     ++st.candidates;
     TracedRegion tr = trace_region(chain, e, window, parent_region.grid(), tol, lattice_cells);
     require_certified(tr, format_reflection_string(scene, child_string(e.sphere, parent_string)));

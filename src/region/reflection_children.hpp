@@ -53,22 +53,30 @@ struct ChildRegionStats {
   double trace_seconds = 0;
   size_t lattice = 0;              // regions with loops the tracer followed on its lattice
   size_t unresolved = 0;           // search leaves where a candidate may lie in an unseen sliver
-  // The distinct leaves of those (one box however many candidates it leaves open): where the
-  // node's cell may hold reflections no sample saw.
+  size_t measured = 0;             // candidates seen in too few leaves to trace (measured_leaves)
+  // The distinct leaves of those (one box however many candidates it leaves open), and those a
+  // measured candidate was seen in: where the node's cell may hold reflections that were not
+  // traced.
   std::vector<Box2> unresolved_leaves;
 };
 
 // The non-empty children of the node (parent_string, parent_region), each clipped to
 // parent_region, in sphere index order. Children whose bound is under `min_contribution` are
 // skipped. `weight` is the parent's mirror weight (1 for a base sphere), `remaining` the levels
-// left below the children. Regions are traced to `tol` (image-plane units).
+// left below the children. Regions are traced to `tol` (image-plane units). The search's leaves
+// are the squares of side 4 tol from the image's lower left corner (the output pixels).
+// `measured_leaves` > 0: a candidate the search sees in at most that many leaves and in no
+// larger cell is not traced; the leaves it was seen in join stats->unresolved_leaves (the
+// search certified it absent from every other cell, so its region, if any, lies in those
+// leaves and the unresolved ones), for the caller to sample. Only for callers that sample them.
 std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
                                        double tol, ChildRegionStats* stats,
                                        size_t lattice_cells = kDefaultLatticeCells,
-                                       const SphereBvh* spheres = nullptr);
+                                       const SphereBvh* spheres = nullptr,
+                                       size_t measured_leaves = 0);
 
 // The same by the exhaustive method this replaced: every candidate traced by the general
 // contour tracer over the parent's box (src/contour/contour_trace.hpp). The tests' oracle.

@@ -141,13 +141,15 @@ class Builder {
     ChildRegionStats cs;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
-                      bounds_, opt_.min_contribution, tol_, &cs, opt_.lattice_cells, &spheres_);
+                      bounds_, opt_.min_contribution, tol_, &cs, opt_.lattice_cells, &spheres_,
+                      opt_.estimate_samples > 0 ? opt_.measure_below_px : 0);
     CtmLevelStats& st = batch.stats;
     st.possible = cs.possible;
     st.candidates = cs.candidates;
     st.culled = cs.culled;
     st.cells = cs.cells;
     st.unresolved = cs.unresolved;
+    st.measured = cs.measured;
     st.empty = cs.empty;
     st.pruned_contribution = cs.pruned_contribution;
     batch.trace_seconds = cs.trace_seconds;
@@ -177,6 +179,7 @@ class Builder {
     st.culled += batch.stats.culled;
     st.cells += batch.stats.cells;
     st.unresolved += batch.stats.unresolved;
+    st.measured += batch.stats.measured;
     st.empty += batch.stats.empty;
     st.pruned_contribution += batch.stats.pruned_contribution;
     st.lattice += batch.stats.lattice;

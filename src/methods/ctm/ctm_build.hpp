@@ -46,6 +46,11 @@ struct CtmOptions {
   // limb estimates sample an open leaf (methods/shared/limb_estimates.hpp), one output pixel at a time. 0:
   // every node is searched. Needs estimate_samples > 0.
   double sample_below_px = kSampleBelowPixels;
+  // A reflection the cell search sees in at most this many of its leaves (output pixels) and
+  // in no larger cell is not traced: those leaves join the open ones, which the limb estimates
+  // sample for their mean (region/reflection_children.hpp). 0: every reflection seen is
+  // traced. Needs estimate_samples > 0.
+  size_t measure_below_px = kMeasureBelowPixels;
   // Cells a loop may take on the tracer's lattice, where its smooth walk cannot go on
   // (contour/grid_walk.hpp); 0: no lattice. A region that still cannot be traced stops the
   // build with UncertifiedError.
@@ -78,6 +83,7 @@ struct CtmLevelStats {
   size_t unresolved = 0;    // search leaves where a candidate may hide in a sliver
   size_t built = 0;
   size_t empty = 0;         // reflection region empty or entirely hidden
+  size_t measured = 0;      // seen in too few leaves to trace: left to the limb estimates
   size_t pruned_area = 0;
   size_t pruned_contribution = 0;
   size_t estimated = 0;     // limb estimates (leaves of the level above, sampled)

@@ -14,6 +14,10 @@ namespace catoptric {
 // Reflections under this many output pixels are sampled, not searched, by every region method
 // (ctm through its limb estimates, CtmOptions::sample_below_px; mpa, mzm, spa here).
 inline constexpr double kSampleBelowPixels = 4;
+// Reflections the cell search sees in at most this many output pixels are measured there (the
+// limb estimates' samples), not traced, by the region methods that make limb estimates (ctm,
+// mpa, spa; CtmOptions::measure_below_px). 0 (the default): every reflection seen is traced.
+inline constexpr size_t kMeasureBelowPixels = 0;
 
 class MirrorSampler {
  public:

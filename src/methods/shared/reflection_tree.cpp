@@ -101,7 +101,8 @@ class TreeBuilder {
     {
       const TreeNode& p = st.nodes[i];
       kids = child_regions(scene_, cam_, p.string, p.paint, p.weight, opt_.max_depth - p.level - 1,
-                           bounds_, opt_.min_contribution, opt_.tol, &search, kDefaultLatticeCells, &spheres_);
+                           bounds_, opt_.min_contribution, opt_.tol, &search, kDefaultLatticeCells, &spheres_,
+                           opt_.estimate_samples > 0 && opt_.exact_siblings ? opt_.measure_below_px : 0);
       if (opt_.exact_siblings) subtract_hidden_by_siblings(scene_, cam_, p.string, kids);
     }
     for (ChildRegion& k : kids) {

@@ -38,6 +38,9 @@ struct TreeOptions {
   // and given their measured colour where it matters, as the CTM's limb estimates
   // (methods/shared/limb_estimates.hpp): estimate nodes. 0: none.
   int estimate_samples = 0;
+  // With estimate_samples > 0: a reflection the search sees in at most this many output pixels
+  // is measured by the estimates, not traced (CtmOptions::measure_below_px). 0: all traced.
+  size_t measure_below_px = 0;
   int threads = 0;
   bool progress = false;
   const char* label = "tree";
