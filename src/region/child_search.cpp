@@ -132,7 +132,7 @@ class Search {
         e.crossings.push_back(f[i] < 0 ? std::make_pair(corner_p_[i], corner_p_[j]) : std::make_pair(corner_p_[j], corner_p_[i]));
       if (f[i] < 0 && !any_in) e.inside.push_back(corner_p_[i]), any_in = true;
     }
-    if (any_in) seen(c, e);
+    seen(c, e);  // X may lie in the strip here even where no corner shows it
   }
 
   void seen(const Cell& c, CandidateEvidence& e) const {

@@ -254,10 +254,12 @@ TEST(CtmPruning, DepthEightFiveBallsBuildsASmallFractionAndStaysAccurate) {
   std::cout << "[ pruning ] " << stats.nodes.size() << " nodes built of " << possible << " possible\n";
   EXPECT_LT(double(stats.nodes.size()), 0.01 * possible);
   // Pruning and sampling, not emptiness, are what stop the tree: nodes were cut for size or
-  // contribution, or were too small to search for reflections (their regions sampled).
+  // contribution, were too small to search for reflections (their regions sampled), or were
+  // seen in too few pixels to trace (measured).
   ASSERT_EQ(stats.levels.size(), 9u);
   size_t stopped = 0;
-  for (const CtmLevelStats& l : stats.levels) stopped += l.pruned_area + l.pruned_contribution + l.sampled;
+  for (const CtmLevelStats& l : stats.levels)
+    stopped += l.pruned_area + l.pruned_contribution + l.sampled + l.measured;
   EXPECT_GT(stopped, 100u);
 }
 

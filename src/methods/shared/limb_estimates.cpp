@@ -54,23 +54,38 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     const double g = cell.grid().unit;
     const bool cut = in_cell.meets_edges({leaf.lo.x - g, leaf.lo.y - g, leaf.hi.x + g, leaf.hi.y + g});
     if (!cut && !in_cell.contains(leaf.center())) continue;
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const Vec2 p{leaf.lo.x + (i + 0.5) / n * (leaf.hi.x - leaf.lo.x),
-                     leaf.lo.y + (j + 0.5) / n * (leaf.hi.y - leaf.lo.y)};
-        if (cut && !in_cell.contains(p)) continue;
-        Rgb below;
-        CellShade shade;
-        if (!mirrors.at(node.string, node.level, node.weight, p, below, &path)) continue;
-        if (!path.empty() && std::find(node.children.begin(), node.children.end(), path[0]) != node.children.end())
-          continue;  // into a built child's region
-        if (!cell_colour(p, shade)) continue;
-        sum += shade.own + below, shown += shade.shown, ++count;
-      }
+    // The leaf's samples on an m x m grid; their colours' range per channel.
+    Rgb lo(0.0), hi(0.0);
+    const auto take = [&](int m) {
+      sum = shown = lo = hi = Rgb(0.0), count = 0;
+      for (int j = 0; j < m; ++j)
+        for (int i = 0; i < m; ++i) {
+          const Vec2 p{leaf.lo.x + (i + 0.5) / m * (leaf.hi.x - leaf.lo.x),
+                       leaf.lo.y + (j + 0.5) / m * (leaf.hi.y - leaf.lo.y)};
+          if (cut && !in_cell.contains(p)) continue;
+          Rgb below;
+          CellShade shade;
+          if (!mirrors.at(node.string, node.level, node.weight, p, below, &path)) continue;
+          if (!path.empty() && std::find(node.children.begin(), node.children.end(), path[0]) != node.children.end())
+            continue;  // into a built child's region
+          if (!cell_colour(p, shade)) continue;
+          const Rgb c = shade.own + below;
+          lo = count == 0 ? c : glm::min(lo, c), hi = count == 0 ? c : glm::max(hi, c);
+          sum += c, shown += shade.shown, ++count;
+        }
+      return m;
+    };
+    int m = take(n);
+    // Samples that disagree by more than `refine_spread` (a reflection's edge or a sliver
+    // through the leaf): the mean again from twice as many per side, which halves the error of
+    // an edge's share.
+    const Rgb spread = hi - lo;
+    if (opt.refine_spread > 0 && count > 1 && std::max({spread.x, spread.y, spread.z}) > opt.refine_spread)
+      m = take(2 * n);
     if (count == 0) continue;
     const Rgb total = sum / double(count), change = (sum - shown) / double(count);
     // What the estimate changes in the leaf's pixel: the change over the leaf's share in the cell.
-    const double share = double(count) / (n * n);
+    const double share = double(count) / (m * m);
     if (share * std::max({std::abs(change.x), std::abs(change.y), std::abs(change.z)}) < opt.min_change) continue;
     // A leaf that no edge of the cell meets, with its samples inside, lies wholly in the cell.
     Region piece = Region::rectangle(cell.grid(), leaf.lo.x, leaf.lo.y, leaf.hi.x, leaf.hi.y);

@@ -39,12 +39,17 @@ struct LimbEstimate {
 
 // The default N of N x N samples per open leaf, for every region method that makes estimates.
 inline constexpr int kEstimateSamples = 4;
+// The spread of a leaf's samples above which it is sampled again, twice as finely.
+inline constexpr double kRefineSpread = 16.0 / 255;
 
 struct LimbEstimateOptions {
   int samples = kEstimateSamples;       // N: N x N samples per leaf
   // An estimate that would change its leaf's pixel (the change times the share of the leaf's
   // samples in the cell) by less than this in every channel is not made.
   double min_change = 1.0 / 255;
+  // A leaf whose samples' colours span more than this in a channel is sampled again at 2N x 2N
+  // (docs/ctm.md, "Limb estimates"); 0: never.
+  double refine_spread = kRefineSpread;
 };
 
 // The node at an image point: `own`, its chain's own colour there, and `shown`, what its cell

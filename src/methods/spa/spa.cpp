@@ -162,8 +162,7 @@ class Sweep {
     Children out;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
-                      kMinContribution, tol_, &out.cs, kDefaultLatticeCells, &spheres_,
-                      kMeasureBelowPixels);
+                      kMinContribution, tol_, &out.cs, kDefaultLatticeCells, &spheres_);
     subtract_hidden_by_siblings(scene_, cam_, n.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
       Region& visible = cands[i].region;
