@@ -99,13 +99,14 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   // The search's leaves are the squares of the output pixel grid (from the image's corner), so
   // that a leaf sampled for its colour (a limb estimate) is a pixel's own mean at the build's
   // size; the tracer's window is the search's box.
-  const AlignedBox aligned =
-      aligned_search_box({{pb.x0 - 2 * tol, pb.y0 - 2 * tol}, {pb.x1 + 2 * tol, pb.y1 + 2 * tol}},
-                         {-cam.half_width(), -cam.half_height()}, 4 * tol);
+  const Box2 around{{pb.x0 - 2 * tol, pb.y0 - 2 * tol}, {pb.x1 + 2 * tol, pb.y1 + 2 * tol}};
+  const AlignedBox aligned = aligned_search_box(around, {-cam.half_width(), -cam.half_height()}, 4 * tol);
   const Box2& window = aligned.box;
   const ChainBounds chain_bounds(scene, cam, parent_string);
   const ExtendedChain chain(scene, cam, parent_string);
-  const RegionMask mask(parent_region, window, 4 * tol);
+  // The mask over the parent's own box: the aligned one is up to twice as wide, and a cell
+  // beyond the mask's box is judged by the mask's edge cells, which is conservative.
+  const RegionMask mask(parent_region, around, 4 * tol);
   const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask,
                                              kCrowdedCandidates, spheres, aligned.root_side);
   st.culled += candidates.size() - search.candidates.size();
