@@ -4,7 +4,9 @@
 // molecule's mirrors (whose limbs are crowded) and on random scenes of 30 spheres.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -124,6 +126,59 @@ TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
   // The rule must act where it is meant to, or this test checks nothing.
   EXPECT_GT(molecule_crowded, 100u);
   EXPECT_GE(t.evidence_with, t.evidence_without);
+}
+
+// The aligned box (aligned_search_box): it covers the box asked for, its roots are a power of
+// two leaves on the grid from the origin, about four across; and the search's leaves over it
+// are the grid's squares exactly (to rounding), as the limb estimates take them for pixels.
+TEST(ChildSearch, AlignedBoxLeavesAreTheGridsSquares) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1), size(-3, 0.3);
+  for (int t = 0; t < 2000; ++t) {
+    const double leaf = std::pow(10.0, size(rng) - 1);
+    const Vec2 origin{u(rng), u(rng)};
+    const Vec2 lo{u(rng), u(rng)};
+    const Vec2 hi = lo + Vec2(std::pow(10.0, size(rng)), std::pow(10.0, size(rng)));
+    const AlignedBox a = aligned_search_box({lo, hi}, origin, leaf);
+    ASSERT_LE(a.box.lo.x, lo.x);
+    ASSERT_LE(a.box.lo.y, lo.y);
+    ASSERT_GE(a.box.hi.x, hi.x);
+    ASSERT_GE(a.box.hi.y, hi.y);
+    const double k = std::log2(a.root_side / leaf);
+    ASSERT_NEAR(k, std::round(k), 1e-9);
+    const double larger = std::max(hi.x - lo.x, hi.y - lo.y);
+    ASSERT_GE(a.root_side, larger / 4 * (1 - 1e-12));
+    ASSERT_TRUE(a.root_side == leaf || a.root_side < larger / 2);
+    for (double v : {(a.box.lo.x - origin.x) / a.root_side, (a.box.lo.y - origin.y) / a.root_side,
+                     (a.box.hi.x - a.box.lo.x) / a.root_side, (a.box.hi.y - a.box.lo.y) / a.root_side})
+      ASSERT_NEAR(v, std::round(v), 1e-6);
+  }
+  // The open leaves of the molecule's level-1 searches, aligned to its output pixels.
+  const Scene scene = load_scene_file(test::source_path("samples/molecule.json")).scene;
+  const Camera cam(scene);
+  const double leaf = 2 * cam.half_height() / scene.height;
+  const Vec2 origin{-cam.half_width(), -cam.half_height()};
+  size_t checked = 0;
+  for (int m : {0, 40, 86}) {
+    const ChainBounds bounds(scene, cam, {m});
+    const ExtendedChain chain(scene, cam, {m});
+    std::vector<int> candidates;
+    for (int s = 0; s < int(scene.spheres.size()); ++s)
+      if (s != m) candidates.push_back(s);
+    const Box2 image{{-cam.half_width(), -cam.half_height()}, {cam.half_width(), cam.half_height()}};
+    const AlignedBox a = aligned_search_box(image, origin, leaf);
+    const ChildSearch search =
+        search_children(bounds, chain, a.box, candidates, leaf, nullptr, kCrowdedCandidates, nullptr, a.root_side);
+    for (const Box2& l : search.open_leaves) {
+      ++checked;
+      ASSERT_NEAR(l.hi.x - l.lo.x, leaf, 1e-9 * leaf);
+      ASSERT_NEAR(l.hi.y - l.lo.y, leaf, 1e-9 * leaf);
+      const double i = (l.lo.x - origin.x) / leaf, j = (l.lo.y - origin.y) / leaf;
+      ASSERT_NEAR(i, std::round(i), 1e-6);
+      ASSERT_NEAR(j, std::round(j), 1e-6);
+    }
+  }
+  EXPECT_GT(checked, 1000u);
 }
 
 }  // namespace
