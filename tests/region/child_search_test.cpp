@@ -128,9 +128,9 @@ TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
   EXPECT_GE(t.evidence_with, t.evidence_without);
 }
 
-// The aligned box (aligned_search_box): it covers the box asked for, its roots are a power of
-// two leaves on the grid from the origin, about four across; and the search's leaves over it
-// are the grid's squares exactly (to rounding), as the limb estimates take them for pixels.
+// The aligned box (aligned_search_box): it covers the box asked for, and its roots are a power
+// of two leaves on the grid from the origin, about four across (that the leaves child_regions
+// hands on are the grid's squares: MeasuredChildren).
 TEST(ChildSearch, AlignedBoxLeavesAreTheGridsSquares) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1), size(-3, 0.3);
@@ -153,32 +153,6 @@ TEST(ChildSearch, AlignedBoxLeavesAreTheGridsSquares) {
                      (a.box.hi.x - a.box.lo.x) / a.root_side, (a.box.hi.y - a.box.lo.y) / a.root_side})
       ASSERT_NEAR(v, std::round(v), 1e-6);
   }
-  // The open leaves of the molecule's level-1 searches, aligned to its output pixels.
-  const Scene scene = load_scene_file(test::source_path("samples/molecule.json")).scene;
-  const Camera cam(scene);
-  const double leaf = 2 * cam.half_height() / scene.height;
-  const Vec2 origin{-cam.half_width(), -cam.half_height()};
-  size_t checked = 0;
-  for (int m : {0, 40, 86}) {
-    const ChainBounds bounds(scene, cam, {m});
-    const ExtendedChain chain(scene, cam, {m});
-    std::vector<int> candidates;
-    for (int s = 0; s < int(scene.spheres.size()); ++s)
-      if (s != m) candidates.push_back(s);
-    const Box2 image{{-cam.half_width(), -cam.half_height()}, {cam.half_width(), cam.half_height()}};
-    const AlignedBox a = aligned_search_box(image, origin, leaf);
-    const ChildSearch search =
-        search_children(bounds, chain, a.box, candidates, leaf, nullptr, kCrowdedCandidates, nullptr, a.root_side);
-    for (const Box2& l : search.open_leaves) {
-      ++checked;
-      ASSERT_NEAR(l.hi.x - l.lo.x, leaf, 1e-9 * leaf);
-      ASSERT_NEAR(l.hi.y - l.lo.y, leaf, 1e-9 * leaf);
-      const double i = (l.lo.x - origin.x) / leaf, j = (l.lo.y - origin.y) / leaf;
-      ASSERT_NEAR(i, std::round(i), 1e-6);
-      ASSERT_NEAR(j, std::round(j), 1e-6);
-    }
-  }
-  EXPECT_GT(checked, 500u);  // (705 on 2026-12-24)
 }
 
 }  // namespace

@@ -3,10 +3,11 @@
 // claimed to lie in the leaves it was seen in and the unresolved ones, which the caller
 // samples. Checked against the same candidates traced: every traced region of a measured
 // candidate lies in those leaves (within the tracer's tolerance), and the candidates that are
-// still traced come out exactly as before. On the molecule's nodes of levels 0 and 1, random
-// scenes and tight clusters.
+// still traced come out exactly as before; and the leaves are the output pixels' squares. On
+// the molecule's nodes of levels 0 and 1, random scenes and tight clusters.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -52,6 +53,15 @@ void check_scene(const Scene& scene, size_t k, size_t max_nodes, Totals& t, cons
     // The leaves the caller samples, each widened by the tracer's tolerance (the traced outline
     // lies within tol of the true one, and is pushed out by tol along the parent's outline).
     std::vector<Region> leaves;
+    // The leaves are the output pixel grid's squares (side 4 tol from the image's lower left
+    // corner), so that an estimate is a pixel's mean.
+    for (const Box2& b : measured_stats.unresolved_leaves) {
+      const double i = (b.lo.x + cam.half_width()) / leaf, j = (b.lo.y + cam.half_height()) / leaf;
+      ASSERT_NEAR(i, std::round(i), 1e-6) << name;
+      ASSERT_NEAR(j, std::round(j), 1e-6) << name;
+      ASSERT_NEAR(b.hi.x - b.lo.x, leaf, 1e-9 * leaf) << name;
+      ASSERT_NEAR(b.hi.y - b.lo.y, leaf, 1e-9 * leaf) << name;
+    }
     for (const Box2& b : measured_stats.unresolved_leaves)
       leaves.push_back(Region::rectangle(forest.grid, b.lo.x - 2 * tol, b.lo.y - 2 * tol, b.hi.x + 2 * tol,
                                          b.hi.y + 2 * tol));
