@@ -271,6 +271,8 @@ TEST(VectorHpgl, LimbEstimatesAreNoEdges) {
   const Scene s = load_scene_file(source_path("samples/five-balls.json")).scene;
   CtmOptions with, without;
   with.sample_below_px = without.sample_below_px = 0;
+  // Every reflection traced in both (measured ones would be estimates only in `with`).
+  with.measure_below_px = without.measure_below_px = 0;
   without.estimate_samples = 0;
   const forest::Forest a = ctm_to_forest(s, ctm_build(s, with)), b = ctm_to_forest(s, ctm_build(s, without));
   size_t estimates = 0;

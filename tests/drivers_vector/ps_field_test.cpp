@@ -20,19 +20,22 @@
 namespace catoptric::test {
 namespace {
 
-// Evaluates each node's program at `points` with gs; returns r g b per point and node.
+// Evaluates each node's program at `points` with gs; returns r g b per point and node. Limb
+// estimates have none: the driver paints them flat (drivers/common/paint_plan.cpp), and their
+// strings repeat S0, a chain no ray follows (a bounce off a sphere from its own surface).
 std::vector<double> run_programs(const forest::Forest& f,
                                  const std::vector<forest::Point>& points) {
   std::ostringstream ps;
   ps.precision(17);
   for (uint32_t n = 0; n < f.nodes.size(); ++n) {
+    if (f.is_estimate(n)) continue;
     ps << "/f " << drivers::ps_field_program(f, n) << " def\n";
     for (const forest::Point& p : points) ps << p.x << " " << p.y << " f 3 array astore ==\n";
   }
   const std::string dir = temp_dir(), file = dir + "/fields.ps";
   write_file(file, ps.str());
   const RunResult r = run_shell("gs -q -dNODISPLAY -dBATCH -dNOPAUSE -dSAFER '" + file + "'");
-  EXPECT_EQ(r.exit_code, 0) << r.err << r.out.substr(0, 400);
+  EXPECT_EQ(r.exit_code, 0) << r.err << r.out.substr(r.out.size() > 1500 ? r.out.size() - 1500 : 0);
   std::vector<double> out;
   std::istringstream in(r.out);
   std::string token;
@@ -53,15 +56,14 @@ void expect_programs_match_the_field(const forest::Forest& f) {
   std::vector<forest::Point> points;
   for (int k = 0; k < 60; ++k) points.push_back({ux(rng), uy(rng)});
   const std::vector<double> got = run_programs(f, points);
-  ASSERT_EQ(got.size(), 3 * points.size() * f.nodes.size());
+  size_t fields = 0;
+  for (uint32_t n = 0; n < f.nodes.size(); ++n) fields += !f.is_estimate(n);
+  ASSERT_EQ(got.size(), 3 * points.size() * fields);
   double worst = 0;
   size_t i = 0;
   for (uint32_t n = 0; n < f.nodes.size(); ++n) {
+    if (f.is_estimate(n)) continue;  // painted flat: its chain has no field to match
     EXPECT_LE(drivers::ps_field_stack_depth(f, n), 100u) << "viewers allow 100 stack entries";
-    if (f.is_estimate(n)) {  // painted flat: its chain has no field to match
-      i += 3 * points.size();
-      continue;
-    }
     for (const forest::Point& p : points) {
       const forest::Colour c = forest::shading_field(f, n, p.x, p.y);
       for (double want : {c.r, c.g, c.b}) worst = std::max(worst, std::abs(got[i++] - want));
