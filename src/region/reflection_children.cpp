@@ -120,7 +120,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   for (const CandidateEvidence& e : search.candidates) {
     st.unresolved += e.unresolved;
     if (e.inside.empty() && e.crossings.empty()) continue;
-    if (!e.seen_beyond_leaves && e.seen_leaves.size() <= measured_leaves) {
+    if (measured_leaves > 0 && !e.seen_beyond_leaves && e.seen_leaves.size() <= measured_leaves) {
       ++st.measured;
       for (const Box2& b : e.seen_leaves)
         if (open.insert(key(b)).second) st.unresolved_leaves.push_back(b);
