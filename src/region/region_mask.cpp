@@ -37,6 +37,8 @@ RegionMask::RegionMask(const Region& region, const Box2& box, double cell) : box
 }
 
 bool RegionMask::may_meet(double x0, double y0, double x1, double y1) const {
+  // The region lies in the box: a box wholly outside it misses the region.
+  if (x1 < box_.lo.x || x0 > box_.hi.x || y1 < box_.lo.y || y0 > box_.hi.y) return false;
   const int c0 = std::clamp(int(std::floor((x0 - box_.lo.x) / cell_)), 0, nx_ - 1);
   const int c1 = std::clamp(int(std::floor((x1 - box_.lo.x) / cell_)), 0, nx_ - 1);
   const int r0 = std::clamp(int(std::floor((y0 - box_.lo.y) / cell_)), 0, ny_ - 1);

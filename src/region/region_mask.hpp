@@ -14,7 +14,9 @@ namespace catoptric {
 
 class RegionMask {
  public:
-  // `box` is the grid's extent, `cell` its cell size.
+  // `box` is the grid's extent, `cell` its cell size. The region must lie in `box`: a box
+  // wholly outside it is said to miss the region, and one partly outside is judged by the part
+  // inside.
   RegionMask(const Region& region, const Box2& box, double cell);
   // The box [x0, x1] x [y0, y1] may meet the region.
   bool may_meet(double x0, double y0, double x1, double y1) const;

@@ -41,7 +41,14 @@ TEST(RegionMask, NeverMissesABoxThatHoldsAPointOfTheRegion) {
     const double cell = 0.02 + 0.05 * u(rng);
     const RegionMask mask(region, box, cell);
     for (int q = 0; q < 300; ++q) {
-      const double x0 = u(rng), y0 = u(rng), s = 0.2 * u(rng) * u(rng);
+      // Boxes beyond the mask's box too (from -0.2 to 1.4): wholly outside, they must be ruled
+      // out; partly outside, judged by what they hold.
+      const double x0 = 1.4 * u(rng) - 0.2, y0 = 1.4 * u(rng) - 0.2, s = 0.2 * u(rng) * u(rng);
+      if (x0 + s < 0 || x0 > 1 || y0 + s < 0 || y0 > 1) {
+        EXPECT_FALSE(mask.may_meet(x0, y0, x0 + s, y0 + s)) << "a box outside the mask's box";
+        ++checked, ++rejected;
+        continue;
+      }
       bool holds = false;
       for (int i = 0; i <= 12 && !holds; ++i)
         for (int j = 0; j <= 12 && !holds; ++j) holds = region.contains({x0 + s * i / 12, y0 + s * j / 12});
