@@ -47,9 +47,11 @@ class Builder {
                                cam_.half_width() + m, cam_.half_height() + m);
     build_base();
     Progress progress("ctm", double(depth_), opt_.progress);
+    std::vector<ChildBatch> batches;
+    if (depth_ > 0) batches = compute_level(0, result_.nodes.size());
     for (size_t begin = 0, level = 0; begin < result_.nodes.size() && int(level) < depth_; ++level) {
       const size_t end = result_.nodes.size();
-      build_level(begin, end);
+      batches = build_level(begin, end, std::move(batches), int(level) + 1 < depth_);
       begin = end;
       progress.update(double(level + 1));
     }
@@ -208,19 +210,38 @@ class Builder {
     }
   }
 
-  // Builds the children of nodes [begin, end) (one level) on the worker threads.
-  void build_level(size_t begin, size_t end) {
+  // The children of nodes [begin, end), on the worker threads.
+  std::vector<ChildBatch> compute_level(size_t begin, size_t end) const {
     std::vector<ChildBatch> batches(end - begin);
     parallel_for(end - begin, opt_.threads,
                  [&](size_t i) { batches[i] = compute_children(result_.nodes[begin + i]); });
+    return batches;
+  }
+
+  // Appends the children of nodes [begin, end) (one level, `batches` from compute_level), then
+  // samples those nodes' open leaves (limb estimates) and, on the same worker threads, computes
+  // the children of the level just appended when `deeper` (the batches returned, one per node
+  // appended, in order; an estimate has none). Nothing either reads is changed before both are
+  // appended in this order, so the forest is the one of appending each phase in turn, for any
+  // thread count; one loop instead of two saves a wait for the slowest node per level.
+  std::vector<ChildBatch> build_level(size_t begin, size_t end, std::vector<ChildBatch> batches, bool deeper) {
     for (size_t i = begin; i < end; ++i) append_children(int(i), batches[i - begin]);
-    if (opt_.estimate_samples <= 0) return;
-    std::vector<std::vector<LimbEstimate>> estimates(end - begin);
-    parallel_for(end - begin, opt_.threads, [&](size_t i) {
-      if (!batches[i].open_leaves.empty()) estimates[i] = estimate_limb(int(begin + i), batches[i].open_leaves);
+    const size_t next_end = result_.nodes.size();
+    const bool estimates_on = opt_.estimate_samples > 0;
+    const size_t n_est = estimates_on ? end - begin : 0, n_next = deeper ? next_end - end : 0;
+    std::vector<std::vector<LimbEstimate>> estimates(n_est);
+    std::vector<ChildBatch> next(n_next);
+    parallel_for(n_est + n_next, opt_.threads, [&](size_t k) {
+      if (k < n_est) {
+        if (!batches[k].open_leaves.empty()) estimates[k] = estimate_limb(int(begin + k), batches[k].open_leaves);
+      } else {
+        next[k - n_est] = compute_children(result_.nodes[end + (k - n_est)]);
+      }
     });
     for (size_t i = begin; i < end; ++i)
       for (LimbEstimate& e : estimates[i - begin]) append_estimate(int(i), std::move(e));
+    next.resize(result_.nodes.size() - end);  // the estimates just appended: no children
+    return next;
   }
 
   // The parent's cell as the children left it, sampled over its open leaves.
