@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 
 #include "contour/level_set_tracer.hpp"
 #include "core/error.hpp"
+#include "core/parallel_for.hpp"
 
 namespace catoptric {
 
@@ -111,18 +113,28 @@ void require_certified(const TracedRegion& region, const std::string& string) {
 }
 
 std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const Box2& window,
-                                 const Grid& grid, double tol, size_t lattice_cells) {
+                                 const Grid& grid, double tol, size_t lattice_cells, int threads) {
   const ChainBounds bounds(scene, camera, {});
   const ExtendedChain chain(scene, camera, {});
   std::vector<int> all(scene.spheres.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
   const ChildSearch search = search_children(bounds, chain, window, all, 4 * tol);
   std::vector<Region> out(scene.spheres.size(), Region(grid));
-  for (const CandidateEvidence& e : search.candidates) {
-    TracedRegion tr = trace_region(chain, e, window, grid, tol, lattice_cells);
-    require_certified(tr, scene.spheres[e.sphere].name);
-    out[e.sphere] = std::move(tr.region);
-  }
+  // Each outline on its own (worker threads); the first that cannot be certified, in sphere
+  // order, is the error.
+  std::vector<std::exception_ptr> errors(search.candidates.size());
+  parallel_for(search.candidates.size(), threads, [&](size_t i) {
+    const CandidateEvidence& e = search.candidates[i];
+    try {
+      TracedRegion tr = trace_region(chain, e, window, grid, tol, lattice_cells);
+      require_certified(tr, scene.spheres[size_t(e.sphere)].name);
+      out[size_t(e.sphere)] = std::move(tr.region);
+    } catch (...) {
+      errors[i] = std::current_exception();
+    }
+  });
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   return out;
 }
 

@@ -39,11 +39,12 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
                           size_t lattice_cells = kDefaultLatticeCells);
 
 // The regions R(S) of every sphere S (level 0) within the window, in sphere index order, each
-// clipped to the window: the same search and tracer over the eye rays.
+// clipped to the window: the same search and tracer over the eye rays, the outlines traced on
+// up to `threads` threads (the same regions for any count).
 // Throws UncertifiedError when the region has problems left.
 std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const Box2& window,
                                  const Grid& grid, double tol,
-                                 size_t lattice_cells = kDefaultLatticeCells);
+                                 size_t lattice_cells = kDefaultLatticeCells, int threads = 1);
 
 // Throws UncertifiedError, naming the reflection (`string`) and the first problem, when the
 // traced region has problems left.

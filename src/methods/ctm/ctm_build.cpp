@@ -85,7 +85,7 @@ class Builder {
     result_.levels[0].possible = n;
     const Box2 win{{-cam_.half_width() - pixel_, -cam_.half_height() - pixel_},
                    {cam_.half_width() + pixel_, cam_.half_height() + pixel_}};
-    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, opt_.lattice_cells);
+    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, opt_.lattice_cells, opt_.threads);
     const std::vector<int> order = base_sphere_order(scene_);
     std::vector<Region> outline(order.size(), Region(grid_)), visible(order.size(), Region(grid_));
     std::vector<BBox2> box(order.size());

@@ -40,7 +40,7 @@ class TreeBuilder {
     const double m = 4 * opt_.tol;
     const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
     image_ = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
-    base_ = base_regions(scene_, cam_, win, grid_, opt_.tol);
+    base_ = base_regions(scene_, cam_, win, grid_, opt_.tol, kDefaultLatticeCells, opt_.threads);
     if (opt_.exact_siblings) visible_bases();
     // Whole base subtrees per worker: no shared state while tracing, and the tree is the same
     // for any thread count.

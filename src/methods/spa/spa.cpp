@@ -102,7 +102,7 @@ class Sweep {
     const double m = pix_.pixel_size();  // a pixel of margin so edge pixels are fully covered
     const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
     const Region image = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
-    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_);
+    const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, kDefaultLatticeCells, threads_);
     Region covered(grid_);
     for (int s : base_sphere_order(scene_)) {
       const Region r = regions[s].intersect(image);
