@@ -238,8 +238,8 @@ class Builder {
         next[k - n_est] = compute_children(result_.nodes[end + (k - n_est)]);
       }
     });
-    for (size_t i = begin; i < end; ++i)
-      for (LimbEstimate& e : estimates[i - begin]) append_estimate(int(i), std::move(e));
+    for (size_t i = 0; i < n_est; ++i)
+      for (LimbEstimate& e : estimates[i]) append_estimate(int(begin + i), std::move(e));
     next.resize(result_.nodes.size() - end);  // the estimates just appended: no children
     return next;
   }
