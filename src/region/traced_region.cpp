@@ -118,7 +118,21 @@ std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const
   const ExtendedChain chain(scene, camera, {});
   std::vector<int> all(scene.spheres.size());
   for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
-  const ChildSearch search = search_children(bounds, chain, window, all, 4 * tol);
+  // On the output pixels, as a node's search (reflection_children.hpp; cut from the window
+  // itself, its leaves came out half a pixel across). The tracer keeps the window, so evidence
+  // inside the aligned box but outside the window is dropped: there f >= 0 by the window's term.
+  const AlignedBox aligned =
+      aligned_search_box(window, {-camera.half_width(), -camera.half_height()}, 4 * tol);
+  ChildSearch search = search_children(bounds, chain, aligned.box, all, 4 * tol, nullptr, kCrowdedCandidates,
+                                       nullptr, aligned.root_side);
+  const auto in_window = [&window](Vec2 p) {
+    return p.x >= window.lo.x && p.x <= window.hi.x && p.y >= window.lo.y && p.y <= window.hi.y;
+  };
+  for (CandidateEvidence& e : search.candidates) {
+    std::erase_if(e.inside, [&](Vec2 p) { return !in_window(p); });
+    std::erase_if(e.crossings, [&](const std::pair<Vec2, Vec2>& c) { return !in_window(c.first); });
+  }
+  std::erase_if(search.candidates, [](const CandidateEvidence& e) { return e.inside.empty() && e.crossings.empty(); });
   std::vector<Region> out(scene.spheres.size(), Region(grid));
   // Each outline on its own (worker threads); the first that cannot be certified, in sphere
   // order, is the error.
