@@ -241,8 +241,14 @@ std::vector<Region> Region::components() const {
   c.AddPaths(impl_->paths, ClipperLib::ptSubject, true);
   c.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
   // Outer loops at even depths; their hole children become part of the same component and the
-  // islands inside those holes are components of their own.
-  std::vector<const ClipperLib::PolyNode*> stack(tree.Childs.begin(), tree.Childs.end());
+  // islands inside those holes are components of their own. Clipper 6's tree can put a hole at
+  // the top, as if it were an outer loop, where loops touch at a vertex (the limb estimates'
+  // pixel squares meeting at a corner): such a stray hole goes to the smallest outer loop
+  // around it. Taken as a component of its own it was painted over its estimate (3AL1: a pixel
+  // saturated at 800 x 510).
+  std::vector<const ClipperLib::PolyNode*> stack, stray;
+  for (const ClipperLib::PolyNode* n : tree.Childs)
+    (ClipperLib::Orientation(n->Contour) ? stack : stray).push_back(n);
   while (!stack.empty()) {
     const ClipperLib::PolyNode* outer = stack.back();
     stack.pop_back();
@@ -253,6 +259,19 @@ std::vector<Region> Region::components() const {
       for (const ClipperLib::PolyNode* island : hole->Childs) stack.push_back(island);
     }
     out.push_back(std::move(r));
+  }
+  for (const ClipperLib::PolyNode* hole : stray) {
+    int best = -1;
+    double best_area = 0;
+    for (size_t k = 0; k < out.size(); ++k) {
+      const Path& outer = out[k].impl_->paths.front();
+      int inside = -1;  // the first vertex of the hole not on the outer loop decides
+      for (const IntPoint& p : hole->Contour)
+        if ((inside = ClipperLib::PointInPolygon(p, outer)) != -1) break;
+      const double area = std::fabs(ClipperLib::Area(outer));
+      if (inside == 1 && (best < 0 || area < best_area)) best = int(k), best_area = area;
+    }
+    if (best >= 0) out[size_t(best)].impl_->paths.push_back(hole->Contour);
   }
   return out;
 }

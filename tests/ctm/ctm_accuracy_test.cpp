@@ -91,6 +91,32 @@ TEST(CtmAccuracy, ImportedProteinAtImportsDefaults) {
   EXPECT_GT(estimates, 1000u);
 }
 
+// Every component of every cell is an outer loop (counter-clockwise) with its holes: Clipper's
+// tree put a hole at the top where the limb estimates' pixel squares meet at a corner, and
+// components() made it a component of its own, painted over its estimate (a pixel of 3AL1
+// saturated at 800 x 510, 158/255 off the ray tracer). And no pixel of 3AL1 at 512 is far off.
+TEST(CtmAccuracy, CellComponentsAreOuterLoopsWithTheirHoles) {
+  const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  const CtmResult r = ctm_build(scene, CtmOptions{});
+  size_t components = 0;
+  for (size_t i = 0; i < r.cells.size(); ++i)
+    for (const Region& piece : r.cells[i].components()) {
+      ++components;
+      const std::vector<Polygon> loops = piece.loops();
+      ASSERT_FALSE(loops.empty());
+      double area = 0;
+      const Polygon& outer = loops.front();
+      for (size_t k = 0; k < outer.size(); ++k) {
+        const Vec2 a = outer[k], b = outer[(k + 1) % outer.size()];
+        area += a.x * b.y - b.x * a.y;
+      }
+      EXPECT_GE(area, 0) << "node " << i << ": a component whose first loop is a hole";  // (degenerate loops: 0)
+    }
+  EXPECT_GT(components, 10000u);
+  const ImageDiff d = ctm_against_rt(scene, 512);
+  EXPECT_LT(255 * d.max_abs, 30.0) << d.summary();
+}
+
 // A size of nearly, not exactly, the scene's aspect (800 x 510 at 512 x 326, what `catoptric
 // accuracy` picks): the forest must be drawn on the spec's pixel grid, as rt samples it. Drawn
 // letterboxed (one scale, centred), every ball was off by up to 0.3 px towards the middle and
