@@ -183,6 +183,7 @@ class Search {
       if (indexed && hit_[j] == 0) {
         if (first_existing >= 0) e.outside.push_back(p[first_existing]);
         ++e.unresolved, leaf_open = true;
+        out_.open_spheres.push_back(cand_[k]);
         continue;
       }
       double f[5];
@@ -203,10 +204,17 @@ class Search {
       }
       bool any_negative = false;
       for (int i = 0; i < 5; ++i) any_negative = any_negative || f[i] < 0;
-      if (!crossing && !any_negative) ++e.unresolved, leaf_open = true;
-      else seen(c, e);
+      if (!crossing && !any_negative) {
+        ++e.unresolved, leaf_open = true;
+        out_.open_spheres.push_back(cand_[k]);
+      } else {
+        seen(c, e);
+      }
     }
-    if (leaf_open) out_.open_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
+    if (leaf_open) {
+      out_.open_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
+      out_.open_begin.push_back(out_.open_spheres.size());
+    }
   }
 
   const ChainBounds& bounds_;

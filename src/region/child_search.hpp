@@ -50,6 +50,9 @@ struct ChildSearch {
   size_t leaves = 0;
   size_t crowded_cells = 0;  // cells whose leaves were sampled without bounds (see below)
   std::vector<Box2> open_leaves;  // the leaves where some candidate is unresolved, once each
+  // The spheres unresolved in open leaf i: open_spheres[open_begin[i] .. open_begin[i + 1]).
+  std::vector<int> open_spheres;
+  std::vector<size_t> open_begin{0};
 };
 
 // A cell at most two leaves across in which more than this many candidates are still open has

@@ -110,20 +110,14 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask,
                                              kCrowdedCandidates, spheres, aligned.root_side);
   st.culled += candidates.size() - search.candidates.size();
-  st.unresolved_leaves.insert(st.unresolved_leaves.end(), search.open_leaves.begin(), search.open_leaves.end());
   st.cells += search.cells;
-  // Leaves of candidates left to be measured, not already among the open leaves.
-  std::set<std::array<double, 4>> open;
-  const auto key = [](const Box2& b) { return std::array<double, 4>{b.lo.x, b.lo.y, b.hi.x, b.hi.y}; };
-  if (measured_leaves > 0)
-    for (const Box2& b : search.open_leaves) open.insert(key(b));
+  std::vector<Box2> measured;  // the leaves of candidates left to be measured
   for (const CandidateEvidence& e : search.candidates) {
     st.unresolved += e.unresolved;
     if (e.inside.empty() && e.crossings.empty()) continue;
     if (measured_leaves > 0 && !e.seen_beyond_leaves && e.seen_leaves.size() <= measured_leaves) {
       ++st.measured;
-      for (const Box2& b : e.seen_leaves)
-        if (open.insert(key(b)).second) st.unresolved_leaves.push_back(b);
+      measured.insert(measured.end(), e.seen_leaves.begin(), e.seen_leaves.end());
       continue;
     }
     ++st.candidates;
@@ -137,6 +131,27 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
     }
     out.push_back({e.sphere, std::move(r), max_channel(bounds.child_bound(e.sphere, w, remaining))});
   }
+  // An open leaf is handed on only if a candidate unresolved there was not traced to a region:
+  // the samples there that reach a built child are not counted (its traced region holds them),
+  // and the search certified every other candidate absent, so where all of a leaf's unresolved
+  // candidates were built its samples could only show the node's own colour.
+  std::vector<bool> built(scene.spheres.size(), false);
+  for (const ChildRegion& c : out) built[size_t(c.sphere)] = true;
+  std::set<std::array<double, 4>> handed;
+  const auto key = [](const Box2& b) { return std::array<double, 4>{b.lo.x, b.lo.y, b.hi.x, b.hi.y}; };
+  for (size_t i = 0; i < search.open_leaves.size(); ++i) {
+    bool needed = false;
+    for (size_t j = search.open_begin[i]; j < search.open_begin[i + 1] && !needed; ++j)
+      needed = !built[size_t(search.open_spheres[j])];
+    if (!needed) {
+      ++st.resolved_leaves;
+      continue;
+    }
+    st.unresolved_leaves.push_back(search.open_leaves[i]);
+    if (!measured.empty()) handed.insert(key(search.open_leaves[i]));
+  }
+  for (const Box2& b : measured)
+    if (handed.insert(key(b)).second) st.unresolved_leaves.push_back(b);
   st.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

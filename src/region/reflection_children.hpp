@@ -54,6 +54,7 @@ struct ChildRegionStats {
   size_t lattice = 0;              // regions with loops the tracer followed on its lattice
   size_t unresolved = 0;           // search leaves where a candidate may lie in an unseen sliver
   size_t measured = 0;             // candidates seen in too few leaves to trace (measured_leaves)
+  size_t resolved_leaves = 0;      // open leaves whose unresolved candidates were all built
   // The distinct leaves of those (one box however many candidates it leaves open), and those a
   // measured candidate was seen in: where the node's cell may hold reflections that were not
   // traced.

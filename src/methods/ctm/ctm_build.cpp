@@ -210,11 +210,33 @@ class Builder {
     }
   }
 
+  // A guess at what computing node i's children costs, in output pixels of its region's box
+  // (the search's cells follow its area and outline), for handing the largest out first: the
+  // level's slowest node then starts at once instead of last.
+  double child_work(size_t i) const {
+    if (result_.nodes[i].estimate) return 0;  // it has no children
+    const BBox2 b = result_.nodes[i].visible.bbox();
+    return b.empty() ? 0 : (b.x1 - b.x0) * (b.y1 - b.y0) / (out_pixel_ * out_pixel_);
+  }
+  // What sampling one open leaf costs, in the same units.
+  static constexpr double kLeafWork = 1;
+  // 0 .. n-1 by decreasing work(i), ties in index order.
+  template <class Work>
+  static std::vector<size_t> largest_first(size_t n, const Work& work) {
+    std::vector<double> w(n);
+    for (size_t i = 0; i < n; ++i) w[i] = work(i);
+    std::vector<size_t> order(n);
+    for (size_t i = 0; i < n; ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return w[a] > w[b]; });
+    return order;
+  }
+
   // The children of nodes [begin, end), on the worker threads.
   std::vector<ChildBatch> compute_level(size_t begin, size_t end) const {
     std::vector<ChildBatch> batches(end - begin);
+    const std::vector<size_t> order = largest_first(end - begin, [&](size_t i) { return child_work(begin + i); });
     parallel_for(end - begin, opt_.threads,
-                 [&](size_t i) { batches[i] = compute_children(result_.nodes[begin + i]); });
+                 [&](size_t i) { batches[order[i]] = compute_children(result_.nodes[begin + order[i]]); });
     return batches;
   }
 
@@ -231,7 +253,11 @@ class Builder {
     const size_t n_est = estimates_on ? end - begin : 0, n_next = deeper ? next_end - end : 0;
     std::vector<std::vector<LimbEstimate>> estimates(n_est);
     std::vector<ChildBatch> next(n_next);
-    parallel_for(n_est + n_next, opt_.threads, [&](size_t k) {
+    const std::vector<size_t> order = largest_first(n_est + n_next, [&](size_t k) {
+      return k < n_est ? double(batches[k].open_leaves.size()) * kLeafWork : child_work(end + (k - n_est));
+    });
+    parallel_for(n_est + n_next, opt_.threads, [&](size_t i) {
+      const size_t k = order[i];
       if (k < n_est) {
         if (!batches[k].open_leaves.empty()) estimates[k] = estimate_limb(int(begin + k), batches[k].open_leaves);
       } else {
