@@ -111,7 +111,7 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                              kCrowdedCandidates, spheres, aligned.root_side);
   st.culled += candidates.size() - search.candidates.size();
   st.cells += search.cells;
-  std::vector<Box2> measured;  // the leaves of candidates left to be measured
+  std::vector<Box2> measured;  // the leaves of candidates left to be measured, or traced empty
   for (const CandidateEvidence& e : search.candidates) {
     st.unresolved += e.unresolved;
     if (e.inside.empty() && e.crossings.empty()) continue;
@@ -126,7 +126,11 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
     if (tr.lattice_loops > 0 || tr.retraced_on_lattice) ++st.lattice;
     Region r = tr.region.intersect(parent_region);
     if (r.empty()) {
+      // Seen, but its region is thinner than the tracer's tolerance (a sliver along the
+      // mirror's limb, where the samples that showed it lie just outside the chain's domain):
+      // where the search saw it is sampled, as for a measured candidate.
       ++st.empty;
+      measured.insert(measured.end(), e.seen_leaves.begin(), e.seen_leaves.end());
       continue;
     }
     out.push_back({e.sphere, std::move(r), max_channel(bounds.child_bound(e.sphere, w, remaining))});
@@ -139,12 +143,13 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   for (const ChildRegion& c : out) built[size_t(c.sphere)] = true;
   std::set<std::array<double, 4>> handed;
   const auto key = [](const Box2& b) { return std::array<double, 4>{b.lo.x, b.lo.y, b.hi.x, b.hi.y}; };
+  std::vector<size_t> dropped;
   for (size_t i = 0; i < search.open_leaves.size(); ++i) {
     bool needed = false;
     for (size_t j = search.open_begin[i]; j < search.open_begin[i + 1] && !needed; ++j)
       needed = !built[size_t(search.open_spheres[j])];
     if (!needed) {
-      ++st.resolved_leaves;
+      dropped.push_back(i);
       continue;
     }
     st.unresolved_leaves.push_back(search.open_leaves[i]);
@@ -152,6 +157,8 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   }
   for (const Box2& b : measured)
     if (handed.insert(key(b)).second) st.unresolved_leaves.push_back(b);
+  for (size_t i : dropped)
+    if (measured.empty() || !handed.count(key(search.open_leaves[i]))) st.built_leaves.push_back(search.open_leaves[i]);
   st.trace_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

@@ -54,7 +54,9 @@ struct ChildRegionStats {
   size_t lattice = 0;              // regions with loops the tracer followed on its lattice
   size_t unresolved = 0;           // search leaves where a candidate may lie in an unseen sliver
   size_t measured = 0;             // candidates seen in too few leaves to trace (measured_leaves)
-  size_t resolved_leaves = 0;      // open leaves whose unresolved candidates were all built
+  // The search's open leaves not handed on: every candidate unresolved there was built, so
+  // their samples can show only the node's own colour or a built child (child_regions).
+  std::vector<Box2> built_leaves;
   // The distinct leaves of those (one box however many candidates it leaves open), and those a
   // measured candidate was seen in: where the node's cell may hold reflections that were not
   // traced.

@@ -7,6 +7,7 @@
 // the molecule's nodes of levels 0 and 1, random scenes and tight clusters.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -16,6 +17,7 @@
 #include "region/zoom_family.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
+#include "scene/sphere_bvh.hpp"
 #include "test_support.hpp"
 
 namespace catoptric {
@@ -112,6 +114,64 @@ TEST(MeasuredChildren, LieInTheLeavesTheEstimatesSample) {
               t.nodes, t.measured, t.measured_area, t.outside_area);
   // The rule must take effect, or the check proves nothing.
   EXPECT_GT(t.measured, 200u);
+}
+
+// The search's open leaves that child_regions does not hand on (every candidate unresolved in
+// them was built): sampled 16 x 16 where the node's region is, each mirror ray's nearest sphere
+// (among all but the mirror) is a built child, or none, or one whose whole subtree is under
+// the contribution bound (never a candidate): so the leaf's estimate could show nothing else.
+TEST(MeasuredChildren, LeavesNotHandedOnShowOnlyBuiltChildren) {
+  size_t leaves = 0, samples = 0, nodes = 0;
+  const auto check = [&](const Scene& scene, const std::string& name, size_t max_nodes) {
+    CtmOptions o;
+    o.max_depth = std::min(scene.max_depth, 3);
+    const CtmResult forest = ctm_build(scene, o);
+    const Camera cam(scene);
+    const ContributionBounds bounds(scene, o.max_depth);
+    const SphereBvh bvh(scene.spheres);
+    size_t done = 0;
+    for (const CtmNode& node : forest.nodes) {
+      if (node.estimate || node.level >= o.max_depth - 1 || done >= max_nodes) continue;
+      ++done, ++nodes;
+      const int remaining = o.max_depth - node.level - 1;
+      ChildRegionStats st;
+      const std::vector<ChildRegion> built = child_regions(scene, cam, node.string, node.visible, node.weight,
+                                                           remaining, bounds, o.min_contribution, forest.tol, &st,
+                                                           kDefaultLatticeCells, &bvh, kMeasureBelowPixels);
+      std::vector<bool> is_built(scene.spheres.size(), false);
+      for (const ChildRegion& c : built) is_built[size_t(c.sphere)] = true;
+      const double w = node.weight * scene.spheres[size_t(node.string[0])].reflectance;
+      for (const Box2& b : st.built_leaves) {
+        ++leaves;
+        for (int j = 0; j < 16; ++j)
+          for (int i = 0; i < 16; ++i) {
+            const Vec2 p{b.lo.x + (i + 0.5) / 16 * (b.hi.x - b.lo.x), b.lo.y + (j + 0.5) / 16 * (b.hi.y - b.lo.y)};
+            Ray m;
+            if (!node.visible.contains(p) || !forced_mirror_ray(scene, cam, node.string, p, m)) continue;
+            ++samples;
+            const Hit h = bvh.nearest(m, node.string[0]);
+            if (h.sphere < 0 || is_built[size_t(h.sphere)]) continue;
+            const Rgb cb = bounds.child_bound(h.sphere, w, remaining);
+            const double bound = std::max({cb.x, cb.y, cb.z});
+            EXPECT_LT(bound, o.min_contribution)
+                << name << ": a sample of a leaf not handed on, in " << format_reflection_string(scene, node.string)
+                << ", reflects " << scene.spheres[size_t(h.sphere)].name << ", which was not built";
+          }
+      }
+    }
+  };
+  check(load_scene_file(test::source_path("samples/five-balls.json")).scene, "five-balls", 60);
+  check(load_scene_file(test::source_path("samples/kaleidoscope.json")).scene, "kaleidoscope", 60);
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    RandomSceneOptions ro;
+    ro.spheres = 10;
+    ro.max_depth = 3;
+    ro.width = ro.height = 200;
+    check(random_scene(940 + seed, ro), "random " + std::to_string(940 + seed), 40);
+    check(test::tight_cluster(0.01 * double(seed), 740 + seed, 200), "tight cluster " + std::to_string(seed), 40);
+  }
+  std::printf("[ not handed on ] %zu nodes, %zu leaves, %zu samples in their nodes' regions\n", nodes, leaves, samples);
+  EXPECT_GT(leaves, 100u);  // the rule must take effect, or the check proves nothing
 }
 
 }  // namespace
