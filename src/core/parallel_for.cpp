@@ -7,9 +7,11 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <atomic>
 #include <memory>
 #include <mutex>
 #include <thread>
+#include <vector>
 
 namespace catoptric {
 
@@ -65,6 +67,34 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
           for (size_t i = r.begin(); i != r.end(); ++i) body(i);
         },
         tbb::simple_partitioner());
+  });
+}
+
+void parallel_for_largest_first(size_t n, int threads, const std::function<double(size_t)>& cost,
+                                const std::function<void(size_t)>& body) {
+  if (resolve_threads(threads) == 1 || n < 2) {
+    parallel_for(n, threads, body);
+    return;
+  }
+  std::vector<double> w(n);
+  for (size_t i = 0; i < n; ++i) w[i] = cost(i);
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return w[a] > w[b]; });
+  // One puller per thread, each taking the next index in that order as it comes free (TBB's
+  // range splitting would start the second thread half way down the list instead). After an
+  // exception the others stop taking indices, and parallel_for rethrows it.
+  std::atomic<size_t> next{0};
+  std::atomic<bool> failed{false};
+  parallel_for(std::min<size_t>(size_t(resolve_threads(threads)), n), threads, [&](size_t) {
+    for (size_t k; !failed.load(std::memory_order_relaxed) && (k = next.fetch_add(1)) < n;) {
+      try {
+        body(order[k]);
+      } catch (...) {
+        failed = true;
+        throw;
+      }
+    }
   });
 }
 

@@ -13,6 +13,13 @@ namespace catoptric {
 
 void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body);
 
+// The same, with the indices handed out by decreasing `cost(i)` (a guess at body(i)'s work;
+// ties in index order): the slowest bodies start first instead of possibly last, so a loop
+// with a few large bodies does not end waiting for one. Each body still writes only its own
+// slot, so results are those of parallel_for.
+void parallel_for_largest_first(size_t n, int threads, const std::function<double(size_t)>& cost,
+                                const std::function<void(size_t)>& body);
+
 // `requested` threads, or all hardware threads for 0 (at least 1).
 int resolve_threads(int requested);
 

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -30,6 +31,48 @@ TEST(ParallelFor, RunsEveryIndexExactlyOnce) {
       parallel_for(n, threads, [&](size_t i) { hits[i].fetch_add(1); });
       for (size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), 1) << "n " << n << " index " << i;
     }
+}
+
+TEST(ParallelFor, LargestFirstRunsEveryIndexOnceInDecreasingCost) {
+  for (int threads : {1, 2, 7})
+    for (size_t n : {size_t(0), size_t(1), size_t(2), size_t(9), size_t(1000)}) {
+      std::vector<std::atomic<int>> hits(n);
+      std::vector<std::pair<std::thread::id, size_t>> started;  // (thread, index), as bodies start
+      std::mutex m;
+      // Costs out of index order: index i costs (i * 7) mod n, so the largest is not the last.
+      const auto cost = [n](size_t i) { return double((i * 7) % std::max<size_t>(n, 1)); };
+      parallel_for_largest_first(n, threads, cost, [&](size_t i) {
+        {
+          std::lock_guard<std::mutex> lock(m);
+          started.emplace_back(std::this_thread::get_id(), i);
+        }
+        hits[i].fetch_add(1);
+      });
+      for (size_t i = 0; i < n; ++i) EXPECT_EQ(hits[i].load(), 1) << "n " << n << " index " << i;
+      if (threads == 1 || n < 2) continue;
+      // Each thread takes the indices in decreasing cost (ties by index), and the p-th body to
+      // start is among the p + threads most costly: when it was taken, every more costly one
+      // had been taken, and all but threads - 1 of those had started.
+      std::vector<size_t> by_cost(n), rank(n);
+      for (size_t i = 0; i < n; ++i) by_cost[i] = i;
+      std::stable_sort(by_cost.begin(), by_cost.end(), [&](size_t a, size_t b) { return cost(a) > cost(b); });
+      for (size_t r = 0; r < n; ++r) rank[by_cost[r]] = r;
+      for (size_t p = 0; p < started.size(); ++p)
+        EXPECT_LT(rank[started[p].second], p + size_t(threads)) << "n " << n << ", " << threads << " threads, start " << p;
+      for (size_t a = 0; a < started.size(); ++a)
+        for (size_t b = a + 1; b < started.size() && b < a + 64; ++b)
+          if (started[a].first == started[b].first)
+            EXPECT_LT(rank[started[a].second], rank[started[b].second]) << "n " << n << ", " << threads << " threads";
+    }
+}
+
+TEST(ParallelFor, LargestFirstPassesAnExceptionOn) {
+  EXPECT_THROW(parallel_for_largest_first(
+                   100, 2, [](size_t i) { return double(i); },
+                   [](size_t i) {
+                     if (i == 50) throw InputError("index 50 is bad");
+                   }),
+               InputError);
 }
 
 TEST(ParallelFor, AWorkerExceptionReachesTheCallerWithItsTypeAndMessage) {

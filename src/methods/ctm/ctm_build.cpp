@@ -220,23 +220,13 @@ class Builder {
   }
   // What sampling one open leaf costs, in the same units.
   static constexpr double kLeafWork = 1;
-  // 0 .. n-1 by decreasing work(i), ties in index order.
-  template <class Work>
-  static std::vector<size_t> largest_first(size_t n, const Work& work) {
-    std::vector<double> w(n);
-    for (size_t i = 0; i < n; ++i) w[i] = work(i);
-    std::vector<size_t> order(n);
-    for (size_t i = 0; i < n; ++i) order[i] = i;
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return w[a] > w[b]; });
-    return order;
-  }
 
   // The children of nodes [begin, end), on the worker threads.
   std::vector<ChildBatch> compute_level(size_t begin, size_t end) const {
     std::vector<ChildBatch> batches(end - begin);
-    const std::vector<size_t> order = largest_first(end - begin, [&](size_t i) { return child_work(begin + i); });
-    parallel_for(end - begin, opt_.threads,
-                 [&](size_t i) { batches[order[i]] = compute_children(result_.nodes[begin + order[i]]); });
+    parallel_for_largest_first(
+        end - begin, opt_.threads, [&](size_t i) { return child_work(begin + i); },
+        [&](size_t i) { batches[i] = compute_children(result_.nodes[begin + i]); });
     return batches;
   }
 
@@ -253,11 +243,10 @@ class Builder {
     const size_t n_est = estimates_on ? end - begin : 0, n_next = deeper ? next_end - end : 0;
     std::vector<std::vector<LimbEstimate>> estimates(n_est);
     std::vector<ChildBatch> next(n_next);
-    const std::vector<size_t> order = largest_first(n_est + n_next, [&](size_t k) {
+    const auto work = [&](size_t k) {
       return k < n_est ? double(batches[k].open_leaves.size()) * kLeafWork : child_work(end + (k - n_est));
-    });
-    parallel_for(n_est + n_next, opt_.threads, [&](size_t i) {
-      const size_t k = order[i];
+    };
+    parallel_for_largest_first(n_est + n_next, opt_.threads, work, [&](size_t k) {
       if (k < n_est) {
         if (!batches[k].open_leaves.empty()) estimates[k] = estimate_limb(int(begin + k), batches[k].open_leaves);
       } else {

@@ -43,10 +43,14 @@ class TreeBuilder {
     base_ = base_regions(scene_, cam_, win, grid_, opt_.tol, kDefaultLatticeCells, opt_.threads);
     if (opt_.exact_siblings) visible_bases();
     // Whole base subtrees per worker: no shared state while tracing, and the tree is the same
-    // for any thread count.
+    // for any thread count. The largest base regions first (their subtrees are the longest).
     Progress progress(opt_.label, double(n), opt_.progress);
     std::atomic<size_t> done{0};
-    parallel_for(n, opt_.threads, [&](size_t i) {
+    const auto work = [&](size_t i) {
+      const BBox2 b = base_[i].bbox();
+      return b.empty() ? 0.0 : (b.x1 - b.x0) * (b.y1 - b.y0);
+    };
+    parallel_for_largest_first(n, opt_.threads, work, [&](size_t i) {
       tree.bases[i] = build_base(int(i));
       progress.update(double(done.fetch_add(1) + 1));
     });

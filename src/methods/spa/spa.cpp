@@ -183,7 +183,12 @@ class Sweep {
   void activate(std::vector<NodePtr> wave, int band_end) {
     while (!wave.empty()) {
       std::vector<Children> children(wave.size());
-      parallel_for(wave.size(), threads_, [&](size_t i) {
+      // The largest regions first: their searches are the longest.
+      const auto work = [&](size_t i) {
+        const BBox2 b = wave[i]->visible.bbox();
+        return wave[i]->estimate || b.empty() ? 0.0 : (b.x1 - b.x0) * (b.y1 - b.y0);
+      };
+      parallel_for_largest_first(wave.size(), threads_, work, [&](size_t i) {
         Node& n = *wave[i];
         if (n.level >= depth_ || n.estimate) return;
         // Under 4 pixels: what its mirror reflects is traced per pixel instead of searched.
@@ -219,7 +224,8 @@ class Sweep {
       // The open leaves of each node's search, sampled in its cell (methods/shared/limb_estimates.hpp),
       // on the workers; kept in wave order while the pixel budget lasts, as the CTM does.
       std::vector<std::vector<LimbEstimate>> estimates(wave.size());
-      parallel_for(wave.size(), threads_, [&](size_t i) {
+      const auto leaves = [&](size_t i) { return double(children[i].cs.unresolved_leaves.size()); };
+      parallel_for_largest_first(wave.size(), threads_, leaves, [&](size_t i) {
         if (!children[i].cs.unresolved_leaves.empty())
           estimates[i] = estimate_limb(*wave[i], built[i], children[i].cs.unresolved_leaves);
       });
