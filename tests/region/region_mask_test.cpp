@@ -1,5 +1,7 @@
 // RegionMask (region/region_mask.hpp) against brute force: a box that holds a point of the region
-// must be reported as meeting it, on random polygons, discs with holes and thin slivers.
+// must be reported as meeting it, on random polygons, discs with holes, thin slivers, regions far
+// larger than the mask's box and regions partly outside it; boxes of up to 10 cells (over
+// RegionMask::kExactRows rows they are judged by the blocks).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,9 +20,9 @@ TEST(RegionMask, NeverMissesABoxThatHoldsAPointOfTheRegion) {
   std::uniform_real_distribution<double> u(0, 1);
   const Grid grid(1.0);
   int checked = 0, inside_boxes = 0, rejected = 0;
-  for (int trial = 0; trial < 60; ++trial) {
+  for (int trial = 0; trial < 100; ++trial) {
     std::vector<Polygon> loops;
-    const int kind = trial % 3;
+    const int kind = trial % 5;
     if (kind == 0) {  // a random star-shaped polygon
       Polygon p;
       const Vec2 c{0.3 + 0.4 * u(rng), 0.3 + 0.4 * u(rng)};
@@ -32,9 +34,14 @@ TEST(RegionMask, NeverMissesABoxThatHoldsAPointOfTheRegion) {
     } else if (kind == 1) {  // a ring
       loops.push_back(disc({0.5, 0.5}, 0.3 * u(rng) + 0.1, 40));
       loops.push_back(disc({0.5, 0.5}, 0.05, 40, true));
-    } else {  // a sliver far thinner than a cell
+    } else if (kind == 2) {  // a sliver far thinner than a cell
       const double y = 0.2 + 0.6 * u(rng);
       loops.push_back({{0.1, y}, {0.9, y + 1e-5}, {0.9, y + 2e-5}, {0.1, y + 1e-5}});
+    } else if (kind == 3) {  // far larger than the box (a window inside a sphere's outline), with a hole
+      loops.push_back(disc({0.5, 0.5}, 3.0, 90));
+      loops.push_back(disc({0.2 + 0.6 * u(rng), 0.2 + 0.6 * u(rng)}, 0.1 + 0.1 * u(rng), 40, true));
+    } else {  // partly outside the box, with edges crossing its sides
+      loops.push_back(disc({1.2 * u(rng) - 0.1, 1.2 * u(rng) - 0.1}, 0.3 + 0.3 * u(rng), 50));
     }
     const Region region = Region::from_loops(grid, loops);
     const Box2 box{{0, 0}, {1, 1}};
@@ -63,7 +70,7 @@ TEST(RegionMask, NeverMissesABoxThatHoldsAPointOfTheRegion) {
   }
   EXPECT_GT(inside_boxes, 500);
   EXPECT_GT(rejected, 500) << "the mask must also rule boxes out, or it is of no use";
-  EXPECT_EQ(checked, 60 * 300);
+  EXPECT_EQ(checked, 100 * 300);
 }
 
 }  // namespace
