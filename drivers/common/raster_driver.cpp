@@ -6,16 +6,16 @@
 namespace catoptric::drivers {
 
 void quantise_row(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
-  const unsigned maxval = bit_depth == 16 ? 65535u : 255u;
   out.resize(bit_depth == 16 ? 2 * n : n);
-  for (size_t k = 0; k < n; ++k) {
-    const unsigned q = quantise_channel(values[k], maxval);
-    if (bit_depth == 16) {
-      out[2 * k] = (unsigned char)(q >> 8);
-      out[2 * k + 1] = (unsigned char)(q & 255);
-    } else {
-      out[k] = (unsigned char)q;
+  unsigned char* o = out.data();
+  if (bit_depth == 16) {
+    for (size_t k = 0; k < n; ++k) {
+      const unsigned q = quantise_channel(values[k], 65535u);
+      o[2 * k] = (unsigned char)(q >> 8);
+      o[2 * k + 1] = (unsigned char)(q & 255);
     }
+  } else {
+    for (size_t k = 0; k < n; ++k) o[k] = (unsigned char)quantise_channel(values[k], 255u);
   }
 }
 

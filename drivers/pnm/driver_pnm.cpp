@@ -22,23 +22,20 @@ class PnmWriter : public RowWriter {
   }
 
   void rows(int, int count, const double* rgb) override {
+    const int depth = maxval_ > 255 ? 16 : 8;
     for (int r = 0; r < count; ++r) {
       const double* px = rgb + size_t(r) * w_ * 3;
-      line_.clear();
       if (kind_ == "pbm") {
         line_.assign((w_ + 7) / 8, 0);
         for (int i = 0; i < w_; ++i)
           if (luminance(px + 3 * i) < 0.5)
             line_[i / 8] |= (unsigned char)(0x80 >> (i % 8));  // 1 = black
+      } else if (kind_ == "pgm") {
+        grey_.resize(size_t(w_));
+        for (int i = 0; i < w_; ++i) grey_[size_t(i)] = luminance(px + 3 * i);
+        quantise_row(grey_.data(), grey_.size(), depth, line_);
       } else {
-        const int channels = kind_ == "pgm" ? 1 : 3;
-        for (int i = 0; i < w_; ++i)
-          for (int c = 0; c < channels; ++c) {
-            const unsigned q =
-                quantise_channel(channels == 1 ? luminance(px + 3 * i) : px[3 * i + c], maxval_);
-            if (maxval_ > 255) line_.push_back((unsigned char)(q >> 8));
-            line_.push_back((unsigned char)(q & 255));
-          }
+        quantise_row(px, size_t(w_) * 3, depth, line_);
       }
       out_.write(line_.data(), line_.size());
     }
@@ -51,6 +48,7 @@ class PnmWriter : public RowWriter {
   std::string kind_;
   unsigned maxval_;
   std::vector<unsigned char> line_;
+  std::vector<double> grey_;
 };
 
 std::unique_ptr<RowWriter> open_pnm(const PageGeometry& page, const DriverOptions& options,
