@@ -46,6 +46,7 @@ class Painter {
     TreeOptions to = tree_options(setup_, req, !thesis_order_, "mpa: reflections");
     to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
     to.estimate_samples = kEstimateSamples;
+    to.measure_below_px = kMeasureBelowPixels;
     tree_ = build_reflection_tree(scene, to);
     back_to_front_ = base_sphere_order(scene);
     std::reverse(back_to_front_.begin(), back_to_front_.end());

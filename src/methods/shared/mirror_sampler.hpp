@@ -16,8 +16,7 @@ namespace catoptric {
 inline constexpr double kSampleBelowPixels = 4;
 // Reflections the cell search sees in at most this many output pixels are measured there (the
 // limb estimates' samples), not traced, by the CTM (CtmOptions::measure_below_px; 0: every
-// reflection seen is traced). mpa and spa trace them all: measured, their pictures of 3AL1
-// miss the bar (98.1% and 98.2% of pixels within 4/255; docs/ctm.md).
+// reflection seen is traced), mpa and spa.
 inline constexpr size_t kMeasureBelowPixels = 4;
 
 class MirrorSampler {

@@ -122,7 +122,7 @@ class TreeBuilder {
       st.nodes[i].children.push_back(int(st.nodes.size()) - 1);
     }
     if (opt_.estimate_samples > 0 && opt_.exact_siblings && !search.unresolved_leaves.empty())
-      add_estimates(st, i, search.unresolved_leaves, budget);
+      add_estimates(st, i, search.unresolved_leaves);
     // Copy: expanding a child appends to st.nodes.
     const std::vector<int> children = st.nodes[i].children;
     for (int c : children) expand(st, size_t(c), budget);
@@ -130,8 +130,11 @@ class TreeBuilder {
 
   // The node's cell (its painted region minus its children's, which are disjoint), sampled over
   // the open leaves of its search: estimate children where what the leaves hold changes their
-  // pixel (limb_estimates), each while the pixel budget has room for its change (as the CTM).
-  void add_estimates(Subtree& st, size_t i, const std::vector<Box2>& leaves, PruneBudget& budget) const {
+  // pixel (limb_estimates). Every one is kept: the CTM leaves an estimate out while the pixel
+  // budget has room for its change, to keep its forest file small, but a picture gains nothing
+  // by it, and on 3AL1 at 512 x 326 that cost 0.34% of the pixels the bar (99.53% within 4/255
+  // with it, 99.87% without; docs/mpa.md).
+  void add_estimates(Subtree& st, size_t i, const std::vector<Box2>& leaves) const {
     const TreeNode& node = st.nodes[i];
     std::vector<int> spheres;
     std::vector<const Region*> children;
@@ -146,7 +149,6 @@ class TreeBuilder {
         limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves,
                        chain_cell_colour(scene_, cam_, node.string, opt_.max_depth), eo);
     for (LimbEstimate& e : estimates) {
-      if (budget.try_leave_out(e.region.bbox(), e.region.area(), e.largest_change())) continue;
       TreeNode n;
       n.string = st.nodes[i].string;
       n.level = st.nodes[i].level + 1;

@@ -162,7 +162,8 @@ class Sweep {
     Children out;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
-                      kMinContribution, tol_, &out.cs, kDefaultLatticeCells, &spheres_);
+                      kMinContribution, tol_, &out.cs, kDefaultLatticeCells, &spheres_,
+                      kMeasureBelowPixels);
     subtract_hidden_by_siblings(scene_, cam_, n.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
       Region& visible = cands[i].region;
@@ -222,7 +223,7 @@ class Sweep {
         }
       }
       // The open leaves of each node's search, sampled in its cell (methods/shared/limb_estimates.hpp),
-      // on the workers; kept in wave order while the pixel budget lasts, as the CTM does.
+      // on the workers; every one is kept (a picture, not a file: see the reflection tree's).
       std::vector<std::vector<LimbEstimate>> estimates(wave.size());
       const auto leaves = [&](size_t i) { return double(children[i].cs.unresolved_leaves.size()); };
       parallel_for_largest_first(wave.size(), threads_, leaves, [&](size_t i) {
@@ -232,7 +233,6 @@ class Sweep {
       for (size_t i = 0; i < wave.size(); ++i) {
         Node& n = *wave[i];
         for (LimbEstimate& e : estimates[i]) {
-          if (budget_.try_leave_out(e.region.bbox(), e.region.area(), e.largest_change())) continue;
           NodePtr c = make_node(n.string, &n, std::move(e.region));
           c->level = n.level + 1;
           c->estimate = true;
