@@ -54,7 +54,11 @@ TEST(MpaAccuracy, PhongPair) {
 TEST(MpaAccuracy, ImportedProtein) {
   Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
   ASSERT_EQ(scene.max_depth, 1);
-  expect_bar("3al1 at depth 1", mpa("3al1", scene, 512));
+  const ImageDiff d1 = mpa("3al1", scene, 512);
+  expect_bar("3al1 at depth 1", d1);
+  // Every limb estimate kept (docs/mpa.md, "Estimates kept"): 99.86% measured; left out while
+  // the pixel budget had room, as the CTM does for its file, 99.53%.
+  EXPECT_GE(d1.within_4, 0.997) << "3al1 at depth 1: " << d1.summary();
   scene.max_depth = 0;
   expect_bar("3al1 at depth 0", mpa("3al1 at depth 0", scene, 512));
 }

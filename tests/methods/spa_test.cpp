@@ -48,7 +48,11 @@ TEST(SpaAccuracy, PhongPair) {
 TEST(SpaAccuracy, ImportedProtein) {
   Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
   ASSERT_EQ(scene.max_depth, 1);
-  expect_bar("spa 3al1 at depth 1", spa("3al1", scene));
+  const ImageDiff d1 = spa("3al1", scene);
+  expect_bar("spa 3al1 at depth 1", d1);
+  // Every limb estimate kept (docs/spa.md): 99.86% measured at 512 x 326; 99.55% when they
+  // were left out while the pixel budget had room.
+  EXPECT_GE(d1.within_4, 0.997) << "spa 3al1 at depth 1: " << d1.summary();
   scene.max_depth = 0;
   expect_bar("spa 3al1 at depth 0", spa("3al1 at depth 0", scene));
 }
