@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace catoptric {
 
@@ -119,7 +121,7 @@ class Search {
   void corners(const Cell& c, int k) {
     if (corner_cell_ != cell_id_) {
       const Vec2 p[4] = {{c.x0, c.y0}, {c.x1, c.y0}, {c.x1, c.y1}, {c.x0, c.y1}};
-      for (int i = 0; i < 4; ++i) corner_p_[i] = p[i], corner_ray_[i] = chain_.ray(p[i]);
+      for (int i = 0; i < 4; ++i) corner_p_[i] = p[i], corner_ray_[i] = ray_at(p[i]).ray;
       corner_cell_ = cell_id_;
     }
     CandidateEvidence& e = out_.candidates[k];
@@ -155,7 +157,11 @@ class Search {
     const Vec2 p[5] = {{0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1)}, {c.x0, c.y0}, {c.x1, c.y0}, {c.x1, c.y1}, {c.x0, c.y1}};
     Ray rays[5];
     bool exists[5];
-    for (int i = 0; i < 5; ++i) rays[i] = chain_.ray(p[i], &exists[i]);
+    rays[0] = chain_.ray(p[0], &exists[0]);
+    for (int i = 1; i < 5; ++i) {
+      const CachedRay& r = ray_at(p[i]);
+      rays[i] = r.ray, exists[i] = r.exists;
+    }
     // Where many are open (a mirror's limb, where a leaf's rays fan out), the samples each
     // candidate's ray hits (gap < 0) are found through the spheres' boxes each ray meets: a
     // candidate none of the five rays hits has gap >= 0 at all five, and gets what the pairs
@@ -216,6 +222,25 @@ class Search {
       out_.open_begin.push_back(out_.open_spheres.size());
     }
   }
+
+  // The chain's ray at a cell corner, from a small direct-mapped cache: neighbouring cells
+  // share their corners, which the halving gives the same coordinates bit for bit, and the
+  // quadtree visits neighbours close together, so most corners are looked up, not traced.
+  struct CachedRay {
+    double x = NAN, y = NAN;
+    Ray ray;
+    bool exists = false;
+  };
+  const CachedRay& ray_at(Vec2 p) {
+    uint64_t bx, by;
+    std::memcpy(&bx, &p.x, sizeof bx);
+    std::memcpy(&by, &p.y, sizeof by);
+    CachedRay& e = ray_cache_[size_t(((bx * 0x9E3779B97F4A7C15ull) ^ (by * 0xC2B2AE3D27D4EB4Full)) >> (64 - kCacheBits))];
+    if (!(e.x == p.x && e.y == p.y)) e.x = p.x, e.y = p.y, e.ray = chain_.ray(p, &e.exists);
+    return e;
+  }
+  static constexpr int kCacheBits = 9;
+  std::array<CachedRay, size_t(1) << kCacheBits> ray_cache_;
 
   const ChainBounds& bounds_;
   const ExtendedChain& chain_;
