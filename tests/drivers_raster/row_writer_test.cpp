@@ -3,6 +3,9 @@
 // values: clamped to [0, 1], rounded, no gamma curve.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "core/error.hpp"
 #include "io/output_file.hpp"
 #include "png/driver_png.hpp"
@@ -20,6 +23,29 @@ Image test_image() {
                       0.999, 0.001, 0.75, 1e-9, 0.5 / 255, 1.5 / 255, 0.9, 0.8, 0.7};
   std::copy(std::begin(v), std::end(v), img.rgb.begin());
   return img;
+}
+
+// quantise_row (branch-free, so that it vectorises) against the rule written out: NaN and
+// values <= 0 give 0, values >= 1 the largest code, others round half up; at 8 and 16 bits.
+TEST(QuantiseRow, ClampsAndRoundsLikeTheRule) {
+  std::vector<double> v = {std::nan(""), -INFINITY, -1.0, -0.0, 0.0, 1e-300, 0.5 / 255, 0.5 / 65535, 0.25,
+                           0.5, 1 - 1e-16, 1.0, 1.0 + 1e-12, 7.0, INFINITY};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.1, 1.1);
+  for (int i = 0; i < 5000; ++i) v.push_back(u(rng));
+  for (int k = 0; k <= 255; ++k) v.push_back((k + 0.5) / 255), v.push_back(std::nextafter((k + 0.5) / 255, 0.0));
+  for (int depth : {8, 16}) {
+    const double top = depth == 16 ? 65535 : 255;
+    std::vector<unsigned char> out;
+    quantise_row(v.data(), v.size(), depth, out);
+    ASSERT_EQ(out.size(), v.size() * (depth == 16 ? 2 : 1));
+    for (size_t i = 0; i < v.size(); ++i) {
+      const double c = std::isnan(v[i]) ? 0.0 : std::min(std::max(v[i], 0.0), 1.0);
+      const unsigned want = unsigned(std::floor(c * top + 0.5));
+      const unsigned got = depth == 16 ? unsigned(out[2 * i]) << 8 | out[2 * i + 1] : out[i];
+      EXPECT_EQ(got, want) << "value " << v[i] << " at " << depth << " bits";
+    }
+  }
 }
 
 // Reads a plain (ASCII) PPM produced by netpbm's pnmtoplainpnm / pngtopnm -plain.
