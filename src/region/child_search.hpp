@@ -58,7 +58,7 @@ struct ChildSearch {
 // A cell at most two leaves across in which more than this many candidates are still open has
 // its leaves sampled directly, without bounds of their own (docs/region-culling.md, "Crowded
 // cells").
-inline constexpr size_t kCrowdedCandidates = 8;
+inline constexpr size_t kCrowdedCandidates = 2;
 
 // `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell
 // size at which sampling starts (the output pixel).
