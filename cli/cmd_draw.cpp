@@ -48,6 +48,7 @@ Action add_draw(CLI::App& app) {
   struct Args {
     std::string input, output, size;
     DriverArgs drv;
+    bool quiet = false;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("FOREST", a->input, "Forest file (.cpf), or - for stdin")->required();
@@ -58,6 +59,7 @@ Action add_draw(CLI::App& app) {
   cmd->add_option("--bit-depth", a->drv.opt.bit_depth, "Raster bits per channel: 8 or 16 (pbm: 1)");
   cmd->add_option("--threads", a->drv.opt.threads, "Threads reading the forest and drawing it (0: all cores)");
   cmd->add_flag("--progress", a->drv.opt.progress, "Progress on stderr");
+  cmd->add_flag("-q,--quiet", a->quiet, "No warning on stderr (a forest drawn much larger than it was built for)");
   add_driver_options(cmd, a->drv);
   return [a]() {
     const drivers::DriverInfo* info = &choose_driver(a->drv, a->output);
@@ -69,7 +71,7 @@ Action add_draw(CLI::App& app) {
     OutputFile out(a->output);
     info->draw(*source, opt, out);
     out.commit();
-    warn_if_coarse(source->header(), a->input, opt.width_px, opt.height_px);
+    if (!a->quiet) warn_if_coarse(source->header(), a->input, opt.width_px, opt.height_px);
     return 0;
   };
 }

@@ -195,6 +195,11 @@ TEST(CliDraw, ForestDrawnBeyondItsToleranceWarns) {
   const auto fine = run_cli("draw " + dir + "/fine.cpf -o " + dir + "/f.png --size 512x384");
   EXPECT_EQ(fine.exit_code, 0) << fine.err;
   EXPECT_EQ(fine.err.find("warning"), std::string::npos) << fine.err;
+  // -q: the same file, and nothing said.
+  const auto quiet = run_cli("draw " + dir + "/coarse.cpf -o " + dir + "/q.png --size 512x384 -q");
+  EXPECT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_EQ(quiet.err, "");
+  EXPECT_TRUE(test::read_file(dir + "/q.png") == test::read_file(dir + "/c.png"));
 }
 
 // ---- a forest damaged only in its last SUBP block, with every CRC made valid again ----
