@@ -54,13 +54,13 @@ struct ChildRegionStats {
   size_t lattice = 0;              // regions with loops the tracer followed on its lattice
   size_t unresolved = 0;           // search leaves where a candidate may lie in an unseen sliver
   size_t measured = 0;             // candidates seen in too few leaves to trace (measured_leaves)
+  // The distinct search leaves where a candidate that was not built is unresolved (one box
+  // however many candidates it leaves open), and those a measured candidate, or one traced
+  // empty, was seen in: where the node's cell may hold reflections that were not traced.
+  std::vector<Box2> unresolved_leaves;
   // The search's open leaves not handed on: every candidate unresolved there was built, so
   // their samples can show only the node's own colour or a built child (child_regions).
   std::vector<Box2> built_leaves;
-  // The distinct leaves of those (one box however many candidates it leaves open), and those a
-  // measured candidate was seen in: where the node's cell may hold reflections that were not
-  // traced.
-  std::vector<Box2> unresolved_leaves;
 };
 
 // The non-empty children of the node (parent_string, parent_region), each clipped to
