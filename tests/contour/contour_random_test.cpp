@@ -199,6 +199,14 @@ TEST(ContourRandom, NoComponentLargerThanEpsIsMissed) {
 // fills them, their overlap is cut out: at every probe well inside such an outline the traced
 // set says "outside" where the oracle says "inside". Run with
 //   build/catoptric_tests --gtest_filter='ContourRandom.*' --gtest_also_run_disabled_tests
+// Tried 2026-12-24 and not kept: dropping a loop 75% or more of whose vertices lie on an
+// earlier loop (within covered()'s twentieth of a chord). It removed 25 loops (85-98% of their
+// vertices on an earlier one) and 6 of the 12 failures, but made config 5 fail: there two
+// near-identical partial loops of a sliver's tip (58 and 59 points) cancelled each other under
+// even-odd, and the component's full outline (105 points, 52% of them on the partial loops)
+// was traced third; dropping the second partial loop left the first cut out of the component.
+// So some of these pairs are the same full outline twice, and some are two copies of a wrong
+// tip-to-tip join (Tracer::trace_from, "Stopped at a tip"); a fix has to tell them apart.
 TEST(ContourRandom, DISABLED_NoTracedOutlineIsSpurious) {
   const SuiteCounts n = run_suite(true);
   EXPECT_EQ(n.spurious, 0);
