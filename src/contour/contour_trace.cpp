@@ -41,17 +41,22 @@ class Tracer {
       if (covered(s.p)) continue;
       trace_from(s);
     }
+    drop_contradicted_loops();
     return std::move(result_);
   }
 
  private:
+  // Distance from p to the segment a b.
+  static double to_segment(Vec2 p, Vec2 a, Vec2 b) {
+    const Vec2 ab = b - a;
+    const double l2 = dot(ab, ab);
+    const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+    return length(a + u * ab - p);
+  }
+
   static bool near_polyline(const std::vector<Vec2>& pts, Vec2 p, double abs_tol) {
-    for (size_t i = 0; i + 1 < pts.size(); ++i) {
-      const Vec2 a = pts[i], ab = pts[i + 1] - a;
-      const double l2 = dot(ab, ab);
-      const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-      if (length(a + u * ab - p) <= 0.05 * std::sqrt(l2) + abs_tol) return true;
-    }
+    for (size_t i = 0; i + 1 < pts.size(); ++i)
+      if (to_segment(p, pts[i], pts[i + 1]) <= 0.05 * length(pts[i + 1] - pts[i]) + abs_tol) return true;
     return false;
   }
 
@@ -64,10 +69,7 @@ class Tracer {
       const auto& pts = result_.contours[bb.second].component.points;
       for (size_t i = 0; i < pts.size(); ++i) {
         const Vec2 a = pts[i], b = pts[(i + 1) % pts.size()];
-        const Vec2 ab = b - a;
-        const double l2 = dot(ab, ab);
-        const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-        if (length(a + u * ab - p) <= 0.05 * std::sqrt(l2) + 1e-9 * scale_) return true;
+        if (to_segment(p, a, b) <= 0.05 * length(b - a) + 1e-9 * scale_) return true;
       }
     }
     return false;
@@ -399,6 +401,84 @@ class Tracer {
     bb.hi += pad;
     boxes_.push_back({bb, result_.contours.size()});
     result_.contours.push_back(std::move(out));
+  }
+
+  // The loops are filled even-odd (Region::from_loops). A start point next to a sliver's tip
+  // that covered() did not see can trace an outline a second time, and the pair then cancels:
+  // inside it the loops say "outside" where the region's own membership says "inside". So a
+  // loop is dropped, the latest first, where membership contradicts the loops at every point
+  // checked inside it (points of a 16 x 16 grid over its box and half way across it along
+  // inward normals, away from every loop's chords), until none is.
+  void drop_contradicted_loops() {
+    for (size_t round = 0; round < result_.contours.size(); ++round) {
+      size_t drop = result_.contours.size();
+      for (size_t i = result_.contours.size(); i-- > 0 && drop == result_.contours.size();)
+        if (contradicted(i)) drop = i;
+      if (drop == result_.contours.size()) return;
+      result_.contours.erase(result_.contours.begin() + long(drop));
+      ++result_.dropped_loops;
+    }
+  }
+
+  static bool encloses(const std::vector<Vec2>& loop, Vec2 p) {
+    bool in = false;
+    for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+      const Vec2 a = loop[i], b = loop[j];
+      if ((a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y)) in = !in;
+    }
+    return in;
+  }
+
+  // Within the band where a chord of any loop may stray from the curve it spans (its sagitta
+  // at the walk's largest turn, with margin), where the loops do not decide membership.
+  bool near_a_loop(Vec2 p) const {
+    for (const TracedContour& c : result_.contours) {
+      const auto& P = c.component.points;
+      for (size_t i = 0; i < P.size(); ++i) {
+        const Vec2 a = P[i], b = P[(i + 1) % P.size()];
+        if (to_segment(p, a, b) <= opt_.max_turn / 4 * length(b - a) + 1e-9 * scale_) return true;
+      }
+    }
+    return false;
+  }
+
+  bool contradicted(size_t i) const {
+    const auto& P = result_.contours[i].component.points;
+    if (P.size() < 3) return false;
+    Vec2 lo = P[0], hi = P[0];
+    for (const Vec2& v : P) lo = glm::min(lo, v), hi = glm::max(hi, v);
+    std::vector<Vec2> probes;
+    for (int j = 0; j < 16; ++j)
+      for (int k = 0; k < 16; ++k) probes.push_back(lo + Vec2((k + 0.5) / 16, (j + 0.5) / 16) * (hi - lo));
+    // Thin loops: half way from a vertex to the loop's far side along the normal, both ways
+    // (whichever side is inside).
+    const size_t step = std::max<size_t>(1, P.size() / 16);
+    for (size_t v = 0; v < P.size(); v += step) {
+      const Vec2 d = P[(v + 1) % P.size()] - P[(v + P.size() - 1) % P.size()];
+      if (!(length(d) > 0)) continue;
+      for (double side : {1.0, -1.0}) {
+        const Vec2 n = side * normalize(Vec2(-d.y, d.x));
+        double exit = INFINITY;
+        for (size_t k = 0; k < P.size(); ++k) {
+          if (k == v || (k + 1) % P.size() == v) continue;
+          const Vec2 a = P[k], e = P[(k + 1) % P.size()] - a, w = a - P[v];
+          const double den = n.x * e.y - n.y * e.x;
+          if (den == 0) continue;
+          const double t = (w.x * e.y - w.y * e.x) / den, u = (w.x * n.y - w.y * n.x) / den;
+          if (t > 0 && u >= 0 && u <= 1) exit = std::min(exit, t);
+        }
+        if (exit < INFINITY) probes.push_back(P[v] + 0.5 * exit * n);
+      }
+    }
+    bool checked = false;
+    for (const Vec2& p : probes) {
+      if (!encloses(P, p) || near_a_loop(p)) continue;
+      bool loops_say = false;
+      for (const TracedContour& c : result_.contours) loops_say ^= encloses(c.component.points, p);
+      checked = true;
+      if (loops_say == field_.inside(p)) return false;
+    }
+    return checked;
   }
 
   // Does the step p -> q pass over the start point (same stage, after some travel)?

@@ -45,6 +45,9 @@ struct ContourResult {
   std::vector<std::string> diagnostics;  // start points that could not be traced, runaway traces
   size_t quadtree_cells = 0;
   size_t start_points = 0;
+  // Loops dropped because the region's membership contradicts the loops everywhere inside
+  // them (an outline traced twice from two start points, which even-odd cancels).
+  size_t dropped_loops = 0;
 };
 
 ContourResult trace_contours(const ReflectionField& field, const ContourOptions& options);

@@ -191,23 +191,17 @@ TEST(ContourRandom, NoComponentLargerThanEpsIsMissed) {
   EXPECT_GT(n.nonempty, 300);  // the suite is not vacuous
 }
 
-// BUG (src/contour/contour_trace, reported to the lead; disabled until the tracer is fixed):
-// on 12 of the 1011 outlines this suite traces (configs 186, 194, 341 (2), 374, 460, 572,
-// 608 (2), 815, 842 and 970; levels 2 and 3; outlines 3e-4 to 1e-2 image heights across) the
-// tracer returns two outlines of one component that overlap. Every point of both lies on the
-// true outline (within 2e-16 of the oracle's), but filled even-odd, as Region::from_loops
-// fills them, their overlap is cut out: at every probe well inside such an outline the traced
-// set says "outside" where the oracle says "inside". Run with
-//   build/catoptric_tests --gtest_filter='ContourRandom.*' --gtest_also_run_disabled_tests
-// Tried 2026-12-24 and not kept: dropping a loop 75% or more of whose vertices lie on an
-// earlier loop (within covered()'s twentieth of a chord). It removed 25 loops (85-98% of their
-// vertices on an earlier one) and 6 of the 12 failures, but made config 5 fail: there two
-// near-identical partial loops of a sliver's tip (58 and 59 points) cancelled each other under
-// even-odd, and the component's full outline (105 points, 52% of them on the partial loops)
-// was traced third; dropping the second partial loop left the first cut out of the component.
-// So some of these pairs are the same full outline twice, and some are two copies of a wrong
-// tip-to-tip join (Tracer::trace_from, "Stopped at a tip"); a fix has to tell them apart.
-TEST(ContourRandom, DISABLED_NoTracedOutlineIsSpurious) {
+// No traced outline is spurious: inside every one, at some probe, the traced set (filled
+// even-odd, as Region::from_loops fills it) agrees with the oracle. Until 2026-12-24 this failed
+// on 12 of the 1011 outlines the suite traces (configs 186, 194, 341 (2), 374, 460, 572, 608 (2),
+// 815, 842 and 970; levels 2 and 3; outlines 3e-4 to 1e-2 image heights across): the tracer
+// returned one component's outline twice, from two start points next to a sliver's tip, and
+// the pair cancelled. The tracer now drops a loop that its own membership contradicts
+// everywhere inside (ContourResult::dropped_loops, contour_trace.cpp). Dropping instead any
+// loop most of whose vertices lie on an earlier one fixed only 6 of the 12 and broke config 5,
+// where two copies of a wrong tip-to-tip join cancel each other and the full outline is traced
+// third: there no loop is contradicted, and nothing is dropped.
+TEST(ContourRandom, NoTracedOutlineIsSpurious) {
   const SuiteCounts n = run_suite(true);
   EXPECT_EQ(n.spurious, 0);
   EXPECT_LT(n.unchecked, n.traced / 10);  // the check is not vacuous
