@@ -6,22 +6,16 @@
 namespace catoptric::drivers {
 
 void quantise_row(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
-  // quantise_channel without branches, so that the loops vectorise: NaN and v <= 0 give 0,
-  // v >= 1 the largest value, the same results.
-  const auto clamped = [](double v) {
-    v = v > 0.0 ? v : 0.0;
-    return v < 1.0 ? v : 1.0;
-  };
   out.resize(bit_depth == 16 ? 2 * n : n);
   unsigned char* o = out.data();
   if (bit_depth == 16) {
     for (size_t k = 0; k < n; ++k) {
-      const unsigned q = unsigned(clamped(values[k]) * 65535.0 + 0.5);
+      const unsigned q = quantise_channel(values[k], 65535u);
       o[2 * k] = (unsigned char)(q >> 8);
       o[2 * k + 1] = (unsigned char)(q & 255);
     }
   } else {
-    for (size_t k = 0; k < n; ++k) o[k] = (unsigned char)unsigned(clamped(values[k]) * 255.0 + 0.5);
+    for (size_t k = 0; k < n; ++k) o[k] = (unsigned char)quantise_channel(values[k], 255u);
   }
 }
 

@@ -42,9 +42,10 @@ std::unique_ptr<RowWriter> open_rows(const RasterFormat& format, int width, int 
                                      const DriverOptions& options, OutputFile& out);
 
 // The one quantiser of every raster output: clamp to [0, 1], round, no gamma. NaN gives 0.
+// Without branches, so that quantise_row's loops vectorise.
 inline unsigned quantise_channel(double v, unsigned maxval) {
-  if (!(v > 0.0)) return 0;
-  if (v >= 1.0) return maxval;
+  v = v > 0.0 ? v : 0.0;
+  v = v < 1.0 ? v : 1.0;
   return unsigned(v * maxval + 0.5);
 }
 

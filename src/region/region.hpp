@@ -29,6 +29,7 @@ using Polygon = std::vector<Vec2>;  // a closed loop, last point not repeated
 struct BBox2 {
   double x0 = 0, y0 = 0, x1 = -1, y1 = -1;
   bool empty() const { return x1 < x0 || y1 < y0; }
+  double area() const { return empty() ? 0.0 : (x1 - x0) * (y1 - y0); }
   bool overlaps(const BBox2& o) const {
     return !empty() && !o.empty() && x0 <= o.x1 && o.x0 <= x1 && y0 <= o.y1 && o.y0 <= y1;
   }

@@ -25,8 +25,9 @@ Image test_image() {
   return img;
 }
 
-// quantise_row (branch-free, so that it vectorises) against the rule written out: NaN and
-// values <= 0 give 0, values >= 1 the largest code, others round half up; at 8 and 16 bits.
+// quantise_row (through quantise_channel, branch-free so that it vectorises) against the rule
+// written out: NaN and values <= 0 give 0, values >= 1 the largest code, others round half up;
+// at 8 and 16 bits.
 TEST(QuantiseRow, ClampsAndRoundsLikeTheRule) {
   std::vector<double> v = {std::nan(""), -INFINITY, -1.0, -0.0, 0.0, 1e-300, 0.5 / 255, 0.5 / 65535, 0.25,
                            0.5, 1 - 1e-16, 1.0, 1.0 + 1e-12, 7.0, INFINITY};

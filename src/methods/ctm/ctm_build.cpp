@@ -215,8 +215,7 @@ class Builder {
   // level's slowest node then starts at once instead of last.
   double child_work(size_t i) const {
     if (result_.nodes[i].estimate) return 0;  // it has no children
-    const BBox2 b = result_.nodes[i].visible.bbox();
-    return b.empty() ? 0 : (b.x1 - b.x0) * (b.y1 - b.y0) / (out_pixel_ * out_pixel_);
+    return result_.nodes[i].visible.bbox().area() / (out_pixel_ * out_pixel_);
   }
   // What sampling one open leaf costs, in the same units.
   static constexpr double kLeafWork = 1;

@@ -46,10 +46,7 @@ class TreeBuilder {
     // for any thread count. The largest base regions first (their subtrees are the longest).
     Progress progress(opt_.label, double(n), opt_.progress);
     std::atomic<size_t> done{0};
-    const auto work = [&](size_t i) {
-      const BBox2 b = base_[i].bbox();
-      return b.empty() ? 0.0 : (b.x1 - b.x0) * (b.y1 - b.y0);
-    };
+    const auto work = [&](size_t i) { return base_[i].bbox().area(); };
     parallel_for_largest_first(n, opt_.threads, work, [&](size_t i) {
       tree.bases[i] = build_base(int(i));
       progress.update(double(done.fetch_add(1) + 1));

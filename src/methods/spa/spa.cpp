@@ -185,10 +185,7 @@ class Sweep {
     while (!wave.empty()) {
       std::vector<Children> children(wave.size());
       // The largest regions first: their searches are the longest.
-      const auto work = [&](size_t i) {
-        const BBox2 b = wave[i]->visible.bbox();
-        return wave[i]->estimate || b.empty() ? 0.0 : (b.x1 - b.x0) * (b.y1 - b.y0);
-      };
+      const auto work = [&](size_t i) { return wave[i]->estimate ? 0.0 : wave[i]->visible.bbox().area(); };
       parallel_for_largest_first(wave.size(), threads_, work, [&](size_t i) {
         Node& n = *wave[i];
         if (n.level >= depth_ || n.estimate) return;
