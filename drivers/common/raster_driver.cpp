@@ -20,7 +20,7 @@ void quantise_row(const double* values, size_t n, int bit_depth, std::vector<uns
 }
 
 void render_page(ForestSource& source, const DriverOptions& options, const PageGeometry& page,
-                 const std::function<void(int, int, const double*)>& rows) {
+                 RowSink& rows) {
   raster::RasterJob job;
   job.width = page.width_px, job.height = page.height_px;
   job.map = page.map;
@@ -34,8 +34,7 @@ void draw_raster(const RasterFormat& format, ForestSource& source, const DriverO
                  OutputFile& out) {
   const PageGeometry page = resolve_page(source.header(), options, format.default_dpi);
   const std::unique_ptr<RowWriter> writer = format.open(page, options, out);
-  render_page(source, options, page,
-              [&](int first, int count, const double* rgb) { writer->rows(first, count, rgb); });
+  render_page(source, options, page, *writer);
   writer->finish();
 }
 

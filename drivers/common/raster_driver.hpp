@@ -42,11 +42,13 @@ std::unique_ptr<RowWriter> open_rows(const RasterFormat& format, int width, int 
                                      const DriverOptions& options, OutputFile& out);
 
 // The one quantiser of every raster output: clamp to [0, 1], round, no gamma. NaN gives 0.
-// Without branches, so that quantise_row's loops vectorise.
+// Scaled first and clamped to [0.5, maxval + 0.5) after, the same integers as clamping v to
+// [0, 1] first, in a form without branches that GCC vectorises (quantise_row's loops).
 inline unsigned quantise_channel(double v, unsigned maxval) {
-  v = v > 0.0 ? v : 0.0;
-  v = v < 1.0 ? v : 1.0;
-  return unsigned(v * maxval + 0.5);
+  double w = v * maxval + 0.5;
+  w = w > 0.5 ? w : 0.5;
+  w = w < maxval + 0.5 ? w : double(maxval);
+  return unsigned(int(w));
 }
 
 // Quantises `count` linear values into bytes: one each at 8 bits, two (big-endian, as PNG, PPM
@@ -58,9 +60,10 @@ inline double luminance(const double* rgb) {
   return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];
 }
 
-// Renders the page band by band; `rows(first_row, count, rgb)` gets linear RGB rows in order.
+// Renders the page band by band into `rows` (linear RGB rows in order; a writer that splits
+// its encoding has it done on the rasterising threads).
 void render_page(ForestSource& source, const DriverOptions& options, const PageGeometry& page,
-                 const std::function<void(int first_row, int count, const double* rgb)>& rows);
+                 RowSink& rows);
 
 // Checks --bit-depth against what a driver supports ("8 16" or "1 8 16").
 void check_bit_depth(const DriverOptions& options, const char* driver, bool allow_one = false);

@@ -2,6 +2,7 @@
 
 #include <png.h>
 
+#include <algorithm>
 #include <csetjmp>
 #include <stdexcept>
 #include <vector>
@@ -30,12 +31,19 @@ class PngWriter : public RowWriter {
   }
   ~PngWriter() override { png_destroy_write_struct(&png_, &info_); }
 
-  void rows(int, int count, const double* rgb) override {
+  void rows(int first, int count, const double* rgb) override {
+    encode(first, count, rgb, bytes_);
+    write_encoded(first, count, bytes_);
+  }
+  bool splits() const override { return true; }
+  void encode(int, int count, const double* rgb, std::vector<unsigned char>& bytes) const override {
+    quantise_row(rgb, size_t(count) * w_ * 3, depth_, bytes);
+  }
+  void write_encoded(int, int count, const std::vector<unsigned char>& bytes) override {
     if (setjmp(png_jmpbuf(png_))) fail();
-    for (int r = 0; r < count; ++r) {
-      quantise_row(rgb + size_t(r) * w_ * 3, size_t(w_) * 3, depth_, line_);
-      png_write_row(png_, line_.data());
-    }
+    const size_t row_bytes = bytes.size() / size_t(std::max(count, 1));
+    for (int r = 0; r < count; ++r)
+      png_write_row(png_, const_cast<unsigned char*>(bytes.data() + size_t(r) * row_bytes));
   }
   void finish() override {
     if (setjmp(png_jmpbuf(png_))) fail();
@@ -55,7 +63,7 @@ class PngWriter : public RowWriter {
   png_structp png_ = nullptr;
   png_infop info_ = nullptr;
   std::string error_;
-  std::vector<unsigned char> line_;
+  std::vector<unsigned char> bytes_;
 };
 
 std::unique_ptr<RowWriter> open_png(const PageGeometry& page, const DriverOptions& options,

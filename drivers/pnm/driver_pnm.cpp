@@ -21,24 +21,35 @@ class PnmWriter : public RowWriter {
     out.write(header.data(), header.size());
   }
 
-  void rows(int, int count, const double* rgb) override {
+  void rows(int first, int count, const double* rgb) override {
+    encode(first, count, rgb, bytes_);
+    write_encoded(first, count, bytes_);
+  }
+  bool splits() const override { return true; }
+  void encode(int, int count, const double* rgb, std::vector<unsigned char>& bytes) const override {
     const int depth = maxval_ > 255 ? 16 : 8;
+    std::vector<unsigned char> line;
+    std::vector<double> grey;
+    bytes.clear();
     for (int r = 0; r < count; ++r) {
       const double* px = rgb + size_t(r) * w_ * 3;
       if (kind_ == "pbm") {
-        line_.assign((w_ + 7) / 8, 0);
+        line.assign((w_ + 7) / 8, 0);
         for (int i = 0; i < w_; ++i)
           if (luminance(px + 3 * i) < 0.5)
-            line_[i / 8] |= (unsigned char)(0x80 >> (i % 8));  // 1 = black
+            line[i / 8] |= (unsigned char)(0x80 >> (i % 8));  // 1 = black
       } else if (kind_ == "pgm") {
-        grey_.resize(size_t(w_));
-        for (int i = 0; i < w_; ++i) grey_[size_t(i)] = luminance(px + 3 * i);
-        quantise_row(grey_.data(), grey_.size(), depth, line_);
+        grey.resize(size_t(w_));
+        for (int i = 0; i < w_; ++i) grey[size_t(i)] = luminance(px + 3 * i);
+        quantise_row(grey.data(), grey.size(), depth, line);
       } else {
-        quantise_row(px, size_t(w_) * 3, depth, line_);
+        quantise_row(px, size_t(w_) * 3, depth, line);
       }
-      out_.write(line_.data(), line_.size());
+      bytes.insert(bytes.end(), line.begin(), line.end());
     }
+  }
+  void write_encoded(int, int, const std::vector<unsigned char>& bytes) override {
+    out_.write(bytes.data(), bytes.size());
   }
   void finish() override {}
 
@@ -47,8 +58,7 @@ class PnmWriter : public RowWriter {
   int w_;
   std::string kind_;
   unsigned maxval_;
-  std::vector<unsigned char> line_;
-  std::vector<double> grey_;
+  std::vector<unsigned char> bytes_;
 };
 
 std::unique_ptr<RowWriter> open_pnm(const PageGeometry& page, const DriverOptions& options,

@@ -48,18 +48,26 @@ class PwgWriter : public RowWriter {
     if (raster_) cupsRasterClose(raster_);
   }
 
-  void rows(int, int count, const double* rgb) override {
-    for (int r = 0; r < count; ++r) {
-      quantise_row(rgb + size_t(r) * w_ * 3, size_t(w_) * 3, depth_, line_);
-      // libcups takes 16-bit samples in host order and writes them big-endian.
-      if (depth_ == 16)
-        for (size_t k = 0; k + 1 < line_.size(); k += 2) {
-          const uint16_t v = uint16_t(line_[k] << 8 | line_[k + 1]);
-          std::memcpy(&line_[k], &v, 2);
-        }
-      if (cupsRasterWritePixels(raster_, line_.data(), unsigned(line_.size())) != line_.size())
+  void rows(int first, int count, const double* rgb) override {
+    encode(first, count, rgb, bytes_);
+    write_encoded(first, count, bytes_);
+  }
+  bool splits() const override { return true; }
+  void encode(int, int count, const double* rgb, std::vector<unsigned char>& bytes) const override {
+    quantise_row(rgb, size_t(count) * w_ * 3, depth_, bytes);
+    // libcups takes 16-bit samples in host order and writes them big-endian.
+    if (depth_ == 16)
+      for (size_t k = 0; k + 1 < bytes.size(); k += 2) {
+        const uint16_t v = uint16_t(bytes[k] << 8 | bytes[k + 1]);
+        std::memcpy(&bytes[k], &v, 2);
+      }
+  }
+  void write_encoded(int, int count, const std::vector<unsigned char>& bytes) override {
+    const size_t row_bytes = bytes.size() / size_t(std::max(count, 1));
+    for (int r = 0; r < count; ++r)
+      if (cupsRasterWritePixels(raster_, const_cast<unsigned char*>(bytes.data() + size_t(r) * row_bytes),
+                                unsigned(row_bytes)) != row_bytes)
         fail("cupsRasterWritePixels");
-    }
   }
   void finish() override {
     cupsRasterClose(raster_);  // flushes nothing: the last line went out with the last row
@@ -95,7 +103,7 @@ class PwgWriter : public RowWriter {
   int w_, depth_;
   cups_raster_t* raster_ = nullptr;
   std::exception_ptr error_;
-  std::vector<unsigned char> line_;
+  std::vector<unsigned char> bytes_;
 };
 
 std::unique_ptr<RowWriter> open_pwg(const PageGeometry& page, const DriverOptions& options,

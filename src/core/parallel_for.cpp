@@ -3,6 +3,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_pipeline.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
 
@@ -95,6 +96,44 @@ void parallel_for_largest_first(size_t n, int threads, const std::function<doubl
         throw;
       }
     }
+  });
+}
+
+void ordered_pipeline(size_t n, int threads, size_t in_flight,
+                      const std::function<void(size_t, size_t)>& fetch,
+                      const std::function<void(size_t, size_t)>& work,
+                      const std::function<void(size_t, size_t)>& deliver) {
+  if (n == 0) return;
+  in_flight = std::max<size_t>(in_flight, 1);
+  const int t = resolve_threads(threads);
+  if (t == 1 || n == 1 || in_flight == 1) {  // serial: each item through all three stages
+    for (size_t i = 0; i < n; ++i) fetch(i, i % in_flight), work(i, i % in_flight), deliver(i, i % in_flight);
+    return;
+  }
+  static const tbb::global_control stack(tbb::global_control::thread_stack_size, 8u << 20);
+  allow_parallelism(t);
+  tbb::task_arena arena(t);
+  arena.execute([&] {
+    size_t next = 0;
+    tbb::parallel_pipeline(
+        in_flight,
+        tbb::make_filter<void, size_t>(tbb::filter_mode::serial_in_order,
+                                       [&](tbb::flow_control& fc) -> size_t {
+                                         if (next == n) {
+                                           fc.stop();
+                                           return 0;
+                                         }
+                                         const size_t i = next++;
+                                         fetch(i, i % in_flight);
+                                         return i;
+                                       }) &
+            tbb::make_filter<size_t, size_t>(tbb::filter_mode::parallel,
+                                             [&](size_t i) {
+                                               work(i, i % in_flight);
+                                               return i;
+                                             }) &
+            tbb::make_filter<size_t, void>(tbb::filter_mode::serial_in_order,
+                                           [&](size_t i) { deliver(i, i % in_flight); }));
   });
 }
 

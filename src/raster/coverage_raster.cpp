@@ -123,15 +123,16 @@ BandRaster::BandRaster(int width, int max_rows)
     : width_(width),
       acc_(width, max_rows),
       rgb_(size_t(width) * max_rows * 3),
-      cov_(size_t(width) * max_rows),
-      field_rgb_(size_t(width) * max_rows * 3),
-      field_cov_(size_t(width) * max_rows) {}
+      cov_(size_t(width) * max_rows) {}
 
 void BandRaster::begin(int first_row, int rows) {
   first_row_ = first_row;
   rows_ = std::min(rows, acc_.rows());
-  std::fill(rgb_.begin(), rgb_.end(), 0.0);
-  std::fill(cov_.begin(), cov_.end(), 0.0);
+  if (!clean_) {
+    std::fill(rgb_.begin(), rgb_.end(), 0.0);
+    std::fill(cov_.begin(), cov_.end(), 0.0);
+  }
+  clean_ = false;
 }
 
 namespace {
@@ -447,6 +448,10 @@ void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
     // boundary its coverage: pieces split to straight-sided quads leave slivers uncovered
     // along curved edges and where a Coons patch folds (up to 6% of a pixel inside 3AL1's
     // cells), and the region's own loops cover it exactly, as for a flat patch.
+    if (field_cov_.empty()) {  // only such patches need these (kept zero between patches)
+      field_cov_.assign(cov_.size(), 0.0);
+      field_rgb_.assign(rgb_.size(), 0.0);
+    }
     into_field_ = true;
     for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
     into_field_ = false;
@@ -474,15 +479,35 @@ void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
   deposit([&](int, int) { return col; });
 }
 
+namespace {
+
+// background * (1 - cov) + the colour sums, per pixel.
+void resolve_pixels(forest::Colour bg, size_t n, const double* cov, const double* sums,
+                    double* out) {
+  for (size_t i = 0; i < n; ++i) {
+    const double rest = cov[i] < 1 ? 1 - cov[i] : 0;
+    out[3 * i] = bg.r * rest + sums[3 * i];
+    out[3 * i + 1] = bg.g * rest + sums[3 * i + 1];
+    out[3 * i + 2] = bg.b * rest + sums[3 * i + 2];
+  }
+}
+
+}  // namespace
+
 void BandRaster::resolve(forest::Colour bg, std::vector<double>& rgb) const {
   const size_t n = size_t(width_) * rows_;
   rgb.resize(3 * n);
-  for (size_t i = 0; i < n; ++i) {
-    const double rest = cov_[i] < 1 ? 1 - cov_[i] : 0;
-    rgb[3 * i] = bg.r * rest + rgb_[3 * i];
-    rgb[3 * i + 1] = bg.g * rest + rgb_[3 * i + 1];
-    rgb[3 * i + 2] = bg.b * rest + rgb_[3 * i + 2];
-  }
+  resolve_pixels(bg, n, cov_.data(), rgb_.data(), rgb.data());
+}
+
+void BandRaster::take(forest::Colour bg, std::vector<double>& rgb) {
+  resolve(bg, rgb);
+  // Cleared while the band is still in cache. A short last band may have been drawn into
+  // below its rows (the accumulator clips to the full band): only a full band is known clean.
+  const size_t n = size_t(width_) * rows_;
+  std::fill_n(cov_.begin(), n, 0.0);
+  std::fill_n(rgb_.begin(), 3 * n, 0.0);
+  clean_ = rows_ == acc_.rows();
 }
 
 void band_y_range(const DeviceMap& map, int first_row, int rows, double& y_lo, double& y_hi) {

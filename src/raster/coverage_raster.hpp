@@ -93,6 +93,9 @@ class BandRaster {
                   forest::Colour colour);
   // Linear RGB, rows * width * 3: background * (1 - sum cov) + sum cov * colour.
   void resolve(forest::Colour background, std::vector<double>& rgb) const;
+  // resolve(), then clears what it read, so that the next begin() need not (a streaming
+  // raster touches each band's buffers once per band this way, not twice).
+  void take(forest::Colour background, std::vector<double>& rgb);
   // Summed coverage of the band, rows * width (tests: 1 inside a tiling, no seams).
   const std::vector<double>& coverage() const { return cov_; }
   int first_row() const { return first_row_; }
@@ -116,6 +119,7 @@ class BandRaster {
   std::vector<double> field_rgb_, field_cov_;
   std::vector<size_t> field_touched_;
   bool into_field_ = false;
+  bool clean_ = true;  // rgb_ and cov_ all zero (as made, or after take())
   std::vector<forest::Point> pts_;
   const forest::Forest* exact_ = nullptr;
   SampleRows inside_;

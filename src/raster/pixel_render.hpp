@@ -17,6 +17,15 @@ class RowSink {
  public:
   virtual ~RowSink() = default;
   virtual void rows(int first_row, int count, const double* rgb) = 0;
+  // A sink may split rows() in two, so that a producer making rows on several threads
+  // (raster::render_bands) runs the encoding there too: encode() turns rows into the bytes
+  // rows() would write and may run on any thread, several at once (it must not change the
+  // sink); write_encoded() then gets those bytes, one call at a time in row order.
+  virtual bool splits() const { return false; }
+  virtual void encode(int /*first_row*/, int /*count*/, const double* /*rgb*/,
+                      std::vector<unsigned char>& /*bytes*/) const {}
+  virtual void write_encoded(int /*first_row*/, int /*count*/,
+                             const std::vector<unsigned char>& /*bytes*/) {}
 };
 
 // An in-memory image of linear RGB doubles, row 0 at the top.

@@ -26,7 +26,7 @@ void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& 
   job.background = f.background;
   job.threads = req.threads;
   job.progress = req.progress;
-  raster::render_bands(source, job, [&](int first, int rows, const double* rgb) { sink.rows(first, rows, rgb); });
+  raster::render_bands(source, job, sink);
   if (stats) *stats = std::move(ctm);
 }
 
