@@ -1,6 +1,6 @@
-// parallel_for (src/core/parallel_for.hpp): every index once, exceptions reach the caller
-// (also through the pools built on it), several threads really run, nesting works, and many
-// short loops do not grow the thread pool.
+// parallel_for and ordered_pipeline (src/core/parallel_for.hpp): every index once, exceptions
+// reach the caller (also through the pools built on it), several threads really run, nesting
+// works, order and slots hold in the pipeline, and many short loops do not grow the thread pool.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -181,6 +181,118 @@ int process_threads() {
     status.ignore(1 << 20, '\n');
   }
   return -1;
+}
+
+// ordered_pipeline: fetch and deliver see the items in index order, one at a time; an item's
+// slot is i % in_flight and no two items under way share one; every item passes every stage.
+TEST(ParallelFor, OrderedPipelineKeepsOrderAndSlots) {
+  for (int threads : {1, 2, 7})
+    for (size_t in_flight : {size_t(1), size_t(2), size_t(5)})
+      for (size_t n : {size_t(0), size_t(1), size_t(3), size_t(400)}) {
+        std::vector<size_t> fetched, delivered;
+        std::vector<std::atomic<int>> worked(n), slot_owner(in_flight);
+        for (auto& o : slot_owner) o = -1;
+        std::atomic<int> in_fetch{0}, in_deliver{0}, clashes{0};
+        ordered_pipeline(
+            n, threads, in_flight,
+            [&](size_t i, size_t k) {
+              if (in_fetch++ != 0) ++clashes;
+              int free_slot = -1;
+              if (k != i % in_flight || !slot_owner[k].compare_exchange_strong(free_slot, int(i)))
+                ++clashes;
+              fetched.push_back(i);
+              --in_fetch;
+            },
+            [&](size_t i, size_t k) {
+              if (slot_owner[k].load() != int(i)) ++clashes;
+              worked[i]++;
+              if (i % 7 == 0) std::this_thread::sleep_for(std::chrono::microseconds(200));
+            },
+            [&](size_t i, size_t k) {
+              if (in_deliver++ != 0) ++clashes;
+              if (worked[i].load() != 1) ++clashes;
+              delivered.push_back(i);
+              slot_owner[k] = -1;
+              --in_deliver;
+            });
+        EXPECT_EQ(clashes.load(), 0) << threads << " threads, " << in_flight << " in flight, n " << n;
+        ASSERT_EQ(fetched.size(), n);
+        ASSERT_EQ(delivered.size(), n);
+        EXPECT_TRUE(std::is_sorted(fetched.begin(), fetched.end()) &&
+                    std::adjacent_find(fetched.begin(), fetched.end()) == fetched.end());
+        EXPECT_TRUE(delivered == fetched);
+      }
+}
+
+TEST(ParallelFor, OrderedPipelinePassesAnExceptionOnAndDeliversNothingAfterIt) {
+  for (int stage : {0, 1, 2}) {
+    std::vector<size_t> delivered;
+    auto maybe_throw = [&](int s, size_t i) {
+      if (s == stage && i == 50) throw InputError("item 50");
+    };
+    EXPECT_THROW(ordered_pipeline(
+                     200, 2, 4, [&](size_t i, size_t) { maybe_throw(0, i); },
+                     [&](size_t i, size_t) { maybe_throw(1, i); },
+                     [&](size_t i, size_t) {
+                       maybe_throw(2, i);
+                       delivered.push_back(i);
+                     }),
+                 InputError)
+        << "stage " << stage;
+    ASSERT_LE(delivered.size(), 50u) << "stage " << stage;
+    for (size_t i = 0; i < delivered.size(); ++i) EXPECT_EQ(delivered[i], i);
+  }
+}
+
+// A sink that splits its encoding gets, through render_bands and render_in_bands, the bytes a
+// sink that does not split makes from the same rows.
+TEST(ParallelFor, ASplittingSinkGetsTheBytesOfRows) {
+  struct Bytes : RowSink {
+    bool split = false;
+    std::vector<unsigned char> out;
+    int next_row = 0, order_errors = 0;
+    void rows(int first, int count, const double* rgb) override {
+      std::vector<unsigned char> b;
+      encode(first, count, rgb, b);
+      write_encoded(first, count, b);
+    }
+    bool splits() const override { return split; }
+    void encode(int, int count, const double* rgb, std::vector<unsigned char>& b) const override {
+      b.clear();
+      for (size_t k = 0; k < size_t(count) * 300 * 3; ++k) b.push_back((unsigned char)(rgb[k] * 255 + 0.5));
+    }
+    void write_encoded(int first, int count, const std::vector<unsigned char>& b) override {
+      if (first != next_row) ++order_errors;
+      next_row = first + count;
+      out.insert(out.end(), b.begin(), b.end());
+    }
+  };
+  const forest::Forest f = fixtures::fixture_many(50);
+  raster::RasterJob job;
+  job.width = 300, job.height = 2000;
+  job.map = {2000 / 1.5, 150, 1000};
+  job.background = f.background;
+  const BandRender bands = [](int first_row, int rows, double* rgb) {
+    for (int k = 0; k < rows * 300 * 3; ++k) rgb[k] = ((first_row * 300 * 3 + k) % 97) / 96.0;
+  };
+  for (int threads : {1, 2, 5}) {
+    job.threads = threads;
+    Bytes plain, split;
+    split.split = true;
+    forest::MemoryForestSource a(f), b(f);
+    raster::render_bands(a, job, plain);
+    raster::render_bands(b, job, split);
+    EXPECT_EQ(plain.out.size(), size_t(300) * 2000 * 3);
+    EXPECT_TRUE(plain.out == split.out) << threads << " threads (render_bands)";
+    EXPECT_EQ(plain.order_errors + split.order_errors, 0);
+    Bytes plain2, split2;
+    split2.split = true;
+    render_in_bands(300, 2000, 7, threads, false, "test", bands, plain2);
+    render_in_bands(300, 2000, 7, threads, false, "test", bands, split2);
+    EXPECT_EQ(plain2.out.size(), size_t(300) * 2000 * 3);
+    EXPECT_TRUE(plain2.out == split2.out) << threads << " threads (render_in_bands)";
+    EXPECT_EQ(plain2.order_errors + split2.order_errors, 0);
+  }
 }
 
 // A streaming raster calls a short loop per group of bands, thousands of times. TBB's pool
