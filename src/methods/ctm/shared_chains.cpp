@@ -5,26 +5,12 @@
 #include <limits>
 
 #include "core/bezier_fit.hpp"
+#include "core/polyline_nearest.hpp"
 #include "core/parallel_for.hpp"
 #include "methods/ctm/forest_values.hpp"
 
 namespace catoptric {
 namespace {
-
-// Nearest point of an open polyline (the fitter's projection onto "the curve").
-Vec2 nearest_on_polyline(const std::vector<Vec2>& pts, Vec2 q) {
-  Vec2 best = pts.front();
-  double best_d = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i + 1 < pts.size(); ++i) {
-    const Vec2 a = pts[i], d = pts[i + 1] - a;
-    const double len2 = dot(d, d);
-    const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 p = a + t * d;
-    const double e = dot(q - p, q - p);
-    if (e < best_d) best_d = e, best = p;
-  }
-  return best;
-}
 
 forest::Bezier to_bezier(const Cubic& c) {
   return {{to_point(c.p[0]), to_point(c.p[1]), to_point(c.p[2]), to_point(c.p[3])}};
@@ -34,21 +20,42 @@ forest::Bezier to_bezier(const Cubic& c) {
 
 SharedChains::SharedChains(const Grid& grid, double fit_tol) : grid_(grid), fit_tol_(fit_tol) {}
 
-// Vertices are keyed by their exact fixed-point coordinates (loops() returns grid points).
+// Vertices are keyed by their exact fixed-point coordinates (loops() returns grid points),
+// mixed so that the low bits the table takes depend on every bit of both (splitmix64's finish).
 static uint64_t position_key(const Grid& g, const Vec2& p) {
   const uint64_t x = uint64_t(g.to_fixed(p.x)), y = uint64_t(g.to_fixed(p.y));
-  return x * 0x9E3779B97F4A7C15ull ^ (y + 0x632BE59BD9B4E019ull + (x << 6) + (x >> 2));
+  uint64_t k = x * 0x9E3779B97F4A7C15ull ^ (y + 0x632BE59BD9B4E019ull + (x << 6) + (x >> 2));
+  k = (k ^ (k >> 30)) * 0xBF58476D1CE4E5B9ull;
+  k = (k ^ (k >> 27)) * 0x94D049BB133111EBull;
+  return k ^ (k >> 31);
 }
 
+// An open-addressing table of vertex ids (linear probing, at most half full): a forest's loops
+// register each vertex three or four times, and a node-based map spent most of the conversion's
+// serial time on them (kaleidoscope: 115 000 lookups, 20 ms).
 int SharedChains::vertex(const Vec2& p) {
-  for (uint64_t k = position_key(grid_, p);; ++k) {
-    auto [it, fresh] = ids_.try_emplace(k, int(pos_.size()));
-    if (fresh) {
-      pos_.push_back(p);
-      nbr_.emplace_back();
-      return it->second;
+  if (2 * (pos_.size() + 1) > slots_.size()) {
+    std::vector<int> grown(std::max<size_t>(1024, 2 * slots_.size()), -1);
+    const size_t mask = grown.size() - 1;
+    for (size_t id = 0; id < pos_.size(); ++id) {
+      size_t k = hash_[id] & mask;
+      while (grown[k] >= 0) k = (k + 1) & mask;
+      grown[k] = int(id);
     }
-    if (pos_[it->second] == p) return it->second;
+    slots_ = std::move(grown);
+  }
+  const size_t mask = slots_.size() - 1;
+  const uint64_t h = position_key(grid_, p);
+  for (size_t k = h & mask;; k = (k + 1) & mask) {
+    const int id = slots_[k];
+    if (id < 0) {
+      slots_[k] = int(pos_.size());
+      pos_.push_back(p);
+      hash_.push_back(h);
+      nbr_.emplace_back();
+      return slots_[k];
+    }
+    if (pos_[size_t(id)] == p) return id;
   }
 }
 
@@ -125,7 +132,7 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
     for (const Vec2& q : pts) worst = std::max(worst, std::fabs(d.x * (q.y - a.y) - d.y * (q.x - a.x)) / len);
     if (worst <= fit_tol_) return {straight_cubic(a, pts.back())};
   }
-  const ProjectToCurve project = [&](Vec2 q) { return nearest_on_polyline(pts, q); };
+  const ProjectToCurve project = [&](Vec2 q) { return nearest_on_monotone_polyline(pts, q); };
   CubicChain fit = fit_cubic_chain(pts, false, fit_tol_, project);
   if (fit.empty()) return straight();
   fit.front().p[0] = pts.front();

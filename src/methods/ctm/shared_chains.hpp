@@ -49,7 +49,8 @@ class SharedChains {
 
   Grid grid_;
   double fit_tol_;
-  std::unordered_map<uint64_t, int> ids_;  // hashed fixed-point position -> vertex (see .cpp)
+  std::vector<int> slots_;  // hashed fixed-point position -> vertex, -1 free (see .cpp)
+  std::vector<uint64_t> hash_;  // each vertex's hash
   std::vector<Vec2> pos_;
   std::vector<std::vector<int>> nbr_;      // distinct neighbours
   struct EdgeChain {
