@@ -8,6 +8,16 @@
 #include "cli/commands.hpp"
 #include "core/error.hpp"
 
+// jemalloc's options, read at its start (MALLOC_CONF in the environment still overrides them).
+// thp:always asks the kernel for transparent huge pages (madvise) for the heap: where THP is
+// left to madvise and first touching a page is dear (on the 2-core CI machine, 8.6 us per 4 KiB
+// page, 0.25 us per 4 KiB within a huge page), the kaleidoscope's render --method ctm took
+// 6 900 page faults and 0.274 s, and takes 2 500 and 0.243 s (rt --spp 4: 0.230 -> 0.206 s;
+// mzm at 4096 px 1.45 -> 0.78 s), for about 10 MB more resident memory. docs/cli.md.
+extern "C" {
+const char* malloc_conf = "thp:always";
+}
+
 int main(int argc, char** argv) {
   using namespace catoptric;
   CLI::App app{"catoptric: mirror reflections between spheres, computed directly.\n"
