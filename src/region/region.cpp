@@ -108,12 +108,54 @@ IntBox box_of(const std::vector<IntBox>& boxes) {
     b.x0 = std::min(b.x0, q.x0), b.y0 = std::min(b.y0, q.y0), b.x1 = std::max(b.x1, q.x1), b.y1 = std::max(b.y1, q.y1);
   return b;
 }
-// The loops whose boxes meet `box`. A loop whose box misses it has winding number 0 at every
-// point of `box`, so the region these give agrees with the whole region there, vertex for vertex.
+// Which of the four open half-planes beyond `box` (left, right, below, above) p lies in.
+unsigned beyond(const IntPoint& p, const IntBox& box) {
+  return unsigned(p.X < box.x0) | unsigned(p.X > box.x1) << 1 | unsigned(p.Y < box.y0) << 2 |
+         unsigned(p.Y > box.y1) << 3;
+}
+// The loop with every run of consecutive vertices that share a half-plane beyond `box` cut to
+// the run's two ends. The run and the chord that replaces it lie in that half-plane (it is
+// convex), so together they wind round no point of the box: the loop's winding number, and so
+// the region it gives with any other loops, is unchanged at every point of the box, and every
+// edge that reaches into the box is kept as it was. A loop left with fewer than 3 vertices winds
+// round no point of the box and is dropped (empty result). A parent's long outline clipped
+// against a small child's box shrinks to the few edges near that box.
+Path reduced_to(const Path& loop, const IntBox& box) {
+  const size_t n = loop.size();
+  std::vector<unsigned> m(n);
+  for (size_t i = 0; i < n; ++i) m[i] = beyond(loop[i], box);
+  // Start where no run goes on across the start (a vertex in the box, or one sharing no
+  // half-plane with the vertex before it), else anywhere: any cut into runs keeps the winding.
+  size_t s = 0;
+  for (size_t i = 0; i < n; ++i)
+    if (m[i] == 0 || (m[i] & m[(i + n - 1) % n]) == 0) {
+      s = i;
+      break;
+    }
+  Path out;
+  for (size_t k = 0; k < n;) {
+    const size_t i = (s + k) % n;
+    out.push_back(loop[i]);
+    unsigned common = m[i];
+    size_t j = k + 1;
+    if (common != 0) {
+      while (j < n && (common & m[(s + j) % n]) != 0) common &= m[(s + j) % n], ++j;
+      if (j - 1 > k) out.push_back(loop[(s + j - 1) % n]);
+    }
+    k = j;
+  }
+  if (out.size() < 3) return {};
+  return out;
+}
+
+// The loops whose boxes meet `box`, each reduced to it. A loop whose box misses it has winding
+// number 0 at every point of `box`, and reduced_to keeps each loop's winding there, so the region
+// these give agrees with the whole region at every point of `box`.
 Paths meeting(const Paths& paths, const std::vector<IntBox>& boxes, const IntBox& box) {
   Paths out;
   for (size_t i = 0; i < paths.size(); ++i)
-    if (boxes[i].meets(box)) out.push_back(paths[i]);
+    if (boxes[i].meets(box))
+      if (Path r = reduced_to(paths[i], box); !r.empty()) out.push_back(std::move(r));
   return out;
 }
 Paths meeting(const Paths& paths, const IntBox& box) { return meeting(paths, boxes_of(paths), box); }

@@ -129,6 +129,93 @@ TEST(Region, ManyLoopBooleanOperationsMatchCgal) {
   }
 }
 
+// A thick spiral strip round c: one loop of hundreds of vertices that winds round a small box
+// near its centre many times, passes beside it, and has vertices on every side of it.
+Polygon spiral(Vec2 c, double turns, double r0, double r1, double width, int per_turn) {
+  Polygon out, back;
+  const int n = int(turns * per_turn);
+  for (int i = 0; i <= n; ++i) {
+    const double t = double(i) / n, a = 2 * std::acos(-1.0) * turns * t, r = r0 + (r1 - r0) * t;
+    const Vec2 d{std::cos(a), std::sin(a)};
+    out.push_back(c + r * d);
+    back.push_back(c + (r + width) * d);
+  }
+  out.insert(out.end(), back.rbegin(), back.rend());
+  return out;
+}
+
+// Intersect, subtract and subtract_all first cut each loop of one operand to the other's box
+// (region.cpp, reduced_to: runs of vertices beyond one side of the box become their two ends).
+// Against CGAL on long outlines (spirals, combs of many loops) and small operands placed inside,
+// across, on the lines of and beside their boxes, and on lattice points that put vertices
+// exactly on the box's sides: the area, and the side of points sampled round the small operand.
+TEST(Region, SmallOperandsAgainstLongOutlinesMatchCgal) {
+  std::mt19937_64 rng(41);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Grid g(1.0);
+  for (int trial = 0; trial < 120; ++trial) {
+    std::vector<Polygon> big;
+    if (trial % 3 == 0) {
+      big.push_back(spiral({0, 0}, 2 + trial % 5, 0.05, 0.9, 0.04 + 0.01 * (trial % 4), 40 + trial % 60));
+    } else if (trial % 3 == 1) {  // a comb: one loop with many teeth, a hole in its back
+      Polygon comb{{-0.9, -0.9}, {0.9, -0.9}};
+      const int teeth = 10 + trial % 30;
+      const double w = 1.8 / teeth;
+      for (int t = teeth; t-- > 0;) {  // tooth t: [x0 + w/2, x0 + w] x [-0.5, 0.9]
+        const double x0 = -0.9 + t * w;
+        comb.insert(comb.end(), {{x0 + w, 0.9}, {x0 + w / 2, 0.9}, {x0 + w / 2, -0.5}, {x0, -0.5}});
+      }
+      big.push_back(comb);
+      big.push_back({{-0.1, -0.8}, {0.1, -0.8}, {0.1, -0.6}, {-0.1, -0.6}});
+    } else {
+      big.push_back(star(rng, {0, 0}, 0.9, 300 + trial));
+    }
+    CgalSet cbig;
+    for (const Polygon& l : big) cbig.symmetric_difference(CgalSet(to_cgal(g, l)));
+    const Region rbig = Region::from_loops(g, big);
+    ASSERT_NEAR(rbig.area(), cgal_area(cbig), 1e-9) << trial;
+    for (int k = 0; k < 6; ++k) {
+      // Small operands: a star, or a box whose corners lie on the big outline's lattice.
+      Polygon small;
+      const Vec2 c{0.8 * u(rng), 0.8 * u(rng)};
+      const double r = k % 2 ? 0.01 + 0.05 * std::fabs(u(rng)) : 0.2 * std::fabs(u(rng)) + 0.02;
+      if (k % 3 == 2) {
+        const Vec2 q{std::round(c.x * 20) / 20, std::round(c.y * 20) / 20};
+        small = {q, {q.x + 0.05, q.y}, {q.x + 0.05, q.y + 0.1}, {q.x, q.y + 0.1}};
+      } else {
+        small = star(rng, c, r, 5 + int(rng() % 9));
+      }
+      const Region rs = Region::from_loops(g, {small});
+      const CgalSet cs(to_cgal(g, small));
+      CgalSet ci = cbig, cd = cbig, cds = cs;
+      ci.intersection(cs);
+      cd.difference(cs);
+      cds.difference(cbig);
+      const Region i1 = rbig.intersect(rs), i2 = rs.intersect(rbig), d1 = rbig.subtract(rs), d2 = rs.subtract(rbig),
+                   d3 = rs.subtract_all({&rbig});
+      EXPECT_NEAR(i1.area(), cgal_area(ci), 1e-9) << trial << "/" << k;
+      EXPECT_NEAR(i2.area(), cgal_area(ci), 1e-9) << trial << "/" << k;
+      EXPECT_NEAR(d1.area(), cgal_area(cd), 1e-9) << trial << "/" << k;
+      EXPECT_NEAR(d2.area(), cgal_area(cds), 1e-9) << trial << "/" << k;
+      EXPECT_NEAR(d3.area(), cgal_area(cds), 1e-9) << trial << "/" << k;
+      // Points round the small operand: on the same side of the intersection as CGAL puts them
+      // (points within a grid step of an edge are skipped: Clipper rounds new vertices).
+      const BBox2 b = rs.bbox();
+      std::uniform_real_distribution<double> px(b.x0 - 0.02, b.x1 + 0.02), py(b.y0 - 0.02, b.y1 + 0.02);
+      for (int m = 0; m < 40; ++m) {
+        const K::Point_2 q(px(rng), py(rng));
+        const CGAL::Oriented_side side = ci.oriented_side(q);
+        if (side == CGAL::ON_ORIENTED_BOUNDARY) continue;
+        const Vec2 v{CGAL::to_double(q.x()), CGAL::to_double(q.y())};
+        const Region square = Region::rectangle(g, v.x - 1e-9, v.y - 1e-9, v.x + 1e-9, v.y + 1e-9);
+        if (square.subtract(i1).empty() || square.intersect(i1).empty()) {
+          EXPECT_EQ(i1.contains(v), side == CGAL::ON_POSITIVE_SIDE) << trial << "/" << k << " at " << v.x << ", " << v.y;
+        }
+      }
+    }
+  }
+}
+
 TEST(Region, ComponentsAndInteriorPoints) {
   const Grid g(1.0);
   // A square with a square hole and an island in the hole: two components.
