@@ -39,8 +39,10 @@ bool trace_chain(const Camera& cam, const Scene& scene, const std::vector<int>& 
       // Hit at o + (b - s) d; normal -(q + s d) / R; d' = d (2 p2 / R^2 - 1) - (2 s / R^2) q.
       const T sq = sqrt(T(r2) - p2);
       o = o + (b - sq) * d;
-      const V m = (T(2.0) * p2 / T(r2) - T(1.0)) * d - (T(2.0) * sq / T(r2)) * q;
-      d = (T(1.0) / sqrt(dot3(m, m))) * m;
+      // |d'| = 1 exactly when |d| = 1 (|d'|^2 = (2 p2 / R^2 - 1)^2 + 4 p2 (R^2 - p2) / R^4, as
+      // q is normal to d), so d' is not normalised again: a sqrt and a division less on each
+      // reflection's critical path, and rounding grows |d| by about 1e-16 a reflection.
+      d = (T(2.0) * p2 / T(r2) - T(1.0)) * d - (T(2.0) * sq / T(r2)) * q;
     } else {
       exists = false;
       if (value_of(b) > 0) o = o + b * d;  // on to the point of closest approach
