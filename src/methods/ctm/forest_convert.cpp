@@ -88,6 +88,19 @@ forest::CameraFrame forest_camera(const Camera& cam) {
   return c;
 }
 
+// Vertices of all loops, repeats counted.
+size_t vertex_count(const std::vector<Polygon>& loops) {
+  size_t n = 0;
+  for (const Polygon& l : loops) n += l.size();
+  return n;
+}
+template <class Nested>
+size_t vertex_count(const std::vector<Nested>& sets) {
+  size_t n = 0;
+  for (const Nested& s : sets) n += vertex_count(s);
+  return n;
+}
+
 }  // namespace
 
 forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads, ForestUse use) {
@@ -115,6 +128,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     node_loops[i] = ctm.nodes[i].visible.loops();
     for (const Region& piece : ctm.cells[i].components()) cell_loops[i].push_back(piece.loops());
   });
+  shared.reserve(vertex_count(node_loops) + vertex_count(cell_loops));
   // In node order, so that the chains do not depend on the thread count.
   std::vector<std::vector<std::vector<int>>> node_vertices(ctm.nodes.size());
   std::vector<std::vector<std::vector<std::vector<int>>>> cell_vertices(ctm.nodes.size());

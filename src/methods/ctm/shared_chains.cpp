@@ -33,19 +33,29 @@ static uint64_t position_key(const Grid& g, const Vec2& p) {
 // An open-addressing table of vertex ids (linear probing, at most half full): a forest's loops
 // register each vertex three or four times, and a node-based map spent most of the conversion's
 // serial time on them (kaleidoscope: 115 000 lookups, 20 ms).
-int SharedChains::vertex(const Vec2& p) {
-  if (2 * (pos_.size() + 1) > slots_.size()) {
-    std::vector<int> grown(std::max<size_t>(1024, 2 * slots_.size()), -1);
-    const size_t mask = grown.size() - 1;
-    for (size_t id = 0; id < pos_.size(); ++id) {
-      size_t k = hash_[id] & mask;
-      while (grown[k] >= 0) k = (k + 1) & mask;
-      grown[k] = int(id);
-    }
-    slots_ = std::move(grown);
+// Growing the table and the vertex arrays as vertices come costs copies and fresh pages (dear
+// on some machines: docs/cli.md); a forest's registrations bound its vertices.
+void SharedChains::reserve(size_t registrations) {
+  size_t size = 1024;
+  while (size < 2 * registrations) size *= 2;
+  if (size > slots_.size()) rehash(size);
+  pos_.reserve(registrations / 2), hash_.reserve(registrations / 2), nbr_.reserve(registrations / 2);
+}
+
+void SharedChains::rehash(size_t size) {
+  std::vector<int> grown(size, -1);
+  const size_t mask = size - 1;
+  for (size_t id = 0; id < pos_.size(); ++id) {
+    size_t k = hash_[id] & mask;
+    while (grown[k] >= 0) k = (k + 1) & mask;
+    grown[k] = int(id);
   }
+  slots_ = std::move(grown);
+}
+
+int SharedChains::vertex(const Vec2& p, uint64_t h) {
+  if (2 * (pos_.size() + 1) > slots_.size()) rehash(std::max<size_t>(1024, 2 * slots_.size()));
   const size_t mask = slots_.size() - 1;
-  const uint64_t h = position_key(grid_, p);
   for (size_t k = h & mask;; k = (k + 1) & mask) {
     const int id = slots_[k];
     if (id < 0) {
@@ -65,7 +75,7 @@ std::vector<std::vector<int>> SharedChains::add_loops(const std::vector<Polygon>
   for (const Polygon& loop : loops) {
     const size_t n = loop.size();
     std::vector<int> ids(n);
-    for (size_t i = 0; i < n; ++i) ids[i] = vertex(loop[i]);
+    for (size_t i = 0; i < n; ++i) ids[i] = vertex(loop[i], position_key(grid_, loop[i]));
     for (size_t i = 0; i < n; ++i) {
       const int a = ids[i], b = ids[(i + 1) % n];
       if (a == b) continue;

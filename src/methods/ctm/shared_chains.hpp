@@ -32,6 +32,8 @@ class SharedChains {
   // Registers the loops of a patch. Call for every patch before build(). Returns each loop's
   // vertices, for loop_refs.
   std::vector<std::vector<int>> add_loops(const std::vector<Polygon>& loops);
+  // Room for this many vertex registrations (loop vertices, repeats counted) without regrowing.
+  void reserve(size_t registrations);
   // Splits the registered polygons into chains and fits them.
   // `threads` fit the chains (0: all cores); the chains do not depend on it.
   void build(int threads = 0);
@@ -42,7 +44,8 @@ class SharedChains {
   size_t vertex_count() const { return pos_.size(); }
 
  private:
-  int vertex(const Vec2& p);
+  int vertex(const Vec2& p, uint64_t hash);
+  void rehash(size_t slots);
   bool is_break(int v) const;
   std::vector<forest::Bezier> fit_chain(const std::vector<int>& verts) const;
   static uint64_t edge_key(int a, int b) { return uint64_t(uint32_t(a)) << 32 | uint32_t(b); }
