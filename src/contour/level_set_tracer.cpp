@@ -428,6 +428,8 @@ bool LevelSetTracer::judge_step(const Walk& w, Vec2 q, Vec2 gq, Vec2& tq, double
   if (!(chord > 0.2 * w.h && chord < 3 * w.h && dot(q - w.p, w.t) > 0 && length(gq) > 0 && finite(gq))) return false;
   tq = rot_ccw(normalize(gq));
   turn = std::acos(std::clamp(dot(w.t, tq), -1.0, 1.0));
+  err = INFINITY;
+  if (turn > opt_.max_turn) return false;  // whatever the chord's error: spare its values
   Vec2 gm;
   const Vec2 mid = 0.5 * (w.p + q);
   const double fm = eval(mid, gm);
