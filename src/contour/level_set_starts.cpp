@@ -39,8 +39,7 @@ bool LevelSetTracer::walk_lattice(Vec2 p0, const Vec2* anchor, bool anchored_onl
       return true;
     Box2 bb{loop[0], loop[0]};
     for (const Vec2& v : loop) bb.lo = glm::min(bb.lo, v), bb.hi = glm::max(bb.hi, v);
-    boxes_.push_back(bb);
-    loops_.push_back(std::move(loop));
+    add_loop(std::move(loop), bb);
     return true;
   }
   const std::string lattice = "; on the lattice: " + why;
@@ -118,8 +117,7 @@ bool LevelSetTracer::reconcile(Vec2 p) {
     if (!walk_from(entry, &p)) return false;
   } else {
     // f < 0 all round W: the whole window is inside.
-    loops_.push_back({w_.lo, {w_.hi.x, w_.lo.y}, w_.hi, {w_.lo.x, w_.hi.y}});
-    boxes_.push_back(w_);
+    add_loop({w_.lo, {w_.hi.x, w_.lo.y}, w_.hi, {w_.lo.x, w_.hi.y}}, w_);
   }
   (void)fs;
   return (winding(p) > 0) == in;

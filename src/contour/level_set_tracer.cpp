@@ -179,13 +179,22 @@ bool LevelSetTracer::bisect_segment(Vec2 a, double fa, Vec2 b, double fb, Vec2& 
   return true;
 }
 
+void LevelSetTracer::add_loop(std::vector<Vec2> loop, const Box2& box) {
+  // About eight vertices a strip: a query then looks at a handful of edges of a long loop.
+  const size_t strips = std::clamp<size_t>(loop.size() / 8, 1, 1024);
+  const double height = box.hi.y - box.lo.y;
+  strips_.emplace_back(std::vector<std::vector<Vec2>>{loop}, height > 0 ? height / double(strips) : 1.0, strips + 1);
+  boxes_.push_back(box);
+  loops_.push_back(std::move(loop));
+}
+
 bool LevelSetTracer::near_traced(Vec2 p, double d) const {
   for (size_t k = 0; k < loops_.size(); ++k) {
     const Box2& bb = boxes_[k];
     if (p.x < bb.lo.x - d || p.x > bb.hi.x + d || p.y < bb.lo.y - d || p.y > bb.hi.y + d) continue;
-    const auto& l = loops_[k];
-    for (size_t i = 0; i < l.size(); ++i)
-      if (segment_distance(p, l[i], l[(i + 1) % l.size()]) <= d) return true;
+    // An edge within d of p has a point in rows [p.y - d, p.y + d].
+    if (strips_[k].any_edge(p.y - d, p.y + d, [&](const LoopStrips::Edge& e) { return segment_distance(p, e.a, e.b) <= d; }))
+      return true;
   }
   return false;
 }
@@ -195,8 +204,7 @@ int LevelSetTracer::winding(Vec2 p) const {
   for (size_t k = 0; k < loops_.size(); ++k) {
     const Box2& bb = boxes_[k];
     if (p.x < bb.lo.x || p.x > bb.hi.x || p.y < bb.lo.y || p.y > bb.hi.y) continue;
-    const auto& l = loops_[k];
-    for (size_t i = 0, j = l.size() - 1; i < l.size(); j = i++) w += winding_crossing(l[j], l[i], p);
+    w += strips_[k].winding(p);
   }
   return w;
 }
@@ -538,8 +546,7 @@ bool LevelSetTracer::walk_smooth(Vec2 p0) {
   }
   Box2 bb{w.pts[0], w.pts[0]};
   for (const Vec2& v : w.pts) bb.lo = glm::min(bb.lo, v), bb.hi = glm::max(bb.hi, v);
-  boxes_.push_back(bb);
-  loops_.push_back(std::move(w.pts));
+  add_loop(std::move(w.pts), bb);
   return true;
 }
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "contour/reflection_field.hpp"
+#include "core/loop_strips.hpp"
 #include "core/vec.hpp"
 
 namespace catoptric {
@@ -107,8 +108,11 @@ class LevelSetTracer {
   Box2 w_;
   LevelSetOptions opt_;
   double scale_;
+  // A closed loop found, with its box (and its edges in strips, for winding and near_traced).
+  void add_loop(std::vector<Vec2> loop, const Box2& box);
   std::vector<std::vector<Vec2>> loops_;
   std::vector<Box2> boxes_;
+  std::vector<LoopStrips> strips_;
   std::vector<std::string> problems_;
   size_t lattice_loops_ = 0;
 };

@@ -5,30 +5,11 @@
 
 namespace catoptric {
 
-RegionLocator::RegionLocator(const Region& region, double strip) : strip_(strip) {
-  if (region.empty() || !(strip > 0)) return;
-  const BBox2 b = region.bbox();
-  y0_ = b.y0;
-  strips_.resize(size_t(std::max(1.0, std::ceil((b.y1 - b.y0) / strip_))) + 1);
-  for (const Polygon& loop : region.loops())
-    for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
-      const Vec2 a = loop[j], c = loop[i];
-      const auto first = size_t(std::clamp(std::floor((std::min(a.y, c.y) - y0_) / strip_), 0.0,
-                                           double(strips_.size() - 1)));
-      const auto last = size_t(std::clamp(std::floor((std::max(a.y, c.y) - y0_) / strip_), 0.0,
-                                          double(strips_.size() - 1)));
-      for (size_t k = first; k <= last; ++k) strips_[k].push_back({a, c});
-    }
+RegionLocator::RegionLocator(const Region& region, double strip) {
+  if (!region.empty() && strip > 0) strips_ = LoopStrips(region.loops(), strip);
 }
 
-bool RegionLocator::contains(Vec2 p) const {
-  if (strips_.empty()) return false;
-  const double k = std::floor((p.y - y0_) / strip_);
-  if (k < 0 || k >= double(strips_.size())) return false;
-  int w = 0;
-  for (const Edge& e : strips_[size_t(k)]) w += winding_crossing(e.a, e.b, p);
-  return w > 0;
-}
+bool RegionLocator::contains(Vec2 p) const { return strips_.winding(p) > 0; }
 
 namespace {
 // The closed segment [a, b] meets the closed box: Liang-Barsky clipping of the segment.
@@ -53,14 +34,7 @@ bool segment_meets_box(Vec2 a, Vec2 b, const BBox2& box) {
 }  // namespace
 
 bool RegionLocator::meets_edges(const BBox2& box) const {
-  if (strips_.empty()) return false;
-  const double last = double(strips_.size() - 1);
-  const auto first = size_t(std::clamp(std::floor((box.y0 - y0_) / strip_), 0.0, last));
-  const auto end = size_t(std::clamp(std::floor((box.y1 - y0_) / strip_), 0.0, last));
-  for (size_t k = first; k <= end; ++k)
-    for (const Edge& e : strips_[k])
-      if (segment_meets_box(e.a, e.b, box)) return true;
-  return false;
+  return strips_.any_edge(box.y0, box.y1, [&](const LoopStrips::Edge& e) { return segment_meets_box(e.a, e.b, box); });
 }
 
 }  // namespace catoptric

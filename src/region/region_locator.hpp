@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/loop_strips.hpp"
 #include "region/region.hpp"
 
 namespace catoptric {
@@ -21,11 +22,7 @@ class RegionLocator {
   bool meets_edges(const BBox2& box) const;
 
  private:
-  struct Edge {
-    Vec2 a, b;
-  };
-  std::vector<std::vector<Edge>> strips_;  // horizontal edges too (they cross no row)
-  double y0_ = 0, strip_ = 1;
+  LoopStrips strips_;  // horizontal edges too (they cross no row)
 };
 
 }  // namespace catoptric
