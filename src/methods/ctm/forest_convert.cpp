@@ -166,9 +166,14 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     // picture; the escape terms telescope so that a point shows its deepest node's escape.
     // A limb estimate is one sampled colour in both views (ctm_build.hpp).
     const bool field = phong && !n.estimate;
-    additive[i] = make_patch(uint32_t(i), node_loops[i], node_vertices[i],
-                             n.estimate ? n.estimate_change : n.own + n.escape - parent_escape, shared, f.chains,
-                             field && additive_view ? &additive_field : nullptr, &mesh, trapezoids, expand_meshes);
+    const Rgb own_change = n.estimate ? n.estimate_change : n.own + n.escape - parent_escape;
+    if (additive_view) {
+      additive[i] = make_patch(uint32_t(i), node_loops[i], node_vertices[i], own_change, shared, f.chains,
+                               field ? &additive_field : nullptr, &mesh, trapezoids, expand_meshes);
+    } else {  // the rasteriser reads the cells; a flat cell's colour is derived from these below
+      additive[i].node = uint32_t(i);
+      additive[i].colour.constant = forest::round_to_f32(to_colour(own_change));
+    }
     for (size_t k = 0; k < cell_loops[i].size(); ++k)
       cells[i].push_back(make_patch(uint32_t(i), cell_loops[i][k], cell_vertices[i][k], ctm.cell_colour[i], shared,
                                     f.chains, field ? &total : nullptr, &mesh, trapezoids, expand_meshes));

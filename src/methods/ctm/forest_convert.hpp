@@ -16,7 +16,7 @@ namespace catoptric {
 // expands the mesh from them). The file written is the same byte for byte. kRaster: what the
 // exact rasteriser (raster/band_render.hpp) reads, the subdivision view with its boundaries
 // (phong patches with their trapezoids and expanded meshes, as kDrawing); the additive view has
-// only its boundaries and flat colours. The picture is the same pixel for pixel.
+// only its flat colours (no boundaries). The picture is the same pixel for pixel.
 enum class ForestUse { kDrawing, kFile, kRaster };
 
 // `threads`: worker threads for the patches (0: all cores); the forest does not depend on it.
