@@ -88,6 +88,15 @@ forest::CameraFrame forest_camera(const Camera& cam) {
   return c;
 }
 
+// A flat cell's colour is the background plus its path's additive contributions (the escape
+// terms telescope): set it to exactly that sum, so the file stores it as derived.
+void derive_flat_cell_colours(forest::Forest& f) {
+  const auto contributions = forest::flat_contributions(f.additive, f.nodes.size());
+  for (forest::Patch& p : f.subdivision)
+    if (const auto c = forest::derived_cell_colour(f.nodes, f.background, contributions, p.node))
+      p.colour.constant = *c;
+}
+
 // Vertices of all loops, repeats counted.
 size_t vertex_count(const std::vector<Polygon>& loops) {
   size_t n = 0;
@@ -194,14 +203,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     f.additive.push_back(std::move(additive[i]));
     for (forest::Patch& p : cells[i]) f.subdivision.push_back(std::move(p));
   }
-  if (!phong) {
-    // A flat cell's colour is the background plus its path's additive contributions (the
-    // escape terms telescope): set it to exactly that sum, so the file stores it as derived.
-    const auto contributions = forest::flat_contributions(f.additive, f.nodes.size());
-    for (forest::Patch& p : f.subdivision)
-      if (const auto c = forest::derived_cell_colour(f.nodes, f.background, contributions, p.node))
-        p.colour.constant = *c;
-  }
+  if (!phong) derive_flat_cell_colours(f);
   return f;
 }
 
