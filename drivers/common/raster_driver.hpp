@@ -23,6 +23,21 @@ class RowWriter : public RowSink {
   virtual void finish() = 0;
 };
 
+// A writer whose encoding (quantisation, byte order) is split from its writing, so that the
+// banded rasteriser encodes on its worker threads (RowSink::splits): it defines encode() and
+// write_encoded(), and rows() is the one followed by the other.
+class SplitRowWriter : public RowWriter {
+ public:
+  void rows(int first_row, int count, const double* rgb) final {
+    encode(first_row, count, rgb, bytes_);
+    write_encoded(first_row, count, bytes_);
+  }
+  bool splits() const final { return true; }
+
+ private:
+  std::vector<unsigned char> bytes_;
+};
+
 // A raster driver's row-stream entry, in its registry row (DriverInfo::raster).
 struct RasterFormat {
   double default_dpi;

@@ -11,7 +11,7 @@ namespace catoptric::drivers {
 
 namespace {
 
-class PngWriter : public RowWriter {
+class PngWriter : public SplitRowWriter {
  public:
   PngWriter(const PageGeometry& page, int depth, OutputFile& out)
       : out_(out), w_(page.width_px), depth_(depth) {
@@ -31,11 +31,6 @@ class PngWriter : public RowWriter {
   }
   ~PngWriter() override { png_destroy_write_struct(&png_, &info_); }
 
-  void rows(int first, int count, const double* rgb) override {
-    encode(first, count, rgb, bytes_);
-    write_encoded(first, count, bytes_);
-  }
-  bool splits() const override { return true; }
   void encode(int, int count, const double* rgb, std::vector<unsigned char>& bytes) const override {
     quantise_row(rgb, size_t(count) * w_ * 3, depth_, bytes);
   }
@@ -63,7 +58,6 @@ class PngWriter : public RowWriter {
   png_structp png_ = nullptr;
   png_infop info_ = nullptr;
   std::string error_;
-  std::vector<unsigned char> bytes_;
 };
 
 std::unique_ptr<RowWriter> open_png(const PageGeometry& page, const DriverOptions& options,

@@ -9,7 +9,7 @@ namespace catoptric::drivers {
 
 namespace {
 
-class PnmWriter : public RowWriter {
+class PnmWriter : public SplitRowWriter {
  public:
   PnmWriter(const PageGeometry& page, const std::string& kind, int depth, OutputFile& out)
       : out_(out), w_(page.width_px), kind_(kind), maxval_(depth == 16 ? 65535 : 255) {
@@ -21,11 +21,6 @@ class PnmWriter : public RowWriter {
     out.write(header.data(), header.size());
   }
 
-  void rows(int first, int count, const double* rgb) override {
-    encode(first, count, rgb, bytes_);
-    write_encoded(first, count, bytes_);
-  }
-  bool splits() const override { return true; }
   void encode(int, int count, const double* rgb, std::vector<unsigned char>& bytes) const override {
     const int depth = maxval_ > 255 ? 16 : 8;
     std::vector<unsigned char> line;
@@ -58,7 +53,6 @@ class PnmWriter : public RowWriter {
   int w_;
   std::string kind_;
   unsigned maxval_;
-  std::vector<unsigned char> bytes_;
 };
 
 std::unique_ptr<RowWriter> open_pnm(const PageGeometry& page, const DriverOptions& options,

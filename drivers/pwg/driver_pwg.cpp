@@ -15,7 +15,7 @@ namespace catoptric::drivers {
 
 namespace {
 
-class PwgWriter : public RowWriter {
+class PwgWriter : public SplitRowWriter {
  public:
   PwgWriter(const PageGeometry& page, const DriverOptions& options, OutputFile& out)
       : out_(out), w_(page.width_px), depth_(options.bit_depth) {
@@ -48,11 +48,6 @@ class PwgWriter : public RowWriter {
     if (raster_) cupsRasterClose(raster_);
   }
 
-  void rows(int first, int count, const double* rgb) override {
-    encode(first, count, rgb, bytes_);
-    write_encoded(first, count, bytes_);
-  }
-  bool splits() const override { return true; }
   void encode(int, int count, const double* rgb, std::vector<unsigned char>& bytes) const override {
     quantise_row(rgb, size_t(count) * w_ * 3, depth_, bytes);
     // libcups takes 16-bit samples in host order and writes them big-endian.
@@ -103,7 +98,6 @@ class PwgWriter : public RowWriter {
   int w_, depth_;
   cups_raster_t* raster_ = nullptr;
   std::exception_ptr error_;
-  std::vector<unsigned char> bytes_;
 };
 
 std::unique_ptr<RowWriter> open_pwg(const PageGeometry& page, const DriverOptions& options,
