@@ -60,7 +60,8 @@ class PwgWriter : public SplitRowWriter {
   void write_encoded(int, int count, const std::vector<unsigned char>& bytes) override {
     const size_t row_bytes = bytes.size() / size_t(std::max(count, 1));
     for (int r = 0; r < count; ++r)
-      if (cupsRasterWritePixels(raster_, const_cast<unsigned char*>(bytes.data() + size_t(r) * row_bytes),
+      if (cupsRasterWritePixels(raster_,
+                                const_cast<unsigned char*>(bytes.data() + size_t(r) * row_bytes),
                                 unsigned(row_bytes)) != row_bytes)
         fail("cupsRasterWritePixels");
   }

@@ -13,12 +13,14 @@ LoopStrips::LoopStrips(const std::vector<std::vector<Vec2>>& loops, double strip
   if (!(lo <= hi) || !(strip > 0)) return;
   y0_ = lo;
   const double needed = std::ceil((hi - lo) / strip_);
-  if (needed + 1 > double(max_strips)) strip_ = (hi - lo) / double(std::max<size_t>(max_strips, 2) - 1);
+  if (needed + 1 > double(max_strips))
+    strip_ = (hi - lo) / double(std::max<size_t>(max_strips, 2) - 1);
   strips_.resize(size_t(std::max(1.0, std::ceil((hi - lo) / strip_))) + 1);
   for (const auto& loop : loops)
     for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
       const Vec2 a = loop[j], b = loop[i];
-      for (size_t k = strip_of(std::min(a.y, b.y)), last = strip_of(std::max(a.y, b.y)); k <= last; ++k)
+      for (size_t k = strip_of(std::min(a.y, b.y)), last = strip_of(std::max(a.y, b.y)); k <= last;
+           ++k)
         strips_[k].push_back({a, b});
     }
 }

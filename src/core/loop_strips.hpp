@@ -20,7 +20,8 @@ class LoopStrips {
   LoopStrips() = default;
   // `loops`: closed polylines (the last point joins the first). `strip`: the strips' height;
   // at most `max_strips` of them (the height grows to fit).
-  LoopStrips(const std::vector<std::vector<Vec2>>& loops, double strip, size_t max_strips = 1u << 16);
+  LoopStrips(const std::vector<std::vector<Vec2>>& loops, double strip,
+             size_t max_strips = 1u << 16);
   bool empty() const { return strips_.empty(); }
   // The winding number of the loops about p: the sum of winding_crossing over the edges
   // (core/vec.hpp), so a point on an edge falls as that rule puts it.

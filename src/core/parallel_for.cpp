@@ -44,6 +44,12 @@ void allow_parallelism(int width) {
   allowed = wanted;
 }
 
+// TBB's workers get 4 MiB stacks by default; the hand-written pools this replaced ran on
+// std::thread's 8 MiB, and the region code recurses, so keep that.
+void keep_worker_stacks() {
+  static const tbb::global_control stack(tbb::global_control::thread_stack_size, 8u << 20);
+}
+
 }  // namespace
 
 void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body) {
@@ -53,9 +59,7 @@ void parallel_for(size_t n, int threads, const std::function<void(size_t)>& body
     for (size_t i = 0; i < n; ++i) body(i);
     return;
   }
-  // TBB's workers get 4 MiB stacks by default; the hand-written pools this replaced ran on
-  // std::thread's 8 MiB, and the region code recurses, so keep that.
-  static const tbb::global_control stack(tbb::global_control::thread_stack_size, 8u << 20);
+  keep_worker_stacks();
   const int width = int(std::min<size_t>(size_t(t), n));
   allow_parallelism(width);
   tbb::task_arena arena(width);
@@ -107,10 +111,13 @@ void ordered_pipeline(size_t n, int threads, size_t in_flight,
   in_flight = std::max<size_t>(in_flight, 1);
   const int t = resolve_threads(threads);
   if (t == 1 || n == 1 || in_flight == 1) {  // serial: each item through all three stages
-    for (size_t i = 0; i < n; ++i) fetch(i, i % in_flight), work(i, i % in_flight), deliver(i, i % in_flight);
+    for (size_t i = 0; i < n; ++i) {
+      const size_t slot = i % in_flight;
+      fetch(i, slot), work(i, slot), deliver(i, slot);
+    }
     return;
   }
-  static const tbb::global_control stack(tbb::global_control::thread_stack_size, 8u << 20);
+  keep_worker_stacks();
   allow_parallelism(t);
   tbb::task_arena arena(t);
   arena.execute([&] {

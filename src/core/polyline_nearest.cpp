@@ -26,8 +26,10 @@ Vec2 nearest_on_monotone_polyline(const std::vector<Vec2>& pts, Vec2 q) {
   size_t lo = 0, hi = segs - 1;
   while (lo < hi) {
     const size_t mid = (lo + hi) / 2;
-    if (up ? pts[mid + 1].x < q.x : pts[mid + 1].x > q.x) lo = mid + 1;
-    else hi = mid;
+    if (up ? pts[mid + 1].x < q.x : pts[mid + 1].x > q.x)
+      lo = mid + 1;
+    else
+      hi = mid;
   }
   double best_d = std::numeric_limits<double>::infinity();
   size_t best_i = 0;

@@ -34,7 +34,8 @@ TEST(LoopStrips, AgreeWithAPassOverEveryEdge) {
       for (int i = 0; i < n; ++i) {
         const double a = 2 * std::acos(-1.0) * i / n;
         Vec2 v = c + r(rng) * Vec2(std::cos(a), std::sin(a));
-        if (trial % 4 == 1) v = {std::round(v.x * 8) / 8, std::round(v.y * 8) / 8};  // flat edges, repeats
+        if (trial % 4 == 1)
+          v = {std::round(v.x * 8) / 8, std::round(v.y * 8) / 8};  // flat edges, repeats
         loop.push_back(v);
       }
       if (trial % 5 == 2) std::reverse(loop.begin(), loop.end());  // clockwise: negative windings
@@ -44,19 +45,24 @@ TEST(LoopStrips, AgreeWithAPassOverEveryEdge) {
     const LoopStrips strips(loops, strip, trial % 11 == 0 ? 3 : 1u << 16);
     for (int k = 0; k < 300; ++k) {
       Vec2 p{1.6 * u(rng), 1.6 * u(rng)};
-      if (k % 5 == 0) p = loops[rng() % loops.size()][0];             // on a vertex
-      if (k % 7 == 0) p.y = std::round(p.y / strip) * strip;          // on a strip boundary
-      if (k % 13 == 0) p.y = 3 * (k % 2 ? 1 : -1);                    // beyond every strip
+      if (k % 5 == 0) p = loops[rng() % loops.size()][0];     // on a vertex
+      if (k % 7 == 0) p.y = std::round(p.y / strip) * strip;  // on a strip boundary
+      if (k % 13 == 0) p.y = 3 * (k % 2 ? 1 : -1);            // beyond every strip
       int w = 0;
       for (const auto& loop : loops)
-        for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) w += winding_crossing(loop[j], loop[i], p);
+        for (size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++)
+          w += winding_crossing(loop[j], loop[i], p);
       ASSERT_EQ(strips.winding(p), w) << "trial " << trial << " point " << p.x << ", " << p.y;
       inside += w != 0;
       const double d = 0.002 + 0.1 * std::fabs(u(rng));
       bool near = false;
       for (const auto& loop : loops)
-        for (size_t i = 0; i < loop.size() && !near; ++i) near = segment_distance(p, loop[i], loop[(i + 1) % loop.size()]) <= d;
-      ASSERT_EQ(strips.any_edge(p.y - d, p.y + d, [&](const LoopStrips::Edge& e) { return segment_distance(p, e.a, e.b) <= d; }), near)
+        for (size_t i = 0; i < loop.size() && !near; ++i)
+          near = segment_distance(p, loop[i], loop[(i + 1) % loop.size()]) <= d;
+      ASSERT_EQ(strips.any_edge(
+                    p.y - d, p.y + d,
+                    [&](const LoopStrips::Edge& e) { return segment_distance(p, e.a, e.b) <= d; }),
+                near)
           << "trial " << trial;
       ++checked;
     }

@@ -27,9 +27,9 @@ std::vector<Vec2> random_monotone(std::mt19937& rng, int n, bool up, bool grid, 
 
 void expect_same(const std::vector<Vec2>& pts, Vec2 q, size_t& checked) {
   const Vec2 a = nearest_on_polyline(pts, q), b = nearest_on_monotone_polyline(pts, q);
-  ASSERT_TRUE(a.x == b.x && a.y == b.y) << "query (" << q.x << ", " << q.y << "): full scan ("
-                                        << a.x << ", " << a.y << "), monotone (" << b.x << ", "
-                                        << b.y << "), " << pts.size() << " points";
+  ASSERT_TRUE(a.x == b.x && a.y == b.y)
+      << "query (" << q.x << ", " << q.y << "): full scan (" << a.x << ", " << a.y
+      << "), monotone (" << b.x << ", " << b.y << "), " << pts.size() << " points";
   ++checked;
 }
 
