@@ -5,6 +5,11 @@
 
 namespace catoptric::drivers {
 
+// AVX2 where the processor has it (4 doubles a step and cheaper packing; the same arithmetic,
+// so the same bytes), chosen once when the program loads (GCC's target_clones, an ifunc).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void quantise_row(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
   out.resize(bit_depth == 16 ? 2 * n : n);
   unsigned char* o = out.data();
