@@ -5,14 +5,11 @@
 
 namespace catoptric::drivers {
 
-// AVX2 where the processor has it (4 doubles a step and cheaper packing; the same arithmetic,
-// so the same bytes), chosen once when the program loads (GCC's target_clones, an ifunc).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void quantise_row(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
-  out.resize(bit_depth == 16 ? 2 * n : n);
-  unsigned char* o = out.data();
+namespace {
+
+// The loops quantise_row runs, compiled twice below.
+[[gnu::always_inline]] inline void quantise_values(const double* values, size_t n, int bit_depth,
+                                                   unsigned char* o) {
   if (bit_depth == 16) {
     for (size_t k = 0; k < n; ++k) {
       const unsigned q = quantise_channel(values[k], 65535u);
@@ -22,6 +19,34 @@ void quantise_row(const double* values, size_t n, int bit_depth, std::vector<uns
   } else {
     for (size_t k = 0; k < n; ++k) o[k] = (unsigned char)quantise_channel(values[k], 255u);
   }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define CATOPTRIC_QUANTISE_AVX2 1
+// Four doubles a step and cheaper packing; the same arithmetic (no FMA), so the same bytes.
+[[gnu::target("avx2")]] void quantise_values_avx2(const double* values, size_t n, int bit_depth,
+                                                  unsigned char* o) {
+  quantise_values(values, n, bit_depth, o);
+}
+#endif
+
+}  // namespace
+
+void quantise_row_portable(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
+  out.resize(bit_depth == 16 ? 2 * n : n);
+  quantise_values(values, n, bit_depth, out.data());
+}
+
+void quantise_row(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
+#ifdef CATOPTRIC_QUANTISE_AVX2
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  if (avx2) {
+    out.resize(bit_depth == 16 ? 2 * n : n);
+    quantise_values_avx2(values, n, bit_depth, out.data());
+    return;
+  }
+#endif
+  quantise_row_portable(values, n, bit_depth, out);
 }
 
 void render_page(ForestSource& source, const DriverOptions& options, const PageGeometry& page,

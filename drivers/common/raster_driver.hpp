@@ -70,6 +70,10 @@ inline unsigned quantise_channel(double v, unsigned maxval) {
 // and PWG store them) at 16. `out` is resized to fit.
 void quantise_row(const double* values, size_t count, int bit_depth,
                   std::vector<unsigned char>& out);
+// The same without the AVX2 path quantise_row takes where the processor has it (the bytes are
+// the same; tests compare the two).
+void quantise_row_portable(const double* values, size_t count, int bit_depth,
+                           std::vector<unsigned char>& out);
 
 inline double luminance(const double* rgb) {
   return 0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2];

@@ -27,7 +27,7 @@ Image test_image() {
 
 // quantise_row (through quantise_channel, branch-free so that it vectorises) against the rule
 // written out: NaN and values <= 0 give 0, values >= 1 the largest code, others round half up;
-// at 8 and 16 bits.
+// at 8 and 16 bits; and its portable path (no AVX2) byte for byte.
 TEST(QuantiseRow, ClampsAndRoundsLikeTheRule) {
   std::vector<double> v = {std::nan(""), -INFINITY, -1.0, -0.0, 0.0, 1e-300, 0.5 / 255, 0.5 / 65535, 0.25,
                            0.5, 1 - 1e-16, 1.0, 1.0 + 1e-12, 7.0, INFINITY};
@@ -37,9 +37,12 @@ TEST(QuantiseRow, ClampsAndRoundsLikeTheRule) {
   for (int k = 0; k <= 255; ++k) v.push_back((k + 0.5) / 255), v.push_back(std::nextafter((k + 0.5) / 255, 0.0));
   for (int depth : {8, 16}) {
     const double top = depth == 16 ? 65535 : 255;
-    std::vector<unsigned char> out;
+    std::vector<unsigned char> out, portable;
     quantise_row(v.data(), v.size(), depth, out);
     ASSERT_EQ(out.size(), v.size() * (depth == 16 ? 2 : 1));
+    // The path without AVX2 (what processors without it run) gives the same bytes.
+    quantise_row_portable(v.data(), v.size(), depth, portable);
+    EXPECT_TRUE(portable == out) << depth << " bits";
     for (size_t i = 0; i < v.size(); ++i) {
       const double c = std::isnan(v[i]) ? 0.0 : std::min(std::max(v[i], 0.0), 1.0);
       const unsigned want = unsigned(std::floor(c * top + 0.5));
