@@ -32,7 +32,8 @@ namespace {
 
 }  // namespace
 
-void quantise_row_portable(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
+void quantise_row_portable(const double* values, size_t n, int bit_depth,
+                           std::vector<unsigned char>& out) {
   out.resize(bit_depth == 16 ? 2 * n : n);
   quantise_values(values, n, bit_depth, out.data());
 }
