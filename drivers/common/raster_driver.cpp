@@ -39,15 +39,12 @@ void quantise_row_portable(const double* values, size_t n, int bit_depth,
 }
 
 void quantise_row(const double* values, size_t n, int bit_depth, std::vector<unsigned char>& out) {
+  out.resize(bit_depth == 16 ? 2 * n : n);
 #ifdef CATOPTRIC_QUANTISE_AVX2
   static const bool avx2 = __builtin_cpu_supports("avx2");
-  if (avx2) {
-    out.resize(bit_depth == 16 ? 2 * n : n);
-    quantise_values_avx2(values, n, bit_depth, out.data());
-    return;
-  }
+  if (avx2) return quantise_values_avx2(values, n, bit_depth, out.data());
 #endif
-  quantise_row_portable(values, n, bit_depth, out);
+  quantise_values(values, n, bit_depth, out.data());
 }
 
 void render_page(ForestSource& source, const DriverOptions& options, const PageGeometry& page,

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "core/bezier_fit.hpp"
+#include "core/polyline_nearest.hpp"
 #include "contour/component_search.hpp"
 
 namespace catoptric {
@@ -46,17 +47,9 @@ class Tracer {
   }
 
  private:
-  // Distance from p to the segment a b.
-  static double to_segment(Vec2 p, Vec2 a, Vec2 b) {
-    const Vec2 ab = b - a;
-    const double l2 = dot(ab, ab);
-    const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-    return length(a + u * ab - p);
-  }
-
   static bool near_polyline(const std::vector<Vec2>& pts, Vec2 p, double abs_tol) {
     for (size_t i = 0; i + 1 < pts.size(); ++i)
-      if (to_segment(p, pts[i], pts[i + 1]) <= 0.05 * length(pts[i + 1] - pts[i]) + abs_tol) return true;
+      if (segment_distance(p, pts[i], pts[i + 1]) <= 0.05 * length(pts[i + 1] - pts[i]) + abs_tol) return true;
     return false;
   }
 
@@ -69,7 +62,7 @@ class Tracer {
       const auto& pts = result_.contours[bb.second].component.points;
       for (size_t i = 0; i < pts.size(); ++i) {
         const Vec2 a = pts[i], b = pts[(i + 1) % pts.size()];
-        if (to_segment(p, a, b) <= 0.05 * length(b - a) + 1e-9 * scale_) return true;
+        if (segment_distance(p, a, b) <= 0.05 * length(b - a) + 1e-9 * scale_) return true;
       }
     }
     return false;
@@ -436,7 +429,7 @@ class Tracer {
       const auto& P = c.component.points;
       for (size_t i = 0; i < P.size(); ++i) {
         const Vec2 a = P[i], b = P[(i + 1) % P.size()];
-        if (to_segment(p, a, b) <= opt_.max_turn / 4 * length(b - a) + 1e-9 * scale_) return true;
+        if (segment_distance(p, a, b) <= opt_.max_turn / 4 * length(b - a) + 1e-9 * scale_) return true;
       }
     }
     return false;

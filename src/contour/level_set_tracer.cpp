@@ -2,11 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
-#include <unordered_map>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
+#include <unordered_map>
+
+#include "core/polyline_nearest.hpp"
 
 namespace catoptric {
 
@@ -17,13 +18,6 @@ constexpr int kUnbracketedNewton = 8;
 Vec2 rot_ccw(Vec2 v) { return {-v.y, v.x}; }
 
 bool finite(Vec2 v) { return std::isfinite(v.x) && std::isfinite(v.y); }
-
-double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double l2 = dot(ab, ab);
-  const double u = l2 > 0 ? std::clamp(dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
-  return length(a + u * ab - p);
-}
 
 // The vertices of a walk in a grid hash, with the direction the walk had there: does a step
 // pass over one of them, going the same way, at least a few vertices back?
@@ -183,9 +177,10 @@ void LevelSetTracer::add_loop(std::vector<Vec2> loop, const Box2& box) {
   // About eight vertices a strip: a query then looks at a handful of edges of a long loop.
   const size_t strips = std::clamp<size_t>(loop.size() / 8, 1, 1024);
   const double height = box.hi.y - box.lo.y;
-  strips_.emplace_back(std::vector<std::vector<Vec2>>{loop}, height > 0 ? height / double(strips) : 1.0, strips + 1);
+  std::vector<std::vector<Vec2>> one{std::move(loop)};
+  strips_.emplace_back(one, height > 0 ? height / double(strips) : 1.0, strips + 1);
   boxes_.push_back(box);
-  loops_.push_back(std::move(loop));
+  loops_.push_back(std::move(one.front()));
 }
 
 bool LevelSetTracer::near_traced(Vec2 p, double d) const {

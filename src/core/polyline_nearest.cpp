@@ -9,10 +9,7 @@ Vec2 nearest_on_polyline(const std::vector<Vec2>& pts, Vec2 q) {
   Vec2 best = pts.front();
   double best_d = std::numeric_limits<double>::infinity();
   for (size_t i = 0; i + 1 < pts.size(); ++i) {
-    const Vec2 a = pts[i], d = pts[i + 1] - a;
-    const double len2 = dot(d, d);
-    const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 p = a + t * d;
+    const Vec2 p = nearest_on_segment(pts[i], pts[i + 1], q);
     const double e = dot(q - p, q - p);
     if (e < best_d) best_d = e, best = p;
   }
@@ -40,10 +37,7 @@ Vec2 nearest_on_monotone_polyline(const std::vector<Vec2>& pts, Vec2 q) {
     return g * g;
   };
   auto visit = [&](size_t i) {
-    const Vec2 a = pts[i], d = pts[i + 1] - a;
-    const double len2 = dot(d, d);
-    const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 p = a + t * d;
+    const Vec2 p = nearest_on_segment(pts[i], pts[i + 1], q);
     const double e = dot(q - p, q - p);
     if (e < best_d || (e == best_d && i < best_i)) best_d = e, best = p, best_i = i;
   };

@@ -1,12 +1,27 @@
-// The nearest point of an open polyline to a query point: the projection a fit onto a
-// polyline uses as "the curve" (methods/ctm/shared_chains.cpp).
+// The nearest point of a segment or an open polyline to a query point: the projection a fit
+// onto a polyline uses as "the curve" (methods/ctm/shared_chains.cpp), and the distances the
+// contour tracers measure to their chords.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "core/vec.hpp"
 
 namespace catoptric {
+
+// The point of segment [a, b] nearest q (a for a segment of no length).
+inline Vec2 nearest_on_segment(Vec2 a, Vec2 b, Vec2 q) {
+  const Vec2 d = b - a;
+  const double len2 = dot(d, d);
+  const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
+  return a + t * d;
+}
+
+// Distance from p to segment [a, b].
+inline double segment_distance(Vec2 p, Vec2 a, Vec2 b) {
+  return length(nearest_on_segment(a, b, p) - p);
+}
 
 // The first segment, in order, at the least distance: a full scan.
 Vec2 nearest_on_polyline(const std::vector<Vec2>& pts, Vec2 q);

@@ -34,7 +34,7 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, RowSink& s
   Progress progress("raster", double(job.height), job.progress);
   // The source is read by one stage, one band at a time, in order.
   auto fetch = [&](size_t band, size_t k) {
-    Slot& s = slots[k % slots.size()];
+    Slot& s = slots[k];
     if (!s.raster) {
       s.raster = std::make_unique<BandRaster>(job.width, rows);
       s.raster->use_exact_field(&source.header());
@@ -45,7 +45,7 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, RowSink& s
     source.subdivision_band(y_lo, y_hi, s.patches);
   };
   auto rasterise = [&](size_t band, size_t k) {
-    Slot& s = slots[k % slots.size()];
+    Slot& s = slots[k];
     const int row0 = int(band) * rows;
     s.raster->begin(row0, std::min(rows, job.height - row0));
     for (const forest::Patch& p : s.patches) s.raster->add_patch(p, job.map);
@@ -53,7 +53,7 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, RowSink& s
     if (split) sink.encode(row0, s.raster->rows(), s.rgb.data(), s.bytes);
   };
   auto write = [&](size_t band, size_t k) {
-    Slot& s = slots[k % slots.size()];
+    Slot& s = slots[k];
     const int row0 = int(band) * rows;
     if (split)
       sink.write_encoded(row0, s.raster->rows(), s.bytes);

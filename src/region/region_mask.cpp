@@ -7,8 +7,8 @@ namespace catoptric {
 
 namespace {
 
-// The cell column of x (cell units), clamped to [0, n - 1] before the conversion.
-int column(double x, int n) {
+// The cell index of x (cell units, either axis), clamped to [0, n - 1] before the conversion.
+int cell_index(double x, int n) {
   if (!(x >= 0)) return 0;
   if (x >= n) return n - 1;
   return int(x);
@@ -52,7 +52,7 @@ RegionMask::RegionMask(const Region& region, const Box2& box, double cell) : box
           xa = x0 + (std::max(ylo, double(r)) - y0) * slope;
           xb = x0 + (std::min(yhi, double(r + 1)) - y0) * slope;
         }
-        touched[size_t(r)].push_back({column(std::min(xa, xb), nx_), column(std::max(xa, xb), nx_)});
+        touched[size_t(r)].push_back({cell_index(std::min(xa, xb), nx_), cell_index(std::max(xa, xb), nx_)});
         const double yc = r + 0.5;
         if ((y0 <= yc) != (y1 <= yc)) crossings[size_t(r)].push_back(x0 + (yc - y0) * slope);
       }
@@ -63,8 +63,8 @@ RegionMask::RegionMask(const Region& region, const Box2& box, double cell) : box
     std::sort(c.begin(), c.end());
     for (size_t k = 0; k < c.size(); k += 2) {
       // An odd count (rounding at a vertex on the line) runs to the row's end: conservative.
-      const int hi = k + 1 < c.size() ? column(c[k + 1], nx_) : nx_ - 1;
-      touched[size_t(r)].push_back({column(c[k], nx_), hi});
+      const int hi = k + 1 < c.size() ? cell_index(c[k + 1], nx_) : nx_ - 1;
+      touched[size_t(r)].push_back({cell_index(c[k], nx_), hi});
     }
   }
   // Dilated by one cell (an edge that only grazes a cell may be placed in its neighbour by
@@ -108,8 +108,8 @@ bool RegionMask::blocks_meet(int r0, int c0, int r1, int c1) const {
 bool RegionMask::may_meet(double x0, double y0, double x1, double y1) const {
   // The region lies in the box: a box wholly outside it misses the region.
   if (x1 < box_.lo.x || x0 > box_.hi.x || y1 < box_.lo.y || y0 > box_.hi.y) return false;
-  const int c0 = column(std::floor((x0 - box_.lo.x) / cell_), nx_), c1 = column(std::floor((x1 - box_.lo.x) / cell_), nx_);
-  const int r0 = column(std::floor((y0 - box_.lo.y) / cell_), ny_), r1 = column(std::floor((y1 - box_.lo.y) / cell_), ny_);
+  const int c0 = cell_index(std::floor((x0 - box_.lo.x) / cell_), nx_), c1 = cell_index(std::floor((x1 - box_.lo.x) / cell_), nx_);
+  const int r0 = cell_index(std::floor((y0 - box_.lo.y) / cell_), ny_), r1 = cell_index(std::floor((y1 - box_.lo.y) / cell_), ny_);
   if (r1 - r0 >= kExactRows) return blocks_meet(r0, c0, r1, c1);
   for (int r = r0; r <= r1; ++r)
     if (row_meets(r, c0, c1)) return true;
