@@ -15,7 +15,7 @@
 namespace catoptric::cli {
 namespace {
 struct BuildArgs {
-  std::string scene, out, format;
+  std::string scene, out, format, size;
   double tol = 0, min_area = 1.0, prune_budget = kDefaultPruneBudget * 255;
   int limb_samples = 4;
   double sample_below = kSampleBelowPixels;
@@ -44,8 +44,9 @@ Action add_build(CLI::App& app) {
   add_format_option(cmd, a->format);
   cmd->add_option("-o,--output", a->out, "Forest file to write (.cpf), - for stdout")->required();
   cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size, or of 256 rows if it is smaller)")->check(CLI::PositiveNumber);
+  cmd->add_option("--size", a->size, "WxH: build for drawing at this size: traced to a quarter of the finer of its pixel and the scene's (unless --tol), and pruned, searched and estimated in its pixels (as render --size does)");
   cmd->add_option("--depth", a->depth, "Levels of reflection (overrides max_depth)")->check(CLI::Range(0, 16));
-  cmd->add_option("--min-area", a->min_area, "Prune visible regions smaller than this many output pixels (pixel = 4 x tol)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--min-area", a->min_area, "Prune visible regions smaller than this many output pixels (the --size pixel, or 4 x tol)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--limb-samples", a->limb_samples, "N: open leaves of the cell search are sampled N x N and given their measured colour where it matters (limb estimates, docs/ctm.md); 0: none")->check(CLI::Range(0, 16))->capture_default_str();
   cmd->add_option("--prune-budget", a->prune_budget, "Grey levels (of 255) that regions left out for their size may change any one output pixel by, summed (docs/stability.md)")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--sample-below", a->sample_below, "A reflection smaller than this many output pixels is sampled for what it reflects (as a limb estimate) instead of searched; 0: none")->check(CLI::NonNegativeNumber)->capture_default_str();
@@ -60,6 +61,11 @@ Action add_build(CLI::App& app) {
     const Scene& scene = loaded.scene;
     CtmOptions opt;
     if (a->tol > 0) opt.tol = a->tol * 2 * Camera(scene).half_height();
+    if (!a->size.empty()) {
+      int w = 0, h = 0;
+      parse_size(a->size, "--size", w, h);
+      fit_to_output(opt, scene, w, h);
+    }
     opt.max_depth = a->depth;
     opt.min_area_px = a->min_area;
     opt.prune_budget = a->prune_budget / 255;

@@ -48,10 +48,9 @@ int render_through_driver(RenderArgs& a) {
   if (!a.size.empty()) parse_size(a.size, "--size", opt.width_px, opt.height_px);
   CtmOptions copt;
   const Camera cam(scene);
-  if (a.tol > 0)
-    copt.tol = a.tol * 2 * cam.half_height();
-  else if (opt.width_px > 0 && opt.height_px > 0)  // at a size: its pixel, when finer than the scene's
-    copt.tol = default_region_tol(scene, PixelGrid(opt.width_px, opt.height_px, cam.half_width(), cam.half_height()));
+  if (a.tol > 0) copt.tol = a.tol * 2 * cam.half_height();
+  // At a size: its pixel, when finer than the scene's.
+  if (opt.width_px > 0 && opt.height_px > 0) fit_to_output(copt, scene, opt.width_px, opt.height_px);
   copt.max_depth = a.depth;
   copt.threads = a.threads;
   copt.progress = !a.quiet;

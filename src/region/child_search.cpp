@@ -23,9 +23,9 @@ std::array<Cell, 4> quarters(const Cell& c) {
 
 class Search {
  public:
-  Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, double leaf,
+  Search(const ChainBounds& b, const ExtendedChain& c, const std::vector<int>& cand, Vec2 leaf,
          const RegionMask* within, size_t crowded, const SphereBvh* spheres)
-      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), split_above_(leaf * (1 + 1e-9)), strip_(leaf / 4),
+      : bounds_(b), chain_(c), cand_(cand), leaf_(leaf), split_above_(leaf * (1 + 1e-9)), strip_(std::min(leaf.x, leaf.y) / 4),
         within_(within), crowded_(crowded),
         spheres_(spheres) {
     out_.candidates.resize(cand.size());
@@ -34,11 +34,12 @@ class Search {
     slot_.assign(size_t(most + 1), -1);
   }
 
-  ChildSearch run(const Box2& box, double root_side) {
+  ChildSearch run(const Box2& box, Vec2 root) {
     const double w = box.hi.x - box.lo.x, h = box.hi.y - box.lo.y;
-    const double side = root_side > 0 ? root_side : std::max(std::max(w, h) / 4, leaf_);
-    const int nx = std::max(1, int(root_side > 0 ? std::lround(w / side) : std::ceil(w / side)));
-    const int ny = std::max(1, int(root_side > 0 ? std::lround(h / side) : std::ceil(h / side)));
+    const bool aligned = root.x > 0 && root.y > 0;
+    const double side = std::max({w / 4, h / 4, leaf_.x, leaf_.y});
+    const int nx = std::max(1, int(aligned ? std::lround(w / root.x) : std::ceil(w / side)));
+    const int ny = std::max(1, int(aligned ? std::lround(h / root.y) : std::ceil(h / side)));
     std::vector<int> all(cand_.size());
     for (size_t i = 0; i < all.size(); ++i) all[i] = int(i);
     for (int j = 0; j < ny; ++j)
@@ -88,8 +89,7 @@ class Search {
       open.push_back(k);
     }
     if (open.empty()) return;
-    const double size = std::max(c.x1 - c.x0, c.y1 - c.y0);
-    if (size > split_above_ && size <= 2 * split_above_ && open.size() > crowded_) {
+    if (above_leaf(c) && !above_leaf(c, 2) && open.size() > crowded_) {
       ++out_.crowded_cells;
       // A crowded cell just above the leaf size (a mirror's limb, where a pixel's mirror rays
       // fan out over many spheres): its leaves are sampled without bounds of their own, which
@@ -97,17 +97,22 @@ class Search {
       sample_down(c, open);
       return;
     }
-    if (size > split_above_) {
+    if (above_leaf(c)) {
       split(c, std::move(open));
       return;
     }
     sample(c, open);
   }
 
+  // Wider or taller than `times` leaves.
+  bool above_leaf(const Cell& c, double times = 1) const {
+    return c.x1 - c.x0 > times * split_above_.x || c.y1 - c.y0 > times * split_above_.y;
+  }
+
   // The leaves under c, as split() and visit() would make them, each sampled for `open`.
   void sample_down(const Cell& c, const std::vector<int>& open) {
     if (within_ && !within_->may_meet(c.x0, c.y0, c.x1, c.y1)) return;
-    if (std::max(c.x1 - c.x0, c.y1 - c.y0) <= split_above_) {
+    if (!above_leaf(c)) {
       ++out_.cells;
       sample(c, open);
       return;
@@ -138,7 +143,7 @@ class Search {
   }
 
   void seen(const Cell& c, CandidateEvidence& e) const {
-    if (std::max(c.x1 - c.x0, c.y1 - c.y0) > split_above_)
+    if (above_leaf(c))
       e.seen_beyond_leaves = true;
     else
       e.seen_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
@@ -245,9 +250,10 @@ class Search {
   const ChainBounds& bounds_;
   const ExtendedChain& chain_;
   const std::vector<int>& cand_;
-  // A cell is split while larger than this: the leaf, with room for the rounding of halved
-  // coordinates (an aligned leaf is the grid's square to within an ulp or two).
-  double leaf_, split_above_, strip_;
+  // A cell is split while wider or taller than this: the leaf, with room for the rounding of
+  // halved coordinates (an aligned leaf is the grid's rectangle to within an ulp or two).
+  Vec2 leaf_, split_above_;
+  double strip_;
   const RegionMask* within_;
   size_t crowded_;
   const SphereBvh* spheres_;
@@ -265,21 +271,21 @@ class Search {
 }  // namespace
 
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
-                            const std::vector<int>& candidates, double leaf, const RegionMask* within,
-                            size_t crowded, const SphereBvh* spheres, double root_side) {
-  return Search(bounds, chain, candidates, leaf, within, crowded, spheres).run(box, root_side);
+                            const std::vector<int>& candidates, Vec2 leaf, const RegionMask* within,
+                            size_t crowded, const SphereBvh* spheres, Vec2 root) {
+  return Search(bounds, chain, candidates, leaf, within, crowded, spheres).run(box, root);
 }
 
-AlignedBox aligned_search_box(const Box2& box, Vec2 origin, double leaf) {
+AlignedBox aligned_search_box(const Box2& box, Vec2 origin, Vec2 leaf) {
   const double larger = std::max(box.hi.x - box.lo.x, box.hi.y - box.lo.y);
-  double side = leaf;
-  while (side < larger / 4) side *= 2;
-  const double i0 = std::floor((box.lo.x - origin.x) / side), i1 = std::ceil((box.hi.x - origin.x) / side);
-  const double j0 = std::floor((box.lo.y - origin.y) / side), j1 = std::ceil((box.hi.y - origin.y) / side);
+  Vec2 side = leaf;
+  while (std::max(side.x, side.y) < larger / 4) side *= 2.0;
+  const double i0 = std::floor((box.lo.x - origin.x) / side.x), i1 = std::ceil((box.hi.x - origin.x) / side.x);
+  const double j0 = std::floor((box.lo.y - origin.y) / side.y), j1 = std::ceil((box.hi.y - origin.y) / side.y);
   AlignedBox out;
-  out.box = {{origin.x + i0 * side, origin.y + j0 * side},
-             {origin.x + std::max(i1, i0 + 1) * side, origin.y + std::max(j1, j0 + 1) * side}};
-  out.root_side = side;
+  out.box = {{origin.x + i0 * side.x, origin.y + j0 * side.y},
+             {origin.x + std::max(i1, i0 + 1) * side.x, origin.y + std::max(j1, j0 + 1) * side.y}};
+  out.root = side;
   return out;
 }
 

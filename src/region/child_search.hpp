@@ -61,27 +61,28 @@ struct ChildSearch {
 inline constexpr size_t kCrowdedCandidates = 2;
 
 // `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell
-// size at which sampling starts (the output pixel).
+// size at which sampling starts (the output pixel: its width and height, which differ a little
+// when a picture is drawn at a size not of the scene's aspect).
 // `within`, if given, limits the search to cells that may meet it (the parent's visible region).
 // `crowded`: the crowded-cell threshold (SIZE_MAX: bounds down to every leaf).
 // `spheres`, if given (the scene's spheres), finds which candidates a leaf's sample rays may hit
 // where many are open, instead of testing each: the same evidence, bit for bit.
-// `root_side`, if positive, is the side of the square root cells that tile `box` exactly (a
-// power of two times `leaf`, so that every leaf is a `leaf` square: aligned_search_box);
-// otherwise the box is cut into about four cells across.
+// `root`, if positive, is the size of the root cells that tile `box` exactly (the same power
+// of two times `leaf` on both axes, so that every leaf is a `leaf` rectangle:
+// aligned_search_box); otherwise the box is cut into about four square cells across.
 ChildSearch search_children(const ChainBounds& bounds, const ExtendedChain& chain, const Box2& box,
-                            const std::vector<int>& candidates, double leaf,
+                            const std::vector<int>& candidates, Vec2 leaf,
                             const RegionMask* within = nullptr, size_t crowded = kCrowdedCandidates,
-                            const SphereBvh* spheres = nullptr, double root_side = 0);
+                            const SphereBvh* spheres = nullptr, Vec2 root = {0, 0});
 
-// The box that a search aligned to a grid of `leaf` squares with a corner at `origin` covers
-// for `box`: root cells of a power of two leaves (about four across the box's larger side),
-// on that grid. Its leaves are then the grid's squares (the output pixels, when the grid is
-// the image's), so what is sampled per leaf is the pixel's own mean.
+// The box that a search aligned to a grid of `leaf` rectangles with a corner at `origin`
+// covers for `box`: root cells of a power of two leaves (about four across the box's larger
+// side), on that grid. Its leaves are then the grid's rectangles (the output pixels, when the
+// grid is the image's), so what is sampled per leaf is the pixel's own mean.
 struct AlignedBox {
   Box2 box;
-  double root_side = 0;
+  Vec2 root{0, 0};
 };
-AlignedBox aligned_search_box(const Box2& box, Vec2 origin, double leaf);
+AlignedBox aligned_search_box(const Box2& box, Vec2 origin, Vec2 leaf);
 
 }  // namespace catoptric

@@ -20,12 +20,13 @@
 
 namespace catoptric {
 
-inline constexpr double kDefaultPruneBudget = 4.0 / 255;
+inline constexpr double kDefaultPruneBudget = 2.0 / 255;
 
 class PruneBudget {
  public:
-  // `pixel`: side of an output pixel in image-plane units.
-  PruneBudget(double pixel, double budget = kDefaultPruneBudget);
+  // `pixel`: width and height of an output pixel in image-plane units; `origin`: a corner of
+  // the output's pixel grid (the image's lower left corner).
+  PruneBudget(Vec2 pixel, Vec2 origin, double budget = kDefaultPruneBudget);
   // A reflection of visible `area` within `box`, whose largest possible contribution to a
   // channel is `bound`: true (and charged to every pixel the box meets) when each keeps room.
   bool try_leave_out(const BBox2& box, double area, double bound);
@@ -34,7 +35,8 @@ class PruneBudget {
   double most_charged() const { return most_; }
 
  private:
-  double pixel_, budget_, most_ = 0;
+  Vec2 pixel_, origin_;
+  double budget_, most_ = 0;
   std::unordered_map<uint64_t, double> used_;
 };
 

@@ -85,8 +85,9 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
-                                       double tol, ChildRegionStats* stats, size_t lattice_cells,
-                                       const SphereBvh* spheres, size_t measured_leaves) {
+                                       double tol, Vec2 leaf, ChildRegionStats* stats,
+                                       size_t lattice_cells, const SphereBvh* spheres,
+                                       size_t measured_leaves) {
   std::vector<ChildRegion> out;
   ChildRegionStats local;
   ChildRegionStats& st = stats ? *stats : local;
@@ -99,16 +100,21 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   // The search's leaves are the squares of the output pixel grid (from the image's corner), so
   // that a leaf sampled for its colour (a limb estimate) is a pixel's own mean at the build's
   // size; the tracer's window is the search's box.
+  // A pixel much larger than the tolerance (a picture drawn far smaller than its scene) is
+  // searched in halves, quarters, ...: leaves of at most kMostLeafTols tol, so that the tracer
+  // gets its evidence as densely as the tolerance it traces to (at 32 tol it could not always
+  // reconcile its loops with the samples). They still tile the pixel exactly.
+  while (std::max(leaf.x, leaf.y) > kMostLeafTols * tol) leaf *= 0.5;
   const Box2 around{{pb.x0 - 2 * tol, pb.y0 - 2 * tol}, {pb.x1 + 2 * tol, pb.y1 + 2 * tol}};
-  const AlignedBox aligned = aligned_search_box(around, {-cam.half_width(), -cam.half_height()}, 4 * tol);
+  const AlignedBox aligned = aligned_search_box(around, {-cam.half_width(), -cam.half_height()}, leaf);
   const Box2& window = aligned.box;
   const ChainBounds chain_bounds(scene, cam, parent_string);
   const ExtendedChain chain(scene, cam, parent_string);
   // The mask over the parent's own box: the aligned one is up to twice as wide, and a cell
   // beyond the mask's box is judged by the mask's edge cells, which is conservative.
-  const RegionMask mask(parent_region, around, 4 * tol);
-  const ChildSearch search = search_children(chain_bounds, chain, window, candidates, 4 * tol, &mask,
-                                             kCrowdedCandidates, spheres, aligned.root_side);
+  const RegionMask mask(parent_region, around, std::min(leaf.x, leaf.y));
+  const ChildSearch search = search_children(chain_bounds, chain, window, candidates, leaf, &mask,
+                                             kCrowdedCandidates, spheres, aligned.root);
   st.culled += candidates.size() - search.candidates.size();
   st.cells += search.cells;
   std::vector<Box2> measured;  // the leaves of candidates left to be measured, or traced empty

@@ -67,16 +67,21 @@ struct ChildRegionStats {
 // parent_region, in sphere index order. Children whose bound is under `min_contribution` are
 // skipped. `weight` is the parent's mirror weight (1 for a base sphere), `remaining` the levels
 // left below the children. Regions are traced to `tol` (image-plane units). The search's leaves
-// are the squares of side 4 tol from the image's lower left corner (the output pixels).
+// are the `leaf` rectangles from the image's lower left corner: the output pixels (4 tol square
+// when the tolerance is a quarter of the output pixel; larger when the geometry is traced finer
+// than the output's pixel, as for a picture drawn smaller than its scene).
+// A pixel wider or taller than kMostLeafTols tol is searched in leaves of a half, a quarter, ...
+// of it, the largest that are at most that.
 // `measured_leaves` > 0: a candidate the search sees in at most that many leaves and in no
 // larger cell is not traced; the leaves it was seen in join stats->unresolved_leaves (the
 // search certified it absent from every other cell, so its region, if any, lies in those
 // leaves and the unresolved ones), for the caller to sample. Only for callers that sample them.
+inline constexpr double kMostLeafTols = 16;
 std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
                                        const Region& parent_region, double weight, int remaining,
                                        const ContributionBounds& bounds, double min_contribution,
-                                       double tol, ChildRegionStats* stats,
+                                       double tol, Vec2 leaf, ChildRegionStats* stats,
                                        size_t lattice_cells = kDefaultLatticeCells,
                                        const SphereBvh* spheres = nullptr,
                                        size_t measured_leaves = 0);

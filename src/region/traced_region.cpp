@@ -122,9 +122,9 @@ std::vector<Region> base_regions(const Scene& scene, const Camera& camera, const
   // itself, its leaves came out half a pixel across). The tracer keeps the window, so evidence
   // inside the aligned box but outside the window is dropped: there f >= 0 by the window's term.
   const AlignedBox aligned =
-      aligned_search_box(window, {-camera.half_width(), -camera.half_height()}, 4 * tol);
-  ChildSearch search = search_children(bounds, chain, aligned.box, all, 4 * tol, nullptr, kCrowdedCandidates,
-                                       nullptr, aligned.root_side);
+      aligned_search_box(window, {-camera.half_width(), -camera.half_height()}, Vec2(4 * tol));
+  ChildSearch search = search_children(bounds, chain, aligned.box, all, Vec2(4 * tol), nullptr, kCrowdedCandidates,
+                                       nullptr, aligned.root);
   const auto in_window = [&window](Vec2 p) {
     return p.x >= window.lo.x && p.x <= window.hi.x && p.y >= window.lo.y && p.y <= window.hi.y;
   };

@@ -44,6 +44,9 @@ struct PixelGrid {
       : width(width_px), height(height_px), w(half_w), h(half_h) {}
 
   double pixel_size() const { return 2.0 * h / height; }  // side of a pixel's square
+  // A pixel's width and height (they differ a little at a size not of the image's aspect).
+  Vec2 pixel_extent() const { return {2.0 * w / width, 2.0 * h / height}; }
+  Vec2 corner() const { return {-w, -h}; }  // the image's lower left corner
   // Centre of column i, row j (j from the top).
   double x_at(double i) const { return (2.0 * (i + 0.5) / width - 1.0) * w; }
   double y_at(double j) const { return (1.0 - 2.0 * (j + 0.5) / height) * h; }

@@ -91,6 +91,45 @@ TEST(CtmAccuracy, ImportedProteinAtImportsDefaults) {
   EXPECT_GT(estimates, 1000u);
 }
 
+// Drawn at 512 x 326, not its scene's aspect (800 x 510): the output pixels are rectangles,
+// and the CTM counts in them (docs/ctm.md, "The output's pixel and the tolerance"), so every
+// limb estimate, a leaf's measured mean, lies inside one output pixel. With square leaves of
+// the pixel's height they drifted across the columns by up to 0.65 px (97.98% within 4/255).
+TEST(CtmAccuracy, AtASizeOfAnotherAspectEachEstimateLiesInOnePixel) {
+  const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  const RenderRequest req = test::sized_request(scene, 512);
+  ASSERT_EQ(req.height, 326);
+  CtmOptions opt;
+  fit_to_output(opt, scene, req.width, req.height);
+  const Camera cam(scene);
+  const PixelGrid grid(req.width, req.height, cam.half_width(), cam.half_height());
+  ASSERT_GT(std::abs(grid.pixel_extent().x / grid.pixel_extent().y - 1), 1e-3);  // not square
+  const CtmResult r = ctm_build(scene, opt);
+  size_t estimates = 0, straddling = 0;
+  const double slack = 1e-9 * cam.half_height();  // the region grid's rounding
+  for (const CtmNode& n : r.nodes) {
+    if (!n.estimate) continue;
+    ++estimates;
+    const BBox2 b = n.visible.bbox();
+    const double i = std::floor(grid.col_of(0.5 * (b.x0 + b.x1))), j = std::floor(grid.row_of(0.5 * (b.y0 + b.y1)));
+    const double x0 = grid.x_at(i) - 0.5 * grid.pixel_extent().x, y1 = grid.y_at(j) + 0.5 * grid.pixel_extent().y;
+    straddling += b.x0 < x0 - slack || b.x1 > x0 + grid.pixel_extent().x + slack ||
+                  b.y1 > y1 + slack || b.y0 < y1 - grid.pixel_extent().y - slack;
+  }
+  EXPECT_GT(estimates, 1000u);
+  EXPECT_EQ(straddling, 0u) << "of " << estimates << " estimates";
+}
+
+// A thumbnail of the protein: at 128 and 64 px every pixel holds several atoms' limbs, each
+// reflecting its neighbours; traced to the scene's tolerance, counted in the thumbnail's pixels,
+// its estimates refined to the tolerance's scale (docs/ctm.md). With estimates refined once
+// only, 64 px had 98.36% within 4/255.
+TEST(CtmAccuracy, ThumbnailsOfAProteinMeetTheBar) {
+  const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  expect_bar("3al1 at 128", ctm_against_rt(scene, 128));
+  expect_bar("3al1 at 64", ctm_against_rt(scene, 64));
+}
+
 // Every component of every cell is an outer loop (counter-clockwise) with its holes: Clipper's
 // tree put a hole at the top where the limb estimates' pixel squares meet at a corner, and
 // components() made it a component of its own, painted over its estimate (a pixel of 3AL1
@@ -104,13 +143,15 @@ TEST(CtmAccuracy, CellComponentsAreOuterLoopsWithTheirHoles) {
       ++components;
       const std::vector<Polygon> loops = piece.loops();
       ASSERT_FALSE(loops.empty());
-      double area = 0;
+      // Twice the area, exactly, in the region's grid steps (degenerate loops: 0).
+      __int128 area = 0;
       const Polygon& outer = loops.front();
+      const Grid& g = piece.grid();
       for (size_t k = 0; k < outer.size(); ++k) {
         const Vec2 a = outer[k], b = outer[(k + 1) % outer.size()];
-        area += a.x * b.y - b.x * a.y;
+        area += __int128(g.to_fixed(a.x)) * g.to_fixed(b.y) - __int128(g.to_fixed(b.x)) * g.to_fixed(a.y);
       }
-      EXPECT_GE(area, 0) << "node " << i << ": a component whose first loop is a hole";  // (degenerate loops: 0)
+      EXPECT_GE(double(area), 0) << "node " << i << ": a component whose first loop is a hole";
     }
   EXPECT_GT(components, 10000u);
   const ImageDiff d = ctm_against_rt(scene, 512);

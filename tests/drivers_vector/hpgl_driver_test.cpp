@@ -266,7 +266,9 @@ TEST(VectorHpgl, EachEdgeDrawnOnce) {
 // Limb estimates (docs/ctm.md) are pieces of their mirror's cell, not edges of the picture: the
 // plot of five-balls with them draws what the plot without them draws (its pen-down length
 // within 0.5%), not a row of small boxes along every limb. (Small reflections are searched in
-// both: sampled instead, their own reflections would not be drawn, and the plot is shorter.)
+// both: sampled instead, their own reflections would not be drawn, and the plot is shorter.
+// The estimates take room in the pixel budget, so a small reflection the budget lets go
+// without them may be built with them: their outlines are counted out.)
 TEST(VectorHpgl, LimbEstimatesAreNoEdges) {
   const Scene s = load_scene_file(source_path("samples/five-balls.json")).scene;
   CtmOptions with, without;
@@ -274,7 +276,18 @@ TEST(VectorHpgl, LimbEstimatesAreNoEdges) {
   // Every reflection traced in both (measured ones would be estimates only in `with`).
   with.measure_below_px = without.measure_below_px = 0;
   without.estimate_samples = 0;
-  const forest::Forest a = ctm_to_forest(s, ctm_build(s, with)), b = ctm_to_forest(s, ctm_build(s, without));
+  const CtmResult ra = ctm_build(s, with), rb = ctm_build(s, without);
+  const forest::Forest a = ctm_to_forest(s, ra), b = ctm_to_forest(s, rb);
+  // The perimeter (in plotter units) of the reflections built only with estimates.
+  std::set<std::vector<int>> built_without;
+  for (const CtmNode& n : rb.nodes) built_without.insert(n.string);
+  double extra = 0;
+  for (const CtmNode& n : ra.nodes)
+    if (!n.estimate && !built_without.count(n.string))
+      for (const Polygon& loop : n.visible.loops())
+        for (size_t k = 0; k < loop.size(); ++k) extra += glm::length(loop[(k + 1) % loop.size()] - loop[k]);
+  // A4 landscape, the picture fitted (as the discs fixture above).
+  extra *= std::min(11880 / (2 * a.camera.half_width), 8400 / (2 * a.camera.half_height));
   size_t estimates = 0;
   for (uint32_t n = 0; n < a.nodes.size(); ++n) estimates += a.is_estimate(n);
   ASSERT_GT(estimates, 10u);
@@ -285,8 +298,8 @@ TEST(VectorHpgl, LimbEstimatesAreNoEdges) {
     return sum;
   };
   const double la = length(a, "with"), lb = length(b, "without");
-  EXPECT_NEAR(la / lb, 1.0, 0.005) << estimates << " estimates";
-  std::printf("  pen-down length %.0f units with %zu estimates, %.0f without\n", la, estimates, lb);
+  EXPECT_NEAR(la / (lb + extra), 1.0, 0.005) << estimates << " estimates";
+  std::printf("  pen-down length %.0f units with %zu estimates, %.0f without (and %.0f of reflections built only with them)\n", la, estimates, lb, extra);
 }
 
 TEST(VectorHpgl, PensFollowReflectionLevels) {

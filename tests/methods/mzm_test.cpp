@@ -49,9 +49,11 @@ TEST(MzmSampling, SmallReflectionsAreMarkedAndNotSearched) {
   const PixelGrid grid(512, 320, Camera(s).half_width(), Camera(s).half_height());
   o.tol = default_region_tol(s, grid) / 4;
   o.max_depth = s.max_depth;
-  o.min_area = grid.pixel_size() * grid.pixel_size();
+  o.pixel = grid.pixel_extent();
+  o.pixel_origin = grid.corner();
+  o.search_leaf = Vec2(4 * o.tol);  // as mzm searches
   o.exact_siblings = false;
-  o.sample_below_area = 4 * o.min_area;
+  o.sample_below_area = 4 * o.min_area();
   const ReflectionTree t = build_reflection_tree(s, o);
   size_t sampled = 0, searched = 0;
   for (const Subtree& st : t.bases)

@@ -48,7 +48,7 @@ void for_each_mirror(const Scene& scene, const std::vector<int>& mirrors, F f) {
     for (int s = 0; s < int(scene.spheres.size()); ++s)
       if (s != m) candidates.push_back(s);
     f(m, [&](size_t crowded, const SphereBvh* spheres) {
-      return search_children(bounds, chain, image, candidates, leaf, nullptr, crowded, spheres);
+      return search_children(bounds, chain, image, candidates, Vec2(leaf), nullptr, crowded, spheres);
     });
   }
 }
@@ -128,14 +128,16 @@ TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
   EXPECT_GE(t.evidence_with, t.evidence_without);
 }
 
-// The aligned box (aligned_search_box): it covers the box asked for, and its roots are a power
-// of two leaves on the grid from the origin, about four across (that the leaves child_regions
-// hands on are the grid's squares: MeasuredChildren).
-TEST(ChildSearch, AlignedBoxLeavesAreTheGridsSquares) {
+// The aligned box (aligned_search_box): it covers the box asked for, and its roots are the same
+// power of two leaves on both axes, on the grid from the origin, about four across (that the
+// leaves child_regions hands on are the grid's rectangles: MeasuredChildren). Leaves are
+// rectangles as a picture drawn at a size not of its scene's aspect has (up to a few percent).
+TEST(ChildSearch, AlignedBoxLeavesAreTheGridsRectangles) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1, 1), size(-3, 0.3);
+  std::uniform_real_distribution<double> u(-1, 1), size(-3, 0.3), aspect(0.97, 1.03);
   for (int t = 0; t < 2000; ++t) {
-    const double leaf = std::pow(10.0, size(rng) - 1);
+    const double side = std::pow(10.0, size(rng) - 1);
+    const Vec2 leaf{side, t % 2 ? side : side * aspect(rng)};
     const Vec2 origin{u(rng), u(rng)};
     const Vec2 lo{u(rng), u(rng)};
     const Vec2 hi = lo + Vec2(std::pow(10.0, size(rng)), std::pow(10.0, size(rng)));
@@ -144,13 +146,14 @@ TEST(ChildSearch, AlignedBoxLeavesAreTheGridsSquares) {
     ASSERT_LE(a.box.lo.y, lo.y);
     ASSERT_GE(a.box.hi.x, hi.x);
     ASSERT_GE(a.box.hi.y, hi.y);
-    const double k = std::log2(a.root_side / leaf);
+    const double k = std::log2(a.root.x / leaf.x);
     ASSERT_NEAR(k, std::round(k), 1e-9);
+    ASSERT_NEAR(a.root.y / leaf.y, a.root.x / leaf.x, 1e-9 * a.root.x / leaf.x);
     const double larger = std::max(hi.x - lo.x, hi.y - lo.y);
-    ASSERT_GE(a.root_side, larger / 4 * (1 - 1e-12));
-    ASSERT_TRUE(a.root_side == leaf || a.root_side < larger / 2);
-    for (double v : {(a.box.lo.x - origin.x) / a.root_side, (a.box.lo.y - origin.y) / a.root_side,
-                     (a.box.hi.x - a.box.lo.x) / a.root_side, (a.box.hi.y - a.box.lo.y) / a.root_side})
+    ASSERT_GE(std::max(a.root.x, a.root.y), larger / 4 * (1 - 1e-12));
+    ASSERT_TRUE(a.root == leaf || std::max(a.root.x, a.root.y) < larger / 2);
+    for (double v : {(a.box.lo.x - origin.x) / a.root.x, (a.box.lo.y - origin.y) / a.root.y,
+                     (a.box.hi.x - a.box.lo.x) / a.root.x, (a.box.hi.y - a.box.lo.y) / a.root.y})
       ASSERT_NEAR(v, std::round(v), 1e-6);
   }
 }

@@ -45,10 +45,10 @@ void check_scene(const Scene& scene, size_t k, size_t max_nodes, Totals& t, cons
     const int remaining = all.max_depth - node.level - 1;
     ChildRegionStats traced_stats, measured_stats;
     const std::vector<ChildRegion> traced = child_regions(scene, cam, node.string, node.visible, node.weight, remaining,
-                                                          bounds, all.min_contribution, tol, &traced_stats);
+                                                          bounds, all.min_contribution, tol, Vec2(leaf), &traced_stats);
     const std::vector<ChildRegion> measured =
         child_regions(scene, cam, node.string, node.visible, node.weight, remaining, bounds, all.min_contribution, tol,
-                      &measured_stats, kDefaultLatticeCells, nullptr, k);
+                      Vec2(leaf), &measured_stats, kDefaultLatticeCells, nullptr, k);
     EXPECT_EQ(traced_stats.measured, 0u);
     std::map<int, const ChildRegion*> kept;
     for (const ChildRegion& c : measured) kept[c.sphere] = &c;
@@ -136,7 +136,7 @@ TEST(MeasuredChildren, LeavesNotHandedOnShowOnlyBuiltChildren) {
       const int remaining = o.max_depth - node.level - 1;
       ChildRegionStats st;
       const std::vector<ChildRegion> built = child_regions(scene, cam, node.string, node.visible, node.weight,
-                                                           remaining, bounds, o.min_contribution, forest.tol, &st,
+                                                           remaining, bounds, o.min_contribution, forest.tol, Vec2(4 * forest.tol), &st,
                                                            kDefaultLatticeCells, &bvh, kMeasureBelowPixels);
       std::vector<bool> is_built(scene.spheres.size(), false);
       for (const ChildRegion& c : built) is_built[size_t(c.sphere)] = true;

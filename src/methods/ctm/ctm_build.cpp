@@ -30,10 +30,12 @@ class Builder {
         mirrors_(scene, opt.max_depth >= 0 ? opt.max_depth : scene.max_depth) {
     pixel_ = 2 * cam_.half_height() / scene.height;
     tol_ = opt.tol > 0 ? opt.tol : quarter_pixel_tol(cam_.half_height(), scene.height);
-    out_pixel_ = 4 * tol_;
+    out_pixel_ = opt.pixel.x > 0 && opt.pixel.y > 0 ? opt.pixel : Vec2(4 * tol_);
+    pixel_area_ = out_pixel_.x * out_pixel_.y;
+    corner_ = {-cam_.half_width(), -cam_.half_height()};
     depth_ = opt.max_depth >= 0 ? opt.max_depth : scene.max_depth;
     opt_ = opt;
-    budget_ = PruneBudget(out_pixel_, opt.prune_budget);
+    budget_ = PruneBudget(out_pixel_, corner_, opt.prune_budget);
   }
 
   CtmResult run() {
@@ -132,18 +134,24 @@ class Builder {
     // Smaller than the output can show in detail: the region sampled per output pixel instead.
     if (opt_.sample_below_px > 0 && opt_.estimate_samples > 0 &&
         scene_.spheres[parent.string[0]].reflectance > 0 &&
-        parent.visible.area() < opt_.sample_below_px * out_pixel_ * out_pixel_) {
+        parent.visible.area() < opt_.sample_below_px * pixel_area_) {
+      // The output pixels its box meets, on the image's pixel grid.
       const BBox2 b = parent.visible.bbox();
-      for (double y = b.y0; y < b.y1; y += out_pixel_)
-        for (double x = b.x0; x < b.x1; x += out_pixel_)
-          batch.open_leaves.push_back({{x, y}, {x + out_pixel_, y + out_pixel_}});
+      const Vec2 p = out_pixel_;
+      const long i0 = long(std::floor((b.x0 - corner_.x) / p.x)), i1 = long(std::ceil((b.x1 - corner_.x) / p.x));
+      const long j0 = long(std::floor((b.y0 - corner_.y) / p.y)), j1 = long(std::ceil((b.y1 - corner_.y) / p.y));
+      for (long j = j0; j < j1; ++j)
+        for (long i = i0; i < i1; ++i) {
+          const Vec2 lo{corner_.x + double(i) * p.x, corner_.y + double(j) * p.y};
+          batch.open_leaves.push_back({lo, lo + p});
+        }
       batch.stats.sampled = 1;
       return batch;
     }
     ChildRegionStats cs;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, parent.string, parent.visible, parent.weight, depth_ - parent.level - 1,
-                      bounds_, opt_.min_contribution, tol_, &cs, opt_.lattice_cells, &spheres_,
+                      bounds_, opt_.min_contribution, tol_, out_pixel_, &cs, opt_.lattice_cells, &spheres_,
                       opt_.estimate_samples > 0 ? opt_.measure_below_px : 0);
     CtmLevelStats& st = batch.stats;
     st.possible = cs.possible;
@@ -197,7 +205,7 @@ class Builder {
         ++st.empty;
         continue;
       }
-      if (area < opt_.min_area_px * out_pixel_ * out_pixel_ && budget_.try_leave_out(region.bbox(), area, bound)) {
+      if (area < opt_.min_area_px * pixel_area_ && budget_.try_leave_out(region.bbox(), area, bound)) {
         ++st.pruned_area;
         continue;
       }
@@ -215,7 +223,7 @@ class Builder {
   // level's slowest node then starts at once instead of last.
   double child_work(size_t i) const {
     if (result_.nodes[i].estimate) return 0;  // it has no children
-    return result_.nodes[i].visible.bbox().area() / (out_pixel_ * out_pixel_);
+    return result_.nodes[i].visible.bbox().area() / pixel_area_;
   }
   // What sampling one open leaf costs, in the same units.
   static constexpr double kLeafWork = 1;
@@ -274,6 +282,7 @@ class Builder {
     const CellColour shade = phong ? chain_cell_colour(scene_, cam_, node.string, depth_) : flat;
     LimbEstimateOptions eo;
     eo.samples = opt_.estimate_samples;
+    eo.min_spacing = 2 * tol_;
     return limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves, shade, eo);
   }
 
@@ -316,17 +325,25 @@ class Builder {
   Camera cam_;
   Grid grid_;
   CtmOptions opt_;
-  double pixel_ = 0, tol_ = 0, out_pixel_ = 0;
+  double pixel_ = 0, tol_ = 0, pixel_area_ = 0;
+  Vec2 out_pixel_{0, 0}, corner_{0, 0};  // the output pixel and its grid's corner
   int depth_ = 0;
   ContributionBounds bounds_;
   SphereBvh spheres_{scene_.spheres};  // for the search's crowded leaves
   MirrorSampler mirrors_;  // samples the open leaves (limb estimates)
-  PruneBudget budget_{1.0};
+  PruneBudget budget_{Vec2(1.0), Vec2(0.0)};
   Region image_;
   CtmResult result_;
 };
 
 }  // namespace
+
+void fit_to_output(CtmOptions& opt, const Scene& scene, int width, int height) {
+  const Camera cam(scene);
+  const PixelGrid pixels(width, height, cam.half_width(), cam.half_height());
+  if (opt.tol <= 0) opt.tol = default_region_tol(scene, pixels);
+  opt.pixel = glm::max(pixels.pixel_extent(), Vec2(4 * opt.tol));
+}
 
 CtmResult ctm_build(const Scene& scene, const CtmOptions& options) { return Builder(scene, options).run(); }
 

@@ -31,6 +31,12 @@ namespace catoptric {
 struct CtmOptions {
   double tol = 0;           // geometric tolerance, image-plane units; 0: a quarter pixel of the
                             // scene's image size (of 256 rows if it is smaller: quarter_pixel_tol)
+  // The output pixel's width and height, image-plane units, on the grid from the image's lower
+  // left corner: what the pruning, the cell search's leaves, the limb estimates and the prune
+  // budget count in. 0: a 4 tol square (the pixel the tolerance is a quarter of). Larger when
+  // the geometry is traced finer than the output's pixel (a picture drawn smaller than its
+  // scene); not square at a size not of the scene's aspect.
+  Vec2 pixel{0, 0};
   int max_depth = -1;       // -1: the scene's
   double min_area_px = 1.0; // prune visible regions smaller than this many output pixels
   double min_contribution = 0.5 / 255;  // prune subtrees that cannot change a channel by more
@@ -104,5 +110,10 @@ struct CtmResult {
 };
 
 CtmResult ctm_build(const Scene& scene, const CtmOptions& options);
+
+// The options for a forest drawn at width x height pixels: tol, unless set, the region methods'
+// default for that size (default_region_tol: a quarter of the finer of its pixel and the
+// scene's), and `pixel` its pixel (at least 4 tol).
+void fit_to_output(CtmOptions& options, const Scene& scene, int width, int height);
 
 }  // namespace catoptric

@@ -9,6 +9,7 @@ namespace catoptric {
 void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& options, RowSink& sink,
                 CtmResult* stats) {
   CtmOptions opt = options;
+  if (opt.pixel.x <= 0 || opt.pixel.y <= 0) fit_to_output(opt, scene, req.width, req.height);
   if (req.max_depth >= 0) opt.max_depth = req.max_depth;
   opt.progress = req.progress;
   CtmResult ctm = ctm_build(scene, opt);

@@ -7,7 +7,8 @@
 
 namespace catoptric {
 
-// Renders through the CTM; `ctm` receives the build's statistics if given.
+// Renders through the CTM at the request's size (options without a pixel are fitted to it:
+// fit_to_output); `stats` receives the build's statistics if given.
 void render_ctm(const Scene& scene, const RenderRequest& request, const CtmOptions& options,
                 RowSink& sink, CtmResult* stats = nullptr);
 

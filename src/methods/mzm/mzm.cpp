@@ -67,6 +67,7 @@ class ZBufferRenderer {
     // along each sample's mirror ray instead (beyond_, with the levels left).
     TreeOptions to = tree_options(setup_, req, false, "mzm: reflections");
     to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
+    to.search_leaf = Vec2(4 * setup_.tol);  // its samples' spacing, at the default tolerance
     tree_ = build_reflection_tree(scene, to);
     // The refinement renders one pixel at a time: each node's loops and box on the fine grid
     // are taken once here, not per pixel.

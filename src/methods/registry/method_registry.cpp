@@ -14,9 +14,7 @@ namespace {
 
 void render_ctm_method(const Scene& scene, const RenderRequest& req, RowSink& sink) {
   CtmOptions opt;
-  const Camera cam(scene);
-  opt.tol = req.tol > 0 ? req.tol
-                        : default_region_tol(scene, PixelGrid(req.width, req.height, cam.half_width(), cam.half_height()));
+  opt.tol = req.tol;  // 0: render_ctm fits it to the size
   opt.threads = req.threads;
   render_ctm(scene, req, opt, sink);
 }

@@ -78,10 +78,14 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     int m = take(n);
     // Samples that disagree by more than `refine_spread` (a reflection's edge or a sliver
     // through the leaf): the mean again from twice as many per side, which halves the error of
-    // an edge's share.
-    const Rgb spread = hi - lo;
-    if (opt.refine_spread > 0 && count > 1 && std::max({spread.x, spread.y, spread.z}) > opt.refine_spread)
-      m = take(2 * n);
+    // an edge's share; again while the spacing is above `min_spacing`.
+    const double side = std::max(leaf.hi.x - leaf.lo.x, leaf.hi.y - leaf.lo.y);
+    for (int refined = 0; opt.refine_spread > 0 && count > 1; ++refined) {
+      const Rgb spread = hi - lo;
+      if (std::max({spread.x, spread.y, spread.z}) <= opt.refine_spread) break;
+      if (refined > 0 && (side / m <= opt.min_spacing || m > kMostRefinedSamples / 2)) break;
+      m = take(2 * m);
+    }
     if (count == 0) continue;
     const Rgb total = sum / double(count), change = (sum - shown) / double(count);
     // What the estimate changes in the leaf's pixel: the change over the leaf's share in the cell.

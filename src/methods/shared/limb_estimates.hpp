@@ -41,6 +41,8 @@ struct LimbEstimate {
 inline constexpr int kEstimateSamples = 4;
 // The spread of a leaf's samples above which it is sampled again, twice as finely.
 inline constexpr double kRefineSpread = 16.0 / 255;
+// The most samples per side a refined leaf takes.
+inline constexpr int kMostRefinedSamples = 16;
 
 struct LimbEstimateOptions {
   int samples = kEstimateSamples;       // N: N x N samples per leaf
@@ -50,6 +52,11 @@ struct LimbEstimateOptions {
   // A leaf whose samples' colours span more than this in a channel is sampled again at 2N x 2N
   // (docs/ctm.md, "Limb estimates"); 0: never.
   double refine_spread = kRefineSpread;
+  // Where the samples still disagree, the leaf is sampled again, twice as finely each time,
+  // while its sample spacing is above this (image-plane units), up to kMostRefinedSamples per side: a leaf much
+  // larger than the geometry's tolerance (a picture drawn far smaller than its scene) holds
+  // more detail than 2N x 2N samples average. 0: once.
+  double min_spacing = 0;
 };
 
 // The node at an image point: `own`, its chain's own colour there, and `shown`, what its cell

@@ -71,7 +71,7 @@ class TreeBuilder {
     Region r = base_[s].intersect(image_);
     if (r.empty()) return st;
     st.nodes.push_back(make_node({s}, nullptr, std::move(r)));
-    PruneBudget budget(std::sqrt(opt_.min_area));
+    PruneBudget budget(opt_.pixel, opt_.pixel_origin);
     expand(st, 0, budget);
     return st;
   }
@@ -102,7 +102,7 @@ class TreeBuilder {
     {
       const TreeNode& p = st.nodes[i];
       kids = child_regions(scene_, cam_, p.string, p.paint, p.weight, opt_.max_depth - p.level - 1,
-                           bounds_, opt_.min_contribution, opt_.tol, &search, kDefaultLatticeCells, &spheres_,
+                           bounds_, opt_.min_contribution, opt_.tol, opt_.search_leaf.x > 0 ? opt_.search_leaf : opt_.pixel, &search, kDefaultLatticeCells, &spheres_,
                            opt_.estimate_samples > 0 && opt_.exact_siblings ? opt_.measure_below_px : 0);
       if (opt_.exact_siblings) subtract_hidden_by_siblings(scene_, cam_, p.string, kids);
     }
@@ -112,7 +112,7 @@ class TreeBuilder {
       // budget is the subtree's own: where another base sphere is in front, this one's errors
       // do not show, so per pixel they add up to no more than one budget.
       const double area = k.region.area();
-      if (area < opt_.min_area && budget.try_leave_out(k.region.bbox(), area, k.bound)) continue;
+      if (area < opt_.min_area() && budget.try_leave_out(k.region.bbox(), area, k.bound)) continue;
       TreeNode child =
           make_node(child_string(k.sphere, st.nodes[i].string), &st.nodes[i], std::move(k.region));
       st.nodes.push_back(std::move(child));

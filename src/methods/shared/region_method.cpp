@@ -13,10 +13,10 @@ MethodSetup method_setup(const Scene& scene, const RenderRequest& req) {
   const Camera cam(scene);
   MethodSetup m;
   m.pixels = PixelGrid(req.width, req.height, cam.half_width(), cam.half_height());
-  const double pixel = m.pixels.pixel_size();
   m.tol = req.tol > 0 ? req.tol : default_region_tol(scene, m.pixels);
   m.max_depth = req.max_depth >= 0 ? req.max_depth : scene.max_depth;
-  m.pixel_area = pixel * pixel;
+  m.pixel = m.pixels.pixel_extent();
+  m.pixel_area = m.pixel.x * m.pixel.y;
   return m;
 }
 
@@ -25,7 +25,8 @@ TreeOptions tree_options(const MethodSetup& setup, const RenderRequest& req, boo
   TreeOptions opt;
   opt.tol = setup.tol;
   opt.max_depth = setup.max_depth;
-  opt.min_area = setup.pixel_area;
+  opt.pixel = setup.pixel;
+  opt.pixel_origin = setup.pixels.corner();
   opt.exact_siblings = exact_siblings;
   opt.threads = req.threads;
   opt.progress = req.progress;

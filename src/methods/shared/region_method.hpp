@@ -9,8 +9,10 @@ namespace catoptric {
 
 // The default geometric tolerance of every region method, the CTM's included when it renders at
 // a size: a quarter of the output pixel or of the scene's own pixel, whichever is finer. A
-// picture drawn smaller than the scene still traces the scene's reflections: hundreds of
-// sub-pixel reflections (the molecule) add up to more than the bar allows when traced coarser.
+// picture drawn smaller than the scene still traces the scene's outlines: hundreds of small,
+// high-contrast ones (3AL1) put more pixels off than the bar allows when traced coarser. What
+// is pruned, searched and estimated is counted in the output's pixel (MethodSetup::pixel,
+// CtmOptions::pixel; docs/ctm.md, "The output's pixel and the tolerance").
 // A picture drawn larger is traced at its own pixel: the scene's would put its boundaries up to
 // 3/16 of a scene pixel off, several output pixels at 8 times the size.
 //
@@ -30,11 +32,13 @@ inline double quarter_pixel_tol(double half_height, int rows) {
 }
 
 // The settings every region method shares: the output pixel grid, tol (RenderRequest::tol, or
-// default_region_tol), max_depth (the request's or the scene's), the area of an output pixel.
+// default_region_tol), max_depth (the request's or the scene's), an output pixel's width and
+// height and its area.
 struct MethodSetup {
   PixelGrid pixels{1, 1, 1, 1};
   double tol = 0;
   int max_depth = 0;
+  Vec2 pixel{0, 0};
   double pixel_area = 0;
 };
 MethodSetup method_setup(const Scene& scene, const RenderRequest& request);

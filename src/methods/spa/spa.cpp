@@ -58,8 +58,8 @@ class Sweep {
         st_(stats),
         depth_(req.max_depth >= 0 ? req.max_depth : scene.max_depth),
         bounds_(scene, depth_),
-        min_area_(pix_.pixel_size() * pix_.pixel_size()),
-        budget_(pix_.pixel_size()),
+        min_area_(pix_.pixel_extent().x * pix_.pixel_extent().y),
+        budget_(pix_.pixel_extent(), pix_.corner()),
         phong_(scene.shading == Shading::kPhong),
         progress_(req.progress),
         threads_(resolve_threads(req.threads)),
@@ -162,7 +162,7 @@ class Sweep {
     Children out;
     std::vector<ChildRegion> cands =
         child_regions(scene_, cam_, n.string, n.visible, n.weight, depth_ - n.level - 1, bounds_,
-                      kMinContribution, tol_, &out.cs, kDefaultLatticeCells, &spheres_,
+                      kMinContribution, tol_, pix_.pixel_extent(), &out.cs, kDefaultLatticeCells, &spheres_,
                       kMeasureBelowPixels);
     subtract_hidden_by_siblings(scene_, cam_, n.string, cands);
     for (size_t i = 0; i < cands.size(); ++i) {
