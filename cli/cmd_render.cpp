@@ -54,8 +54,9 @@ int render_through_driver(RenderArgs& a) {
   copt.max_depth = a.depth;
   copt.threads = a.threads;
   copt.progress = !a.quiet;
-  // A raster driver draws the subdivision view alone (raster/band_render.hpp).
+  // A raster driver draws the subdivision view alone (raster/band_render.hpp), at its size.
   const ForestUse use = info.raster ? ForestUse::kRaster : ForestUse::kDrawing;
+  if (info.raster) copt.measure_below_px = kRasterMeasureBelowPixels;
   forest::MemoryForestSource source(ctm_to_forest(scene, ctm_build(scene, copt), copt.threads, use));
   OutputFile out(a.out);
   info.draw(source, opt, out);

@@ -53,6 +53,7 @@ TEST(CliBuild, BadInputExitsTwoAndLeavesNoCpf) {
       {"build " + kTwo + " -o " + out + " --depth 17", "--depth"},
       {"build " + kTwo + " -o " + out + " --tol -0.5", "--tol"},
       {"build " + kTwo + " -o " + out + " --threads -1", "--threads"},
+      {"build " + kTwo + " -o " + out + " --size 12q", "--size"},
       {"build " + kTwo + " -o " + dir + "/no/such/dir/f.cpf", "no/such/dir"},
   };
   for (const Case& c : cases) {
@@ -158,6 +159,29 @@ TEST(CliRender, SpaFromTheCommandLine) {
   const auto bad = run_cli("render " + kTwo + " --method spa -o " + dir + "/x.png --size 100x100");
   EXPECT_EQ(bad.exit_code, 2);
   expect_nothing_left(dir, dir + "/x.png", "spa with a bad size");
+}
+
+// `build --size WxH` builds for that size (docs/ctm.md, "The output's pixel and the
+// tolerance"): with the raster's measuring below (16 pixels), its file drawn at that size is
+// `render --method ctm --size WxH` byte for byte; and the molecule, drawn at a quarter of its
+// scene's size, keeps fewer reflections than for its own size, since it prunes in the larger
+// pixel.
+TEST(CliBuild, SizeBuildsForThatSize) {
+  const std::string dir = test::temp_dir();
+  const std::string json = test::source_path("samples/molecule.json");
+  ASSERT_EQ(run_cli("build " + json + " --size 256x160 --measure-below 16 -o " + dir + "/s.cpf -q").exit_code, 0);
+  ASSERT_EQ(run_cli("draw " + dir + "/s.cpf --size 256x160 -o " + dir + "/s.ppm -q").exit_code, 0);
+  ASSERT_EQ(run_cli("render " + json + " --method ctm --size 256x160 -o " + dir + "/r.ppm -q").exit_code, 0);
+  EXPECT_TRUE(test::read_file(dir + "/s.ppm") == test::read_file(dir + "/r.ppm"));
+  ASSERT_EQ(run_cli("build " + json + " --size 256x160 -o " + dir + "/small.cpf -q").exit_code, 0);
+  ASSERT_EQ(run_cli("build " + json + " -o " + dir + "/own.cpf -q").exit_code, 0);
+  const auto nodes = [&](const std::string& f) {
+    const std::string text = run_cli("info " + dir + "/" + f).out;
+    const size_t at = text.find("\nnodes: ");
+    return at == std::string::npos ? 0L : std::stol(text.substr(at + 8));
+  };
+  EXPECT_GT(nodes("small.cpf"), 100);
+  EXPECT_LT(nodes("small.cpf"), nodes("own.cpf") / 2);
 }
 
 TEST(CliBuild, CpfBytesDoNotDependOnTheThreadCount) {

@@ -22,8 +22,15 @@ namespace {
 
 using test::expect_bar;
 
+// The options `render --method ctm` builds with (a raster at the build's size).
+CtmOptions raster_options() {
+  CtmOptions o;
+  o.measure_below_px = kRasterMeasureBelowPixels;
+  return o;
+}
+
 ImageDiff ctm_against_rt(const Scene& scene, int size, int depth = -1, CtmResult* stats = nullptr,
-                         const CtmOptions& options = CtmOptions{}) {
+                         const CtmOptions& options = raster_options()) {
   RenderRequest req = test::sized_request(scene, size);
   req.max_depth = depth;
   Image ctm(req.width, req.height);

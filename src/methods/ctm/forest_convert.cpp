@@ -187,6 +187,11 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
       cells[i].push_back(make_patch(uint32_t(i), cell_loops[i][k], cell_vertices[i][k], ctm.cell_colour[i], shared,
                                     f.chains, field ? &total : nullptr, &mesh, trapezoids, expand_meshes));
   });
+  size_t cell_patches = 0;
+  for (const std::vector<forest::Patch>& c : cells) cell_patches += c.size();
+  f.nodes.reserve(ctm.nodes.size());
+  f.additive.reserve(ctm.nodes.size());
+  f.subdivision.reserve(cell_patches);
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     const CtmNode& n = ctm.nodes[i];
     forest::Node fn;

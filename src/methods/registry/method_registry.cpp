@@ -15,6 +15,7 @@ namespace {
 void render_ctm_method(const Scene& scene, const RenderRequest& req, RowSink& sink) {
   CtmOptions opt;
   opt.tol = req.tol;  // 0: render_ctm fits it to the size
+  opt.measure_below_px = kRasterMeasureBelowPixels;
   opt.threads = req.threads;
   render_ctm(scene, req, opt, sink);
 }

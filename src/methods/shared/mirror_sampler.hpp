@@ -18,6 +18,10 @@ inline constexpr double kSampleBelowPixels = 4;
 // limb estimates' samples), not traced, by the CTM (CtmOptions::measure_below_px; 0: every
 // reflection seen is traced), mpa and spa.
 inline constexpr size_t kMeasureBelowPixels = 4;
+// The same for a forest drawn straight to a raster at its build's size (render --method ctm, a
+// raster driver): there a reflection seen in a few pixels shows as those pixels' means and
+// nothing more, so it is measured up to 16 (docs/ctm.md, "Reflections seen in a few pixels").
+inline constexpr size_t kRasterMeasureBelowPixels = 16;
 
 class MirrorSampler {
  public:
