@@ -69,6 +69,20 @@ class Search {
     std::vector<int> open;
     const Vec2 centre{0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1)};
     const BundleCone cone = bounds_.cone(cb);
+    // A cell two leaves across that the cone test leaves crowded is crowded whatever its gap
+    // bounds say: at that size they decide almost nothing (docs/region-culling.md, "Crowded
+    // cells"), so its leaves are sampled for every candidate the cone may reach.
+    const size_t cone_crowded = std::max(crowded_, kConeCrowded);
+    if (above_leaf(c) && !above_leaf(c, 2) && c.live.size() > cone_crowded) {
+      std::vector<int> reach;
+      for (int k : c.live)
+        if (bounds_.may_reach(cone, cand_[k])) reach.push_back(k);
+      if (reach.size() > cone_crowded) {
+        ++out_.crowded_cells, ++out_.cone_crowded_cells;
+        sample_down(c, reach);
+        return;
+      }
+    }
     for (int k : c.live) {
       if (!bounds_.may_reach(cone, cand_[k])) continue;  // X certainly not seen: the cheap test
       const ChainBounds::GapBounds gb = bounds_.gap(cb, cand_[k]);

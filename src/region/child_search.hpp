@@ -49,6 +49,7 @@ struct ChildSearch {
   size_t cells = 0;                           // quadtree cells evaluated
   size_t leaves = 0;
   size_t crowded_cells = 0;  // cells whose leaves were sampled without bounds (see below)
+  size_t cone_crowded_cells = 0;  // of which crowded by the cone test alone (kConeCrowded)
   std::vector<Box2> open_leaves;  // the leaves where some candidate is unresolved, once each
   // The spheres unresolved in open leaf i: open_spheres[open_begin[i] .. open_begin[i + 1]).
   std::vector<int> open_spheres;
@@ -59,6 +60,9 @@ struct ChildSearch {
 // its leaves sampled directly, without bounds of their own (docs/region-culling.md, "Crowded
 // cells").
 inline constexpr size_t kCrowdedCandidates = 2;
+// Such a cell in which more than this many candidates pass the cone test is sampled so without
+// its gap bounds being computed at all (or more than `crowded`, if that is larger).
+inline constexpr size_t kConeCrowded = 16;
 
 // `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell
 // size at which sampling starts (the output pixel: its width and height, which differ a little

@@ -31,7 +31,7 @@ std::set<LeafKey> leaf_set(const std::vector<Box2>& leaves) {
 }
 
 struct Totals {
-  size_t crowded_cells = 0, cells_with = 0, cells_without = 0, evidence_with = 0, evidence_without = 0;
+  size_t crowded_cells = 0, cone_crowded_cells = 0, cells_with = 0, cells_without = 0, evidence_with = 0, evidence_without = 0;
 };
 
 // `search(m, options...)` runs the level-1 search of mirror m over the whole image, its leaf
@@ -60,6 +60,7 @@ void compare_for(const Scene& scene, const std::vector<int>& mirrors, Totals& t)
     const ChildSearch without = search(SIZE_MAX, nullptr);
     EXPECT_EQ(without.crowded_cells, 0u);
     t.crowded_cells += with.crowded_cells;
+    t.cone_crowded_cells += with.cone_crowded_cells;
     t.cells_with += with.cells, t.cells_without += without.cells;
     std::set<int> found;
     for (const CandidateEvidence& e : with.candidates)
@@ -121,10 +122,12 @@ TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
   compare_for(molecule, {0, 17, 40, 63, 86, 102}, t);
   const size_t molecule_crowded = t.crowded_cells;
   for (int s = 0; s < 3; ++s) compare_for(crowded_random_scene(s), {0, 7, 14}, t);
-  std::printf("crowded cells %zu (molecule %zu); cells %zu with, %zu without; candidates with evidence %zu, %zu\n",
-              t.crowded_cells, molecule_crowded, t.cells_with, t.cells_without, t.evidence_with, t.evidence_without);
-  // The rule must act where it is meant to, or this test checks nothing.
+  std::printf("crowded cells %zu (by the cone alone %zu; molecule %zu); cells %zu with, %zu without; candidates with evidence %zu, %zu\n",
+              t.crowded_cells, t.cone_crowded_cells, molecule_crowded, t.cells_with, t.cells_without, t.evidence_with, t.evidence_without);
+  // The rule must act where it is meant to, or this test checks nothing: both the crowded
+  // cells after their gap bounds and those crowded by the cone test alone (kConeCrowded).
   EXPECT_GT(molecule_crowded, 100u);
+  EXPECT_GT(t.cone_crowded_cells, 100u);
   EXPECT_GE(t.evidence_with, t.evidence_without);
 }
 
