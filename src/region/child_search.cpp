@@ -83,6 +83,17 @@ class Search {
         return;
       }
     }
+    // Up to kConeSplitLeaves leaves across, such a cell is split for the candidates the cone
+    // may reach, without their gap bounds: its quarters are crowded in turn (the same section).
+    if (above_leaf(c, 2) && !above_leaf(c, kConeSplitLeaves) && c.live.size() > cone_crowded) {
+      std::vector<int> reach;
+      for (int k : c.live)
+        if (bounds_.may_reach(cone, cand_[k])) reach.push_back(k);
+      if (reach.size() > cone_crowded) {
+        split(c, std::move(reach));
+        return;
+      }
+    }
     for (int k : c.live) {
       if (!bounds_.may_reach(cone, cand_[k])) continue;  // X certainly not seen: the cheap test
       const ChainBounds::GapBounds gb = bounds_.gap(cb, cand_[k]);

@@ -63,6 +63,9 @@ inline constexpr size_t kCrowdedCandidates = 2;
 // Such a cell in which more than this many candidates pass the cone test is sampled so without
 // its gap bounds being computed at all (or more than `crowded`, if that is larger).
 inline constexpr size_t kConeCrowded = 16;
+// And a cell of up to this many leaves across in which they do is split for them, without gap
+// bounds, down to the two-leaf cells that are then crowded.
+inline constexpr double kConeSplitLeaves = 16;
 
 // `candidates` are sphere indices; `box` bounds the node's visible region; `leaf` is the cell
 // size at which sampling starts (the output pixel: its width and height, which differ a little
