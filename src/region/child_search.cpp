@@ -69,29 +69,19 @@ class Search {
     std::vector<int> open;
     const Vec2 centre{0.5 * (c.x0 + c.x1), 0.5 * (c.y0 + c.y1)};
     const BundleCone cone = bounds_.cone(cb);
-    // A cell two leaves across that the cone test leaves crowded is crowded whatever its gap
-    // bounds say: at that size they decide almost nothing (docs/region-culling.md, "Crowded
-    // cells"), so its leaves are sampled for every candidate the cone may reach.
+    // A cell up to kConeSplitLeaves leaves across in which the cone test leaves more than
+    // kConeCrowded candidates is crowded whatever its gap bounds say: there they decide almost
+    // nothing (docs/region-culling.md, "Crowded cells"). Two leaves across, its leaves are
+    // sampled for every candidate the cone may reach; larger, it is split for them.
     const size_t cone_crowded = std::max(crowded_, kConeCrowded);
-    if (above_leaf(c) && !above_leaf(c, 2) && c.live.size() > cone_crowded) {
+    if (above_leaf(c) && !above_leaf(c, kConeSplitLeaves) && c.live.size() > cone_crowded) {
       std::vector<int> reach;
       for (int k : c.live)
         if (bounds_.may_reach(cone, cand_[k])) reach.push_back(k);
       if (reach.size() > cone_crowded) {
+        if (above_leaf(c, 2)) return split(c, std::move(reach));
         ++out_.crowded_cells, ++out_.cone_crowded_cells;
-        sample_down(c, reach);
-        return;
-      }
-    }
-    // Up to kConeSplitLeaves leaves across, such a cell is split for the candidates the cone
-    // may reach, without their gap bounds: its quarters are crowded in turn (the same section).
-    if (above_leaf(c, 2) && !above_leaf(c, kConeSplitLeaves) && c.live.size() > cone_crowded) {
-      std::vector<int> reach;
-      for (int k : c.live)
-        if (bounds_.may_reach(cone, cand_[k])) reach.push_back(k);
-      if (reach.size() > cone_crowded) {
-        split(c, std::move(reach));
-        return;
+        return sample_down(c, reach);
       }
     }
     for (int k : c.live) {
