@@ -97,8 +97,8 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   if (candidates.empty()) return out;
   const auto t0 = std::chrono::steady_clock::now();
   const BBox2 pb = parent_region.bbox();
-  // The search's leaves are the squares of the output pixel grid (from the image's corner), so
-  // that a leaf sampled for its colour (a limb estimate) is a pixel's own mean at the build's
+  // The search's leaves are the rectangles of the output pixel grid (from the image's corner),
+  // so that a leaf sampled for its colour (a limb estimate) is a pixel's own mean at the build's
   // size; the tracer's window is the search's box.
   // A pixel much larger than the tolerance (a picture drawn far smaller than its scene) is
   // searched in halves, quarters, ...: leaves of at most kMostLeafTols tol, so that the tracer

@@ -50,7 +50,6 @@ TEST(MzmSampling, SmallReflectionsAreMarkedAndNotSearched) {
   o.tol = default_region_tol(s, grid) / 4;
   o.max_depth = s.max_depth;
   o.pixel = grid.pixel_extent();
-  o.pixel_origin = grid.corner();
   o.search_leaf = Vec2(4 * o.tol);  // as mzm searches
   o.exact_siblings = false;
   o.sample_below_area = 4 * o.min_area();

@@ -44,7 +44,7 @@ class Painter {
     // A reflection under 4 output pixels is not searched for reflections of its own: what its
     // mirror reflects is traced along 4 x 4 mirror rays per pixel instead (beyond_).
     TreeOptions to = tree_options(setup_, req, !thesis_order_, "mpa: reflections");
-    to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
+    to.sample_below_area = kSampleBelowPixels * setup_.pixel_area();
     to.estimate_samples = kEstimateSamples;
     to.measure_below_px = kMeasureBelowPixels;
     tree_ = build_reflection_tree(scene, to);

@@ -66,7 +66,7 @@ class ZBufferRenderer {
     // pixels is not searched for reflections of its own: what its mirror reflects is traced
     // along each sample's mirror ray instead (beyond_, with the levels left).
     TreeOptions to = tree_options(setup_, req, false, "mzm: reflections");
-    to.sample_below_area = kSampleBelowPixels * setup_.pixel_area;
+    to.sample_below_area = kSampleBelowPixels * setup_.pixel_area();
     to.search_leaf = Vec2(4 * setup_.tol);  // its samples' spacing, at the default tolerance
     tree_ = build_reflection_tree(scene, to);
     // The refinement renders one pixel at a time: each node's loops and box on the fine grid

@@ -71,7 +71,7 @@ class TreeBuilder {
     Region r = base_[s].intersect(image_);
     if (r.empty()) return st;
     st.nodes.push_back(make_node({s}, nullptr, std::move(r)));
-    PruneBudget budget(opt_.pixel, opt_.pixel_origin);
+    PruneBudget budget(opt_.pixel, {-cam_.half_width(), -cam_.half_height()});
     expand(st, 0, budget);
     return st;
   }

@@ -23,10 +23,10 @@ namespace catoptric {
 struct TreeOptions {
   double tol = 0;  // image-plane units, > 0
   int max_depth = 0;
-  // An output pixel's width and height (image-plane units) and its grid's corner: a region
-  // under a pixel's area is pruned, and the search's leaves and the budget's cells are pixels.
+  // An output pixel's width and height (image-plane units), on the grid from the image's lower
+  // left corner: a region under a pixel's area is pruned, and the search's leaves and the
+  // budget's cells are pixels.
   Vec2 pixel{0, 0};
-  Vec2 pixel_origin{0, 0};
   double min_area() const { return pixel.x * pixel.y; }
   // The child search's leaves, if not the pixel: a method that samples finer than its pixel
   // searches at its sample spacing (mzm: 4 tol, a quarter of the spacing being its tolerance).

@@ -16,7 +16,6 @@ MethodSetup method_setup(const Scene& scene, const RenderRequest& req) {
   m.tol = req.tol > 0 ? req.tol : default_region_tol(scene, m.pixels);
   m.max_depth = req.max_depth >= 0 ? req.max_depth : scene.max_depth;
   m.pixel = m.pixels.pixel_extent();
-  m.pixel_area = m.pixel.x * m.pixel.y;
   return m;
 }
 
@@ -26,7 +25,6 @@ TreeOptions tree_options(const MethodSetup& setup, const RenderRequest& req, boo
   opt.tol = setup.tol;
   opt.max_depth = setup.max_depth;
   opt.pixel = setup.pixel;
-  opt.pixel_origin = setup.pixels.corner();
   opt.exact_siblings = exact_siblings;
   opt.threads = req.threads;
   opt.progress = req.progress;

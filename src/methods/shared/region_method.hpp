@@ -39,7 +39,7 @@ struct MethodSetup {
   double tol = 0;
   int max_depth = 0;
   Vec2 pixel{0, 0};
-  double pixel_area = 0;
+  double pixel_area() const { return pixel.x * pixel.y; }
 };
 MethodSetup method_setup(const Scene& scene, const RenderRequest& request);
 
