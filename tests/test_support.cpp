@@ -8,10 +8,55 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 namespace catoptric::test {
+
+namespace {
+
+// The directories temp_dir() made during the running test. They go when it passes (each test
+// left its directory behind before: thousands of them in /tmp after a few runs of the suite)
+// and stay, named on stderr, when it fails, for looking at.
+class TempDirs : public ::testing::EmptyTestEventListener {
+ public:
+  static TempDirs& instance() {
+    static TempDirs* dirs = [] {
+      auto* d = new TempDirs;  // owned by gtest's listener list once appended
+      ::testing::UnitTest::GetInstance()->listeners().Append(d);
+      return d;
+    }();
+    return *dirs;
+  }
+  void add(const std::string& dir) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    dirs_.push_back(dir);
+  }
+  void OnTestEnd(const ::testing::TestInfo& info) override {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const bool keep = info.result()->Failed() || std::getenv("CATOPTRIC_KEEP_TEST_DIRS");
+    for (const std::string& d : dirs_) {
+      if (keep) {
+        std::fprintf(stderr, "kept %s\n", d.c_str());
+        continue;
+      }
+      std::error_code ec;
+      std::filesystem::remove_all(d, ec);
+    }
+    dirs_.clear();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::string> dirs_;
+};
+
+// Registered before any test runs, so that the listener sees the first test's end too.
+[[maybe_unused]] const bool temp_dirs_registered = (TempDirs::instance(), true);
+
+}  // namespace
 
 std::string source_path(const std::string& relative) {
   return std::string(CATOPTRIC_SOURCE_DIR) + "/" + relative;
@@ -23,6 +68,7 @@ std::string temp_dir() {
                      "/catoptric-test-" + (info ? std::string(info->test_suite_name()) + "." + info->name() : "x") +
                      "-XXXXXX";
   if (!mkdtemp(base.data())) ADD_FAILURE() << "mkdtemp failed";
+  else TempDirs::instance().add(base);
   return base;
 }
 

@@ -10,7 +10,9 @@
 namespace catoptric::test {
 
 std::string source_path(const std::string& relative);  // path under the source tree
-std::string temp_dir();                                // a fresh directory for this test
+// A fresh directory for this test, removed with what it holds when the test passes (kept when
+// it fails, or when CATOPTRIC_KEEP_TEST_DIRS is set).
+std::string temp_dir();
 
 struct RunResult {
   int exit_code;

@@ -73,6 +73,22 @@ void read_conect(const std::string& text, const std::unordered_map<int, int>& by
 // distance field of a short line and a signed overflow in DBREF2's 10-digit fields
 // (fuzz/corpus/structure_fuzz/regress-*, StructureFuzzRegression.*). CONECT is read by
 // read_conect, from the file as it is.
+// Columns 77-80 of an atom record as the PDB format since 1996 has them: the element (two
+// letters, right-justified, or blank) and the charge (a digit and a sign, or blank). Files
+// written to the older format (PyMOL's tutorial 1hpv.pdb among them) hold the entry's ID code
+// and a line serial in columns 73-80 ("1HPV 186"), which gemmi would read as an element and a
+// charge and refuse ("Wrong format for charge: 68"). Such records are read without columns 73-80:
+// the element then comes from the atom name, as for any record whose element column is blank.
+bool element_and_charge_columns(const std::string& line) {
+  const auto letter_or_blank = [](char c) { return c == ' ' || std::isalpha(static_cast<unsigned char>(c)); };
+  const char e0 = line[76], e1 = line[77], q0 = line[78], q1 = line[79];
+  // As gemmi reads it: blank, or a digit with a sign or a blank on either side.
+  const auto digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
+  const auto sign = [](char c) { return c == '+' || c == '-' || c == ' '; };
+  const bool charge = (q0 == ' ' && q1 == ' ') || (digit(q0) && sign(q1)) || (sign(q0) && digit(q1));
+  return letter_or_blank(e0) && letter_or_blank(e1) && charge;
+}
+
 std::string records_for_gemmi(const std::string& text) {
   static const char* const kKept[] = {"ATOM  ", "HETATM", "MODEL ", "ENDMDL", "TER   ",
                                       "END   ", "LINK  ", "SSBOND", "CRYST1"};
@@ -91,6 +107,8 @@ std::string records_for_gemmi(const std::string& text) {
     for (char& c : name) c = char(std::toupper(static_cast<unsigned char>(c)));
     if (std::none_of(std::begin(kKept), std::end(kKept), [&](const char* k) { return name == k; }))
       continue;
+    if ((name == "ATOM  " || name == "HETATM") && !element_and_charge_columns(line))
+      line.replace(72, 8, 8, ' ');
     out += line;
     out += '\n';
   }

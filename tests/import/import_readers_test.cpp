@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <sstream>
 
 #include "import/bonds.hpp"
 #include "import/elements.hpp"
@@ -174,6 +176,61 @@ TEST(ImportReaders, PymolDataEntriesAsPdbAndAsConvertedMmcif) {
     EXPECT_GT(a.atoms.size(), 1000u) << name;
     expect_same_atoms(a, b);
   }
+}
+
+// Atom records of the pre-1996 format carry the entry's ID code and a line serial in columns
+// 73-80 ("TINY   7"), where gemmi looks for the element and the charge. Such a file reads as
+// the same atoms as the file cut to 72 columns (the elements then come from the atom names),
+// and the records of today's format keep their element column.
+TEST(ImportReaders, PreFormat2RecordsWithIdCodeAndSerialInColumns73To80) {
+  std::string legacy, cut;
+  int serial = 1;
+  std::istringstream lines(tiny_pdb());
+  for (std::string line; std::getline(lines, line); ++serial) {
+    const bool atom = line.rfind("ATOM", 0) == 0 || line.rfind("HETATM", 0) == 0;
+    if (atom) line.resize(72, ' ');
+    cut += line + "\n";
+    if (atom) {
+      char tail[16];
+      std::snprintf(tail, sizeof tail, "TINY%4d", serial * 31);  // "TINY 186": 86 is no charge
+      line += tail;
+    }
+    legacy += line + "\n";
+  }
+  const Structure a = read_structure_text(legacy, "legacy.pdb", StructureFormat::kPdb);
+  const Structure b = read_structure_text(cut, "cut.pdb", StructureFormat::kPdb);
+  ASSERT_EQ(a.atoms.size(), 6u);
+  expect_same_atoms(a, b);
+  EXPECT_EQ(a.atoms[0].atomic_number, 7);  // N, from its name
+  // A record of today's format keeps its element column: the iron's FE.
+  const Structure modern = read_structure_text(tiny_pdb(), "tiny.pdb", StructureFormat::kPdb);
+  EXPECT_EQ(modern.atoms[5].atomic_number, 26);
+}
+
+// PyMOL's tutorial entry 1hpv.pdb is written so (columns 73-80 "1HPV 186"): it reads, as the
+// same atoms as the file cut to 72 columns.
+TEST(ImportReaders, PymolTutorialEntryOfThePreFormat2Reads) {
+  const std::string path = "/usr/share/pymol/data/tut/1hpv.pdb";
+  if (!test::file_exists(path)) {
+    if (test::in_ci()) FAIL() << path << " is missing: install pymol-data (scripts/setup-deps.sh)";
+    GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
+  }
+  std::string cut;
+  std::istringstream lines(test::read_file(path));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("ATOM", 0) == 0 || line.rfind("HETATM", 0) == 0) line.resize(72, ' ');
+    cut += line + "\n";
+  }
+  const Structure a = read_structure_file(path, StructureFormat::kPdb);
+  const Structure b = read_structure_text(cut, "1hpv-cut.pdb", StructureFormat::kPdb);
+  EXPECT_GT(a.atoms.size(), 1500u);
+  expect_same_atoms(a, b);
+  // A protease, its inhibitor VX-478 and water: the names give carbon, nitrogen, oxygen and
+  // sulphur only (a name read from the wrong columns would give calcium for CA, and so on).
+  for (const StructureAtom& atom : a.atoms)
+    EXPECT_TRUE(atom.atomic_number == 6 || atom.atomic_number == 7 || atom.atomic_number == 8 ||
+                atom.atomic_number == 16)
+        << atom.atom_name << " read as element " << atom.atomic_number;
 }
 
 // A PDB input of structure_fuzz's corpus (its first byte, modulo 4, picks the format: 0 is
