@@ -51,6 +51,7 @@ class Search {
       stack_.pop_back();
       visit(c);
     }
+    settle_missed();
     std::vector<CandidateEvidence> kept;
     for (CandidateEvidence& e : out_.candidates)
       if (!e.crossings.empty() || !e.inside.empty() || e.unresolved > 0) kept.push_back(std::move(e));
@@ -202,14 +203,23 @@ class Search {
     int first_existing = -1;
     for (int i = 0; i < 5 && first_existing < 0; ++i)
       if (exists[i]) first_existing = i;
+    if (indexed) missed_leaves_.push_back({missed_.size(), first_existing >= 0, first_existing >= 0 ? p[first_existing] : Vec2{}});
     bool leaf_open = false;
+    // Where many are unresolved, the leaf keeps their number, not the list (ChildSearch).
+    size_t unlisted = 0;
+    if (indexed) {
+      size_t missed = 0;
+      for (size_t j = 0; j < open.size(); ++j) missed += hit_[j] == 0;
+      if (missed > kListedOpen) unlisted = missed;
+    }
     for (size_t j = 0; j < open.size(); ++j) {
       const int k = open[j];
       CandidateEvidence& e = out_.candidates[k];
       if (indexed && hit_[j] == 0) {
-        if (first_existing >= 0) e.outside.push_back(p[first_existing]);
-        ++e.unresolved, leaf_open = true;
-        out_.open_spheres.push_back(cand_[k]);
+        // Recorded here, given to the candidate's evidence at the end (settle_missed).
+        missed_.push_back(k);
+        leaf_open = true;
+        if (unlisted == 0) out_.open_spheres.push_back(cand_[k]);
         continue;
       }
       double f[5];
@@ -240,8 +250,39 @@ class Search {
     if (leaf_open) {
       out_.open_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
       out_.open_begin.push_back(out_.open_spheres.size());
+      out_.open_unlisted.push_back(unlisted);
     }
   }
+
+  // The candidates that no sample ray of an indexed leaf hit: each is unresolved there, with the
+  // leaf's first sample where the chain exists as a point outside its region. Hundreds per leaf
+  // along a protein's limbs; giving them to each candidate's evidence as they came touched a
+  // scattered CandidateEvidence per candidate per leaf, a tenth of the build in cache misses.
+  // Here the counts go to a dense array and only the candidates that have anything to trace
+  // (a crossing or a sample inside) get the points, in the order the leaves came.
+  void settle_missed() {
+    std::vector<size_t> count(out_.candidates.size(), 0);
+    for (int k : missed_) ++count[size_t(k)];
+    std::vector<uint8_t> traced(out_.candidates.size(), 0);
+    for (size_t k = 0; k < out_.candidates.size(); ++k) {
+      CandidateEvidence& e = out_.candidates[k];
+      e.unresolved += count[k];
+      traced[k] = !e.crossings.empty() || !e.inside.empty();
+    }
+    for (size_t i = 0; i < missed_leaves_.size(); ++i) {
+      if (!missed_leaves_[i].has_point) continue;
+      const size_t end = i + 1 < missed_leaves_.size() ? missed_leaves_[i + 1].begin : missed_.size();
+      for (size_t j = missed_leaves_[i].begin; j < end; ++j)
+        if (traced[size_t(missed_[j])]) out_.candidates[size_t(missed_[j])].outside.push_back(missed_leaves_[i].point);
+    }
+  }
+  struct MissedLeaf {
+    size_t begin;    // its candidates: missed_[begin .. the next leaf's begin)
+    bool has_point;  // a sample where the chain exists
+    Vec2 point;
+  };
+  std::vector<int> missed_;
+  std::vector<MissedLeaf> missed_leaves_;
 
   // The chain's ray at a cell corner, from a small direct-mapped cache: neighbouring cells
   // share their corners, which the halving gives the same coordinates bit for bit, and the

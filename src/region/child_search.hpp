@@ -51,10 +51,17 @@ struct ChildSearch {
   size_t crowded_cells = 0;  // cells whose leaves were sampled without bounds (see below)
   size_t cone_crowded_cells = 0;  // of which crowded by the cone test alone (kConeCrowded)
   std::vector<Box2> open_leaves;  // the leaves where some candidate is unresolved, once each
-  // The spheres unresolved in open leaf i: open_spheres[open_begin[i] .. open_begin[i + 1]).
+  // The spheres unresolved in open leaf i: open_spheres[open_begin[i] .. open_begin[i + 1]),
+  // or, where more than kListedOpen are (a limb leaf whose rays fan over a whole molecule),
+  // only their number, open_unlisted[i] (0 where they are listed). Listing them all cost a
+  // tenth of a protein's build and a gigabyte of writes.
   std::vector<int> open_spheres;
   std::vector<size_t> open_begin{0};
+  std::vector<size_t> open_unlisted;
 };
+
+// The most unresolved spheres an open leaf lists (ChildSearch::open_unlisted).
+inline constexpr size_t kListedOpen = 16;
 
 // A cell at most two leaves across in which more than this many candidates are still open has
 // its leaves sampled directly, without bounds of their own (docs/region-culling.md, "Crowded

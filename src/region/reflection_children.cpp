@@ -150,8 +150,12 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   std::set<std::array<double, 4>> handed;
   const auto key = [](const Box2& b) { return std::array<double, 4>{b.lo.x, b.lo.y, b.hi.x, b.hi.y}; };
   std::vector<size_t> dropped;
+  // A leaf that kept only the number of its unresolved spheres (more than kListedOpen) is
+  // handed on when they cannot all have been built; and, should as many have been built, also:
+  // sampling it needlessly costs time, not accuracy, since its samples in built children are
+  // not counted and every other candidate there is certified absent.
   for (size_t i = 0; i < search.open_leaves.size(); ++i) {
-    bool needed = false;
+    bool needed = search.open_unlisted[i] > 0;
     for (size_t j = search.open_begin[i]; j < search.open_begin[i + 1] && !needed; ++j)
       needed = !built[size_t(search.open_spheres[j])];
     if (!needed) {

@@ -4,6 +4,8 @@
 // molecule's mirrors (whose limbs are crowded) and on random scenes of 30 spheres.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -91,7 +93,18 @@ void compare_indexed(const Scene& scene, const std::vector<int>& mirrors, size_t
       EXPECT_EQ(a.sphere, b.sphere);
       EXPECT_EQ(a.crossings, b.crossings) << "mirror " << m << ", candidate " << a.sphere;
       EXPECT_EQ(a.inside, b.inside) << "mirror " << m << ", candidate " << a.sphere;
-      EXPECT_EQ(a.outside, b.outside) << "mirror " << m << ", candidate " << a.sphere;
+      // The points outside: the same set where the candidate has anything to trace (the
+      // indexed leaves give theirs at the end, search_children's settle_missed); where it has
+      // not, nothing reads them, and the indexed leaves give none.
+      const auto sorted = [](std::vector<Vec2> v) {
+        std::sort(v.begin(), v.end(), [](Vec2 p, Vec2 q) { return p.x < q.x || (p.x == q.x && p.y < q.y); });
+        return v;
+      };
+      if (a.present() || !a.crossings.empty()) {
+        EXPECT_EQ(sorted(a.outside), sorted(b.outside)) << "mirror " << m << ", candidate " << a.sphere;
+      } else {
+        EXPECT_LE(b.outside.size(), a.outside.size()) << "mirror " << m << ", candidate " << a.sphere;
+      }
       EXPECT_EQ(a.unresolved, b.unresolved) << "mirror " << m << ", candidate " << a.sphere;
     }
     EXPECT_EQ(leaf_set(plain.open_leaves), leaf_set(indexed.open_leaves)) << "mirror " << m;
