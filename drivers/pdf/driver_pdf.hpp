@@ -1,7 +1,9 @@
-// PDF through Cairo (`pdf`, the default for .pdf): native cubic paths, flat fills of the planar
-// subdivision (nonzero rule), phong colour fields as native PDF mesh shadings (Cairo 1.16
-// writes ShadingType 7 tensor-product patches; no image is embedded), or an outlines-only
-// preview (options.outlines). See docs/drivers.md.
+// PDF through Cairo (`pdf`, the default for .pdf): native cubic paths, whole regions in the
+// painter's order (common/paint_plan.hpp), phong colour fields as function shadings whose
+// PostScript calculator functions evaluate each node's exact field (added to Cairo's file with
+// libqpdf, function_shadings.hpp; a small shape that one linear gradient fits gets that
+// gradient), Coons meshes (ShadingType 7) only for forests without a shading model; no image
+// is embedded. Or an outlines-only preview (options.outlines). See docs/drivers.md.
 #pragma once
 
 #include "driver.hpp"

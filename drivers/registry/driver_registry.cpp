@@ -23,7 +23,7 @@ const std::vector<DriverInfo>& driver_registry() {
       {"pwg", "pwg", kRaster | kStreaming | kFills,
        "PWG Raster (IPP Everywhere / CUPS), sRGB 8/16-bit, 300 dpi default", draw_pwg, &kPwgFormat},
       {"pdf", "pdf", kVector | kCurves | kFills | kColourMesh,
-       "PDF via Cairo: exact curves, flat fills, phong as native mesh shading", draw_pdf_cairo},
+       "PDF via Cairo: exact curves, flat fills, phong fields as exact function shadings", draw_pdf_cairo},
       {"pdf-haru", "pdf", kVector | kCurves | kFills,
        "lean compressed PDF via libharu: exact curves, flat fills (phong as flat pieces)",
        draw_pdf_haru},
