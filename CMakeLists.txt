@@ -68,7 +68,7 @@ catoptric_module(contour  src/contour  catoptric_scene)
 catoptric_module(region   src/region   catoptric_contour catoptric_raster ${POLYCLIPPING_LIBRARY})
 catoptric_module(methods  src/methods  catoptric_region catoptric_forest catoptric_raster)
 catoptric_module(report   src/report   catoptric_methods)
-catoptric_module(import   src/import   catoptric_scene)
+catoptric_module(import   src/import   catoptric_scene ZLIB::ZLIB)
 target_include_directories(catoptric_import SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
 
 # Output drivers: they see only the forest (src/forest), the shared rasteriser (src/raster) and
@@ -186,10 +186,10 @@ if(CATOPTRIC_FUZZ)
     set_source_files_properties(drivers/pdf/function_shadings.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
   endif()
   add_executable(scene_fuzz fuzz/scene_fuzz.cpp src/scene/scene_load.cpp src/scene/scene.cpp)
-  add_executable(structure_fuzz fuzz/structure_fuzz.cpp src/import/structure_read.cpp src/import/gemmi_reader.cpp
+  add_executable(structure_fuzz fuzz/structure_fuzz.cpp src/import/structure_read.cpp src/import/gzip_input.cpp src/import/gemmi_reader.cpp
     src/import/small_molecule_readers.cpp src/import/elements.cpp src/import/bonds.cpp src/import/cell_grid.cpp)
   target_include_directories(structure_fuzz SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} ${PEGTL_INCLUDE_DIR})
-  target_link_libraries(structure_fuzz PRIVATE glm::glm)
+  target_link_libraries(structure_fuzz PRIVATE glm::glm ZLIB::ZLIB)
   # gemmi 0.5.7's CIF document (a vector of an incomplete type) does not compile with clang 14 and
   # libstdc++ 12 in C++20 mode; the readers are C++17-clean, so the target is built as C++17.
   # In C++17 a left shift of a negative value is undefined (C++20 defines it), and gemmi's

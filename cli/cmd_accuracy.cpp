@@ -39,7 +39,7 @@ Image render_in_memory(const Scene& scene, const std::string& method, const Rend
 Action add_accuracy(CLI::App& app) {
   auto* cmd = app.add_subcommand("accuracy", "Compare a method's picture with the reference ray tracer (rt, 16 x 16 samples)");
   auto a = std::make_shared<AccuracyArgs>();
-  cmd->add_option("SCENE", a->scene, "Scene file, or a structure file (.pdb .cif .xyz .sdf ...: imported with import's defaults)")->required();
+  cmd->add_option("SCENE", a->scene, "Scene file, or a structure file (.pdb .cif .xyz .sdf ..., or .cif.gz and the like: imported with import's defaults)")->required();
   add_format_option(cmd, a->format);
   cmd->add_option("--method", a->method, "Method to check (ctm, rt, ...)")->capture_default_str();
   cmd->add_option("--size", a->size, "Square-ish size: the larger side in pixels, or WxH")->capture_default_str();

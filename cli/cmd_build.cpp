@@ -40,7 +40,7 @@ void print_ctm_stats(const CtmResult& r, std::FILE* to) {
 Action add_build(CLI::App& app) {
   auto* cmd = app.add_subcommand("build", "Build the forest of visible patches (CTM) and write it to a .cpf file");
   auto a = std::make_shared<BuildArgs>();
-  cmd->add_option("SCENE", a->scene, "Scene file (JSON), or - for stdin; or a structure file (.pdb .cif .xyz .sdf ...: imported with import's defaults)")->required();
+  cmd->add_option("SCENE", a->scene, "Scene file (JSON), or - for stdin; or a structure file (.pdb .cif .xyz .sdf ..., or .cif.gz and the like: imported with import's defaults)")->required();
   add_format_option(cmd, a->format);
   cmd->add_option("-o,--output", a->out, "Forest file to write (.cpf), - for stdout")->required();
   cmd->add_option("--tol", a->tol, "Geometric tolerance as a fraction of the image height (default: a quarter pixel of the scene's image size, or of 256 rows if it is smaller)")->check(CLI::PositiveNumber);

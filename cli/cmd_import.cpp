@@ -42,7 +42,7 @@ Action add_import(CLI::App& app) {
       "import", "Make a scene of atom balls from a structure file (PDB, mmCIF, XYZ, SDF/MOL)");
   auto a = std::make_shared<ImportArgs>();
   import::ImportOptions& o = a->opt;
-  cmd->add_option("FILE", a->file, "Structure file: .pdb .ent .cif .mmcif .xyz .sdf .mol")
+  cmd->add_option("FILE", a->file, "Structure file: .pdb .ent .cif .mmcif .xyz .sdf .mol, or any of them gzip-compressed (.cif.gz)")
       ->required();
   cmd->add_option("-o,--output", a->out, "Scene file to write (JSON), - for stdout")->required();
   cmd->add_option("--format", a->format,

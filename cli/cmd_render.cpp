@@ -101,7 +101,7 @@ Action add_render(CLI::App& app) {
   auto a = std::make_shared<RenderArgs>();
   std::string methods;
   for (const RenderMethod& m : render_methods()) methods += "\n  " + m.name + ": " + m.summary;
-  cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin; or a structure file (.pdb .cif .xyz .sdf ...: imported with import's defaults)")->required();
+  cmd->add_option("SCENE", a->scene, "Scene file (JSON, catoptric-scene/1), or - for stdin; or a structure file (.pdb .cif .xyz .sdf ..., or .cif.gz and the like: imported with import's defaults)")->required();
   add_format_option(cmd, a->format);
   cmd->add_option("-o,--output", a->out,
                   "Output file; its extension picks the driver (.png .ppm .pgm .pwg .pdf .svg "

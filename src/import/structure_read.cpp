@@ -8,6 +8,7 @@
 #include <iterator>
 
 #include "import/format_readers.hpp"
+#include "import/gzip_input.hpp"
 #include "core/error.hpp"
 
 namespace catoptric::import {
@@ -31,9 +32,16 @@ bool format_from_name(const std::string& name, StructureFormat& format) {
 bool format_from_path(const std::string& path, StructureFormat& format) {
   const auto slash = path.find_last_of('/');
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
-  const auto dot = base.find_last_of('.');
+  auto dot = base.find_last_of('.');
   if (dot == std::string::npos) return false;
   std::string ext = base.substr(dot + 1);
+  // Compressed (1abc.cif.gz, pdb1abc.ent.gz): the format is the extension before .gz.
+  if (ext == "gz" || ext == "GZ" || ext == "Gz" || ext == "gZ") {
+    const std::string inner = base.substr(0, dot);
+    dot = inner.find_last_of('.');
+    if (dot == std::string::npos) return false;
+    ext = inner.substr(dot + 1);
+  }
   // Biological assemblies come as .pdb1, .pdb2, ...
   if (ext.size() > 3 && (ext.rfind("pdb", 0) == 0 || ext.rfind("PDB", 0) == 0) &&
       std::all_of(ext.begin() + 3, ext.end(), [](unsigned char c) { return std::isdigit(c); }))
@@ -110,6 +118,7 @@ Structure read_structure_file(const std::string& path, StructureFormat format) {
     throw InputError(path + ": read error: " + e.what());
   }
   if (in.bad()) throw InputError(path + ": read error");
+  if (is_gzip(text)) text = gunzip(text, path);
   return read_structure_text(text, path, format);
 }
 

@@ -7,8 +7,9 @@
 
 namespace catoptric::import {
 
-// Reads `path` in the given format. Every failure (missing, empty or unreadable file, a file
-// without atoms) throws InputError "path: reason". Only the first model and the first
+// Reads `path` in the given format; a gzip-compressed file (import/gzip_input.hpp) is
+// decompressed first. Every failure (missing, empty or unreadable file, bad compressed data, a
+// file without atoms) throws InputError "path: reason". Only the first model and the first
 // alternate location of each atom are kept.
 Structure read_structure_file(const std::string& path, StructureFormat format);
 
