@@ -16,7 +16,8 @@ bool is_gzip(const std::string& bytes) {
 
 std::string gunzip(const std::string& bytes, const std::string& source, size_t most) {
   const auto fail = [&](const std::string& why, size_t at) {
-    throw InputError(source + ": not a readable gzip file: " + why + " (compressed byte " + std::to_string(at) + ")");
+    throw InputError(source + ": not a readable gzip file: " + why + " (compressed byte " +
+                     std::to_string(at) + ")");
   };
   std::string out;
   size_t pos = 0;
@@ -25,9 +26,11 @@ std::string gunzip(const std::string& bytes, const std::string& source, size_t m
     // Each member starts with the magic; anything else after the first member is not gzip
     // (gzip(1) itself warns of "trailing garbage" and ignores it; here it is refused, since a
     // structure file cut or overwritten there is not the file its author wrote).
-    if (!is_gzip(bytes.substr(pos, 2))) fail(pos == 0 ? "no gzip header" : "bytes after the last member", pos);
+    if (!is_gzip(bytes.substr(pos, 2)))
+      fail(pos == 0 ? "no gzip header" : "bytes after the last member", pos);
     z_stream z{};
-    if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK) throw std::runtime_error("zlib inflateInit2 failed");
+    if (inflateInit2(&z, 16 + MAX_WBITS) != Z_OK)
+      throw std::runtime_error("zlib inflateInit2 failed");
     int rc = Z_OK;
     while (rc != Z_STREAM_END) {
       const size_t left = bytes.size() - pos;

@@ -20,6 +20,7 @@ bool is_gzip(const std::string& bytes);
 // concatenations of members). Throws InputError "source: reason" for data that is not gzip,
 // ends inside a member, fails its checksum, has bytes after the last member that are not a
 // member, or would decompress to more than `most` bytes.
-std::string gunzip(const std::string& bytes, const std::string& source, size_t most = kMostGunzippedBytes);
+std::string gunzip(const std::string& bytes, const std::string& source,
+                   size_t most = kMostGunzippedBytes);
 
 }  // namespace catoptric::import

@@ -32,7 +32,8 @@ void expect_same_atoms(const Structure& a, const Structure& b) {
   EXPECT_EQ(a.file_bonds, b.file_bonds);
 }
 
-std::string input_error(const std::string& bytes, const std::string& source, size_t most = kMostGunzippedBytes) {
+std::string input_error(const std::string& bytes, const std::string& source,
+                        size_t most = kMostGunzippedBytes) {
   try {
     gunzip(bytes, source, most);
   } catch (const InputError& e) {
@@ -48,7 +49,8 @@ TEST(GzipInput, CompressedSamplesReadAsThePlainFiles) {
     StructureFormat format;
     ASSERT_TRUE(format_from_path(path + ".gz", format)) << name;
     gzip_of(test::read_file(path), dir, name);
-    expect_same_atoms(read_structure_file(path, format), read_structure_file(dir + "/" + name + ".gz", format));
+    expect_same_atoms(read_structure_file(path, format),
+                      read_structure_file(dir + "/" + name + ".gz", format));
   }
 }
 
@@ -57,7 +59,8 @@ TEST(GzipInput, ConcatenatedMembersAreReadInOrder) {
   const std::string dir = test::temp_dir();
   const std::string text = test::read_file(test::source_path("samples/3al1.pdb"));
   const size_t half = text.find('\n', text.size() / 2) + 1;
-  const std::string both = gzip_of(text.substr(0, half), dir, "a.pdb") + gzip_of(text.substr(half), dir, "b.pdb");
+  const std::string both =
+      gzip_of(text.substr(0, half), dir, "a.pdb") + gzip_of(text.substr(half), dir, "b.pdb");
   EXPECT_EQ(gunzip(both, "both.pdb.gz"), text);
 }
 
@@ -79,7 +82,8 @@ TEST(GzipInput, DamagedFilesAreRefusedWithTheNameAndTheReason) {
     const std::string why = input_error(bad, "flip.cif.gz");
     EXPECT_EQ(why.rfind("flip.cif.gz: not a readable gzip file: ", 0), 0u) << at << ": " << why;
   }
-  EXPECT_NE(input_error(gz + "trailing", "t.cif.gz").find("bytes after the last member"), std::string::npos);
+  EXPECT_NE(input_error(gz + "trailing", "t.cif.gz").find("bytes after the last member"),
+            std::string::npos);
   EXPECT_NE(input_error("plain text", "p.gz").find("no gzip header"), std::string::npos);
 }
 
@@ -90,7 +94,8 @@ TEST(GzipInput, DecompressedSizeIsBounded) {
   const std::string zeros(size_t(64) << 20, '0');
   const std::string gz = gzip_of(zeros, dir, "zeros.pdb");
   EXPECT_LT(gz.size(), size_t(1) << 20);
-  EXPECT_NE(input_error(gz, "zeros.pdb.gz", size_t(1) << 20).find("decompresses to more than 1048576 bytes"),
+  EXPECT_NE(input_error(gz, "zeros.pdb.gz", size_t(1) << 20)
+                .find("decompresses to more than 1048576 bytes"),
             std::string::npos);
   EXPECT_EQ(gunzip(gz, "zeros.pdb.gz").size(), zeros.size());
 }
@@ -111,7 +116,8 @@ TEST(GzipInput, TheFormatIsTheExtensionBeforeGz) {
 TEST(GzipInput, RenderTakesACompressedStructureFile) {
   const std::string dir = test::temp_dir();
   gzip_of(test::read_file(test::source_path("samples/3al1.cif")), dir, "3al1.cif");
-  const test::RunResult r = test::run_cli("render '" + dir + "/3al1.cif.gz' --depth 0 --size 80x51 -q -o '" + dir + "/a.png'");
+  const test::RunResult r = test::run_cli(
+      "render '" + dir + "/3al1.cif.gz' --depth 0 --size 80x51 -q -o '" + dir + "/a.png'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(test::file_exists(dir + "/a.png"));
 }
