@@ -85,8 +85,9 @@ seed_forests() {
 }
 
 # structure_fuzz (fuzz/structure_fuzz.cpp, from the importer's branch): its first byte picks the
-# format (0 PDB, 1 mmCIF, 2 XYZ, 3 SDF), the rest is the file: the sample structures and a water
-# molecule in each small-molecule format.
+# format (0 PDB, 1 mmCIF, 2 XYZ, 3 SDF; with the top bit set, the rest is gzip-compressed), the
+# rest is the file: the sample structures and a water molecule in each small-molecule format,
+# plain and compressed.
 seed_structures() {
   mkdir -p "$work/structure_fuzz"
   for f in samples/*.pdb samples/*.cif; do
@@ -100,6 +101,9 @@ seed_structures() {
     '    0.7570    0.5860    0.0000 H   0  0  0  0  0  0  0  0  0  0  0  0' \
     '   -0.7570    0.5860    0.0000 H   0  0  0  0  0  0  0  0  0  0  0  0' \
     '  1  2  1  0' '  1  3  1  0' >"$work/structure_fuzz/water.sdf"
+  # Compressed inputs: the format byte with its top bit set, then the file gzip-compressed.
+  { printf '\x82'; tail -c +2 "$work/structure_fuzz/water.xyz" | gzip -n9c; } >"$work/structure_fuzz/water.xyz.gz"
+  { printf '\x83'; tail -c +2 "$work/structure_fuzz/water.sdf" | gzip -n9c; } >"$work/structure_fuzz/water.sdf.gz"
 }
 
 # Merges the seeds of $1 with its corpus into a fresh minimal corpus, naming each input after
