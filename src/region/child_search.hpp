@@ -53,8 +53,8 @@ struct ChildSearch {
   std::vector<Box2> open_leaves;  // the leaves where some candidate is unresolved, once each
   // The spheres unresolved in open leaf i: open_spheres[open_begin[i] .. open_begin[i + 1]),
   // or, where more than kListedOpen are (a limb leaf whose rays fan over a whole molecule),
-  // only their number, open_unlisted[i] (0 where they are listed). Listing them all cost a
-  // tenth of a protein's build and a gigabyte of writes.
+  // only their number, open_unlisted[i] (0 where they are listed). Listing them all wrote 295
+  // million entries (1.2 GB) on the way through PyMOL's 1hpv.pdb at depth 1.
   std::vector<int> open_spheres;
   std::vector<size_t> open_begin{0};
   std::vector<size_t> open_unlisted;
