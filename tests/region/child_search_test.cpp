@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 
 #include <cmath>
 #include <cstdio>
@@ -81,7 +82,7 @@ void compare_for(const Scene& scene, const std::vector<int>& mirrors, Totals& t)
 
 // The crowded leaves' samples through the spheres' boxes (search_children's `spheres`) give
 // the same evidence, sample for sample, and the same open leaves as testing every candidate.
-void compare_indexed(const Scene& scene, const std::vector<int>& mirrors, size_t& leaves) {
+void compare_indexed(const Scene& scene, const std::vector<int>& mirrors, size_t& leaves, size_t& unlisted_leaves) {
   const SphereBvh spheres(scene.spheres);
   for_each_mirror(scene, mirrors, [&](int m, const auto& search) {
     const ChildSearch plain = search(kCrowdedCandidates, nullptr);
@@ -109,6 +110,32 @@ void compare_indexed(const Scene& scene, const std::vector<int>& mirrors, size_t
     }
     EXPECT_EQ(leaf_set(plain.open_leaves), leaf_set(indexed.open_leaves)) << "mirror " << m;
     EXPECT_EQ(plain.cells, indexed.cells);
+    // Each open leaf's unresolved spheres: the indexed search lists the same ones, or, where
+    // more than kListedOpen are, keeps their number (ChildSearch::open_unlisted).
+    std::map<LeafKey, std::multiset<int>> listed;
+    for (size_t i = 0; i < plain.open_leaves.size(); ++i) {
+      const Box2& b = plain.open_leaves[i];
+      auto& set = listed[{b.lo.x, b.lo.y, b.hi.x, b.hi.y}];
+      for (size_t j = plain.open_begin[i]; j < plain.open_begin[i + 1]; ++j) set.insert(plain.open_spheres[j]);
+    }
+    ASSERT_EQ(indexed.open_unlisted.size(), indexed.open_leaves.size());
+    for (size_t i = 0; i < indexed.open_leaves.size(); ++i) {
+      const Box2& b = indexed.open_leaves[i];
+      const std::multiset<int>& want = listed[{b.lo.x, b.lo.y, b.hi.x, b.hi.y}];
+      const size_t n = indexed.open_begin[i + 1] - indexed.open_begin[i];
+      if (indexed.open_unlisted[i] > 0) {
+        unlisted_leaves++;
+        EXPECT_GT(indexed.open_unlisted[i], kListedOpen);
+        EXPECT_EQ(n, 0u);
+        // The indexed leaf also lists what the cheap pairs decided there (none: every open
+        // candidate of an indexed leaf is either hit or missed), so its number is the plain's.
+        EXPECT_EQ(indexed.open_unlisted[i], want.size()) << "mirror " << m << ", open leaf " << i;
+      } else {
+        const std::multiset<int> got(indexed.open_spheres.begin() + long(indexed.open_begin[i]),
+                                     indexed.open_spheres.begin() + long(indexed.open_begin[i + 1]));
+        EXPECT_EQ(got, want) << "mirror " << m << ", open leaf " << i;
+      }
+    }
   });
 }
 
@@ -122,11 +149,12 @@ Scene crowded_random_scene(int s) {
 }
 
 TEST(ChildSearch, CrowdedLeavesThroughTheSpheresBoxesGiveTheSameEvidence) {
-  size_t leaves = 0;
-  compare_indexed(load_scene_file(test::source_path("samples/molecule.json")).scene, {0, 17, 40, 63, 86, 102}, leaves);
-  for (int s = 0; s < 3; ++s) compare_indexed(crowded_random_scene(s), {0, 7, 14}, leaves);
-  std::printf("  %zu leaves sampled\n", leaves);
+  size_t leaves = 0, unlisted_leaves = 0;
+  compare_indexed(load_scene_file(test::source_path("samples/molecule.json")).scene, {0, 17, 40, 63, 86, 102}, leaves, unlisted_leaves);
+  for (int s = 0; s < 3; ++s) compare_indexed(crowded_random_scene(s), {0, 7, 14}, leaves, unlisted_leaves);
+  std::printf("  %zu leaves sampled, %zu open leaves keep only their number\n", leaves, unlisted_leaves);
   EXPECT_GT(leaves, 1000u);
+  EXPECT_GT(unlisted_leaves, 0u);  // the capped lists are exercised
 }
 
 TEST(ChildSearch, CrowdedCellsLoseNoEvidenceAndNoOpenLeaf) {
