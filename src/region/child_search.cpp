@@ -117,7 +117,10 @@ class Search {
       split(c, std::move(open));
       return;
     }
+    const bool indexed = spheres_ && open.size() > crowded_;  // the leaf's own list
+    if (indexed) begin_list(open);
     sample(c, open);
+    if (indexed) end_list(open);
   }
 
   // Wider or taller than `times` leaves.
@@ -127,13 +130,19 @@ class Search {
 
   // The leaves under c, as split() and visit() would make them, each sampled for `open`.
   void sample_down(const Cell& c, const std::vector<int>& open) {
+    const bool indexed = spheres_ && open.size() > crowded_;
+    if (indexed) begin_list(open);
+    sample_leaves(c, open);
+    if (indexed) end_list(open);
+  }
+  void sample_leaves(const Cell& c, const std::vector<int>& open) {
     if (within_ && !within_->may_meet(c.x0, c.y0, c.x1, c.y1)) return;
     if (!above_leaf(c)) {
       ++out_.cells;
       sample(c, open);
       return;
     }
-    for (const Cell& q : quarters(c)) sample_down(q, open);
+    for (const Cell& q : quarters(c)) sample_leaves(q, open);
   }
 
   // The zero set of gap_X in the cell lies within a strip about a line narrower than the
@@ -183,49 +192,39 @@ class Search {
       const CachedRay& r = ray_at(p[i]);
       rays[i] = r.ray, exists[i] = r.exists;
     }
-    // Where many are open (a mirror's limb, where a leaf's rays fan out), the samples each
-    // candidate's ray hits (gap < 0) are found through the spheres' boxes each ray meets: a
-    // candidate none of the five rays hits has gap >= 0 at all five, and gets what the pairs
-    // below would give it, without its five gaps.
-    const bool indexed = spheres_ && open.size() > crowded_;
-    if (indexed) {
-      hit_.assign(open.size(), 0);
-      for (size_t j = 0; j < open.size(); ++j) slot_[size_t(cand_[open[j]])] = int(j);
-      for (int i = 0; i < 5; ++i) {
-        met_.clear();
-        spheres_->boxes_met(rays[i], met_);
-        for (int s : met_)
-          if (size_t(s) < slot_.size() && slot_[size_t(s)] >= 0 && chain_.gap(rays[i], s) < 0)
-            hit_[size_t(slot_[size_t(s)])] |= uint8_t(1u << i);
-      }
-      for (int k : open) slot_[size_t(cand_[k])] = -1;
-    }
     int first_existing = -1;
     for (int i = 0; i < 5 && first_existing < 0; ++i)
       if (exists[i]) first_existing = i;
-    if (indexed) missed_leaves_.push_back({missed_.size(), first_existing >= 0, first_existing >= 0 ? p[first_existing] : Vec2{}});
-    bool leaf_open = false;
-    // Where many are unresolved, the leaf keeps their number, not the list (ChildSearch).
-    size_t unlisted = 0;
+    // Where many are open (a mirror's limb, where a leaf's rays fan out), the samples each
+    // candidate's ray hits (gap < 0) are found through the spheres' boxes each ray meets: a
+    // candidate none of the five rays hits has gap >= 0 at all five, and gets what the pairs
+    // below would give it, without its five gaps. Those misses are not written one by one: the
+    // leaf records its list and its hits, and settle_missed() gives each missed candidate its
+    // unresolved leaf and outside sample at the end (docs/region-culling.md, "What a crowded
+    // leaf's misses cost"). So a leaf costs its hits, not its list.
+    const bool indexed = spheres_ && open.size() > crowded_;
+    hits_.clear();
     if (indexed) {
-      size_t missed = 0;
-      for (size_t j = 0; j < open.size(); ++j) missed += hit_[j] == 0;
-      if (missed > kListedOpen) unlisted = missed;
-    }
-    for (size_t j = 0; j < open.size(); ++j) {
-      const int k = open[j];
-      CandidateEvidence& e = out_.candidates[k];
-      if (indexed && hit_[j] == 0) {
-        // Recorded here, given to the candidate's evidence at the end (settle_missed).
-        missed_.push_back(k);
-        leaf_open = true;
-        if (unlisted == 0) out_.open_spheres.push_back(cand_[k]);
-        continue;
+      for (int i = 0; i < 5; ++i) {
+        met_.clear();
+        spheres_->boxes_met(rays[i], met_);
+        for (int s : met_) {
+          if (size_t(s) >= slot_.size() || slot_[size_t(s)] < 0 || !(chain_.gap(rays[i], s) < 0)) continue;
+          const size_t j = size_t(slot_[size_t(s)]);
+          if (hit_[j] == 0) hits_.push_back(j);
+          hit_[j] |= uint8_t(1u << i);
+        }
       }
+      std::sort(hits_.begin(), hits_.end());  // in the list's order, as the plain search takes them
+    }
+    bool leaf_open = false;
+    size_t unlisted = 0;
+    // One candidate's samples: the centre with each corner, and the cell's edges.
+    const auto pairs = [&](int k) {
+      CandidateEvidence& e = out_.candidates[k];
       double f[5];
       for (int i = 0; i < 5; ++i) f[i] = chain_.gap(rays[i], cand_[k]);
       bool in_found = false, out_found = false, crossing = false;
-      // Pairs: the centre with each corner, and the cell's edges.
       static constexpr int kPairs[8][2] = {{0, 1}, {0, 2}, {0, 3}, {0, 4}, {1, 2}, {2, 3}, {3, 4}, {4, 1}};
       for (const auto& pr : kPairs) {
         const int a = pr[0], b = pr[1];
@@ -246,6 +245,28 @@ class Search {
       } else {
         seen(c, e);
       }
+    };
+    if (!indexed) {
+      for (int k : open) pairs(k);
+    } else {
+      // A hit candidate has gap < 0 at a sample, so it is never unresolved here; the missed
+      // ones are, each with the first sample where the chain exists as a point outside.
+      for (size_t j : hits_) pairs(open[j]);
+      const size_t missed = open.size() - hits_.size();
+      if (missed > 0) {
+        leaf_open = true;
+        if (missed > kListedOpen) {
+          unlisted = missed;
+        } else {
+          for (size_t j = 0; j < open.size(); ++j)
+            if (hit_[j] == 0) out_.open_spheres.push_back(cand_[open[j]]);
+        }
+        ++lists_.back().leaves;
+        missed_leaves_.push_back({lists_.size() - 1, hits_pool_.size(), hits_.size(), first_existing >= 0,
+                                  first_existing >= 0 ? p[first_existing] : Vec2{}});
+        hits_pool_.insert(hits_pool_.end(), hits_.begin(), hits_.end());
+      }
+      for (size_t j : hits_) hit_[j] = 0;
     }
     if (leaf_open) {
       out_.open_leaves.push_back({{c.x0, c.y0}, {c.x1, c.y1}});
@@ -254,35 +275,66 @@ class Search {
     }
   }
 
+  // An indexed list of open candidates, shared by the leaves sampled for it (a crowded cell's,
+  // or one leaf's): its sphere -> place map is set once for all of them.
+  void begin_list(const std::vector<int>& open) {
+    lists_.push_back({pool_.size(), open.size(), 0});
+    pool_.insert(pool_.end(), open.begin(), open.end());
+    for (size_t j = 0; j < open.size(); ++j) slot_[size_t(cand_[open[j]])] = int(j);
+    if (hit_.size() < open.size()) hit_.resize(open.size(), 0);
+  }
+  void end_list(const std::vector<int>& open) {
+    for (int k : open) slot_[size_t(cand_[k])] = -1;
+    if (lists_.back().leaves == 0) pool_.resize(lists_.back().begin), lists_.pop_back();
+  }
+
   // The candidates that no sample ray of an indexed leaf hit: each is unresolved there, with the
   // leaf's first sample where the chain exists as a point outside its region. Hundreds per leaf
   // along a protein's limbs; giving them to each candidate's evidence as they came touched a
-  // scattered CandidateEvidence per candidate per leaf, a tenth of the build in cache misses.
-  // Here the counts go to a dense array and only the candidates that have anything to trace
-  // (a crossing or a sample inside) get the points, in the order the leaves came.
+  // scattered CandidateEvidence per candidate per leaf, and even writing them to one list cost
+  // a pass over the list per leaf. Here each list counts its leaves once, each leaf takes back
+  // its hits, and only the candidates that have anything to trace (a crossing or a sample
+  // inside) get the points, in the order the leaves came.
   void settle_missed() {
-    std::vector<size_t> count(out_.candidates.size(), 0);
-    for (int k : missed_) ++count[size_t(k)];
-    std::vector<uint8_t> traced(out_.candidates.size(), 0);
-    for (size_t k = 0; k < out_.candidates.size(); ++k) {
+    const size_t n = out_.candidates.size();
+    std::vector<size_t> count(n, 0);
+    for (const MissedList& l : lists_)
+      for (size_t j = 0; j < l.size; ++j) count[size_t(pool_[l.begin + j])] += l.leaves;
+    for (const MissedLeaf& m : missed_leaves_)
+      for (size_t h = 0; h < m.hits; ++h) --count[size_t(pool_[lists_[m.list].begin + hits_pool_[m.hits_begin + h]])];
+    std::vector<uint8_t> traced(n, 0);
+    for (size_t k = 0; k < n; ++k) {
       CandidateEvidence& e = out_.candidates[k];
       e.unresolved += count[k];
       traced[k] = !e.crossings.empty() || !e.inside.empty();
     }
-    for (size_t i = 0; i < missed_leaves_.size(); ++i) {
-      if (!missed_leaves_[i].has_point) continue;
-      const size_t end = i + 1 < missed_leaves_.size() ? missed_leaves_[i + 1].begin : missed_.size();
-      for (size_t j = missed_leaves_[i].begin; j < end; ++j)
-        if (traced[size_t(missed_[j])]) out_.candidates[size_t(missed_[j])].outside.push_back(missed_leaves_[i].point);
+    // Per list, the places of its candidates with something to trace.
+    std::vector<std::vector<size_t>> traced_in(lists_.size());
+    for (size_t l = 0; l < lists_.size(); ++l)
+      for (size_t j = 0; j < lists_[l].size; ++j)
+        if (traced[size_t(pool_[lists_[l].begin + j])]) traced_in[l].push_back(j);
+    for (const MissedLeaf& m : missed_leaves_) {
+      if (!m.has_point) continue;
+      const size_t* hit = hits_pool_.data() + m.hits_begin;
+      for (size_t j : traced_in[m.list])
+        if (!std::binary_search(hit, hit + m.hits, j))
+          out_.candidates[size_t(pool_[lists_[m.list].begin + j])].outside.push_back(m.point);
     }
   }
+  struct MissedList {
+    size_t begin, size;  // its candidates: pool_[begin .. begin + size)
+    size_t leaves;       // the leaves sampled for it with a candidate missed
+  };
   struct MissedLeaf {
-    size_t begin;    // its candidates: missed_[begin .. the next leaf's begin)
-    bool has_point;  // a sample where the chain exists
+    size_t list;
+    size_t hits_begin, hits;  // the places in the list of the candidates hit: hits_pool_[...]
+    bool has_point;           // a sample where the chain exists
     Vec2 point;
   };
-  std::vector<int> missed_;
+  std::vector<int> pool_;
+  std::vector<MissedList> lists_;
   std::vector<MissedLeaf> missed_leaves_;
+  std::vector<size_t> hits_, hits_pool_;
 
   // The chain's ray at a cell corner, from a small direct-mapped cache: neighbouring cells
   // share their corners, which the halving gives the same coordinates bit for bit, and the

@@ -8,7 +8,7 @@
 #include "core/error.hpp"
 #include "import/gzip_input.hpp"
 #include "import/structure_read.hpp"
-#include "test_support.hpp"
+#include "import_test_support.hpp"
 
 namespace catoptric::import {
 namespace {
@@ -22,15 +22,7 @@ std::string gzip_of(const std::string& text, const std::string& dir, const std::
   return test::read_file(plain + ".gz");
 }
 
-void expect_same_atoms(const Structure& a, const Structure& b) {
-  ASSERT_EQ(a.atoms.size(), b.atoms.size());
-  for (size_t i = 0; i < a.atoms.size(); ++i) {
-    EXPECT_EQ(a.atoms[i].position, b.atoms[i].position) << i;
-    EXPECT_EQ(a.atoms[i].atomic_number, b.atoms[i].atomic_number) << i;
-    EXPECT_EQ(a.atoms[i].atom_name, b.atoms[i].atom_name) << i;
-  }
-  EXPECT_EQ(a.file_bonds, b.file_bonds);
-}
+using test::expect_same_atoms;
 
 std::string input_error(const std::string& bytes, const std::string& source,
                         size_t most = kMostGunzippedBytes) {
@@ -98,18 +90,6 @@ TEST(GzipInput, DecompressedSizeIsBounded) {
                 .find("decompresses to more than 1048576 bytes"),
             std::string::npos);
   EXPECT_EQ(gunzip(gz, "zeros.pdb.gz").size(), zeros.size());
-}
-
-TEST(GzipInput, TheFormatIsTheExtensionBeforeGz) {
-  StructureFormat f;
-  ASSERT_TRUE(format_from_path("archive/pdb1hpv.ent.gz", f));
-  EXPECT_EQ(f, StructureFormat::kPdb);
-  ASSERT_TRUE(format_from_path("1HPV.CIF.GZ", f));
-  EXPECT_EQ(f, StructureFormat::kMmcif);
-  ASSERT_TRUE(format_from_path("1hpv.pdb1.gz", f));  // a biological assembly
-  EXPECT_EQ(f, StructureFormat::kPdb);
-  EXPECT_FALSE(format_from_path("1hpv.gz", f));
-  EXPECT_FALSE(format_from_path("1hpv.json.gz", f));
 }
 
 // As a user gives it: `render` takes a compressed structure file as it takes a plain one.

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <sstream>
+#include <utility>
 
 #include "import/bonds.hpp"
 #include "import/elements.hpp"
@@ -99,6 +100,16 @@ TEST(ImportReaders, XyzAndSdf) {
 
 TEST(ImportReaders, FormatFromExtension) {
   StructureFormat f;
+  // Compressed (src/import/gzip_input.hpp): the extension before .gz.
+  const std::pair<const char*, StructureFormat> gz[] = {{"archive/pdb1hpv.ent.gz", StructureFormat::kPdb},
+                                                        {"1HPV.CIF.GZ", StructureFormat::kMmcif},
+                                                        {"1hpv.pdb1.gz", StructureFormat::kPdb}};
+  for (const auto& [name, want] : gz) {
+    ASSERT_TRUE(format_from_path(name, f)) << name;
+    EXPECT_EQ(f, want) << name;
+  }
+  EXPECT_FALSE(format_from_path("1hpv.gz", f));
+  EXPECT_FALSE(format_from_path("1hpv.json.gz", f));
   ASSERT_TRUE(format_from_path("x/1abc.PDB", f));
   EXPECT_EQ(f, StructureFormat::kPdb);
   ASSERT_TRUE(format_from_path("1abc.pdb1", f));
@@ -138,17 +149,7 @@ TEST(ImportReaders, BadInputNamesTheFileAndTheReason) {
   EXPECT_THROW(read_structure_file("/nonexistent/x.pdb", StructureFormat::kPdb), InputError);
 }
 
-// The same entry read from PDB and from the mmCIF gemmi made of it: the same atoms.
-void expect_same_atoms(const Structure& a, const Structure& b) {
-  ASSERT_EQ(a.atoms.size(), b.atoms.size());
-  for (size_t i = 0; i < a.atoms.size(); ++i) {
-    EXPECT_EQ(a.atoms[i].position, b.atoms[i].position) << i;
-    EXPECT_EQ(a.atoms[i].atomic_number, b.atoms[i].atomic_number) << i;
-    EXPECT_EQ(a.atoms[i].atom_name, b.atoms[i].atom_name) << i;
-    EXPECT_EQ(a.atoms[i].chain, b.atoms[i].chain) << i;
-    EXPECT_EQ(a.atoms[i].residue_id, b.atoms[i].residue_id) << i;
-  }
-}
+using test::expect_same_atoms;
 
 TEST(ImportReaders, SamplePdbAndMmcifGiveTheSameAtoms) {
   const Structure pdb =

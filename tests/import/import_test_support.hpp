@@ -7,9 +7,23 @@
 #include <cstdlib>
 #include <string>
 
+#include "import/structure.hpp"
 #include "test_support.hpp"
 
 namespace catoptric::test {
+
+// Two readings of one structure (PDB and the mmCIF gemmi made of it, a file and its gzip, ...)
+// give the same atoms: positions, elements, names, chains and residues.
+inline void expect_same_atoms(const import::Structure& a, const import::Structure& b) {
+  ASSERT_EQ(a.atoms.size(), b.atoms.size());
+  for (size_t i = 0; i < a.atoms.size(); ++i) {
+    EXPECT_EQ(a.atoms[i].position, b.atoms[i].position) << i;
+    EXPECT_EQ(a.atoms[i].atomic_number, b.atoms[i].atomic_number) << i;
+    EXPECT_EQ(a.atoms[i].atom_name, b.atoms[i].atom_name) << i;
+    EXPECT_EQ(a.atoms[i].chain, b.atoms[i].chain) << i;
+    EXPECT_EQ(a.atoms[i].residue_id, b.atoms[i].residue_id) << i;
+  }
+}
 
 // A PDB file of a real entry shipped by pymol-data, or "" (with the test skipped) where the
 // package is missing and CI is not "true"; under CI=true a missing file fails the test.
