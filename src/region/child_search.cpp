@@ -75,8 +75,9 @@ class Search {
     // nothing (docs/region-culling.md, "Crowded cells"). Two leaves across, its leaves are
     // sampled for every candidate the cone may reach; larger, it is split for them.
     const size_t cone_crowded = std::max(crowded_, kConeCrowded);
+    std::vector<int> reach;
+    bool reached = false;  // reach holds the live candidates the cone may reach, in their order
     if (above_leaf(c) && !above_leaf(c, kConeSplitLeaves) && c.live.size() > cone_crowded) {
-      std::vector<int> reach;
       for (int k : c.live)
         if (bounds_.may_reach(cone, cand_[k])) reach.push_back(k);
       if (reach.size() > cone_crowded) {
@@ -84,9 +85,11 @@ class Search {
         ++out_.crowded_cells, ++out_.cone_crowded_cells;
         return sample_down(c, reach);
       }
+      reached = true;
     }
-    for (int k : c.live) {
-      if (!bounds_.may_reach(cone, cand_[k])) continue;  // X certainly not seen: the cheap test
+    for (int k : reached ? reach : c.live) {
+      // X certainly not seen: the cheap test (already taken where reach was made).
+      if (!reached && !bounds_.may_reach(cone, cand_[k])) continue;
       const ChainBounds::GapBounds gb = bounds_.gap(cb, cand_[k]);
       const Interval g = gb.value;
       if (g.lo > 0) continue;  // X certainly not seen in this cell
