@@ -275,6 +275,41 @@ BBox2 Region::bbox() const {
   return {g.to_plane(x0), g.to_plane(y0), g.to_plane(x1), g.to_plane(y1)};
 }
 
+namespace {
+// Where p lies against the closed loop: 1 inside, 0 outside, -1 on it or within kOnLoopUnits
+// grid units of it. Clipper rounds the points where it cuts edges to the grid, so the loops
+// of one result can cross by a unit or so where they run together: an estimate's pixel cut
+// from its cell along the cell's slanted outline, then subtracted from the cell, came out as a
+// hole a unit outside its outer loop at two vertices. Such vertices say nothing about where the
+// hole lies; the others decide. Off the loop, the winding number is exact (the orientation of
+// three grid points as a 128-bit integer); Clipper's own PointInPolygon rounds its products to
+// doubles, which at the grid's coordinates (2^37 and more) also misplaced vertices that lay on
+// the loop.
+constexpr double kOnLoopUnits = 1024;  // 1e-9 of an image plane of height 1 (the tolerance is 1e-4 or more)
+int point_in_loop(const IntPoint& p, const Path& loop) {
+  int winding = 0;
+  const size_t n = loop.size();
+  for (size_t i = 0; i < n; ++i) {
+    const IntPoint& a = loop[i];
+    const IntPoint& b = loop[(i + 1) % n];
+    const __int128 cross = __int128(b.X - a.X) * (p.Y - a.Y) - __int128(b.Y - a.Y) * (p.X - a.X);
+    // Within kOnLoopUnits of the segment ab: of its line, and of its extent.
+    const double len = std::hypot(double(b.X - a.X), double(b.Y - a.Y));
+    const double slack = kOnLoopUnits;
+    if (std::fabs(double(cross)) <= slack * std::max(len, 1.0) &&
+        double(std::min(a.X, b.X)) - slack <= double(p.X) && double(p.X) <= double(std::max(a.X, b.X)) + slack &&
+        double(std::min(a.Y, b.Y)) - slack <= double(p.Y) && double(p.Y) <= double(std::max(a.Y, b.Y)) + slack)
+      return -1;
+    if (a.Y <= p.Y) {
+      if (b.Y > p.Y && cross > 0) ++winding;  // an upward crossing with p on its left
+    } else if (b.Y <= p.Y && cross < 0) {
+      --winding;  // a downward crossing with p on its right
+    }
+  }
+  return winding != 0 ? 1 : 0;
+}
+}  // namespace
+
 std::vector<Region> Region::components() const {
   std::vector<Region> out;
   if (empty()) return out;
@@ -288,6 +323,16 @@ std::vector<Region> Region::components() const {
   // pixel squares meeting at a corner): such a stray hole goes to the smallest outer loop
   // around it. Taken as a component of its own it was painted over its estimate (3AL1: a pixel
   // saturated at 800 x 510).
+  // Clipper can also hang a hole under the wrong outer loop: under one that does not even
+  // surround it (il2.pdb at 800 x 561: an estimate's pixel, a hole of its atom's cell, went to
+  // a small piece of that cell 2 px away; the piece's patch then filled the hole as its own, a
+  // pixel 92/255 too bright, and the atom's big patch covered it too). So every hole is checked
+  // against the outer loop it is given, and one that does not lie inside it is a stray too.
+  const auto inside_of = [](const Path& hole, const Path& outer) {
+    for (const IntPoint& p : hole)  // the first vertex of the hole not on the outer loop decides
+      if (const int in = point_in_loop(p, outer); in != -1) return in == 1;
+    return true;  // on the outer loop all along: it bounds that loop's own inside
+  };
   std::vector<const ClipperLib::PolyNode*> stack, stray;
   for (const ClipperLib::PolyNode* n : tree.Childs)
     (ClipperLib::Orientation(n->Contour) ? stack : stray).push_back(n);
@@ -297,7 +342,10 @@ std::vector<Region> Region::components() const {
     Region r(impl_->grid);
     r.impl_->paths.push_back(outer->Contour);
     for (const ClipperLib::PolyNode* hole : outer->Childs) {
-      r.impl_->paths.push_back(hole->Contour);
+      if (inside_of(hole->Contour, outer->Contour))
+        r.impl_->paths.push_back(hole->Contour);
+      else
+        stray.push_back(hole);
       for (const ClipperLib::PolyNode* island : hole->Childs) stack.push_back(island);
     }
     out.push_back(std::move(r));
@@ -309,10 +357,12 @@ std::vector<Region> Region::components() const {
       const Path& outer = out[k].impl_->paths.front();
       int inside = -1;  // the first vertex of the hole not on the outer loop decides
       for (const IntPoint& p : hole->Contour)
-        if ((inside = ClipperLib::PointInPolygon(p, outer)) != -1) break;
+        if ((inside = point_in_loop(p, outer)) != -1) break;
       const double area = std::fabs(ClipperLib::Area(outer));
       if (inside == 1 && (best < 0 || area < best_area)) best = int(k), best_area = area;
     }
+    // (A hole in no outer loop at all would be an error of the union above; it is dropped, as
+    // before, rather than painted.)
     if (best >= 0) out[size_t(best)].impl_->paths.push_back(hole->Contour);
   }
   return out;
