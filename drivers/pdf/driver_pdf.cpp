@@ -119,8 +119,14 @@ cairo_pattern_t* placeholder(const VectorPage& page, const FieldFill& fill, cons
   return mesh;
 }
 
-// The shading's domain: the shape's box (its control points), a little grown.
-FieldFill field_fill(const PaintShape& shape) {
+// The shading's domain: the shape's box (its control points), grown by two device units.
+// poppler and MuPDF paint a function shading only on the device pixels its domain covers
+// whole: grown by a thousandth of the shape, as before, a ball of PyMOL's il2.pdb 9 px
+// across lost its top row of pixels (the outline at y = 53.04 device units, the domain from
+// 53.03: row 53 went unpainted), and at depth 0 10% of il2's pixels were more than 16/255 off
+// the png driver in poppler. The field is evaluated there only for pixels the shape's outline
+// crosses, weighed by their coverage.
+FieldFill field_fill(const PaintShape& shape, const VectorPage& page) {
   FieldFill fill{shape.node, HUGE_VAL, -HUGE_VAL, HUGE_VAL, -HUGE_VAL};
   for (const auto& loop : shape.loops)
     for (const forest::Bezier& b : loop)
@@ -128,7 +134,8 @@ FieldFill field_fill(const PaintShape& shape) {
         fill.x0 = std::min(fill.x0, p.x), fill.x1 = std::max(fill.x1, p.x),
         fill.y0 = std::min(fill.y0, p.y), fill.y1 = std::max(fill.y1, p.y);
   const double m = 1e-3 * std::max(fill.x1 - fill.x0, fill.y1 - fill.y0);
-  fill.x0 -= m, fill.x1 += m, fill.y0 -= m, fill.y1 += m;
+  const double mx = std::max(m, 2 / std::fabs(page.scale)), my = std::max(m, 2 / std::fabs(page.scale_y));
+  fill.x0 -= mx, fill.x1 += mx, fill.y0 -= my, fill.y1 += my;
   return fill;
 }
 
@@ -228,7 +235,7 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
       const std::optional<GradientTile>& t = drawings.at(i).gradient;
       if (t) pattern = gradient_pattern(*t);
       if (!pattern) {
-        fills.push_back(field_fill(shape));
+        fills.push_back(field_fill(shape, page));
         pattern = placeholder(page, fills.back(), shape.colour);
       }
     }
