@@ -31,6 +31,7 @@ struct ViewDiff {
   double mean = 0;     // mean absolute difference, per channel, in [0, 1]
   double over16 = 0;   // share of pixels with a channel more than 16/255 off
   double within4 = 0;  // share of pixels with every channel within 4/255
+  double worst = 0;    // the largest difference of a channel
   bool meets_bar() const {
     return mean <= 1.0 / 255 && within4 >= 0.99;
   }  // image_compare.hpp's bar
@@ -173,6 +174,7 @@ inline ViewDiff view_diff(const Image& a, const Image& b) {
     }
     over += worst > 16.0 / 255 + 1e-9;
     within += worst <= 4.0 / 255 + 1e-9;
+    d.worst = std::max(d.worst, worst);
   }
   d.mean = sum / (3.0 * double(n));
   d.over16 = double(over) / double(n);

@@ -198,6 +198,31 @@ TEST(VectorViewers, RandomScenes) {
   }
 }
 
+// 3AL1 at depth 0 through the pdf driver, in poppler and MuPDF: its atoms, 5 to 8 px across,
+// keep every edge pixel. Each atom is a function shading, which these viewers paint only on the
+// pixels its /Domain covers whole; with the domain the atom's box grown by a thousandth of it,
+// each atom lost the partly covered rows and columns at its top, bottom and sides: 93 pixels
+// more than 150/255 off the png driver in poppler (the largest 198/255), 38 in MuPDF. Grown by two
+// device units (drivers/pdf/driver_pdf.cpp, field_fill), the largest is 120/255 and 123/255:
+// what their anti-aliasing can do on an edge of a white atom against the dark background
+// (poppler: 4 sub-rows and a coverage gamma of 1.5, docs/drivers.md), far below a lost pixel.
+TEST(VectorViewers, SmallPhongAtomsKeepTheirEdgePixels) {
+  Scene s = import::load_scene_or_structure(source_path("samples/3al1.pdb")).scene;
+  CtmOptions c;
+  c.max_depth = 0;
+  const std::string dir = temp_dir(), cpf = dir + "/3al1.cpf";
+  forest::write_forest_file(ctm_to_forest(s, ctm_build(s, c)), cpf);
+  const int w = 400, h = 255;
+  draw(cpf, "png", dir + "/3al1.png", w, h);
+  draw(cpf, "pdf", dir + "/3al1.pdf", w, h);
+  const Image exact = read_png(dir + "/3al1.png");
+  for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf}) {
+    require_viewer(v);
+    const ViewDiff d = view_diff(exact, view(v, dir + "/3al1.pdf", w, h, dir));
+    EXPECT_LT(255 * d.worst, 150.0) << viewer_name(v) << ": a pixel " << 255 * d.worst << "/255 off the png driver";
+  }
+}
+
 // 3AL1 at depth 0 through the pdf driver, in Ghostscript. Its PostScript functions carry
 // numbers as long as the eye's distance squared (2435.820023479206): Ghostscript 10 drops a
 // shading whose function has a number of 17 characters or more, with only "error in pattern",
