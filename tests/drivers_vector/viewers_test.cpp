@@ -198,27 +198,34 @@ TEST(VectorViewers, RandomScenes) {
   }
 }
 
-// 3AL1 at depth 0 through the pdf driver, in poppler and MuPDF: its atoms, 5 to 8 px across,
-// keep every edge pixel. Each atom is a function shading, which these viewers paint only on the
-// pixels its /Domain covers whole; with the domain the atom's box grown by a thousandth of it,
-// each atom lost the partly covered rows and columns at its top, bottom and sides: 93 pixels
-// more than 150/255 off the png driver in poppler (the largest 198/255), 38 in MuPDF. Grown by two
-// device units (drivers/pdf/driver_pdf.cpp, field_fill), the largest is 120/255 and 123/255:
-// what their anti-aliasing can do on an edge of a white atom against the dark background
-// (poppler: 4 sub-rows and a coverage gamma of 1.5, docs/drivers.md), far below a lost pixel.
-TEST(VectorViewers, SmallPhongAtomsKeepTheirEdgePixels) {
+// 3AL1 at depth 0 (483 atoms 5 to 8 px across), drawn by the png driver and the pdf driver at
+// 400 x 255, in `dir`: 3al1.png and 3al1.pdf.
+constexpr int k3al1Width = 400, k3al1Height = 255;
+void draw_3al1_at_depth_0(const std::string& dir) {
   Scene s = import::load_scene_or_structure(source_path("samples/3al1.pdb")).scene;
   CtmOptions c;
   c.max_depth = 0;
-  const std::string dir = temp_dir(), cpf = dir + "/3al1.cpf";
+  const std::string cpf = dir + "/3al1.cpf";
   forest::write_forest_file(ctm_to_forest(s, ctm_build(s, c)), cpf);
-  const int w = 400, h = 255;
-  draw(cpf, "png", dir + "/3al1.png", w, h);
-  draw(cpf, "pdf", dir + "/3al1.pdf", w, h);
+  draw(cpf, "png", dir + "/3al1.png", k3al1Width, k3al1Height);
+  draw(cpf, "pdf", dir + "/3al1.pdf", k3al1Width, k3al1Height);
+}
+
+// 3AL1 at depth 0 through the pdf driver, in poppler and MuPDF: its atoms keep every edge
+// pixel. Each atom is a function shading, which these viewers paint only on the pixels its
+// /Domain covers whole; with the domain the atom's box grown by a thousandth of it, each atom
+// lost the partly covered rows and columns at its top, bottom and sides: 93 pixels more than
+// 150/255 off the png driver in poppler (the largest 198/255), 38 in MuPDF. Grown by two device
+// units (drivers/pdf/driver_pdf.cpp, field_fill), the largest is 120/255 and 123/255: what
+// their anti-aliasing can do on an edge of a white atom against the dark background (poppler:
+// 4 sub-rows and a coverage gamma of 1.5, docs/drivers.md), far below a lost pixel.
+TEST(VectorViewers, SmallPhongAtomsKeepTheirEdgePixels) {
+  const std::string dir = temp_dir();
+  draw_3al1_at_depth_0(dir);
   const Image exact = read_png(dir + "/3al1.png");
   for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf}) {
     require_viewer(v);
-    const ViewDiff d = view_diff(exact, view(v, dir + "/3al1.pdf", w, h, dir));
+    const ViewDiff d = view_diff(exact, view(v, dir + "/3al1.pdf", k3al1Width, k3al1Height, dir));
     EXPECT_LT(255 * d.worst, 150.0) << viewer_name(v) << ": a pixel " << 255 * d.worst << "/255 off the png driver";
   }
 }
@@ -231,17 +238,11 @@ TEST(VectorViewers, SmallPhongAtomsKeepTheirEdgePixels) {
 // what it catches is balls missing, not the viewer's sampling of the fields.
 TEST(VectorViewers, GhostscriptDrawsEveryBallOfAMolecule) {
   require_viewer(Viewer::kGhostscript);
-  Scene s = import::load_scene_or_structure(source_path("samples/3al1.pdb")).scene;
-  CtmOptions c;
-  c.max_depth = 0;
-  const std::string dir = temp_dir(), cpf = dir + "/3al1.cpf";
-  forest::write_forest_file(ctm_to_forest(s, ctm_build(s, c)), cpf);
-  const int w = 400, h = 255;
-  draw(cpf, "png", dir + "/3al1.png", w, h);
-  draw(cpf, "pdf", dir + "/3al1.pdf", w, h);
-  const ViewDiff d = view_diff(read_png(dir + "/3al1.png"), view(Viewer::kGhostscript, dir + "/3al1.pdf", w, h, dir));
+  const std::string dir = temp_dir();
+  draw_3al1_at_depth_0(dir);
+  const ViewDiff d = view_diff(read_png(dir + "/3al1.png"),
+                               view(Viewer::kGhostscript, dir + "/3al1.pdf", k3al1Width, k3al1Height, dir));
   EXPECT_LT(255 * d.mean, 6.0) << "Ghostscript's picture is " << 255 * d.mean << "/255 off on average";
-  run_shell("rm -rf '" + dir + "'");
 }
 
 }  // namespace
