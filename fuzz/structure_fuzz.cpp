@@ -1,8 +1,9 @@
 // libFuzzer target: arbitrary bytes through the structure readers (src/import/structure_read.hpp)
 // and the bond finder. The first byte picks the format (PDB, mmCIF, XYZ, SDF) by its value
 // modulo 4; where its top bit is set, the rest is first decompressed as a gzip file
-// (src/import/gzip_input.hpp, at most 16 MiB). Anything thrown but InputError is a bug. Built with -DCATOPTRIC_FUZZ=ON and clang; not in scripts/fuzz-smoke.sh
-// (gemmi's parsers take too long to compile under the sanitizers for its time budget):
+// (src/import/gzip_input.hpp, at most 16 MiB). Anything thrown but InputError is a bug. Built
+// with -DCATOPTRIC_FUZZ=ON and clang; not in scripts/fuzz-smoke.sh (gemmi's parsers take too
+// long to compile under the sanitizers for its time budget):
 //   cmake --build build-fuzz --target structure_fuzz && build-fuzz/structure_fuzz
 //   -max_total_time=60
 #include <cstddef>

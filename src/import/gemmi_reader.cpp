@@ -65,14 +65,6 @@ void read_conect(const std::string& text, const std::unordered_map<int, int>& by
   }
 }
 
-// What gemmi is given of a PDB file: the records the import uses (atoms, models, chain ends,
-// links and disulfides; CRYST1 for the links' symmetry), each right-padded with spaces to 80
-// columns (PDB is fixed-column: trailing blanks mean nothing). The other records (DBREF,
-// SEQRES, ANISOU, REMARK, ...) are never read by the import, and gemmi's readers of them, and of
-// short lines, misbehave on hostile input: structure_fuzz found a heap over-read in the LINK
-// distance field of a short line and a signed overflow in DBREF2's 10-digit fields
-// (fuzz/corpus/structure_fuzz/regress-*, StructureFuzzRegression.*). CONECT is read by
-// read_conect, from the file as it is.
 // Columns 77-80 of an atom record as the PDB format since 1996 has them: the element (two
 // letters, right-justified, or blank) and the charge (a digit and a sign, or blank). Files
 // written to the older format (PyMOL's tutorial 1hpv.pdb among them) hold the entry's ID code
@@ -89,6 +81,14 @@ bool element_and_charge_columns(const std::string& line) {
   return letter_or_blank(e0) && letter_or_blank(e1) && charge;
 }
 
+// What gemmi is given of a PDB file: the records the import uses (atoms, models, chain ends,
+// links and disulfides; CRYST1 for the links' symmetry), each right-padded with spaces to 80
+// columns (PDB is fixed-column: trailing blanks mean nothing). The other records (DBREF,
+// SEQRES, ANISOU, REMARK, ...) are never read by the import, and gemmi's readers of them, and of
+// short lines, misbehave on hostile input: structure_fuzz found a heap over-read in the LINK
+// distance field of a short line and a signed overflow in DBREF2's 10-digit fields
+// (fuzz/corpus/structure_fuzz/regress-*, StructureFuzzRegression.*). CONECT is read by
+// read_conect, from the file as it is.
 std::string records_for_gemmi(const std::string& text) {
   static const char* const kKept[] = {"ATOM  ", "HETATM", "MODEL ", "ENDMDL", "TER   ",
                                       "END   ", "LINK  ", "SSBOND", "CRYST1"};

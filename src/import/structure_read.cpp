@@ -36,7 +36,8 @@ bool format_from_path(const std::string& path, StructureFormat& format) {
   if (dot == std::string::npos) return false;
   std::string ext = base.substr(dot + 1);
   // Compressed (1abc.cif.gz, pdb1abc.ent.gz): the format is the extension before .gz.
-  if (ext == "gz" || ext == "GZ" || ext == "Gz" || ext == "gZ") {
+  if (ext.size() == 2 && std::tolower(static_cast<unsigned char>(ext[0])) == 'g' &&
+      std::tolower(static_cast<unsigned char>(ext[1])) == 'z') {
     const std::string inner = base.substr(0, dot);
     dot = inner.find_last_of('.');
     if (dot == std::string::npos) return false;

@@ -120,10 +120,7 @@ class Search {
       split(c, std::move(open));
       return;
     }
-    const bool indexed = spheres_ && open.size() > crowded_;  // the leaf's own list
-    if (indexed) begin_list(open);
-    sample(c, open);
-    if (indexed) end_list(open);
+    with_list(open, [&] { sample(c, open); });  // a leaf: its own list
   }
 
   // Wider or taller than `times` leaves.
@@ -133,10 +130,7 @@ class Search {
 
   // The leaves under c, as split() and visit() would make them, each sampled for `open`.
   void sample_down(const Cell& c, const std::vector<int>& open) {
-    const bool indexed = spheres_ && open.size() > crowded_;
-    if (indexed) begin_list(open);
-    sample_leaves(c, open);
-    if (indexed) end_list(open);
+    with_list(open, [&] { sample_leaves(c, open); });
   }
   void sample_leaves(const Cell& c, const std::vector<int>& open) {
     if (within_ && !within_->may_meet(c.x0, c.y0, c.x1, c.y1)) return;
@@ -205,7 +199,7 @@ class Search {
     // leaf records its list and its hits, and settle_missed() gives each missed candidate its
     // unresolved leaf and outside sample at the end (docs/region-culling.md, "What a crowded
     // leaf's misses cost"). So a leaf costs its hits, not its list.
-    const bool indexed = spheres_ && open.size() > crowded_;
+    const bool indexed = indexed_list(open);
     hits_.clear();
     if (indexed) {
       for (int i = 0; i < 5; ++i) {
@@ -278,8 +272,19 @@ class Search {
     }
   }
 
-  // An indexed list of open candidates, shared by the leaves sampled for it (a crowded cell's,
-  // or one leaf's): its sphere -> place map is set once for all of them.
+  // Many open candidates, with the spheres' boxes to find their hits: a leaf's samples go
+  // through the boxes, not through every candidate.
+  bool indexed_list(const std::vector<int>& open) const { return spheres_ && open.size() > crowded_; }
+  // Runs `sampling` (the leaves sampled for `open`) with `open`, where it is indexed,
+  // registered as one list shared by all those leaves (a crowded cell's, or one leaf): its
+  // sphere -> place map is set once for all of them.
+  template <class Sampling>
+  void with_list(const std::vector<int>& open, Sampling&& sampling) {
+    const bool indexed = indexed_list(open);
+    if (indexed) begin_list(open);
+    sampling();
+    if (indexed) end_list(open);
+  }
   void begin_list(const std::vector<int>& open) {
     lists_.push_back({pool_.size(), open.size(), 0});
     pool_.insert(pool_.end(), open.begin(), open.end());

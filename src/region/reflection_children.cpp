@@ -151,9 +151,9 @@ std::vector<ChildRegion> child_regions(const Scene& scene, const Camera& cam,
   const auto key = [](const Box2& b) { return std::array<double, 4>{b.lo.x, b.lo.y, b.hi.x, b.hi.y}; };
   std::vector<size_t> dropped;
   // A leaf that kept only the number of its unresolved spheres (more than kListedOpen) is
-  // handed on when they cannot all have been built; and, should as many have been built, also:
-  // sampling it needlessly costs time, not accuracy, since its samples in built children are
-  // not counted and every other candidate there is certified absent.
+  // always handed on. Almost always some of them were not built; where all were, sampling it
+  // costs time, not accuracy, since its samples in built children are not counted and every
+  // other candidate there is certified absent.
   for (size_t i = 0; i < search.open_leaves.size(); ++i) {
     bool needed = search.open_unlisted[i] > 0;
     for (size_t j = search.open_begin[i]; j < search.open_begin[i + 1] && !needed; ++j)

@@ -285,7 +285,7 @@ namespace {
 // three grid points as a 128-bit integer); Clipper's own PointInPolygon rounds its products to
 // doubles, which at the grid's coordinates (2^37 and more) also misplaced vertices that lay on
 // the loop.
-constexpr double kOnLoopUnits = 1024;  // 1e-9 of an image plane of height 1 (the tolerance is 1e-4 or more)
+constexpr double kOnLoopUnits = 1024;  // about 2e-9 of the image's half height (tolerances: 1e-4 and more)
 int point_in_loop(const IntPoint& p, const Path& loop) {
   int winding = 0;
   const size_t n = loop.size();
@@ -294,8 +294,7 @@ int point_in_loop(const IntPoint& p, const Path& loop) {
     const IntPoint& b = loop[(i + 1) % n];
     const __int128 cross = __int128(b.X - a.X) * (p.Y - a.Y) - __int128(b.Y - a.Y) * (p.X - a.X);
     // Within kOnLoopUnits of the segment ab: of its line, and of its extent.
-    const double len = std::hypot(double(b.X - a.X), double(b.Y - a.Y));
-    const double slack = kOnLoopUnits;
+    const double len = std::hypot(double(b.X - a.X), double(b.Y - a.Y)), slack = kOnLoopUnits;
     if (std::fabs(double(cross)) <= slack * std::max(len, 1.0) &&
         double(std::min(a.X, b.X)) - slack <= double(p.X) && double(p.X) <= double(std::max(a.X, b.X)) + slack &&
         double(std::min(a.Y, b.Y)) - slack <= double(p.Y) && double(p.Y) <= double(std::max(a.Y, b.Y)) + slack)
@@ -307,6 +306,14 @@ int point_in_loop(const IntPoint& p, const Path& loop) {
     }
   }
   return winding != 0 ? 1 : 0;
+}
+
+// Where the hole lies against the outer loop: as its first vertex not on the loop (1 inside,
+// 0 outside), or -1 where every vertex is on it.
+int hole_side(const Path& hole, const Path& outer) {
+  for (const IntPoint& p : hole)
+    if (const int in = point_in_loop(p, outer); in != -1) return in;
+  return -1;
 }
 }  // namespace
 
@@ -327,12 +334,8 @@ std::vector<Region> Region::components() const {
   // surround it (il2.pdb at 800 x 561: an estimate's pixel, a hole of its atom's cell, went to
   // a small piece of that cell 2 px away; the piece's patch then filled the hole as its own, a
   // pixel 92/255 too bright, and the atom's big patch covered it too). So every hole is checked
-  // against the outer loop it is given, and one that does not lie inside it is a stray too.
-  const auto inside_of = [](const Path& hole, const Path& outer) {
-    for (const IntPoint& p : hole)  // the first vertex of the hole not on the outer loop decides
-      if (const int in = point_in_loop(p, outer); in != -1) return in == 1;
-    return true;  // on the outer loop all along: it bounds that loop's own inside
-  };
+  // against the outer loop it is given, and one that lies outside it is a stray too (one on it
+  // all along bounds that loop's own inside, and stays).
   std::vector<const ClipperLib::PolyNode*> stack, stray;
   for (const ClipperLib::PolyNode* n : tree.Childs)
     (ClipperLib::Orientation(n->Contour) ? stack : stray).push_back(n);
@@ -342,7 +345,7 @@ std::vector<Region> Region::components() const {
     Region r(impl_->grid);
     r.impl_->paths.push_back(outer->Contour);
     for (const ClipperLib::PolyNode* hole : outer->Childs) {
-      if (inside_of(hole->Contour, outer->Contour))
+      if (hole_side(hole->Contour, outer->Contour) != 0)
         r.impl_->paths.push_back(hole->Contour);
       else
         stray.push_back(hole);
@@ -355,11 +358,8 @@ std::vector<Region> Region::components() const {
     double best_area = 0;
     for (size_t k = 0; k < out.size(); ++k) {
       const Path& outer = out[k].impl_->paths.front();
-      int inside = -1;  // the first vertex of the hole not on the outer loop decides
-      for (const IntPoint& p : hole->Contour)
-        if ((inside = point_in_loop(p, outer)) != -1) break;
       const double area = std::fabs(ClipperLib::Area(outer));
-      if (inside == 1 && (best < 0 || area < best_area)) best = int(k), best_area = area;
+      if (hole_side(hole->Contour, outer) == 1 && (best < 0 || area < best_area)) best = int(k), best_area = area;
     }
     // (A hole in no outer loop at all would be an error of the union above; it is dropped, as
     // before, rather than painted.)
