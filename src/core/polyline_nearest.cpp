@@ -17,6 +17,10 @@ Vec2 nearest_on_polyline(const std::vector<Vec2>& pts, Vec2 q) {
 }
 
 Vec2 nearest_on_monotone_polyline(const std::vector<Vec2>& pts, Vec2 q) {
+  return nearest_place_on_monotone_polyline(pts, q).point;
+}
+
+PolylinePlace nearest_place_on_monotone_polyline(const std::vector<Vec2>& pts, Vec2 q) {
   const size_t segs = pts.size() - 1;
   const bool up = pts.back().x > pts.front().x;
   // First segment whose far end is at or past q.x (in the direction x runs).
@@ -30,16 +34,19 @@ Vec2 nearest_on_monotone_polyline(const std::vector<Vec2>& pts, Vec2 q) {
   }
   double best_d = std::numeric_limits<double>::infinity();
   size_t best_i = 0;
-  Vec2 best = pts.front();
+  PolylinePlace best{0, 0, pts.front()};
   auto gap = [&](size_t i) {
     const double x0 = std::min(pts[i].x, pts[i + 1].x), x1 = std::max(pts[i].x, pts[i + 1].x);
     const double g = q.x < x0 ? x0 - q.x : q.x > x1 ? q.x - x1 : 0.0;
     return g * g;
   };
   auto visit = [&](size_t i) {
-    const Vec2 p = nearest_on_segment(pts[i], pts[i + 1], q);
+    const Vec2 a = pts[i], d = pts[i + 1] - a;
+    const double len2 = dot(d, d);
+    const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
+    const Vec2 p = a + t * d;  // nearest_on_segment's point, bit for bit
     const double e = dot(q - p, q - p);
-    if (e < best_d || (e == best_d && i < best_i)) best_d = e, best = p, best_i = i;
+    if (e < best_d || (e == best_d && i < best_i)) best_d = e, best = {i, t, p}, best_i = i;
   };
   visit(lo);
   for (size_t i = lo; i-- > 0 && gap(i) <= best_d;) visit(i);

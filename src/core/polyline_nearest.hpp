@@ -33,4 +33,12 @@ Vec2 nearest_on_polyline(const std::vector<Vec2>& pts, Vec2 q);
 // (tests/core/polyline_nearest_test.cpp checks it against the full scan).
 Vec2 nearest_on_monotone_polyline(const std::vector<Vec2>& pts, Vec2 q);
 
+// The same, with where it lies: segment [pts[segment], pts[segment + 1]] at parameter t.
+struct PolylinePlace {
+  size_t segment = 0;
+  double t = 0;
+  Vec2 point{0, 0};
+};
+PolylinePlace nearest_place_on_monotone_polyline(const std::vector<Vec2>& pts, Vec2 q);
+
 }  // namespace catoptric

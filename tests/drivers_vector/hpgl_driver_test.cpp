@@ -265,7 +265,11 @@ TEST(VectorHpgl, EachEdgeDrawnOnce) {
 
 // Limb estimates (docs/ctm.md) are pieces of their mirror's cell, not edges of the picture: the
 // plot of five-balls with them draws what the plot without them draws (its pen-down length
-// within 0.5%), not a row of small boxes along every limb. (Small reflections are searched in
+// within 1%), not a row of small boxes along every limb: 105 estimates about a pixel across (23
+// plotter units) would add several per cent if their edges were drawn. What is left is the
+// cells' chains, cut where the estimates meet them and fitted piece by piece: 0.47% longer with
+// the chains fitted to their polygons' chords, 0.51% with the chords bowed out to their curves
+// (methods/ctm/shared_chains.hpp). (Small reflections are searched in
 // both: sampled instead, their own reflections would not be drawn, and the plot is shorter.
 // The estimates take room in the pixel budget, so a small reflection the budget lets go
 // without them may be built with them: their outlines are counted out.)
@@ -298,7 +302,7 @@ TEST(VectorHpgl, LimbEstimatesAreNoEdges) {
     return sum;
   };
   const double la = length(a, "with"), lb = length(b, "without");
-  EXPECT_NEAR(la / (lb + extra), 1.0, 0.005) << estimates << " estimates";
+  EXPECT_NEAR(la / (lb + extra), 1.0, 0.01) << estimates << " estimates";
   std::printf("  pen-down length %.0f units with %zu estimates, %.0f without (and %.0f of reflections built only with them)\n", la, estimates, lb, extra);
 }
 

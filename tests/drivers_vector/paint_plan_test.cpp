@@ -83,8 +83,11 @@ TEST(VectorPaintPlan, ComposedOverItIsTheExactPictureForEveryFlatSample) {
     // lip ends at its chain's end) and where a reflection's outline runs a grid point inside its
     // mirror's (PaintPlan::unmatched: the cells between are slivers the chains cannot name).
     EXPECT_LT(painter, 0.001) << name;
+    // Cells one by one are several times worse: thesis-order-failure, with the fewest edges, 4.9
+    // times (5.4 with the chains fitted to their polygons' chords, before the chords were bowed
+    // out to their curves, methods/ctm/shared_chains.hpp).
     if (std::string(name) != "two-spheres")
-      EXPECT_GT(per_cell, 5 * std::max(painter, 1e-4)) << name;
+      EXPECT_GT(per_cell, 4 * std::max(painter, 1e-4)) << name;
   }
 }
 

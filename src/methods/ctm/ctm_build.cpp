@@ -282,6 +282,7 @@ class Builder {
     const CellColour shade = phong ? chain_cell_colour(scene_, cam_, node.string, depth_) : flat;
     LimbEstimateOptions eo;
     eo.samples = opt_.estimate_samples;
+    eo.settled_change = opt_.estimate_settled_change;
     eo.min_spacing = 2 * tol_;
     return limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves, shade, eo);
   }

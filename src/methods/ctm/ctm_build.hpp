@@ -47,6 +47,9 @@ struct CtmOptions {
   bool progress = false;
   // Limb estimates for the leaves the cell search leaves open (methods/shared/limb_estimates.hpp); 0: none.
   int estimate_samples = kEstimateSamples;
+  // Their leaves sampled again while a doubling moves the pixel by more than this
+  // (LimbEstimateOptions::settled_change; negative: only while the spacing is above 2 tol).
+  double estimate_settled_change = kSettledChange;
   // A reflection whose visible region is under this many output pixels (and that could have
   // reflections of its own) is not searched for them: its region is sampled instead, as the
   // limb estimates sample an open leaf (methods/shared/limb_estimates.hpp), one output pixel at a time. 0:

@@ -110,6 +110,13 @@ size_t vertex_count(const std::vector<Nested>& sets) {
   return n;
 }
 
+// The shared chains' cubics within a sixth of tol of the curves, their polygons' chords taken
+// as cutting up to a quarter of tol inside them (region/traced_region.cpp: the tracer's chords).
+// A quarter, fitted to the chords as they were, was the largest error of an edge pixel's
+// coverage on small atoms: PyMOL's il2.pdb at depth 0 (2 084 atoms 5 to 8 px across, 512 x 359)
+// had 0.68% of its pixels more than 4/255 off `rt --spp 16` (docs/ctm.md, "Accuracy").
+constexpr double kChainFitTols = 1.0 / 6, kTracedChordTols = 0.25;
+
 }  // namespace
 
 forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads, ForestUse use) {
@@ -132,7 +139,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
   // Every patch's polygons first, so that the shared chains see all of them.
   std::vector<std::vector<Polygon>> node_loops(ctm.nodes.size());
   std::vector<std::vector<std::vector<Polygon>>> cell_loops(ctm.nodes.size());  // per component
-  SharedChains shared(ctm.grid, 0.25 * ctm.tol);
+  SharedChains shared(ctm.grid, kChainFitTols * ctm.tol, kTracedChordTols * ctm.tol);
   parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     node_loops[i] = ctm.nodes[i].visible.loops();
     for (const Region& piece : ctm.cells[i].components()) cell_loops[i].push_back(piece.loops());

@@ -18,7 +18,8 @@ forest::Bezier to_bezier(const Cubic& c) {
 
 }  // namespace
 
-SharedChains::SharedChains(const Grid& grid, double fit_tol) : grid_(grid), fit_tol_(fit_tol) {}
+SharedChains::SharedChains(const Grid& grid, double fit_tol, double chord_sagitta)
+    : grid_(grid), fit_tol_(fit_tol), chord_sagitta_(chord_sagitta) {}
 
 // Vertices are keyed by their exact fixed-point coordinates (loops() returns grid points),
 // mixed so that the low bits the table takes depend on every bit of both (splitmix64's finish).
@@ -124,6 +125,42 @@ void SharedChains::build(int threads) {
   parallel_for(chains.size(), threads, [&](size_t k) { fitted_[k] = fit_chain(chains[k]); });
 }
 
+// Signed curvature of the circle through a, b, c (positive turning left); 0 if degenerate.
+static double circle_curvature(Vec2 a, Vec2 b, Vec2 c) {
+  const Vec2 u = b - a, v = c - b;
+  const double den = length(u) * length(v) * length(c - a);
+  return den > 0 ? 2 * (u.x * v.y - u.y * v.x) / den : 0.0;
+}
+
+// Per chord of the open polyline `pts`, how far the curve through its vertices runs to the left
+// of its midpoint (negative: to the right): the sagitta h^2 kappa / 8 of a chord h long on a
+// circle of curvature kappa, kappa the mean of the circles through each end and its neighbours
+// (a chord at an end of the chain has only its inner end's), and 0 where they disagree (by more
+// than a factor 2, or in sign: the chain turns at a vertex there, not along a circle). Each at
+// most chord_sagitta_, the tracer's own bound.
+std::vector<double> SharedChains::chord_bows(const std::vector<Vec2>& pts) const {
+  if (!(chord_sagitta_ > 0) || pts.size() < 3) return {};
+  const size_t n = pts.size();
+  std::vector<double> k(n, 0.0);  // curvature at each inner vertex
+  for (size_t i = 1; i + 1 < n; ++i) k[i] = circle_curvature(pts[i - 1], pts[i], pts[i + 1]);
+  std::vector<double> bow(n - 1, 0.0);
+  for (size_t i = 0; i + 1 < n; ++i) {
+    const bool has0 = i > 0, has1 = i + 2 < n;
+    double kappa;
+    if (has0 && has1) {
+      const double a = k[i], b = k[i + 1];
+      if (a * b <= 0 || std::max(std::fabs(a), std::fabs(b)) > 2 * std::min(std::fabs(a), std::fabs(b))) continue;
+      kappa = 0.5 * (a + b);
+    } else {
+      kappa = has0 ? k[i] : k[i + 1];
+    }
+    // A curve turning left (its centre on the left) runs right of its chords.
+    const double h2 = dot(pts[i + 1] - pts[i], pts[i + 1] - pts[i]);
+    bow[i] = -std::clamp(kappa * h2 / 8, -chord_sagitta_, chord_sagitta_);
+  }
+  return bow;
+}
+
 std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& verts) const {
   std::vector<Vec2> pts;
   for (int v : verts) pts.push_back(pos_[v]);
@@ -142,20 +179,37 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
     for (const Vec2& q : pts) worst = std::max(worst, std::fabs(d.x * (q.y - a.y) - d.y * (q.x - a.x)) / len);
     if (worst <= fit_tol_) return {straight_cubic(a, pts.back())};
   }
-  const ProjectToCurve project = [&](Vec2 q) { return nearest_on_monotone_polyline(pts, q); };
-  CubicChain fit = fit_cubic_chain(pts, false, fit_tol_, project);
-  if (fit.empty()) return straight();
-  fit.front().p[0] = pts.front();
-  fit.back().p[3] = pts.back();
-  // x-monotone: inner control points' x clamped between the segment's ends, in order.
-  for (Cubic& c : fit) {
-    const double lo = std::min(c.p[0].x, c.p[3].x), hi = std::max(c.p[0].x, c.p[3].x);
-    c.p[1].x = std::clamp(c.p[1].x, lo, hi);
-    c.p[2].x = std::clamp(c.p[2].x, lo, hi);
-    const bool up = c.p[3].x >= c.p[0].x;
-    if (up ? c.p[1].x > c.p[2].x : c.p[1].x < c.p[2].x) c.p[1].x = c.p[2].x = 0.5 * (c.p[1].x + c.p[2].x);
+  // Fitted to the curve the polygon's chords cut short (each chord bowed out by its sagitta,
+  // chord_bows). Where that fails the x-monotone check (the curve's own x-extremum lies
+  // between two vertices, beyond the chain's end), with the chain's end chords straight, and
+  // failing that, to the chords themselves.
+  std::vector<double> bows = chord_bows(pts);
+  CubicChain fit;
+  for (int attempt = bows.empty() ? 2 : 0; attempt < 3 && fit.empty(); ++attempt) {
+    if (attempt == 1) bows.front() = bows.back() = 0;
+    const bool bowed = attempt < 2;
+    const ProjectToCurve project = [&](Vec2 q) {
+      const PolylinePlace at = nearest_place_on_monotone_polyline(pts, q);
+      if (!bowed || bows[at.segment] == 0) return at.point;
+      const Vec2 d = pts[at.segment + 1] - pts[at.segment];
+      const Vec2 left = Vec2(-d.y, d.x) / length(d);
+      return at.point + 4 * bows[at.segment] * at.t * (1 - at.t) * left;
+    };
+    fit = fit_cubic_chain(pts, false, fit_tol_, project);
+    if (fit.empty()) continue;
+    fit.front().p[0] = pts.front();
+    fit.back().p[3] = pts.back();
+    // x-monotone: inner control points' x clamped between the segment's ends, in order.
+    for (Cubic& c : fit) {
+      const double lo = std::min(c.p[0].x, c.p[3].x), hi = std::max(c.p[0].x, c.p[3].x);
+      c.p[1].x = std::clamp(c.p[1].x, lo, hi);
+      c.p[2].x = std::clamp(c.p[2].x, lo, hi);
+      const bool up = c.p[3].x >= c.p[0].x;
+      if (up ? c.p[1].x > c.p[2].x : c.p[1].x < c.p[2].x) c.p[1].x = c.p[2].x = 0.5 * (c.p[1].x + c.p[2].x);
+    }
+    if (chain_error(fit, project) > 1.5 * fit_tol_) fit.clear();
   }
-  if (chain_error(fit, project) > 1.5 * fit_tol_) return straight();
+  if (fit.empty()) return straight();
   std::vector<forest::Bezier> out;
   for (const Cubic& c : fit) out.push_back(to_bezier(c));
   return out;

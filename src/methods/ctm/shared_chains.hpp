@@ -11,10 +11,17 @@
 // sharper than 30 degrees (so the G1 fit does not round them off). All are properties of a
 // vertex and its neighbours, so every loop through a vertex agrees on them.
 //
-// Tolerance: each chain's cubics are within `fit_tol` of its polygon (the fitter's measure,
-// src/core/bezier_fit.hpp), then made x-monotone by clamping the inner control points'
-// x between the ends' (a chain whose clamped fit drifts past 1.5 fit_tol keeps its polygon
-// edges as straight cubics instead).
+// Tolerance: each chain's cubics are within `fit_tol` of the curve its polygon shows (the
+// fitter's measure, src/core/bezier_fit.hpp), then made x-monotone by clamping the inner
+// control points' x between the ends' (a chain whose clamped fit drifts past 1.5 fit_tol keeps
+// its polygon edges as straight cubics instead). A traced polygon has its vertices on the curve
+// and its chords inside it, by up to `chord_sagitta`. Fitted to the chords, the cubics spent
+// most of their number following them, and came out up to fit_tol + chord_sagitta from the
+// curve. So each chord is bowed out by the sagitta of the circle through its vertex neighbours
+// (chord_bows), where both ends' circles agree: on random arcs a third as many cubics, the worst
+// point nearer the curve (tests/ctm/shared_chains_test.cpp). Where the bowed fit fails the
+// x-monotone check (the curve's own x-extremum lies beyond the chain's end vertex), the chain's
+// end chords are fitted straight, and failing that every chord.
 #pragma once
 
 #include <cstdint>
@@ -28,7 +35,9 @@ namespace catoptric {
 
 class SharedChains {
  public:
-  SharedChains(const Grid& grid, double fit_tol);
+  // `chord_sagitta`: how far the polygons' chords may cut inside the curves they were traced
+  // from (0: the polygons are the curves).
+  SharedChains(const Grid& grid, double fit_tol, double chord_sagitta = 0);
   // Registers the loops of a patch. Call for every patch before build(). Returns each loop's
   // vertices, for loop_refs.
   std::vector<std::vector<int>> add_loops(const std::vector<Polygon>& loops);
@@ -48,10 +57,12 @@ class SharedChains {
   void rehash(size_t slots);
   bool is_break(int v) const;
   std::vector<forest::Bezier> fit_chain(const std::vector<int>& verts) const;
+  std::vector<double> chord_bows(const std::vector<Vec2>& pts) const;
   static uint64_t edge_key(int a, int b) { return uint64_t(uint32_t(a)) << 32 | uint32_t(b); }
 
   Grid grid_;
   double fit_tol_;
+  double chord_sagitta_;
   std::vector<int> slots_;  // hashed fixed-point position -> vertex, -1 free (see .cpp)
   std::vector<uint64_t> hash_;  // each vertex's hash
   std::vector<Vec2> pos_;

@@ -78,12 +78,25 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     int m = take(n);
     // Samples that disagree by more than `refine_spread` (a reflection's edge or a sliver
     // through the leaf): the mean again from twice as many per side, which halves the error of
-    // an edge's share; again while the spacing is above `min_spacing`.
+    // an edge's share; again while the spacing is above `min_spacing`, or while the last
+    // doubling moved the leaf's pixel by more than `settled_change` (what it moves is about the
+    // error left: halving an error e moves the mean by e / 2 and leaves e / 2).
     const double side = std::max(leaf.hi.x - leaf.lo.x, leaf.hi.y - leaf.lo.y);
+    Rgb before(0.0);
+    double before_share = 0;
     for (int refined = 0; opt.refine_spread > 0 && count > 1; ++refined) {
       const Rgb spread = hi - lo;
       if (std::max({spread.x, spread.y, spread.z}) <= opt.refine_spread) break;
-      if (refined > 0 && (side / m <= opt.min_spacing || m > kMostRefinedSamples / 2)) break;
+      if (refined > 0) {
+        if (m > kMostRefinedSamples / 2) break;
+        const Rgb moved = sum / double(count) - before;
+        const double share = std::max(before_share, double(count) / (m * m));
+        const bool settled = !(opt.settled_change >= 0) ||
+                             share * std::max({std::abs(moved.x), std::abs(moved.y), std::abs(moved.z)}) <=
+                                 opt.settled_change;
+        if (side / m <= opt.min_spacing && settled) break;
+      }
+      before = sum / double(count), before_share = double(count) / (m * m);
       m = take(2 * m);
     }
     if (count == 0) continue;

@@ -41,6 +41,11 @@ struct LimbEstimate {
 inline constexpr int kEstimateSamples = 4;
 // The spread of a leaf's samples above which it is sampled again, twice as finely.
 inline constexpr double kRefineSpread = 16.0 / 255;
+// A leaf sampled again whose mean moved its pixel by more than this is sampled again
+// (LimbEstimateOptions::settled_change). One and a half times the bar's 4/255: at 4/255 the
+// builds of PyMOL's il2.pdb took 24% longer than without the rule, at 6/255 10%, for 0.37% and
+// 0.22% more of its pixels within 4/255 of `rt --spp 16` (docs/ctm.md, "Limb estimates").
+inline constexpr double kSettledChange = 6.0 / 255;
 // The most samples per side a refined leaf takes.
 inline constexpr int kMostRefinedSamples = 16;
 
@@ -57,6 +62,10 @@ struct LimbEstimateOptions {
   // larger than the geometry's tolerance (a picture drawn far smaller than its scene) holds
   // more detail than 2N x 2N samples average. 0: once.
   double min_spacing = 0;
+  // And below it, while the last doubling moved the leaf's pixel (the mean's change times the
+  // share of the samples in the cell) by more than this in a channel: the error left in the
+  // mean is about what the doubling moved it by. Negative: never.
+  double settled_change = kSettledChange;
 };
 
 // The node at an image point: `own`, its chain's own colour there, and `shown`, what its cell

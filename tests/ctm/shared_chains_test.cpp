@@ -1,0 +1,102 @@
+// The shared chains' fit against the curves their polygons were traced from
+// (methods/ctm/shared_chains.hpp): arcs of circles as the tracer gives them (vertices on the
+// curve, chords cutting inside it by up to their sagitta), fitted with and without the chords
+// bowed out to their curves, measured against the circles themselves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "methods/ctm/shared_chains.hpp"
+#include "region/region.hpp"
+
+namespace catoptric {
+namespace {
+
+Vec2 on_grid(const Grid& g, Vec2 p) {
+  return {g.to_plane(g.to_fixed(p.x)), g.to_plane(g.to_fixed(p.y))};
+}
+
+Vec2 eval(const forest::Bezier& b, double t) {
+  const double w = 1 - t;
+  return {w * w * w * b.p[0].x + 3 * w * w * t * b.p[1].x + 3 * w * t * t * b.p[2].x +
+              t * t * t * b.p[3].x,
+          w * w * w * b.p[0].y + 3 * w * w * t * b.p[1].y + 3 * w * t * t * b.p[2].y +
+              t * t * t * b.p[3].y};
+}
+
+// A circle's arc over angles [a0, a1] inside (0, pi) (so x-monotone, its ends no x-extrema),
+// with chords of sagittas up to `sagitta` at uneven steps as a tracer's, closed below the arc
+// by a corner at each end (the chain is the arc alone).
+Polygon arc_loop(const Grid& g, Vec2 c, double r, double a0, double a1, double sagitta,
+                 std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.3, 1.0);
+  const double most = 2 * std::acos(1 - sagitta / r);  // the angle of a chord of that sagitta
+  Polygon p;
+  for (double a = a1; a > a0; a -= u(rng) * most)
+    p.push_back(on_grid(g, c + r * Vec2(std::cos(a), std::sin(a))));
+  p.push_back(on_grid(g, c + r * Vec2(std::cos(a0), std::sin(a0))));
+  p.push_back(on_grid(g, c + Vec2(r * std::cos(a0), -r)));
+  p.push_back(on_grid(g, c + Vec2(r * std::cos(a1), -r)));
+  return p;  // counter-clockwise: the arc from a1 down to a0 runs right to left on top
+}
+
+struct ArcFit {
+  double worst = 0;  // the largest distance from the circle
+  size_t cubics = 0;
+};
+
+// The fitted chain that lies on the arc, sampled against the circle.
+ArcFit arc_fit(const SharedChains& s, Vec2 c, double r, double y_above) {
+  ArcFit f;
+  for (const std::vector<forest::Bezier>& chain : s.chains()) {
+    if (chain.front().p[0].y <= y_above || chain.back().p[3].y <= y_above) continue;
+    f.cubics += chain.size();
+    for (const forest::Bezier& b : chain)
+      for (int k = 0; k <= 32; ++k) {
+        f.worst = std::max(f.worst, std::fabs(length(eval(b, k / 32.0) - c) - r));
+      }
+  }
+  return f;
+}
+
+// Fitted to its chords, an arc comes out within fit_tol (1.5 fit_tol after the x-monotone
+// clamp) of the chords, and so up to that plus their sagitta from the circle, and the fit spends
+// cubics on following the chords. Fitted to the chords bowed out by their estimated sagitta, it
+// is within the fit's own bound of the circle itself, with no more cubics (measured: 2 to 5
+// cubics where the chords took 4 to 17, and the worst point a third closer).
+TEST(SharedChains, BowedChordsFitTheArcsTheyWereTracedFrom) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> radius(0.004, 0.3), centre(-0.3, 0.3), angle(0.2, 1.3);
+  const Grid g(0.5);
+  const double tol = 2e-4, sagitta = tol / 4, fit_tol = tol / 4;
+  double worst_chords = 0, worst_bowed = 0;
+  size_t cubics_chords = 0, cubics_bowed = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Vec2 c{centre(rng), centre(rng)};
+    const double r = radius(rng), a0 = angle(rng), a1 = M_PI - angle(rng);
+    const Polygon loop = arc_loop(g, c, r, a0, a1, sagitta, rng);
+    SharedChains chords(g, fit_tol), bowed(g, fit_tol, sagitta);
+    chords.add_loops({loop});
+    bowed.add_loops({loop});
+    chords.build(1);
+    bowed.build(1);
+    const double y_above = c.y + 0.5 * r * std::min(std::sin(a0), std::sin(a1));
+    const ArcFit a = arc_fit(chords, c, r, y_above), b = arc_fit(bowed, c, r, y_above);
+    ASSERT_GT(a.cubics, 0u) << trial;
+    ASSERT_GT(b.cubics, 0u) << trial;
+    EXPECT_LE(b.worst, 1.5 * fit_tol + 0.1 * sagitta) << trial << " r/tol " << r / tol;
+    EXPECT_LE(b.cubics, a.cubics) << trial << " r/tol " << r / tol;
+    worst_chords += a.worst, worst_bowed += b.worst, cubics_chords += a.cubics,
+        cubics_bowed += b.cubics;
+  }
+  std::printf(
+      "  fitted to the chords: %zu cubics, worst distance %.2f sagittas on average; bowed: %zu, "
+      "%.2f\n",
+      cubics_chords, worst_chords / 300 / sagitta, cubics_bowed, worst_bowed / 300 / sagitta);
+  EXPECT_LT(cubics_bowed, cubics_chords / 2);
+  EXPECT_LT(worst_bowed, 0.8 * worst_chords);
+}
+
+}  // namespace
+}  // namespace catoptric
