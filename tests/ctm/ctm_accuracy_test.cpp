@@ -101,14 +101,14 @@ TEST(CtmAccuracy, ImportedProteinAtImportsDefaults) {
 // The limb estimates' leaves sampled again until a doubling of their samples moves the pixel by
 // at most 6/255 (LimbEstimateOptions::settled_change), not only while their spacing is above
 // 2 tol: on the protein at import's defaults the picture comes closer to the ray tracer's (on
-// PyMOL's il2.pdb, whose atoms are smaller, 98.92% -> 99.14% within 4/255, docs/ctm.md).
+// PyMOL's il2.pdb, whose atoms are smaller, about 98.9% -> 99.12% within 4/255, docs/ctm.md).
 TEST(CtmAccuracy, EstimatesSampledUntilTheirMeansSettle) {
   const Scene scene = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
   CtmOptions unsettled = raster_options();
   unsettled.estimate_settled_change = -1;
   const ImageDiff with = ctm_against_rt(scene, 512), without = ctm_against_rt(scene, 512, -1, nullptr, unsettled);
   std::printf("  3al1 at depth 1: %s settled, %s without\n", with.summary().c_str(), without.summary().c_str());
-  EXPECT_GT(with.within_4, without.within_4 + 1e-4);  // measured: 99.80% against 99.77%
+  EXPECT_GT(with.within_4, without.within_4 + 1e-4);  // measured: 99.78% against 99.75%
   EXPECT_LT(with.mean_abs, without.mean_abs);
 }
 

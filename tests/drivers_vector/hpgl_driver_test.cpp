@@ -268,7 +268,7 @@ TEST(VectorHpgl, EachEdgeDrawnOnce) {
 // within 1%), not a row of small boxes along every limb: 105 estimates about a pixel across (23
 // plotter units) would add several per cent if their edges were drawn. What is left is the
 // cells' chains, cut where the estimates meet them and fitted piece by piece: 0.47% longer with
-// the chains fitted to their polygons' chords, 0.51% with the chords bowed out to their curves
+// the chains fitted to their polygons' chords, 0.52% with the chords bowed out to their curves
 // (methods/ctm/shared_chains.hpp). (Small reflections are searched in
 // both: sampled instead, their own reflections would not be drawn, and the plot is shorter.
 // The estimates take room in the pixel budget, so a small reflection the budget lets go

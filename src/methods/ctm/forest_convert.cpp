@@ -110,12 +110,14 @@ size_t vertex_count(const std::vector<Nested>& sets) {
   return n;
 }
 
-// The shared chains' cubics within a sixth of tol of the curves, their polygons' chords taken
+// The shared chains' cubics within a fifth of tol of the curves, their polygons' chords taken
 // as cutting up to a quarter of tol inside them (region/traced_region.cpp: the tracer's chords).
-// A quarter, fitted to the chords as they were, was the largest error of an edge pixel's
-// coverage on small atoms: PyMOL's il2.pdb at depth 0 (2 084 atoms 5 to 8 px across, 512 x 359)
-// had 0.68% of its pixels more than 4/255 off `rt --spp 16` (docs/ctm.md, "Accuracy").
-constexpr double kChainFitTols = 1.0 / 6, kTracedChordTols = 0.25;
+// Fitted to within a quarter of tol of the chords as they were, the fit was the largest error of
+// an edge pixel's coverage on small atoms: PyMOL's il2.pdb at depth 0 (2 084 atoms 5 to 8 px
+// across, 512 x 359) had 0.68% of its pixels more than 4/255 off `rt --spp 16` (docs/ctm.md,
+// "Accuracy"). A finer fit costs file size: five-balls' PDF at 2048 px is 81.2 KiB fitted to the
+// chords, and bowed 75.4 KiB within tol / 4, 78.5 within tol / 5, 82.2 within tol / 6.
+constexpr double kChainFitTols = 0.2, kTracedChordTols = 0.25;
 
 }  // namespace
 
