@@ -41,10 +41,8 @@ PolylinePlace nearest_place_on_monotone_polyline(const std::vector<Vec2>& pts, V
     return g * g;
   };
   auto visit = [&](size_t i) {
-    const Vec2 a = pts[i], d = pts[i + 1] - a;
-    const double len2 = dot(d, d);
-    const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-    const Vec2 p = a + t * d;  // nearest_on_segment's point, bit for bit
+    const double t = nearest_segment_parameter(pts[i], pts[i + 1], q);
+    const Vec2 p = pts[i] + t * (pts[i + 1] - pts[i]);  // nearest_on_segment's point
     const double e = dot(q - p, q - p);
     if (e < best_d || (e == best_d && i < best_i)) best_d = e, best = {i, t, p}, best_i = i;
   };

@@ -10,13 +10,16 @@
 
 namespace catoptric {
 
-// The point of segment [a, b] nearest q (a for a segment of no length).
-inline Vec2 nearest_on_segment(Vec2 a, Vec2 b, Vec2 q) {
+// The parameter in [0, 1] of the point of segment [a, b] nearest q (0 for a segment of no
+// length): that point is a + t (b - a).
+inline double nearest_segment_parameter(Vec2 a, Vec2 b, Vec2 q) {
   const Vec2 d = b - a;
   const double len2 = dot(d, d);
-  const double t = len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
-  return a + t * d;
+  return len2 > 0 ? std::clamp(dot(q - a, d) / len2, 0.0, 1.0) : 0.0;
 }
+
+// The point of segment [a, b] nearest q (a for a segment of no length).
+inline Vec2 nearest_on_segment(Vec2 a, Vec2 b, Vec2 q) { return a + nearest_segment_parameter(a, b, q) * (b - a); }
 
 // Distance from p to segment [a, b].
 inline double segment_distance(Vec2 p, Vec2 a, Vec2 b) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <random>
 
+#include "forest/forest.hpp"
 #include "methods/ctm/shared_chains.hpp"
 #include "region/region.hpp"
 
@@ -15,14 +16,6 @@ namespace {
 
 Vec2 on_grid(const Grid& g, Vec2 p) {
   return {g.to_plane(g.to_fixed(p.x)), g.to_plane(g.to_fixed(p.y))};
-}
-
-Vec2 eval(const forest::Bezier& b, double t) {
-  const double w = 1 - t;
-  return {w * w * w * b.p[0].x + 3 * w * w * t * b.p[1].x + 3 * w * t * t * b.p[2].x +
-              t * t * t * b.p[3].x,
-          w * w * w * b.p[0].y + 3 * w * w * t * b.p[1].y + 3 * w * t * t * b.p[2].y +
-              t * t * t * b.p[3].y};
 }
 
 // A circle's arc over angles [a0, a1] inside (0, pi) (so x-monotone, its ends no x-extrema),
@@ -54,7 +47,8 @@ ArcFit arc_fit(const SharedChains& s, Vec2 c, double r, double y_above) {
     f.cubics += chain.size();
     for (const forest::Bezier& b : chain)
       for (int k = 0; k <= 32; ++k) {
-        f.worst = std::max(f.worst, std::fabs(length(eval(b, k / 32.0) - c) - r));
+        const forest::Point p = forest::bezier_point(b, k / 32.0);
+        f.worst = std::max(f.worst, std::fabs(length(Vec2(p.x, p.y) - c) - r));
       }
   }
   return f;

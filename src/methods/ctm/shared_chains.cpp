@@ -16,6 +16,13 @@ forest::Bezier to_bezier(const Cubic& c) {
   return {{to_point(c.p[0]), to_point(c.p[1]), to_point(c.p[2]), to_point(c.p[3])}};
 }
 
+// Signed curvature of the circle through a, b, c (positive turning left); 0 if degenerate.
+double circle_curvature(Vec2 a, Vec2 b, Vec2 c) {
+  const Vec2 u = b - a, v = c - b;
+  const double den = length(u) * length(v) * length(c - a);
+  return den > 0 ? 2 * (u.x * v.y - u.y * v.x) / den : 0.0;
+}
+
 }  // namespace
 
 SharedChains::SharedChains(const Grid& grid, double fit_tol, double chord_sagitta)
@@ -123,13 +130,6 @@ void SharedChains::build(int threads) {
   // The fits are independent: on the worker threads, each into its own slot.
   fitted_.assign(chains.size(), {});
   parallel_for(chains.size(), threads, [&](size_t k) { fitted_[k] = fit_chain(chains[k]); });
-}
-
-// Signed curvature of the circle through a, b, c (positive turning left); 0 if degenerate.
-static double circle_curvature(Vec2 a, Vec2 b, Vec2 c) {
-  const Vec2 u = b - a, v = c - b;
-  const double den = length(u) * length(v) * length(c - a);
-  return den > 0 ? 2 * (u.x * v.y - u.y * v.x) / den : 0.0;
 }
 
 // Per chord of the open polyline `pts`, how far the curve through its vertices runs to the left
