@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "contour/chain_bounds.hpp"
+#include "core/parallel_for.hpp"
 #include "contour/extended_chain.hpp"
 #include "region/child_search.hpp"
 #include "region/reflection_region.hpp"
@@ -248,6 +249,28 @@ std::vector<int> base_sphere_order(const Scene& scene) {
   for (size_t i = 0; i < order.size(); ++i) order[i] = int(i);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });
   return order;
+}
+
+std::vector<VisibleBase> visible_bases(const Scene& scene, const std::vector<Region>& outlines, const Region& image,
+                                       int threads) {
+  const std::vector<int> order = base_sphere_order(scene);
+  std::vector<Region> outline(order.size(), Region(image.grid()));
+  std::vector<BBox2> box(order.size());
+  parallel_for(order.size(), threads, [&](size_t k) {
+    outline[k] = outlines[size_t(order[k])].intersect(image);
+    box[k] = outline[k].bbox();
+  });
+  std::vector<VisibleBase> out(order.size());
+  parallel_for(order.size(), threads, [&](size_t k) {
+    out[k].sphere = order[k];
+    out[k].visible = Region(image.grid());
+    if (outline[k].empty()) return;
+    std::vector<const Region*> front;
+    for (size_t j = 0; j < k; ++j)
+      if (!outline[j].empty() && box[j].overlaps(box[k])) front.push_back(&outline[j]);
+    out[k].visible = outline[k].subtract_all(front);
+  });
+  return out;
 }
 
 }  // namespace catoptric

@@ -112,4 +112,19 @@ void subtract_hidden_by_siblings(const Scene& scene, const Camera& cam,
 // eye |c - e|^2 - r^2, exact for disjoint spheres (orthographic: the centre's depth).
 std::vector<int> base_sphere_order(const Scene& scene);
 
+// A base sphere's visible part, and which sphere it is.
+struct VisibleBase {
+  int sphere = -1;
+  Region visible;
+};
+// The base spheres' visible parts, front to back (base_sphere_order): each sphere's region in
+// `outlines` (indexed by sphere, as base_regions gives them) within `image`, minus the regions
+// of the spheres in front of it. Only those whose boxes meet its own can take anything away, so
+// each is cut by its few neighbours in one Clipper call, on up to `threads` threads, instead of
+// by the growing union of everything in front, which is quadratic in the number of spheres (a
+// scan-plane picture of a 2 084-atom protein spent 72% of its time there). Every sphere gets an
+// entry; `visible` is empty where nothing of it shows.
+std::vector<VisibleBase> visible_bases(const Scene& scene, const std::vector<Region>& outlines, const Region& image,
+                                       int threads);
+
 }  // namespace catoptric

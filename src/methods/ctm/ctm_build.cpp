@@ -79,37 +79,21 @@ class Builder {
   }
 
   // A base sphere's visible region is its outline minus the outlines of the spheres in front of
-  // it. Only those whose boxes meet its own can take anything away, so each is cut by its few
-  // neighbours in one Clipper call (on the worker threads) instead of by the growing union of
-  // everything in front, which made the level quadratic in the number of spheres.
+  // it (visible_bases: each cut by its few neighbours, on the worker threads).
   void build_base() {
     const size_t n = scene_.spheres.size();
     result_.levels[0].possible = n;
     const Box2 win{{-cam_.half_width() - pixel_, -cam_.half_height() - pixel_},
                    {cam_.half_width() + pixel_, cam_.half_height() + pixel_}};
     const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, opt_.lattice_cells, opt_.threads);
-    const std::vector<int> order = base_sphere_order(scene_);
-    std::vector<Region> outline(order.size(), Region(grid_)), visible(order.size(), Region(grid_));
-    std::vector<BBox2> box(order.size());
-    parallel_for(order.size(), opt_.threads, [&](size_t k) {
-      outline[k] = regions[size_t(order[k])].intersect(image_);
-      box[k] = outline[k].bbox();
-    });
-    parallel_for(order.size(), opt_.threads, [&](size_t k) {
-      if (outline[k].empty()) return;
-      std::vector<const Region*> front;
-      for (size_t j = 0; j < k; ++j)
-        if (!outline[j].empty() && box[j].overlaps(box[k])) front.push_back(&outline[j]);
-      visible[k] = outline[k].subtract_all(front);
-    });
-    for (size_t k = 0; k < order.size(); ++k) {
+    for (VisibleBase& base : visible_bases(scene_, regions, image_, opt_.threads)) {
       ++result_.levels[0].candidates;
-      if (visible[k].empty()) {
+      if (base.visible.empty()) {
         ++result_.levels[0].empty;
         continue;
       }
       ++result_.levels[0].built;
-      result_.nodes.push_back(make_node({order[k]}, -1, std::move(visible[k])));
+      result_.nodes.push_back(make_node({base.sphere}, -1, std::move(base.visible)));
     }
   }
 

@@ -41,7 +41,7 @@ class TreeBuilder {
     const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
     image_ = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
     base_ = base_regions(scene_, cam_, win, grid_, opt_.tol, kDefaultLatticeCells, opt_.threads);
-    if (opt_.exact_siblings) visible_bases();
+    if (opt_.exact_siblings) resolve_base_overlaps();
     // Whole base subtrees per worker: no shared state while tracing, and the tree is the same
     // for any thread count. The largest base regions first (their subtrees are the longest).
     Progress progress(opt_.label, double(n), opt_.progress);
@@ -58,7 +58,7 @@ class TreeBuilder {
  private:
   // Exact siblings: each base sphere's region becomes the part no other base sphere hides (the
   // eye's overlap pieces, resolved as a node's children are), so the bases are disjoint too.
-  void visible_bases() {
+  void resolve_base_overlaps() {
     std::vector<ChildRegion> bases;
     for (size_t s = 0; s < base_.size(); ++s) bases.push_back({int(s), base_[s].intersect(image_), 0.0});
     subtract_hidden_by_siblings(scene_, cam_, {}, bases);

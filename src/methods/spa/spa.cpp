@@ -103,13 +103,9 @@ class Sweep {
     const Box2 win{{-cam_.half_width() - m, -cam_.half_height() - m}, {cam_.half_width() + m, cam_.half_height() + m}};
     const Region image = Region::rectangle(grid_, win.lo.x, win.lo.y, win.hi.x, win.hi.y);
     const std::vector<Region> regions = base_regions(scene_, cam_, win, grid_, tol_, kDefaultLatticeCells, threads_);
-    Region covered(grid_);
-    for (int s : base_sphere_order(scene_)) {
-      const Region r = regions[s].intersect(image);
-      Region visible = r.subtract(covered);
-      covered = covered.unite(r);
-      if (visible.empty()) continue;
-      NodePtr n = make_node({s}, nullptr, std::move(visible));
+    for (VisibleBase& base : visible_bases(scene_, regions, image, threads_)) {
+      if (base.visible.empty()) continue;
+      NodePtr n = make_node({base.sphere}, nullptr, std::move(base.visible));
       if (!on_raster(*n)) continue;
       ++st_.nodes_created;
       to_bucket(std::move(n));
