@@ -40,7 +40,9 @@ class Painter {
         setup_(method_setup(scene, req)),
         req_(req),
         thesis_order_(req.variant(kMpaOrder) == "thesis"),
-        table_(painter_lookup_table(scene)) {
+        // The thesis's n x n table (O(n^2) memory: 129 MB for a 5 684-atom protein) only where
+        // its order is asked for; the exact order paints disjoint children in any order.
+        table_(thesis_order_ ? painter_lookup_table(scene) : std::vector<std::vector<int>>{}) {
     // A reflection under 4 output pixels is not searched for reflections of its own: what its
     // mirror reflects is traced along 4 x 4 mirror rays per pixel instead (beyond_).
     TreeOptions to = tree_options(setup_, req, !thesis_order_, "mpa: reflections");
@@ -118,10 +120,15 @@ class Painter {
     // [2]-[4] The next level, back to front by the look-up table (farthest from the mirror's
     // centre first); in the exact order the children are disjoint and any order gives the same.
     if (node.level < setup_.max_depth && !node.children.empty() && !box.empty()) {
-      const std::vector<int>& order = table_[node.string[0]];
-      for (auto it = order.rbegin(); it != order.rend(); ++it)
+      if (thesis_order_) {
+        const std::vector<int>& order = table_[node.string[0]];
+        for (auto it = order.rbegin(); it != order.rend(); ++it)
+          for (int c : node.children)
+            if (st.nodes[c].string[0] == *it && !st.nodes[c].estimate) paint(st, c, box, lbox, local, node.escape, nullptr);
+      } else {
         for (int c : node.children)
-          if (st.nodes[c].string[0] == *it && !st.nodes[c].estimate) paint(st, c, box, lbox, local, node.escape, nullptr);
+          if (!st.nodes[c].estimate) paint(st, c, box, lbox, local, node.escape, nullptr);
+      }
       // Limb estimates: pieces of this node's cell, disjoint from its children.
       for (int c : node.children)
         if (st.nodes[c].estimate) paint(st, c, box, lbox, local, node.escape, nullptr);
