@@ -6,6 +6,7 @@
 
 #include "hpgl/hatch.hpp"
 #include "hpgl/plot_strokes.hpp"
+#include "hpgl/stroke_order.hpp"
 #include "common/vector_page.hpp"
 #include "common/coons_pieces.hpp"
 #include "common/device_path.hpp"

@@ -224,36 +224,4 @@ double pen_up_travel(const std::vector<Stroke>& strokes, Point home) {
   return travel + dist(at, home);
 }
 
-void order_strokes(std::vector<Stroke>& strokes, Point home) {
-  std::stable_sort(strokes.begin(), strokes.end(),
-                   [](const Stroke& a, const Stroke& b) { return a.pen < b.pen; });
-  std::vector<Stroke> ordered;
-  ordered.reserve(strokes.size());
-  std::vector<char> done(strokes.size(), 0);
-  Point at = home;
-  for (size_t begin = 0; begin < strokes.size();) {
-    size_t end = begin;
-    while (end < strokes.size() && strokes[end].pen == strokes[begin].pen) ++end;
-    for (size_t count = begin; count < end; ++count) {
-      size_t best = end;
-      bool flip = false;
-      double best_d = std::numeric_limits<double>::infinity();
-      for (size_t j = begin; j < end; ++j) {
-        if (done[j]) continue;
-        const double d0 = dist(at, strokes[j].points.front()),
-                     d1 = dist(at, strokes[j].points.back());
-        if (d0 < best_d) best_d = d0, best = j, flip = false;
-        if (d1 < best_d) best_d = d1, best = j, flip = true;
-        if (best_d == 0) break;
-      }
-      done[best] = 1;
-      if (flip) strokes[best].reverse();
-      at = strokes[best].points.back();
-      ordered.push_back(std::move(strokes[best]));
-    }
-    begin = end;
-  }
-  strokes = std::move(ordered);
-}
-
 }  // namespace catoptric::drivers

@@ -41,8 +41,5 @@ std::vector<Stroke> boundary_strokes(const forest::Forest& forest, const VectorP
 
 // Pen-up travel of drawing `strokes` in order, starting and ending at `home`.
 double pen_up_travel(const std::vector<Stroke>& strokes, forest::Point home);
-// Reorders for less pen-up travel: strokes grouped by pen (ascending), within a pen greedy
-// nearest neighbour from the current position, strokes reversed when their far end is nearer.
-void order_strokes(std::vector<Stroke>& strokes, forest::Point home);
 
 }  // namespace catoptric::drivers
