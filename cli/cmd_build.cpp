@@ -34,7 +34,7 @@ void print_ctm_stats(const CtmResult& r, std::FILE* to) {
                  s.possible, s.culled, s.measured, s.candidates, s.built, s.empty, s.pruned_area, s.pruned_contribution,
                  s.cells, s.unresolved, s.estimated, s.sampled, s.lattice);
   }
-  std::fprintf(to, "%zu nodes in %.2f s (%.2f s tracing contours)\n", r.nodes.size(), r.seconds, r.trace_seconds);
+  std::fprintf(to, "%zu nodes in %.3f s (%.3f s of thread time searching and tracing contours)\n", r.nodes.size(), r.seconds, r.trace_seconds);
 }
 
 Action add_build(CLI::App& app) {

@@ -109,7 +109,7 @@ struct CtmResult {
   std::vector<Rgb> cell_colour;      // full colour seen in cells[i] (flat shading)
   std::vector<CtmLevelStats> levels; // index: level
   double seconds = 0;
-  double trace_seconds = 0;  // of which: finding and tracing reflection contours
+  double trace_seconds = 0;  // searching for and tracing reflection contours, summed over the threads
 };
 
 CtmResult ctm_build(const Scene& scene, const CtmOptions& options);
