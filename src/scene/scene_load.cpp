@@ -10,6 +10,11 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <CGAL/box_intersection_d.h>
 
 #include "core/error.hpp"
 
@@ -274,28 +279,53 @@ void read_lights(const Reader& rd, const json& jl, Scene& s) {
   if (s.shading != Shading::kPhong && !jl.empty()) rd.warn(P, "ignored: only used by phong shading");
 }
 
+// The first pair of spheres, in the order of a scan of every pair (smallest i, then smallest
+// j > i), that intersect or touch (|c1 - c2| <= r1 + r2); {n, n} if none. CGAL's box
+// intersection finds the pairs whose boxes meet in O(n log^3 n + pairs) instead of testing all
+// n^2 / 2 (a 22 736-atom scene took 1.1 s to load), and each is tested as the scan tests it. The
+// boxes are grown far beyond rounding, so that no pair the scan would report is missed.
+std::pair<size_t, size_t> first_touching_pair(const std::vector<Sphere>& spheres) {
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
+  const size_t n = spheres.size();
+  std::vector<Box> boxes;
+  boxes.reserve(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Sphere& sp = spheres[i];
+    const double r = sp.radius * (1 + 1e-9) + 1e-12 * (std::fabs(sp.center.x) + std::fabs(sp.center.y) + std::fabs(sp.center.z));
+    double lo[3] = {sp.center.x - r, sp.center.y - r, sp.center.z - r};
+    double hi[3] = {sp.center.x + r, sp.center.y + r, sp.center.z + r};
+    boxes.emplace_back(lo, hi, i);
+  }
+  std::pair<size_t, size_t> first{n, n};
+  CGAL::box_self_intersection_d(
+      boxes.begin(), boxes.end(),
+      [&](const Box& a, const Box& b) {
+        const size_t i = std::min(a.info(), b.info()), j = std::max(a.info(), b.info());
+        if (length(spheres[i].center - spheres[j].center) <= spheres[i].radius + spheres[j].radius)
+          first = std::min(first, std::make_pair(i, j));
+      },
+      std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED);
+  return first;
+}
+
 void check_geometry(const Reader& rd, const Scene& s) {
   const size_t n = s.spheres.size();
-  for (size_t i = 0; i < n; ++i)
-    for (size_t j = 0; j < i; ++j)
-      if (s.spheres[i].name == s.spheres[j].name)
-        rd.fail("$.spheres[" + std::to_string(i) + "].name",
-                "duplicate sphere name \"" + s.spheres[i].name + "\" (also $.spheres[" +
-                    std::to_string(j) + "])");
-  // Sorting by x would make this O(n log n) for big molecules; n^2 is fine up to ~10^4.
+  // The first name seen twice, with its first place (what a scan of every earlier name finds).
+  std::unordered_map<std::string, size_t> first_place;
   for (size_t i = 0; i < n; ++i) {
+    const auto [it, fresh] = first_place.try_emplace(s.spheres[i].name, i);
+    if (!fresh)
+      rd.fail("$.spheres[" + std::to_string(i) + "].name",
+              "duplicate sphere name \"" + s.spheres[i].name + "\" (also $.spheres[" + std::to_string(it->second) + "])");
+  }
+  if (const auto [i, j] = first_touching_pair(s.spheres); i < n) {
     const Sphere& a = s.spheres[i];
-    for (size_t j = i + 1; j < n; ++j) {
-      const Sphere& b = s.spheres[j];
-      const double d = length(a.center - b.center);
-      if (d <= a.radius + b.radius)
-        rd.fail("$.spheres[" + std::to_string(j) + "]",
-                "spheres \"" + a.name + "\" ($.spheres[" + std::to_string(i) + "]) and \"" +
-                    b.name + "\" ($.spheres[" + std::to_string(j) + "]) " +
-                    (d < a.radius + b.radius ? "intersect" : "touch") +
-                    ": centre distance " + fmt_num(d) + " <= r1 + r2 = " +
-                    fmt_num(a.radius + b.radius));
-    }
+    const Sphere& b = s.spheres[j];
+    const double d = length(a.center - b.center);
+    rd.fail("$.spheres[" + std::to_string(j) + "]",
+            "spheres \"" + a.name + "\" ($.spheres[" + std::to_string(i) + "]) and \"" + b.name + "\" ($.spheres[" +
+                std::to_string(j) + "]) " + (d < a.radius + b.radius ? "intersect" : "touch") +
+                ": centre distance " + fmt_num(d) + " <= r1 + r2 = " + fmt_num(a.radius + b.radius));
   }
   if (s.camera.projection == Projection::kPerspective) {
     for (size_t i = 0; i < n; ++i) {

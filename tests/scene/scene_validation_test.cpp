@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <random>
+#include <string>
+#include <vector>
 
-#include "scene/scene_load.hpp"
 #include "core/error.hpp"
+#include "scene/scene_load.hpp"
 
 namespace catoptric {
 namespace {
@@ -33,7 +36,8 @@ void expect_refused(const std::string& text, std::initializer_list<std::string> 
   } catch (const InputError& e) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind("bad.json: ", 0), 0u) << msg;
-    for (const std::string& f : fragments) EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
+    for (const std::string& f : fragments)
+      EXPECT_NE(msg.find(f), std::string::npos) << "'" << f << "' not in: " << msg;
   }
 }
 
@@ -68,12 +72,15 @@ TEST(SceneValidation, GoodSceneLoadsWithDefaults) {
 }
 
 TEST(SceneValidation, MalformedJsonNamesLineAndColumn) {
-  expect_refused(std::string("{\n  \"camera\": {\n    \"eye\": [0, 0, 10,]\n"), {"malformed JSON", "line 3"});
+  expect_refused(std::string("{\n  \"camera\": {\n    \"eye\": [0, 0, 10,]\n"),
+                 {"malformed JSON", "line 3"});
   expect_refused(std::string(""), {"malformed JSON"});
   expect_refused(std::string("[1, 2"), {"malformed JSON"});
 }
 
-TEST(SceneValidation, RootMustBeObject) { expect_refused(std::string("[1]"), {"$", "must be an object"}); }
+TEST(SceneValidation, RootMustBeObject) {
+  expect_refused(std::string("[1]"), {"$", "must be an object"});
+}
 
 TEST(SceneValidation, MissingRequiredFields) {
   json j = good_scene();
@@ -139,8 +146,9 @@ TEST(SceneValidation, NonFiniteNumbers) {
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "\"radius\":1e999");
   expect_refused(text, {"$.spheres[0].radius", "finite"});
-  expect_refused(std::string(R"({"camera": {"eye": [0, 0, NaN], "look_at": [0,0,0]}, "spheres": []})"),
-                 {"malformed JSON"});
+  expect_refused(
+      std::string(R"({"camera": {"eye": [0, 0, NaN], "look_at": [0,0,0]}, "spheres": []})"),
+      {"malformed JSON"});
 }
 
 TEST(SceneValidation, UnknownFieldsAtEveryLevel) {
@@ -208,6 +216,73 @@ TEST(SceneValidation, IntersectingOrTouchingSpheresNameBothAndDistances) {
   j["spheres"][1]["center"] = {1, 0, 0};
   j["spheres"][1]["radius"] = 1.0;  // distance 2 == 1 + 1
   expect_refused(j, {"\"A\"", "\"B\"", "touch", "2"});
+}
+
+// The loader finds touching pairs through box intersection and repeated names through a map;
+// both must report what a scan of every pair reports: the first pair in (i, j > i) order, the
+// first repeat with its first place. Random scenes of up to 3 000 spheres, some touching exactly
+// (centres a radius sum apart along an axis, and along a diagonal where rounding decides), some
+// intersecting, some with repeated names, some with none of these.
+TEST(SceneValidation, ManySpheresReportTheFirstBadPairAsAScanWould) {
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(0, 1);
+  int refused = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    json j = good_scene();
+    j["camera"]["eye"] = {0, 0, 1000};
+    json spheres = json::array();
+    const int n = 2 + int(u(rng) * (trial % 3 == 0 ? 3000 : 200));
+    std::vector<Vec3> c(n);
+    std::vector<double> r(n);
+    std::vector<std::string> names(n);
+    for (int i = 0; i < n; ++i) {
+      // A lattice of spacing 3 with radii under 1: apart, unless planted below.
+      c[i] = Vec3(3.0 * (i % 17), 3.0 * ((i / 17) % 17), 3.0 * (i / 289)) +
+             Vec3(0.5 * u(rng), 0.5 * u(rng), 0.5 * u(rng));
+      r[i] = 0.3 + 0.6 * u(rng);
+      names[i] = "S" + std::to_string(i);
+    }
+    const int planted = int(u(rng) * 4);
+    for (int k = 0; k < planted && n > 2; ++k) {
+      const int a = int(u(rng) * n), b = int(u(rng) * n);
+      if (a == b) continue;
+      const int kind = int(u(rng) * 4);
+      if (kind == 0) c[b] = c[a] + Vec3(r[a] + r[b], 0, 0);                   // touching along x
+      if (kind == 1) c[b] = c[a] + (r[a] + r[b]) * normalize(Vec3(1, 2, 3));  // touching, rounded
+      if (kind == 2) c[b] = c[a] + Vec3(0, 0.5 * (r[a] + r[b]), 0);           // intersecting
+      if (kind == 3) names[b] = names[a];                                     // a repeated name
+    }
+    for (int i = 0; i < n; ++i)
+      spheres.push_back({{"name", names[i]},
+                         {"center", {c[i].x, c[i].y, c[i].z}},
+                         {"radius", r[i]},
+                         {"color", {0.5, 0.5, 0.5}}});
+    j["spheres"] = spheres;
+    // What the scan of every pair says, in the loader's order of checks: names, then pairs.
+    std::string expected;
+    for (int i = 0; i < n && expected.empty(); ++i)
+      for (int k = 0; k < i && expected.empty(); ++k)
+        if (names[i] == names[k])
+          expected = "$.spheres[" + std::to_string(i) + "].name: duplicate sphere name \"" +
+                     names[i] + "\" (also $.spheres[" + std::to_string(k) + "])";
+    for (int i = 0; i < n && expected.empty(); ++i)
+      for (int k = i + 1; k < n && expected.empty(); ++k)
+        if (length(c[i] - c[k]) <= r[i] + r[k])
+          expected = "$.spheres[" + std::to_string(k) + "]: spheres \"" + names[i] +
+                     "\" ($.spheres[" + std::to_string(i) + "]) and \"" + names[k] + "\"";
+    try {
+      parse_scene(j.dump(), "many.json");
+      EXPECT_TRUE(expected.empty())
+          << "trial " << trial << ": accepted, but a scan says " << expected;
+    } catch (const InputError& e) {
+      ++refused;
+      EXPECT_FALSE(expected.empty()) << "trial " << trial << ": " << e.what();
+      EXPECT_EQ(std::string(e.what()).rfind("many.json: " + expected, 0), 0u)
+          << "trial " << trial << ": " << e.what() << "\nexpected: " << expected;
+    }
+  }
+  EXPECT_GT(refused, 20);
+  EXPECT_LT(refused, 60);
 }
 
 TEST(SceneValidation, EyeInsideOrOnSphere) {
