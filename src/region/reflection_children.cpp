@@ -1,11 +1,13 @@
 #include "region/reflection_children.hpp"
 
+#include <CGAL/box_intersection_d.h>
+
 #include <algorithm>
 #include <array>
-#include <set>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 
 #include "contour/chain_bounds.hpp"
 #include "core/parallel_for.hpp"
@@ -260,14 +262,32 @@ std::vector<VisibleBase> visible_bases(const Scene& scene, const std::vector<Reg
     outline[k] = outlines[size_t(order[k])].intersect(image);
     box[k] = outline[k].bbox();
   });
+  // The pairs whose boxes meet (closed boxes, as BBox2::overlaps), from CGAL's box
+  // intersection instead of a test of every pair; each sphere's front list in front-to-back
+  // order, as a scan of every earlier sphere makes it.
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, size_t>;
+  std::vector<Box> boxes;
+  for (size_t k = 0; k < order.size(); ++k) {
+    if (outline[k].empty()) continue;
+    double lo[2] = {box[k].x0, box[k].y0}, hi[2] = {box[k].x1, box[k].y1};
+    boxes.emplace_back(lo, hi, k);
+  }
+  std::vector<std::vector<size_t>> front_of(order.size());
+  CGAL::box_self_intersection_d(
+      boxes.begin(), boxes.end(),
+      [&](const Box& a, const Box& b) {
+        const size_t j = std::min(a.info(), b.info()), k = std::max(a.info(), b.info());
+        front_of[k].push_back(j);
+      },
+      std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED);
   std::vector<VisibleBase> out(order.size());
   parallel_for(order.size(), threads, [&](size_t k) {
     out[k].sphere = order[k];
     out[k].visible = Region(image.grid());
     if (outline[k].empty()) return;
+    std::sort(front_of[k].begin(), front_of[k].end());
     std::vector<const Region*> front;
-    for (size_t j = 0; j < k; ++j)
-      if (!outline[j].empty() && box[j].overlaps(box[k])) front.push_back(&outline[j]);
+    for (size_t j : front_of[k]) front.push_back(&outline[j]);
     out[k].visible = outline[k].subtract_all(front);
   });
   return out;

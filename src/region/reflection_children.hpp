@@ -120,9 +120,10 @@ struct VisibleBase {
 // The base spheres' visible parts, front to back (base_sphere_order): each sphere's region in
 // `outlines` (indexed by sphere, as base_regions gives them) within `image`, minus the regions
 // of the spheres in front of it. Only those whose boxes meet its own can take anything away, so
-// each is cut by its few neighbours in one Clipper call, on up to `threads` threads, instead of
-// by the growing union of everything in front, which is quadratic in the number of spheres (a
-// scan-plane picture of a 2 084-atom protein spent 72% of its time there). Every sphere gets an
+// each is cut by its few neighbours (found by CGAL's box intersection) in one Clipper call, on
+// up to `threads` threads, instead of by the growing union of everything in front, which is
+// quadratic in the number of spheres (a scan-plane picture of a 2 084-atom protein spent 72% of
+// its time there). Every sphere gets an
 // entry; `visible` is empty where nothing of it shows.
 std::vector<VisibleBase> visible_bases(const Scene& scene, const std::vector<Region>& outlines, const Region& image,
                                        int threads);
