@@ -206,34 +206,65 @@ std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Came
   return out;
 }
 
+namespace {
+// The pairs (a < b) of regions whose boxes meet (closed, as BBox2::overlaps), in (a, b) order:
+// CGAL's box intersection instead of a test of every pair (the eye's children are every base
+// sphere of a protein).
+std::vector<std::pair<size_t, size_t>> meeting_boxes(const std::vector<BBox2>& box) {
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, size_t>;
+  std::vector<Box> boxes;
+  for (size_t k = 0; k < box.size(); ++k) {
+    if (box[k].empty()) continue;
+    double lo[2] = {box[k].x0, box[k].y0}, hi[2] = {box[k].x1, box[k].y1};
+    boxes.emplace_back(lo, hi, k);
+  }
+  std::vector<std::pair<size_t, size_t>> pairs;
+  CGAL::box_self_intersection_d(
+      boxes.begin(), boxes.end(),
+      [&](const Box& a, const Box& b) { pairs.emplace_back(std::min(a.info(), b.info()), std::max(a.info(), b.info())); },
+      std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED);
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+}  // namespace
+
 std::vector<Region> hidden_by_siblings(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
-                                       const std::vector<ChildRegion>& children) {
+                                       const std::vector<ChildRegion>& children, int threads) {
   std::vector<Region> hidden;
-  for (const ChildRegion& c : children) hidden.emplace_back(c.region.grid());
-  for (size_t a = 0; a < children.size(); ++a)
-    for (size_t b = a + 1; b < children.size(); ++b) {
-      if (!children[a].region.bbox().overlaps(children[b].region.bbox())) continue;
-      const Region overlap = children[a].region.intersect(children[b].region);
-      for (const Region& piece : overlap.components()) {
-        Ray ray;
-        if (!forced_mirror_ray(scene, cam, parent_string, piece.interior_point(), ray)) continue;
-        const Sphere& sa = scene.spheres[children[a].sphere];
-        const Sphere& sb = scene.spheres[children[b].sphere];
-        const double ta = ray_sphere_front(ray, sa.center, sa.radius);
-        const double tb = ray_sphere_front(ray, sb.center, sb.radius);
-        if (ta == kNoHit && tb == kNoHit) continue;
-        const size_t back = ta <= tb ? b : a;
-        hidden[back] = hidden[back].unite(piece);
-      }
+  std::vector<BBox2> box;
+  for (const ChildRegion& c : children) hidden.emplace_back(c.region.grid()), box.push_back(c.region.bbox());
+  const std::vector<std::pair<size_t, size_t>> pairs = meeting_boxes(box);
+  // Each pair's overlap pieces and which of the two each hides, on the worker threads; then the
+  // pieces united in pair order, so the regions are the same for any thread count.
+  struct Hidden {
+    size_t back;
+    Region piece;
+  };
+  std::vector<std::vector<Hidden>> found(pairs.size());
+  parallel_for(pairs.size(), threads, [&](size_t k) {
+    const auto [a, b] = pairs[k];
+    const Region overlap = children[a].region.intersect(children[b].region);
+    for (Region& piece : overlap.components()) {
+      Ray ray;
+      if (!forced_mirror_ray(scene, cam, parent_string, piece.interior_point(), ray)) continue;
+      const Sphere& sa = scene.spheres[children[a].sphere];
+      const Sphere& sb = scene.spheres[children[b].sphere];
+      const double ta = ray_sphere_front(ray, sa.center, sa.radius);
+      const double tb = ray_sphere_front(ray, sb.center, sb.radius);
+      if (ta == kNoHit && tb == kNoHit) continue;
+      found[k].push_back({ta <= tb ? b : a, std::move(piece)});
     }
+  });
+  for (const std::vector<Hidden>& f : found)
+    for (const Hidden& h : f) hidden[h.back] = hidden[h.back].unite(h.piece);
   return hidden;
 }
 
 void subtract_hidden_by_siblings(const Scene& scene, const Camera& cam,
                                  const std::vector<int>& parent_string,
-                                 std::vector<ChildRegion>& children) {
-  const std::vector<Region> hidden = hidden_by_siblings(scene, cam, parent_string, children);
+                                 std::vector<ChildRegion>& children, int threads) {
+  const std::vector<Region> hidden = hidden_by_siblings(scene, cam, parent_string, children, threads);
   for (size_t i = 0; i < children.size(); ++i)
     children[i].region = children[i].region.subtract(hidden[i]);
 }
@@ -262,30 +293,15 @@ std::vector<VisibleBase> visible_bases(const Scene& scene, const std::vector<Reg
     outline[k] = outlines[size_t(order[k])].intersect(image);
     box[k] = outline[k].bbox();
   });
-  // The pairs whose boxes meet (closed boxes, as BBox2::overlaps), from CGAL's box
-  // intersection instead of a test of every pair; each sphere's front list in front-to-back
-  // order, as a scan of every earlier sphere makes it.
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, size_t>;
-  std::vector<Box> boxes;
-  for (size_t k = 0; k < order.size(); ++k) {
-    if (outline[k].empty()) continue;
-    double lo[2] = {box[k].x0, box[k].y0}, hi[2] = {box[k].x1, box[k].y1};
-    boxes.emplace_back(lo, hi, k);
-  }
+  // Each sphere's front list in front-to-back order, as a scan of every earlier sphere makes it
+  // (the pairs come in (j, k) order).
   std::vector<std::vector<size_t>> front_of(order.size());
-  CGAL::box_self_intersection_d(
-      boxes.begin(), boxes.end(),
-      [&](const Box& a, const Box& b) {
-        const size_t j = std::min(a.info(), b.info()), k = std::max(a.info(), b.info());
-        front_of[k].push_back(j);
-      },
-      std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED);
+  for (const auto& [j, k] : meeting_boxes(box)) front_of[k].push_back(j);
   std::vector<VisibleBase> out(order.size());
   parallel_for(order.size(), threads, [&](size_t k) {
     out[k].sphere = order[k];
     out[k].visible = Region(image.grid());
     if (outline[k].empty()) return;
-    std::sort(front_of[k].begin(), front_of[k].end());
     std::vector<const Region*> front;
     for (size_t j : front_of[k]) front.push_back(&outline[j]);
     out[k].visible = outline[k].subtract_all(front);

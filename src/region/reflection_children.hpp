@@ -97,16 +97,18 @@ std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Came
 
 // Which sibling is in front, exactly: on each connected piece of each pairwise overlap one
 // forced mirror ray decides (geometry-notes section 2). Returns, per child, the union of the
-// overlap pieces where another sibling hides it.
+// overlap pieces where another sibling hides it. The pairs whose boxes meet come from CGAL's box
+// intersection, and their overlaps are cut on up to `threads` threads (the same regions for any
+// count): the eye's children are every base sphere of a protein.
 std::vector<Region> hidden_by_siblings(const Scene& scene, const Camera& cam,
                                        const std::vector<int>& parent_string,
-                                       const std::vector<ChildRegion>& children);
+                                       const std::vector<ChildRegion>& children, int threads = 1);
 
 // The same applied: each child's region minus the pieces where a sibling hides it. A child may
 // be left empty.
 void subtract_hidden_by_siblings(const Scene& scene, const Camera& cam,
                                  const std::vector<int>& parent_string,
-                                 std::vector<ChildRegion>& children);
+                                 std::vector<ChildRegion>& children, int threads = 1);
 
 // Front-to-back order of the base spheres (indices into scene.spheres): by the power of the
 // eye |c - e|^2 - r^2, exact for disjoint spheres (orthographic: the centre's depth).

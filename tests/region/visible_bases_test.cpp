@@ -1,7 +1,9 @@
 // visible_bases (region/reflection_children.hpp) against brute force: each base sphere's visible
 // part, cut by its front neighbours only, must be what the growing union of everything in front
 // leaves (the rule the scan-plane method used until 2026-12-24), and the eye rays must agree:
-// a sample well inside a visible part hits that sphere first.
+// a sample well inside a visible part hits that sphere first. The exact siblings' rule
+// (subtract_hidden_by_siblings, whose pairs also come from a box intersection) must give the
+// same parts, the same on one thread and two.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -75,6 +77,21 @@ void check_scene(const Scene& scene, const std::string& name) {
     }
   }
   EXPECT_GT(inside, 100) << name;
+
+  // The exact siblings' rule (one forced ray per overlap piece decides which base sphere is in
+  // front: mpa's and mzm's bases) must give the same parts, on any number of threads.
+  std::vector<ChildRegion> bases, bases_one_thread;
+  for (size_t s = 0; s < outlines.size(); ++s) bases.push_back({int(s), outlines[s].intersect(image), 0.0});
+  bases_one_thread = bases;
+  subtract_hidden_by_siblings(scene, cam, {}, bases, 2);
+  subtract_hidden_by_siblings(scene, cam, {}, bases_one_thread, 1);
+  for (const VisibleBase& b : fast) {
+    const Region& exact = bases[size_t(b.sphere)].region;
+    const double differ = exact.subtract(b.visible).area() + b.visible.subtract(exact).area();
+    EXPECT_LE(differ, 1e-9 * image.area()) << name << ": sphere " << b.sphere << " by the overlap pieces' rays";
+    EXPECT_EQ(exact.loops().size(), bases_one_thread[size_t(b.sphere)].region.loops().size()) << name;
+    EXPECT_EQ(exact.area(), bases_one_thread[size_t(b.sphere)].region.area()) << name << ": thread count changed sphere " << b.sphere;
+  }
 }
 
 TEST(VisibleBases, FrontNeighboursCutAsTheUnionOfEverythingInFront) {

@@ -61,7 +61,7 @@ class TreeBuilder {
   void resolve_base_overlaps() {
     std::vector<ChildRegion> bases;
     for (size_t s = 0; s < base_.size(); ++s) bases.push_back({int(s), base_[s].intersect(image_), 0.0});
-    subtract_hidden_by_siblings(scene_, cam_, {}, bases);
+    subtract_hidden_by_siblings(scene_, cam_, {}, bases, opt_.threads);
     for (ChildRegion& b : bases) base_[size_t(b.sphere)] = std::move(b.region);
   }
 
