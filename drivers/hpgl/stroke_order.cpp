@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <memory>
+#include <utility>
 
 namespace catoptric::drivers {
 
@@ -125,48 +128,56 @@ void sort_by_pen(std::vector<Stroke>& strokes) {
                    [](const Stroke& a, const Stroke& b) { return a.pen < b.pen; });
 }
 
-}  // namespace
+// The next stroke to draw from a point, and whether to draw it reversed.
+using Pick = std::function<std::pair<size_t, bool>(Point at, const std::vector<char>& done)>;
 
-void order_strokes(std::vector<Stroke>& strokes, Point home) {
+// Strokes grouped by pen, and within each group [begin, end) drawn in the order `group(begin,
+// end)`'s pick gives from where the pen is.
+void order_by_pen(std::vector<Stroke>& strokes, Point home,
+                  const std::function<Pick(size_t, size_t)>& group) {
   sort_by_pen(strokes);
   std::vector<Stroke> ordered;
   ordered.reserve(strokes.size());
   std::vector<char> done(strokes.size(), 0);
   Point at = home;
-  EndGrid grid;
   for (size_t begin = 0; begin < strokes.size();) {
     size_t end = begin;
     while (end < strokes.size() && strokes[end].pen == strokes[begin].pen) ++end;
-    grid.build(strokes, begin, end, done);
-    size_t built_with = grid.live();
+    const Pick pick = group(begin, end);
     for (size_t count = begin; count < end; ++count) {
-      // Rebuilt coarser when three quarters of its strokes are drawn, so that the rings do not
-      // cross ever more empty cells as the strokes are used up.
-      if (grid.live() * 4 < built_with)
-        grid.build(strokes, begin, end, done), built_with = grid.live();
-      double d = 0;
-      const End e = grid.nearest(at, done, d);
-      done[e.stroke] = 1;
-      grid.used_one();
-      if (e.flip) strokes[e.stroke].reverse();
-      at = strokes[e.stroke].points.back();
-      ordered.push_back(std::move(strokes[e.stroke]));
+      const auto [j, flip] = pick(at, done);
+      done[j] = 1;
+      if (flip) strokes[j].reverse();
+      at = strokes[j].points.back();
+      ordered.push_back(std::move(strokes[j]));
     }
     begin = end;
   }
   strokes = std::move(ordered);
 }
 
+}  // namespace
+
+void order_strokes(std::vector<Stroke>& strokes, Point home) {
+  order_by_pen(strokes, home, [&](size_t begin, size_t end) -> Pick {
+    auto grid = std::make_shared<EndGrid>();
+    auto built_with = std::make_shared<size_t>(0);
+    return [&strokes, begin, end, grid, built_with](Point at, const std::vector<char>& done) {
+      // Built at the group's first stroke, and again coarser when three quarters of its strokes
+      // are drawn, so that the rings do not cross ever more empty cells as they are used up.
+      if (*built_with == 0 || grid->live() * 4 < *built_with)
+        grid->build(strokes, begin, end, done), *built_with = grid->live();
+      double d = 0;
+      const End e = grid->nearest(at, done, d);
+      grid->used_one();
+      return std::make_pair(size_t(e.stroke), e.flip);
+    };
+  });
+}
+
 void order_strokes_brute_force(std::vector<Stroke>& strokes, Point home) {
-  sort_by_pen(strokes);
-  std::vector<Stroke> ordered;
-  ordered.reserve(strokes.size());
-  std::vector<char> done(strokes.size(), 0);
-  Point at = home;
-  for (size_t begin = 0; begin < strokes.size();) {
-    size_t end = begin;
-    while (end < strokes.size() && strokes[end].pen == strokes[begin].pen) ++end;
-    for (size_t count = begin; count < end; ++count) {
+  order_by_pen(strokes, home, [&](size_t begin, size_t end) -> Pick {
+    return [&strokes, begin, end](Point at, const std::vector<char>& done) {
       size_t best = end;
       bool flip = false;
       double best_d = std::numeric_limits<double>::infinity();
@@ -178,14 +189,9 @@ void order_strokes_brute_force(std::vector<Stroke>& strokes, Point home) {
         if (d1 < best_d) best_d = d1, best = j, flip = true;
         if (best_d == 0) break;
       }
-      done[best] = 1;
-      if (flip) strokes[best].reverse();
-      at = strokes[best].points.back();
-      ordered.push_back(std::move(strokes[best]));
-    }
-    begin = end;
-  }
-  strokes = std::move(ordered);
+      return std::make_pair(best, flip);
+    };
+  });
 }
 
 }  // namespace catoptric::drivers
