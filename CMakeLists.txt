@@ -75,8 +75,9 @@ target_include_directories(catoptric_import SYSTEM PRIVATE ${GEMMI_INCLUDE_DIR} 
 # the output file (src/io). libcups writes PWG Raster; libqpdf adds the PDF function shadings.
 find_library(CUPS_LIBRARY NAMES cups REQUIRED)
 find_path(CUPS_INCLUDE_DIR cups/raster.h REQUIRED)
+# The pwg driver loads libcups when it first writes (dlopen), not with the program.
 catoptric_module(drivers  drivers      catoptric_forest catoptric_raster PkgConfig::CAIRO PkgConfig::QPDF ${HPDF_LIBRARY}
-                 ${CUPS_LIBRARY})
+                 ${CMAKE_DL_LIBS})
 target_include_directories(catoptric_drivers PUBLIC drivers ${HPDF_INCLUDE_DIR} ${CUPS_INCLUDE_DIR})
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS cli/*.cpp)

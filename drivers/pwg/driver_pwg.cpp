@@ -1,6 +1,7 @@
 #include "pwg/driver_pwg.hpp"
 
 #include <cups/raster.h>
+#include <dlfcn.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,44 @@ namespace catoptric::drivers {
 
 namespace {
 
+// libcups, loaded when a PWG file is first written rather than with the program: it brings
+// gnutls, krb5, avahi and dbus, about 4 ms of every catoptric process's start (24% of
+// `catoptric --version`) for the one driver that uses it.
+struct Cups {
+  decltype(&cupsRasterInitPWGHeader) init_pwg_header;
+  decltype(&cupsRasterOpenIO) open_io;
+  decltype(&cupsRasterWriteHeader2) write_header2;
+  decltype(&cupsRasterWritePixels) write_pixels;
+  decltype(&cupsRasterClose) close;
+  decltype(&cupsRasterErrorString) error_string;
+  decltype(&pwgMediaForSize) media_for_size;
+};
+
+template <class F>
+void resolve(void* lib, const char* name, F& f) {
+  f = reinterpret_cast<F>(dlsym(lib, name));
+  if (!f) throw std::runtime_error(std::string("pwg driver: libcups has no ") + name);
+}
+
+const Cups& cups() {
+  static const Cups api = [] {
+    void* lib = dlopen("libcups.so.2", RTLD_NOW | RTLD_LOCAL);
+    if (!lib)
+      throw std::runtime_error(std::string("pwg driver: cannot load libcups (") + dlerror() +
+                               "); it comes with the libcups2 package");
+    Cups c;
+    resolve(lib, "cupsRasterInitPWGHeader", c.init_pwg_header);
+    resolve(lib, "cupsRasterOpenIO", c.open_io);
+    resolve(lib, "cupsRasterWriteHeader2", c.write_header2);
+    resolve(lib, "cupsRasterWritePixels", c.write_pixels);
+    resolve(lib, "cupsRasterClose", c.close);
+    resolve(lib, "cupsRasterErrorString", c.error_string);
+    resolve(lib, "pwgMediaForSize", c.media_for_size);
+    return c;
+  }();
+  return api;
+}
+
 class PwgWriter : public SplitRowWriter {
  public:
   PwgWriter(const PageGeometry& page, const DriverOptions& options, OutputFile& out)
@@ -22,7 +61,7 @@ class PwgWriter : public SplitRowWriter {
     cups_page_header2_t h;
     const int dpi = int(std::lround(page.dpi));
     pwg_media_t* media = media_for(page, options);
-    if (!media || !cupsRasterInitPWGHeader(&h, media, depth_ == 16 ? "srgb_16" : "srgb_8", dpi, dpi,
+    if (!media || !cups().init_pwg_header(&h, media, depth_ == 16 ? "srgb_16" : "srgb_8", dpi, dpi,
                                            "one-sided", nullptr))
       fail("cupsRasterInitPWGHeader");
     // The raster is the page geometry's, which libcups would recompute from the media size
@@ -40,12 +79,12 @@ class PwgWriter : public SplitRowWriter {
     // PWG 5102.4 reserves the octets of CUPS' ImagingBoundingBox (the ImageBox integers above
     // replace it); cupsRasterInitPWGHeader fills them with the page size, so zero them again.
     std::fill(std::begin(h.ImagingBoundingBox), std::end(h.ImagingBoundingBox), 0u);
-    raster_ = cupsRasterOpenIO(write_out, this, CUPS_RASTER_WRITE_PWG);
+    raster_ = cups().open_io(write_out, this, CUPS_RASTER_WRITE_PWG);
     if (!raster_) fail("cupsRasterOpenIO");
-    if (!cupsRasterWriteHeader2(raster_, &h)) fail("cupsRasterWriteHeader2");
+    if (!cups().write_header2(raster_, &h)) fail("cupsRasterWriteHeader2");
   }
   ~PwgWriter() override {
-    if (raster_) cupsRasterClose(raster_);
+    if (raster_) cups().close(raster_);
   }
 
   void encode(int, int count, const double* rgb, std::vector<unsigned char>& bytes) const override {
@@ -60,13 +99,13 @@ class PwgWriter : public SplitRowWriter {
   void write_encoded(int, int count, const std::vector<unsigned char>& bytes) override {
     const size_t row_bytes = bytes.size() / size_t(std::max(count, 1));
     for (int r = 0; r < count; ++r)
-      if (cupsRasterWritePixels(raster_,
+      if (cups().write_pixels(raster_,
                                 const_cast<unsigned char*>(bytes.data() + size_t(r) * row_bytes),
                                 unsigned(row_bytes)) != row_bytes)
         fail("cupsRasterWritePixels");
   }
   void finish() override {
-    cupsRasterClose(raster_);  // flushes nothing: the last line went out with the last row
+    cups().close(raster_);  // flushes nothing: the last line went out with the last row
     raster_ = nullptr;
     if (error_) std::rethrow_exception(error_);
   }
@@ -77,7 +116,7 @@ class PwgWriter : public SplitRowWriter {
   static pwg_media_t* media_for(const PageGeometry& page, const DriverOptions& options) {
     double w_in = page.width_in(), h_in = page.height_in();
     if (!options.page.empty()) parse_page_size(options.page, w_in, h_in);
-    return pwgMediaForSize(int(std::lround(w_in * 2540)), int(std::lround(h_in * 2540)));
+    return cups().media_for_size(int(std::lround(w_in * 2540)), int(std::lround(h_in * 2540)));
   }
   // libcups' output callback: writes through the OutputFile, keeping its error for fail().
   static ssize_t write_out(void* ctx, unsigned char* data, size_t bytes) {
@@ -92,7 +131,7 @@ class PwgWriter : public SplitRowWriter {
   }
   [[noreturn]] void fail(const char* call) {
     if (error_) std::rethrow_exception(error_);
-    throw std::runtime_error(out_.path() + ": " + call + ": " + cupsRasterErrorString());
+    throw std::runtime_error(out_.path() + ": " + call + ": " + cups().error_string());
   }
 
   OutputFile& out_;
