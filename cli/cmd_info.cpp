@@ -87,8 +87,8 @@ Action add_info(CLI::App& app) {
   return [path, quick]() {
     // Like gzip -t: the whole file is read and checked (every section's CRC, every block, the
     // structure) before anything is printed; a bad file exits 2 naming the section and offset.
-    if (!*quick) forest::read_forest_file(*path);
     forest::ForestFileReader r(forest::file_bytes(*path), *path);
+    if (!*quick) r.verify_all();
     const forest::Forest& f = r.header();
     std::printf("file: %s, %llu bytes, catoptric forest version %u\n", path->c_str(),
                 (unsigned long long)r.file_size(), r.version());

@@ -127,15 +127,16 @@ Colour mean_colour(const ColourField& field) {
 
 Colour round_to_f32(const Colour& c) { return {double(float(c.r)), double(float(c.g)), double(float(c.b))}; }
 
+void FlatContributions::add(const Patch& p) {
+  if (p.node >= colours.size() || seen[p.node]) return;
+  seen[p.node] = true;
+  if (p.colour.mesh.empty() && p.colour.tree.empty()) colours[p.node] = round_to_f32(p.colour.constant);
+}
+
 std::vector<std::optional<Colour>> flat_contributions(const std::vector<Patch>& additive, size_t node_count) {
-  std::vector<std::optional<Colour>> out(node_count);
-  std::vector<bool> seen(node_count, false);
-  for (const Patch& p : additive) {
-    if (p.node >= node_count || seen[p.node]) continue;
-    seen[p.node] = true;
-    if (p.colour.mesh.empty() && p.colour.tree.empty()) out[p.node] = round_to_f32(p.colour.constant);
-  }
-  return out;
+  FlatContributions flat(node_count);
+  for (const Patch& p : additive) flat.add(p);
+  return std::move(flat.colours);
 }
 
 std::optional<Colour> derived_cell_colour(const std::vector<Node>& nodes, const Colour& background,

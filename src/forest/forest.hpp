@@ -232,6 +232,13 @@ Colour round_to_f32(const Colour& c);
 // m's first additive patch when that patch is flat. The file stores such a cell's colour as
 // "derived" (mesh kind 3), so it costs nothing. Contributions are read as float32, as stored.
 std::vector<std::optional<Colour>> flat_contributions(const std::vector<Patch>& additive, size_t node_count);
+// The same, from the additive patches given one at a time in their order.
+struct FlatContributions {
+  explicit FlatContributions(size_t node_count) : colours(node_count), seen(node_count, false) {}
+  void add(const Patch& p);
+  std::vector<std::optional<Colour>> colours;
+  std::vector<bool> seen;
+};
 std::optional<Colour> derived_cell_colour(const std::vector<Node>& nodes, const Colour& background,
                                           const std::vector<std::optional<Colour>>& contributions,
                                           uint32_t node);

@@ -80,6 +80,10 @@ class ForestFileReader {
   // `threads` threads (0: all cores); the forest, and the error a bad file gets, do not depend
   // on it (a file that fails is read again on one thread, so the first bad record is named).
   Forest read_all(int threads = 0);
+  // The same reading and checks, the same error for a bad file, without keeping the patches:
+  // the memory of a batch of records, not of the forest.
+  void verify_all(int threads = 0);
+  static constexpr size_t kVerifyBatch = 4096;  // additive records verify_all decodes at a time
   // Reads one subdivision patch record through the index (its record CRC is checked).
   Patch read_subdivision_patch(const YIndexEntry& entry);
   uint64_t file_size() const { return bytes_->size(); }
@@ -111,7 +115,9 @@ class ForestFileReader {
   // The records of the SUBP block at `offset` (the last block is cached); `next` gets the
   // offset of the block after it.
   const std::vector<std::string>& subdivision_block(uint64_t offset, uint64_t* next);
-  Forest read_all_on(int threads);
+  // read_all's records decoded into `keep`, or checked and dropped where it is null.
+  void read_patches(int threads, Forest* keep);
+  void read_patches_on(int threads, Forest* keep);
   // Patch records (forest_patch_reader.cpp): the whole record, and its parts.
   Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where,
                      bool subdivision);

@@ -207,32 +207,55 @@ const std::vector<std::string>& ForestFileReader::subdivision_block(uint64_t off
 }
 
 Forest ForestFileReader::read_all(int threads) {
-  if (resolve_threads(threads) == 1) return read_all_on(1);
+  Forest f = header_;
+  read_patches(threads, &f);
+  return f;
+}
+
+void ForestFileReader::verify_all(int threads) { read_patches(threads, nullptr); }
+
+void ForestFileReader::read_patches(int threads, Forest* keep) {
+  if (resolve_threads(threads) == 1) return read_patches_on(1, keep);
   try {
-    return read_all_on(threads);
+    read_patches_on(threads, keep);
   } catch (const InputError&) {
     // Which of several bad records a parallel read meets first depends on the threads; read
     // again in order, so that the message names the first.
-    return read_all_on(1);
+    if (keep) *keep = header_;
+    read_patches_on(1, keep);
   }
 }
 
 // Decodes every record: on `threads` threads, each into its own slot, or in order on one.
 // segments_built_ is one atomic total, so the limit on what a file may make holds across the
 // threads (each record checks it before assembling; threads at once may pass it by at most one
-// record's limit each).
-Forest ForestFileReader::read_all_on(int threads) {
-  Forest f = header_;
+// record each). With no forest to keep, the records are decoded and checked the same way in
+// batches and dropped: what `catoptric info` verifies without holding a protein's forest
+// (il2.pdb's took 771 MB of heap).
+void ForestFileReader::read_patches_on(int threads, Forest* keep) {
   segments_built_ = 0;
   // (parallel_for on one thread is the loop in index order, on the calling thread.)
   const SectionInfo& a = section("ADDP");
   const std::string add_where = name_ + ": section ADDP (inflated)";
   const std::vector<std::string> add_records =
       split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_);
-  f.additive.resize(add_records.size());
-  parallel_for(add_records.size(), threads, [&](size_t k) { f.additive[k] = decode_patch(add_records[k], a.offset, add_where, false); });
-  // The patches just decoded give the contributions derived colours sum: no second scan.
-  if (!contributions_) contributions_ = flat_contributions(f.additive, header_.nodes.size());
+  if (keep) {
+    keep->additive.resize(add_records.size());
+    parallel_for(add_records.size(), threads,
+                 [&](size_t k) { keep->additive[k] = decode_patch(add_records[k], a.offset, add_where, false); });
+    // The patches just decoded give the contributions derived colours sum: no second scan.
+    if (!contributions_) contributions_ = flat_contributions(keep->additive, header_.nodes.size());
+  } else {
+    FlatContributions flat(header_.nodes.size());
+    std::vector<Patch> batch;
+    for (size_t b0 = 0; b0 < add_records.size(); b0 += kVerifyBatch) {
+      batch.assign(std::min(kVerifyBatch, add_records.size() - b0), Patch{});
+      parallel_for(batch.size(), threads,
+                   [&](size_t k) { batch[k] = decode_patch(add_records[b0 + k], a.offset, add_where, false); });
+      for (const Patch& p : batch) flat.add(p);
+    }
+    if (!contributions_) contributions_ = std::move(flat.colours);
+  }
   // SUBP: every block in turn (CRC, inflate, records); each record goes where its index entry
   // says.
   const SectionInfo& s = section("SUBP");
@@ -260,7 +283,7 @@ Forest ForestFileReader::read_all_on(int threads) {
     throw InputError(name_ + ": section SUBP at byte " + std::to_string(s.offset) + ": holds " +
                      std::to_string(records.size()) + " patches, the index " +
                      std::to_string(subdivision_count_));
-  f.subdivision.resize(subdivision_count_);
+  if (keep) keep->subdivision.resize(subdivision_count_);
   parallel_for(records.size(), threads, [&](size_t k) {
     const Record& r = records[k];
     const YIndexEntry& e = *r.entry;
@@ -268,9 +291,8 @@ Forest ForestFileReader::read_all_on(int threads) {
     if (!matches_index(p, e))
       throw InputError(name_ + ": section YIDX at byte " + std::to_string(section("YIDX").offset) +
                        ": entry for patch " + std::to_string(e.index) + " does not match the patch");
-    f.subdivision[e.index] = std::move(p);
+    if (keep) keep->subdivision[e.index] = std::move(p);
   });
-  return f;
 }
 
 Patch ForestFileReader::read_subdivision_patch(const YIndexEntry& e) {
