@@ -201,6 +201,15 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     whole = forest::decode_forest(bytes, "fuzz.cpf");
   } catch (const InputError&) {
   }
+  // `catoptric info`'s check, which drops the patches as it goes, must agree with the full read.
+  bool verified = false;
+  try {
+    forest::ForestFileReader r(forest::memory_bytes(bytes), "fuzz.cpf");
+    r.verify_all(1 + int(size % 2));
+    verified = true;
+  } catch (const InputError&) {
+  }
+  if (verified != bool(whole)) fail(whole ? "verify_all refuses a file decode_forest accepts" : "verify_all accepts a file decode_forest refuses");
   // Whatever the reader accepts must rasterise without undefined behaviour.
   if (whole) rasterise(*whole, size % 2 == 1);
   try {
