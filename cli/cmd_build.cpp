@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
+#include "core/progress.hpp"
 #include "region/prune_budget.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
@@ -76,7 +77,14 @@ Action add_build(CLI::App& app) {
     opt.threads = a->threads;
     opt.progress = !a->quiet;
     const CtmResult ctm = naming_the_scene(a->scene, [&] { return ctm_build(scene, opt); });
-    forest::write_forest_file(ctm_to_forest(scene, ctm, a->threads, ForestUse::kFile), a->out, a->threads);
+    {
+      // The forest's conversion and file take a third of a protein's build again.
+      Progress progress("forest", 2, !a->quiet);
+      const forest::Forest f = ctm_to_forest(scene, ctm, a->threads, ForestUse::kFile);
+      progress.update(1);
+      forest::write_forest_file(f, a->out, a->threads);
+      progress.finish();
+    }
     if (!a->quiet) print_ctm_stats(ctm, stderr);
     return 0;
   };

@@ -1,6 +1,8 @@
 #include "methods/ctm/ctm_build.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
 #include <chrono>
 #include <cmath>
 
@@ -48,14 +50,17 @@ class Builder {
     image_ = Region::rectangle(grid_, -cam_.half_width() - m, -cam_.half_height() - m,
                                cam_.half_width() + m, cam_.half_height() + m);
     build_base();
-    Progress progress("ctm", double(depth_), opt_.progress);
+    // In passes over the node lists: the base's children, then per level its estimates and the
+    // next level's children. Each pass counts as one unit, shared out among its nodes as they
+    // finish, so a build of one level (a protein at depth 1) moves too.
+    Progress progress("ctm", double(depth_ + 1), opt_.progress);
     std::vector<ChildBatch> batches;
-    if (depth_ > 0) batches = compute_level(0, result_.nodes.size());
+    if (depth_ > 0) batches = compute_level(0, result_.nodes.size(), Pass{&progress, 0});
     for (size_t begin = 0, level = 0; begin < result_.nodes.size() && int(level) < depth_; ++level) {
       const size_t end = result_.nodes.size();
-      batches = build_level(begin, end, std::move(batches), int(level) + 1 < depth_);
+      batches = build_level(begin, end, std::move(batches), int(level) + 1 < depth_, Pass{&progress, double(level + 1)});
       begin = end;
-      progress.update(double(level + 1));
+      progress.update(double(level + 2));
     }
     progress.finish();
     build_cells();
@@ -212,12 +217,25 @@ class Builder {
   // What sampling one open leaf costs, in the same units.
   static constexpr double kLeafWork = 1;
 
+  // A pass's place on the progress line: it reports the share of its `items` done after `at`.
+  struct Pass {
+    Progress* progress = nullptr;
+    double at = 0;
+    std::shared_ptr<std::atomic<size_t>> done = std::make_shared<std::atomic<size_t>>(0);
+    void finished_one(size_t items) const {
+      if (progress) progress->update(at + double(done->fetch_add(1) + 1) / double(std::max<size_t>(items, 1)));
+    }
+  };
+
   // The children of nodes [begin, end), on the worker threads.
-  std::vector<ChildBatch> compute_level(size_t begin, size_t end) const {
+  std::vector<ChildBatch> compute_level(size_t begin, size_t end, const Pass& pass) const {
     std::vector<ChildBatch> batches(end - begin);
     parallel_for_largest_first(
         end - begin, opt_.threads, [&](size_t i) { return child_work(begin + i); },
-        [&](size_t i) { batches[i] = compute_children(result_.nodes[begin + i]); });
+        [&](size_t i) {
+          batches[i] = compute_children(result_.nodes[begin + i]);
+          pass.finished_one(end - begin);
+        });
     return batches;
   }
 
@@ -227,7 +245,8 @@ class Builder {
   // appended, in order; an estimate has none). Nothing either reads is changed before both are
   // appended in this order, so the forest is the one of appending each phase in turn, for any
   // thread count; one loop instead of two saves a wait for the slowest node per level.
-  std::vector<ChildBatch> build_level(size_t begin, size_t end, std::vector<ChildBatch> batches, bool deeper) {
+  std::vector<ChildBatch> build_level(size_t begin, size_t end, std::vector<ChildBatch> batches, bool deeper,
+                                      const Pass& pass) {
     for (size_t i = begin; i < end; ++i) append_children(int(i), batches[i - begin]);
     const size_t next_end = result_.nodes.size();
     const bool estimates_on = opt_.estimate_samples > 0;
@@ -243,6 +262,7 @@ class Builder {
       } else {
         next[k - n_est] = compute_children(result_.nodes[end + (k - n_est)]);
       }
+      pass.finished_one(n_est + n_next);
     });
     for (size_t i = 0; i < n_est; ++i)
       for (LimbEstimate& e : estimates[i]) append_estimate(int(begin + i), std::move(e));
