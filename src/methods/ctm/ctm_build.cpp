@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <memory>
 #include <chrono>
 #include <cmath>
+#include <memory>
 
 #include "core/parallel_for.hpp"
 #include "methods/shared/limb_estimates.hpp"
@@ -58,7 +58,8 @@ class Builder {
     if (depth_ > 0) batches = compute_level(0, result_.nodes.size(), Pass{&progress, 0});
     for (size_t begin = 0, level = 0; begin < result_.nodes.size() && int(level) < depth_; ++level) {
       const size_t end = result_.nodes.size();
-      batches = build_level(begin, end, std::move(batches), int(level) + 1 < depth_, Pass{&progress, double(level + 1)});
+      batches = build_level(begin, end, std::move(batches), int(level) + 1 < depth_,
+                            Pass{&progress, double(level + 1)});
       begin = end;
       progress.update(double(level + 2));
     }
