@@ -1,7 +1,5 @@
 #include "region/reflection_children.hpp"
 
-#include <CGAL/box_intersection_d.h>
-
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -10,6 +8,7 @@
 #include <set>
 
 #include "contour/chain_bounds.hpp"
+#include "core/box_pairs.hpp"
 #include "core/parallel_for.hpp"
 #include "contour/extended_chain.hpp"
 #include "region/child_search.hpp"
@@ -207,24 +206,12 @@ std::vector<ChildRegion> child_regions_exhaustive(const Scene& scene, const Came
 }
 
 namespace {
-// The pairs (a < b) of regions whose boxes meet (closed, as BBox2::overlaps), in (a, b) order:
-// CGAL's box intersection instead of a test of every pair (the eye's children are every base
-// sphere of a protein).
-std::vector<std::pair<size_t, size_t>> meeting_boxes(const std::vector<BBox2>& box) {
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, size_t>;
-  std::vector<Box> boxes;
-  for (size_t k = 0; k < box.size(); ++k) {
-    if (box[k].empty()) continue;
-    double lo[2] = {box[k].x0, box[k].y0}, hi[2] = {box[k].x1, box[k].y1};
-    boxes.emplace_back(lo, hi, k);
-  }
-  std::vector<std::pair<size_t, size_t>> pairs;
-  CGAL::box_self_intersection_d(
-      boxes.begin(), boxes.end(),
-      [&](const Box& a, const Box& b) { pairs.emplace_back(std::min(a.info(), b.info()), std::max(a.info(), b.info())); },
-      std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED);
-  std::sort(pairs.begin(), pairs.end());
-  return pairs;
+// The pairs (a < b) of regions whose boxes meet (closed, as BBox2::overlaps), in (a, b) order.
+std::vector<std::pair<size_t, size_t>> meeting_regions(const std::vector<BBox2>& box) {
+  std::vector<NumberedBox<2>> boxes;
+  for (size_t k = 0; k < box.size(); ++k)
+    if (!box[k].empty()) boxes.push_back({{box[k].x0, box[k].y0}, {box[k].x1, box[k].y1}, k});
+  return meeting_boxes(boxes);
 }
 }  // namespace
 
@@ -234,7 +221,7 @@ std::vector<Region> hidden_by_siblings(const Scene& scene, const Camera& cam,
   std::vector<Region> hidden;
   std::vector<BBox2> box;
   for (const ChildRegion& c : children) hidden.emplace_back(c.region.grid()), box.push_back(c.region.bbox());
-  const std::vector<std::pair<size_t, size_t>> pairs = meeting_boxes(box);
+  const std::vector<std::pair<size_t, size_t>> pairs = meeting_regions(box);
   // Each pair's overlap pieces and which of the two each hides, on the worker threads; then the
   // pieces united in pair order, so the regions are the same for any thread count.
   struct Hidden {
@@ -296,12 +283,14 @@ std::vector<VisibleBase> visible_bases(const Scene& scene, const std::vector<Reg
   // Each sphere's front list in front-to-back order, as a scan of every earlier sphere makes it
   // (the pairs come in (j, k) order).
   std::vector<std::vector<size_t>> front_of(order.size());
-  for (const auto& [j, k] : meeting_boxes(box)) front_of[k].push_back(j);
+  for (const auto& [j, k] : meeting_regions(box)) front_of[k].push_back(j);
   std::vector<VisibleBase> out(order.size());
   parallel_for(order.size(), threads, [&](size_t k) {
     out[k].sphere = order[k];
-    out[k].visible = Region(image.grid());
-    if (outline[k].empty()) return;
+    if (outline[k].empty()) {
+      out[k].visible = Region(image.grid());
+      return;
+    }
     std::vector<const Region*> front;
     for (size_t j : front_of[k]) front.push_back(&outline[j]);
     out[k].visible = outline[k].subtract_all(front);

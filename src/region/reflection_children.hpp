@@ -125,8 +125,7 @@ struct VisibleBase {
 // each is cut by its few neighbours (found by CGAL's box intersection) in one Clipper call, on
 // up to `threads` threads, instead of by the growing union of everything in front, which is
 // quadratic in the number of spheres (a scan-plane picture of a 2 084-atom protein spent 72% of
-// its time there). Every sphere gets an
-// entry; `visible` is empty where nothing of it shows.
+// its time there). Every sphere gets an entry; `visible` is empty where nothing of it shows.
 std::vector<VisibleBase> visible_bases(const Scene& scene, const std::vector<Region>& outlines, const Region& image,
                                        int threads);
 

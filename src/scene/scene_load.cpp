@@ -14,8 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include <CGAL/box_intersection_d.h>
-
+#include "core/box_pairs.hpp"
 #include "core/error.hpp"
 
 namespace catoptric {
@@ -285,27 +284,18 @@ void read_lights(const Reader& rd, const json& jl, Scene& s) {
 // n^2 / 2 (a 22 736-atom scene took 1.1 s to load), and each is tested as the scan tests it. The
 // boxes are grown far beyond rounding, so that no pair the scan would report is missed.
 std::pair<size_t, size_t> first_touching_pair(const std::vector<Sphere>& spheres) {
-  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
   const size_t n = spheres.size();
-  std::vector<Box> boxes;
+  std::vector<NumberedBox<3>> boxes;
   boxes.reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const Sphere& sp = spheres[i];
     const double r = sp.radius * (1 + 1e-9) + 1e-12 * (std::fabs(sp.center.x) + std::fabs(sp.center.y) + std::fabs(sp.center.z));
-    double lo[3] = {sp.center.x - r, sp.center.y - r, sp.center.z - r};
-    double hi[3] = {sp.center.x + r, sp.center.y + r, sp.center.z + r};
-    boxes.emplace_back(lo, hi, i);
+    boxes.push_back({{sp.center.x - r, sp.center.y - r, sp.center.z - r}, {sp.center.x + r, sp.center.y + r, sp.center.z + r}, i});
   }
-  std::pair<size_t, size_t> first{n, n};
-  CGAL::box_self_intersection_d(
-      boxes.begin(), boxes.end(),
-      [&](const Box& a, const Box& b) {
-        const size_t i = std::min(a.info(), b.info()), j = std::max(a.info(), b.info());
-        if (length(spheres[i].center - spheres[j].center) <= spheres[i].radius + spheres[j].radius)
-          first = std::min(first, std::make_pair(i, j));
-      },
-      std::ptrdiff_t(10), CGAL::Box_intersection_d::CLOSED);
-  return first;
+  // The pairs come sorted, so the first that touches is the scan's.
+  for (const auto& [i, j] : meeting_boxes(boxes))
+    if (length(spheres[i].center - spheres[j].center) <= spheres[i].radius + spheres[j].radius) return {i, j};
+  return {n, n};
 }
 
 void check_geometry(const Reader& rd, const Scene& s) {
