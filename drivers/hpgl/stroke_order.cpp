@@ -73,11 +73,10 @@ class EndGrid {
 
   // The best endpoint left, by `better`, from `at`. Cells are scanned in square rings about the
   // cell of `at` until no cell beyond the rings can hold a nearer endpoint.
-  End nearest(Point at, const std::vector<char>& done, double& best_d) {
-    const int ci = std::clamp(int(std::floor((at.x - x0_) / side_)), 0, nx_ - 1);
-    const int cj = std::clamp(int(std::floor((at.y - y0_) / side_)), 0, ny_ - 1);
+  End nearest(Point at, const std::vector<char>& done) {
+    const auto [ci, cj] = cell_of(at);
     End best{{0, 0}, std::numeric_limits<uint32_t>::max(), true};
-    best_d = HUGE_VAL;
+    double best_d = HUGE_VAL;
     for (int k = 0;; ++k) {
       const int i0 = ci - k, i1 = ci + k, j0 = cj - k, j1 = cj + k;
       for (int j = std::max(j0, 0); j <= std::min(j1, ny_ - 1); ++j)
@@ -98,9 +97,13 @@ class EndGrid {
   }
 
  private:
+  // The cell holding p, or the nearest one where p lies beyond the grid.
+  std::pair<int, int> cell_of(Point p) const {
+    return {std::clamp(int(std::floor((p.x - x0_) / side_)), 0, nx_ - 1),
+            std::clamp(int(std::floor((p.y - y0_) / side_)), 0, ny_ - 1)};
+  }
   void add(const End& e) {
-    const int i = std::clamp(int(std::floor((e.p.x - x0_) / side_)), 0, nx_ - 1);
-    const int j = std::clamp(int(std::floor((e.p.y - y0_) / side_)), 0, ny_ - 1);
+    const auto [i, j] = cell_of(e.p);
     cells_[size_t(j) * size_t(nx_) + size_t(i)].push_back(e);
   }
   static void scan(std::vector<End>& cell, Point at, const std::vector<char>& done, End& best,
@@ -167,8 +170,7 @@ void order_strokes(std::vector<Stroke>& strokes, Point home) {
       // are drawn, so that the rings do not cross ever more empty cells as they are used up.
       if (*built_with == 0 || grid->live() * 4 < *built_with)
         grid->build(strokes, begin, end, done), *built_with = grid->live();
-      double d = 0;
-      const End e = grid->nearest(at, done, d);
+      const End e = grid->nearest(at, done);
       grid->used_one();
       return std::make_pair(size_t(e.stroke), e.flip);
     };

@@ -33,7 +33,6 @@ PolylinePlace nearest_place_on_monotone_polyline(const std::vector<Vec2>& pts, V
       hi = mid;
   }
   double best_d = std::numeric_limits<double>::infinity();
-  size_t best_i = 0;
   PolylinePlace best{0, 0, pts.front()};
   auto gap = [&](size_t i) {
     const double x0 = std::min(pts[i].x, pts[i + 1].x), x1 = std::max(pts[i].x, pts[i + 1].x);
@@ -44,7 +43,7 @@ PolylinePlace nearest_place_on_monotone_polyline(const std::vector<Vec2>& pts, V
     const double t = nearest_segment_parameter(pts[i], pts[i + 1], q);
     const Vec2 p = pts[i] + t * (pts[i + 1] - pts[i]);  // nearest_on_segment's point
     const double e = dot(q - p, q - p);
-    if (e < best_d || (e == best_d && i < best_i)) best_d = e, best = {i, t, p}, best_i = i;
+    if (e < best_d || (e == best_d && i < best.segment)) best_d = e, best = {i, t, p};
   };
   visit(lo);
   for (size_t i = lo; i-- > 0 && gap(i) <= best_d;) visit(i);

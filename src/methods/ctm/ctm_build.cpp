@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <memory>
 
 #include "core/parallel_for.hpp"
 #include "methods/shared/limb_estimates.hpp"
@@ -222,9 +221,9 @@ class Builder {
   struct Pass {
     Progress* progress = nullptr;
     double at = 0;
-    std::shared_ptr<std::atomic<size_t>> done = std::make_shared<std::atomic<size_t>>(0);
+    mutable std::atomic<size_t> done{0};
     void finished_one(size_t items) const {
-      if (progress) progress->update(at + double(done->fetch_add(1) + 1) / double(std::max<size_t>(items, 1)));
+      if (progress) progress->update(at + double(done.fetch_add(1) + 1) / double(std::max<size_t>(items, 1)));
     }
   };
 
