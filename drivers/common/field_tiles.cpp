@@ -282,6 +282,21 @@ std::vector<GradientTile> shape_field_tiles(const forest::Forest& f, const Vecto
   return gradient_tiles(sf.field, sf.mask, o);
 }
 
+std::optional<GradientTile> shape_field_tile(const forest::Forest& f, const VectorPage& page,
+                                            const PaintShape& shape, int max_stops) {
+  const ShapeField sf = shape_field(f, page, shape);
+  if (sf.empty) return std::nullopt;
+  // The mask's box is the shape's, grown by one unit each way: the square over it.
+  const TileMask& m = sf.mask;
+  const double size = std::max(m.w - 2, m.h - 2);
+  TileOptions o;
+  o.max_stops = max_stops, o.min_size = size, o.max_size = size;
+  std::vector<GradientTile> out;
+  fit(sf.field, m, m.x0 + 1, m.y0 + 1, size, o, out);
+  if (out.empty()) return std::nullopt;
+  return out.front();
+}
+
 std::vector<GradientTile> shape_fast_cells(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,
                                            double range) {
   const ShapeField sf = shape_field(f, page, shape);

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -72,6 +73,11 @@ std::vector<GradientTile> shape_field_tiles(const forest::Forest& forest, const 
 // over `range` (for a field linear on the cell; the quadtree's own test points decide).
 std::vector<GradientTile> fast_cells(const std::function<forest::Colour(double, double)>& field,
                                      const TileMask& mask, double range);
+
+// One tile over the whole of a small shape's box (no tolerance: the best of up to `max_stops`
+// stops), or none for a shape that encloses nothing.
+std::optional<GradientTile> shape_field_tile(const forest::Forest& forest, const VectorPage& page,
+                                            const PaintShape& shape, int max_stops = 2);
 
 // A painter's shape's fast cells, in shape_field_tiles' frame and with its mask.
 std::vector<GradientTile> shape_fast_cells(const forest::Forest& forest, const VectorPage& page,

@@ -25,15 +25,19 @@ struct Use {
 
 class Planner {
  public:
-  Planner(const Forest& f, bool whole_fields) : f_(f), whole_fields_(whole_fields) {}
+  Planner(const Forest& f, bool whole_fields, bool blend_estimates)
+      : f_(f), whole_fields_(whole_fields), blend_estimates_(blend_estimates) {}
 
   PaintPlan build() {
     std::string why = check_tree();
     if (!why.empty()) return per_cell(why);
     std::vector<uint32_t> order(f_.nodes.size());
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t a, uint32_t b) { return f_.nodes[a].level < f_.nodes[b].level; });
+    // Blended estimates go first within their level, so that nothing but their mirror's field
+    // lies beneath them.
+    blend_ = plan_.phong && blend_estimates_;
+    auto key = [&](uint32_t n) { return std::pair(f_.nodes[n].level, !(blend_ && f_.is_estimate(n))); };
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
     rank_.resize(order.size());
     for (uint32_t k = 0; k < order.size(); ++k) rank_[order[k]] = k;
     for (uint32_t chain = 0; chain < uses_.size(); ++chain) assign(chain);
@@ -129,14 +133,15 @@ class Planner {
     uint32_t owner = u[0].cell;
     int32_t other = kBackground;
     if (u.size() == 2) {
-      const int32_t a = int32_t(f_.subdivision[u[0].cell].node),
-                    b = int32_t(f_.subdivision[u[1].cell].node);
+      const int32_t a = painted_as(f_.subdivision[u[0].cell].node),
+                    b = painted_as(f_.subdivision[u[1].cell].node);
+      if (a == b) return;  // between a blended estimate and its mirror, or two of its estimates
       const bool b_later =
           is_ancestor(a, b) || (!is_ancestor(b, a) && rank_[size_t(b)] > rank_[size_t(a)]);
       owner = b_later ? u[1].cell : u[0].cell;
       other = b_later ? a : b;
     }
-    const int32_t n = int32_t(f_.subdivision[owner].node);
+    const int32_t n = painted_as(f_.subdivision[owner].node);
     if (other == parent(n)) return;  // a reflection over its mirror: drawn by the reflection alone
     const int32_t top = lowest_common(other, n);
     if (other != kBackground && !is_ancestor(other, n)) {
@@ -145,6 +150,12 @@ class Planner {
     for (int32_t x = parent(n); x != top && x >= 0; x = parent(x))
       replace_[{x, chain}] = {owner,
                               false};  // shapes between would paint along the chain: stop short
+  }
+
+  // The node whose shape draws a cell's boundaries: a blended estimate's cell counts as its
+  // mirror's, which the estimate is painted over.
+  int32_t painted_as(uint32_t node) const {
+    return int32_t(blend_ ? f_.cell_owner(node) : node);
   }
 
   const std::vector<Bezier>& detour(uint32_t chain, uint32_t cell) {
@@ -162,6 +173,10 @@ class Planner {
     s.node = node;
     s.colour = colour_[node];
     s.flat = f_.is_estimate(node);
+    if (s.flat && blend_) {
+      s.blend = true;
+      s.blend_fills = estimate_blend(s.colour, f_.nodes[node].own);
+    }
     for (uint32_t a : additive_of_[node])
       for (const forest::Loop& l : f_.additive[a].boundary) {
         std::vector<Bezier> loop;
@@ -199,7 +214,8 @@ class Planner {
   }
 
   const Forest& f_;
-  const bool whole_fields_;
+  const bool whole_fields_, blend_estimates_;
+  bool blend_ = false;  // estimates blended over their mirrors' fields
   std::vector<std::vector<Use>> uses_;              // per chain: the cells whose loops use it
   std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
   std::vector<forest::Colour> colour_;              // per node: its cells' colour
@@ -226,8 +242,8 @@ void report_plan(const PaintPlan& p) {
                  p.why_per_cell.c_str());
 }
 
-PaintPlan paint_plan(const Forest& forest, bool whole_fields) {
-  return Planner(forest, whole_fields).build();
+PaintPlan paint_plan(const Forest& forest, bool whole_fields, bool blend_estimates) {
+  return Planner(forest, whole_fields, blend_estimates).build();
 }
 
 }  // namespace catoptric::drivers

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "common/estimate_blend.hpp"
 #include "forest/forest.hpp"
 
 namespace catoptric::drivers {
@@ -33,6 +34,13 @@ struct PaintShape {
   // Painter plan: a limb estimate (forest-format.md), which a driver fills with `colour` even
   // in a phong forest, whose other shapes get their nodes' fields.
   bool flat = false;
+  // Painter plan with fields: the estimate is painted over its mirror's field with these two
+  // fills instead of in `colour` (common/estimate_blend.hpp). Its shape is then its exact
+  // region: its mirror's field lies beneath all of it (no lip of a neighbour reaches under an
+  // estimate; its mirror draws its boundaries with the others) and the estimates of one
+  // mirror are painted before its reflections.
+  bool blend = false;
+  EstimateBlend blend_fills;
 };
 
 struct PaintPlan {
@@ -52,7 +60,9 @@ struct PaintPlan {
 // `whole_fields`: the driver can paint a phong node's colour field over the node's whole shape
 // (the field beyond the node's own cells: under its reflections and in lips). Without it a
 // forest with colour meshes gets the per-cell plan.
-PaintPlan paint_plan(const forest::Forest& forest, bool whole_fields = false);
+// `blend_estimates` (with whole fields): limb estimates get blend fills over their mirrors'
+// fields (PaintShape::blend); else they are flat shapes in their colour.
+PaintPlan paint_plan(const forest::Forest& forest, bool whole_fields = false, bool blend_estimates = false);
 
 // One line on stderr (--progress): the plan, its lips and stops, or why it is per cell.
 void report_plan(const PaintPlan& plan);

@@ -201,12 +201,32 @@ cairo_pattern_t* gradient_pattern(const GradientTile& t) {
   return g;
 }
 
+// A limb estimate over its mirror's field (common/estimate_blend.hpp): Cairo writes the
+// operators as PDF blend modes (/BM /Multiply, /Screen).
+void fill_blended(cairo_t* cr, const EstimateBlend& b) {
+  if (b.multiply) {
+    cairo_set_operator(cr, CAIRO_OPERATOR_MULTIPLY);
+    set_colour(cr, b.multiply_by);
+    if (b.screen)
+      cairo_fill_preserve(cr);
+    else
+      cairo_fill(cr);
+  }
+  if (b.screen) {
+    cairo_set_operator(cr, CAIRO_OPERATOR_SCREEN);
+    set_colour(cr, b.screen_with);
+    cairo_fill(cr);
+  }
+  if (!b.multiply && !b.screen) cairo_new_path(cr);
+  cairo_set_operator(cr, CAIRO_OPERATOR_OVER);
+}
+
 // The picture in the painter's plan (common/paint_plan.hpp): whole regions in order, each
 // boundary anti-aliased once. Phong shapes get placeholders, listed in `fills`.
 void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
                const DriverOptions& options, std::vector<FieldFill>& fills) {
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-  const PaintPlan plan = paint_plan(f, f.shading.has_value());
+  const PaintPlan plan = paint_plan(f, f.shading.has_value(), !options.flat_estimates);
   const double tol = path_tolerance(f, page, kPathFloor);
   if (options.progress) report_plan(plan);
   // The small phong shapes' gradients and the others' fast cells, found on the worker threads.
@@ -243,6 +263,8 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
       cairo_set_source(cr, pattern);
       cairo_fill(cr);
       cairo_pattern_destroy(pattern);
+    } else if (shape.blend) {
+      fill_blended(cr, shape.blend_fills);
     } else {
       set_colour(cr, shape.colour);
       cairo_fill(cr);

@@ -94,6 +94,35 @@ size_t fill_field(HPDF_Page page, const VectorPage& vp, double tol,
   return tiles.size();
 }
 
+// The blend modes of the limb estimates (common/estimate_blend.hpp), one graphics state each,
+// made when first needed.
+struct BlendModes {
+  HPDF_Doc pdf;
+  HPDF_ExtGState state[3] = {nullptr, nullptr, nullptr};  // normal, multiply, screen
+  void set(HPDF_Page page, int k) {
+    if (!state[k]) {
+      state[k] = HPDF_CreateExtGState(pdf);
+      const HPDF_BlendMode mode[3] = {HPDF_BM_NORMAL, HPDF_BM_MULTIPLY, HPDF_BM_SCREEN};
+      HPDF_ExtGState_SetBlendMode(state[k], mode[k]);
+    }
+    HPDF_Page_SetExtGState(page, state[k]);
+  }
+};
+
+// A limb estimate over its mirror's field: its shape filled in multiply and/or screen mode.
+void fill_blended(HPDF_Page page, const VectorPage& vp, double tol, const PaintShape& shape,
+                  BlendModes& modes) {
+  const EstimateBlend& b = shape.blend_fills;
+  for (int k = 1; k <= 2; ++k) {
+    if (!(k == 1 ? b.multiply : b.screen)) continue;
+    modes.set(page, k);
+    fill_colour(page, k == 1 ? b.multiply_by : b.screen_with);
+    add_loops(page, vp, tol, shape.loops);
+    HPDF_Page_Fill(page);
+  }
+  if (b.multiply || b.screen) modes.set(page, 0);
+}
+
 }  // namespace
 
 void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFile& out) {
@@ -137,13 +166,18 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
     // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
     // anti-aliased once.
-    const PaintPlan plan = paint_plan(f, f.shading.has_value());
+    const PaintPlan plan = paint_plan(f, f.shading.has_value(), !options.flat_estimates);
     if (options.progress) report_plan(plan);
     TileOptions flat;
     flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;
+    BlendModes blend_modes{pdf};
     for (const PaintShape& shape : plan.shapes) {
       if (plan.phong && !shape.cell && !shape.flat) {
         tiles += fill_field(page, vp, tol, shape_field_tiles(f, vp, shape, flat), shape);
+        continue;
+      }
+      if (shape.blend) {
+        fill_blended(page, vp, tol, shape, blend_modes);
         continue;
       }
       const bool field = shape.cell && !shape.cell->colour.is_constant();

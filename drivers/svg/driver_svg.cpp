@@ -76,7 +76,7 @@ std::vector<PaintShape> svg_shapes(const forest::Forest& f, const DriverOptions&
       shapes.push_back(std::move(o));
     }
   } else {
-    PaintPlan plan = paint_plan(f, f.shading.has_value());
+    PaintPlan plan = paint_plan(f, f.shading.has_value(), !options.flat_estimates);
     if (options.progress) report_plan(plan);
     shapes = std::move(plan.shapes);
     fields = plan.phong;
@@ -133,9 +133,18 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   FieldStats stats;
   std::set<std::string> used = {"picture", "background"};
   // The phong shapes' tiles, fitted on the worker threads.
-  auto is_field = [&](const PaintShape& sh) { return fields && !sh.cell && !sh.flat; };
+  auto is_field = [&](const PaintShape& sh) { return fields && !sh.cell && (!sh.flat || sh.blend); };
   ShapeBatches<std::vector<GradientTile>> tiles(shapes, options.threads, [&](const PaintShape& sh) {
-    return is_field(sh) ? shape_field_tiles(f, page, sh) : std::vector<GradientTile>{};
+    if (!is_field(sh)) return std::vector<GradientTile>{};
+    if (!sh.blend) return shape_field_tiles(f, page, sh);
+    // A blended estimate: its mirror's field over its piece (an output pixel of the build at
+    // most) as one linear gradient, each stop blended.
+    PaintShape under = sh;
+    under.node = uint32_t(f.nodes.at(sh.node).parent);
+    std::optional<GradientTile> t = shape_field_tile(f, page, under);
+    if (!t) return std::vector<GradientTile>{};
+    for (GradientStop& stop : t->stops) stop.colour = apply_estimate_blend(sh.blend_fills, stop.colour);
+    return std::vector<GradientTile>{*t};
   });
   for (size_t i = 0; i < shapes.size(); ++i) {
     const PaintShape& shape = shapes[i];
@@ -143,7 +152,9 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     if (i == 0 || f.nodes.at(shapes[i - 1].node).level != level)
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
-    if (is_field(shape)) {
+    if (is_field(shape) && shape.blend) {
+      append_blended_estimate(s, page, shape, tiles.at(i), id, flatness, tol, used, stats);
+    } else if (is_field(shape)) {
       append_field_shape(s, page, shape, tiles.at(i), id, flatness, tol, used, stats);
     } else if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
       s += "<path id=\"" + id + "\"";

@@ -47,6 +47,33 @@ std::string base36(size_t k) {
   return out;
 }
 
+// `<linearGradient id=...>` for `tile`; returns its id. By default in the units of the tile's
+// box grown by kOverlap (the gradient's default units, which keep directions as the box is
+// square); `user_space`: in device units, for a path filled with it directly.
+std::string append_gradient(std::string& s, const GradientTile& t, bool user_space,
+                            std::set<std::string>& used, FieldStats& stats) {
+  const std::string g = xml_id("g" + base36(stats.tiles++), used);
+  s += "<linearGradient id=\"" + g + "\"";
+  if (user_space) {
+    s += " gradientUnits=\"userSpaceOnUse\"";
+    attribute(s, "x1", t.from.x), attribute(s, "y1", t.from.y);
+    attribute(s, "x2", t.to.x), attribute(s, "y2", t.to.y);
+  } else {
+    const double bx = t.x0 - kOverlap, by = t.y0 - kOverlap, side = t.x1 - t.x0 + 2 * kOverlap;
+    unit_attribute(s, "x1", (t.from.x - bx) / side), unit_attribute(s, "y1", (t.from.y - by) / side);
+    unit_attribute(s, "x2", (t.to.x - bx) / side), unit_attribute(s, "y2", (t.to.y - by) / side);
+  }
+  s += '>';
+  for (const GradientStop& stop : t.stops) {
+    s += "<stop";
+    if (stop.offset > 0) unit_attribute(s, "offset", stop.offset);  // 0 is the default
+    s += " stop-color=\"" + hex_colour(stop.colour) + "\"/>";
+  }
+  s += "</linearGradient>";
+  stats.stops += t.stops.size();
+  return g;
+}
+
 }  // namespace
 
 void append_field_shape(std::string& s, const VectorPage& page, const PaintShape& shape,
@@ -66,27 +93,28 @@ void append_field_shape(std::string& s, const VectorPage& page, const PaintShape
   s += "><path fill=\"#ffffff\" d=\"" + path_data(page, shape.loops, flatness, tol) + "\"/></mask>\n";
   s += "<g id=\"" + id + "\" mask=\"url(#" + mask + ")\">\n";
   for (const GradientTile& t : tiles) {
-    const std::string g = xml_id("g" + base36(stats.tiles++), used);
-    // Gradient vector in the units of the tile's (square) box: the gradient's default units,
-    // which keep directions as the box is square.
+    const std::string g = append_gradient(s, t, false, used, stats);
     const double bx = t.x0 - kOverlap, by = t.y0 - kOverlap, side = t.x1 - t.x0 + 2 * kOverlap;
-    s += "<linearGradient id=\"" + g + "\"";
-    unit_attribute(s, "x1", (t.from.x - bx) / side),
-        unit_attribute(s, "y1", (t.from.y - by) / side);
-    unit_attribute(s, "x2", (t.to.x - bx) / side), unit_attribute(s, "y2", (t.to.y - by) / side);
-    s += '>';
-    for (const GradientStop& stop : t.stops) {
-      s += "<stop";
-      if (stop.offset > 0) unit_attribute(s, "offset", stop.offset);  // 0 is the default
-      s += " stop-color=\"" + hex_colour(stop.colour) + "\"/>";
-    }
-    s += "</linearGradient><rect";
+    s += "<rect";
     attribute(s, "x", bx), attribute(s, "y", by), attribute(s, "width", side),
         attribute(s, "height", side);
     s += " fill=\"url(#" + g + ")\"/>\n";
-    stats.stops += t.stops.size();
   }
   s += "</g>\n";
+}
+
+void append_blended_estimate(std::string& s, const VectorPage& page, const PaintShape& shape,
+                             const std::vector<GradientTile>& tiles, const std::string& id,
+                             double flatness, double tol, std::set<std::string>& used,
+                             FieldStats& stats) {
+  if (tiles.size() != 1) {
+    append_field_shape(s, page, shape, tiles, id, flatness, tol, used, stats);
+    return;
+  }
+  // One tile covers the whole piece: the path filled with its gradient.
+  const std::string g = append_gradient(s, tiles.front(), true, used, stats);
+  s += "<path id=\"" + id + "\" fill=\"url(#" + g + ")\" d=\"" + path_data(page, shape.loops, flatness, tol) +
+       "\"/>\n";
 }
 
 }  // namespace catoptric::drivers

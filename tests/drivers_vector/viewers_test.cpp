@@ -245,5 +245,82 @@ TEST(VectorViewers, GhostscriptDrawsEveryBallOfAMolecule) {
   EXPECT_LT(255 * d.mean, 6.0) << "Ghostscript's picture is " << 255 * d.mean << "/255 off on average";
 }
 
+// Within a k x k block of device pixels that one build pixel covers, the picture's variation
+// about the block's mean against the reference's: mean |(a - mean a) - (r - mean r)| over the
+// blocks where `a` and `b` differ at every pixel (the estimates' pieces), and the same for `b`.
+struct BlockResiduals {
+  size_t blocks = 0;
+  double a = 0, b = 0;
+};
+BlockResiduals block_residuals(const Image& a, const Image& b, const Image& r, int k) {
+  BlockResiduals out;
+  const int w = a.width;
+  for (int by = 0; by + k <= a.height; by += k)
+    for (int bx = 0; bx + k <= w; bx += k) {
+      bool differ = true;
+      for (int j = 0; j < k && differ; ++j)
+        for (int i = 0; i < k && differ; ++i) {
+          const size_t p = 3 * (size_t(by + j) * w + bx + i);
+          differ = std::abs(a.rgb[p] - b.rgb[p]) + std::abs(a.rgb[p + 1] - b.rgb[p + 1]) +
+                       std::abs(a.rgb[p + 2] - b.rgb[p + 2]) > 0.5 / 255;
+        }
+      if (!differ) continue;
+      ++out.blocks;
+      for (int c = 0; c < 3; ++c) {
+        double ma = 0, mb = 0, mr = 0;
+        for (int j = 0; j < k; ++j)
+          for (int i = 0; i < k; ++i) {
+            const size_t p = 3 * (size_t(by + j) * w + bx + i) + c;
+            ma += a.rgb[p], mb += b.rgb[p], mr += r.rgb[p];
+          }
+        ma /= k * k, mb /= k * k, mr /= k * k;
+        for (int j = 0; j < k; ++j)
+          for (int i = 0; i < k; ++i) {
+            const size_t p = 3 * (size_t(by + j) * w + bx + i) + c;
+            out.a += std::abs((a.rgb[p] - ma) - (r.rgb[p] - mr));
+            out.b += std::abs((b.rgb[p] - mb) - (r.rgb[p] - mr));
+          }
+      }
+    }
+  const double n = double(std::max<size_t>(out.blocks, 1)) * k * k * 3;
+  out.a /= n, out.b /= n;
+  return out;
+}
+
+// 3AL1 built at 400 x 255 and its PDF drawn at 1600 x 1020 (a page zoomed 4 x, or printed at
+// 288 dpi), in poppler and MuPDF, against `rt --spp 4` at 1600 x 1020. With the estimates
+// blended, the shading goes on through their pieces: inside the pieces the picture's variation
+// is closer to the ray tracer's than the flat squares' (which have none): measured 2026-12-24,
+// 5.4/255 against 10.8/255 in poppler, 5.2 against 10.7 in MuPDF (docs/drivers.md, "Limb
+// estimates in vector files"). And less of the whole picture is far off (more than 16/255:
+// 1.48 % against 2.45 %, and 1.32 % against 2.28 %).
+TEST(VectorViewers, LimbEstimatesKeepTheirMirrorsShadingWhenZoomed) {
+  const std::string dir = temp_dir(), pdb = source_path("samples/3al1.pdb");
+  RunResult r = run_cli("build '" + pdb + "' --size 400x255 -q -o '" + dir + "/f.cpf'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli("render '" + pdb + "' --method rt --spp 4 --size 1600x1020 -q -o '" + dir + "/rt.png'");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image rt = read_png(dir + "/rt.png");
+  for (const char* flat : {"", " --flat-estimates"}) {
+    r = run_cli("draw '" + dir + "/f.cpf' --size 1600x1020 -o '" + dir + (*flat ? "/flat.pdf'" : "/blend.pdf'") + flat);
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf}) {
+    require_viewer(v);
+    const Image blend = view(v, dir + "/blend.pdf", 1600, 1020, dir),
+                flat = view(v, dir + "/flat.pdf", 1600, 1020, dir);
+    const BlockResiduals res = block_residuals(blend, flat, rt, 4);
+    const ViewDiff db = view_diff(rt, blend), df = view_diff(rt, flat);
+    std::printf(
+        "  %s: %zu estimate blocks; variation within them off the ray tracer's by %.2f/255 blended, "
+        "%.2f/255 flat; whole picture > 16/255 off: %.3f %% blended, %.3f %% flat\n",
+        viewer_name(v), res.blocks, 255 * res.a, 255 * res.b, 100 * db.over16, 100 * df.over16);
+    EXPECT_GT(res.blocks, 2000u) << viewer_name(v);
+    EXPECT_LT(res.a, 0.8 * res.b) << viewer_name(v);
+    EXPECT_LE(db.over16, df.over16) << viewer_name(v);
+  }
+  run_shell("rm -rf '" + dir + "'");
+}
+
 }  // namespace
 }  // namespace catoptric::test

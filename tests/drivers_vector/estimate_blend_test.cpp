@@ -1,0 +1,130 @@
+// Limb estimates in vector files (drivers/common/estimate_blend.hpp): painted over their
+// mirror's shading with multiply and screen fills instead of flat. Checked three ways: the
+// blend's arithmetic against the mean it must give; the painter's plan, composited with exact
+// coverage, leaves nothing but the estimate's own mirror beneath an estimate. (What viewers show
+// of them zoomed: VectorViewers.LimbEstimatesKeepTheirMirrorsShadingWhenZoomed.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "common/estimate_blend.hpp"
+#include "common/paint_plan.hpp"
+#include "drivers_vector/vector_test_support.hpp"
+#include "import/scene_or_structure.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
+
+namespace catoptric::test {
+namespace {
+
+double channel(const forest::Colour& c, int i) {
+  return i == 0 ? c.r : i == 1 ? c.g : c.b;
+}
+
+// Any field beneath whose mean is mean - change comes out with mean `mean`, and keeps its
+// ordering (the shading's variation, scaled): multiply and screen are linear in what lies beneath.
+TEST(EstimateBlend, MapsTheFieldsMeanToTheEstimatesMean) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int trial = 0; trial < 2000; ++trial) {
+    double field[3][16];
+    forest::Colour mean, change;
+    for (int c = 0; c < 3; ++c) {
+      double sum = 0;
+      const double base = u(rng), spread = u(rng) * std::min(base, 1 - base);
+      for (double& v : field[c]) sum += v = base + spread * (2 * u(rng) - 1);
+      const double beneath = sum / 16, target = trial % 7 == 0 ? beneath : u(rng);
+      (c == 0 ? mean.r : c == 1 ? mean.g : mean.b) = target;
+      (c == 0 ? change.r : c == 1 ? change.g : change.b) = target - beneath;
+    }
+    const drivers::EstimateBlend b = drivers::estimate_blend(mean, change);
+    for (int c = 0; c < 3; ++c) {
+      double sum = 0;
+      for (int k = 0; k < 16; ++k) {
+        const double v = drivers::apply_estimate_blend(b, c, field[c][k]);
+        EXPECT_GE(v, -1e-12);
+        EXPECT_LE(v, 1 + 1e-12);
+        sum += v;
+        for (int j = 0; j < 16; ++j)
+          if (field[c][j] < field[c][k])
+            EXPECT_LE(drivers::apply_estimate_blend(b, c, field[c][j]), v + 1e-12);
+      }
+      EXPECT_NEAR(sum / 16, channel(mean, c), 1e-9) << "trial " << trial << " channel " << c;
+    }
+    if (trial % 7 == 0) EXPECT_FALSE(b.multiply || b.screen);  // no change: no fill
+  }
+}
+
+// 3AL1 (491 phong atoms) at depth 1, built at a small size: most of its reflections are limb
+// estimates.
+forest::Forest small_protein_forest(int width, int height) {
+  Scene s = import::load_scene_or_structure(source_path("samples/3al1.pdb")).scene;
+  s.width = width, s.height = height;
+  return ctm_to_forest(s, ctm_build(s, CtmOptions{}));
+}
+
+// The plan composited with exact coverage, keeping in each pixel the share of every node it
+// shows: where an estimate covers a pixel whole, what lies beneath it just before it is painted
+// is its mirror (no neighbour's lip reaches under it), so the blend acts on its mirror's field.
+// Slivers of the page or a neighbour may show, where an estimate's piece runs a grid point
+// outside its mirror's outline (PaintPlan::unmatched).
+TEST(EstimateBlend, NothingButTheMirrorLiesBeneathAnEstimate) {
+  const forest::Forest f = small_protein_forest(200, 128);
+  const drivers::PaintPlan plan = drivers::paint_plan(f, true, true);
+  ASSERT_TRUE(plan.painter && plan.phong) << plan.why_per_cell;
+  const int w = 800, h = 512;  // four device pixels to each of the build's
+  const raster::DeviceMap map = detail::device_map(f, w, h);
+  using Shares = std::vector<std::pair<uint32_t, double>>;  // (node, share of the pixel)
+  std::vector<Shares> shown(size_t(w) * h);
+  raster::BandRaster band(w, h);
+  size_t estimates = 0, checked = 0, short_of = 0;
+  double least = 1;  // the smallest share of the mirror beneath an estimate
+  for (const drivers::PaintShape& s : plan.shapes) {
+    band.begin(0, h);
+    std::vector<forest::Loop> loops;
+    for (const auto& l : s.loops) loops.push_back({l, {}});
+    band.add_region(loops, map, {1, 1, 1});
+    const std::vector<double>& cov = band.coverage();
+    if (s.blend) {  // it leaves its mirror's field beneath, scaled: the shares stay
+      ++estimates;
+      const uint32_t mirror = uint32_t(f.nodes[s.node].parent);
+      for (size_t p = 0; p < shown.size(); ++p) {
+        if (cov[p] < 1 - 1e-9) continue;
+        double share = 0;
+        for (const auto& [node, a] : shown[p]) share += node == mirror ? a : 0;
+        ++checked;
+        short_of += share < 0.98;
+        least = std::min(least, share);
+      }
+      continue;
+    }
+    EXPECT_FALSE(f.is_estimate(s.node)) << "an estimate painted flat";
+    for (size_t p = 0; p < shown.size(); ++p) {
+      const double a = std::min(1.0, cov[p]);
+      if (a <= 0) continue;
+      Shares& sh = shown[p];
+      for (auto& e : sh) e.second *= 1 - a;
+      std::erase_if(sh, [](const auto& e) { return e.second < 1e-6; });
+      sh.emplace_back(s.node, a);
+    }
+  }
+  std::printf(
+      "  %zu estimates blended; %zu pixels wholly inside one: %zu with less than 98 %% of their "
+      "mirror beneath (the least %.4f)\n",
+      estimates, checked, short_of, least);
+  EXPECT_GT(estimates, 500u);
+  EXPECT_GT(checked, 5000u);
+  // Measured: 12 of 20 190, the least 0.910 (the rest the page, through the sliver). With the
+  // neighbours' lips reaching under the estimates, as under any other shape: 182 of 26 135, the
+  // least 0.107.
+  EXPECT_LE(double(short_of), 1e-3 * double(checked));
+  EXPECT_GE(least, 0.9);
+  // Flat estimates (--flat-estimates) are ordinary shapes of the plan, as before.
+  for (const drivers::PaintShape& s : drivers::paint_plan(f, true, false).shapes)
+    EXPECT_FALSE(s.blend);
+}
+
+}  // namespace
+}  // namespace catoptric::test
