@@ -1,7 +1,10 @@
 #include "import/scene_or_structure.hpp"
 
-#include "import/structure_read.hpp"
 #include "core/error.hpp"
+#include "import/structure_read.hpp"
+#include "io/output_file.hpp"
+
+#include <utility>
 
 namespace catoptric::import {
 
@@ -34,8 +37,46 @@ ImportedScene import_structure(const std::string& path, const ImportOptions& opt
   return out;
 }
 
+namespace {
+
+// Structure formats people have that the importer does not read: named, so that such a file is
+// not reported as malformed JSON.
+const char* unread_structure_format(const std::string& ext) {
+  static const std::pair<const char*, const char*> kUnread[] = {
+      {"mol2", "Tripos MOL2"}, {"ml2", "Tripos MOL2"}, {"pqr", "PQR"},        {"pdbqt", "PDBQT"},
+      {"gro", "GROMACS"},      {"mmtf", "MMTF"},       {"bcif", "BinaryCIF"}, {"cml", "CML"},
+      {"mae", "Maestro"},      {"psf", "PSF"},         {"crd", "CHARMM"},     {"xtc", "XTC"}};
+  for (const auto& [e, name] : kUnread)
+    if (ext == e) return name;
+  return nullptr;
+}
+
+}  // namespace
+
 LoadedScene load_scene_or_structure(const std::string& path, const std::string& format) {
-  if (!is_structure_input(path, format)) return load_scene_file(path);
+  if (!is_structure_input(path, format)) {
+    const std::string ext = file_extension(path);  // lower case
+    if (format.empty() && path != "-")
+      if (const char* name = unread_structure_format(ext))
+        throw InputError(path + ": " + name +
+                         " files are not read; structure formats read: PDB (.pdb, .ent), mmCIF "
+                         "(.cif), XYZ (.xyz), "
+                         "SDF/MOL (.sdf, .mol), each also .gz (convert, e.g. `obabel in." +
+                         ext + " -O out.sdf`)");
+    try {
+      return load_scene_file(path);
+    } catch (const InputError& e) {
+      // A file that is no scene and whose extension names no format: say how it was read.
+      const std::string what = e.what();
+      if (format.empty() && path != "-" && ext != "json" &&
+          what.find("malformed JSON at line 1, column 1") != std::string::npos)
+        throw InputError(what + " (read as a scene, since " +
+                         (ext.empty() ? std::string("the name has no extension")
+                                      : "." + ext + " is no structure format") +
+                         "; those read: .pdb .ent .cif .xyz .sdf .mol, or give --format)");
+      throw;
+    }
+  }
   ImportOptions opt;
   if (!format.empty()) {
     StructureFormat f;

@@ -11,6 +11,7 @@
 #include "import_test_support.hpp"
 #include "scene/camera.hpp"
 #include "core/error.hpp"
+#include "test_support.hpp"
 
 namespace catoptric::import {
 namespace {
@@ -188,6 +189,33 @@ TEST(ImportScene, SceneOrStructureChoosesByExtensionOrFormat) {
   EXPECT_THROW(is_structure_input("a", "png"), InputError);
   const LoadedScene s = load_scene_or_structure(kPdb);
   EXPECT_EQ(s.scene.spheres.size(), sample().atoms.size());
+}
+
+// A structure file in a format the importer does not read is named as such, and a file read
+// as a scene only because its extension names no format says so, instead of only "malformed
+// JSON". A real scene with a bad byte keeps its own message.
+TEST(ImportScene, FilesOfOtherFormatsSayHowTheyWereRead) {
+  const std::string dir = catoptric::test::temp_dir();
+  auto message = [](const std::string& path) {
+    try {
+      load_scene_or_structure(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  catoptric::test::write_file(dir + "/lig.MOL2", "@<TRIPOS>MOLECULE\nx\n");
+  const std::string mol2 = message(dir + "/lig.MOL2");
+  EXPECT_NE(mol2.find("lig.MOL2: Tripos MOL2 files are not read"), std::string::npos) << mol2;
+  EXPECT_NE(mol2.find("SDF/MOL"), std::string::npos) << mol2;
+  catoptric::test::write_file(dir + "/notes.txt", "atoms\n");
+  const std::string txt = message(dir + "/notes.txt");
+  EXPECT_NE(txt.find("malformed JSON at line 1, column 1"), std::string::npos) << txt;
+  EXPECT_NE(txt.find("read as a scene, since .txt is no structure format"), std::string::npos) << txt;
+  catoptric::test::write_file(dir + "/scene.json", "{\"format\": ");
+  const std::string json = message(dir + "/scene.json");
+  EXPECT_EQ(json.find("read as a scene"), std::string::npos) << json;
+  catoptric::test::run_shell("rm -rf '" + dir + "'");
 }
 
 }  // namespace
