@@ -173,7 +173,7 @@ std::string hpgl_text(const forest::Forest& f, const DriverOptions& options_in, 
 
 void draw_hpgl(ForestSource& source, const DriverOptions& options, OutputFile& out) {
   HpglPlan plan;
-  const std::string text = hpgl_text(source.forest(), options, &plan);
+  const std::string text = hpgl_text(source.forest_compact(), options, &plan);
   if (options.progress)
     std::fprintf(stderr, "hpgl: %zu strokes, %zu hatch lines, pen-up travel %.0f -> %.0f units\n",
                  plan.strokes, plan.hatch_lines, plan.travel_before, plan.travel_after);

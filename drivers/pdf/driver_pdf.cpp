@@ -15,6 +15,7 @@
 #include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
+#include "forest/mesh_tree.hpp"
 #include "pdf/function_shadings.hpp"
 
 namespace catoptric::drivers {
@@ -83,9 +84,10 @@ void add_loops(cairo_t* cr, const VectorPage& page, double tol,
 }
 
 // The patch's colour field as one Cairo mesh pattern: a Coons patch per mesh element.
-cairo_pattern_t* mesh_pattern(const VectorPage& page, const forest::ColourField& field) {
+cairo_pattern_t* mesh_pattern(const VectorPage& page, const forest::Patch& patch) {
   cairo_pattern_t* mesh = cairo_pattern_create_mesh();
-  for (const forest::CoonsPatch& cp : field.mesh) {
+  std::vector<forest::CoonsPatch> scratch;
+  for (const forest::CoonsPatch& cp : forest::patch_mesh(patch, scratch)) {
     cairo_mesh_pattern_begin_patch(mesh);
     const Point s = page.map(cp.edges[0].p[0]);
     cairo_mesh_pattern_move_to(mesh, s.x, s.y);
@@ -248,7 +250,7 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
     }
     cairo_pattern_t* pattern = nullptr;
     if (shape.cell && !shape.cell->colour.is_constant()) {
-      pattern = mesh_pattern(page, shape.cell->colour);  // per cell: the Coons mesh itself
+      pattern = mesh_pattern(page, *shape.cell);  // per cell: the Coons mesh itself
     } else if (field_shape(shape)) {
       // (Cairo writes a gradient fill with the `sh` operator, not as a pattern fill, so the
       // placeholders stay matched to `fills` in order.)
@@ -286,7 +288,7 @@ void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
 }  // namespace
 
 void draw_pdf_cairo(ForestSource& source, const DriverOptions& options, OutputFile& out) {
-  const forest::Forest& f = source.forest();
+  const forest::Forest& f = source.forest_compact();
   // PDF user space: points, y up in PDF but Cairo's device space has y down.
   const VectorPage page = vector_page(f, options, {72.0, true, "", 72.0});
   // Phong forests go through memory: their placeholders are replaced before the file is written.

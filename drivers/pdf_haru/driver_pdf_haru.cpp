@@ -13,6 +13,7 @@
 #include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
+#include "forest/mesh_tree.hpp"
 
 namespace catoptric::drivers {
 
@@ -126,7 +127,7 @@ void fill_blended(HPDF_Page page, const VectorPage& vp, double tol, const PaintS
 }  // namespace
 
 void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFile& out) {
-  const forest::Forest& f = source.forest();
+  const forest::Forest& f = source.forest_compact();
   const VectorPage vp = vector_page(f, options, {72.0, false, "", 72.0});
   const double tol = path_tolerance(f, vp, kPathFloor);
   HaruErrors errors;
@@ -162,6 +163,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     }
   } else {
     std::vector<FlatPiece> pieces;
+    std::vector<forest::CoonsPatch> scratch;  // a compact cell's mesh
     // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
     const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
     // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
@@ -194,7 +196,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
       HPDF_Page_EndPath(page);
       HPDF_Page_SetLineWidth(page, 1);
       HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
-      for (const forest::CoonsPatch& cp : shape.cell->colour.mesh) {
+      for (const forest::CoonsPatch& cp : forest::patch_mesh(*shape.cell, scratch)) {
         pieces.clear();
         coons_flat_pieces(cp, tolerance, pieces, min_size);
         for (const FlatPiece& piece : pieces) {

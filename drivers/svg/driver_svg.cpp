@@ -12,6 +12,7 @@
 #include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
+#include "forest/mesh_tree.hpp"
 #include "svg/svg_fields.hpp"
 #include "svg/svg_text.hpp"
 
@@ -99,7 +100,8 @@ void append_cell_pieces(std::string& s, const forest::Forest& f, const VectorPag
        "\"/></clipPath>\n<path fill=\"" + hex_colour(mean_colour(cell.colour)) + "\" d=\"" + d +
        "\"/>\n<g clip-path=\"url(#" + clip + ")\" stroke-width=\"1\" stroke-linejoin=\"round\">\n";
   std::vector<FlatPiece> pieces;
-  for (const forest::CoonsPatch& cp : cell.colour.mesh) {
+  std::vector<forest::CoonsPatch> scratch;
+  for (const forest::CoonsPatch& cp : forest::patch_mesh(cell, scratch)) {
     pieces.clear();
     coons_flat_pieces(cp, tolerance, pieces, min_size);
     for (const FlatPiece& piece : pieces) {
@@ -115,7 +117,7 @@ void append_cell_pieces(std::string& s, const forest::Forest& f, const VectorPag
 }  // namespace
 
 void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out) {
-  const forest::Forest& f = source.forest();
+  const forest::Forest& f = source.forest_compact();
   const VectorPage page = vector_page(f, options, {96.0, true, "", 96.0});
   std::string s = svg_head(f, page, options);
   if (options.outlines)

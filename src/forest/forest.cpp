@@ -118,11 +118,18 @@ void fit_box_to_geometry(Patch& p) {
 
 Colour mean_colour(const ColourField& field) {
   if (field.is_constant()) return field.constant;
+  if (field.compact()) return field.compact_mean;
   Colour sum;
   for (const CoonsPatch& p : field.mesh)
     for (const Colour& c : p.corners) sum.r += c.r, sum.g += c.g, sum.b += c.b;
   const double n = 4.0 * double(field.mesh.size());
   return {sum.r / n, sum.g / n, sum.b / n};
+}
+
+void make_compact(ColourField& field) {
+  if (field.tree.empty() || field.mesh.empty()) return;
+  field.compact_mean = mean_colour(field);
+  std::vector<CoonsPatch>().swap(field.mesh);
 }
 
 Colour round_to_f32(const Colour& c) { return {double(float(c.r)), double(float(c.g)), double(float(c.b))}; }

@@ -72,11 +72,19 @@ struct ColourField {
   // only these.
   std::vector<uint8_t> tree;
   std::vector<Colour> tree_colours;
-  bool is_constant() const { return mesh.empty(); }
+  // Compact: the tree without its expanded `mesh`, as ForestSource::forest_compact() reads it
+  // (the expansion is most of a phong forest's memory, and drivers that paint the exact field
+  // never use it). `compact_mean` is then mean_colour(), and patch_mesh() (mesh_tree.hpp)
+  // expands the mesh where a driver needs it.
+  Colour compact_mean;
+  bool compact() const { return mesh.empty() && !tree.empty(); }
+  bool is_constant() const { return mesh.empty() && tree.empty(); }
 };
 
 // The mean of the corner colours of a colour field's mesh (its constant when flat).
 Colour mean_colour(const ColourField& field);
+// Drops the expanded mesh of a field that has a tree, keeping its mean (ColourField::compact).
+void make_compact(ColourField& field);
 
 // A visible region of one node.
 struct Patch {

@@ -15,6 +15,9 @@ class ForestSource {
   virtual const Forest& header() const = 0;
   // The whole forest, loaded (vector drivers). May be expensive for huge files.
   virtual const Forest& forest() = 0;
+  // The same with phong colour meshes left compact (ColourField::compact, patch_mesh()): for
+  // drivers that paint fields from the shading model. A source may give the expanded forest.
+  virtual const Forest& forest_compact() { return forest(); }
   // Subdivision patches meeting image-plane rows y in [y_lo, y_hi], for streaming drivers.
   virtual void subdivision_band(double y_lo, double y_hi, std::vector<Patch>& out) = 0;
 };

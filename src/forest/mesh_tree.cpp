@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <map>
+#include <stdexcept>
 #include <tuple>
 
 namespace catoptric::forest {
@@ -126,6 +127,16 @@ bool expand_mesh_tree(const std::vector<MeshPiece>& columns, const std::vector<u
   if (e.next_code != codes.size()) return e.fail("mesh tree codes left over after the last column");
   if (e.next_colour != vertex_colours.size()) return e.fail("more vertex colours than tree vertices");
   return true;
+}
+
+const std::vector<CoonsPatch>& patch_mesh(const Patch& patch, std::vector<CoonsPatch>& scratch) {
+  if (!patch.colour.compact()) return patch.colour.mesh;
+  scratch.clear();
+  std::string error;
+  if (!expand_mesh_tree(mesh_columns(patch.trapezoids), patch.colour.tree, patch.colour.tree_colours,
+                        size_t(-1), scratch, &error))
+    throw std::logic_error("a compact colour mesh that does not expand: " + error);
+  return scratch;
 }
 
 }  // namespace catoptric::forest

@@ -40,4 +40,8 @@ bool expand_mesh_tree(const std::vector<MeshPiece>& columns, const std::vector<u
                       const std::vector<Colour>& vertex_colours, size_t max_leaves,
                       std::vector<CoonsPatch>& out, std::string* error);
 
+// The patch's Coons mesh: its own, or, for a compact field (ColourField::compact), expanded from
+// its tree into `scratch` (the tree was checked when the patch was read).
+const std::vector<CoonsPatch>& patch_mesh(const Patch& patch, std::vector<CoonsPatch>& scratch);
+
 }  // namespace catoptric::forest

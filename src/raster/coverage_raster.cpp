@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forest/mesh_tree.hpp"
 #include "forest/shading_field.hpp"
 #include "raster/flatten.hpp"
 
@@ -440,7 +441,7 @@ void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
     return;
   }
   if (!patch.colour.is_constant() && patch.boundary.empty()) {
-    for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
+    for (const forest::CoonsPatch& cp : forest::patch_mesh(patch, mesh_scratch_)) add_mesh(cp, map, patch.node);
     return;
   }
   if (!patch.colour.is_constant()) {
@@ -453,7 +454,7 @@ void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
       field_rgb_.assign(rgb_.size(), 0.0);
     }
     into_field_ = true;
-    for (const forest::CoonsPatch& cp : patch.colour.mesh) add_mesh(cp, map, patch.node);
+    for (const forest::CoonsPatch& cp : forest::patch_mesh(patch, mesh_scratch_)) add_mesh(cp, map, patch.node);
     into_field_ = false;
     add_loops(patch.boundary, map);
     deposit([&](int r, int c) {

@@ -117,6 +117,7 @@ class BandRaster {
   // A mesh patch's pieces are deposited here first (into_field_), then spread over the
   // coverage of the patch's boundary; field_touched_ lists the entries to clear.
   std::vector<double> field_rgb_, field_cov_;
+  std::vector<forest::CoonsPatch> mesh_scratch_;  // a compact patch's mesh (forest/mesh_tree.hpp)
   std::vector<size_t> field_touched_;
   bool into_field_ = false;
   bool clean_ = true;  // rgb_ and cov_ all zero (as made, or after take())

@@ -10,6 +10,9 @@
 #include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "drivers_vector/vector_test_support.hpp"
+#include "forest/file/forest_file.hpp"
+#include "forest/file/forest_source_file.hpp"
+#include "io/output_file.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "scene/scene_load.hpp"
@@ -122,6 +125,50 @@ TEST(VectorPhongFiles, SvgIsMaskedGradientTilesAndValid) {
   EXPECT_GT(gradients, 100u);
   EXPECT_EQ(rects, gradients + 1);  // and the picture's clip rectangle
   EXPECT_EQ(text.find("<image"), std::string::npos);
+}
+
+// The vector drivers read a file's phong meshes compact (ForestSource::forest_compact) and
+// expand a cell's mesh only where they paint it (the per-cell plan: here a forest without its
+// shading model, as a version 3 file is). Their files are the same as from the whole forest in
+// memory, byte for byte (pdf: but for Cairo's creation date and file ID, so its pages are
+// compared through qpdf's uncompressed form without those lines).
+TEST(VectorPhongFiles, CompactMeshesGiveTheSameFiles) {
+  const std::string dir = temp_dir();
+  for (bool shading : {true, false}) {
+    forest::Forest f = phong_pair();
+    if (!shading) f.shading.reset();
+    const std::string cpf = dir + "/p.cpf";
+    forest::write_forest_file(f, cpf);
+    const forest::Forest whole = forest::read_forest_file(cpf);
+    for (const char* driver : {"svg", "pdf-haru", "pdf", "hpgl"}) {
+      drivers::DriverOptions o;
+      if (std::string(driver) == "hpgl")
+        o.page = "a4";
+      else
+        o.width_px = 320, o.height_px = 240;
+      const std::string ext = std::string(driver) == "svg" ? ".svg" : std::string(driver) == "hpgl" ? ".plt" : ".pdf";
+      const std::string from_memory = dir + "/m" + ext, from_file = dir + "/f" + ext;
+      run_driver(driver, whole, o, from_memory);
+      {
+        forest::FileForestSource source(cpf);
+        OutputFile out(from_file);
+        drivers::find_driver(driver)->draw(source, o, out);
+        out.commit();
+      }
+      std::string a = read_file(from_memory), b = read_file(from_file);
+      if (std::string(driver) == "pdf") {
+        const std::string strip = "qpdf --qdf --object-streams=disable '%s' - | grep -av 'CreationDate\\|/ID \\['";
+        char cmd[512];
+        std::snprintf(cmd, sizeof cmd, strip.c_str(), from_memory.c_str());
+        a = run_shell(cmd).out;
+        std::snprintf(cmd, sizeof cmd, strip.c_str(), from_file.c_str());
+        b = run_shell(cmd).out;
+        EXPECT_GT(a.size(), 1000u);
+      }
+      EXPECT_TRUE(a == b) << driver << (shading ? "" : " without the shading model");
+    }
+  }
+  run_shell("rm -rf '" + dir + "'");
 }
 
 TEST(VectorPhongFiles, HaruStreamsAreCompressedAndPassQpdf) {

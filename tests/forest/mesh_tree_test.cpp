@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "forest/file/forest_file.hpp"
+#include "forest/file/forest_source_file.hpp"
 #include "forest/forest_equality.hpp"
 #include "forest/mesh_tree.hpp"
 #include "forest/trapezoids.hpp"
@@ -84,6 +85,53 @@ TEST(MeshTree, CtmPhongMeshesSurviveTheFile) {
   // vertex colours within the file's fixed-point step. A second trip changes nothing at all.
   test::expect_same_forest(f, back, {0, 1e-6, 0.5 / 4096 + 1e-12, false});
   test::expect_same_forest(back, decode_forest(encode_forest(back), "again.cpf"));
+}
+
+// Read compact (ForestSource::forest_compact: the vector drivers' read), a phong forest keeps
+// only its mesh trees, and patch_mesh() gives back exactly the Coons patches the full read
+// holds; the means, boxes and flat/phong kinds agree; and the whole forest asked for after the
+// compact one is the full read itself.
+TEST(MeshTree, CompactReadsExpandToTheFullReadsMeshes) {
+  const Scene scene = load_scene_file(test::source_path("samples/phong-pair.json")).scene;
+  const std::string dir = test::temp_dir(), path = dir + "/phong.cpf";
+  write_forest_file(ctm_to_forest(scene, ctm_build(scene, CtmOptions{})), path);
+  FileForestSource full_source(path, 1), compact_source(path, 2);
+  const Forest& full = full_source.forest();
+  const Forest& compact = compact_source.forest_compact();
+  size_t compacted = 0, pieces = 0;
+  std::vector<CoonsPatch> scratch;
+  for (int view = 0; view < 2; ++view) {
+    const std::vector<Patch>& a = view == 0 ? full.additive : full.subdivision;
+    const std::vector<Patch>& b = view == 0 ? compact.additive : compact.subdivision;
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      const ColourField &fa = a[i].colour, &fb = b[i].colour;
+      EXPECT_FALSE(fa.compact());
+      EXPECT_EQ(fb.compact(), !fa.tree.empty());
+      EXPECT_EQ(fa.is_constant(), fb.is_constant());
+      compacted += fb.compact();
+      const Colour ma = mean_colour(fa), mb = mean_colour(fb);
+      EXPECT_TRUE(ma.r == mb.r && ma.g == mb.g && ma.b == mb.b) << "patch " << i;
+      EXPECT_TRUE(a[i].x_min == b[i].x_min && a[i].x_max == b[i].x_max && a[i].y_min == b[i].y_min &&
+                  a[i].y_max == b[i].y_max);
+      const std::vector<CoonsPatch>& mesh = patch_mesh(b[i], scratch);
+      ASSERT_EQ(mesh.size(), fa.mesh.size()) << "patch " << i;
+      pieces += mesh.size();
+      for (size_t k = 0; k < mesh.size(); ++k)
+        for (int e = 0; e < 4; ++e) {
+          for (int j = 0; j < 4; ++j)
+            EXPECT_TRUE(mesh[k].edges[e].p[j].x == fa.mesh[k].edges[e].p[j].x &&
+                        mesh[k].edges[e].p[j].y == fa.mesh[k].edges[e].p[j].y);
+          EXPECT_TRUE(mesh[k].corners[e].r == fa.mesh[k].corners[e].r &&
+                      mesh[k].corners[e].g == fa.mesh[k].corners[e].g &&
+                      mesh[k].corners[e].b == fa.mesh[k].corners[e].b);
+        }
+    }
+  }
+  EXPECT_GT(compacted, 5u);
+  EXPECT_GT(pieces, 100u);
+  test::expect_same_forest(full, compact_source.forest());
+  test::run_shell("rm -rf '" + dir + "'");
 }
 
 }  // namespace

@@ -79,7 +79,8 @@ class ForestFileReader {
   // Loads and checks both patch sections (section CRCs too). The records are decoded on up to
   // `threads` threads (0: all cores); the forest, and the error a bad file gets, do not depend
   // on it (a file that fails is read again on one thread, so the first bad record is named).
-  Forest read_all(int threads = 0);
+  // `meshes`: phong colour meshes expanded (else checked and left compact, ColourField::compact).
+  Forest read_all(int threads = 0, bool meshes = true);
   // The same reading and checks, the same error for a bad file, without keeping the patches:
   // the memory of a batch of records, not of the forest.
   void verify_all(int threads = 0);
@@ -123,6 +124,7 @@ class ForestFileReader {
                      bool subdivision);
   uint64_t decode_loops(codec::In& in, Patch& p);
   void decode_colour(codec::In& in, Patch& p, bool subdivision, uint64_t& segments);
+  bool keep_meshes_ = true;  // read_all's `meshes`, for the records it decodes
   // Per node, the flat contribution that derived subdivision colours sum (forest.hpp): from
   // the ADDP records, scanned once on first use (only up to each record's colour).
   const std::vector<std::optional<Colour>>& contributions();

@@ -120,6 +120,7 @@ Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at,
   in.end();
   segments_built_ += segments;
   fit_box_to_geometry(p);
+  if (!keep_meshes_) make_compact(p.colour);
   return p;
 }
 
@@ -206,9 +207,16 @@ const std::vector<std::string>& ForestFileReader::subdivision_block(uint64_t off
   return block_;
 }
 
-Forest ForestFileReader::read_all(int threads) {
+Forest ForestFileReader::read_all(int threads, bool meshes) {
   Forest f = header_;
-  read_patches(threads, &f);
+  keep_meshes_ = meshes;
+  try {
+    read_patches(threads, &f);
+  } catch (...) {
+    keep_meshes_ = true;
+    throw;
+  }
+  keep_meshes_ = true;
   return f;
 }
 

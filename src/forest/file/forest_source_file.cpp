@@ -1,6 +1,7 @@
 #include "forest/file/forest_source_file.hpp"
 
 #include "core/error.hpp"
+#include "forest/mesh_tree.hpp"
 
 namespace catoptric::forest {
 
@@ -20,6 +21,18 @@ FileForestSource::FileForestSource(std::unique_ptr<ByteSource> bytes, const std:
 
 const Forest& FileForestSource::forest() {
   if (!all_) all_ = reader_.read_all(threads_);
+  if (compact_) {  // asked for compact first: expand now
+    std::vector<CoonsPatch> mesh;
+    for (std::vector<Patch>* view : {&all_->additive, &all_->subdivision})
+      for (Patch& p : *view)
+        if (p.colour.compact()) p.colour.mesh = patch_mesh(p, mesh);
+    compact_ = false;
+  }
+  return *all_;
+}
+
+const Forest& FileForestSource::forest_compact() {
+  if (!all_) all_ = reader_.read_all(threads_, false), compact_ = true;
   return *all_;
 }
 

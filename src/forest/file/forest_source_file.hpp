@@ -20,6 +20,7 @@ class FileForestSource : public ForestSource {
   FileForestSource(std::unique_ptr<ByteSource> bytes, const std::string& name, int threads = 0);
   const Forest& header() const override { return reader_.header(); }
   const Forest& forest() override;
+  const Forest& forest_compact() override;
   void subdivision_band(double y_lo, double y_hi, std::vector<Patch>& out) override;
   ForestFileReader& reader() { return reader_; }
   // Patches parsed so far by band queries (tests: each patch read once in top-down order).
@@ -29,6 +30,7 @@ class FileForestSource : public ForestSource {
   ForestFileReader reader_;
   int threads_ = 0;
   std::optional<Forest> all_;
+  bool compact_ = false;  // all_ was read by forest_compact()
   size_t next_ = 0;
   std::map<uint32_t, Patch> active_;  // by patch number: deterministic order
   double last_hi_ = 0;
