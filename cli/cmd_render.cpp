@@ -55,7 +55,7 @@ int render_through_driver(RenderArgs& a) {
   copt.threads = a.threads;
   copt.progress = !a.quiet;
   // A raster driver draws the subdivision view alone (raster/band_render.hpp), at its size.
-  const ForestUse use = info.raster ? ForestUse::kRaster : ForestUse::kDrawing;
+  const ForestUse use = info.raster ? ForestUse::kRaster : ForestUse::kVector;
   if (info.raster) copt.measure_below_px = kRasterMeasureBelowPixels;
   forest::MemoryForestSource source(ctm_to_forest(scene, ctm_build(scene, copt), copt.threads, use));
   OutputFile out(a.out);

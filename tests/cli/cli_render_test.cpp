@@ -170,5 +170,24 @@ TEST(CliRender, BuildsAndDrawsThroughDriversInOneGo) {
   EXPECT_FALSE(test::file_exists(dir + "/c.xyz"));
 }
 
+// `render` to a vector format holds the forest with its phong meshes compact (ForestUse::kVector),
+// as `draw` reads a file: the svg and pdf-haru files are those of `build` then `draw`, byte for
+// byte.
+TEST(CliRender, VectorFilesInOneGoAreThoseOfBuildThenDraw) {
+  const std::string dir = test::temp_dir();
+  const std::string scene = test::source_path("samples/phong-pair.json");
+  ASSERT_EQ(run_cli("build " + scene + " -o " + dir + "/p.cpf -q").exit_code, 0);
+  for (const char* driver : {"svg", "pdf-haru"}) {
+    const std::string ext = std::string(driver) == "svg" ? ".svg" : ".pdf";
+    const std::string one = dir + "/one" + ext, two = dir + "/two" + ext;
+    ASSERT_EQ(run_cli("render " + scene + " -o " + one + " --driver " + driver + " -q").exit_code, 0);
+    ASSERT_EQ(run_cli("draw " + dir + "/p.cpf -o " + two + " --driver " + driver + " -q").exit_code, 0);
+    const std::string a = test::read_file(one), b = test::read_file(two);
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_TRUE(a == b) << driver;
+  }
+  test::run_shell("rm -rf '" + dir + "'");
+}
+
 }  // namespace
 }  // namespace catoptric
