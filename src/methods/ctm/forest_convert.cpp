@@ -165,8 +165,8 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
   // node order.
   std::vector<forest::Patch> additive(ctm.nodes.size());
   std::vector<std::vector<forest::Patch>> cells(ctm.nodes.size());
-  const bool trapezoids = use == ForestUse::kDrawing || use == ForestUse::kVector,
-             expand_meshes = use != ForestUse::kFile, compact_meshes = use == ForestUse::kVector;
+  const bool trapezoids = use == ForestUse::kDrawing || use == ForestUse::kVector;
+  const bool expand_meshes = use != ForestUse::kFile, compact_meshes = use == ForestUse::kVector;
   const bool additive_view = use != ForestUse::kRaster;  // the rasteriser reads cells alone
   parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     const CtmNode& n = ctm.nodes[i];
@@ -197,8 +197,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     }
     for (size_t k = 0; k < cell_loops[i].size(); ++k)
       cells[i].push_back(make_patch(uint32_t(i), cell_loops[i][k], cell_vertices[i][k], ctm.cell_colour[i], shared,
-                                    f.chains, field ? &total : nullptr, &mesh, trapezoids, expand_meshes,
-                                    compact_meshes));
+                                    f.chains, field ? &total : nullptr, &mesh, trapezoids, expand_meshes, compact_meshes));
   });
   size_t cell_patches = 0;
   for (const std::vector<forest::Patch>& c : cells) cell_patches += c.size();
