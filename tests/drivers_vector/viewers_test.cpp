@@ -287,13 +287,14 @@ BlockResiduals block_residuals(const Image& a, const Image& b, const Image& r, i
   return out;
 }
 
-// 3AL1 built at 400 x 255 and its PDF drawn at 1600 x 1020 (a page zoomed 4 x, or printed at
-// 288 dpi), in poppler and MuPDF, against `rt --spp 4` at 1600 x 1020. With the estimates
+// 3AL1 built at 400 x 255 and its PDF and SVG drawn at 1600 x 1020 (a page zoomed 4 x, or
+// printed at 288 dpi), in poppler, MuPDF and Chromium, against `rt --spp 4` at 1600 x 1020
+// (rsvg-convert takes a minute on it and is left out). With the estimates
 // blended, the shading goes on through their pieces: inside the pieces the picture's variation
 // is closer to the ray tracer's than the flat squares' (which have none): measured 2026-12-24,
-// 5.4/255 against 10.8/255 in poppler, 5.2 against 10.7 in MuPDF (docs/drivers.md, "Limb
-// estimates in vector files"). And less of the whole picture is far off (more than 16/255:
-// 1.48 % against 2.45 %, and 1.32 % against 2.28 %).
+// 5.4/255 against 10.8/255 in poppler, 5.2 against 10.7 in MuPDF, 5.7 against 10.2 in Chromium
+// (docs/drivers.md, "Limb estimates in vector files"). And less of the whole picture is far off
+// (more than 16/255: 1.48 % against 2.45 %, 1.32 % against 2.28 %, 1.08 % against 1.99 %).
 TEST(VectorViewers, LimbEstimatesKeepTheirMirrorsShadingWhenZoomed) {
   const std::string dir = temp_dir(), pdb = source_path("samples/3al1.pdb");
   RunResult r = run_cli("build '" + pdb + "' --size 400x255 -q -o '" + dir + "/f.cpf'");
@@ -301,14 +302,17 @@ TEST(VectorViewers, LimbEstimatesKeepTheirMirrorsShadingWhenZoomed) {
   r = run_cli("render '" + pdb + "' --method rt --spp 4 --size 1600x1020 -q -o '" + dir + "/rt.png'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image rt = read_png(dir + "/rt.png");
-  for (const char* flat : {"", " --flat-estimates"}) {
-    r = run_cli("draw '" + dir + "/f.cpf' --size 1600x1020 -o '" + dir + (*flat ? "/flat.pdf'" : "/blend.pdf'") + flat);
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-  }
-  for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf}) {
+  for (const char* ext : {".pdf", ".svg"})
+    for (const char* flat : {"", " --flat-estimates"}) {
+      r = run_cli("draw '" + dir + "/f.cpf' --size 1600x1020 -o '" + dir + (*flat ? "/flat" : "/blend") + ext +
+                  "'" + flat);
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+    }
+  for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf, Viewer::kChromium}) {
     require_viewer(v);
-    const Image blend = view(v, dir + "/blend.pdf", 1600, 1020, dir),
-                flat = view(v, dir + "/flat.pdf", 1600, 1020, dir);
+    const std::string ext = v == Viewer::kChromium ? ".svg" : ".pdf";
+    const Image blend = view(v, dir + "/blend" + ext, 1600, 1020, dir),
+                flat = view(v, dir + "/flat" + ext, 1600, 1020, dir);
     const BlockResiduals res = block_residuals(blend, flat, rt, 4);
     const ViewDiff db = view_diff(rt, blend), df = view_diff(rt, flat);
     std::printf(
