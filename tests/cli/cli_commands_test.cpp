@@ -12,6 +12,8 @@
 #include "fixtures/forest_fixtures.hpp"
 #include "forest/file/forest_file.hpp"
 #include "forest/file/forest_source_file.hpp"
+#include "methods/ctm/ctm_build.hpp"
+#include "methods/ctm/forest_convert.hpp"
 #include "methods/method_accuracy.hpp"
 #include "methods/mpa/mpa.hpp"
 #include "picture_check.hpp"
@@ -200,6 +202,25 @@ TEST(CliBuild, CpfBytesDoNotDependOnTheThreadCount) {
     else
       EXPECT_TRUE(bytes == first) << threads << " threads: the file differs from 1 thread's";
   }
+}
+
+// `build` converts for the file alone (ForestUse::kFile: no trapezoids kept, no loop segments
+// where the chains say it all, phong meshes as trees), and writes the same bytes as the whole
+// forest a driver would draw, written by the same writer: a flat sample and a phong one.
+TEST(CliBuild, CpfIsTheWholeForestsFile) {
+  const std::string dir = test::temp_dir();
+  for (const char* name : {"kaleidoscope", "phong-pair"}) {
+    const std::string json = test::source_path(std::string("samples/") + name + ".json");
+    const auto r = run_cli("build " + json + " -o " + dir + "/b.cpf -q");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const Scene scene = load_scene_file(json).scene;
+    forest::write_forest_file(ctm_to_forest(scene, ctm_build(scene, CtmOptions{}), 0, ForestUse::kDrawing),
+                              dir + "/whole.cpf");
+    const std::string built = test::read_file(dir + "/b.cpf"), whole = test::read_file(dir + "/whole.cpf");
+    EXPECT_GT(built.size(), 1000u);
+    EXPECT_TRUE(built == whole) << name;
+  }
+  test::run_shell("rm -rf '" + dir + "'");
 }
 
 // A forest drawn far larger than it was built for says so, with the --tol that would do;

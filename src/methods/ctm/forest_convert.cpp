@@ -51,6 +51,13 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
   if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour, expand_mesh);
   forest::fit_box_to_geometry(p);  // as a reader derives it
   if (compact_mesh) forest::make_compact(p.colour);
+  if (!trapezoids && !expand_mesh) {
+    // For the file: its writer stores chain references and rebuilds the geometry from them, so
+    // a loop's segments (where it has references) and the trapezoids are not kept.
+    std::vector<forest::Trapezoid>().swap(p.trapezoids);
+    for (forest::Loop& l : p.boundary)
+      if (!l.chains.empty()) std::vector<forest::Bezier>().swap(l.segments);
+  }
   return p;
 }
 

@@ -11,9 +11,11 @@ namespace catoptric {
 // What the forest is for. kDrawing: every patch has its trapezoids (drivers and the rasteriser
 // read them). kFile: a flat patch's trapezoids are left empty, since the file does not store
 // them (a reader derives them from the boundary, src/forest/file/forest_patch_reader.cpp) and
-// `catoptric build` only writes the file; a phong patch has them, its colour mesh is laid on
-// them, and keeps only the mesh's split tree and vertex colours (what the file stores; a reader
-// expands the mesh from them). The file written is the same byte for byte. kRaster: what the
+// `catoptric build` only writes the file; a phong patch's mesh is laid on them and keeps only
+// its split tree and vertex colours (what the file stores; a reader expands the mesh from
+// them), and then no patch keeps its trapezoids, nor a loop with chain references its
+// segments (the writer rebuilds both from the chains). The file written is the same byte for
+// byte; the patches' boxes are the full geometry's. kRaster: what the
 // exact rasteriser (raster/band_render.hpp) reads, the subdivision view with its boundaries
 // (phong patches with their trapezoids and expanded meshes, as kDrawing); the additive view has
 // only its flat colours (no boundaries). The picture is the same pixel for pixel. kVector: as
