@@ -105,10 +105,6 @@ Colour bilinear(const CoonsPatch& p, double u, double v) {
           mix(c[0].b, c[1].b, c[2].b, c[3].b)};
 }
 
-double channel(const Colour& c, int k) {
-  return k == 0 ? c.r : k == 1 ? c.g : c.b;
-}
-
 struct Splitter {
   const CoonsPatch& patch;
   Sides sides;

@@ -4,16 +4,7 @@
 
 namespace catoptric::drivers {
 
-namespace {
-
-double& channel(forest::Colour& c, int i) {
-  return i == 0 ? c.r : i == 1 ? c.g : c.b;
-}
-double channel(const forest::Colour& c, int i) {
-  return i == 0 ? c.r : i == 1 ? c.g : c.b;
-}
-
-}  // namespace
+using forest::channel;
 
 EstimateBlend estimate_blend(const forest::Colour& mean, const forest::Colour& change,
                              double negligible) {

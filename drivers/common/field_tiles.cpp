@@ -23,10 +23,6 @@ struct Sample {
   double weight = 1;  // how much its error counts
 };
 
-double channel(const Colour& c, int k) {
-  return k == 0 ? c.r : k == 1 ? c.g : c.b;
-}
-
 std::vector<Sample> samples(const Field& field, double x0, double y0, double x1, double y1, int n,
                             double inset) {
   std::vector<Sample> out;

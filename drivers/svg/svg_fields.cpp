@@ -107,11 +107,8 @@ void append_blended_estimate(std::string& s, const VectorPage& page, const Paint
                              const std::vector<GradientTile>& tiles, const std::string& id,
                              double flatness, double tol, std::set<std::string>& used,
                              FieldStats& stats) {
-  if (tiles.size() != 1) {
-    append_field_shape(s, page, shape, tiles, id, flatness, tol, used, stats);
-    return;
-  }
-  // One tile covers the whole piece: the path filled with its gradient.
+  if (tiles.empty()) return;  // a shape that encloses nothing
+  // One tile (shape_field_tile) covers the whole piece: the path filled with its gradient.
   const std::string g = append_gradient(s, tiles.front(), true, used, stats);
   s += "<path id=\"" + id + "\" fill=\"url(#" + g + ")\" d=\"" + path_data(page, shape.loops, flatness, tol) +
        "\"/>\n";

@@ -25,9 +25,9 @@ void append_field_shape(std::string& s, const VectorPage& page, const PaintShape
                         const std::vector<GradientTile>& tiles, const std::string& id, double flatness,
                         double tol, std::set<std::string>& used, FieldStats& stats);
 
-// A limb estimate blended over its mirror's field (PaintShape::blend): `tiles` are the mirror's
-// field over the estimate's shape with the blend applied to every stop (linear in the colour,
-// so exact). One tile: the path filled with its gradient; more: as append_field_shape.
+// A limb estimate blended over its mirror's field (PaintShape::blend): `tiles` is the one tile
+// of the mirror's field over the estimate's shape (shape_field_tile) with the blend applied to
+// every stop (linear in the colour, so exact), or none; the path is filled with its gradient.
 void append_blended_estimate(std::string& s, const VectorPage& page, const PaintShape& shape,
                              const std::vector<GradientTile>& tiles, const std::string& id,
                              double flatness, double tol, std::set<std::string>& used,

@@ -21,6 +21,9 @@ struct Point {
 struct Colour {
   double r = 0, g = 0, b = 0;  // linear, unclamped; drivers clamp to [0, 1] on output
 };
+// Channel k (0 r, 1 g, 2 b), for per-channel loops.
+inline double channel(const Colour& c, int k) { return k == 0 ? c.r : k == 1 ? c.g : c.b; }
+inline double& channel(Colour& c, int k) { return k == 0 ? c.r : k == 1 ? c.g : c.b; }
 
 // A cubic Bezier segment. Straight pieces (the vertical sides of trapezoids) are cubics with
 // control points on the chord at 1/3 and 2/3.

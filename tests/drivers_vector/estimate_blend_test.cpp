@@ -19,9 +19,7 @@
 namespace catoptric::test {
 namespace {
 
-double channel(const forest::Colour& c, int i) {
-  return i == 0 ? c.r : i == 1 ? c.g : c.b;
-}
+using forest::channel;
 
 // Any field beneath whose mean is mean - change comes out with mean `mean`, and keeps its
 // ordering (the shading's variation, scaled): multiply and screen are linear in what lies beneath.
@@ -36,8 +34,8 @@ TEST(EstimateBlend, MapsTheFieldsMeanToTheEstimatesMean) {
       const double base = u(rng), spread = u(rng) * std::min(base, 1 - base);
       for (double& v : field[c]) sum += v = base + spread * (2 * u(rng) - 1);
       const double beneath = sum / 16, target = trial % 7 == 0 ? beneath : u(rng);
-      (c == 0 ? mean.r : c == 1 ? mean.g : mean.b) = target;
-      (c == 0 ? change.r : c == 1 ? change.g : change.b) = target - beneath;
+      channel(mean, c) = target;
+      channel(change, c) = target - beneath;
     }
     const drivers::EstimateBlend b = drivers::estimate_blend(mean, change);
     for (int c = 0; c < 3; ++c) {

@@ -30,8 +30,7 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
                          const Rgb& colour, const SharedChains& shared,
                          const std::vector<std::vector<forest::Bezier>>& chains,
                          const ColourSample* field = nullptr,
-                         const MeshOptions* mesh = nullptr, bool trapezoids = true, bool expand_mesh = true,
-                         bool compact_mesh = false) {
+                         const MeshOptions* mesh = nullptr, ForestUse use = ForestUse::kDrawing) {
   forest::Patch p;
   p.node = node;
   for (size_t k = 0; k < loops.size(); ++k) {
@@ -43,15 +42,18 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const
       loop.segments = forest::assemble_loop(chains, loop.chains);
     p.boundary.push_back(std::move(loop));
   }
+  // What `use` keeps (forest_convert.hpp): trapezoids for drawing; a phong mesh expanded but
+  // for the file, compact for the vector drivers.
+  const bool trapezoids = use == ForestUse::kDrawing || use == ForestUse::kVector;
   if (trapezoids || field) p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
   // Stored as float32: rounded here so that the forest in memory is the one a reader gets.
   p.colour.constant = forest::round_to_f32(to_colour(colour));
   // (For the file the tree alone: a reader expands it, and the expanded pieces lie within the
   // trapezoids, so the patch's box and index rows are the boundary's.)
-  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour, expand_mesh);
+  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour, use != ForestUse::kFile);
   forest::fit_box_to_geometry(p);  // as a reader derives it
-  if (compact_mesh) forest::make_compact(p.colour);
-  if (!trapezoids && !expand_mesh) {
+  if (use == ForestUse::kVector) forest::make_compact(p.colour);
+  if (use == ForestUse::kFile) {
     // For the file: its writer stores chain references and rebuilds the geometry from them, so
     // a loop's segments (where it has references) and the trapezoids are not kept.
     std::vector<forest::Trapezoid>().swap(p.trapezoids);
@@ -172,8 +174,6 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
   // node order.
   std::vector<forest::Patch> additive(ctm.nodes.size());
   std::vector<std::vector<forest::Patch>> cells(ctm.nodes.size());
-  const bool trapezoids = use == ForestUse::kDrawing || use == ForestUse::kVector;
-  const bool expand_meshes = use != ForestUse::kFile, compact_meshes = use == ForestUse::kVector;
   const bool additive_view = use != ForestUse::kRaster;  // the rasteriser reads cells alone
   parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     const CtmNode& n = ctm.nodes[i];
@@ -197,14 +197,14 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     const Rgb own_change = n.estimate ? n.estimate_change : n.own + n.escape - parent_escape;
     if (additive_view) {
       additive[i] = make_patch(uint32_t(i), node_loops[i], node_vertices[i], own_change, shared, f.chains,
-                               field ? &additive_field : nullptr, &mesh, trapezoids, expand_meshes, compact_meshes);
+                               field ? &additive_field : nullptr, &mesh, use);
     } else {  // the rasteriser reads the cells; a flat cell's colour is derived from these below
       additive[i].node = uint32_t(i);
       additive[i].colour.constant = forest::round_to_f32(to_colour(own_change));
     }
     for (size_t k = 0; k < cell_loops[i].size(); ++k)
       cells[i].push_back(make_patch(uint32_t(i), cell_loops[i][k], cell_vertices[i][k], ctm.cell_colour[i], shared,
-                                    f.chains, field ? &total : nullptr, &mesh, trapezoids, expand_meshes, compact_meshes));
+                                    f.chains, field ? &total : nullptr, &mesh, use));
   });
   size_t cell_patches = 0;
   for (const std::vector<forest::Patch>& c : cells) cell_patches += c.size();
