@@ -22,8 +22,8 @@ void apply(ImportArgs& a) {
   if (!a.format.empty()) {
     import::StructureFormat f;
     if (!import::format_from_name(a.format, f))
-      throw InputError("--format: unknown structure format \"" + a.format +
-                       "\" (pdb, cif, xyz, sdf, mol)");
+      throw InputError("--format: unknown structure format \"" + a.format + "\" (" +
+                       import::format_names() + ")");
     o.format = f;
   }
   o.style = a.style == "beads" ? import::MoleculeStyle::kBeads : import::MoleculeStyle::kBalls;

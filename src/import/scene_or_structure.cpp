@@ -13,8 +13,8 @@ bool is_structure_input(const std::string& path, const std::string& format) {
   if (format.empty()) return path != "-" && format_from_path(path, f);
   if (format == "json" || format == "scene") return false;
   if (!format_from_name(format, f))
-    throw InputError("--format: unknown format \"" + format +
-                     "\" (pdb, cif, xyz, sdf, mol, or json)");
+    throw InputError("--format: unknown format \"" + format + "\" (" + format_names() +
+                     ", or json)");
   return true;
 }
 
@@ -24,8 +24,8 @@ ImportedScene import_structure(const std::string& path, const ImportOptions& opt
     format = *opt.format;
   else if (!format_from_path(path, format))
     throw InputError(path +
-                     ": cannot tell the structure format from the extension; give --format "
-                     "(pdb, cif, xyz, sdf)");
+                     ": cannot tell the structure format from the extension; give --format (" +
+                     format_names() + ")");
   if (path == "-")
     throw InputError("-: structure files are read from a named file, not standard input");
   const Structure structure = read_structure_file(path, format);
@@ -58,11 +58,8 @@ LoadedScene load_scene_or_structure(const std::string& path, const std::string& 
     const std::string ext = file_extension(path);  // lower case
     if (format.empty() && path != "-")
       if (const char* name = unread_structure_format(ext))
-        throw InputError(path + ": " + name +
-                         " files are not read; structure formats read: PDB (.pdb, .ent), mmCIF "
-                         "(.cif), XYZ (.xyz), "
-                         "SDF/MOL (.sdf, .mol), each also .gz (convert, e.g. `obabel in." +
-                         ext + " -O out.sdf`)");
+        throw InputError(path + ": " + name + " files are not read; structure formats read: " +
+                         formats_read() + " (convert, e.g. `obabel in." + ext + " -O out.sdf`)");
     try {
       return load_scene_file(path);
     } catch (const InputError& e) {
@@ -73,7 +70,7 @@ LoadedScene load_scene_or_structure(const std::string& path, const std::string& 
         throw InputError(what + " (read as a scene, since " +
                          (ext.empty() ? std::string("the name has no extension")
                                       : "." + ext + " is no structure format") +
-                         "; those read: .pdb .ent .cif .xyz .sdf .mol, or give --format)");
+                         "; structure formats read: " + formats_read() + ", or give --format)");
       throw;
     }
   }

@@ -51,5 +51,9 @@ bool format_from_name(const std::string& name, StructureFormat& format);
 // The format a file name implies through its extension (also .ent, .pdb1); false if none.
 bool format_from_path(const std::string& path, StructureFormat& format);
 const char* format_name(StructureFormat format);
+// For messages, so that every one lists the same: the names --format takes ("pdb, cif, xyz,
+// sdf, mol"), and the formats read with their extensions.
+const char* format_names();
+const char* formats_read();
 
 }  // namespace catoptric::import

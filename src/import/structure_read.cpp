@@ -64,6 +64,15 @@ const char* format_name(StructureFormat format) {
   return "?";
 }
 
+const char* format_names() {
+  return "pdb, cif, xyz, sdf, mol";
+}
+
+const char* formats_read() {
+  return "PDB (.pdb, .ent, .pdb1 ...), mmCIF (.cif), XYZ (.xyz), SDF/MOL (.sdf, .mol, .sd), each "
+         "also .gz";
+}
+
 Structure read_structure_text(const std::string& text, const std::string& source,
                               StructureFormat format) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos)

@@ -4,6 +4,7 @@
 // references come from tests/reference_cache.hpp (rendered once per ctest run).
 #include <gtest/gtest.h>
 
+#include "import/import_test_support.hpp"
 #include "import/scene_or_structure.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/ctm_render.hpp"
@@ -99,7 +100,7 @@ TEST(CtmAccuracy, ImportedProteinAtImportsDefaults) {
 }
 
 // The limb estimates' leaves sampled again until a doubling of their samples moves the pixel by
-// at most 6/255 (LimbEstimateOptions::settled_change), not only while their spacing is above
+// at most 3/255 (LimbEstimateOptions::settled_change), not only while their spacing is above
 // 2 tol: on the protein at import's defaults the picture comes closer to the ray tracer's (on
 // PyMOL's il2.pdb, whose atoms are smaller, about 98.9% -> 99.12% within 4/255, docs/ctm.md).
 TEST(CtmAccuracy, EstimatesSampledUntilTheirMeansSettle) {
@@ -108,8 +109,23 @@ TEST(CtmAccuracy, EstimatesSampledUntilTheirMeansSettle) {
   unsettled.estimate_settled_change = -1;
   const ImageDiff with = ctm_against_rt(scene, 512), without = ctm_against_rt(scene, 512, -1, nullptr, unsettled);
   std::printf("  3al1 at depth 1: %s settled, %s without\n", with.summary().c_str(), without.summary().c_str());
-  EXPECT_GT(with.within_4, without.within_4 + 1e-4);  // measured: 99.78% against 99.75%
+  EXPECT_GT(with.within_4, without.within_4 + 1e-4);  // measured: 99.81% against 99.75%
   EXPECT_LT(with.mean_abs, without.mean_abs);
+}
+
+// A large protein: PyMOL's 1tii.pdb (5 684 atoms, 3 to 6 px across at 512 x 440) at import's
+// defaults (depth 1). Nearly every pixel is limb, so nearly every pixel's colour is an
+// estimate's measured mean, and its sampling error comes on top of what the pixel budget lets
+// leave out (2/255). With the estimates settled at 6/255 98.74% of its pixels were within
+// 4/255 (a miss, mean 0.36/255), at 3/255 (kSettledChange) 99.11% (docs/ctm.md, "Limb
+// estimates").
+TEST(CtmAccuracy, ALargeProteinAtImportsDefaults) {
+  const std::string path = test::pymol_data_file("1tii.pdb");  // fails under CI=true if missing
+  if (path.empty())
+    GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
+  const Scene scene = import::load_scene_or_structure(path).scene;
+  ASSERT_EQ(scene.spheres.size(), 5684u);
+  expect_bar("1tii at depth 1", ctm_against_rt(scene, 512));
 }
 
 // Drawn at 512 x 326, not its scene's aspect (800 x 510): the output pixels are rectangles,

@@ -212,6 +212,12 @@ TEST(ImportScene, FilesOfOtherFormatsSayHowTheyWereRead) {
   const std::string txt = message(dir + "/notes.txt");
   EXPECT_NE(txt.find("malformed JSON at line 1, column 1"), std::string::npos) << txt;
   EXPECT_NE(txt.find("read as a scene, since .txt is no structure format"), std::string::npos) << txt;
+  // Both list the formats read in the same words, every extension format_from_path takes.
+  for (const std::string& m : {mol2, txt}) {
+    EXPECT_NE(m.find(formats_read()), std::string::npos) << m;
+    for (const char* ext : {".pdb", ".ent", ".cif", ".xyz", ".sdf", ".mol", ".sd)", ".gz"})
+      EXPECT_NE(m.find(ext), std::string::npos) << ext << " in " << m;
+  }
   catoptric::test::write_file(dir + "/scene.json", "{\"format\": ");
   const std::string json = message(dir + "/scene.json");
   EXPECT_EQ(json.find("read as a scene"), std::string::npos) << json;

@@ -42,10 +42,11 @@ inline constexpr int kEstimateSamples = 4;
 // The spread of a leaf's samples above which it is sampled again, twice as finely.
 inline constexpr double kRefineSpread = 16.0 / 255;
 // A leaf sampled again whose mean moved its pixel by more than this is sampled again
-// (LimbEstimateOptions::settled_change). One and a half times the bar's 4/255: at 4/255 the
-// builds of PyMOL's il2.pdb took 24% longer than without the rule, at 6/255 10%, for 0.37% and
-// 0.22% more of its pixels within 4/255 of `rt --spp 16` (docs/ctm.md, "Limb estimates").
-inline constexpr double kSettledChange = 6.0 / 255;
+// (LimbEstimateOptions::settled_change). Three quarters of the bar's 4/255, since the pixel
+// budget may spend 2/255 of it (region/prune_budget.hpp): at 6/255 PyMOL's 1tii.pdb (5 684
+// atoms, 512 x 440) had 98.74% of its pixels within 4/255 of `rt --spp 16`, at 3/255 99.11%,
+// for 22-30% more CPU on proteins (docs/ctm.md, "Limb estimates").
+inline constexpr double kSettledChange = 3.0 / 255;
 // The most samples per side a refined leaf takes.
 inline constexpr int kMostRefinedSamples = 16;
 
