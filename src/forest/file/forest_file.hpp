@@ -116,15 +116,15 @@ class ForestFileReader {
   // The records of the SUBP block at `offset` (the last block is cached); `next` gets the
   // offset of the block after it.
   const std::vector<std::string>& subdivision_block(uint64_t offset, uint64_t* next);
-  // read_all's records decoded into `keep`, or checked and dropped where it is null.
-  void read_patches(int threads, Forest* keep);
-  void read_patches_on(int threads, Forest* keep);
+  // read_all's records decoded into `keep`, or checked and dropped where it is null; with
+  // `compact`, phong meshes left compact as each record is decoded (read_all's `meshes`).
+  void read_patches(int threads, Forest* keep, bool compact = false);
+  void read_patches_on(int threads, Forest* keep, bool compact);
   // Patch records (forest_patch_reader.cpp): the whole record, and its parts.
   Patch decode_patch(const std::string& payload, uint64_t at, const std::string& where,
-                     bool subdivision);
+                     bool subdivision, bool compact = false);
   uint64_t decode_loops(codec::In& in, Patch& p);
   void decode_colour(codec::In& in, Patch& p, bool subdivision, uint64_t& segments);
-  bool keep_meshes_ = true;  // read_all's `meshes`, for the records it decodes
   // Per node, the flat contribution that derived subdivision colours sum (forest.hpp): from
   // the ADDP records, scanned once on first use (only up to each record's colour).
   const std::vector<std::optional<Colour>>& contributions();

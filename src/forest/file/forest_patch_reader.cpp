@@ -107,7 +107,7 @@ void ForestFileReader::decode_colour(In& in, Patch& p, bool subdivision, uint64_
 }
 
 Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at,
-                                     const std::string& where, bool subdivision) {
+                                     const std::string& where, bool subdivision, bool compact) {
   In in(payload, at, where);
   Patch p;
   const uint64_t node = in.var();
@@ -120,7 +120,7 @@ Patch ForestFileReader::decode_patch(const std::string& payload, uint64_t at,
   in.end();
   segments_built_ += segments;
   fit_box_to_geometry(p);
-  if (!keep_meshes_) make_compact(p.colour);
+  if (compact) make_compact(p.colour);
   return p;
 }
 
@@ -209,28 +209,21 @@ const std::vector<std::string>& ForestFileReader::subdivision_block(uint64_t off
 
 Forest ForestFileReader::read_all(int threads, bool meshes) {
   Forest f = header_;
-  keep_meshes_ = meshes;
-  try {
-    read_patches(threads, &f);
-  } catch (...) {
-    keep_meshes_ = true;
-    throw;
-  }
-  keep_meshes_ = true;
+  read_patches(threads, &f, !meshes);
   return f;
 }
 
 void ForestFileReader::verify_all(int threads) { read_patches(threads, nullptr); }
 
-void ForestFileReader::read_patches(int threads, Forest* keep) {
-  if (resolve_threads(threads) == 1) return read_patches_on(1, keep);
+void ForestFileReader::read_patches(int threads, Forest* keep, bool compact) {
+  if (resolve_threads(threads) == 1) return read_patches_on(1, keep, compact);
   try {
-    read_patches_on(threads, keep);
+    read_patches_on(threads, keep, compact);
   } catch (const InputError&) {
     // Which of several bad records a parallel read meets first depends on the threads; read
     // again in order, so that the message names the first.
     if (keep) *keep = header_;
-    read_patches_on(1, keep);
+    read_patches_on(1, keep, compact);
   }
 }
 
@@ -240,7 +233,7 @@ void ForestFileReader::read_patches(int threads, Forest* keep) {
 // record each). With no forest to keep, the records are decoded and checked the same way in
 // batches and dropped: what `catoptric info` verifies without holding a protein's forest
 // (il2.pdb's took 771 MB of heap).
-void ForestFileReader::read_patches_on(int threads, Forest* keep) {
+void ForestFileReader::read_patches_on(int threads, Forest* keep, bool compact) {
   segments_built_ = 0;
   // (parallel_for on one thread is the loop in index order, on the calling thread.)
   const SectionInfo& a = section("ADDP");
@@ -249,8 +242,9 @@ void ForestFileReader::read_patches_on(int threads, Forest* keep) {
       split_records(inflated_section("ADDP"), a.offset, add_where, additive_count_);
   if (keep) {
     keep->additive.resize(add_records.size());
-    parallel_for(add_records.size(), threads,
-                 [&](size_t k) { keep->additive[k] = decode_patch(add_records[k], a.offset, add_where, false); });
+    parallel_for(add_records.size(), threads, [&](size_t k) {
+      keep->additive[k] = decode_patch(add_records[k], a.offset, add_where, false, compact);
+    });
     // The patches just decoded give the contributions derived colours sum: no second scan.
     if (!contributions_) contributions_ = flat_contributions(keep->additive, header_.nodes.size());
   } else {
@@ -295,7 +289,8 @@ void ForestFileReader::read_patches_on(int threads, Forest* keep) {
   parallel_for(records.size(), threads, [&](size_t k) {
     const Record& r = records[k];
     const YIndexEntry& e = *r.entry;
-    Patch p = decode_patch(r.bytes, r.at, name_ + ": section SUBP patch " + std::to_string(e.index), true);
+    Patch p = decode_patch(r.bytes, r.at, name_ + ": section SUBP patch " + std::to_string(e.index),
+                           true, compact);
     if (!matches_index(p, e))
       throw InputError(name_ + ": section YIDX at byte " + std::to_string(section("YIDX").offset) +
                        ": entry for patch " + std::to_string(e.index) + " does not match the patch");
