@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <tuple>
 
 #include "common/chain_detour.hpp"
 #include "common/coons_pieces.hpp"
@@ -33,11 +34,18 @@ class Planner {
     if (!why.empty()) return per_cell(why);
     std::vector<uint32_t> order(f_.nodes.size());
     std::iota(order.begin(), order.end(), 0u);
-    // Blended estimates go first within their level, so that nothing but their mirror's field
-    // lies beneath them.
+    // A blended estimate goes right after its mirror, so that what lies beneath it is its
+    // mirror's field, and a later neighbour paints the boundary they share over both (its
+    // shape takes its mirror's lips, shape()). Painted after the whole level, it had painted its
+    // anti-aliased edge over the neighbour's (3AL1 at depth 1: pixels 30/255 dark in rsvg).
     blend_ = plan_.phong && blend_estimates_;
-    auto key = [&](uint32_t n) { return std::pair(f_.nodes[n].level, !(blend_ && f_.is_estimate(n))); };
-    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
+    auto key = [&](uint32_t n) {
+      const uint32_t p = uint32_t(painted_as(n));
+      return std::tuple(f_.nodes[p].level, p, p != n);
+    };
+    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+      return key(a) < key(b) || (key(a) == key(b) && a < b);
+    });
     rank_.resize(order.size());
     for (uint32_t k = 0; k < order.size(); ++k) rank_[order[k]] = k;
     for (uint32_t chain = 0; chain < uses_.size(); ++chain) assign(chain);
@@ -144,19 +152,21 @@ class Planner {
     const int32_t n = painted_as(f_.subdivision[owner].node);
     if (other == parent(n)) return;  // a reflection over its mirror: drawn by the reflection alone
     const int32_t top = lowest_common(other, n);
-    if (other != kBackground && !is_ancestor(other, n)) {
+    const bool lipped = other != kBackground && !is_ancestor(other, n);
+    if (lipped)
       replace_[{other, chain}] = {owner, true};  // the earlier neighbour reaches under the owner
-    }
+    // Shapes between would paint along the chain: they stop short of it, unless they are
+    // painted before the neighbour whose lip then covers their edge (a reflection at its
+    // mirror's limb beside a later sibling of the mirror: the mirror stopping short and the
+    // sibling's lip ended on one midline, and where the reflection is thinner than a pixel the
+    // two edges conflated through it).
     for (int32_t x = parent(n); x != top && x >= 0; x = parent(x))
-      replace_[{x, chain}] = {owner,
-                              false};  // shapes between would paint along the chain: stop short
+      if (!lipped || rank_[size_t(x)] > rank_[size_t(other)]) replace_[{x, chain}] = {owner, false};
   }
 
   // The node whose shape draws a cell's boundaries: a blended estimate's cell counts as its
   // mirror's, which the estimate is painted over.
-  int32_t painted_as(uint32_t node) const {
-    return int32_t(blend_ ? f_.cell_owner(node) : node);
-  }
+  int32_t painted_as(uint32_t node) const { return int32_t(blend_ ? f_.cell_owner(node) : node); }
 
   const std::vector<Bezier>& detour(uint32_t chain, uint32_t cell) {
     auto [it, fresh] = detours_.try_emplace({chain, cell});
@@ -181,7 +191,7 @@ class Planner {
       for (const forest::Loop& l : f_.additive[a].boundary) {
         std::vector<Bezier> loop;
         for (const ChainRef& r : l.chains) {
-          auto it = replace_.find({int32_t(node), r.chain});
+          auto it = replace_.find({painted_as(node), r.chain});  // an estimate: its mirror's
           std::vector<Bezier> part =
               it == replace_.end() ? std::vector<Bezier>{} : detour(r.chain, it->second.cell);
           if (!part.empty()) ++(it->second.lip ? plan_.lips : plan_.stops);
@@ -215,7 +225,7 @@ class Planner {
 
   const Forest& f_;
   const bool whole_fields_, blend_estimates_;
-  bool blend_ = false;  // estimates blended over their mirrors' fields
+  bool blend_ = false;                              // estimates blended over their mirrors' fields
   std::vector<std::vector<Use>> uses_;              // per chain: the cells whose loops use it
   std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
   std::vector<forest::Colour> colour_;              // per node: its cells' colour

@@ -63,6 +63,12 @@ std::string svg_head(const forest::Forest& f, const VectorPage& page,
   return s;
 }
 
+// The level whose group a shape goes in: a blended estimate's is its mirror's, after which the
+// plan paints it (paint_plan.hpp).
+uint32_t paint_level(const forest::Forest& f, const PaintShape& shape) {
+  return f.nodes.at(shape.blend ? f.cell_owner(shape.node) : shape.node).level;
+}
+
 // The shapes in painter's order (common/paint_plan.hpp), or in outlines mode every cell's
 // boundary; `fields` is set when phong shapes are painted with their nodes' whole fields.
 std::vector<PaintShape> svg_shapes(const forest::Forest& f, const DriverOptions& options,
@@ -83,7 +89,7 @@ std::vector<PaintShape> svg_shapes(const forest::Forest& f, const DriverOptions&
     fields = plan.phong;
   }
   std::stable_sort(shapes.begin(), shapes.end(), [&](const PaintShape& a, const PaintShape& b) {
-    return f.nodes.at(a.node).level < f.nodes.at(b.node).level;
+    return paint_level(f, a) < paint_level(f, b);
   });
   return shapes;
 }
@@ -135,7 +141,9 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   FieldStats stats;
   std::set<std::string> used = {"picture", "background"};
   // The phong shapes' tiles, fitted on the worker threads.
-  auto is_field = [&](const PaintShape& sh) { return fields && !sh.cell && (!sh.flat || sh.blend); };
+  auto is_field = [&](const PaintShape& sh) {
+    return fields && !sh.cell && (!sh.flat || sh.blend);
+  };
   ShapeBatches<std::vector<GradientTile>> tiles(shapes, options.threads, [&](const PaintShape& sh) {
     if (!is_field(sh)) return std::vector<GradientTile>{};
     if (!sh.blend) return shape_field_tiles(f, page, sh);
@@ -145,13 +153,14 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     under.node = uint32_t(f.nodes.at(sh.node).parent);
     std::optional<GradientTile> t = shape_field_tile(f, page, under);
     if (!t) return std::vector<GradientTile>{};
-    for (GradientStop& stop : t->stops) stop.colour = apply_estimate_blend(sh.blend_fills, stop.colour);
+    for (GradientStop& stop : t->stops)
+      stop.colour = apply_estimate_blend(sh.blend_fills, stop.colour);
     return std::vector<GradientTile>{*t};
   });
   for (size_t i = 0; i < shapes.size(); ++i) {
     const PaintShape& shape = shapes[i];
-    const uint32_t level = f.nodes.at(shape.node).level;
-    if (i == 0 || f.nodes.at(shapes[i - 1].node).level != level)
+    const uint32_t level = paint_level(f, shape);
+    if (i == 0 || paint_level(f, shapes[i - 1]) != level)
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
     if (is_field(shape) && shape.blend) {
@@ -163,9 +172,10 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       if (!options.outlines) s += " fill=\"" + hex_colour(shape.colour) + "\"";
       s += " d=\"" + path_data(page, shape.loops, flatness, tol) + "\"/>\n";
     } else {
-      append_cell_pieces(s, f, page, *shape.cell, id, path_data(page, shape.loops, flatness, tol), used);
+      append_cell_pieces(s, f, page, *shape.cell, id, path_data(page, shape.loops, flatness, tol),
+                         used);
     }
-    if (i + 1 == shapes.size() || f.nodes.at(shapes[i + 1].node).level != level) s += "</g>\n";
+    if (i + 1 == shapes.size() || paint_level(f, shapes[i + 1]) != level) s += "</g>\n";
     if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();
   }
   s += "</g>\n</svg>\n";

@@ -218,7 +218,12 @@ void draw_3al1_at_depth_0(const std::string& dir) {
 // 150/255 off the png driver in poppler (the largest 198/255), 38 in MuPDF. Grown by two device
 // units (drivers/pdf/driver_pdf.cpp, field_fill), the largest is 120/255 and 123/255: what
 // their anti-aliasing can do on an edge of a white atom against the dark background (poppler:
-// 4 sub-rows and a coverage gamma of 1.5, docs/drivers.md), far below a lost pixel.
+// 4 sub-rows and a coverage gamma of 1.5, docs/drivers.md), far below a lost pixel. Since the
+// patches' polygons share their vertices (methods/ctm/loop_weld.hpp) the largest in poppler is
+// 152/255 (110/255 before), at the left edge of a red atom beside a white one's sliver thinner
+// than a pixel: the sliver now shares its boundary with the red atom and reaches under it by a
+// lip, which shows beneath the red atom's anti-aliased edge. Hence 170, still below a lost
+// pixel's 198.
 TEST(VectorViewers, SmallPhongAtomsKeepTheirEdgePixels) {
   const std::string dir = temp_dir();
   draw_3al1_at_depth_0(dir);
@@ -226,7 +231,8 @@ TEST(VectorViewers, SmallPhongAtomsKeepTheirEdgePixels) {
   for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf}) {
     require_viewer(v);
     const ViewDiff d = view_diff(exact, view(v, dir + "/3al1.pdf", k3al1Width, k3al1Height, dir));
-    EXPECT_LT(255 * d.worst, 150.0) << viewer_name(v) << ": a pixel " << 255 * d.worst << "/255 off the png driver";
+    EXPECT_LT(255 * d.worst, 170.0)
+        << viewer_name(v) << ": a pixel " << 255 * d.worst << "/255 off the png driver";
   }
 }
 

@@ -3,11 +3,12 @@
 #include <algorithm>
 
 #include "core/parallel_for.hpp"
-#include "region/chain_shading.hpp"
+#include "forest/trapezoids.hpp"
 #include "methods/ctm/colour_mesh.hpp"
 #include "methods/ctm/forest_values.hpp"
+#include "methods/ctm/loop_weld.hpp"
 #include "methods/ctm/shared_chains.hpp"
-#include "forest/trapezoids.hpp"
+#include "region/chain_shading.hpp"
 #include "scene/camera.hpp"
 
 namespace catoptric {
@@ -26,11 +27,12 @@ std::vector<forest::Bezier> polyline(const std::vector<Vec2>& pts, bool closed) 
 // is the fallback), and the trapezoids are the canonical decomposition of those chains, the
 // same a file reader derives (src/forest/trapezoids.hpp).
 // `vertices`: each loop's vertices as shared.add_loops registered them.
-forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops, const std::vector<std::vector<int>>& vertices,
-                         const Rgb& colour, const SharedChains& shared,
+forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops,
+                         const std::vector<std::vector<int>>& vertices, const Rgb& colour,
+                         const SharedChains& shared,
                          const std::vector<std::vector<forest::Bezier>>& chains,
-                         const ColourSample* field = nullptr,
-                         const MeshOptions* mesh = nullptr, ForestUse use = ForestUse::kDrawing) {
+                         const ColourSample* field = nullptr, const MeshOptions* mesh = nullptr,
+                         ForestUse use = ForestUse::kDrawing) {
   forest::Patch p;
   p.node = node;
   for (size_t k = 0; k < loops.size(); ++k) {
@@ -78,7 +80,8 @@ forest::SceneShading shading_model(const Scene& scene) {
     for (int k = 0; k < 3; ++k) fs.centre[k] = s.center[k];
     fs.radius = s.radius;
     fs.colour = to_colour(s.color);
-    fs.reflectance = s.reflectance, fs.diffuse = s.diffuse, fs.specular = s.specular, fs.shininess = s.shininess;
+    fs.reflectance = s.reflectance, fs.diffuse = s.diffuse, fs.specular = s.specular,
+    fs.shininess = s.shininess;
     sh.spheres.push_back(fs);
   }
   return sh;
@@ -87,7 +90,7 @@ forest::SceneShading shading_model(const Scene& scene) {
 forest::CameraFrame forest_camera(const Camera& cam) {
   forest::CameraFrame c;
   c.projection = cam.projection() == Projection::kPerspective ? forest::Projection::kPerspective
-                                                               : forest::Projection::kOrthographic;
+                                                              : forest::Projection::kOrthographic;
   for (int k = 0; k < 3; ++k) {
     c.eye[k] = cam.eye()[k];
     c.forward[k] = cam.forward()[k];
@@ -129,13 +132,15 @@ size_t vertex_count(const std::vector<Nested>& sets) {
 // "Accuracy"). A finer fit costs file size: five-balls' PDF at 2048 px is 81.2 KiB fitted to the
 // chords, and bowed 75.4 KiB within tol / 4, 78.5 within tol / 5, 82.2 within tol / 6.
 constexpr double kChainFitTols = 0.2, kTracedChordTols = 0.25;
+// Vertices this many grid steps apart, or this near another polygon's edge, are one
+// (weld_loops): Clipper rounds each cut to the grid, so a cut's vertex lies within a step of
+// the edge it cuts.
+constexpr double kWeldSteps = 8;
 
-}  // namespace
-
-forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads, ForestUse use) {
+// The forest's camera, image, names and the build's statistics.
+forest::Forest forest_header(const Scene& scene, const CtmResult& ctm) {
   forest::Forest f;
-  const Camera cam(scene);
-  f.camera = forest_camera(cam);
+  f.camera = forest_camera(Camera(scene));
   f.image_width = uint32_t(scene.width);
   f.image_height = uint32_t(scene.height);
   f.tolerance = ctm.tol;
@@ -143,7 +148,30 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
   f.background = to_colour(scene.background);
   for (const Sphere& s : scene.spheres) f.sphere_names.push_back(s.name);
   for (const CtmLevelStats& l : ctm.levels)
-    f.build_stats.push_back({l.possible, l.candidates, l.built, l.empty, l.pruned_area, l.pruned_contribution});
+    f.build_stats.push_back(
+        {l.possible, l.candidates, l.built, l.empty, l.pruned_area, l.pruned_contribution});
+  return f;
+}
+
+// Neighbours' polygons made to share their vertices (loop_weld.hpp), within a few grid steps:
+// the rounding of Clipper's cuts.
+void weld_patch_loops(std::vector<std::vector<Polygon>>& node_loops,
+                      std::vector<std::vector<std::vector<Polygon>>>& cell_loops,
+                      const CtmResult& ctm, int threads) {
+  std::vector<Polygon*> all;
+  for (std::vector<Polygon>& loops : node_loops)
+    for (Polygon& l : loops) all.push_back(&l);
+  for (std::vector<std::vector<Polygon>>& pieces : cell_loops)
+    for (std::vector<Polygon>& loops : pieces)
+      for (Polygon& l : loops) all.push_back(&l);
+  weld_loops(all, kWeldSteps * ctm.grid.unit, 4 * ctm.tol, threads);
+}
+
+}  // namespace
+
+forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threads, ForestUse use) {
+  forest::Forest f = forest_header(scene, ctm);
+  const Camera cam(scene);
   const bool phong = scene.shading == Shading::kPhong;
   MeshOptions mesh;
   mesh.min_size = 4 * ctm.tol;  // one output pixel: finer pieces change no pixel
@@ -157,13 +185,15 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     node_loops[i] = ctm.nodes[i].visible.loops();
     for (const Region& piece : ctm.cells[i].components()) cell_loops[i].push_back(piece.loops());
   });
+  weld_patch_loops(node_loops, cell_loops, ctm, threads);
   shared.reserve(vertex_count(node_loops) + vertex_count(cell_loops));
   // In node order, so that the chains do not depend on the thread count.
   std::vector<std::vector<std::vector<int>>> node_vertices(ctm.nodes.size());
   std::vector<std::vector<std::vector<std::vector<int>>>> cell_vertices(ctm.nodes.size());
   for (size_t i = 0; i < ctm.nodes.size(); ++i) {
     node_vertices[i] = shared.add_loops(node_loops[i]);
-    for (const std::vector<Polygon>& piece : cell_loops[i]) cell_vertices[i].push_back(shared.add_loops(piece));
+    for (const std::vector<Polygon>& piece : cell_loops[i])
+      cell_vertices[i].push_back(shared.add_loops(piece));
   }
   shared.build(threads);
   // On the file's grid already, so that a forest read back has the same trapezoids (and so
@@ -196,15 +226,16 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     const bool field = phong && !n.estimate;
     const Rgb own_change = n.estimate ? n.estimate_change : n.own + n.escape - parent_escape;
     if (additive_view) {
-      additive[i] = make_patch(uint32_t(i), node_loops[i], node_vertices[i], own_change, shared, f.chains,
-                               field ? &additive_field : nullptr, &mesh, use);
+      additive[i] = make_patch(uint32_t(i), node_loops[i], node_vertices[i], own_change, shared,
+                               f.chains, field ? &additive_field : nullptr, &mesh, use);
     } else {  // the rasteriser reads the cells; a flat cell's colour is derived from these below
       additive[i].node = uint32_t(i);
       additive[i].colour.constant = forest::round_to_f32(to_colour(own_change));
     }
     for (size_t k = 0; k < cell_loops[i].size(); ++k)
-      cells[i].push_back(make_patch(uint32_t(i), cell_loops[i][k], cell_vertices[i][k], ctm.cell_colour[i], shared,
-                                    f.chains, field ? &total : nullptr, &mesh, use));
+      cells[i].push_back(make_patch(uint32_t(i), cell_loops[i][k], cell_vertices[i][k],
+                                    ctm.cell_colour[i], shared, f.chains, field ? &total : nullptr,
+                                    &mesh, use));
   });
   size_t cell_patches = 0;
   for (const std::vector<forest::Patch>& c : cells) cell_patches += c.size();
@@ -221,7 +252,8 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
     if (phong && !n.estimate) {  // representative value: the colour field varies over the node
       ChainColour cc;
       const Vec2 p = n.visible.interior_point();
-      if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc)) fn.own = to_colour(cc.own);
+      if (chain_colour(scene, cam, n.string, ctm.max_depth, p.x, p.y, cc))
+        fn.own = to_colour(cc.own);
     }
     f.nodes.push_back(fn);
     f.additive.push_back(std::move(additive[i]));

@@ -1,6 +1,7 @@
 // One set of boundary curves for a whole forest. Every patch boundary (additive nodes and
 // subdivision cells) is a polygon on the CTM's integer grid, and neighbouring patches share
-// their vertices exactly. This cuts the union of all those polygons into chains between
+// their vertices exactly (the conversion welds them first where Clipper's cuts left a vertex on
+// a neighbour's edge: loop_weld.hpp). This cuts the union of all those polygons into chains between
 // break points, fits each chain once with cubic Beziers, and lets every patch refer to the
 // chains it runs along. So the forest stores each curve once, neighbours share their cubics
 // bit for bit (no seams, no slivers), and the curves are few: a chain of hundreds of polygon
