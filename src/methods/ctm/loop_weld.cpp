@@ -49,7 +49,7 @@ struct PointIndex {
       for (int64_t i = a.x; i <= b.x; ++i) {
         auto it = buckets.find({i, j});
         if (it != buckets.end())
-          for (uint32_t k : it->second) visit(points[k]);
+          for (uint32_t k : it->second) visit(k);
       }
   }
 };
@@ -89,47 +89,40 @@ bool remove_spikes(Polygon& l) {
 WeldStats weld_loops(const std::vector<Polygon*>& loops, double eps, double bucket, int threads) {
   WeldStats st;
   if (!(eps > 0)) return st;
+  // One index for both steps: its buckets (about an edge long) hold the few points a weld's
+  // box of 2 eps meets in one look-up.
+  const PointIndex idx(loops, std::max(bucket, 4 * eps));
   // 1. Weld: points within eps of each other become the cluster's least.
-  {
-    PointIndex idx(loops, eps);
-    std::vector<uint32_t> parent(idx.points.size());
-    std::iota(parent.begin(), parent.end(), 0u);
-    auto find = [&](uint32_t x) {
-      while (parent[x] != x) x = parent[x] = parent[parent[x]];
-      return x;
-    };
-    for (uint32_t i = 0; i < idx.points.size(); ++i) {
-      const Vec2 p = idx.points[i];
-      idx.near_box(p.x - eps, p.y - eps, p.x + eps, p.y + eps, [&](const Vec2& q) {
-        if (q == p || std::abs(q.x - p.x) > eps || std::abs(q.y - p.y) > eps) return;
-        const uint32_t j =
-            uint32_t(std::lower_bound(idx.points.begin(), idx.points.end(), q, less_xy) -
-                     idx.points.begin());
-        const uint32_t a = find(i), b = find(j);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);  // sorted: the least point wins
-      });
-    }
-    bool any = false;
-    for (uint32_t i = 0; i < parent.size(); ++i) any |= find(i) != i;
-    if (any) {
-      parallel_for(loops.size(), threads, [&](size_t k) {
-        Polygon& l = *loops[k];
-        Polygon out;
-        out.reserve(l.size());
-        for (const Vec2& p : l) {
-          const uint32_t i =
-              uint32_t(std::lower_bound(idx.points.begin(), idx.points.end(), p, less_xy) -
-                       idx.points.begin());
-          const Vec2 q = idx.points[find(i)];
-          if (out.empty() || out.back() != q) out.push_back(q);
-        }
-        if (remove_spikes(out)) l = std::move(out);
-      });
-      for (uint32_t i = 0; i < parent.size(); ++i) st.welded += find(i) != i;
-    }
+  std::vector<uint32_t> rep(idx.points.size());
+  std::iota(rep.begin(), rep.end(), 0u);
+  auto find = [&](uint32_t x) {
+    while (rep[x] != x) x = rep[x] = rep[rep[x]];
+    return x;
+  };
+  for (uint32_t i = 0; i < idx.points.size(); ++i) {
+    const Vec2 p = idx.points[i];
+    idx.near_box(p.x - eps, p.y - eps, p.x + eps, p.y + eps, [&](uint32_t j) {
+      const Vec2 q = idx.points[j];
+      if (j <= i || std::abs(q.x - p.x) > eps || std::abs(q.y - p.y) > eps) return;
+      const uint32_t a = find(i), b = find(j);
+      if (a != b) rep[std::max(a, b)] = std::min(a, b);  // sorted: the least point wins
+    });
   }
-  // 2. T-junctions: a point within eps of another loop's edge, strictly inside it, goes into it.
-  const PointIndex idx(loops, bucket);
+  for (uint32_t i = 0; i < rep.size(); ++i) st.welded += (rep[i] = find(i)) != i;
+  if (st.welded > 0)
+    parallel_for(loops.size(), threads, [&](size_t k) {
+      Polygon& l = *loops[k];
+      Polygon out;
+      out.reserve(l.size());
+      for (const Vec2& p : l) {
+        const auto at = std::lower_bound(idx.points.begin(), idx.points.end(), p, less_xy);
+        const Vec2 q = idx.points[rep[size_t(at - idx.points.begin())]];
+        if (out.empty() || out.back() != q) out.push_back(q);
+      }
+      if (remove_spikes(out)) l = std::move(out);
+    });
+  // 2. T-junctions: a point within eps of another loop's edge, strictly inside it, goes into it
+  // (the welded points: each cluster's least).
   std::vector<size_t> inserted(loops.size(), 0);
   parallel_for(loops.size(), threads, [&](size_t k) {
     Polygon& l = *loops[k];
@@ -144,8 +137,9 @@ WeldStats weld_loops(const std::vector<Polygon*>& loops, double eps, double buck
       if (!(len2 > 0)) continue;
       on.clear();
       idx.near_box(std::min(a.x, b.x) - eps, std::min(a.y, b.y) - eps, std::max(a.x, b.x) + eps,
-                   std::max(a.y, b.y) + eps, [&](const Vec2& p) {
-                     if (p == a || p == b) return;
+                   std::max(a.y, b.y) + eps, [&](uint32_t j) {
+                     const Vec2 p = idx.points[j];
+                     if (rep[j] != j || p == a || p == b) return;
                      const double t = dot(p - a, d) / len2;
                      if (!(t > 0 && t < 1)) return;
                      const Vec2 foot = a + t * d, off = p - foot;
