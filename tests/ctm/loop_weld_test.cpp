@@ -140,5 +140,26 @@ TEST(LoopWeld, ASliverThinnerThanEpsIsLeftWhole) {
   for (const Polygon& l : loops) EXPECT_GE(l.size(), 3u);
 }
 
+// Points each within eps of the next, along a line far longer than eps: the weld does not
+// carry the far ones onto the first (nothing moves by more than eps in either coordinate).
+TEST(LoopWeld, AChainOfNearPointsMovesNoPointFartherThanEps) {
+  Polygon strip, below;
+  for (int k = 0; k <= 20; ++k) strip.push_back({k * 6 * kStep, 0});  // 6 steps apart
+  strip.push_back({20 * 6 * kStep, 1});
+  strip.push_back({0, 1});
+  below = {{0, 0}, {0, -1}, {20 * 6 * kStep, -1}, {20 * 6 * kStep, 0}};
+  std::vector<Polygon> loops = {strip, below};
+  std::vector<Polygon*> ptrs{&loops[0], &loops[1]};
+  weld_loops(ptrs, kEps, 0.25, 1);
+  for (size_t k = 0; k < loops.size(); ++k) {
+    const Polygon& was = k == 0 ? strip : below;
+    ASSERT_GE(loops[k].size(), 3u);
+    for (const Vec2& p : was)
+      EXPECT_LE(loop_distance(p, loops[k]), kEps * 1.0000001) << "the loop moved";
+    for (const Vec2& p : loops[k])
+      EXPECT_LE(loop_distance(p, was), kEps * 1.0000001) << "the loop moved";
+  }
+}
+
 }  // namespace
 }  // namespace catoptric

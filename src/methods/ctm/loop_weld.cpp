@@ -108,7 +108,15 @@ WeldStats weld_loops(const std::vector<Polygon*>& loops, double eps, double buck
       if (a != b) rep[std::max(a, b)] = std::min(a, b);  // sorted: the least point wins
     });
   }
-  for (uint32_t i = 0; i < rep.size(); ++i) st.welded += (rep[i] = find(i)) != i;
+  // A cluster chained wider than eps keeps its far points where they are, so that nothing
+  // moves by more than eps (in each coordinate).
+  std::vector<uint32_t> root(rep.size());
+  for (uint32_t i = 0; i < rep.size(); ++i) root[i] = find(i);
+  for (uint32_t i = 0; i < rep.size(); ++i) {
+    const Vec2 p = idx.points[i], q = idx.points[root[i]];
+    rep[i] = std::abs(p.x - q.x) <= eps && std::abs(p.y - q.y) <= eps ? root[i] : i;
+    st.welded += rep[i] != i;
+  }
   if (st.welded > 0)
     parallel_for(loops.size(), threads, [&](size_t k) {
       Polygon& l = *loops[k];
