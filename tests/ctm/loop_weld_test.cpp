@@ -117,9 +117,10 @@ TEST(LoopWeld, LeavesNoTJunctionAndMovesNothingFartherThanEps) {
           (near(a.first, 0) && near(b.first, 0)) || (near(a.first, n) && near(b.first, n)) ||
           (near(a.second, 0) && near(b.second, 0)) || (near(a.second, n) && near(b.second, n));
       ASSERT_EQ(count, 1) << "round " << round << ": an edge used twice the same way";
-      if (!border)
+      if (!border) {
         ASSERT_EQ(uses.count({b, a}), 1u)
             << "round " << round << ": an edge used from one side only";
+      }
     }
   }
   std::printf("  %zu partitions: %zu vertices inserted, %zu welded\n", configurations, inserted,
