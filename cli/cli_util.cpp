@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "core/aspect.hpp"
 #include "core/error.hpp"
+#include "import/structure.hpp"
 #include "methods/method.hpp"
 
 namespace catoptric::cli {
@@ -33,7 +34,8 @@ void parse_size(const std::string& text, const std::string& option, int& w, int&
 
 void add_format_option(CLI::App* cmd, std::string& format) {
   cmd->add_option("--format", format,
-                  "Input format when the extension does not tell: json (a scene), pdb, cif, xyz, sdf, mol");
+                  std::string("Input format when the extension does not tell: json (a scene), ") +
+                      import::format_names());
 }
 
 void check_aspect(int scene_w, int scene_h, int w, int h, const std::string& option) {

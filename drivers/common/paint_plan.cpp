@@ -43,9 +43,8 @@ class Planner {
       const uint32_t p = uint32_t(painted_as(n));
       return std::tuple(f_.nodes[p].level, p, p != n);
     };
-    std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
-      return key(a) < key(b) || (key(a) == key(b) && a < b);
-    });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
     rank_.resize(order.size());
     for (uint32_t k = 0; k < order.size(); ++k) rank_[order[k]] = k;
     for (uint32_t chain = 0; chain < uses_.size(); ++chain) assign(chain);

@@ -35,10 +35,9 @@ struct PaintShape {
   // in a phong forest, whose other shapes get their nodes' fields.
   bool flat = false;
   // Painter plan with fields: the estimate is painted over its mirror's field with these two
-  // fills instead of in `colour` (common/estimate_blend.hpp). Its shape is then its exact
-  // region: its mirror's field lies beneath all of it (no lip of a neighbour reaches under an
-  // estimate; its mirror draws its boundaries with the others) and the estimates of one
-  // mirror are painted before its reflections.
+  // fills instead of in `colour` (common/estimate_blend.hpp). It is painted right after its
+  // mirror, so its mirror's field lies beneath it; its cell counts as its mirror's for the
+  // boundaries, and its shape takes its mirror's lips and stops.
   bool blend = false;
   EstimateBlend blend_fills;
 };
@@ -62,7 +61,8 @@ struct PaintPlan {
 // forest with colour meshes gets the per-cell plan.
 // `blend_estimates` (with whole fields): limb estimates get blend fills over their mirrors'
 // fields (PaintShape::blend); else they are flat shapes in their colour.
-PaintPlan paint_plan(const forest::Forest& forest, bool whole_fields = false, bool blend_estimates = false);
+PaintPlan paint_plan(const forest::Forest& forest, bool whole_fields = false,
+                     bool blend_estimates = false);
 
 // One line on stderr (--progress): the plan, its lips and stops, or why it is per cell.
 void report_plan(const PaintPlan& plan);

@@ -150,7 +150,7 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     // A blended estimate: its mirror's field over its piece (an output pixel of the build at
     // most) as one linear gradient, each stop blended.
     PaintShape under = sh;
-    under.node = uint32_t(f.nodes.at(sh.node).parent);
+    under.node = f.cell_owner(sh.node);
     std::optional<GradientTile> t = shape_field_tile(f, page, under);
     if (!t) return std::vector<GradientTile>{};
     for (GradientStop& stop : t->stops)
