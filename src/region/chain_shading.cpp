@@ -5,8 +5,8 @@
 
 namespace catoptric {
 
-bool chain_colour(const Scene& scene, const Camera& cam, const std::vector<int>& string, int max_depth, double x,
-                  double y, ChainColour& out) {
+bool chain_colour(const Scene& scene, const Camera& cam, const std::vector<int>& string,
+                  int max_depth, double x, double y, ChainColour& out, Ray* mirror) {
   Ray ray = cam.eye_ray(x, y);
   double weight = 1;
   Rgb total(0.0), last(0.0);
@@ -23,6 +23,7 @@ bool chain_colour(const Scene& scene, const Camera& cam, const std::vector<int>&
     if (k > 0) weight *= s.reflectance;
     ray = {p, m};
   }
+  if (mirror) *mirror = ray;
   const Sphere& s0 = scene.spheres[string[0]];
   out.own = last;
   out.escape = level < max_depth ? weight * s0.reflectance * scene.background : Rgb(0.0);

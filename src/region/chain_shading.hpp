@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "core/ray.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 
@@ -16,8 +17,10 @@ struct ChainColour {
   Rgb escape{0.0};   // product of all reflectances (S0's too) times background, below max_depth
 };
 
-// `string` in string order (S0 first). False where the forced chain misses a sphere.
-bool chain_colour(const Scene& scene, const Camera& camera, const std::vector<int>& string, int max_depth,
-                  double x, double y, ChainColour& out);
+// `string` in string order (S0 first). False where the forced chain misses a sphere. `mirror`,
+// if given, is set to S0's mirror ray: the ray forced_mirror_ray gives (the same operations),
+// so that a caller who needs both follows the chain once.
+bool chain_colour(const Scene& scene, const Camera& camera, const std::vector<int>& string,
+                  int max_depth, double x, double y, ChainColour& out, Ray* mirror = nullptr);
 
 }  // namespace catoptric

@@ -282,8 +282,9 @@ class Builder {
     const Region cell = node.visible.subtract_all(children);
     const bool phong = scene_.shading == Shading::kPhong;
     // Own: what the whole chain adds itself; shown: that plus the escape term.
-    const CellColour flat = [&](Vec2, CellShade& c) { return c = {node.chain_sum, node.chain_sum + node.escape}, true; };
-    const CellColour shade = phong ? chain_cell_colour(scene_, cam_, node.string, depth_) : flat;
+    const CellShading shade =
+        phong ? CellShading::from_chain()
+              : CellShading::flat({node.chain_sum, node.chain_sum + node.escape});
     LimbEstimateOptions eo;
     eo.samples = opt_.estimate_samples;
     eo.settled_change = opt_.estimate_settled_change;

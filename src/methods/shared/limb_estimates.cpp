@@ -2,31 +2,141 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 
+#include "methods/shared/nested_samples.hpp"
 #include "region/chain_shading.hpp"
 #include "region/region_locator.hpp"
 
 namespace catoptric {
 
-CellColour chain_cell_colour(const Scene& scene, const Camera& camera, const std::vector<int>& string,
-                             int max_depth) {
-  return [&scene, camera, &string, max_depth](Vec2 p, CellShade& c) {
-    ChainColour cc;
-    if (!chain_colour(scene, camera, string, max_depth, p.x, p.y, cc)) return false;
-    c = {cc.total - cc.escape, cc.total};
-    return true;
-  };
-}
+namespace {
 
-std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const SampledNode& node, const Region& cell,
-                                         const std::vector<Box2>& leaves, const CellColour& cell_colour,
+// A leaf's samples: their sum, what the cell shows at them, how many count, on an m x m grid.
+struct LeafMeasure {
+  Rgb sum{0.0}, shown{0.0};
+  int count = 0, m = 0;
+};
+
+// Samples the leaves of one node's cell, refining each as LimbEstimateOptions says. The grids
+// are nested (methods/shared/nested_samples.hpp), so a refined leaf keeps the samples it has.
+class LeafSampler {
+ public:
+  LeafSampler(const MirrorSampler& mirrors, const SampledNode& node, const CellShading& shading,
+              const RegionLocator& in_cell, const LimbEstimateOptions& opt)
+      : mirrors_(mirrors),
+        node_(node),
+        shading_(shading),
+        in_cell_(in_cell),
+        opt_(opt),
+        grid_(std::max(1, opt.samples), kMostRefinedSamples),
+        taken_(size_t(grid_.finest()) * size_t(grid_.finest())) {}
+
+  // `cut`: an edge of the cell meets the leaf, so each sample is tested against the cell.
+  LeafMeasure measure(const Box2& leaf, bool cut) {
+    ++leaf_serial_;
+    LeafMeasure r = take(leaf, cut, std::max(1, opt_.samples));
+    // Samples that disagree by more than `refine_spread` (a reflection's edge or a sliver
+    // through the leaf): the mean again from twice as many per side, which halves the error of
+    // an edge's share; again while the spacing is above `min_spacing`, or while the last
+    // doubling moved the leaf's pixel by more than `settled_change` (what it moves is about the
+    // error left: halving an error e moves the mean by e / 2 and leaves e / 2).
+    const double side = std::max(leaf.hi.x - leaf.lo.x, leaf.hi.y - leaf.lo.y);
+    Rgb before(0.0);
+    double before_share = 0;
+    for (int refined = 0; opt_.refine_spread > 0 && r.count > 1; ++refined) {
+      const Rgb spread = hi_ - lo_;
+      if (std::max({spread.x, spread.y, spread.z}) <= opt_.refine_spread) break;
+      if (refined > 0) {
+        if (r.m > kMostRefinedSamples / 2) break;
+        const Rgb moved = r.sum / double(r.count) - before;
+        const double share = std::max(before_share, double(r.count) / (r.m * r.m));
+        const bool settled =
+            !(opt_.settled_change >= 0) ||
+            share * std::max({std::abs(moved.x), std::abs(moved.y), std::abs(moved.z)}) <=
+                opt_.settled_change;
+        if (side / r.m <= opt_.min_spacing && settled) break;
+      }
+      before = r.sum / double(r.count), before_share = double(r.count) / (r.m * r.m);
+      r = take(leaf, cut, 2 * r.m);
+    }
+    return r;
+  }
+
+ private:
+  struct Taken {
+    size_t leaf = SIZE_MAX;  // the serial number of the leaf it was taken in
+    bool valid = false;
+    Rgb colour{0.0}, shown{0.0};
+  };
+
+  // The leaf's samples on the m x m grid; their colours' range per channel in lo_, hi_.
+  LeafMeasure take(const Box2& leaf, bool cut, int m) {
+    LeafMeasure r;
+    r.m = m;
+    lo_ = hi_ = Rgb(0.0);
+    for (int j = 0; j < m; ++j)
+      for (int i = 0; i < m; ++i) {
+        const SamplePoint sp = grid_.point(m, i, j);
+        Taken fresh;
+        Taken& t = sp.cell >= 0 ? taken_[size_t(sp.cell)] : fresh;
+        if (t.leaf != leaf_serial_) {
+          t.leaf = leaf_serial_;
+          const Vec2 p{leaf.lo.x + sp.u * (leaf.hi.x - leaf.lo.x),
+                       leaf.lo.y + sp.v * (leaf.hi.y - leaf.lo.y)};
+          t.valid = sample(p, cut, t.colour, t.shown);
+        }
+        if (!t.valid) continue;
+        lo_ = r.count == 0 ? t.colour : glm::min(lo_, t.colour);
+        hi_ = r.count == 0 ? t.colour : glm::max(hi_, t.colour);
+        r.sum += t.colour, r.shown += t.shown, ++r.count;
+      }
+    return r;
+  }
+
+  // One sample at p: false where it is outside the cell, the chain misses or the mirror ray
+  // goes on into a built child's region; else its colour and what the cell shows there.
+  bool sample(Vec2 p, bool cut, Rgb& colour, Rgb& cell_shows) {
+    if (cut && !in_cell_.contains(p)) return false;
+    Rgb below;
+    CellShade shade = shading_.value;
+    if (shading_.constant) {
+      if (!mirrors_.at(node_.string, node_.level, node_.weight, p, below, &path_)) return false;
+    } else {
+      ChainColour cc;
+      if (!mirrors_.at_with_chain(node_.string, node_.level, node_.weight, p, below, cc, &path_))
+        return false;
+      shade = {cc.total - cc.escape, cc.total};
+    }
+    if (!path_.empty() &&
+        std::find(node_.children.begin(), node_.children.end(), path_[0]) != node_.children.end())
+      return false;  // into a built child's region
+    colour = shade.own + below, cell_shows = shade.shown;
+    return true;
+  }
+
+  const MirrorSampler& mirrors_;
+  const SampledNode& node_;
+  const CellShading& shading_;
+  const RegionLocator& in_cell_;
+  const LimbEstimateOptions& opt_;
+  NestedSampleGrid grid_;
+  std::vector<Taken> taken_;  // by cell of the finest grid
+  size_t leaf_serial_ = 0;
+  std::vector<int> path_;  // the spheres one sample's mirror ray hits, reused
+  Rgb lo_{0.0}, hi_{0.0};
+};
+
+}  // namespace
+
+std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const SampledNode& node,
+                                         const Region& cell, const std::vector<Box2>& leaves,
+                                         const CellShading& shading,
                                          const LimbEstimateOptions& opt) {
   std::vector<LimbEstimate> out;
   if (cell.empty()) return out;
   const BBox2 cb = cell.bbox();
-  const int n = std::max(1, opt.samples);
-  std::vector<int> path;  // the spheres one sample's mirror ray hits, reused
   // The cell cut to tiles of kTile x kTile leaves first, so that each leaf is cut from a small
   // piece instead of the whole cell.
   constexpr int kTile = 8;
@@ -44,65 +154,20 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
   };
   // Which samples lie in the cell: its edges bucketed by rows of leaves.
   const RegionLocator in_cell(cell, leaves.empty() ? 1.0 : leaves.front().hi.y - leaves.front().lo.y);
+  LeafSampler sampler(mirrors, node, shading, in_cell, opt);
   for (const Box2& leaf : leaves) {
     if (leaf.hi.x < cb.x0 || leaf.lo.x > cb.x1 || leaf.hi.y < cb.y0 || leaf.lo.y > cb.y1) continue;
-    Rgb sum(0.0), shown(0.0);
-    int count = 0;
     // A leaf no edge of the cell meets lies wholly inside it or wholly outside: one point tells.
     // (The box widened by a grid step: the leaf's rectangle below has its corners rounded to
     // the grid.)
     const double g = cell.grid().unit;
     const bool cut = in_cell.meets_edges({leaf.lo.x - g, leaf.lo.y - g, leaf.hi.x + g, leaf.hi.y + g});
     if (!cut && !in_cell.contains(leaf.center())) continue;
-    // The leaf's samples on an m x m grid; their colours' range per channel.
-    Rgb lo(0.0), hi(0.0);
-    const auto take = [&](int m) {
-      sum = shown = lo = hi = Rgb(0.0), count = 0;
-      for (int j = 0; j < m; ++j)
-        for (int i = 0; i < m; ++i) {
-          const Vec2 p{leaf.lo.x + (i + 0.5) / m * (leaf.hi.x - leaf.lo.x),
-                       leaf.lo.y + (j + 0.5) / m * (leaf.hi.y - leaf.lo.y)};
-          if (cut && !in_cell.contains(p)) continue;
-          Rgb below;
-          CellShade shade;
-          if (!mirrors.at(node.string, node.level, node.weight, p, below, &path)) continue;
-          if (!path.empty() && std::find(node.children.begin(), node.children.end(), path[0]) != node.children.end())
-            continue;  // into a built child's region
-          if (!cell_colour(p, shade)) continue;
-          const Rgb c = shade.own + below;
-          lo = count == 0 ? c : glm::min(lo, c), hi = count == 0 ? c : glm::max(hi, c);
-          sum += c, shown += shade.shown, ++count;
-        }
-      return m;
-    };
-    int m = take(n);
-    // Samples that disagree by more than `refine_spread` (a reflection's edge or a sliver
-    // through the leaf): the mean again from twice as many per side, which halves the error of
-    // an edge's share; again while the spacing is above `min_spacing`, or while the last
-    // doubling moved the leaf's pixel by more than `settled_change` (what it moves is about the
-    // error left: halving an error e moves the mean by e / 2 and leaves e / 2).
-    const double side = std::max(leaf.hi.x - leaf.lo.x, leaf.hi.y - leaf.lo.y);
-    Rgb before(0.0);
-    double before_share = 0;
-    for (int refined = 0; opt.refine_spread > 0 && count > 1; ++refined) {
-      const Rgb spread = hi - lo;
-      if (std::max({spread.x, spread.y, spread.z}) <= opt.refine_spread) break;
-      if (refined > 0) {
-        if (m > kMostRefinedSamples / 2) break;
-        const Rgb moved = sum / double(count) - before;
-        const double share = std::max(before_share, double(count) / (m * m));
-        const bool settled = !(opt.settled_change >= 0) ||
-                             share * std::max({std::abs(moved.x), std::abs(moved.y), std::abs(moved.z)}) <=
-                                 opt.settled_change;
-        if (side / m <= opt.min_spacing && settled) break;
-      }
-      before = sum / double(count), before_share = double(count) / (m * m);
-      m = take(2 * m);
-    }
-    if (count == 0) continue;
-    const Rgb total = sum / double(count), change = (sum - shown) / double(count);
+    const LeafMeasure r = sampler.measure(leaf, cut);
+    if (r.count == 0) continue;
+    const Rgb total = r.sum / double(r.count), change = (r.sum - r.shown) / double(r.count);
     // What the estimate changes in the leaf's pixel: the change over the leaf's share in the cell.
-    const double share = double(count) / (m * m);
+    const double share = double(r.count) / (r.m * r.m);
     if (share * std::max({std::abs(change.x), std::abs(change.y), std::abs(change.z)}) < opt.min_change) continue;
     // A leaf that no edge of the cell meets, with its samples inside, lies wholly in the cell.
     Region piece = Region::rectangle(cell.grid(), leaf.lo.x, leaf.lo.y, leaf.hi.x, leaf.hi.y);

@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <vector>
 
 #include "contour/reflection_field.hpp"
@@ -69,18 +68,20 @@ struct LimbEstimateOptions {
   double settled_change = kSettledChange;
 };
 
-// The node at an image point: `own`, its chain's own colour there, and `shown`, what its cell
-// shows without estimates (own plus the escape term). Flat: constants; phong: the field along
-// its chain. False where it has no value.
+// What a node's cell shows at an image point without estimates: `own`, its chain's own colour,
+// and `shown`, own plus the escape term.
 struct CellShade {
   Rgb own{0.0}, shown{0.0};
 };
-using CellColour = std::function<bool(Vec2, CellShade&)>;
-
-// What a node's cell shows at a point, from the node's forced chain (region/chain_shading.hpp):
-// own, the chain's own terms; shown, those plus the escape term. Flat or phong.
-CellColour chain_cell_colour(const Scene& scene, const Camera& camera, const std::vector<int>& string,
-                             int max_depth);
+// Where that comes from: the node's chain shaded at each sample (chain_colour; phong, or a
+// caller without the sums), followed once with the sample's mirror ray; or `value` everywhere
+// (a flat node's chain sums).
+struct CellShading {
+  bool constant = false;
+  CellShade value;
+  static CellShading from_chain() { return {}; }
+  static CellShading flat(const CellShade& v) { return {true, v}; }
+};
 
 // The node to sample: its string (S0 first), level and mirror weight, and the spheres of its
 // built children.
@@ -93,8 +94,9 @@ struct SampledNode {
 
 // `mirrors`: the scene's mirror sampler at the build's depth; `cell`: the node's visible region
 // minus its children's; `leaves`: the open leaves of its search.
-std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const SampledNode& node, const Region& cell,
-                                         const std::vector<Box2>& leaves, const CellColour& cell_colour,
+std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const SampledNode& node,
+                                         const Region& cell, const std::vector<Box2>& leaves,
+                                         const CellShading& shading,
                                          const LimbEstimateOptions& options = {});
 
 }  // namespace catoptric

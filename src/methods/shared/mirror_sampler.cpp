@@ -18,6 +18,16 @@ bool MirrorSampler::at(const std::vector<int>& string, int level, double weight,
   return true;
 }
 
+bool MirrorSampler::at_with_chain(const std::vector<int>& string, int level, double weight, Vec2 p,
+                                  Rgb& out, ChainColour& chain, std::vector<int>* path) const {
+  Ray m;
+  if (level >= max_depth_ || !chain_colour(scene_, cam_, string, max_depth_, p.x, p.y, chain, &m))
+    return false;
+  const double k = weight * scene_.spheres[string[0]].reflectance;
+  out = k * beyond_[size_t(max_depth_ - level - 1)].trace(m, nullptr, path, string[0]);
+  return true;
+}
+
 Rgb MirrorSampler::pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid,
                               int i, int j, const Rgb& fallback) const {
   Rgb sum(0.0), c;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "methods/rt/raytrace.hpp"
+#include "region/chain_shading.hpp"
 #include "scene/camera.hpp"
 
 namespace catoptric {
@@ -33,6 +34,10 @@ class MirrorSampler {
   // spheres the mirror ray goes on to hit, nearest first.
   bool at(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out,
           std::vector<int>* path = nullptr) const;
+  // `at`, and the node's chain shaded at p (chain_colour, at the sampler's depth), the chain
+  // followed once for both.
+  bool at_with_chain(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out,
+                     ChainColour& chain, std::vector<int>* path = nullptr) const;
   // The mean of `at` over 4 x 4 points of pixel (i, j) of `grid` (those where the chain
   // exists); `fallback` where it exists at none.
   Rgb pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid, int i,

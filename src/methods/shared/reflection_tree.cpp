@@ -144,7 +144,7 @@ class TreeBuilder {
     eo.samples = opt_.estimate_samples;
     std::vector<LimbEstimate> estimates =
         limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves,
-                       chain_cell_colour(scene_, cam_, node.string, opt_.max_depth), eo);
+                       CellShading::from_chain(), eo);
     for (LimbEstimate& e : estimates) {
       TreeNode n;
       n.string = st.nodes[i].string;

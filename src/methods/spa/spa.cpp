@@ -265,7 +265,7 @@ class Sweep {
     for (const Node* c : built) spheres.push_back(c->string[0]), regions.push_back(&c->visible);
     const Region cell = n.visible.subtract_all(regions);
     return limb_estimates(mirrors_, {n.string, n.level, n.weight, spheres}, cell, leaves,
-                          chain_cell_colour(scene_, cam_, n.string, depth_));
+                          CellShading::from_chain());
   }
 
   // Background plus, from each active node, coverage times its additive colour. Each pixel of
