@@ -26,22 +26,33 @@ struct Use {
 
 class Planner {
  public:
-  Planner(const Forest& f, bool whole_fields, bool blend_estimates)
-      : f_(f), whole_fields_(whole_fields), blend_estimates_(blend_estimates) {}
+  Planner(const Forest& f, bool whole_fields, bool blend_estimates, double device_pixel)
+      : f_(f), whole_fields_(whole_fields), blend_estimates_(blend_estimates),
+        pixel_pieces_(estimates_are_device_pixels(f, device_pixel)) {}
 
   PaintPlan build() {
     std::string why = check_tree();
     if (!why.empty()) return per_cell(why);
     std::vector<uint32_t> order(f_.nodes.size());
     std::iota(order.begin(), order.end(), 0u);
-    // A blended estimate goes right after its mirror, so that what lies beneath it is its
+    // An estimate goes right after its mirror: blended, so that what lies beneath it is its
     // mirror's field, and a later neighbour paints the boundary they share over both (its
-    // shape takes its mirror's lips, shape()). Painted after the whole level, it had painted its
-    // anti-aliased edge over the neighbour's (3AL1 at depth 1: pixels 30/255 dark in rsvg).
+    // shape takes its mirror's lips, shape()); flat, so that it is painted before the shapes
+    // of its mirror's level that come later, whose edges then come over its edge and not under
+    // it. Painted after the whole level, a blended estimate had painted its anti-aliased edge
+    // over the neighbour's (3AL1 at depth 1: pixels 30/255 dark in rsvg), and the flat ones
+    // left rsvg-convert's picture 0.188% over its floor instead of 0.113% (docs/drivers.md).
+    // The blended ones first, so that a flat one's edge comes over theirs.
     blend_ = plan_.phong && blend_estimates_;
+    net_uses();
+    for (uint32_t n = 0; n < f_.nodes.size(); ++n)
+      for (uint32_t a : additive_of_[n])
+        for (const forest::Loop& l : f_.additive[a].boundary)
+          for (const ChainRef& r : l.chains)
+            if (!borders_subtree(int32_t(n), r)) ++plan_.unmatched;
     auto key = [&](uint32_t n) {
-      const uint32_t p = uint32_t(painted_as(n));
-      return std::tuple(f_.nodes[p].level, p, p != n);
+      const uint32_t p = painted_after(n);
+      return std::tuple(f_.nodes[p].level, p, p == n ? 0 : painted_as(n) != int32_t(n) ? 1 : 2);
     };
     std::stable_sort(order.begin(), order.end(),
                      [&](uint32_t a, uint32_t b) { return key(a) < key(b); });
@@ -77,27 +88,15 @@ class Planner {
         if (l.chains.empty()) return "a cell without chain references";
         for (const ChainRef& r : l.chains) uses_.at(r.chain).push_back({i, r.reversed});
       }
-    // A chain used otherwise than once from each side (a degenerate spike where a cell's loop
-    // runs out and back) is left alone: it gets no detour and is not checked.
-    for (std::vector<Use>& u : uses_)
-      if (u.size() > 2 || (u.size() == 2 && u[0].reversed == u[1].reversed)) {
-        u.clear();
-        ++plan_.irregular;
-      }
     additive_of_.assign(f_.nodes.size(), {});
     for (uint32_t i = 0; i < f_.additive.size(); ++i)
       additive_of_.at(f_.additive[i].node).push_back(i);
     colour_.assign(f_.nodes.size(), {});
     std::vector<char> known(f_.nodes.size(), 0);
     const auto contributions = forest::flat_contributions(f_.additive, f_.nodes.size());
-    for (uint32_t n = 0; n < f_.nodes.size(); ++n) {
+    for (uint32_t n = 0; n < f_.nodes.size(); ++n)
       if (const auto c = forest::derived_cell_colour(f_.nodes, f_.background, contributions, n))
         colour_[n] = *c, known[n] = 1;
-      for (uint32_t a : additive_of_[n])
-        for (const forest::Loop& l : f_.additive[a].boundary)
-          for (const ChainRef& r : l.chains)
-            if (!borders_subtree(int32_t(n), r)) ++plan_.unmatched;
-    }
     const bool phong = f_.shading.has_value() && whole_fields_;
     for (const forest::Patch& cell : f_.subdivision) {
       if (!cell.colour.is_constant() && !whole_fields_)
@@ -120,6 +119,37 @@ class Planner {
       }
     }
     return {};
+  }
+
+  // What each chain separates. A cell whose loop runs along a chain and back (a spike, or a
+  // slit the weld closed; methods/ctm/loop_weld.hpp) has no area on either side of it, so the
+  // two uses cancel; so do two opposite uses by cells painted as one shape (a blended estimate
+  // and its mirror, or two of its estimates: the chain lies inside what that shape paints).
+  // What is left is a chain used once (the other side is the page, or cells that split it
+  // elsewhere) or once from each side. A chain used otherwise (overlapping cells) is left
+  // alone: it gets no detour and is not checked.
+  void net_uses() {
+    const auto cancel = [](std::vector<Use>& u, auto same) {
+      for (size_t i = 0; i < u.size(); ++i)
+        for (size_t j = i + 1; j < u.size(); ++j)
+          if (u[i].reversed != u[j].reversed && same(u[i], u[j])) {
+            u.erase(u.begin() + ptrdiff_t(j));
+            u.erase(u.begin() + ptrdiff_t(i));
+            i = size_t(-1);  // again from the start
+            break;
+          }
+    };
+    for (std::vector<Use>& u : uses_) {
+      if (u.size() <= 2 && !(u.size() == 2 && u[0].reversed == u[1].reversed)) continue;
+      cancel(u, [](const Use& a, const Use& b) { return a.cell == b.cell; });
+      cancel(u, [&](const Use& a, const Use& b) {
+        return painted_as(f_.subdivision[a.cell].node) == painted_as(f_.subdivision[b.cell].node);
+      });
+      if (u.size() > 2 || (u.size() == 2 && u[0].reversed == u[1].reversed)) {
+        u.clear();
+        ++plan_.irregular;
+      }
+    }
   }
 
   // Chain reference `r` of node n's additive loop runs with one of its cells inside n's subtree
@@ -150,6 +180,22 @@ class Planner {
     }
     const int32_t n = painted_as(f_.subdivision[owner].node);
     if (other == parent(n)) return;  // a reflection over its mirror: drawn by the reflection alone
+    // A limb estimate painted as its own shape is a piece of one of the build's pixels, often
+    // thinner than a pixel and with its mirror's outline through it. Drawn at that size
+    // (pixel_pieces_): A lip or a stop that ends
+    // inside such a piece ends in a pixel where the piece has an edge against the page or a
+    // neighbour, and there what the lip painted shows through that edge (viewers composite by
+    // coverage): 3AL1 flat-shaded at 512 x 326, 1.79% of the pixels more than 16/255 off when
+    // composited exactly, 0.83% without (0.27% at depth 0; VectorPaintPlan.AFlatProtein*). So
+    // two estimates of one mirror share their side, a pixel's side, with no lip, and the mirror
+    // leaves the whole piece out where the piece draws the outline (around(), not the midline).
+    // Drawn smaller, their sides cross device pixels and the lips are needed (the molecule,
+    // built at 1024 x 640 and drawn at 512 wide: poppler +0.093% over its floor with them,
+    // +0.105% without).
+    const bool own_estimate = f_.is_estimate(uint32_t(n));
+    if (own_estimate && other >= 0 && f_.is_estimate(uint32_t(other)) &&
+        f_.cell_owner(uint32_t(other)) == f_.cell_owner(uint32_t(n)) && pixel_pieces_)
+      return;
     const int32_t top = lowest_common(other, n);
     const bool lipped = other != kBackground && !is_ancestor(other, n);
     if (lipped)
@@ -160,17 +206,55 @@ class Planner {
     // sibling's lip ended on one midline, and where the reflection is thinner than a pixel the
     // two edges conflated through it).
     for (int32_t x = parent(n); x != top && x >= 0; x = parent(x))
-      if (!lipped || rank_[size_t(x)] > rank_[size_t(other)]) replace_[{x, chain}] = {owner, false};
+      if (!lipped || rank_[size_t(x)] > rank_[size_t(other)])
+        replace_[{x, chain}] = {owner, false, pixel_pieces_ && own_estimate && uint32_t(x) == f_.cell_owner(uint32_t(n))};
+  }
+
+  // The way around `cell` from the chain's first point to its last in its stored direction,
+  // along the cell's other sides (so that a shape taking it leaves the whole cell out). Empty
+  // unless the chain is the only side of the cell that borders anything but the cell's mirror
+  // and the mirror's other estimates.
+  std::vector<Bezier> around(uint32_t chain, uint32_t cell) const {
+    const uint32_t mirror = f_.cell_owner(f_.subdivision[cell].node);
+    for (const forest::Loop& l : f_.subdivision[cell].boundary) {
+      const auto at = std::find_if(l.chains.begin(), l.chains.end(), [&](const ChainRef& r) { return r.chain == chain; });
+      if (at == l.chains.end()) continue;
+      std::vector<Bezier> rest;
+      const size_t k0 = size_t(at - l.chains.begin());
+      for (size_t k = 1; k < l.chains.size(); ++k) {
+        const ChainRef& r = l.chains[(k0 + k) % l.chains.size()];
+        if (r.chain == chain) return {};
+        bool inner = !uses_[r.chain].empty();
+        for (const Use& u : uses_[r.chain]) {
+          const uint32_t x = f_.subdivision[u.cell].node;
+          inner = inner && (u.cell == cell || x == mirror || (f_.is_estimate(x) && f_.cell_owner(x) == mirror));
+        }
+        if (!inner) return {};
+        const std::vector<Bezier> part = forest::oriented_chain(f_.chains, r);
+        rest.insert(rest.end(), part.begin(), part.end());
+      }
+      if (rest.empty()) return {};
+      // rest runs from the chain's end (as the cell's loop takes it) back to its start.
+      if (!at->reversed) {
+        std::reverse(rest.begin(), rest.end());
+        for (Bezier& b : rest) std::swap(b.p[0], b.p[3]), std::swap(b.p[1], b.p[2]);
+      }
+      return rest;
+    }
+    return {};
   }
 
   // The node whose shape draws a cell's boundaries: a blended estimate's cell counts as its
   // mirror's, which the estimate is painted over.
   int32_t painted_as(uint32_t node) const { return int32_t(blend_ ? f_.cell_owner(node) : node); }
+  // The node it is painted right after: an estimate's mirror (blended or not), else itself.
+  uint32_t painted_after(uint32_t node) const { return f_.cell_owner(node); }
 
-  const std::vector<Bezier>& detour(uint32_t chain, uint32_t cell) {
-    auto [it, fresh] = detours_.try_emplace({chain, cell});
+  const std::vector<Bezier>& detour(uint32_t chain, uint32_t cell, bool round = false) {
+    auto [it, fresh] = detours_.try_emplace({chain, cell, round});
     if (fresh) {
-      it->second = chain_detour(f_.chains, chain, f_.subdivision[cell]);
+      if (round) it->second = around(chain, cell);
+      if (it->second.empty()) it->second = chain_detour(f_.chains, chain, f_.subdivision[cell]);
       if (it->second.empty()) ++plan_.missing_detours;
     }
     return it->second;
@@ -182,6 +266,7 @@ class Planner {
     s.node = node;
     s.colour = colour_[node];
     s.flat = f_.is_estimate(node);
+    s.paint_level = f_.nodes[painted_after(node)].level;
     if (s.flat && blend_) {
       s.blend = true;
       s.blend_fills = estimate_blend(s.colour, f_.nodes[node].own);
@@ -192,7 +277,7 @@ class Planner {
         for (const ChainRef& r : l.chains) {
           auto it = replace_.find({painted_as(node), r.chain});  // an estimate: its mirror's
           std::vector<Bezier> part =
-              it == replace_.end() ? std::vector<Bezier>{} : detour(r.chain, it->second.cell);
+              it == replace_.end() ? std::vector<Bezier>{} : detour(r.chain, it->second.cell, it->second.around);
           if (!part.empty()) ++(it->second.lip ? plan_.lips : plan_.stops);
           if (part.empty()) {
             part = forest::oriented_chain(f_.chains, r);
@@ -213,6 +298,7 @@ class Planner {
     for (const forest::Patch& cell : f_.subdivision) {
       PaintShape s;
       s.node = cell.node;
+      s.paint_level = f_.nodes[cell.node].level;
       s.colour = cell.colour.constant;
       s.cell = &cell;
       for (const forest::Loop& l : cell.boundary)
@@ -222,8 +308,25 @@ class Planner {
     return p;
   }
 
+  // The limb estimates' pieces are pieces of the build's pixels; most are whole pixels (their
+  // width, taken at the 90th percentile: a curved piece's box is its control points', which may
+  // reach past the pixel). Drawn at that size or a whole number of times larger, their sides are
+  // device pixels' sides, where nothing is anti-aliased, and they need no lips between them.
+  static bool estimates_are_device_pixels(const Forest& f, double device_pixel) {
+    if (!(device_pixel > 0)) return false;
+    std::vector<double> widths;
+    for (const forest::Patch& p : f.subdivision)
+      if (f.is_estimate(p.node)) widths.push_back(p.x_max - p.x_min);
+    if (widths.empty()) return false;
+    const auto at = widths.begin() + ptrdiff_t(widths.size() * 9 / 10);
+    std::nth_element(widths.begin(), at, widths.end());
+    const double ratio = *at / device_pixel, k = std::round(ratio);
+    return k >= 1 && std::abs(ratio - k) <= 0.02 * k;
+  }
+
   const Forest& f_;
   const bool whole_fields_, blend_estimates_;
+  const bool pixel_pieces_;  // estimates_are_device_pixels
   bool blend_ = false;                              // estimates blended over their mirrors' fields
   std::vector<std::vector<Use>> uses_;              // per chain: the cells whose loops use it
   std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
@@ -232,9 +335,10 @@ class Planner {
   struct Detour {
     uint32_t cell;  // the cell the detour runs through
     bool lip;       // reaching under it (else stopping short of the chain)
+    bool around = false;  // stopping short of the whole cell (a mirror before its estimate)
   };
   std::map<std::pair<int32_t, uint32_t>, Detour> replace_;  // (node, chain) -> its replacement
-  std::map<std::pair<uint32_t, uint32_t>, std::vector<Bezier>> detours_;
+  std::map<std::tuple<uint32_t, uint32_t, bool>, std::vector<Bezier>> detours_;
   PaintPlan plan_{true, false, {}, 0, 0, 0, 0, 0, {}};
 };
 
@@ -251,8 +355,8 @@ void report_plan(const PaintPlan& p) {
                  p.why_per_cell.c_str());
 }
 
-PaintPlan paint_plan(const Forest& forest, bool whole_fields, bool blend_estimates) {
-  return Planner(forest, whole_fields, blend_estimates).build();
+PaintPlan paint_plan(const Forest& forest, bool whole_fields, bool blend_estimates, double device_pixel) {
+  return Planner(forest, whole_fields, blend_estimates, device_pixel).build();
 }
 
 }  // namespace catoptric::drivers

@@ -40,6 +40,9 @@ struct PaintShape {
   // boundaries, and its shape takes its mirror's lips and stops.
   bool blend = false;
   EstimateBlend blend_fills;
+  // Painter plan: the level among whose shapes it is painted (a limb estimate with fields: its
+  // mirror's, right after the mirror; else its node's).
+  uint32_t paint_level = 0;
 };
 
 struct PaintPlan {
@@ -61,8 +64,12 @@ struct PaintPlan {
 // forest with colour meshes gets the per-cell plan.
 // `blend_estimates` (with whole fields): limb estimates get blend fills over their mirrors'
 // fields (PaintShape::blend); else they are flat shapes in their colour.
+// `device_pixel`: the side of a device pixel in image-plane units (1 / the page's scale), or 0
+// when not known: where the limb estimates' pieces are whole device pixels, they get no lips
+// between them and their mirrors leave them out whole (docs/drivers.md, "Lips through
+// estimate pieces").
 PaintPlan paint_plan(const forest::Forest& forest, bool whole_fields = false,
-                     bool blend_estimates = false);
+                     bool blend_estimates = false, double device_pixel = 0);
 
 // One line on stderr (--progress): the plan, its lips and stops, or why it is per cell.
 void report_plan(const PaintPlan& plan);

@@ -63,27 +63,26 @@ std::string svg_head(const forest::Forest& f, const VectorPage& page,
   return s;
 }
 
-// The level whose group a shape goes in: a blended estimate's is its mirror's, after which the
-// plan paints it (paint_plan.hpp).
-uint32_t paint_level(const forest::Forest& f, const PaintShape& shape) {
-  return f.nodes.at(shape.blend ? f.cell_owner(shape.node) : shape.node).level;
-}
+// The level whose group a shape goes in: an estimate the plan paints right after its mirror
+// goes in its mirror's (PaintShape::paint_level).
+uint32_t paint_level(const forest::Forest&, const PaintShape& shape) { return shape.paint_level; }
 
 // The shapes in painter's order (common/paint_plan.hpp), or in outlines mode every cell's
 // boundary; `fields` is set when phong shapes are painted with their nodes' whole fields.
-std::vector<PaintShape> svg_shapes(const forest::Forest& f, const DriverOptions& options,
-                                   bool& fields) {
+std::vector<PaintShape> svg_shapes(const forest::Forest& f, const VectorPage& page,
+                                   const DriverOptions& options, bool& fields) {
   std::vector<PaintShape> shapes;
   fields = false;
   if (options.outlines) {
     for (const forest::Patch& cell : f.subdivision) {
       PaintShape o;
       o.node = cell.node;
+      o.paint_level = f.nodes.at(cell.node).level;
       for (const forest::Loop& l : cell.boundary) o.loops.push_back(l.segments);
       shapes.push_back(std::move(o));
     }
   } else {
-    PaintPlan plan = paint_plan(f, f.shading.has_value(), !options.flat_estimates);
+    PaintPlan plan = paint_plan(f, f.shading.has_value(), !options.flat_estimates, 1 / page.scale);
     if (options.progress) report_plan(plan);
     shapes = std::move(plan.shapes);
     fields = plan.phong;
@@ -137,7 +136,7 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   const double tol = path_tolerance(f, page, kSvgPathFloor);
   // The painter's plan grouped by level (one <g> per level).
   bool fields = false;
-  const std::vector<PaintShape> shapes = svg_shapes(f, options, fields);
+  const std::vector<PaintShape> shapes = svg_shapes(f, page, options, fields);
   FieldStats stats;
   std::set<std::string> used = {"picture", "background"};
   // The phong shapes' tiles, fitted on the worker threads.

@@ -100,10 +100,24 @@ inline raster::DeviceMap device_map(const forest::Forest& f, int width, int heig
 }
 }  // namespace detail
 
-inline std::vector<double> reference_raster(const forest::Forest& f, int width, int height) {
+// As the drivers map the image plane onto W x H: [-w, w] onto the width and [-h, h] onto the
+// height (a size of nearly the scene's aspect stretched by under a pixel), so that the pixels of
+// a forest built for W x H (fit_to_output) are the device's.
+inline raster::DeviceMap drawn_device_map(const forest::Forest& f, int width, int height) {
+  raster::DeviceMap m;
+  m.scale = width / (2 * f.camera.half_width);
+  m.y_stretch = (height / (2 * f.camera.half_height)) / m.scale;
+  m.ox = width / 2.0;
+  m.oy = height / 2.0;
+  return m;
+}
+
+// `map`: detail::device_map unless given.
+inline std::vector<double> reference_raster(const forest::Forest& f, int width, int height,
+                                            const raster::DeviceMap* given = nullptr) {
   raster::BandRaster band(width, height);
   band.begin(0, height);
-  const raster::DeviceMap map = detail::device_map(f, width, height);
+  const raster::DeviceMap map = given ? *given : detail::device_map(f, width, height);
   for (const forest::Patch& p : f.subdivision) band.add_patch(p, map);
   std::vector<double> rgb;
   band.resolve(f.background, rgb);
