@@ -182,10 +182,9 @@ class Planner {
     if (other == parent(n)) return;  // a reflection over its mirror: drawn by the reflection alone
     // A limb estimate painted as its own shape is a piece of one of the build's pixels, often
     // thinner than a pixel and with its mirror's outline through it. Drawn at that size
-    // (pixel_pieces_): A lip or a stop that ends
-    // inside such a piece ends in a pixel where the piece has an edge against the page or a
-    // neighbour, and there what the lip painted shows through that edge (viewers composite by
-    // coverage): 3AL1 flat-shaded at 512 x 326, 1.79% of the pixels more than 16/255 off when
+    // (pixel_pieces_), a lip or a stop that ends inside such a piece ends in a pixel where the
+    // piece has an edge against the page or a neighbour, and there what the lip painted shows
+    // through that edge (viewers composite by coverage): 3AL1 flat-shaded at 512 x 326, 1.79% of the pixels more than 16/255 off when
     // composited exactly, 0.83% without (0.27% at depth 0; VectorPaintPlan.AFlatProtein*). So
     // two estimates of one mirror share their side, a pixel's side, with no lip, and the mirror
     // leaves the whole piece out where the piece draws the outline (around(), not the midline).
