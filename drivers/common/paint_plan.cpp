@@ -27,7 +27,9 @@ struct Use {
 class Planner {
  public:
   Planner(const Forest& f, bool whole_fields, bool blend_estimates, double device_pixel)
-      : f_(f), whole_fields_(whole_fields), blend_estimates_(blend_estimates),
+      : f_(f),
+        whole_fields_(whole_fields),
+        blend_estimates_(blend_estimates),
         pixel_pieces_(estimates_are_device_pixels(f, device_pixel)) {}
 
   PaintPlan build() {
@@ -184,13 +186,13 @@ class Planner {
     // thinner than a pixel and with its mirror's outline through it. Drawn at that size
     // (pixel_pieces_), a lip or a stop that ends inside such a piece ends in a pixel where the
     // piece has an edge against the page or a neighbour, and there what the lip painted shows
-    // through that edge (viewers composite by coverage): 3AL1 flat-shaded at 512 x 326, 1.79% of the pixels more than 16/255 off when
-    // composited exactly, 0.83% without (0.27% at depth 0; VectorPaintPlan.AFlatProtein*). So
-    // two estimates of one mirror share their side, a pixel's side, with no lip, and the mirror
-    // leaves the whole piece out where the piece draws the outline (around(), not the midline).
-    // Drawn smaller, their sides cross device pixels and the lips are needed (the molecule,
-    // built at 1024 x 640 and drawn at 512 wide: poppler +0.093% over its floor with them,
-    // +0.105% without).
+    // through that edge (viewers composite by coverage): 3AL1 flat-shaded at 512 x 326, 1.79% of
+    // the pixels more than 16/255 off when composited exactly, 0.83% without (0.27% at depth 0;
+    // VectorPaintPlan.AFlatProtein*). So two estimates of one mirror share their side, a pixel's
+    // side, with no lip, and the mirror leaves the whole piece out where the piece draws the
+    // outline (around(), not the midline). Drawn smaller, their sides cross device pixels and the
+    // lips are needed (the molecule, built at 1024 x 640 and drawn at 512 wide: poppler +0.093%
+    // over its floor with them, +0.105% without).
     const bool own_estimate = f_.is_estimate(uint32_t(n));
     if (own_estimate && other >= 0 && f_.is_estimate(uint32_t(other)) &&
         f_.cell_owner(uint32_t(other)) == f_.cell_owner(uint32_t(n)) && pixel_pieces_)
@@ -206,7 +208,9 @@ class Planner {
     // two edges conflated through it).
     for (int32_t x = parent(n); x != top && x >= 0; x = parent(x))
       if (!lipped || rank_[size_t(x)] > rank_[size_t(other)])
-        replace_[{x, chain}] = {owner, false, pixel_pieces_ && own_estimate && uint32_t(x) == f_.cell_owner(uint32_t(n))};
+        replace_[{x, chain}] = {
+            owner, false,
+            pixel_pieces_ && own_estimate && uint32_t(x) == f_.cell_owner(uint32_t(n))};
   }
 
   // The way around `cell` from the chain's first point to its last in its stored direction,
@@ -216,7 +220,8 @@ class Planner {
   std::vector<Bezier> around(uint32_t chain, uint32_t cell) const {
     const uint32_t mirror = f_.cell_owner(f_.subdivision[cell].node);
     for (const forest::Loop& l : f_.subdivision[cell].boundary) {
-      const auto at = std::find_if(l.chains.begin(), l.chains.end(), [&](const ChainRef& r) { return r.chain == chain; });
+      const auto at = std::find_if(l.chains.begin(), l.chains.end(),
+                                   [&](const ChainRef& r) { return r.chain == chain; });
       if (at == l.chains.end()) continue;
       std::vector<Bezier> rest;
       const size_t k0 = size_t(at - l.chains.begin());
@@ -226,7 +231,8 @@ class Planner {
         bool inner = !uses_[r.chain].empty();
         for (const Use& u : uses_[r.chain]) {
           const uint32_t x = f_.subdivision[u.cell].node;
-          inner = inner && (u.cell == cell || x == mirror || (f_.is_estimate(x) && f_.cell_owner(x) == mirror));
+          inner = inner && (u.cell == cell || x == mirror ||
+                            (f_.is_estimate(x) && f_.cell_owner(x) == mirror));
         }
         if (!inner) return {};
         const std::vector<Bezier> part = forest::oriented_chain(f_.chains, r);
@@ -275,8 +281,9 @@ class Planner {
         std::vector<Bezier> loop;
         for (const ChainRef& r : l.chains) {
           auto it = replace_.find({painted_as(node), r.chain});  // an estimate: its mirror's
-          std::vector<Bezier> part =
-              it == replace_.end() ? std::vector<Bezier>{} : detour(r.chain, it->second.cell, it->second.around);
+          std::vector<Bezier> part = it == replace_.end()
+                                         ? std::vector<Bezier>{}
+                                         : detour(r.chain, it->second.cell, it->second.around);
           if (!part.empty()) ++(it->second.lip ? plan_.lips : plan_.stops);
           if (part.empty()) {
             part = forest::oriented_chain(f_.chains, r);
@@ -325,7 +332,7 @@ class Planner {
 
   const Forest& f_;
   const bool whole_fields_, blend_estimates_;
-  const bool pixel_pieces_;  // estimates_are_device_pixels
+  const bool pixel_pieces_;                         // estimates_are_device_pixels
   bool blend_ = false;                              // estimates blended over their mirrors' fields
   std::vector<std::vector<Use>> uses_;              // per chain: the cells whose loops use it
   std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
@@ -354,7 +361,8 @@ void report_plan(const PaintPlan& p) {
                  p.why_per_cell.c_str());
 }
 
-PaintPlan paint_plan(const Forest& forest, bool whole_fields, bool blend_estimates, double device_pixel) {
+PaintPlan paint_plan(const Forest& forest, bool whole_fields, bool blend_estimates,
+                     double device_pixel) {
   return Planner(forest, whole_fields, blend_estimates, device_pixel).build();
 }
 

@@ -65,7 +65,9 @@ std::string svg_head(const forest::Forest& f, const VectorPage& page,
 
 // The level whose group a shape goes in: an estimate the plan paints right after its mirror
 // goes in its mirror's (PaintShape::paint_level).
-uint32_t paint_level(const forest::Forest&, const PaintShape& shape) { return shape.paint_level; }
+uint32_t paint_level(const forest::Forest&, const PaintShape& shape) {
+  return shape.paint_level;
+}
 
 // The shapes in painter's order (common/paint_plan.hpp), or in outlines mode every cell's
 // boundary; `fields` is set when phong shapes are painted with their nodes' whole fields.

@@ -9,9 +9,9 @@
 #include <cmath>
 
 #include "common/paint_plan.hpp"
+#include "drivers_vector/vector_test_support.hpp"
 #include "forest/file/forest_file.hpp"
 #include "import/scene_or_structure.hpp"
-#include "drivers_vector/vector_test_support.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
 #include "scene/scene_load.hpp"
@@ -153,12 +153,16 @@ TEST(VectorPaintPlan, AFlatProteinComposedOverItIsNearlyTheExactPicture) {
     o0.max_depth = depth;
     const forest::Forest f0 = ctm_to_forest(s, ctm_build(s, o0));
     const drivers::PaintPlan p0 = drivers::paint_plan(f0, false, false, 1 / map.scale);
-    std::printf("  3al1 depth %d: painter %.4f %%\n", depth, 100 * share_off(composite(f0, p0.shapes, w, h, &map), reference_raster(f0, w, h, &map)));
+    std::printf(
+        "  3al1 depth %d: painter %.4f %%\n", depth,
+        100 * share_off(composite(f0, p0.shapes, w, h, &map), reference_raster(f0, w, h, &map)));
   }
   std::printf("  3al1, flat: with lips between the pieces %.4f %%\n", 100 * with_lips);
-  std::printf("  3al1, flat: painter's plan %.4f %% of pixels > 16/255 off (%zu lips, %zu stops, %zu irregular), "
-              "cells one by one %.3f %%\n",
-              100 * painter, plan.lips, plan.stops, plan.irregular, 100 * per_cell);
+  std::printf(
+      "  3al1, flat: painter's plan %.4f %% of pixels > 16/255 off (%zu lips, %zu stops, %zu "
+      "irregular), "
+      "cells one by one %.3f %%\n",
+      100 * painter, plan.lips, plan.stops, plan.irregular, 100 * per_cell);
   // Measured 0.83 % (1.79 % with lips and stops through the estimates, before 2026-12-25),
   // against 0.27 % at depth 0, where what is left is outlines a fraction of a pixel apart with
   // the page between, which no order can draw once (each is anti-aliased against the page).
