@@ -63,12 +63,6 @@ std::string svg_head(const forest::Forest& f, const VectorPage& page,
   return s;
 }
 
-// The level whose group a shape goes in: an estimate the plan paints right after its mirror
-// goes in its mirror's (PaintShape::paint_level).
-uint32_t paint_level(const forest::Forest&, const PaintShape& shape) {
-  return shape.paint_level;
-}
-
 // The shapes in painter's order (common/paint_plan.hpp), or in outlines mode every cell's
 // boundary; `fields` is set when phong shapes are painted with their nodes' whole fields.
 std::vector<PaintShape> svg_shapes(const forest::Forest& f, const VectorPage& page,
@@ -90,7 +84,7 @@ std::vector<PaintShape> svg_shapes(const forest::Forest& f, const VectorPage& pa
     fields = plan.phong;
   }
   std::stable_sort(shapes.begin(), shapes.end(), [&](const PaintShape& a, const PaintShape& b) {
-    return paint_level(f, a) < paint_level(f, b);
+    return a.paint_level < b.paint_level;
   });
   return shapes;
 }
@@ -160,8 +154,9 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   });
   for (size_t i = 0; i < shapes.size(); ++i) {
     const PaintShape& shape = shapes[i];
-    const uint32_t level = paint_level(f, shape);
-    if (i == 0 || paint_level(f, shapes[i - 1]) != level)
+    // One group per paint level (an estimate goes in its mirror's, PaintShape::paint_level).
+    const uint32_t level = shape.paint_level;
+    if (i == 0 || shapes[i - 1].paint_level != level)
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
     if (is_field(shape) && shape.blend) {
@@ -176,7 +171,7 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       append_cell_pieces(s, f, page, *shape.cell, id, path_data(page, shape.loops, flatness, tol),
                          used);
     }
-    if (i + 1 == shapes.size() || paint_level(f, shapes[i + 1]) != level) s += "</g>\n";
+    if (i + 1 == shapes.size() || shapes[i + 1].paint_level != level) s += "</g>\n";
     if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();
   }
   s += "</g>\n</svg>\n";

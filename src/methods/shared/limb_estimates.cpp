@@ -36,7 +36,7 @@ class LeafSampler {
   // `cut`: an edge of the cell meets the leaf, so each sample is tested against the cell.
   LeafMeasure measure(const Box2& leaf, bool cut) {
     ++leaf_serial_;
-    LeafMeasure r = take(leaf, cut, std::max(1, opt_.samples));
+    LeafMeasure r = take(leaf, cut, grid_.coarsest());
     // Samples that disagree by more than `refine_spread` (a reflection's edge or a sliver
     // through the leaf): the mean again from twice as many per side, which halves the error of
     // an edge's share; again while the spacing is above `min_spacing`, or while the last

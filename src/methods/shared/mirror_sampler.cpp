@@ -13,8 +13,7 @@ bool MirrorSampler::at(const std::vector<int>& string, int level, double weight,
                        std::vector<int>* path) const {
   Ray m;
   if (level >= max_depth_ || !forced_mirror_ray(scene_, cam_, string, p, m)) return false;
-  const double k = weight * scene_.spheres[string[0]].reflectance;
-  out = k * beyond_[size_t(max_depth_ - level - 1)].trace(m, nullptr, path, string[0]);
+  out = reflected(string, level, weight, m, path);
   return true;
 }
 
@@ -23,9 +22,14 @@ bool MirrorSampler::at_with_chain(const std::vector<int>& string, int level, dou
   Ray m;
   if (level >= max_depth_ || !chain_colour(scene_, cam_, string, max_depth_, p.x, p.y, chain, &m))
     return false;
-  const double k = weight * scene_.spheres[string[0]].reflectance;
-  out = k * beyond_[size_t(max_depth_ - level - 1)].trace(m, nullptr, path, string[0]);
+  out = reflected(string, level, weight, m, path);
   return true;
+}
+
+Rgb MirrorSampler::reflected(const std::vector<int>& string, int level, double weight,
+                             const Ray& mirror, std::vector<int>* path) const {
+  const double k = weight * scene_.spheres[string[0]].reflectance;
+  return k * beyond_[size_t(max_depth_ - level - 1)].trace(mirror, nullptr, path, string[0]);
 }
 
 Rgb MirrorSampler::pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid,

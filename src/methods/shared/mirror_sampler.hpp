@@ -44,6 +44,10 @@ class MirrorSampler {
                  int j, const Rgb& fallback) const;
 
  private:
+  // Weight K(S0) times the ray tracer's colour along S0's mirror ray, with the levels left.
+  Rgb reflected(const std::vector<int>& string, int level, double weight, const Ray& mirror,
+                std::vector<int>* path) const;
+
   const Scene& scene_;
   Camera cam_;
   int max_depth_;

@@ -31,6 +31,7 @@ class NestedSampleGrid {
     while (finest_ <= most / 2) finest_ *= 2;
     nested_ = coarsest_ % 2 == 0;
   }
+  int coarsest() const { return coarsest_; }
   int finest() const { return finest_; }
   bool nested() const { return nested_; }
 
