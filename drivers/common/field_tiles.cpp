@@ -293,6 +293,24 @@ std::optional<GradientTile> shape_field_tile(const forest::Forest& f, const Vect
   return out.front();
 }
 
+std::optional<Colour> tile_mean_over_shape(const GradientTile& tile, const VectorPage& page,
+                                           const PaintShape& shape) {
+  forest::Forest none;  // the mask needs no field
+  const ShapeField sf = shape_field(none, page, shape);
+  if (sf.empty) return std::nullopt;
+  const TileMask& m = sf.mask;
+  double sum[3] = {0, 0, 0}, weight = 0;
+  for (int j = 0; j < m.h; ++j)
+    for (int i = 0; i < m.w; ++i) {
+      const double c = m.coverage[size_t(j) * m.w + i];
+      if (c <= 0) continue;
+      const Colour t = tile_colour(tile, m.x0 + i + 0.5, m.y0 + j + 0.5);
+      sum[0] += c * t.r, sum[1] += c * t.g, sum[2] += c * t.b, weight += c;
+    }
+  if (!(weight > 0)) return std::nullopt;
+  return Colour{sum[0] / weight, sum[1] / weight, sum[2] / weight};
+}
+
 std::vector<GradientTile> shape_fast_cells(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,
                                            double range) {
   const ShapeField sf = shape_field(f, page, shape);

@@ -79,6 +79,12 @@ std::vector<GradientTile> fast_cells(const std::function<forest::Colour(double, 
 std::optional<GradientTile> shape_field_tile(const forest::Forest& forest, const VectorPage& page,
                                             const PaintShape& shape, int max_stops = 2);
 
+// The mean of `tile`'s colour over `shape` as a viewer shows it at the page's size: the tile at
+// the centre of each device unit, weighted by the shape's coverage of the unit (the exact
+// rasteriser's); nullopt for a shape that covers nothing.
+std::optional<forest::Colour> tile_mean_over_shape(const GradientTile& tile, const VectorPage& page,
+                                                   const PaintShape& shape);
+
 // A painter's shape's fast cells, in shape_field_tiles' frame and with its mask.
 std::vector<GradientTile> shape_fast_cells(const forest::Forest& forest, const VectorPage& page,
                                            const PaintShape& shape, double range);

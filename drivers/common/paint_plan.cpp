@@ -26,11 +26,11 @@ struct Use {
 
 class Planner {
  public:
-  Planner(const Forest& f, bool whole_fields, bool blend_estimates, double device_pixel)
+  Planner(const Forest& f, bool whole_fields, EstimatePaint estimates, double device_pixel)
       : f_(f),
         whole_fields_(whole_fields),
-        blend_estimates_(blend_estimates),
-        pixel_pieces_(estimates_are_device_pixels(f, device_pixel)) {}
+        pixel_pieces_(estimate_pixel_ratio(f, device_pixel) >= 1),
+        estimates_(estimates) {}
 
   PaintPlan build() {
     std::string why = check_tree();
@@ -45,7 +45,9 @@ class Planner {
     // over the neighbour's (3AL1 at depth 1: pixels 30/255 dark in rsvg), and the flat ones
     // left rsvg-convert's picture 0.188% over its floor instead of 0.113% (docs/drivers.md).
     // The blended ones first, so that a flat one's edge comes over theirs.
-    blend_ = plan_.phong && blend_estimates_;
+    blend_fills_ = plan_.phong && estimates_ != EstimatePaint::kFlat;
+    blend_ = blend_fills_ && (estimates_ == EstimatePaint::kOverMirror || !pixel_pieces_);
+    plan_.estimates_over_mirror = blend_;
     net_uses();
     for (uint32_t n = 0; n < f_.nodes.size(); ++n)
       for (uint32_t a : additive_of_[n])
@@ -272,7 +274,7 @@ class Planner {
     s.colour = colour_[node];
     s.flat = f_.is_estimate(node);
     s.paint_level = f_.nodes[painted_after(node)].level;
-    if (s.flat && blend_) {
+    if (s.flat && blend_fills_) {
       s.blend = true;
       s.blend_fills = estimate_blend(s.colour, f_.nodes[node].own);
     }
@@ -314,26 +316,12 @@ class Planner {
     return p;
   }
 
-  // The limb estimates' pieces are pieces of the build's pixels; most are whole pixels (their
-  // width, taken at the 90th percentile: a curved piece's box is its control points', which may
-  // reach past the pixel). Drawn at that size or a whole number of times larger, their sides are
-  // device pixels' sides, where nothing is anti-aliased, and they need no lips between them.
-  static bool estimates_are_device_pixels(const Forest& f, double device_pixel) {
-    if (!(device_pixel > 0)) return false;
-    std::vector<double> widths;
-    for (const forest::Patch& p : f.subdivision)
-      if (f.is_estimate(p.node)) widths.push_back(p.x_max - p.x_min);
-    if (widths.empty()) return false;
-    const auto at = widths.begin() + ptrdiff_t(widths.size() * 9 / 10);
-    std::nth_element(widths.begin(), at, widths.end());
-    const double ratio = *at / device_pixel, k = std::round(ratio);
-    return k >= 1 && std::abs(ratio - k) <= 0.02 * k;
-  }
-
   const Forest& f_;
-  const bool whole_fields_, blend_estimates_;
-  const bool pixel_pieces_;                         // estimates_are_device_pixels
-  bool blend_ = false;                              // estimates blended over their mirrors' fields
+  const bool whole_fields_;
+  const bool pixel_pieces_;  // the pieces are whole device pixels
+  const EstimatePaint estimates_;
+  bool blend_fills_ = false;                        // estimates get blend fills
+  bool blend_ = false;                              // painted over their mirrors' shapes
   std::vector<std::vector<Use>> uses_;              // per chain: the cells whose loops use it
   std::vector<std::vector<uint32_t>> additive_of_;  // per node: its additive patches
   std::vector<forest::Colour> colour_;              // per node: its cells' colour
@@ -345,7 +333,11 @@ class Planner {
   };
   std::map<std::pair<int32_t, uint32_t>, Detour> replace_;  // (node, chain) -> its replacement
   std::map<std::tuple<uint32_t, uint32_t, bool>, std::vector<Bezier>> detours_;
-  PaintPlan plan_{true, false, {}, 0, 0, 0, 0, 0, {}};
+  PaintPlan plan_ = [] {
+    PaintPlan p;
+    p.painter = true;
+    return p;
+  }();
 };
 
 }  // namespace
@@ -354,16 +346,33 @@ void report_plan(const PaintPlan& p) {
   if (p.painter)
     std::fprintf(stderr,
                  "paint plan: %zu shapes in painter's order, %zu lips, %zu stops, %zu chains "
-                 "without a detour, %zu irregular chains, %zu additive chains not on a cell\n",
-                 p.shapes.size(), p.lips, p.stops, p.missing_detours, p.irregular, p.unmatched);
+                 "without a detour, %zu irregular chains, %zu additive chains not on a cell%s\n",
+                 p.shapes.size(), p.lips, p.stops, p.missing_detours, p.irregular, p.unmatched,
+                 p.estimates_over_mirror ? ", limb estimates over their mirrors" : "");
   else
     std::fprintf(stderr, "paint plan: %zu cells one by one (%s)\n", p.shapes.size(),
                  p.why_per_cell.c_str());
 }
 
-PaintPlan paint_plan(const Forest& forest, bool whole_fields, bool blend_estimates,
+// The limb estimates' pieces are pieces of the build's pixels; most are whole pixels (their
+// width, taken at the 90th percentile: a curved piece's box is its control points', which may
+// reach past the pixel). Drawn at that size or a whole number of times larger, their sides are
+// device pixels' sides, where nothing is anti-aliased, and they need no lips between them.
+int estimate_pixel_ratio(const Forest& f, double device_pixel) {
+  if (!(device_pixel > 0)) return 0;
+  std::vector<double> widths;
+  for (const forest::Patch& p : f.subdivision)
+    if (f.is_estimate(p.node)) widths.push_back(p.x_max - p.x_min);
+  if (widths.empty()) return 0;
+  const auto at = widths.begin() + ptrdiff_t(widths.size() * 9 / 10);
+  std::nth_element(widths.begin(), at, widths.end());
+  const double ratio = *at / device_pixel, k = std::round(ratio);
+  return k >= 1 && std::abs(ratio - k) <= 0.02 * k ? int(k) : 0;
+}
+
+PaintPlan paint_plan(const Forest& forest, bool whole_fields, EstimatePaint estimates,
                      double device_pixel) {
-  return Planner(forest, whole_fields, blend_estimates, device_pixel).build();
+  return Planner(forest, whole_fields, estimates, device_pixel).build();
 }
 
 }  // namespace catoptric::drivers

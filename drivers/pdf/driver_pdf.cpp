@@ -228,8 +228,9 @@ void fill_blended(cairo_t* cr, const EstimateBlend& b) {
 void draw_plan(cairo_t* cr, const forest::Forest& f, const VectorPage& page,
                const DriverOptions& options, std::vector<FieldFill>& fills) {
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_WINDING);
-  const PaintPlan plan =
-      paint_plan(f, f.shading.has_value(), !options.flat_estimates, 1 / page.scale);
+  const PaintPlan plan = paint_plan(
+      f, f.shading.has_value(),
+      options.flat_estimates ? EstimatePaint::kFlat : EstimatePaint::kOverMirror, 1 / page.scale);
   const double tol = path_tolerance(f, page, kPathFloor);
   if (options.progress) report_plan(plan);
   // The small phong shapes' gradients and the others' fast cells, found on the worker threads.

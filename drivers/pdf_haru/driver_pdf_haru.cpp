@@ -168,8 +168,9 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
     const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
     // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
     // anti-aliased once.
-    const PaintPlan plan =
-        paint_plan(f, f.shading.has_value(), !options.flat_estimates, 1 / vp.scale);
+    const PaintPlan plan = paint_plan(
+        f, f.shading.has_value(),
+        options.flat_estimates ? EstimatePaint::kFlat : EstimatePaint::kOverMirror, 1 / vp.scale);
     if (options.progress) report_plan(plan);
     TileOptions flat;
     flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;

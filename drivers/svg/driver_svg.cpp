@@ -78,7 +78,12 @@ std::vector<PaintShape> svg_shapes(const forest::Forest& f, const VectorPage& pa
       shapes.push_back(std::move(o));
     }
   } else {
-    PaintPlan plan = paint_plan(f, f.shading.has_value(), !options.flat_estimates, 1 / page.scale);
+    // A blended estimate is its mirror's field over its piece with the blend applied: opaque,
+    // so where its pieces are device pixels it is laid out as a shape of its own, like a flat
+    // one, and its mirror's edge is not painted under its own (common/paint_plan.hpp).
+    PaintPlan plan = paint_plan(
+        f, f.shading.has_value(),
+        options.flat_estimates ? EstimatePaint::kFlat : EstimatePaint::kOpaque, 1 / page.scale);
     if (options.progress) report_plan(plan);
     shapes = std::move(plan.shapes);
     fields = plan.phong;
@@ -150,6 +155,16 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     if (!t) return std::vector<GradientTile>{};
     for (GradientStop& stop : t->stops)
       stop.colour = apply_estimate_blend(sh.blend_fills, stop.colour);
+    // Shifted so that its mean over the piece, as a viewer shows it at this size, is the
+    // estimate's measured mean: the fit and the field's curvature within the piece (a highlight)
+    // moved it off, and drawn at the build's size each piece is one pixel of that mean.
+    if (const std::optional<forest::Colour> mean = tile_mean_over_shape(*t, page, sh)) {
+      const forest::Colour d{sh.colour.r - mean->r, sh.colour.g - mean->g, sh.colour.b - mean->b};
+      for (GradientStop& stop : t->stops)
+        stop.colour = {std::clamp(stop.colour.r + d.r, 0.0, 1.0),
+                       std::clamp(stop.colour.g + d.g, 0.0, 1.0),
+                       std::clamp(stop.colour.b + d.b, 0.0, 1.0)};
+    }
     return std::vector<GradientTile>{*t};
   });
   for (size_t i = 0; i < shapes.size(); ++i) {

@@ -70,7 +70,7 @@ forest::Forest small_protein_forest(int width, int height) {
 // outside its mirror's outline (PaintPlan::unmatched).
 TEST(EstimateBlend, NothingButTheMirrorLiesBeneathAnEstimate) {
   const forest::Forest f = small_protein_forest(200, 128);
-  const drivers::PaintPlan plan = drivers::paint_plan(f, true, true);
+  const drivers::PaintPlan plan = drivers::paint_plan(f, true, drivers::EstimatePaint::kOverMirror);
   ASSERT_TRUE(plan.painter && plan.phong) << plan.why_per_cell;
   const int w = 800, h = 512;  // four device pixels to each of the build's
   const raster::DeviceMap map = detail::device_map(f, w, h);
@@ -114,14 +114,55 @@ TEST(EstimateBlend, NothingButTheMirrorLiesBeneathAnEstimate) {
       estimates, checked, short_of, least);
   EXPECT_GT(estimates, 500u);
   EXPECT_GT(checked, 5000u);
-  // Measured: 12 of 20 190, the least 0.910 (the rest the page, through the sliver). With the
+  // Measured: 12 of 20 190, the least 0.910 (the rest the page, through the sliver); 0 of 20 855,
+  // the least 0.995, on 2026-12-25. With the
   // neighbours' lips reaching under the estimates, as under any other shape: 182 of 26 135, the
   // least 0.107.
   EXPECT_LE(double(short_of), 1e-3 * double(checked));
   EXPECT_GE(least, 0.9);
   // Flat estimates (--flat-estimates) are ordinary shapes of the plan, as before.
-  for (const drivers::PaintShape& s : drivers::paint_plan(f, true, false).shapes)
+  for (const drivers::PaintShape& s :
+       drivers::paint_plan(f, true, drivers::EstimatePaint::kFlat).shapes)
     EXPECT_FALSE(s.blend);
+}
+
+// EstimatePaint::kOpaque (the svg driver's): where the estimates' pieces are whole device
+// pixels, they are shapes of their own with blend fills, laid out as flat ones (their mirror
+// leaves them out, so its edge is not painted under theirs); elsewhere they are painted over
+// their mirrors, as kOverMirror. Not knowing the device's pixel, the plan cannot tell.
+TEST(EstimateBlend, OpaqueEstimatesAreShapesOfTheirOwnWhereTheyAreDevicePixels) {
+  const forest::Forest f = small_protein_forest(200, 128);
+  // Built for 200 x 128, the cell search's leaves are pixels of 400 x 256: the build takes at
+  // least 256 rows (methods/ctm/ctm_build.hpp).
+  auto pixel = [&](int w, int h) { return 1 / drawn_device_map(f, w, h).scale; };
+  EXPECT_EQ(drivers::estimate_pixel_ratio(f, pixel(400, 256)), 1);
+  EXPECT_EQ(drivers::estimate_pixel_ratio(f, pixel(800, 512)), 2);
+  EXPECT_EQ(drivers::estimate_pixel_ratio(f, pixel(1600, 1024)), 4);
+  EXPECT_EQ(drivers::estimate_pixel_ratio(f, pixel(600, 384)), 0);
+  EXPECT_EQ(drivers::estimate_pixel_ratio(f, pixel(200, 128)), 0);
+  EXPECT_EQ(drivers::estimate_pixel_ratio(f, 0), 0);
+  for (const auto& [w, h, own] : {std::tuple{400, 256, true}, std::tuple{1600, 1024, true},
+                                  std::tuple{600, 384, false}, std::tuple{0, 0, false}}) {
+    const drivers::PaintPlan p =
+        drivers::paint_plan(f, true, drivers::EstimatePaint::kOpaque, w ? pixel(w, h) : 0);
+    const drivers::PaintPlan over =
+        drivers::paint_plan(f, true, drivers::EstimatePaint::kOverMirror, w ? pixel(w, h) : 0);
+    EXPECT_EQ(p.estimates_over_mirror, !own) << w << " x " << h;
+    EXPECT_TRUE(over.estimates_over_mirror);
+    size_t blended = 0, flat = 0;
+    for (const drivers::PaintShape& s : p.shapes) blended += s.blend, flat += s.flat && !s.blend;
+    EXPECT_GT(blended, 500u) << w << " x " << h;
+    EXPECT_EQ(flat, 0u) << w << " x " << h;
+    if (!own) continue;
+    // Laid out as the flat plan: the same shapes, the same outlines.
+    const drivers::PaintPlan flat_plan =
+        drivers::paint_plan(f, true, drivers::EstimatePaint::kFlat, pixel(w, h));
+    ASSERT_EQ(flat_plan.shapes.size(), p.shapes.size());
+    for (size_t i = 0; i < p.shapes.size(); ++i) {
+      EXPECT_EQ(p.shapes[i].node, flat_plan.shapes[i].node);
+      EXPECT_EQ(p.shapes[i].loops.size(), flat_plan.shapes[i].loops.size());
+    }
+  }
 }
 
 }  // namespace

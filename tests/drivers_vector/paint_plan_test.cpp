@@ -127,7 +127,8 @@ TEST(VectorPaintPlan, AFlatProteinComposedOverItIsNearlyTheExactPicture) {
   const forest::Forest f = ctm_to_forest(s, ctm_build(s, o));
   // Drawn as the drivers draw it at the size it was built for: the estimates' pieces are pixels.
   const raster::DeviceMap map = drawn_device_map(f, w, h);
-  const drivers::PaintPlan plan = drivers::paint_plan(f, false, false, 1 / map.scale);
+  const drivers::PaintPlan plan =
+      drivers::paint_plan(f, false, drivers::EstimatePaint::kFlat, 1 / map.scale);
   ASSERT_TRUE(plan.painter) << plan.why_per_cell;
   // Not knowing the device, the plan keeps its lips between the pieces.
   const drivers::PaintPlan lipped = drivers::paint_plan(f);
@@ -152,7 +153,8 @@ TEST(VectorPaintPlan, AFlatProteinComposedOverItIsNearlyTheExactPicture) {
     CtmOptions o0 = o;
     o0.max_depth = depth;
     const forest::Forest f0 = ctm_to_forest(s, ctm_build(s, o0));
-    const drivers::PaintPlan p0 = drivers::paint_plan(f0, false, false, 1 / map.scale);
+    const drivers::PaintPlan p0 =
+        drivers::paint_plan(f0, false, drivers::EstimatePaint::kFlat, 1 / map.scale);
     std::printf(
         "  3al1 depth %d: painter %.4f %%\n", depth,
         100 * share_off(composite(f0, p0.shapes, w, h, &map), reference_raster(f0, w, h, &map)));

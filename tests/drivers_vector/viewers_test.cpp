@@ -47,10 +47,16 @@ struct Limit {
 };
 constexpr Limit kViewerLimits[] = {
     {"thesis-order-failure", "", "poppler", 512, 0.0015, 0.99},
+    // The molecule at its full depth (3; until 2026-12-25 these rows took depth 1, +0.095 %):
+    // +0.117 % in poppler at 512, both PDF drivers; MuPDF +0.067 %, rsvg-convert +0.070 %,
+    // Chromium +0.067 % on the same drawing. Its level-2 and level-3 reflections add
+    // high-contrast edges that depth 0 does not have, and poppler paints a partly covered pixel
+    // with (coverage in 16 levels) to the power 1.5 (Splash's splashAAGamma).
+    {"molecule", "", "poppler", 512, 0.0013, 0.99},
     // random-13 (phong) misses issue 13's colour bar in the PDF viewers: Cairo's PDF in poppler
     // 98.07 % and MuPDF 98.77 % of pixels within 4/255, on the bright limbs of its large spheres
-    // (above), and poppler +0.13 % over the seam floor; both PDF drivers in Ghostscript (98.3-98.6 %),
-    // which paints a shading through its clip without anti-aliasing and fills every pixel an
+    // (above), and poppler +0.13 % over the seam floor; both PDF drivers in Ghostscript (98.3-98.6
+    // %), which paints a shading through its clip without anti-aliasing and fills every pixel an
     // edge touches. With --pdf-fast-cells ("pdf-fast") poppler has 99.43 % and MuPDF 99.62 %,
     // within both bars; Ghostscript 98.64 % (docs/drivers.md, "What the viewers show"). Issue 13
     // is not resolved on it; these limits keep it from getting worse.
@@ -139,8 +145,7 @@ void check_viewers(const std::string& scene, const Forests& f, int width, bool p
 void check_sample(const std::string& scene) {
   const std::string dir = temp_dir(), json = source_path("samples/" + scene + ".json");
   Forests f{dir + "/full.cpf", dir + "/flat.cpf"};
-  // The molecule's full build takes minutes: it is checked at depth 1.
-  const std::string depth = scene == "molecule" ? " --depth 1" : "";
+  const std::string depth = "";
   for (const auto& [cpf, extra] :
        {std::pair{f.full, depth}, std::pair{f.flat, std::string(" --depth 0")}}) {
     const RunResult r = run_cli("build '" + json + "' -o '" + cpf + "' -q" + extra);
@@ -159,7 +164,7 @@ TEST(VectorViewers, FiveBalls) {
 TEST(VectorViewers, Kaleidoscope) {
   check_sample("kaleidoscope");
 }
-TEST(VectorViewers, MoleculeAtDepthOne) {
+TEST(VectorViewers, Molecule) {
   check_sample("molecule");
 }
 TEST(VectorViewers, Orthographic) {
@@ -249,6 +254,42 @@ TEST(VectorViewers, GhostscriptDrawsEveryBallOfAMolecule) {
   const ViewDiff d = view_diff(read_png(dir + "/3al1.png"),
                                view(Viewer::kGhostscript, dir + "/3al1.pdf", k3al1Width, k3al1Height, dir));
   EXPECT_LT(255 * d.mean, 6.0) << "Ghostscript's picture is " << 255 * d.mean << "/255 off on average";
+}
+
+// 3AL1 (a bundled sample; most of its reflections at depth 1 are limb estimates) built for
+// 512 x 326 and drawn at that size, as `render samples/3al1.pdb -o F` does at the scene's own
+// size: in every viewer, the share of pixels more than 16/255 off the png driver is at most
+// 0.1 % above the same viewer's at depth 0. Until 2026-12-25 the svg driver painted each
+// estimate's gradient over its mirror's shape, whose outline edge then showed under the
+// estimate's own, and the gradient's mean over its pixel missed the measured mean where the
+// field bends within it (a highlight): rsvg-convert was +0.34 %, Chromium +0.30 % over their
+// floors. Now each is a shape of its own and its gradient is shifted to the mean
+// (docs/drivers.md, "Limb estimates in vector files"). The sample is not in the viewer table's
+// rows, whose colour bar its small phong atoms miss in every viewer, at depth 0 too (the
+// viewers' anti-aliasing on outlines of atoms 5 to 12 px across: rsvg-convert 93 % within 4/255).
+TEST(VectorViewers, AProteinDrawnAtItsBuildSizeHasNoSeams) {
+  const std::string dir = temp_dir(), pdb = source_path("samples/3al1.pdb");
+  constexpr int w = 512, h = 326;
+  Image reference[2];
+  for (int k = 0; k < 2; ++k) {
+    const std::string stem = dir + (k == 0 ? "/full" : "/flat");
+    const RunResult r = run_cli("build '" + pdb + "' --size 512x326 -q -o '" + stem + ".cpf'" +
+                                (k == 0 ? "" : " --depth 0"));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* ext : {".png", ".pdf", ".svg"}) draw(stem + ".cpf", ext + 1, stem + ext, w, h);
+    reference[k] = read_png(stem + ".png");
+  }
+  for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf, Viewer::kRsvg, Viewer::kChromium}) {
+    require_viewer(v);
+    const std::string ext = v == Viewer::kRsvg || v == Viewer::kChromium ? ".svg" : ".pdf";
+    const ViewDiff full = view_diff(reference[0], view(v, dir + "/full" + ext, w, h, dir)),
+                   flat = view_diff(reference[1], view(v, dir + "/flat" + ext, w, h, dir));
+    std::printf("  %s: %.3f %% of pixels more than 16/255 off, %.3f %% at depth 0: %+.3f %%\n",
+                viewer_name(v), 100 * full.over16, 100 * flat.over16,
+                100 * (full.over16 - flat.over16));
+    EXPECT_LE(full.over16 - flat.over16, kSeamExcess) << viewer_name(v);
+  }
+  run_shell("rm -rf '" + dir + "'");
 }
 
 // Within a k x k block of device pixels that one build pixel covers, the picture's variation
