@@ -117,7 +117,7 @@ void fit_box_to_geometry(Patch& p) {
 }
 
 Colour mean_colour(const ColourField& field) {
-  if (field.is_constant()) return field.constant;
+  if (field.is_constant() || field.exact_only) return field.constant;
   if (field.compact()) return field.compact_mean;
   Colour sum;
   for (const CoonsPatch& p : field.mesh)

@@ -80,8 +80,13 @@ struct ColourField {
   // never use it). `compact_mean` is then mean_colour(), and patch_mesh() (mesh_tree.hpp)
   // expands the mesh where a driver needs it.
   Colour compact_mean;
+  // Made for the exact rasteriser alone (methods/ctm/forest_convert.hpp, ForestUse::kRaster):
+  // the patch shows its node's exact field (Forest::shading, forest/shading_field.hpp), which
+  // the rasteriser evaluates itself, so no mesh was made; `constant` is the patch's colour.
+  // Never written to a file.
+  bool exact_only = false;
   bool compact() const { return mesh.empty() && !tree.empty(); }
-  bool is_constant() const { return mesh.empty() && tree.empty(); }
+  bool is_constant() const { return mesh.empty() && tree.empty() && !exact_only; }
 };
 
 // The mean of the corner colours of a colour field's mesh (its constant when flat).

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <stdexcept>
 
 #include "forest/file/forest_file.hpp"
 #include "methods/ctm/ctm_build.hpp"
@@ -135,17 +136,28 @@ TEST(CtmRaster, InfoCountsLimbEstimates) {
     EXPECT_NE(r.out.find(", of which " + std::to_string(count) + " limb estimates"), std::string::npos) << r.out;
 }
 
-// The forest made for the exact rasteriser alone (ForestUse::kRaster: no trapezoids for flat
-// patches, an additive view without meshes) draws the same picture, bit for bit, as the
-// forest made for every driver: phong and flat, at two sizes.
+// The forest made for the exact rasteriser alone (ForestUse::kRaster: no trapezoids, an
+// additive view without meshes, phong cells without meshes, ColourField::exact_only) draws the
+// same picture, bit for bit, as the forest made for every driver: phong and flat, at two sizes.
 TEST(CtmRaster, RasterForestDrawsTheDrawingForestsPicture) {
   for (const Scene& s : {phong_cluster(), load_scene_file(test::source_path("samples/five-balls.json")).scene}) {
     const CtmResult ctm = ctm_build(s, CtmOptions{});
     const forest::Forest drawing = ctm_to_forest(s, ctm, 0, ForestUse::kDrawing);
     const forest::Forest raster = ctm_to_forest(s, ctm, 0, ForestUse::kRaster);
-    size_t trapezoids = 0;
-    for (const forest::Patch& p : raster.subdivision) trapezoids += p.trapezoids.size();
-    if (!raster.shading) EXPECT_EQ(trapezoids, 0u);  // the test sees a lighter forest
+    size_t trapezoids = 0, meshes = 0, exact_only = 0;
+    for (const forest::Patch& p : raster.subdivision) {
+      trapezoids += p.trapezoids.size();
+      meshes += p.colour.mesh.size() + p.colour.tree.size();
+      exact_only += p.colour.exact_only;
+    }
+    // The test sees a lighter forest.
+    EXPECT_EQ(trapezoids, 0u);
+    EXPECT_EQ(meshes, 0u);
+    if (raster.shading) {
+      EXPECT_GT(exact_only, 10u);
+      // It has no meshes to store: the writer refuses it rather than write flat cells.
+      EXPECT_THROW(forest::encode_forest(raster), std::logic_error);
+    }
     for (int width : {240, 613}) {
       std::vector<std::vector<double>> pictures;
       for (const forest::Forest* f : {&drawing, &raster}) {

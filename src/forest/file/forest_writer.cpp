@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 #include "core/parallel_for.hpp"
 #include "forest/file/file_layout.hpp"
@@ -328,6 +329,8 @@ class Writer {
     o.var(r.loops.size());
     int64_t expected = 0;
     for (const auto& l : r.loops) layout::put_refs(o, l, expected);
+    if (p.colour.exact_only)
+      throw std::logic_error("forest writer: a patch made for the rasteriser alone has no mesh");
     const bool flat = p.colour.tree.empty() && p.colour.mesh.empty();
     if (subdivision && flat) {
       const std::optional<Colour> d =

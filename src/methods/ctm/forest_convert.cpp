@@ -46,13 +46,19 @@ forest::Patch make_patch(uint32_t node, const std::vector<Polygon>& loops,
   }
   // What `use` keeps (forest_convert.hpp): trapezoids for drawing; a phong mesh expanded but
   // for the file, compact for the vector drivers.
+  // The exact rasteriser paints a phong cell with its node's exact field and never reads its
+  // mesh or its trapezoids (raster/coverage_raster.hpp, use_exact_field): neither is made.
+  const bool exact_only = field && use == ForestUse::kRaster;
   const bool trapezoids = use == ForestUse::kDrawing || use == ForestUse::kVector;
-  if (trapezoids || field) p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
+  if (trapezoids || (field && !exact_only))
+    p.trapezoids = forest::decompose_trapezoids(chains, p.boundary);
   // Stored as float32: rounded here so that the forest in memory is the one a reader gets.
   p.colour.constant = forest::round_to_f32(to_colour(colour));
+  p.colour.exact_only = exact_only;
   // (For the file the tree alone: a reader expands it, and the expanded pieces lie within the
   // trapezoids, so the patch's box and index rows are the boundary's.)
-  if (field) colour_mesh(p.trapezoids, *field, *mesh, p.colour, use != ForestUse::kFile);
+  if (field && !exact_only)
+    colour_mesh(p.trapezoids, *field, *mesh, p.colour, use != ForestUse::kFile);
   forest::fit_box_to_geometry(p);  // as a reader derives it
   if (use == ForestUse::kVector) forest::make_compact(p.colour);
   if (use == ForestUse::kFile) {

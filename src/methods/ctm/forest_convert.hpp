@@ -17,10 +17,11 @@ namespace catoptric {
 // segments (the writer rebuilds both from the chains). The file written is the same byte for
 // byte; the patches' boxes are the full geometry's. kRaster: what the
 // exact rasteriser (raster/band_render.hpp) reads, the subdivision view with its boundaries
-// (phong patches with their trapezoids and expanded meshes, as kDrawing); the additive view has
-// only its flat colours (no boundaries). The picture is the same pixel for pixel. kVector: as
-// kDrawing, with each phong mesh left compact once made (ColourField::compact, what
-// ForestSource::forest_compact gives the vector drivers from a file): the same files.
+// (a phong patch without trapezoids or mesh, ColourField::exact_only: the rasteriser paints the
+// node's exact field); the additive view has only its flat colours (no boundaries). The picture is
+// the same pixel for pixel. kVector: as kDrawing, with each phong mesh left compact once made
+// (ColourField::compact, what ForestSource::forest_compact gives the vector drivers from a file):
+// the same files.
 enum class ForestUse { kDrawing, kFile, kRaster, kVector };
 
 // `threads`: worker threads for the patches (0: all cores); the forest does not depend on it.
