@@ -293,22 +293,136 @@ std::optional<GradientTile> shape_field_tile(const forest::Forest& f, const Vect
   return out.front();
 }
 
-std::optional<Colour> tile_mean_over_shape(const GradientTile& tile, const VectorPage& page,
-                                           const PaintShape& shape) {
+namespace {
+
+// The device units the shape covers, each with its centre, its coverage (the exact
+// rasteriser's) and the first tile that holds its centre.
+struct CoveredUnit {
+  double x, y, weight;
+  size_t tile;
+};
+std::vector<CoveredUnit> covered_units(const std::vector<GradientTile>& tiles,
+                                       const VectorPage& page, const PaintShape& shape) {
+  std::vector<CoveredUnit> out;
   forest::Forest none;  // the mask needs no field
   const ShapeField sf = shape_field(none, page, shape);
-  if (sf.empty) return std::nullopt;
+  if (sf.empty) return out;
   const TileMask& m = sf.mask;
-  double sum[3] = {0, 0, 0}, weight = 0;
   for (int j = 0; j < m.h; ++j)
     for (int i = 0; i < m.w; ++i) {
       const double c = m.coverage[size_t(j) * m.w + i];
       if (c <= 0) continue;
-      const Colour t = tile_colour(tile, m.x0 + i + 0.5, m.y0 + j + 0.5);
-      sum[0] += c * t.r, sum[1] += c * t.g, sum[2] += c * t.b, weight += c;
+      const double x = m.x0 + i + 0.5, y = m.y0 + j + 0.5;
+      for (size_t k = 0; k < tiles.size(); ++k)
+        if (x >= tiles[k].x0 && x <= tiles[k].x1 && y >= tiles[k].y0 && y <= tiles[k].y1) {
+          out.push_back({x, y, c, k});
+          break;
+        }
     }
+  return out;
+}
+
+}  // namespace
+
+std::optional<Colour> tiles_mean_over_shape(const std::vector<GradientTile>& tiles,
+                                            const VectorPage& page, const PaintShape& shape) {
+  double sum[3] = {0, 0, 0}, weight = 0;
+  for (const CoveredUnit& u : covered_units(tiles, page, shape)) {
+    const Colour v = tile_colour(tiles[u.tile], u.x, u.y);
+    sum[0] += u.weight * v.r, sum[1] += u.weight * v.g, sum[2] += u.weight * v.b,
+        weight += u.weight;
+  }
   if (!(weight > 0)) return std::nullopt;
   return Colour{sum[0] / weight, sum[1] / weight, sum[2] / weight};
+}
+
+constexpr double kSliverUnits = 0.02;
+
+std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& f, const VectorPage& page,
+                                                const PaintShape& shape,
+                                                const TileOptions* options) {
+  if (options) {
+    // Flat tiles of a piece at most a device unit across (drawn at the build's size): one,
+    // and its mean is the measured one, so the field need not be fitted at all.
+    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;  // y down
+    for (const auto& loop : shape.loops)
+      for (const forest::Bezier& b : loop)
+        for (const forest::Point& q : b.p) {
+          const forest::Point d = page.map(q);
+          const double y = page.y_down ? d.y : page.page_h - d.y;
+          x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, y),
+          y1 = std::max(y1, y);
+        }
+    if (!(x1 >= x0)) return {};
+    if (x1 - x0 <= 1 + kSliverUnits && y1 - y0 <= 1 + kSliverUnits) {
+      const Colour c{std::clamp(shape.colour.r, 0.0, 1.0), std::clamp(shape.colour.g, 0.0, 1.0),
+                     std::clamp(shape.colour.b, 0.0, 1.0)};
+      GradientTile t{std::floor(x0), std::floor(y0), std::ceil(x1), std::ceil(y1), {}, {}, {}};
+      t.from = {t.x0, t.y0}, t.to = {t.x1, t.y0};
+      t.stops = {{0, c}, {1, c}};
+      return {t};
+    }
+  }
+  PaintShape under = shape;
+  under.node = f.cell_owner(shape.node);
+  std::vector<GradientTile> tiles;
+  if (options) {
+    tiles = shape_field_tiles(f, page, under, *options);
+    // Tiles that hold only a sliver of the piece (its edges lie within a hundredth of a unit
+    // of the grid where the page is drawn at the build's size): the neighbour paints it.
+    const ShapeField sf = shape_field(f, page, shape);
+    std::vector<double> covered(tiles.size(), 0.0);
+    for (size_t k = 0; k < tiles.size(); ++k)
+      for (int y = int(std::floor(tiles[k].y0)); y < int(std::ceil(tiles[k].y1)); ++y)
+        for (int x = int(std::floor(tiles[k].x0)); x < int(std::ceil(tiles[k].x1)); ++x)
+          covered[k] += sf.mask.at(x + 0.5, y + 0.5);
+    const double most = covered.empty() ? 0 : *std::max_element(covered.begin(), covered.end());
+    size_t kept = 0;
+    for (size_t k = 0; k < tiles.size(); ++k)
+      if (covered[k] >= kSliverUnits || covered[k] == most) {
+        if (kept != k) tiles[kept] = std::move(tiles[k]);
+        ++kept;
+      }
+    tiles.resize(kept);
+  } else if (std::optional<GradientTile> t = shape_field_tile(f, page, under)) {
+    tiles.push_back(std::move(*t));
+  }
+  for (GradientTile& t : tiles)
+    for (GradientStop& stop : t.stops)
+      stop.colour = apply_estimate_blend(shape.blend_fills, stop.colour);
+  // Each channel's stops shifted by the one amount that gives the piece that mean, found by
+  // bisection: the mean grows with the shift, and a stop that meets 0 or 1 stays there (all at
+  // 0 for a shift of -1, at 1 for +1). The target is clamped as a file's colour is: a
+  // highlight's estimate may measure over 1.
+  const std::vector<CoveredUnit> units = covered_units(tiles, page, shape);
+  double weight = 0;
+  for (const CoveredUnit& u : units) weight += u.weight;
+  if (!(weight > 0)) return tiles;
+  const std::vector<GradientTile> fitted = tiles;
+  auto shifted = [](double v, double by) { return std::clamp(v + by, 0.0, 1.0); };
+  auto set_channel = [](Colour& c, int k, double v) { (k == 0 ? c.r : k == 1 ? c.g : c.b) = v; };
+  for (int k = 0; k < 3; ++k) {
+    const double target = std::clamp(channel(shape.colour, k), 0.0, 1.0);
+    auto mean_at = [&](double by) {
+      double sum = 0;
+      for (const CoveredUnit& u : units) {
+        GradientTile t = fitted[u.tile];
+        for (GradientStop& st : t.stops)
+          set_channel(st.colour, k, shifted(channel(st.colour, k), by));
+        sum += u.weight * channel(tile_colour(t, u.x, u.y), k);
+      }
+      return sum / weight;
+    };
+    double lo = -1, hi = 1;
+    for (int it = 0; it < 48 && hi - lo > 1e-12; ++it)
+      (mean_at((lo + hi) / 2) < target ? lo : hi) = (lo + hi) / 2;
+    const double by = (lo + hi) / 2;
+    for (size_t t = 0; t < tiles.size(); ++t)
+      for (size_t n = 0; n < tiles[t].stops.size(); ++n)
+        set_channel(tiles[t].stops[n].colour, k,
+                    shifted(channel(fitted[t].stops[n].colour, k), by));
+  }
+  return tiles;
 }
 
 std::vector<GradientTile> shape_fast_cells(const forest::Forest& f, const VectorPage& page, const PaintShape& shape,

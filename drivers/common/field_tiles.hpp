@@ -79,11 +79,25 @@ std::vector<GradientTile> fast_cells(const std::function<forest::Colour(double, 
 std::optional<GradientTile> shape_field_tile(const forest::Forest& forest, const VectorPage& page,
                                             const PaintShape& shape, int max_stops = 2);
 
-// The mean of `tile`'s colour over `shape` as a viewer shows it at the page's size: the tile at
-// the centre of each device unit, weighted by the shape's coverage of the unit (the exact
-// rasteriser's); nullopt for a shape that covers nothing.
-std::optional<forest::Colour> tile_mean_over_shape(const GradientTile& tile, const VectorPage& page,
-                                                   const PaintShape& shape);
+// The mean of the tiles' colour over `shape` as a viewer shows it at the page's size: at the
+// centre of each device unit, from the first tile that holds it, weighted by the shape's
+// coverage of the unit (the exact rasteriser's); nullopt where no tile meets the shape.
+std::optional<forest::Colour> tiles_mean_over_shape(const std::vector<GradientTile>& tiles,
+                                                    const VectorPage& page,
+                                                    const PaintShape& shape);
+
+// A blended limb estimate (PaintShape::blend) painted opaque, for drivers without blend modes
+// or that lay it out as a shape of its own (EstimatePaint::kOpaque): its mirror's field over its
+// piece, as one two-stop gradient (no `options`) or as shape_field_tiles with `options`, each
+// colour blended (apply_estimate_blend), then shifted so that its mean over the piece
+// (tiles_mean_over_shape) is the estimate's measured mean, `shape.colour`: drawn at the build's
+// size each piece is one pixel of that mean, as the raster drivers paint it, where the fit and
+// the field's bending within the piece (a highlight) had moved it off. Of the tiles, those that
+// hold less than 0.02 of a unit of the piece are left out (a piece a hundredth off the grid):
+// a driver paints the whole piece through the tiles' squares grown by that much.
+std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& forest,
+                                                const VectorPage& page, const PaintShape& shape,
+                                                const TileOptions* options = nullptr);
 
 // A painter's shape's fast cells, in shape_field_tiles' frame and with its mask.
 std::vector<GradientTile> shape_fast_cells(const forest::Forest& forest, const VectorPage& page,

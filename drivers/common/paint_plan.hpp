@@ -28,10 +28,10 @@ namespace catoptric::drivers {
 enum class EstimatePaint {
   kFlat,        // shapes of their own, filled with their measured colour (as the raster drivers)
   kOverMirror,  // blend fills (multiply, screen) over their mirror's field, which lies whole
-                // beneath them: each is painted right after its mirror (pdf, pdf-haru)
+                // beneath them: each is painted right after its mirror (pdf)
   kOpaque,      // filled with their mirror's field with the blend applied, which needs nothing
-                // beneath (svg): laid out as shapes of their own, as kFlat, where their pieces are
-                // whole device pixels, else as kOverMirror
+                // beneath (svg, pdf-haru): laid out as shapes of their own, as kFlat, where
+                // their pieces are whole device pixels, else as kOverMirror
 };
 
 struct PaintShape {

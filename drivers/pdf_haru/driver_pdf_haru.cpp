@@ -95,33 +95,100 @@ size_t fill_field(HPDF_Page page, const VectorPage& vp, double tol,
   return tiles.size();
 }
 
-// The blend modes of the limb estimates (common/estimate_blend.hpp), one graphics state each,
-// made when first needed.
-struct BlendModes {
-  HPDF_Doc pdf;
-  HPDF_ExtGState state[3] = {nullptr, nullptr, nullptr};  // normal, multiply, screen
-  void set(HPDF_Page page, int k) {
-    if (!state[k]) {
-      state[k] = HPDF_CreateExtGState(pdf);
-      const HPDF_BlendMode mode[3] = {HPDF_BM_NORMAL, HPDF_BM_MULTIPLY, HPDF_BM_SCREEN};
-      HPDF_ExtGState_SetBlendMode(state[k], mode[k]);
+// An opaque limb estimate (opaque_estimate_tiles): the shape filled in each tile's colour
+// through the tile's square as the clip. The squares lie on the device's whole-unit grid, so a
+// viewer clips at pixel edges exactly, and the shape's own edge is the fill's, anti-aliased
+// once. (Clipped the other way, to the shape, MuPDF takes a clip path that is a rectangle, as
+// most estimate pieces are, for its pixel box rounded outwards, and a tile's square filled
+// through it painted a whole pixel beyond a piece 0.01 px off the grid.) A tile that holds the
+// whole shape needs no clip.
+size_t fill_opaque(HPDF_Page page, const VectorPage& vp, double tol,
+                   const std::vector<GradientTile>& tiles, const PaintShape& shape) {
+  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;  // y down, as the tiles
+  for (const auto& loop : shape.loops)
+    for (const forest::Bezier& b : loop)
+      for (const forest::Point& q : b.p) {
+        const forest::Point d = vp.map(q);
+        x0 = std::min(x0, d.x), x1 = std::max(x1, d.x);
+        y0 = std::min(y0, vp.page_h - d.y), y1 = std::max(y1, vp.page_h - d.y);
+      }
+  for (const GradientTile& t : tiles) {
+    // A piece within a hundredth of a unit of one tile (opaque_estimate_tiles left out the
+    // tiles of such slivers) is filled whole.
+    constexpr double kSliver = 0.02;
+    const bool whole = tiles.size() == 1 && t.x0 - kSliver <= x0 && x1 <= t.x1 + kSliver &&
+                       t.y0 - kSliver <= y0 && y1 <= t.y1 + kSliver;
+    if (!whole) {
+      HPDF_Page_GSave(page);
+      HPDF_Page_Rectangle(page, HPDF_REAL(t.x0), HPDF_REAL(vp.page_h - t.y1),
+                          HPDF_REAL(t.x1 - t.x0), HPDF_REAL(t.y1 - t.y0));
+      HPDF_Page_Clip(page);
+      HPDF_Page_EndPath(page);
     }
-    HPDF_Page_SetExtGState(page, state[k]);
-  }
-};
-
-// A limb estimate over its mirror's field: its shape filled in multiply and/or screen mode.
-void fill_blended(HPDF_Page page, const VectorPage& vp, double tol, const PaintShape& shape,
-                  BlendModes& modes) {
-  const EstimateBlend& b = shape.blend_fills;
-  for (int k = 1; k <= 2; ++k) {
-    if (!(k == 1 ? b.multiply : b.screen)) continue;
-    modes.set(page, k);
-    fill_colour(page, k == 1 ? b.multiply_by : b.screen_with);
+    fill_colour(page, t.stops.front().colour);
     add_loops(page, vp, tol, shape.loops);
     HPDF_Page_Fill(page);
+    if (!whole) HPDF_Page_GRestore(page);
   }
-  if (b.multiply || b.screen) modes.set(page, 0);
+  return tiles.size();
+}
+
+// The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
+// anti-aliased once. Returns the flat tiles painted.
+size_t paint_shapes(HPDF_Page page, const VectorPage& vp, double tol, const forest::Forest& f,
+                    const DriverOptions& options) {
+  size_t tiles = 0;
+  std::vector<FlatPiece> pieces;
+  std::vector<forest::CoonsPatch> scratch;  // a compact cell's mesh
+  // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
+  const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
+  // Blended estimates are opaque flat tiles of their mirror's field (opaque_estimate_tiles):
+  // laid out as shapes of their own where they are device pixels, so their mirror's edge is
+  // not painted under theirs.
+  const PaintPlan plan = paint_plan(
+      f, f.shading.has_value(),
+      options.flat_estimates ? EstimatePaint::kFlat : EstimatePaint::kOpaque, 1 / vp.scale);
+  if (options.progress) report_plan(plan);
+  TileOptions flat;
+  flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;
+  for (const PaintShape& shape : plan.shapes) {
+    if (plan.phong && !shape.cell && !shape.flat) {
+      tiles += fill_field(page, vp, tol, shape_field_tiles(f, vp, shape, flat), shape);
+      continue;
+    }
+    if (shape.blend) {
+      tiles += fill_opaque(page, vp, tol, opaque_estimate_tiles(f, vp, shape, &flat), shape);
+      continue;
+    }
+    const bool field = shape.cell && !shape.cell->colour.is_constant();
+    fill_colour(page, field ? mean_colour(shape.cell->colour) : shape.colour);
+    add_loops(page, vp, tol, shape.loops);
+    HPDF_Page_Fill(page);
+    if (!field) continue;
+    // The pieces, clipped to the patch and each also stroked 1 pt wide in its own colour:
+    // viewers anti-alias each piece alone and leave seams where pieces abut (conflation);
+    // the stroke covers them with a colour within the tolerance of the neighbour's.
+    HPDF_Page_GSave(page);
+    add_loops(page, vp, tol, shape.loops);
+    HPDF_Page_Clip(page);
+    HPDF_Page_EndPath(page);
+    HPDF_Page_SetLineWidth(page, 1);
+    HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
+    for (const forest::CoonsPatch& cp : forest::patch_mesh(*shape.cell, scratch)) {
+      pieces.clear();
+      coons_flat_pieces(cp, tolerance, pieces, min_size);
+      for (const FlatPiece& piece : pieces) {
+        fill_colour(page, piece.colour);
+        HPDF_Page_SetRGBStroke(page, HPDF_REAL(clamp01(piece.colour.r)),
+                               HPDF_REAL(clamp01(piece.colour.g)),
+                               HPDF_REAL(clamp01(piece.colour.b)));
+        add_beziers(page, vp, tol, piece.edges, 4);
+        HPDF_Page_FillStroke(page);
+      }
+    }
+    HPDF_Page_GRestore(page);
+  }
+  return tiles;
 }
 
 }  // namespace
@@ -162,56 +229,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
       HPDF_Page_Stroke(page);
     }
   } else {
-    std::vector<FlatPiece> pieces;
-    std::vector<forest::CoonsPatch> scratch;  // a compact cell's mesh
-    // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
-    const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
-    // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
-    // anti-aliased once.
-    const PaintPlan plan = paint_plan(
-        f, f.shading.has_value(),
-        options.flat_estimates ? EstimatePaint::kFlat : EstimatePaint::kOverMirror, 1 / vp.scale);
-    if (options.progress) report_plan(plan);
-    TileOptions flat;
-    flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;
-    BlendModes blend_modes{pdf};
-    for (const PaintShape& shape : plan.shapes) {
-      if (plan.phong && !shape.cell && !shape.flat) {
-        tiles += fill_field(page, vp, tol, shape_field_tiles(f, vp, shape, flat), shape);
-        continue;
-      }
-      if (shape.blend) {
-        fill_blended(page, vp, tol, shape, blend_modes);
-        continue;
-      }
-      const bool field = shape.cell && !shape.cell->colour.is_constant();
-      fill_colour(page, field ? mean_colour(shape.cell->colour) : shape.colour);
-      add_loops(page, vp, tol, shape.loops);
-      HPDF_Page_Fill(page);
-      if (!field) continue;
-      // The pieces, clipped to the patch and each also stroked 1 pt wide in its own colour:
-      // viewers anti-alias each piece alone and leave seams where pieces abut (conflation);
-      // the stroke covers them with a colour within the tolerance of the neighbour's.
-      HPDF_Page_GSave(page);
-      add_loops(page, vp, tol, shape.loops);
-      HPDF_Page_Clip(page);
-      HPDF_Page_EndPath(page);
-      HPDF_Page_SetLineWidth(page, 1);
-      HPDF_Page_SetLineJoin(page, HPDF_ROUND_JOIN);
-      for (const forest::CoonsPatch& cp : forest::patch_mesh(*shape.cell, scratch)) {
-        pieces.clear();
-        coons_flat_pieces(cp, tolerance, pieces, min_size);
-        for (const FlatPiece& piece : pieces) {
-          fill_colour(page, piece.colour);
-          HPDF_Page_SetRGBStroke(page, HPDF_REAL(clamp01(piece.colour.r)),
-                                 HPDF_REAL(clamp01(piece.colour.g)),
-                                 HPDF_REAL(clamp01(piece.colour.b)));
-          add_beziers(page, vp, tol, piece.edges, 4);
-          HPDF_Page_FillStroke(page);
-        }
-      }
-      HPDF_Page_GRestore(page);
-    }
+    tiles = paint_shapes(page, vp, tol, f, options);
   }
   check(errors, "drawing");
   if (options.progress && tiles > 0) std::fprintf(stderr, "pdf-haru: %zu flat tiles\n", tiles);

@@ -148,24 +148,8 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     if (!is_field(sh)) return std::vector<GradientTile>{};
     if (!sh.blend) return shape_field_tiles(f, page, sh);
     // A blended estimate: its mirror's field over its piece (an output pixel of the build at
-    // most) as one linear gradient, each stop blended.
-    PaintShape under = sh;
-    under.node = f.cell_owner(sh.node);
-    std::optional<GradientTile> t = shape_field_tile(f, page, under);
-    if (!t) return std::vector<GradientTile>{};
-    for (GradientStop& stop : t->stops)
-      stop.colour = apply_estimate_blend(sh.blend_fills, stop.colour);
-    // Shifted so that its mean over the piece, as a viewer shows it at this size, is the
-    // estimate's measured mean: the fit and the field's curvature within the piece (a highlight)
-    // moved it off, and drawn at the build's size each piece is one pixel of that mean.
-    if (const std::optional<forest::Colour> mean = tile_mean_over_shape(*t, page, sh)) {
-      const forest::Colour d{sh.colour.r - mean->r, sh.colour.g - mean->g, sh.colour.b - mean->b};
-      for (GradientStop& stop : t->stops)
-        stop.colour = {std::clamp(stop.colour.r + d.r, 0.0, 1.0),
-                       std::clamp(stop.colour.g + d.g, 0.0, 1.0),
-                       std::clamp(stop.colour.b + d.b, 0.0, 1.0)};
-    }
-    return std::vector<GradientTile>{*t};
+    // most) as one linear gradient, blended and shifted to the estimate's mean.
+    return opaque_estimate_tiles(f, page, sh);
   });
   for (size_t i = 0; i < shapes.size(); ++i) {
     const PaintShape& shape = shapes[i];

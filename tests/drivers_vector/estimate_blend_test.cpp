@@ -10,7 +10,9 @@
 #include <random>
 
 #include "common/estimate_blend.hpp"
+#include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
+#include "common/vector_page.hpp"
 #include "drivers_vector/vector_test_support.hpp"
 #include "import/scene_or_structure.hpp"
 #include "methods/ctm/ctm_build.hpp"
@@ -162,6 +164,52 @@ TEST(EstimateBlend, OpaqueEstimatesAreShapesOfTheirOwnWhereTheyAreDevicePixels) 
       EXPECT_EQ(p.shapes[i].node, flat_plan.shapes[i].node);
       EXPECT_EQ(p.shapes[i].loops.size(), flat_plan.shapes[i].loops.size());
     }
+  }
+}
+
+// An opaque estimate's tiles (common/field_tiles.hpp, opaque_estimate_tiles): its mirror's field
+// blended, shifted so that their mean over the piece, at each device unit's centre weighted by
+// the piece's coverage, is the estimate's measured mean. As the svg driver makes them (one
+// two-stop gradient) and as pdf-haru does (flat tiles within its piece tolerance), drawn at the
+// build's size (each piece a device pixel) and 4 x larger.
+TEST(EstimateBlend, OpaqueTilesHaveTheEstimatesMeanOverTheirPiece) {
+  const forest::Forest f = small_protein_forest(200, 128);
+  for (const auto& [w, h, y_down] : {std::tuple{400, 256, true}, std::tuple{1600, 1024, false}}) {
+    drivers::DriverOptions o;
+    o.width_px = w, o.height_px = h;
+    const drivers::VectorPage page = drivers::vector_page(f, o, {72, y_down, "", 72});
+    const drivers::PaintPlan plan =
+        drivers::paint_plan(f, true, drivers::EstimatePaint::kOpaque, 1 / page.scale);
+    drivers::TileOptions flat;
+    flat.max_stops = 1, flat.tolerance = 2.0 / 255, flat.min_size = 1;
+    size_t checked = 0, off = 0, clamped = 0;
+    for (const drivers::PaintShape& s : plan.shapes) {
+      if (!s.blend || checked >= 800) continue;
+      for (const drivers::TileOptions* opt :
+           std::vector<const drivers::TileOptions*>{nullptr, &flat}) {
+        const std::vector<drivers::GradientTile> tiles =
+            drivers::opaque_estimate_tiles(f, page, s, opt);
+        const std::optional<forest::Colour> mean = drivers::tiles_mean_over_shape(tiles, page, s);
+        if (!mean) continue;
+        ++checked;
+        bool at_bound = false;  // a stop clamped to [0, 1] cannot carry the whole shift
+        for (const drivers::GradientTile& t : tiles)
+          for (const drivers::GradientStop& st : t.stops)
+            for (double v : {st.colour.r, st.colour.g, st.colour.b}) at_bound |= v <= 0 || v >= 1;
+        clamped += at_bound;
+        // The measured mean clamped, as a file's colour is (a highlight's may measure over 1).
+        auto c01 = [](double v) { return std::clamp(v, 0.0, 1.0); };
+        const double e =
+            std::max({std::abs(mean->r - c01(s.colour.r)), std::abs(mean->g - c01(s.colour.g)),
+                      std::abs(mean->b - c01(s.colour.b))});
+        if (!at_bound) EXPECT_LT(e, 1e-9) << w << " x " << h;
+        off += e > 1e-6;
+      }
+    }
+    std::printf("  %d x %d: %zu tile sets, %zu with a stop at 0 or 1, %zu more than 1e-6 off\n", w,
+                h, checked, clamped, off);
+    EXPECT_GE(checked, 800u);
+    EXPECT_EQ(off, 0u);
   }
 }
 

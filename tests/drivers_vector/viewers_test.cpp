@@ -258,15 +258,16 @@ TEST(VectorViewers, GhostscriptDrawsEveryBallOfAMolecule) {
 
 // 3AL1 (a bundled sample; most of its reflections at depth 1 are limb estimates) built for
 // 512 x 326 and drawn at that size, as `render samples/3al1.pdb -o F` does at the scene's own
-// size: in every viewer, the share of pixels more than 16/255 off the png driver is at most
-// 0.1 % above the same viewer's at depth 0. Until 2026-12-25 the svg driver painted each
-// estimate's gradient over its mirror's shape, whose outline edge then showed under the
-// estimate's own, and the gradient's mean over its pixel missed the measured mean where the
-// field bends within it (a highlight): rsvg-convert was +0.34 %, Chromium +0.30 % over their
-// floors. Now each is a shape of its own and its gradient is shifted to the mean
-// (docs/drivers.md, "Limb estimates in vector files"). The sample is not in the viewer table's
-// rows, whose colour bar its small phong atoms miss in every viewer, at depth 0 too (the
-// viewers' anti-aliasing on outlines of atoms 5 to 12 px across: rsvg-convert 93 % within 4/255).
+// size: in every viewer and every vector driver, the share of pixels more than 16/255 off the
+// png driver is at most 0.1 % above the same viewer's at depth 0. Until 2026-12-25 the svg and
+// pdf-haru drivers painted each estimate over its mirror's shape, whose outline edge then
+// showed under the estimate's own, and the svg gradient's mean over its pixel missed the
+// measured mean where the field bends within it (a highlight): rsvg-convert was +0.34 %,
+// Chromium +0.30 %, pdf-haru in MuPDF +0.11 % over their floors. Now they are opaque shapes of
+// their own at the measured mean (docs/drivers.md, "Limb estimates in vector files"): -0.21 %,
+// -0.27 %, -0.18 %. The sample is not in the viewer table's rows, whose colour bar its small
+// phong atoms miss in every viewer, at depth 0 too (the viewers' anti-aliasing on outlines of
+// atoms 5 to 12 px across: rsvg-convert 93 % within 4/255).
 TEST(VectorViewers, AProteinDrawnAtItsBuildSizeHasNoSeams) {
   const std::string dir = temp_dir(), pdb = source_path("samples/3al1.pdb");
   constexpr int w = 512, h = 326;
@@ -277,17 +278,20 @@ TEST(VectorViewers, AProteinDrawnAtItsBuildSizeHasNoSeams) {
                                 (k == 0 ? "" : " --depth 0"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
     for (const char* ext : {".png", ".pdf", ".svg"}) draw(stem + ".cpf", ext + 1, stem + ext, w, h);
+    draw(stem + ".cpf", "pdf-haru", stem + "-haru.pdf", w, h);
     reference[k] = read_png(stem + ".png");
   }
-  for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf, Viewer::kRsvg, Viewer::kChromium}) {
+  for (const auto& [v, ext] :
+       {std::pair{Viewer::kPoppler, ".pdf"}, std::pair{Viewer::kMupdf, ".pdf"},
+        std::pair{Viewer::kPoppler, "-haru.pdf"}, std::pair{Viewer::kMupdf, "-haru.pdf"},
+        std::pair{Viewer::kRsvg, ".svg"}, std::pair{Viewer::kChromium, ".svg"}}) {
     require_viewer(v);
-    const std::string ext = v == Viewer::kRsvg || v == Viewer::kChromium ? ".svg" : ".pdf";
     const ViewDiff full = view_diff(reference[0], view(v, dir + "/full" + ext, w, h, dir)),
                    flat = view_diff(reference[1], view(v, dir + "/flat" + ext, w, h, dir));
-    std::printf("  %s: %.3f %% of pixels more than 16/255 off, %.3f %% at depth 0: %+.3f %%\n",
-                viewer_name(v), 100 * full.over16, 100 * flat.over16,
+    std::printf("  %s (%s): %.3f %% of pixels more than 16/255 off, %.3f %% at depth 0: %+.3f %%\n",
+                viewer_name(v), ext, 100 * full.over16, 100 * flat.over16,
                 100 * (full.over16 - flat.over16));
-    EXPECT_LE(full.over16 - flat.over16, kSeamExcess) << viewer_name(v);
+    EXPECT_LE(full.over16 - flat.over16, kSeamExcess) << viewer_name(v) << " " << ext;
   }
   run_shell("rm -rf '" + dir + "'");
 }
@@ -334,14 +338,15 @@ BlockResiduals block_residuals(const Image& a, const Image& b, const Image& r, i
   return out;
 }
 
-// 3AL1 built at 400 x 255 and its PDF and SVG drawn at 1600 x 1020 (a page zoomed 4 x, or
-// printed at 288 dpi), in poppler, MuPDF and Chromium, against `rt --spp 4` at 1600 x 1020
-// (rsvg-convert takes a minute on it and is left out). With the estimates
-// blended, the shading goes on through their pieces: inside the pieces the picture's variation
-// is closer to the ray tracer's than the flat squares' (which have none): measured 2026-12-24,
-// 5.4/255 against 10.8/255 in poppler, 5.2 against 10.7 in MuPDF, 5.7 against 10.2 in Chromium
-// (docs/drivers.md, "Limb estimates in vector files"). And less of the whole picture is far off
-// (more than 16/255: 1.48 % against 2.45 %, 1.32 % against 2.28 %, 1.08 % against 1.99 %).
+// 3AL1 built at 400 x 255 and its PDFs (pdf, pdf-haru) and SVG drawn at 1600 x 1020 (a page
+// zoomed 4 x, or printed at 288 dpi), in poppler, MuPDF and Chromium, against `rt --spp 4` at
+// 1600 x 1020 (rsvg-convert takes a minute on it and is left out). With the estimates blended,
+// the shading goes on through their pieces: inside the pieces the picture's variation is closer
+// to the ray tracer's than the flat squares' (which have none): measured 2026-12-25, pdf 5.4/255
+// against 10.6/255 in poppler and 5.2 against 10.5 in MuPDF, pdf-haru 4.9 against 10.9 and 10.7,
+// svg 5.8 against 10.4 in Chromium (docs/drivers.md, "Limb estimates in vector files"). And less
+// of the whole picture is far off (more than 16/255: pdf 1.52 % against 2.33 % and 1.29 % against
+// 2.17 %, pdf-haru 0.87 % against 2.06 % and 0.70 % against 1.81 %, svg 0.85 % against 1.86 %).
 TEST(VectorViewers, LimbEstimatesKeepTheirMirrorsShadingWhenZoomed) {
   const std::string dir = temp_dir(), pdb = source_path("samples/3al1.pdb");
   RunResult r = run_cli("build '" + pdb + "' --size 400x255 -q -o '" + dir + "/f.cpf'");
@@ -349,26 +354,30 @@ TEST(VectorViewers, LimbEstimatesKeepTheirMirrorsShadingWhenZoomed) {
   r = run_cli("render '" + pdb + "' --method rt --spp 4 --size 1600x1020 -q -o '" + dir + "/rt.png'");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image rt = read_png(dir + "/rt.png");
-  for (const char* ext : {".pdf", ".svg"})
+  for (const char* ext : {".pdf", "-haru.pdf", ".svg"})
     for (const char* flat : {"", " --flat-estimates"}) {
-      r = run_cli("draw '" + dir + "/f.cpf' --size 1600x1020 -o '" + dir + (*flat ? "/flat" : "/blend") + ext +
-                  "'" + flat);
+      r = run_cli("draw '" + dir + "/f.cpf' --size 1600x1020 -o '" + dir +
+                  (*flat ? "/flat" : "/blend") + ext + "'" + flat +
+                  (std::string(ext) == "-haru.pdf" ? " --driver pdf-haru" : ""));
       ASSERT_EQ(r.exit_code, 0) << r.err;
     }
-  for (Viewer v : {Viewer::kPoppler, Viewer::kMupdf, Viewer::kChromium}) {
+  for (const auto& [v, ext] :
+       {std::pair{Viewer::kPoppler, ".pdf"}, std::pair{Viewer::kMupdf, ".pdf"},
+        std::pair{Viewer::kPoppler, "-haru.pdf"}, std::pair{Viewer::kMupdf, "-haru.pdf"},
+        std::pair{Viewer::kChromium, ".svg"}}) {
     require_viewer(v);
-    const std::string ext = v == Viewer::kChromium ? ".svg" : ".pdf";
     const Image blend = view(v, dir + "/blend" + ext, 1600, 1020, dir),
                 flat = view(v, dir + "/flat" + ext, 1600, 1020, dir);
     const BlockResiduals res = block_residuals(blend, flat, rt, 4);
     const ViewDiff db = view_diff(rt, blend), df = view_diff(rt, flat);
     std::printf(
-        "  %s: %zu estimate blocks; variation within them off the ray tracer's by %.2f/255 blended, "
-        "%.2f/255 flat; whole picture > 16/255 off: %.3f %% blended, %.3f %% flat\n",
-        viewer_name(v), res.blocks, 255 * res.a, 255 * res.b, 100 * db.over16, 100 * df.over16);
-    EXPECT_GT(res.blocks, 2000u) << viewer_name(v);
-    EXPECT_LT(res.a, 0.8 * res.b) << viewer_name(v);
-    EXPECT_LE(db.over16, df.over16) << viewer_name(v);
+        "  %s (%s): %zu estimate blocks; variation within them off the ray tracer's by %.2f/255 "
+        "blended, %.2f/255 flat; whole picture > 16/255 off: %.3f %% blended, %.3f %% flat\n",
+        viewer_name(v), ext, res.blocks, 255 * res.a, 255 * res.b, 100 * db.over16,
+        100 * df.over16);
+    EXPECT_GT(res.blocks, 2000u) << viewer_name(v) << " " << ext;
+    EXPECT_LT(res.a, 0.8 * res.b) << viewer_name(v) << " " << ext;
+    EXPECT_LE(db.over16, df.over16) << viewer_name(v) << " " << ext;
   }
   run_shell("rm -rf '" + dir + "'");
 }
