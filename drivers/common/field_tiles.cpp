@@ -369,7 +369,8 @@ std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& f, const V
   if (options) {
     tiles = shape_field_tiles(f, page, under, *options);
     // Tiles that hold only a sliver of the piece (its edges lie within a hundredth of a unit
-    // of the grid where the page is drawn at the build's size): the neighbour paints it.
+    // of the grid where the page is drawn at the build's size) are left out: a piece left with
+    // one tile is filled whole in its colour, and elsewhere the sliver is not painted.
     const ShapeField sf = shape_field(f, page, shape);
     std::vector<double> covered(tiles.size(), 0.0);
     for (size_t k = 0; k < tiles.size(); ++k)
