@@ -95,6 +95,35 @@ size_t fill_field(HPDF_Page page, const VectorPage& vp, double tol,
   return tiles.size();
 }
 
+// The blend modes of the limb estimates (common/estimate_blend.hpp), one graphics state each,
+// made when first needed.
+struct BlendModes {
+  HPDF_Doc pdf;
+  HPDF_ExtGState state[3] = {nullptr, nullptr, nullptr};  // normal, multiply, screen
+  void set(HPDF_Page page, int k) {
+    if (!state[k]) {
+      state[k] = HPDF_CreateExtGState(pdf);
+      const HPDF_BlendMode mode[3] = {HPDF_BM_NORMAL, HPDF_BM_MULTIPLY, HPDF_BM_SCREEN};
+      HPDF_ExtGState_SetBlendMode(state[k], mode[k]);
+    }
+    HPDF_Page_SetExtGState(page, state[k]);
+  }
+};
+
+// A limb estimate over its mirror's field: its shape filled in multiply and/or screen mode.
+void fill_blended(HPDF_Page page, const VectorPage& vp, double tol, const PaintShape& shape,
+                  BlendModes& modes) {
+  const EstimateBlend& b = shape.blend_fills;
+  for (int k = 1; k <= 2; ++k) {
+    if (!(k == 1 ? b.multiply : b.screen)) continue;
+    modes.set(page, k);
+    fill_colour(page, k == 1 ? b.multiply_by : b.screen_with);
+    add_loops(page, vp, tol, shape.loops);
+    HPDF_Page_Fill(page);
+  }
+  if (b.multiply || b.screen) modes.set(page, 0);
+}
+
 // An opaque limb estimate (opaque_estimate_tiles): the shape filled in each tile's colour
 // through the tile's square as the clip. The squares lie on the device's whole-unit grid, so a
 // viewer clips at pixel edges exactly, and the shape's own edge is the fill's, anti-aliased
@@ -135,25 +164,30 @@ size_t fill_opaque(HPDF_Page page, const VectorPage& vp, double tol,
 
 // The painter's plan (common/paint_plan.hpp): whole regions in order, each boundary
 // anti-aliased once. Returns the flat tiles painted.
-size_t paint_shapes(HPDF_Page page, const VectorPage& vp, double tol, const forest::Forest& f,
-                    const DriverOptions& options) {
+size_t paint_shapes(HPDF_Doc pdf, HPDF_Page page, const VectorPage& vp, double tol,
+                    const forest::Forest& f, const DriverOptions& options) {
   size_t tiles = 0;
   std::vector<FlatPiece> pieces;
   std::vector<forest::CoonsPatch> scratch;  // a compact cell's mesh
   // Phong pieces: within piece_tolerance, or one device unit across (docs/drivers.md).
   const double tolerance = piece_tolerance(f), min_size = 1.0 / vp.scale;
-  // Blended estimates are opaque flat tiles of their mirror's field (opaque_estimate_tiles):
-  // laid out as shapes of their own where they are device pixels, so their mirror's edge is
-  // not painted under theirs.
+  // Blended estimates: where they are device pixels, opaque flat tiles of their mirror's field
+  // (opaque_estimate_tiles), laid out as shapes of their own, so their mirror's edge is not
+  // painted under theirs; elsewhere blend modes over their mirror (estimates_over_mirror).
   const PaintPlan plan = paint_plan(
       f, f.shading.has_value(),
       options.flat_estimates ? EstimatePaint::kFlat : EstimatePaint::kOpaque, 1 / vp.scale);
   if (options.progress) report_plan(plan);
   TileOptions flat;
   flat.max_stops = 1, flat.tolerance = tolerance, flat.min_size = 1;
+  BlendModes blend_modes{pdf};
   for (const PaintShape& shape : plan.shapes) {
     if (plan.phong && !shape.cell && !shape.flat) {
       tiles += fill_field(page, vp, tol, shape_field_tiles(f, vp, shape, flat), shape);
+      continue;
+    }
+    if (shape.blend && plan.estimates_over_mirror) {
+      fill_blended(page, vp, tol, shape, blend_modes);
       continue;
     }
     if (shape.blend) {
@@ -229,7 +263,7 @@ void draw_pdf_haru(ForestSource& source, const DriverOptions& options, OutputFil
       HPDF_Page_Stroke(page);
     }
   } else {
-    tiles = paint_shapes(page, vp, tol, f, options);
+    tiles = paint_shapes(pdf, page, vp, tol, f, options);
   }
   check(errors, "drawing");
   if (options.progress && tiles > 0) std::fprintf(stderr, "pdf-haru: %zu flat tiles\n", tiles);
