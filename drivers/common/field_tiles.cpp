@@ -236,16 +236,33 @@ struct ShapeField {
   bool empty = true;
 };
 
-ShapeField shape_field(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
-  VectorPage down = page;  // the tiles' frame: y down
+// The page in the tiles' frame: y down.
+VectorPage tile_frame(const VectorPage& page) {
+  VectorPage down = page;
   if (!page.y_down) down.y_down = true, down.origin_y = page.page_h - page.origin_y;
-  double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
+  return down;
+}
+
+}  // namespace
+
+TileFrameBox tile_frame_box(const VectorPage& page, const PaintShape& shape) {
+  const VectorPage down = tile_frame(page);
+  TileFrameBox box;
   for (const auto& loop : shape.loops)
     for (const forest::Bezier& b : loop)
       for (const forest::Point& p : b.p) {
         const forest::Point d = down.map(p);
-        x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, d.y), y1 = std::max(y1, d.y);
+        box.x0 = std::min(box.x0, d.x), box.x1 = std::max(box.x1, d.x);
+        box.y0 = std::min(box.y0, d.y), box.y1 = std::max(box.y1, d.y);
       }
+  return box;
+}
+
+namespace {
+
+ShapeField shape_field(const forest::Forest& f, const VectorPage& page, const PaintShape& shape) {
+  const VectorPage down = tile_frame(page);
+  const auto [x0, y0, x1, y1] = tile_frame_box(page, shape);
   ShapeField out;
   if (!(x1 > x0) || !(y1 > y0)) return out;
   out.empty = false;
@@ -344,15 +361,7 @@ std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& f, const V
   if (options) {
     // Flat tiles of a piece at most a device unit across (drawn at the build's size): one,
     // and its mean is the measured one, so the field need not be fitted at all.
-    double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;  // y down
-    for (const auto& loop : shape.loops)
-      for (const forest::Bezier& b : loop)
-        for (const forest::Point& q : b.p) {
-          const forest::Point d = page.map(q);
-          const double y = page.y_down ? d.y : page.page_h - d.y;
-          x0 = std::min(x0, d.x), x1 = std::max(x1, d.x), y0 = std::min(y0, y),
-          y1 = std::max(y1, y);
-        }
+    const auto [x0, y0, x1, y1] = tile_frame_box(page, shape);
     if (!(x1 >= x0)) return {};
     if (x1 - x0 <= 1 + kSliverUnits && y1 - y0 <= 1 + kSliverUnits) {
       const Colour c{std::clamp(shape.colour.r, 0.0, 1.0), std::clamp(shape.colour.g, 0.0, 1.0),
@@ -400,28 +409,29 @@ std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& f, const V
   for (const CoveredUnit& u : units) weight += u.weight;
   if (!(weight > 0)) return tiles;
   const std::vector<GradientTile> fitted = tiles;
-  auto shifted = [](double v, double by) { return std::clamp(v + by, 0.0, 1.0); };
-  auto set_channel = [](Colour& c, int k, double v) { (k == 0 ? c.r : k == 1 ? c.g : c.b) = v; };
   for (int k = 0; k < 3; ++k) {
-    const double target = std::clamp(channel(shape.colour, k), 0.0, 1.0);
+    // Channel k of every stop of `tiles`: the fitted one shifted by `by`, within [0, 1].
+    auto shift = [&](double by) {
+      for (size_t t = 0; t < tiles.size(); ++t)
+        for (size_t n = 0; n < tiles[t].stops.size(); ++n) {
+          Colour& c = tiles[t].stops[n].colour;
+          (k == 0   ? c.r
+           : k == 1 ? c.g
+                    : c.b) = std::clamp(channel(fitted[t].stops[n].colour, k) + by, 0.0, 1.0);
+        }
+    };
     auto mean_at = [&](double by) {
+      shift(by);
       double sum = 0;
-      for (const CoveredUnit& u : units) {
-        GradientTile t = fitted[u.tile];
-        for (GradientStop& st : t.stops)
-          set_channel(st.colour, k, shifted(channel(st.colour, k), by));
-        sum += u.weight * channel(tile_colour(t, u.x, u.y), k);
-      }
+      for (const CoveredUnit& u : units)
+        sum += u.weight * channel(tile_colour(tiles[u.tile], u.x, u.y), k);
       return sum / weight;
     };
+    const double target = std::clamp(channel(shape.colour, k), 0.0, 1.0);
     double lo = -1, hi = 1;
     for (int it = 0; it < 48 && hi - lo > 1e-12; ++it)
       (mean_at((lo + hi) / 2) < target ? lo : hi) = (lo + hi) / 2;
-    const double by = (lo + hi) / 2;
-    for (size_t t = 0; t < tiles.size(); ++t)
-      for (size_t n = 0; n < tiles[t].stops.size(); ++n)
-        set_channel(tiles[t].stops[n].colour, k,
-                    shifted(channel(fitted[t].stops[n].colour, k), by));
+    shift((lo + hi) / 2);
   }
   return tiles;
 }

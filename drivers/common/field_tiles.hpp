@@ -10,6 +10,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <optional>
 #include <utility>
@@ -78,6 +79,13 @@ std::vector<GradientTile> fast_cells(const std::function<forest::Colour(double, 
 // stops), or none for a shape that encloses nothing.
 std::optional<GradientTile> shape_field_tile(const forest::Forest& forest, const VectorPage& page,
                                             const PaintShape& shape, int max_stops = 2);
+
+// The box of a shape's control points in the tiles' frame (device units, y down, as
+// shape_field_tiles); x0 > x1 for a shape without points.
+struct TileFrameBox {
+  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;
+};
+TileFrameBox tile_frame_box(const VectorPage& page, const PaintShape& shape);
 
 // The mean of the tiles' colour over `shape` as a viewer shows it at the page's size: at the
 // centre of each device unit, from the first tile that holds it, weighted by the shape's

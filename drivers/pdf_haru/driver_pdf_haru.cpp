@@ -133,14 +133,7 @@ void fill_blended(HPDF_Page page, const VectorPage& vp, double tol, const PaintS
 // whole shape needs no clip.
 size_t fill_opaque(HPDF_Page page, const VectorPage& vp, double tol,
                    const std::vector<GradientTile>& tiles, const PaintShape& shape) {
-  double x0 = HUGE_VAL, y0 = HUGE_VAL, x1 = -HUGE_VAL, y1 = -HUGE_VAL;  // y down, as the tiles
-  for (const auto& loop : shape.loops)
-    for (const forest::Bezier& b : loop)
-      for (const forest::Point& q : b.p) {
-        const forest::Point d = vp.map(q);
-        x0 = std::min(x0, d.x), x1 = std::max(x1, d.x);
-        y0 = std::min(y0, vp.page_h - d.y), y1 = std::max(y1, vp.page_h - d.y);
-      }
+  const auto [x0, y0, x1, y1] = tile_frame_box(vp, shape);  // y down, as the tiles
   for (const GradientTile& t : tiles) {
     // A piece within a hundredth of a unit of one tile (opaque_estimate_tiles left out the
     // tiles of such slivers) is filled whole.
