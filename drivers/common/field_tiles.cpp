@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace catoptric::drivers {
 
@@ -313,7 +314,8 @@ std::optional<GradientTile> shape_field_tile(const forest::Forest& f, const Vect
 namespace {
 
 // The device units the shape covers, each with its centre, its coverage (the exact
-// rasteriser's) and the first tile that holds its centre.
+// rasteriser's) and the tile a viewer shows there: the last one that holds its centre, since
+// tiles are painted in order.
 struct CoveredUnit {
   double x, y, weight;
   size_t tile;
@@ -330,7 +332,7 @@ std::vector<CoveredUnit> covered_units(const std::vector<GradientTile>& tiles,
       const double c = m.coverage[size_t(j) * m.w + i];
       if (c <= 0) continue;
       const double x = m.x0 + i + 0.5, y = m.y0 + j + 0.5;
-      for (size_t k = 0; k < tiles.size(); ++k)
+      for (size_t k = tiles.size(); k-- > 0;)
         if (x >= tiles[k].x0 && x <= tiles[k].x1 && y >= tiles[k].y0 && y <= tiles[k].y1) {
           out.push_back({x, y, c, k});
           break;
@@ -377,25 +379,27 @@ std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& f, const V
   std::vector<GradientTile> tiles;
   if (options) {
     tiles = shape_field_tiles(f, page, under, *options);
-    // Tiles that hold only a sliver of the piece (its edges lie within a hundredth of a unit
-    // of the grid where the page is drawn at the build's size) are left out: a piece left with
-    // one tile is filled whole in its colour, and elsewhere the sliver is not painted.
-    const ShapeField sf = shape_field(f, page, shape);
-    std::vector<double> covered(tiles.size(), 0.0);
-    for (size_t k = 0; k < tiles.size(); ++k)
-      for (int y = int(std::floor(tiles[k].y0)); y < int(std::ceil(tiles[k].y1)); ++y)
-        for (int x = int(std::floor(tiles[k].x0)); x < int(std::ceil(tiles[k].x1)); ++x)
-          covered[k] += sf.mask.at(x + 0.5, y + 0.5);
-    const double most = covered.empty() ? 0 : *std::max_element(covered.begin(), covered.end());
-    size_t kept = 0;
-    for (size_t k = 0; k < tiles.size(); ++k)
-      if (covered[k] >= kSliverUnits || covered[k] == most) {
-        if (kept != k) tiles[kept] = std::move(tiles[k]);
-        ++kept;
-      }
-    tiles.resize(kept);
   } else if (std::optional<GradientTile> t = shape_field_tile(f, page, under)) {
     tiles.push_back(std::move(*t));
+  }
+  std::vector<CoveredUnit> units = covered_units(tiles, page, shape);
+  if (options) {
+    // Tiles that show only a sliver of the piece (its edges lie within a hundredth of a unit
+    // of the grid where the page is drawn at the build's size) are left out: a piece left with
+    // one tile is filled whole in its colour, and elsewhere the sliver is not painted.
+    std::vector<double> shown(tiles.size(), 0.0);
+    for (const CoveredUnit& u : units) shown[u.tile] += u.weight;
+    const double most = shown.empty() ? 0 : *std::max_element(shown.begin(), shown.end());
+    std::vector<size_t> index(tiles.size(), SIZE_MAX);  // old tile -> kept tile
+    size_t kept = 0;
+    for (size_t k = 0; k < tiles.size(); ++k)
+      if (shown[k] >= kSliverUnits || shown[k] == most) {
+        if (kept != k) tiles[kept] = std::move(tiles[k]);
+        index[k] = kept++;
+      }
+    tiles.resize(kept);
+    std::erase_if(units, [&](const CoveredUnit& u) { return index[u.tile] == SIZE_MAX; });
+    for (CoveredUnit& u : units) u.tile = index[u.tile];
   }
   for (GradientTile& t : tiles)
     for (GradientStop& stop : t.stops)
@@ -404,7 +408,6 @@ std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& f, const V
   // bisection: the mean grows with the shift, and a stop that meets 0 or 1 stays there (all at
   // 0 for a shift of -1, at 1 for +1). The target is clamped as a file's colour is: a
   // highlight's estimate may measure over 1.
-  const std::vector<CoveredUnit> units = covered_units(tiles, page, shape);
   double weight = 0;
   for (const CoveredUnit& u : units) weight += u.weight;
   if (!(weight > 0)) return tiles;
