@@ -88,8 +88,9 @@ struct TileFrameBox {
 TileFrameBox tile_frame_box(const VectorPage& page, const PaintShape& shape);
 
 // The mean of the tiles' colour over `shape` as a viewer shows it at the page's size: at the
-// centre of each device unit, from the first tile that holds it, weighted by the shape's
-// coverage of the unit (the exact rasteriser's); nullopt where no tile meets the shape.
+// centre of each device unit, from the last tile that holds it (tiles are painted in order),
+// weighted by the shape's coverage of the unit (the exact rasteriser's); nullopt where no tile
+// meets the shape.
 std::optional<forest::Colour> tiles_mean_over_shape(const std::vector<GradientTile>& tiles,
                                                     const VectorPage& page,
                                                     const PaintShape& shape);
@@ -100,9 +101,11 @@ std::optional<forest::Colour> tiles_mean_over_shape(const std::vector<GradientTi
 // colour blended (apply_estimate_blend), then shifted so that its mean over the piece
 // (tiles_mean_over_shape) is the estimate's measured mean, `shape.colour`: drawn at the build's
 // size each piece is one pixel of that mean, as the raster drivers paint it, where the fit and
-// the field's bending within the piece (a highlight) had moved it off. Of the tiles, those that
-// hold less than 0.02 of a unit of the piece are left out (a piece a hundredth off the grid):
-// a driver paints the whole piece through the tiles' squares grown by that much.
+// the field's bending within the piece (a highlight) had moved it off, and the target clamped
+// to [0, 1]. A piece at most a device unit across (within 0.02) gets, as flat tiles, one tile
+// of that mean with no fit. Of the tiles, those that show less than 0.02 of a unit of the
+// piece are left out (a piece a hundredth off the grid): a driver fills a piece left with one
+// tile whole (pdf-haru's fill_opaque), and elsewhere that sliver is not painted.
 std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& forest,
                                                 const VectorPage& page, const PaintShape& shape,
                                                 const TileOptions* options = nullptr);
