@@ -21,9 +21,10 @@ void add_driver_options(CLI::App* cmd, DriverArgs& a) {
   cmd->add_flag("--pdf-fast-cells", a.opt.pdf_fast_cells,
                "pdf driver: where a phong field changes fast, paint each device unit flat in its mean too: "
                "closer at the drawn size in poppler and MuPDF, blocky when zoomed or printed finer");
-  cmd->add_flag("--flat-estimates", a.opt.flat_estimates,
-               "pdf, pdf-haru, svg: paint limb estimates in their one measured colour, as the raster drivers do, "
-               "not over their mirror's shading: closer at the drawn size in poppler and MuPDF, squares when zoomed");
+  cmd->add_flag(
+      "--flat-estimates", a.opt.flat_estimates,
+      "Paint limb estimates in their one measured colour, not over their mirror's shading: "
+      "the same at the build's size, squares when drawn larger");
   cmd->add_flag("--hpgl2", a.opt.hpgl2, "HP-GL/2 instead of HP-GL/1 (hpgl driver)");
   cmd->add_flag("--hatch", a.opt.hatch, "Hatch fills (hpgl driver)");
 }

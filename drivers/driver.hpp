@@ -59,10 +59,10 @@ struct DriverOptions {
   // a shading (poppler, MuPDF); blocky where the page is zoomed or printed finer (docs/drivers.md,
   // "pdf, fast cells").
   bool pdf_fast_cells = false;
-  // pdf, pdf-haru, svg: paint limb estimates (docs/ctm.md) in their one measured colour, as the
-  // raster drivers do, instead of blended over their mirror's shading (common/estimate_blend.hpp).
-  // Closer at the drawn size in viewers that point-sample a shading; squares where the page is
-  // zoomed or printed finer (docs/drivers.md, "Limb estimates in vector files").
+  // Paint limb estimates (docs/ctm.md) in their one measured colour instead of blended over
+  // their mirror's shading (forest/estimate_blend.hpp): the same at the build's size, squares
+  // where the page is drawn, zoomed or printed finer (docs/drivers.md, "Limb estimates in vector
+  // files").
   bool flat_estimates = false;
   int bit_depth = 8;                // raster drivers
   bool hpgl2 = false;               // HP-GL/2 (PE, BZ) instead of HP-GL/1

@@ -403,7 +403,7 @@ std::vector<GradientTile> opaque_estimate_tiles(const forest::Forest& f, const V
   }
   for (GradientTile& t : tiles)
     for (GradientStop& stop : t.stops)
-      stop.colour = apply_estimate_blend(shape.blend_fills, stop.colour);
+      stop.colour = forest::apply_estimate_blend(shape.blend_fills, stop.colour);
   // Each channel's stops shifted by the one amount that gives the piece that mean, found by
   // bisection: the mean grows with the shift, and a stop that meets 0 or 1 stays there (all at
   // 0 for a shift of -1, at 1 for +1). The target is clamped as a file's colour is: a

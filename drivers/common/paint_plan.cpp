@@ -276,7 +276,7 @@ class Planner {
     s.paint_level = f_.nodes[painted_after(node)].level;
     if (s.flat && blend_fills_) {
       s.blend = true;
-      s.blend_fills = estimate_blend(s.colour, f_.nodes[node].own);
+      s.blend_fills = forest::estimate_blend(s.colour, f_.nodes[node].own);
     }
     for (uint32_t a : additive_of_[node])
       for (const forest::Loop& l : f_.additive[a].boundary) {

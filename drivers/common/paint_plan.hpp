@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "common/estimate_blend.hpp"
+#include "forest/estimate_blend.hpp"
 #include "forest/forest.hpp"
 
 namespace catoptric::drivers {
@@ -46,13 +46,13 @@ struct PaintShape {
   // in a phong forest, whose other shapes get their nodes' fields.
   bool flat = false;
   // Painter plan with fields: the estimate is painted with these two fills instead of in
-  // `colour` (common/estimate_blend.hpp). With PaintPlan::estimates_over_mirror, over its
+  // `colour` (forest/estimate_blend.hpp). With PaintPlan::estimates_over_mirror, over its
   // mirror's field: it is painted right after its mirror, its cell counts as its mirror's for
   // the boundaries, and its shape takes its mirror's lips and stops. Else (EstimatePaint::kOpaque
   // with its pieces device pixels) it is a shape of its own, which its mirror leaves out, and the
   // driver fills it with its mirror's field with the fills applied.
   bool blend = false;
-  EstimateBlend blend_fills;
+  forest::EstimateBlend blend_fills;
   // Painter plan: the level among whose shapes it is painted (a limb estimate with fields: its
   // mirror's, right after the mirror; else its node's).
   uint32_t paint_level = 0;

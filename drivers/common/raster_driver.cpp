@@ -55,6 +55,7 @@ void render_page(ForestSource& source, const DriverOptions& options, const PageG
   job.background = source.header().background;
   job.threads = options.threads;
   job.progress = options.progress;
+  job.flat_estimates = options.flat_estimates;
   raster::render_bands(source, job, rows);
 }
 

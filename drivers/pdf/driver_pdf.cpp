@@ -203,9 +203,9 @@ cairo_pattern_t* gradient_pattern(const GradientTile& t) {
   return g;
 }
 
-// A limb estimate over its mirror's field (common/estimate_blend.hpp): Cairo writes the
+// A limb estimate over its mirror's field (forest/estimate_blend.hpp): Cairo writes the
 // operators as PDF blend modes (/BM /Multiply, /Screen).
-void fill_blended(cairo_t* cr, const EstimateBlend& b) {
+void fill_blended(cairo_t* cr, const forest::EstimateBlend& b) {
   if (b.multiply) {
     cairo_set_operator(cr, CAIRO_OPERATOR_MULTIPLY);
     set_colour(cr, b.multiply_by);

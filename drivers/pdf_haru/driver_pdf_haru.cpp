@@ -95,7 +95,7 @@ size_t fill_field(HPDF_Page page, const VectorPage& vp, double tol,
   return tiles.size();
 }
 
-// The blend modes of the limb estimates (common/estimate_blend.hpp), one graphics state each,
+// The blend modes of the limb estimates (forest/estimate_blend.hpp), one graphics state each,
 // made when first needed.
 struct BlendModes {
   HPDF_Doc pdf;
@@ -113,7 +113,7 @@ struct BlendModes {
 // A limb estimate over its mirror's field: its shape filled in multiply and/or screen mode.
 void fill_blended(HPDF_Page page, const VectorPage& vp, double tol, const PaintShape& shape,
                   BlendModes& modes) {
-  const EstimateBlend& b = shape.blend_fills;
+  const forest::EstimateBlend& b = shape.blend_fills;
   for (int k = 1; k <= 2; ++k) {
     if (!(k == 1 ? b.multiply : b.screen)) continue;
     modes.set(page, k);

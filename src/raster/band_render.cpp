@@ -38,6 +38,7 @@ void render_bands(forest::ForestSource& source, const RasterJob& job, RowSink& s
     if (!s.raster) {
       s.raster = std::make_unique<BandRaster>(job.width, rows);
       s.raster->use_exact_field(&source.header());
+      s.raster->blend_estimates(!job.flat_estimates);
     }
     double y_lo = 0, y_hi = 0;
     band_y_range(job.map, int(band) * rows, rows, y_lo, y_hi);

@@ -19,6 +19,9 @@ struct RasterJob {
   DeviceMap map;
   forest::Colour background;
   int threads = 0;  // 0: all cores
+  // Limb estimates in their one measured colour, not blended over their mirror's field
+  // (BandRaster::blend_estimates; `draw --flat-estimates`).
+  bool flat_estimates = false;
   bool progress = false;
 };
 

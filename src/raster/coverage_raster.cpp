@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "forest/estimate_blend.hpp"
 #include "forest/mesh_tree.hpp"
 #include "forest/shading_field.hpp"
 #include "raster/flatten.hpp"
@@ -431,7 +432,32 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, ui
   }
 }
 
+void BandRaster::add_blended_estimate(const forest::Patch& patch, const DeviceMap& map) {
+  const uint32_t mirror = exact_->cell_owner(patch.node);
+  const forest::EstimateBlend blend =
+      forest::estimate_blend(patch.colour.constant, exact_->nodes[patch.node].own);
+  inside_.begin(rows_);
+  if (!patch.boundary.empty()) {
+    add_loops(patch.boundary, map, &inside_);
+  } else {
+    std::vector<forest::Loop> loops;
+    for (const forest::Trapezoid& t : patch.trapezoids) loops.push_back(trapezoid_loop(t));
+    add_loops(loops, map, &inside_);
+  }
+  inside_.finish();
+  // The field beneath clamped as a viewer's colours are, then the estimate's fills.
+  deposit([&](int r, int c) {
+    const forest::Colour f = field_mean(mirror, map, r, c);
+    return forest::apply_estimate_blend(
+        blend, {std::clamp(f.r, 0.0, 1.0), std::clamp(f.g, 0.0, 1.0), std::clamp(f.b, 0.0, 1.0)});
+  });
+}
+
 void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
+  if (exact_ && blend_estimates_ && patch.colour.is_constant() && exact_->is_estimate(patch.node)) {
+    add_blended_estimate(patch, map);
+    return;
+  }
   if (!patch.colour.is_constant() && exact_ && !patch.boundary.empty()) {
     // The boundary's coverage, and the exact field's mean over each pixel's part inside.
     inside_.begin(rows_);

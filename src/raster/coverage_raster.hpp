@@ -88,6 +88,12 @@ class BandRaster {
   // boundary gets the field's mean over each pixel's part of it, and its colour mesh is not
   // used. Null (the default) or a forest without a shading model: the mesh's colours.
   void use_exact_field(const forest::Forest* forest) { exact_ = forest && forest->shading ? forest : nullptr; }
+  // With the exact field: a limb estimate (docs/ctm.md) is painted over its mirror's field,
+  // blended as the vector drivers blend it (forest/estimate_blend.hpp), instead of in its one
+  // measured colour. At the build's size a pixel shows the same mean either way, to the
+  // estimate's sampling; drawn larger, the mirror's shading goes on through the piece where a
+  // flat estimate shows a square (docs/drivers.md, "Limb estimates in raster files").
+  void blend_estimates(bool on) { blend_estimates_ = on; }
   // Adds only coverage of the patch's boundary, times `colour` (tests, outlines of fields).
   void add_region(const std::vector<forest::Loop>& loops, const DeviceMap& map,
                   forest::Colour colour);
@@ -109,6 +115,8 @@ class BandRaster {
   // `inside_` holds.
   forest::Colour field_mean(uint32_t node, const DeviceMap& map, int row, int col);
   void add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, uint32_t node);
+  // A limb estimate's patch blended over its mirror's exact field (blend_estimates).
+  void add_blended_estimate(const forest::Patch& patch, const DeviceMap& map);
   template <class ColourAt>
   void deposit(ColourAt&& colour_at);
   int width_, first_row_ = 0, rows_ = 0;
@@ -123,6 +131,7 @@ class BandRaster {
   bool clean_ = true;  // rgb_ and cov_ all zero (as made, or after take())
   std::vector<forest::Point> pts_;
   const forest::Forest* exact_ = nullptr;
+  bool blend_estimates_ = true;
   SampleRows inside_;
   std::vector<SampleRows::Piece> pieces_;
 };

@@ -8,11 +8,14 @@
 #include <stdexcept>
 
 #include "forest/file/forest_file.hpp"
+#include "forest/memory_forest_source.hpp"
+#include "import/scene_or_structure.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
-#include "forest/memory_forest_source.hpp"
 #include "raster/band_render.hpp"
 #include "raster/coverage_raster.hpp"
+#include "raster/image_compare.hpp"
+#include "reference_cache.hpp"
 #include "scene/random_scene.hpp"
 #include "scene/scene_load.hpp"
 #include "test_support.hpp"
@@ -176,6 +179,54 @@ TEST(CtmRaster, RasterForestDrawsTheDrawingForestsPicture) {
         pictures.push_back(std::move(rgb));
       }
       EXPECT_TRUE(pictures[0] == pictures[1]) << "width " << width;
+    }
+  }
+}
+
+// The forest drawn at width x height by the banded rasteriser, estimates blended or flat.
+Image draw_forest(const forest::Forest& f, int width, int height, bool flat_estimates) {
+  forest::MemoryForestSource source(f);
+  raster::RasterJob job;
+  job.width = width, job.height = height;
+  job.map.scale = width / (2 * f.camera.half_width);
+  job.map.ox = width / 2.0, job.map.oy = height / 2.0;
+  job.background = f.background;
+  job.threads = 2;
+  job.flat_estimates = flat_estimates;
+  Image out(width, height);
+  raster::render_bands(source, job, out);
+  return out;
+}
+
+// A limb estimate is one measured colour over a piece of one of the build's pixels. The raster
+// paints it over its mirror's exact field, blended (forest/estimate_blend.hpp), as the vector
+// drivers do: at the build's size that is the same picture to the estimate's own sampling, and
+// drawn larger it keeps the mirror's shading where a flat piece shows a square. Checked against
+// the ray tracer, independent of both: 3AL1 (491 phong atoms, depth 1) built at 160 x 102, where
+// most of every atom is estimates, drawn at its build size and at 4 x.
+TEST(CtmRaster, BlendedLimbEstimatesAreCloserToTheRayTracerWhenDrawnLarger) {
+  Scene s = import::load_scene_or_structure(test::source_path("samples/3al1.pdb")).scene;
+  s.width = 160, s.height = 102;
+  const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
+  size_t estimates = 0;
+  for (uint32_t n = 0; n < f.nodes.size(); ++n) estimates += f.is_estimate(n);
+  ASSERT_GT(estimates, 1000u);
+  for (int zoom : {1, 4}) {
+    const int w = zoom * s.width, h = zoom * s.height;
+    RenderRequest ref;
+    ref.width = w, ref.height = h, ref.spp = 8;
+    const Image& rt = test::rt_reference(s, ref);
+    const ImageDiff blended = compare_images(draw_forest(f, w, h, false), rt);
+    const ImageDiff flat = compare_images(draw_forest(f, w, h, true), rt);
+    SCOPED_TRACE("zoom " + std::to_string(zoom) + ": blended " + blended.summary() + "; flat " +
+                 flat.summary());
+    if (zoom == 1) {
+      // The same picture but for the estimates' sampling of their mirror's field.
+      EXPECT_NEAR(blended.mean_abs, flat.mean_abs, 0.05 / 255);
+      EXPECT_NEAR(blended.within_4, flat.within_4, 0.002);
+    } else {
+      EXPECT_LT(blended.mean_abs, 0.9 * flat.mean_abs);
+      EXPECT_GT(blended.within_4, flat.within_4 + 0.01);
     }
   }
 }

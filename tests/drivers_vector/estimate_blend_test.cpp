@@ -1,4 +1,4 @@
-// Limb estimates in vector files (drivers/common/estimate_blend.hpp): painted over their
+// Limb estimates in vector files (forest/estimate_blend.hpp): painted over their
 // mirror's shading with multiply and screen fills instead of flat. Checked three ways: the
 // blend's arithmetic against the mean it must give; the painter's plan, composited with exact
 // coverage, leaves nothing but the estimate's own mirror beneath an estimate. (What viewers show
@@ -9,11 +9,11 @@
 #include <cmath>
 #include <random>
 
-#include "common/estimate_blend.hpp"
 #include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
 #include "common/vector_page.hpp"
 #include "drivers_vector/vector_test_support.hpp"
+#include "forest/estimate_blend.hpp"
 #include "import/scene_or_structure.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
@@ -39,17 +39,17 @@ TEST(EstimateBlend, MapsTheFieldsMeanToTheEstimatesMean) {
       channel(mean, c) = target;
       channel(change, c) = target - beneath;
     }
-    const drivers::EstimateBlend b = drivers::estimate_blend(mean, change);
+    const forest::EstimateBlend b = forest::estimate_blend(mean, change);
     for (int c = 0; c < 3; ++c) {
       double sum = 0;
       for (int k = 0; k < 16; ++k) {
-        const double v = drivers::apply_estimate_blend(b, c, field[c][k]);
+        const double v = forest::apply_estimate_blend(b, c, field[c][k]);
         EXPECT_GE(v, -1e-12);
         EXPECT_LE(v, 1 + 1e-12);
         sum += v;
         for (int j = 0; j < 16; ++j)
           if (field[c][j] < field[c][k])
-            EXPECT_LE(drivers::apply_estimate_blend(b, c, field[c][j]), v + 1e-12);
+            EXPECT_LE(forest::apply_estimate_blend(b, c, field[c][j]), v + 1e-12);
       }
       EXPECT_NEAR(sum / 16, channel(mean, c), 1e-9) << "trial " << trial << " channel " << c;
     }

@@ -14,21 +14,20 @@
 
 #include "forest/forest.hpp"
 
-namespace catoptric::drivers {
+namespace catoptric::forest {
 
 struct EstimateBlend {
   bool multiply = false, screen = false;  // which of the two fills are needed
-  forest::Colour multiply_by{1, 1, 1};    // per channel k (1 where not darkened)
-  forest::Colour screen_with{0, 0, 0};    // per channel s (0 where not brightened)
+  Colour multiply_by{1, 1, 1};            // per channel k (1 where not darkened)
+  Colour screen_with{0, 0, 0};            // per channel s (0 where not brightened)
 };
 
 // The two fills for an estimate of mean colour `mean` and additive change `change` (channels
 // in [0, 1]). A channel whose change is under `negligible` is left alone.
-EstimateBlend estimate_blend(const forest::Colour& mean, const forest::Colour& change,
-                             double negligible = 1e-6);
+EstimateBlend estimate_blend(const Colour& mean, const Colour& change, double negligible = 1e-6);
 
 // The channel value `beneath` after both fills (what a viewer computes), and a whole colour.
 double apply_estimate_blend(const EstimateBlend& b, int channel, double beneath);
-forest::Colour apply_estimate_blend(const EstimateBlend& b, const forest::Colour& beneath);
+Colour apply_estimate_blend(const EstimateBlend& b, const Colour& beneath);
 
-}  // namespace catoptric::drivers
+}  // namespace catoptric::forest

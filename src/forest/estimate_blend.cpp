@@ -1,13 +1,10 @@
-#include "common/estimate_blend.hpp"
+#include "forest/estimate_blend.hpp"
 
 #include <algorithm>
 
-namespace catoptric::drivers {
+namespace catoptric::forest {
 
-using forest::channel;
-
-EstimateBlend estimate_blend(const forest::Colour& mean, const forest::Colour& change,
-                             double negligible) {
+EstimateBlend estimate_blend(const Colour& mean, const Colour& change, double negligible) {
   EstimateBlend b;
   for (int i = 0; i < 3; ++i) {
     // Drivers clamp colours to [0, 1], so the field beneath and the target are clamped too.
@@ -31,9 +28,9 @@ double apply_estimate_blend(const EstimateBlend& b, int i, double beneath) {
   return v;
 }
 
-forest::Colour apply_estimate_blend(const EstimateBlend& b, const forest::Colour& c) {
+Colour apply_estimate_blend(const EstimateBlend& b, const Colour& c) {
   return {apply_estimate_blend(b, 0, c.r), apply_estimate_blend(b, 1, c.g),
           apply_estimate_blend(b, 2, c.b)};
 }
 
-}  // namespace catoptric::drivers
+}  // namespace catoptric::forest
