@@ -11,7 +11,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "drivers_vector/viewer_support.hpp"
 #include "forest/file/forest_file.hpp"
@@ -268,23 +271,28 @@ TEST(VectorViewers, GhostscriptDrawsEveryBallOfAMolecule) {
 // -0.27 %, -0.18 %. The sample is not in the viewer table's rows, whose colour bar its small
 // phong atoms miss in every viewer, at depth 0 too (the viewers' anti-aliasing on outlines of
 // atoms 5 to 12 px across: rsvg-convert 93 % within 4/255).
-TEST(VectorViewers, AProteinDrawnAtItsBuildSizeHasNoSeams) {
+// 3AL1 built for build_w x build_h and drawn at w x h, full and at depth 0: for each (viewer,
+// file) pair, the share of pixels more than 16/255 off the png driver at most kSeamExcess above
+// the same viewer's at depth 0.
+void expect_protein_seams_within_bound(int build_w, int build_h, int w, int h,
+                                       const std::vector<std::pair<Viewer, const char*>>& files) {
   const std::string dir = temp_dir(), pdb = source_path("samples/3al1.pdb");
-  constexpr int w = 512, h = 326;
   Image reference[2];
   for (int k = 0; k < 2; ++k) {
     const std::string stem = dir + (k == 0 ? "/full" : "/flat");
-    const RunResult r = run_cli("build '" + pdb + "' --size 512x326 -q -o '" + stem + ".cpf'" +
+    const RunResult r = run_cli("build '" + pdb + "' --size " + std::to_string(build_w) + "x" +
+                                std::to_string(build_h) + " -q -o '" + stem + ".cpf'" +
                                 (k == 0 ? "" : " --depth 0"));
     ASSERT_EQ(r.exit_code, 0) << r.err;
-    for (const char* ext : {".png", ".pdf", ".svg"}) draw(stem + ".cpf", ext + 1, stem + ext, w, h);
-    draw(stem + ".cpf", "pdf-haru", stem + "-haru.pdf", w, h);
+    draw(stem + ".cpf", "png", stem + ".png", w, h);
+    std::set<std::string> drawn;
+    for (const auto& [v, ext] : files)
+      if (drawn.insert(ext).second)
+        draw(stem + ".cpf", ext == std::string("-haru.pdf") ? "pdf-haru" : ext + 1, stem + ext, w,
+             h);
     reference[k] = read_png(stem + ".png");
   }
-  for (const auto& [v, ext] :
-       {std::pair{Viewer::kPoppler, ".pdf"}, std::pair{Viewer::kMupdf, ".pdf"},
-        std::pair{Viewer::kPoppler, "-haru.pdf"}, std::pair{Viewer::kMupdf, "-haru.pdf"},
-        std::pair{Viewer::kRsvg, ".svg"}, std::pair{Viewer::kChromium, ".svg"}}) {
+  for (const auto& [v, ext] : files) {
     require_viewer(v);
     const ViewDiff full = view_diff(reference[0], view(v, dir + "/full" + ext, w, h, dir)),
                    flat = view_diff(reference[1], view(v, dir + "/flat" + ext, w, h, dir));
@@ -294,6 +302,31 @@ TEST(VectorViewers, AProteinDrawnAtItsBuildSizeHasNoSeams) {
     EXPECT_LE(full.over16 - flat.over16, kSeamExcess) << viewer_name(v) << " " << ext;
   }
   run_shell("rm -rf '" + dir + "'");
+}
+
+TEST(VectorViewers, AProteinDrawnAtItsBuildSizeHasNoSeams) {
+  expect_protein_seams_within_bound(512, 326, 512, 326,
+                                    {{Viewer::kPoppler, ".pdf"},
+                                     {Viewer::kMupdf, ".pdf"},
+                                     {Viewer::kPoppler, "-haru.pdf"},
+                                     {Viewer::kMupdf, "-haru.pdf"},
+                                     {Viewer::kRsvg, ".svg"},
+                                     {Viewer::kChromium, ".svg"}});
+}
+
+// The same built for 400 x 255 and drawn 2.56 times larger, at 1024 x 653, in the PDF drivers.
+// There each estimate's piece spans several device pixels and shows its mirror's shading
+// through its blend; the png driver, the reference, painted it in its one colour until
+// 2026-12-25 and put the files +0.45 % and +0.56 % (pdf), +0.64 % and +0.82 % (pdf-haru) over
+// poppler's and MuPDF's floors. It now blends them too (BandRaster::blend_estimates): -0.13 %,
+// -0.00 %, -0.06 %, +0.09 %. (The svg is still over the bound drawn larger: its estimates are
+// opaque gradients over their mirror, whose outline edge shows under theirs; docs/drivers.md.)
+TEST(VectorViewers, AProteinDrawnLargerThanItsBuildHasNoSeamsInPdf) {
+  expect_protein_seams_within_bound(400, 255, 1024, 653,
+                                    {{Viewer::kPoppler, ".pdf"},
+                                     {Viewer::kMupdf, ".pdf"},
+                                     {Viewer::kPoppler, "-haru.pdf"},
+                                     {Viewer::kMupdf, "-haru.pdf"}});
 }
 
 // Within a k x k block of device pixels that one build pixel covers, the picture's variation
