@@ -99,7 +99,7 @@ void CoverageAccumulator::line(Point a, Point b) {
       const double t = (xc - a.x) / (b.x - a.x);
       if (t > 0 && t < 1) ts[n++] = t;
     }
-  std::sort(ts + 1, ts + n);
+  if (n == 3 && ts[2] < ts[1]) std::swap(ts[1], ts[2]);  // at most two crossings, in order
   ts[n] = 1;
   auto cells = [&](int r, double xa, double xb, double d) { row_cells(r, xa, xb, d); };
   for (int k = 0; k < n; ++k) {

@@ -79,8 +79,12 @@ TEST(Affine, OperationsEncloseSampledResults) {
       EXPECT_TRUE(encloses(prod, X * Y, ex, ey)) << trial;
       EXPECT_TRUE(encloses(sq, X * X, ex, ey)) << trial;
       const Interval rx = x.range(), ry = y.range();
-      if (rx.lo > 0) EXPECT_TRUE(encloses(sqrt_nonneg(x), std::sqrt(X), ex, ey)) << trial;
-      if (ry.lo > 0 || ry.hi < 0) EXPECT_TRUE(encloses(reciprocal(y), 1 / Y, ex, ey)) << trial;
+      if (rx.lo > 0) {
+        EXPECT_TRUE(encloses(sqrt_nonneg(x), std::sqrt(X), ex, ey)) << trial;
+      }
+      if (ry.lo > 0 || ry.hi < 0) {
+        EXPECT_TRUE(encloses(reciprocal(y), 1 / Y, ex, ey)) << trial;
+      }
       ++checked;
     }
   }
@@ -151,7 +155,9 @@ void check_scene(const Scene& scene, int levels, std::mt19937& rng, Tightness& t
           EXPECT_LE(length(ray.origin - cone.apex), cone.apex_radius * (1 + 1e-12) + 1e-300) << "origin outside the cone's ball";
           EXPECT_GE(dot(normalize(ray.dir), cone.axis), cone.cos_spread - 1e-12) << "direction outside the cone";
         }
-        if (v < 0) EXPECT_FALSE(cone_culls) << "the cone test culled a sphere that a sample sees";
+        if (v < 0) {
+          EXPECT_FALSE(cone_culls) << "the cone test culled a sphere that a sample sees";
+        }
         EXPECT_GE(v, g.lo) << "gap below its lower bound";
         EXPECT_GE(v, gn.lo) << "gap below its natural lower bound";
         if (natural.everywhere) {

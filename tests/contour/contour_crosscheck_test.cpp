@@ -52,7 +52,9 @@ TEST(ContourCrossCheck, TraceAgreesWithRotatingPlanesAtLevel1) {
         ASSERT_EQ(r.contours.size(), other.size());
         const Box2 w = field.window();
         const bool exists = !test::inside_groups(oracle, {s, o}, w.lo, w.hi, 48).empty();
-        if (exists) EXPECT_FALSE(r.contours.empty()) << "the oracle sees this reflection";
+        if (exists) {
+          EXPECT_FALSE(r.contours.empty()) << "the oracle sees this reflection";
+        }
         ++cases;
         nonempty += !r.contours.empty();
         double worst = 0;

@@ -61,8 +61,9 @@ TEST(ParallelFor, LargestFirstRunsEveryIndexOnceInDecreasingCost) {
         EXPECT_LT(rank[started[p].second], p + size_t(threads)) << "n " << n << ", " << threads << " threads, start " << p;
       for (size_t a = 0; a < started.size(); ++a)
         for (size_t b = a + 1; b < started.size() && b < a + 64; ++b)
-          if (started[a].first == started[b].first)
+          if (started[a].first == started[b].first) {
             EXPECT_LT(rank[started[a].second], rank[started[b].second]) << "n " << n << ", " << threads << " threads";
+          }
     }
 }
 

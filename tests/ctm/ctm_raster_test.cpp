@@ -96,17 +96,25 @@ void expect_estimates_are_pieces_of_their_mirrors_cells(const Scene& s) {
     EXPECT_EQ(n.string[0], n.string[1]);
     EXPECT_EQ(n.level, mirror.level + 1);
     EXPECT_LE(n.visible.subtract(mirror.visible).area(), 1e-9 * n.visible.area());
-    for (int c : mirror.children)
-      if (size_t(c) != i)
+    for (int c : mirror.children) {
+      if (size_t(c) != i) {
         EXPECT_LE(n.visible.intersect(ctm.nodes[size_t(c)].visible).area(), 1e-9 * n.visible.area());
+      }
+    }
   }
   EXPECT_GT(estimates, 0u) << "these limbs should need estimates";
   const forest::Forest f = ctm_to_forest(s, ctm);
   for (uint32_t i = 0; i < f.nodes.size(); ++i) EXPECT_EQ(f.is_estimate(i), ctm.nodes[i].estimate);
-  for (const forest::Patch& p : f.subdivision)
-    if (ctm.nodes[p.node].estimate) EXPECT_TRUE(p.colour.is_constant());
-  for (const forest::Patch& p : f.additive)
-    if (ctm.nodes[p.node].estimate) EXPECT_TRUE(p.colour.is_constant());
+  for (const forest::Patch& p : f.subdivision) {
+    if (ctm.nodes[p.node].estimate) {
+      EXPECT_TRUE(p.colour.is_constant());
+    }
+  }
+  for (const forest::Patch& p : f.additive) {
+    if (ctm.nodes[p.node].estimate) {
+      EXPECT_TRUE(p.colour.is_constant());
+    }
+  }
 }
 
 TEST(CtmRaster, LimbEstimatesArePiecesOfTheirMirrorsCell) {

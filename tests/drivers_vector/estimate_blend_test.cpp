@@ -48,12 +48,15 @@ TEST(EstimateBlend, MapsTheFieldsMeanToTheEstimatesMean) {
         EXPECT_LE(v, 1 + 1e-12);
         sum += v;
         for (int j = 0; j < 16; ++j)
-          if (field[c][j] < field[c][k])
+          if (field[c][j] < field[c][k]) {
             EXPECT_LE(forest::apply_estimate_blend(b, c, field[c][j]), v + 1e-12);
+          }
       }
       EXPECT_NEAR(sum / 16, channel(mean, c), 1e-9) << "trial " << trial << " channel " << c;
     }
-    if (trial % 7 == 0) EXPECT_FALSE(b.multiply || b.screen);  // no change: no fill
+    if (trial % 7 == 0) {
+      EXPECT_FALSE(b.multiply || b.screen);  // no change: no fill
+    }
   }
 }
 
@@ -202,7 +205,9 @@ TEST(EstimateBlend, OpaqueTilesHaveTheEstimatesMeanOverTheirPiece) {
         const double e =
             std::max({std::abs(mean->r - c01(s.colour.r)), std::abs(mean->g - c01(s.colour.g)),
                       std::abs(mean->b - c01(s.colour.b))});
-        if (!at_bound) EXPECT_LT(e, 1e-9) << w << " x " << h;
+        if (!at_bound) {
+          EXPECT_LT(e, 1e-9) << w << " x " << h;
+        }
         off += e > 1e-6;
       }
     }

@@ -89,8 +89,9 @@ TEST(VectorPaintPlan, ComposedOverItIsTheExactPictureForEveryFlatSample) {
     // Cells one by one are several times worse: thesis-order-failure, with the fewest edges, 4.9
     // times (5.4 with the chains fitted to their polygons' chords, before the chords were bowed
     // out to their curves, methods/ctm/shared_chains.hpp).
-    if (std::string(name) != "two-spheres")
+    if (std::string(name) != "two-spheres") {
       EXPECT_GT(per_cell, 4 * std::max(painter, 1e-4)) << name;
+    }
   }
 }
 
@@ -111,7 +112,9 @@ TEST(VectorPaintPlan, SiblingsAndLimbsGetLipsAndStops) {
   std::vector<size_t> place(f.nodes.size());
   for (size_t k = 0; k < plan.shapes.size(); ++k) place[plan.shapes[k].node] = k;
   for (size_t n = 0; n < f.nodes.size(); ++n)
-    if (f.nodes[n].parent >= 0) EXPECT_LT(place[size_t(f.nodes[n].parent)], place[n]) << n;
+    if (f.nodes[n].parent >= 0) {
+      EXPECT_LT(place[size_t(f.nodes[n].parent)], place[n]) << n;
+    }
 }
 
 TEST(VectorPaintPlan, AFlatProteinComposedOverItIsNearlyTheExactPicture) {

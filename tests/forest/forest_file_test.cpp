@@ -291,7 +291,9 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
     const uint64_t h = get_var(chains, at);
     const uint64_t segs = h >> 2;
     ASSERT_GT(segs, 0u);
-    if (c == 0) EXPECT_EQ(h & 1, 0u);  // nothing to continue from
+    if (c == 0) {
+      EXPECT_EQ(h & 1, 0u);  // nothing to continue from
+    }
     const uint64_t points = ((h & 2) ? segs : 3 * segs) + ((h & 1) ? 0 : 1);
     for (uint64_t k = 0; k < points; ++k) {
       gx += get_zig(chains, at), gy += get_zig(chains, at);
@@ -327,7 +329,9 @@ TEST(ForestFile, LayoutFollowsTheSpec) {
   std::vector<int> seen(5, 0);
   for (int k = 0; k < 5; ++k) {
     const int64_t dy = get_zig(yidx, at);
-    if (k > 0) EXPECT_LE(dy, 0);
+    if (k > 0) {
+      EXPECT_LE(dy, 0);
+    }
     y1 += dy;
     const int64_t y0 = y1 - int64_t(get_var(yidx, at));
     idx += 1 + get_zig(yidx, at);

@@ -114,8 +114,8 @@ TEST(ForestVerify, InfoExitsTwoOnAFlippedBitAndQuickSkipsTheCheck) {
   // A bit inside the subdivision patches' first block, behind its CRC: a full read meets it, a
   // read of the header and the section table does not.
   size_t at = 0;
-  for (const forest::SectionInfo& s :
-       forest::ForestFileReader(forest::memory_bytes(data), "x").sections())
+  const forest::ForestFileReader reader(forest::memory_bytes(data), "x");
+  for (const forest::SectionInfo& s : reader.sections())
     if (std::string(s.tag) == "SUBP") at = s.offset + s.length / 2;
   ASSERT_GT(at, 0u);
   data[at] = char(data[at] ^ 4);

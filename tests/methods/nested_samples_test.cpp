@@ -48,7 +48,9 @@ TEST(NestedSampleGrid, EveryLevelHasOnePointPerStratumAndLiesInTheNext) {
       EXPECT_NEAR(mean_du, 0, 1e-12) << coarsest << " " << m;
       EXPECT_NEAR(mean_dv, 0, 1e-12) << coarsest << " " << m;
       for (int c : cells)
-        if (!finer.empty()) EXPECT_TRUE(finer.count(c)) << coarsest << " " << m << " cell " << c;
+        if (!finer.empty()) {
+          EXPECT_TRUE(finer.count(c)) << coarsest << " " << m << " cell " << c;
+        }
       finer = cells;
     }
   }

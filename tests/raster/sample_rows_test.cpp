@@ -197,7 +197,9 @@ TEST(PixelMean, PartsOfPixelsAgainstDenseIntegration) {
     const Colour m = pixel_mean(pieces_of(loop, 0, 0), 0, 0, [&](double x, double y) { return grey(field(x, y)); });
     EXPECT_NEAR(m.r, dense, 1.0 / 255) << (which == 0 ? "limb" : "band");
     // The pixel centre's value, which a sample at fixed points would give the band, is far off.
-    if (which == 1) EXPECT_GT(std::abs(field(0.5, 0.5) - dense), 0.1);
+    if (which == 1) {
+      EXPECT_GT(std::abs(field(0.5, 0.5) - dense), 0.1);
+    }
   }
 }
 

@@ -320,8 +320,12 @@ TEST(TrapezoidDecompose, AreaAndPointLocationMatchThePolygons) {
         if (p.x > t.x0 && p.x < t.x1 && p.y > y_on(t.bottom, p.x) && p.y < y_on(t.top, p.x)) ++in_traps;
       const Region probe = Region::rectangle(g, p.x - 1e-9, p.y - 1e-9, p.x + 1e-9, p.y + 1e-9);
       const double cover = probe.intersect(r).area() / 4e-18;
-      if (cover > 0.999) EXPECT_EQ(in_traps, 1) << trial;
-      if (cover < 0.001) EXPECT_EQ(in_traps, 0) << trial;
+      if (cover > 0.999) {
+        EXPECT_EQ(in_traps, 1) << trial;
+      }
+      if (cover < 0.001) {
+        EXPECT_EQ(in_traps, 0) << trial;
+      }
     }
   }
 }

@@ -67,8 +67,9 @@ TEST(SphereBvh, MatchesBruteForceOnTheMolecule) {
     const int o = oracle_nearest(independent, ray, exclude, t_oracle);
     if (o != a.sphere)
       ++disagreements;
-    else if (o >= 0)
+    else if (o >= 0) {
       EXPECT_NEAR(t_oracle, a.t, 1e-12 * (1 + a.t)) << "ray " << k;
+    }
   }
   EXPECT_GT(hits, 5000);
   EXPECT_LT(disagreements, 5);
