@@ -84,6 +84,7 @@ int render_rows(RenderArgs& a) {
   req.progress = !a.quiet;
   if (a.tol > 0) req.tol = a.tol * 2 * Camera(scene).half_height();
   req.variants = a.variants;
+  req.flat_estimates = a.drv.opt.flat_estimates;
   drivers::DriverOptions opt = driver_options(a);
   opt.page.clear();  // the raster is the method's; a page size has nothing to place
   OutputFile out(a.out);

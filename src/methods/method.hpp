@@ -42,6 +42,9 @@ struct RenderRequest {
   bool progress = false;
   double tol = 0;             // geometric tolerance in image-plane units; 0: the method's default
                               // (a quarter pixel of the output)
+  // ctm: its forest's limb estimates painted in their one measured colour, not blended over
+  // their mirror's field (raster::RasterJob::flat_estimates; `--flat-estimates`).
+  bool flat_estimates = false;
   // The chosen variants of the methods' own options, by option name; unset ones take their
   // default.
   std::map<std::string, std::string> variants;

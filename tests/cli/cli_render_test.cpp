@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <tuple>
 
 #include "test_support.hpp"
 
@@ -185,6 +186,25 @@ TEST(CliRender, VectorFilesInOneGoAreThoseOfBuildThenDraw) {
     const std::string a = test::read_file(one), b = test::read_file(two);
     EXPECT_GT(a.size(), 1000u);
     EXPECT_TRUE(a == b) << driver;
+  }
+  test::run_shell("rm -rf '" + dir + "'");
+}
+
+// `render --method ctm --flat-estimates` reaches the raster: a phong protein's limb estimates
+// come out flat (another picture), and a flat scene's, whose mirrors have no field to blend
+// over, are the same either way.
+TEST(CliRender, FlatEstimatesReachTheCtmsRaster) {
+  const std::string dir = test::temp_dir();
+  for (const auto& [scene, size, same] :
+       {std::tuple{test::source_path("samples/3al1.pdb"), "160x102", false},
+        std::tuple{test::source_path("samples/five-balls.json"), "128x128", true}}) {
+    const std::string cmd = "render '" + scene + "' --method ctm --size " + size + " -q -o ";
+    ASSERT_EQ(run_cli(cmd + dir + "/blended.ppm").exit_code, 0);
+    ASSERT_EQ(run_cli(cmd + dir + "/flat.ppm --flat-estimates").exit_code, 0);
+    const std::string a = test::read_file(dir + "/blended.ppm"),
+                      b = test::read_file(dir + "/flat.ppm");
+    EXPECT_GT(a.size(), 1000u);
+    EXPECT_EQ(a == b, same) << scene;
   }
   test::run_shell("rm -rf '" + dir + "'");
 }

@@ -27,6 +27,7 @@ void render_ctm(const Scene& scene, const RenderRequest& req, const CtmOptions& 
   job.background = f.background;
   job.threads = req.threads;
   job.progress = req.progress;
+  job.flat_estimates = req.flat_estimates;
   raster::render_bands(source, job, sink);
   if (stats) *stats = std::move(ctm);
 }
