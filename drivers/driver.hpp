@@ -72,6 +72,18 @@ struct DriverOptions {
   bool progress = false;            // progress line on stderr
 };
 
+// The options of DriverOptions that only some drivers read (DriverInfo::reads): the command line
+// warns when one is given to a driver that does not read it.
+enum DriverOptionUse : unsigned {
+  kReadsOutlines = 1u << 0,
+  kReadsSvgFlatness = 1u << 1,
+  kReadsPdfFastCells = 1u << 2,
+  kReadsFlatEstimates = 1u << 3,
+  kReadsHpgl2 = 1u << 4,
+  kReadsHatch = 1u << 5,
+  kReadsPnmKind = 1u << 6,
+};
+
 struct DriverInfo {
   const char* name;         // --driver NAME
   const char* extensions;   // space-separated, lower case: "pdf", "hpgl plt"
@@ -79,6 +91,7 @@ struct DriverInfo {
   const char* summary;      // one line for `catoptric drivers`
   void (*draw)(ForestSource& source, const DriverOptions& options, OutputFile& out);
   const RasterFormat* raster = nullptr;  // raster drivers: rows in, the same file out
+  unsigned reads = 0;                    // DriverOptionUse flags
 };
 
 }  // namespace catoptric::drivers
