@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 #include <stdexcept>
 
 #include "forest/file/forest_file.hpp"
@@ -189,6 +190,37 @@ TEST(CtmRaster, RasterForestDrawsTheDrawingForestsPicture) {
       EXPECT_TRUE(pictures[0] == pictures[1]) << "width " << width;
     }
   }
+}
+
+// Small flat balls seen orthographically, so each outline is an exact circle: the forest's
+// regions, drawn with exact coverage at the scene's size, cover the balls' exact area. The
+// outlines' cubics used to lie inside their circles all along (SharedChains::fit_chain's
+// keep_area): 36 balls 4 to 12 px across covered 0.63% less than their area, an outline 0.013 px
+// inside on average; now 0.12%, which is the rasteriser's flattening of the cubics into chords
+// (1/256 px, raster/coverage_raster.hpp).
+TEST(CtmRaster, SmallBallsCoverTheirArea) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> jitter(-3, 3), radius(2, 6);
+  std::string spheres;
+  double exact = 0;
+  for (int k = 0; k < 36; ++k) {
+    const double x = -105 + 35 * (k % 6) + jitter(rng), y = -105 + 35 * (k / 6) + jitter(rng),
+                 r = radius(rng);
+    exact += M_PI * r * r;
+    spheres += std::string(k ? "," : "") + "{\"center\": [" + std::to_string(x) + ", " +
+               std::to_string(y) + ", 0], \"radius\": " + std::to_string(r) +
+               ", \"color\": [1, 1, 1], \"reflectance\": 0}";
+  }
+  const Scene s = parse_scene(R"({"format": "catoptric-scene/1",
+      "camera": {"projection": "orthographic", "eye": [0, 0, 50], "look_at": [0, 0, 0], "up": [0, 1, 0], "height": 256},
+      "image": {"width": 256, "height": 256}, "background": [0, 0, 0], "max_depth": 0, "spheres": [)" +
+                                  spheres + "]}",
+                              "small balls")
+                      .scene;
+  const forest::Forest f = ctm_to_forest(s, ctm_build(s, CtmOptions{}));
+  double covered = 0;
+  for (double c : coverage_of(f, 256, 256, false)) covered += c;  // one pixel is one unit squared
+  EXPECT_NEAR(covered / exact, 1, 0.0025) << covered << " against " << exact;
 }
 
 // The forest drawn at width x height by the banded rasteriser, estimates blended or flat.

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "forest/forest.hpp"
@@ -90,6 +91,54 @@ TEST(SharedChains, BowedChordsFitTheArcsTheyWereTracedFrom) {
       cubics_chords, worst_chords / 300 / sagitta, cubics_bowed, worst_bowed / 300 / sagitta);
   EXPECT_LT(cubics_bowed, cubics_chords / 2);
   EXPECT_LT(worst_bowed, 0.8 * worst_chords);
+}
+
+// The mean signed distance of the fitted chain on the arc from the circle (outside positive),
+// weighted by length along the chain.
+double mean_signed_offset(const SharedChains& s, Vec2 c, double r, double y_above) {
+  double sum = 0, length_sum = 0;
+  for (const std::vector<forest::Bezier>& chain : s.chains()) {
+    if (chain.front().p[0].y <= y_above || chain.back().p[3].y <= y_above) continue;
+    for (const forest::Bezier& b : chain)
+      for (int k = 0; k < 64; ++k) {
+        const forest::Point p0 = forest::bezier_point(b, k / 64.0),
+                            p1 = forest::bezier_point(b, (k + 1) / 64.0);
+        const forest::Point m = forest::bezier_point(b, (k + 0.5) / 64.0);
+        const double dl = std::hypot(p1.x - p0.x, p1.y - p0.y);
+        sum += dl * (length(Vec2(m.x, m.y) - c) - r), length_sum += dl;
+      }
+  }
+  return length_sum > 0 ? sum / length_sum : 0;
+}
+
+// Within its tolerance a fitted cubic may still lie on one side of its arc all along: the
+// least-squares arms come out short of a convex arc's, so every outline ran inside its curve,
+// on average by a quarter of the fit tolerance (0.013 px at the default tolerance: a scene of
+// small balls lost 0.6% of their area, and each outline pixel on a dark background showed up to
+// 3/255 too dark). The arms are now scaled to leave no signed area (keep_area): the chain's
+// mean offset from the circle is a small fraction of that.
+TEST(SharedChains, FittedArcsKeepTheirArea) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> radius(0.004, 0.3), centre(-0.3, 0.3), angle(0.2, 1.3);
+  const Grid g(0.5);
+  const double tol = 2e-4, sagitta = tol / 4, fit_tol = tol / 5;
+  double offset = 0, worst = 0;
+  constexpr int kTrials = 300;
+  for (int trial = 0; trial < kTrials; ++trial) {
+    const Vec2 c{centre(rng), centre(rng)};
+    const double r = radius(rng), a0 = angle(rng), a1 = M_PI - angle(rng);
+    SharedChains bowed(g, fit_tol, sagitta);
+    bowed.add_loops({arc_loop(g, c, r, a0, a1, sagitta, rng)});
+    bowed.build(1);
+    const double y_above = c.y + 0.5 * r * std::min(std::sin(a0), std::sin(a1));
+    offset += mean_signed_offset(bowed, c, r, y_above);
+    worst = std::max(worst, arc_fit(bowed, c, r, y_above).worst);
+  }
+  offset /= kTrials;
+  std::printf("  mean offset from the circle %+.3f fit tolerances, worst point %.2f\n",
+              offset / fit_tol, worst / fit_tol);
+  EXPECT_LT(std::fabs(offset), 0.05 * fit_tol);
+  EXPECT_LE(worst, 1.5 * fit_tol + 0.1 * sagitta);
 }
 
 }  // namespace

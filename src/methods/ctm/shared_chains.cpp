@@ -161,6 +161,56 @@ std::vector<double> SharedChains::chord_bows(const std::vector<Vec2>& pts) const
   return bow;
 }
 
+namespace {
+
+// The area between cubic `c` and the curve `project` maps onto, signed (the curve left of the
+// cubic counts positive): the sum over 32 pieces of each piece's length times the distance at
+// its midpoint, measured along the cubic's normal.
+double area_off_curve(const Cubic& c, const ProjectToCurve& project) {
+  constexpr int kPieces = 32;
+  double area = 0;
+  for (int i = 0; i < kPieces; ++i) {
+    const double t0 = double(i) / kPieces, t1 = double(i + 1) / kPieces;
+    const Vec2 a = c.eval(t0), b = c.eval(t1), m = c.eval(0.5 * (t0 + t1)), q = project(m);
+    if (!std::isfinite(q.x) || !std::isfinite(q.y)) return 0;
+    const Vec2 d = b - a;
+    area += d.x * (q.y - m.y) - d.y * (q.x - m.x);  // |d| times the signed distance
+  }
+  return area;
+}
+
+// A cubic within the fit tolerance of a convex arc but flatter than it (the least-squares arms
+// are short of the arc's) lies inside it all along: on a scene of small balls the regions came
+// out 0.6% short of their area, 0.013 px inside their outlines on average, which the exact
+// coverage of an outline pixel shows as up to 3/255 too dark against a dark background. So
+// both arms are scaled by the one factor (secant steps, within [0.75, 1.33]) that leaves no
+// signed area between the cubic and the curve, and the x-monotone clamp applied again.
+void keep_area(Cubic& c, const ProjectToCurve& project) {
+  const Cubic original = c;
+  auto scaled = [&](double s) {
+    Cubic k = original;
+    k.p[1] = k.p[0] + s * (original.p[1] - original.p[0]);
+    k.p[2] = k.p[3] + s * (original.p[2] - original.p[3]);
+    const double lo = std::min(k.p[0].x, k.p[3].x), hi = std::max(k.p[0].x, k.p[3].x);
+    k.p[1].x = std::clamp(k.p[1].x, lo, hi);
+    k.p[2].x = std::clamp(k.p[2].x, lo, hi);
+    const bool up = k.p[3].x >= k.p[0].x;
+    if (up ? k.p[1].x > k.p[2].x : k.p[1].x < k.p[2].x)
+      k.p[1].x = k.p[2].x = 0.5 * (k.p[1].x + k.p[2].x);
+    return k;
+  };
+  double s0 = 1, a0 = area_off_curve(original, project);
+  double s1 = 1.05, a1 = area_off_curve(scaled(s1), project);
+  for (int step = 0; step < 3 && a1 != a0 && std::fabs(a1) > 0; ++step) {
+    const double s2 = std::clamp(s1 - a1 * (s1 - s0) / (a1 - a0), 0.75, 1.33);
+    s0 = s1, a0 = a1;
+    s1 = s2, a1 = area_off_curve(scaled(s1), project);
+  }
+  if (std::fabs(a1) < std::fabs(area_off_curve(original, project))) c = scaled(s1);
+}
+
+}  // namespace
+
 std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& verts) const {
   std::vector<Vec2> pts;
   for (int v : verts) pts.push_back(pos_[v]);
@@ -207,6 +257,7 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
       const bool up = c.p[3].x >= c.p[0].x;
       if (up ? c.p[1].x > c.p[2].x : c.p[1].x < c.p[2].x) c.p[1].x = c.p[2].x = 0.5 * (c.p[1].x + c.p[2].x);
     }
+    for (Cubic& c : fit) keep_area(c, project);
     if (chain_error(fit, project) > 1.5 * fit_tol_) fit.clear();
   }
   if (fit.empty()) return straight();
