@@ -35,6 +35,22 @@ Polygon arc_loop(const Grid& g, Vec2 c, double r, double a0, double a1, double s
   return p;  // counter-clockwise: the arc from a1 down to a0 runs right to left on top
 }
 
+// A circle and the angles of an arc of it for arc_loop: radii from 20 to 1500 times the tests'
+// tolerance, arcs from 0.5 to 2.7 radians.
+struct RandomArc {
+  Vec2 c;
+  double r, a0, a1;
+};
+RandomArc random_arc(std::mt19937& rng) {
+  std::uniform_real_distribution<double> radius(0.004, 0.3), centre(-0.3, 0.3), angle(0.2, 1.3);
+  RandomArc a;
+  a.c = {centre(rng), centre(rng)};
+  a.r = radius(rng);
+  a.a0 = angle(rng);
+  a.a1 = M_PI - angle(rng);
+  return a;
+}
+
 struct ArcFit {
   double worst = 0;  // the largest distance from the circle
   size_t cubics = 0;
@@ -62,14 +78,12 @@ ArcFit arc_fit(const SharedChains& s, Vec2 c, double r, double y_above) {
 // cubics where the chords took 4 to 17, and the worst point a third closer).
 TEST(SharedChains, BowedChordsFitTheArcsTheyWereTracedFrom) {
   std::mt19937 rng(7);
-  std::uniform_real_distribution<double> radius(0.004, 0.3), centre(-0.3, 0.3), angle(0.2, 1.3);
   const Grid g(0.5);
   const double tol = 2e-4, sagitta = tol / 4, fit_tol = tol / 4;
   double worst_chords = 0, worst_bowed = 0;
   size_t cubics_chords = 0, cubics_bowed = 0;
   for (int trial = 0; trial < 300; ++trial) {
-    const Vec2 c{centre(rng), centre(rng)};
-    const double r = radius(rng), a0 = angle(rng), a1 = M_PI - angle(rng);
+    const auto [c, r, a0, a1] = random_arc(rng);
     const Polygon loop = arc_loop(g, c, r, a0, a1, sagitta, rng);
     SharedChains chords(g, fit_tol), bowed(g, fit_tol, sagitta);
     chords.add_loops({loop});
@@ -119,14 +133,12 @@ double mean_signed_offset(const SharedChains& s, Vec2 c, double r, double y_abov
 // mean offset from the circle is a small fraction of that.
 TEST(SharedChains, FittedArcsKeepTheirArea) {
   std::mt19937 rng(11);
-  std::uniform_real_distribution<double> radius(0.004, 0.3), centre(-0.3, 0.3), angle(0.2, 1.3);
   const Grid g(0.5);
   const double tol = 2e-4, sagitta = tol / 4, fit_tol = tol / 5;
   double offset = 0, worst = 0;
   constexpr int kTrials = 300;
   for (int trial = 0; trial < kTrials; ++trial) {
-    const Vec2 c{centre(rng), centre(rng)};
-    const double r = radius(rng), a0 = angle(rng), a1 = M_PI - angle(rng);
+    const auto [c, r, a0, a1] = random_arc(rng);
     SharedChains bowed(g, fit_tol, sagitta);
     bowed.add_loops({arc_loop(g, c, r, a0, a1, sagitta, rng)});
     bowed.build(1);

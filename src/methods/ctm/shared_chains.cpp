@@ -163,6 +163,16 @@ std::vector<double> SharedChains::chord_bows(const std::vector<Vec2>& pts) const
 
 namespace {
 
+// x-monotone: the inner control points' x clamped between the cubic's ends, in order.
+void clamp_x_monotone(Cubic& c) {
+  const double lo = std::min(c.p[0].x, c.p[3].x), hi = std::max(c.p[0].x, c.p[3].x);
+  c.p[1].x = std::clamp(c.p[1].x, lo, hi);
+  c.p[2].x = std::clamp(c.p[2].x, lo, hi);
+  const bool up = c.p[3].x >= c.p[0].x;
+  if (up ? c.p[1].x > c.p[2].x : c.p[1].x < c.p[2].x)
+    c.p[1].x = c.p[2].x = 0.5 * (c.p[1].x + c.p[2].x);
+}
+
 // The area between cubic `c` and the curve `project` maps onto, signed (the curve left of the
 // cubic counts positive): the sum over 32 pieces of each piece's length times the distance at
 // its midpoint, measured along the cubic's normal.
@@ -191,12 +201,7 @@ void keep_area(Cubic& c, const ProjectToCurve& project) {
     Cubic k = original;
     k.p[1] = k.p[0] + s * (original.p[1] - original.p[0]);
     k.p[2] = k.p[3] + s * (original.p[2] - original.p[3]);
-    const double lo = std::min(k.p[0].x, k.p[3].x), hi = std::max(k.p[0].x, k.p[3].x);
-    k.p[1].x = std::clamp(k.p[1].x, lo, hi);
-    k.p[2].x = std::clamp(k.p[2].x, lo, hi);
-    const bool up = k.p[3].x >= k.p[0].x;
-    if (up ? k.p[1].x > k.p[2].x : k.p[1].x < k.p[2].x)
-      k.p[1].x = k.p[2].x = 0.5 * (k.p[1].x + k.p[2].x);
+    clamp_x_monotone(k);
     return k;
   };
   double s0 = 1, a0 = area_off_curve(original, project);
@@ -249,15 +254,10 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
     if (fit.empty()) continue;
     fit.front().p[0] = pts.front();
     fit.back().p[3] = pts.back();
-    // x-monotone: inner control points' x clamped between the segment's ends, in order.
     for (Cubic& c : fit) {
-      const double lo = std::min(c.p[0].x, c.p[3].x), hi = std::max(c.p[0].x, c.p[3].x);
-      c.p[1].x = std::clamp(c.p[1].x, lo, hi);
-      c.p[2].x = std::clamp(c.p[2].x, lo, hi);
-      const bool up = c.p[3].x >= c.p[0].x;
-      if (up ? c.p[1].x > c.p[2].x : c.p[1].x < c.p[2].x) c.p[1].x = c.p[2].x = 0.5 * (c.p[1].x + c.p[2].x);
+      clamp_x_monotone(c);
+      keep_area(c, project);
     }
-    for (Cubic& c : fit) keep_area(c, project);
     if (chain_error(fit, project) > 1.5 * fit_tol_) fit.clear();
   }
   if (fit.empty()) return straight();

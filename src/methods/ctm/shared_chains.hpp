@@ -23,6 +23,10 @@
 // point nearer the curve (tests/ctm/shared_chains_test.cpp). Where the bowed fit fails the
 // x-monotone check (the curve's own x-extremum lies beyond the chain's end vertex), the chain's
 // end chords are fitted straight, and failing that every chord.
+// Each cubic's arms are then scaled by one factor that leaves no signed area between it and
+// that curve (keep_area in the .cpp): within the tolerance, the least-squares arms lay inside a
+// convex arc all along, and a scene's outlines with them (tests/ctm/shared_chains_test.cpp,
+// FittedArcsKeepTheirArea).
 #pragma once
 
 #include <cstdint>
