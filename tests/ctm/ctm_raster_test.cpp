@@ -192,7 +192,8 @@ TEST(CtmRaster, RasterForestDrawsTheDrawingForestsPicture) {
   }
 }
 
-// Small flat balls seen orthographically, so each outline is an exact circle: the forest's
+// Small flat balls seen orthographically, so each outline is an exact circle (a flat forest's
+// chains keep their area; a phong forest's do not, methods/ctm/shared_chains.hpp): the forest's
 // regions, drawn with exact coverage at the scene's size, cover the balls' exact area. The
 // outlines' cubics used to lie inside their circles all along (SharedChains::fit_chain's
 // keep_area): 36 balls 4 to 12 px across covered 0.63% less than their area, an outline 0.013 px

@@ -135,21 +135,28 @@ TEST(SharedChains, FittedArcsKeepTheirArea) {
   std::mt19937 rng(11);
   const Grid g(0.5);
   const double tol = 2e-4, sagitta = tol / 4, fit_tol = tol / 5;
-  double offset = 0, worst = 0;
+  double offset = 0, offset_unkept = 0, worst = 0;
   constexpr int kTrials = 300;
   for (int trial = 0; trial < kTrials; ++trial) {
     const auto [c, r, a0, a1] = random_arc(rng);
-    SharedChains bowed(g, fit_tol, sagitta);
-    bowed.add_loops({arc_loop(g, c, r, a0, a1, sagitta, rng)});
+    SharedChains bowed(g, fit_tol, sagitta, true), unkept(g, fit_tol, sagitta);
+    const Polygon loop = arc_loop(g, c, r, a0, a1, sagitta, rng);
+    bowed.add_loops({loop});
+    unkept.add_loops({loop});
+    unkept.build(1);
     bowed.build(1);
     const double y_above = c.y + 0.5 * r * std::min(std::sin(a0), std::sin(a1));
     offset += mean_signed_offset(bowed, c, r, y_above);
+    offset_unkept += mean_signed_offset(unkept, c, r, y_above);
     worst = std::max(worst, arc_fit(bowed, c, r, y_above).worst);
   }
-  offset /= kTrials;
-  std::printf("  mean offset from the circle %+.3f fit tolerances, worst point %.2f\n",
-              offset / fit_tol, worst / fit_tol);
+  offset /= kTrials, offset_unkept /= kTrials;
+  std::printf(
+      "  mean offset from the circle %+.3f fit tolerances (%+.3f without keep_area), worst point "
+      "%.2f\n",
+      offset / fit_tol, offset_unkept / fit_tol, worst / fit_tol);
   EXPECT_LT(std::fabs(offset), 0.05 * fit_tol);
+  EXPECT_LT(offset_unkept, -0.1 * fit_tol);  // what it corrects
   EXPECT_LE(worst, 1.5 * fit_tol + 0.1 * sagitta);
 }
 

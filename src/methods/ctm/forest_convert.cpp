@@ -186,7 +186,7 @@ forest::Forest ctm_to_forest(const Scene& scene, const CtmResult& ctm, int threa
   // Every patch's polygons first, so that the shared chains see all of them.
   std::vector<std::vector<Polygon>> node_loops(ctm.nodes.size());
   std::vector<std::vector<std::vector<Polygon>>> cell_loops(ctm.nodes.size());  // per component
-  SharedChains shared(ctm.grid, kChainFitTols * ctm.tol, kTracedChordTols * ctm.tol);
+  SharedChains shared(ctm.grid, kChainFitTols * ctm.tol, kTracedChordTols * ctm.tol, !phong);
   parallel_for(ctm.nodes.size(), threads, [&](size_t i) {
     node_loops[i] = ctm.nodes[i].visible.loops();
     for (const Region& piece : ctm.cells[i].components()) cell_loops[i].push_back(piece.loops());

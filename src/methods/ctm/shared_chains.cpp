@@ -25,8 +25,8 @@ double circle_curvature(Vec2 a, Vec2 b, Vec2 c) {
 
 }  // namespace
 
-SharedChains::SharedChains(const Grid& grid, double fit_tol, double chord_sagitta)
-    : grid_(grid), fit_tol_(fit_tol), chord_sagitta_(chord_sagitta) {}
+SharedChains::SharedChains(const Grid& grid, double fit_tol, double chord_sagitta, bool keep_area)
+    : grid_(grid), fit_tol_(fit_tol), chord_sagitta_(chord_sagitta), keep_area_(keep_area) {}
 
 // Vertices are keyed by their exact fixed-point coordinates (loops() returns grid points),
 // mixed so that the low bits the table takes depend on every bit of both (splitmix64's finish).
@@ -195,7 +195,7 @@ double area_off_curve(const Cubic& c, const ProjectToCurve& project) {
 // coverage of an outline pixel shows as up to 3/255 too dark against a dark background. So
 // both arms are scaled by the one factor (secant steps, within [0.75, 1.33]) that leaves no
 // signed area between the cubic and the curve, and the x-monotone clamp applied again.
-void keep_area(Cubic& c, const ProjectToCurve& project) {
+void keep_area(Cubic& c, const ProjectToCurve& project, double most_error) {
   const Cubic original = c;
   auto scaled = [&](double s) {
     Cubic k = original;
@@ -211,7 +211,13 @@ void keep_area(Cubic& c, const ProjectToCurve& project) {
     s0 = s1, a0 = a1;
     s1 = s2, a1 = area_off_curve(scaled(s1), project);
   }
-  if (std::fabs(a1) < std::fabs(area_off_curve(original, project))) c = scaled(s1);
+  // Kept only where that is the closer cubic and stays within the chain's bound: a long cubic
+  // over a flat arc could meet the area by bulging, and a chain beyond the bound is refitted as
+  // its chords (phong-pair's lean forest 64.8 -> 84.8 KB when every scaled cubic was kept).
+  const Cubic k = scaled(s1);
+  if (std::fabs(a1) < std::fabs(area_off_curve(original, project)) &&
+      chain_error({k}, project) <= most_error)
+    c = k;
 }
 
 }  // namespace
@@ -256,7 +262,7 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
     fit.back().p[3] = pts.back();
     for (Cubic& c : fit) {
       clamp_x_monotone(c);
-      keep_area(c, project);
+      if (keep_area_) keep_area(c, project, 1.5 * fit_tol_);
     }
     if (chain_error(fit, project) > 1.5 * fit_tol_) fit.clear();
   }

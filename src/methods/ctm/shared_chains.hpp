@@ -23,10 +23,10 @@
 // point nearer the curve (tests/ctm/shared_chains_test.cpp). Where the bowed fit fails the
 // x-monotone check (the curve's own x-extremum lies beyond the chain's end vertex), the chain's
 // end chords are fitted straight, and failing that every chord.
-// Each cubic's arms are then scaled by one factor that leaves no signed area between it and
-// that curve (keep_area in the .cpp): within the tolerance, the least-squares arms lay inside a
-// convex arc all along, and a scene's outlines with them (tests/ctm/shared_chains_test.cpp,
-// FittedArcsKeepTheirArea).
+// With `keep_area`, each cubic's arms are then scaled by one factor that leaves no signed area
+// between it and that curve (keep_area in the .cpp): within the tolerance, the least-squares
+// arms lay inside a convex arc all along, and a scene's outlines with them
+// (tests/ctm/shared_chains_test.cpp, FittedArcsKeepTheirArea).
 #pragma once
 
 #include <cstdint>
@@ -41,8 +41,13 @@ namespace catoptric {
 class SharedChains {
  public:
   // `chord_sagitta`: how far the polygons' chords may cut inside the curves they were traced
-  // from (0: the polygons are the curves).
-  SharedChains(const Grid& grid, double fit_tol, double chord_sagitta = 0);
+  // from (0: the polygons are the curves). `keep_area`: each cubic's arms scaled to leave no
+  // signed area against its curve (above). The CTM asks it for flat forests alone: in a phong
+  // forest an outline moved out onto the sphere's true limb, where the shading falls to its
+  // edge as a square root, made the colour meshes along it a third larger (phong-pair's lean
+  // forest 64.8 -> 84.8 KB, over its PNG), and there the limb's own darkness leaves the outline
+  // little contrast to show its offset by.
+  SharedChains(const Grid& grid, double fit_tol, double chord_sagitta = 0, bool keep_area = false);
   // Registers the loops of a patch. Call for every patch before build(). Returns each loop's
   // vertices, for loop_refs.
   std::vector<std::vector<int>> add_loops(const std::vector<Polygon>& loops);
@@ -68,6 +73,7 @@ class SharedChains {
   Grid grid_;
   double fit_tol_;
   double chord_sagitta_;
+  bool keep_area_;
   std::vector<int> slots_;  // hashed fixed-point position -> vertex, -1 free (see .cpp)
   std::vector<uint64_t> hash_;  // each vertex's hash
   std::vector<Vec2> pos_;
