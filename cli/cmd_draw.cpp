@@ -63,8 +63,7 @@ Action add_draw(CLI::App& app) {
   add_driver_options(cmd, a->drv);
   return [a]() {
     const drivers::DriverInfo* info = &choose_driver(a->drv, a->output);
-    warn_unread_driver_options(a->drv, info->reads, std::string("the ") + info->name + " driver",
-                               a->quiet);
+    warn_unread_driver_options(a->drv, *info, a->quiet);
     drivers::DriverOptions& opt = a->drv.opt;
     if (!a->size.empty()) parse_size(a->size, "--size", opt.width_px, opt.height_px);
     if (opt.threads < 0) throw InputError("--threads: must be >= 0");

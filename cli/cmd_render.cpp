@@ -42,8 +42,7 @@ drivers::DriverOptions driver_options(RenderArgs& a) {
 // `render SCENE -o OUT.pdf` and the like: the CTM's forest drawn by a driver in one go.
 int render_through_driver(RenderArgs& a) {
   const drivers::DriverInfo& info = choose_driver(a.drv, a.out);
-  warn_unread_driver_options(a.drv, info.reads, std::string("the ") + info.name + " driver",
-                             a.quiet);
+  warn_unread_driver_options(a.drv, info, a.quiet);
   LoadedScene loaded;
   const Scene& scene = load(a, loaded);
   drivers::DriverOptions opt = driver_options(a);
@@ -71,9 +70,10 @@ int render_rows(RenderArgs& a) {
   const RenderMethod* method = find_render_method(a.method);
   if (!method)
     throw InputError("--method: unknown method \"" + a.method + "\" (see render --help)");
-  // A method's rows take only the raster format's options, and the CTM's the estimates' too.
+  // A method's rows take only the raster format's options, and the estimates' flag where the
+  // method reads it.
   const drivers::DriverInfo& driver = raster_output_driver(a.drv, a.out);
-  const unsigned estimates = a.method == "ctm" ? drivers::kReadsFlatEstimates : 0u;
+  const unsigned estimates = method->reads_flat_estimates ? drivers::kReadsFlatEstimates : 0u;
   warn_unread_driver_options(
       a.drv, driver.reads & (drivers::kReadsPnmKind | estimates),
       "the " + a.method + " method's rows through the " + driver.name + " driver", a.quiet);

@@ -58,6 +58,11 @@ void warn_unread_driver_options(const DriverArgs& a, unsigned reads, const std::
     std::fprintf(stderr, "warning: %s ignored: not read by %s\n", name.c_str(), reader.c_str());
 }
 
+void warn_unread_driver_options(const DriverArgs& a, const drivers::DriverInfo& driver,
+                                bool quiet) {
+  warn_unread_driver_options(a, driver.reads, std::string("the ") + driver.name + " driver", quiet);
+}
+
 const drivers::DriverInfo& choose_driver(const DriverArgs& a, const std::string& output) {
   if (!a.driver.empty()) {
     const drivers::DriverInfo* info = drivers::find_driver(a.driver);

@@ -32,6 +32,9 @@ std::vector<std::string> unread_driver_options(const DriverArgs& args, unsigned 
 // READER", READER as "the png driver".
 void warn_unread_driver_options(const DriverArgs& args, unsigned reads, const std::string& reader,
                                 bool quiet);
+// The same for what `driver` reads, READER "the NAME driver".
+void warn_unread_driver_options(const DriverArgs& args, const drivers::DriverInfo& driver,
+                                bool quiet);
 
 // The driver named by --driver, else the one for the output's extension; throws InputError.
 const drivers::DriverInfo& choose_driver(const DriverArgs& args, const std::string& output);

@@ -60,6 +60,7 @@ struct RenderMethod {
   MethodKnob knob = MethodKnob::kNone;
   std::vector<MethodOption> options;  // its own options (option names are unique in the table)
   ThesisClaim thesis;
+  bool reads_flat_estimates = false;  // its rows honour RenderRequest::flat_estimates
 };
 
 // Every method, rt first (src/methods/registry/method_registry.cpp).

@@ -432,18 +432,19 @@ void BandRaster::add_mesh(const forest::CoonsPatch& cp, const DeviceMap& map, ui
   }
 }
 
+void BandRaster::add_outline(const forest::Patch& patch, const DeviceMap& map, SampleRows* inside) {
+  if (!patch.boundary.empty()) return add_loops(patch.boundary, map, inside);
+  std::vector<forest::Loop> loops;
+  for (const forest::Trapezoid& t : patch.trapezoids) loops.push_back(trapezoid_loop(t));
+  add_loops(loops, map, inside);
+}
+
 void BandRaster::add_blended_estimate(const forest::Patch& patch, const DeviceMap& map) {
   const uint32_t mirror = exact_->cell_owner(patch.node);
   const forest::EstimateBlend blend =
       forest::estimate_blend(patch.colour.constant, exact_->nodes[patch.node].own);
   inside_.begin(rows_);
-  if (!patch.boundary.empty()) {
-    add_loops(patch.boundary, map, &inside_);
-  } else {
-    std::vector<forest::Loop> loops;
-    for (const forest::Trapezoid& t : patch.trapezoids) loops.push_back(trapezoid_loop(t));
-    add_loops(loops, map, &inside_);
-  }
+  add_outline(patch, map, &inside_);
   inside_.finish();
   // The field beneath clamped as a viewer's colours are, then the estimate's fills.
   deposit([&](int r, int c) {
@@ -495,13 +496,7 @@ void BandRaster::add_patch(const forest::Patch& patch, const DeviceMap& map) {
     field_touched_.clear();
     return;
   }
-  if (!patch.boundary.empty()) {
-    add_loops(patch.boundary, map);
-  } else {
-    std::vector<forest::Loop> loops;
-    for (const forest::Trapezoid& t : patch.trapezoids) loops.push_back(trapezoid_loop(t));
-    add_loops(loops, map);
-  }
+  add_outline(patch, map);
   const forest::Colour col = patch.colour.constant;
   deposit([&](int, int) { return col; });
 }

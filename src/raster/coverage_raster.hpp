@@ -92,7 +92,8 @@ class BandRaster {
   // blended as the vector drivers blend it (forest/estimate_blend.hpp), instead of in its one
   // measured colour. At the build's size a pixel shows the same mean either way, to the
   // estimate's sampling; drawn larger, the mirror's shading goes on through the piece where a
-  // flat estimate shows a square (docs/drivers.md, "Limb estimates in raster files").
+  // flat estimate shows a square (docs/drivers.md, "Limb estimates in vector files", the
+  // raster drivers' paragraph).
   void blend_estimates(bool on) { blend_estimates_ = on; }
   // Adds only coverage of the patch's boundary, times `colour` (tests, outlines of fields).
   void add_region(const std::vector<forest::Loop>& loops, const DeviceMap& map,
@@ -111,6 +112,8 @@ class BandRaster {
  private:
   // `inside`, when given, also gets the flattened loops (the sample points they hold).
   void add_loops(const std::vector<forest::Loop>& loops, const DeviceMap& map, SampleRows* inside = nullptr);
+  // The patch's boundary, or its trapezoids' outlines where it has none, as add_loops.
+  void add_outline(const forest::Patch& patch, const DeviceMap& map, SampleRows* inside = nullptr);
   // The exact field's mean over the part of pixel (row, col) inside the patch whose loops
   // `inside_` holds.
   forest::Colour field_mean(uint32_t node, const DeviceMap& map, int row, int col);

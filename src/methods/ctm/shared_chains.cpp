@@ -204,7 +204,8 @@ void keep_area(Cubic& c, const ProjectToCurve& project, double most_error) {
     clamp_x_monotone(k);
     return k;
   };
-  double s0 = 1, a0 = area_off_curve(original, project);
+  const double unscaled = area_off_curve(original, project);
+  double s0 = 1, a0 = unscaled;
   double s1 = 1.05, a1 = area_off_curve(scaled(s1), project);
   for (int step = 0; step < 3 && a1 != a0 && std::fabs(a1) > 0; ++step) {
     const double s2 = std::clamp(s1 - a1 * (s1 - s0) / (a1 - a0), 0.75, 1.33);
@@ -215,9 +216,7 @@ void keep_area(Cubic& c, const ProjectToCurve& project, double most_error) {
   // over a flat arc could meet the area by bulging, and a chain beyond the bound is refitted as
   // its chords (phong-pair's lean forest 64.8 -> 84.8 KB when every scaled cubic was kept).
   const Cubic k = scaled(s1);
-  if (std::fabs(a1) < std::fabs(area_off_curve(original, project)) &&
-      chain_error({k}, project) <= most_error)
-    c = k;
+  if (std::fabs(a1) < std::fabs(unscaled) && chain_error({k}, project) <= most_error) c = k;
 }
 
 }  // namespace

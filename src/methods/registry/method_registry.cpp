@@ -37,7 +37,8 @@ const std::vector<RenderMethod>& render_methods() {
        render_ctm_method,
        K::kTol,
        {},
-       {"curvilinear trapezoid method (ch. 8)", "O(d * n^(d+2))", "O(d * n^(d+2))"}},
+       {"curvilinear trapezoid method (ch. 8)", "O(d * n^(d+2))", "O(d * n^(d+2))"},
+       true},
       {"mpa",
        "modified painter's algorithm (thesis ch. 5): clear, reflections back to front, add; "
        "--order",
