@@ -148,6 +148,21 @@ TEST(CtmRaster, InfoCountsLimbEstimates) {
     EXPECT_NE(r.out.find(", of which " + std::to_string(count) + " limb estimates"), std::string::npos) << r.out;
 }
 
+// The forest drawn at width x height by the banded rasteriser, estimates blended or flat.
+Image draw_forest(const forest::Forest& f, int width, int height, bool flat_estimates) {
+  forest::MemoryForestSource source(f);
+  raster::RasterJob job;
+  job.width = width, job.height = height;
+  job.map.scale = width / (2 * f.camera.half_width);
+  job.map.ox = width / 2.0, job.map.oy = height / 2.0;
+  job.background = f.background;
+  job.threads = 2;
+  job.flat_estimates = flat_estimates;
+  Image out(width, height);
+  raster::render_bands(source, job, out);
+  return out;
+}
+
 // The forest made for the exact rasteriser alone (ForestUse::kRaster: no trapezoids, an
 // additive view without meshes, phong cells without meshes, ColourField::exact_only) draws the
 // same picture, bit for bit, as the forest made for every driver: phong and flat, at two sizes.
@@ -171,23 +186,10 @@ TEST(CtmRaster, RasterForestDrawsTheDrawingForestsPicture) {
       EXPECT_THROW(forest::encode_forest(raster), std::logic_error);
     }
     for (int width : {240, 613}) {
-      std::vector<std::vector<double>> pictures;
-      for (const forest::Forest* f : {&drawing, &raster}) {
-        forest::MemoryForestSource source(*f);
-        raster::RasterJob job;
-        job.width = width;
-        job.height = width * s.height / s.width;
-        job.map.scale = job.width / (2 * f->camera.half_width);
-        job.map.ox = job.width / 2.0, job.map.oy = job.height / 2.0;
-        job.background = f->background;
-        job.threads = 2;
-        std::vector<double> rgb(size_t(job.width) * job.height * 3);
-        raster::render_bands(source, job, [&](int first, int rows, const double* band) {
-          std::copy(band, band + size_t(rows) * job.width * 3, rgb.begin() + size_t(first) * job.width * 3);
-        });
-        pictures.push_back(std::move(rgb));
-      }
-      EXPECT_TRUE(pictures[0] == pictures[1]) << "width " << width;
+      const int height = width * s.height / s.width;
+      EXPECT_TRUE(draw_forest(drawing, width, height, false).rgb ==
+                  draw_forest(raster, width, height, false).rgb)
+          << "width " << width;
     }
   }
 }
@@ -222,21 +224,6 @@ TEST(CtmRaster, SmallBallsCoverTheirArea) {
   double covered = 0;
   for (double c : coverage_of(f, 256, 256, false)) covered += c;  // one pixel is one unit squared
   EXPECT_NEAR(covered / exact, 1, 0.0025) << covered << " against " << exact;
-}
-
-// The forest drawn at width x height by the banded rasteriser, estimates blended or flat.
-Image draw_forest(const forest::Forest& f, int width, int height, bool flat_estimates) {
-  forest::MemoryForestSource source(f);
-  raster::RasterJob job;
-  job.width = width, job.height = height;
-  job.map.scale = width / (2 * f.camera.half_width);
-  job.map.ox = width / 2.0, job.map.oy = height / 2.0;
-  job.background = f.background;
-  job.threads = 2;
-  job.flat_estimates = flat_estimates;
-  Image out(width, height);
-  raster::render_bands(source, job, out);
-  return out;
 }
 
 // A limb estimate is one measured colour over a piece of one of the build's pixels. The raster
