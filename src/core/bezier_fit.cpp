@@ -9,6 +9,7 @@ namespace {
 
 constexpr int kErrorSamples = 33;
 constexpr int kMaxDepth = 40;
+constexpr int kReparameterisations = 4;
 
 Vec2 safe_normalize(const Vec2& v, const Vec2& fallback) {
   const double l = length(v);
@@ -56,56 +57,99 @@ struct Fitter {
     return dot(t, guess) > 0.5 ? t : guess;  // a jump to another branch: keep the guess
   }
 
-  // Cubic from a to b with the given unit end tangents. Least squares on the arm lengths
-  // (Schneider, Graphics Gems I) when there are interior points, else the circular-arc rule.
+  // Arm lengths by least squares on the points at parameters u (Schneider, Graphics Gems I);
+  // false where the system is singular or the arms come out out of range.
+  static bool solve_arms(const Vec2& a, const Vec2& ta, const Vec2& b, const Vec2& tb,
+                         const std::vector<Vec2>& inner, const std::vector<double>& u, double chord,
+                         double& alpha, double& beta) {
+    double c00 = 0, c01 = 0, c11 = 0, x0 = 0, x1 = 0;
+    for (size_t i = 0; i < inner.size(); ++i) {
+      const double t = u[i], s = 1 - t;
+      const double b0 = s * s * s, b1 = 3 * s * s * t, b2 = 3 * s * t * t, b3 = t * t * t;
+      const Vec2 A1 = ta * b1, A2 = -tb * b2;
+      const Vec2 rhs = inner[i] - (a * (b0 + b1) + b * (b2 + b3));
+      c00 += dot(A1, A1);
+      c01 += dot(A1, A2);
+      c11 += dot(A2, A2);
+      x0 += dot(A1, rhs);
+      x1 += dot(A2, rhs);
+    }
+    const double det = c00 * c11 - c01 * c01;
+    if (!(std::abs(det) > 1e-12 * c00 * c11)) return false;
+    const double al = (x0 * c11 - x1 * c01) / det, be = (c00 * x1 - c01 * x0) / det;
+    if (!(al > 1e-3 * chord && be > 1e-3 * chord && al < 2 * chord && be < 2 * chord)) return false;
+    alpha = al, beta = be;
+    return true;
+  }
+
+  // Cubic from a to b with the given unit end tangents: the circular-arc rule where there are
+  // fewer than two interior points; else least squares on the arm lengths, the points'
+  // parameters first by chord length and then moved by Newton steps to their nearest points
+  // on the cubic (Schneider's reparameterisation), kReparameterisations times. Chord-length
+  // parameters alone put the points late on a convex arc's cubic and its arms come out short:
+  // the cubic ran inside its arc by up to the fit tolerance. The cubic with the smaller error
+  // (cubic_error) of the first and the last is kept (the first measured only where the last is
+  // not within eps).
+  // `error`: the kept cubic's cubic_error.
   Cubic make_cubic(const Vec2& a, const Vec2& ta, const Vec2& b, const Vec2& tb,
-                   const std::vector<Vec2>& inner) const {
+                   const std::vector<Vec2>& inner, double& error) const {
     const double chord = length(b - a);
     const double cos_t = std::clamp(dot(ta, tb), -1.0, 1.0);
     const double theta = std::acos(cos_t);
     double arm = chord / 3.0;
     if (theta > 1e-6) arm = chord * (2.0 / 3.0) * std::tan(theta / 4.0) / std::sin(theta / 2.0);
     double alpha = arm, beta = arm;
-    if (inner.size() >= 2) {
-      std::vector<double> u(inner.size() + 2, 0.0);
-      Vec2 prev = a;
-      for (size_t i = 0; i < inner.size(); ++i) {
-        u[i + 1] = u[i] + length(inner[i] - prev);
-        prev = inner[i];
-      }
-      u.back() = u[inner.size()] + length(b - prev);
-      const double total = u.back();
-      if (total > 0.0) {
-        double c00 = 0, c01 = 0, c11 = 0, x0 = 0, x1 = 0;
-        for (size_t i = 0; i < inner.size(); ++i) {
-          const double t = u[i + 1] / total, s = 1 - t;
-          const double b0 = s * s * s, b1 = 3 * s * s * t, b2 = 3 * s * t * t, b3 = t * t * t;
-          const Vec2 A1 = ta * b1, A2 = -tb * b2;
-          const Vec2 rhs = inner[i] - (a * (b0 + b1) + b * (b2 + b3));
-          c00 += dot(A1, A1);
-          c01 += dot(A1, A2);
-          c11 += dot(A2, A2);
-          x0 += dot(A1, rhs);
-          x1 += dot(A2, rhs);
-        }
-        const double det = c00 * c11 - c01 * c01;
-        if (std::abs(det) > 1e-12 * c00 * c11) {
-          const double al = (x0 * c11 - x1 * c01) / det, be = (c00 * x1 - c01 * x0) / det;
-          if (al > 1e-3 * chord && be > 1e-3 * chord && al < 2 * chord && be < 2 * chord) {
-            alpha = al;
-            beta = be;
-          }
-        }
-      }
+    const auto cubic = [&](double al, double be) {
+      return Cubic{{a, a + al * ta, b - be * tb, b}};
+    };
+    const auto measured = [&](const Cubic& k) {
+      error = cubic_error(k);
+      return k;
+    };
+    if (inner.size() < 2) return measured(cubic(alpha, beta));
+    std::vector<double> u(inner.size());
+    double total = 0;
+    Vec2 prev = a;
+    for (size_t i = 0; i < inner.size(); ++i) {
+      total += length(inner[i] - prev);
+      u[i] = total;
+      prev = inner[i];
     }
-    return {{a, a + alpha * ta, b - beta * tb, b}};
+    total += length(b - prev);
+    if (!(total > 0.0)) return measured(cubic(alpha, beta));
+    for (double& t : u) t /= total;
+    solve_arms(a, ta, b, tb, inner, u, chord, alpha, beta);
+    const Cubic first = cubic(alpha, beta);
+    Cubic c = first;
+    for (int k = 0; k < kReparameterisations; ++k) {
+      for (size_t i = 0; i < inner.size(); ++i) {
+        // Newton on (C(t) - P) . C'(t) = 0.
+        const double t = u[i], s = 1 - t;
+        const Vec2 p = c.eval(t);
+        const Vec2 d1 = 3.0 * (s * s * (c.p[1] - c.p[0]) + 2 * s * t * (c.p[2] - c.p[1]) +
+                               t * t * (c.p[3] - c.p[2]));
+        const Vec2 d2 =
+            6.0 * (s * (c.p[2] - 2.0 * c.p[1] + c.p[0]) + t * (c.p[3] - 2.0 * c.p[2] + c.p[1]));
+        const Vec2 e = p - inner[i];
+        const double den = dot(d1, d1) + dot(e, d2);
+        if (den > 0) u[i] = std::clamp(t - dot(e, d1) / den, 0.0, 1.0);
+      }
+      if (!solve_arms(a, ta, b, tb, inner, u, chord, alpha, beta)) break;
+      c = cubic(alpha, beta);
+    }
+    error = cubic_error(c);
+    if (error <= eps) return c;
+    const double first_error = cubic_error(first);
+    if (first_error < error) error = first_error, c = first;
+    return c;
   }
 
   void fit(const Vec2& a, const Vec2& ta, const Vec2& b, const Vec2& tb,
            const std::vector<Vec2>& inner, int depth) {
-    const Cubic c = make_cubic(a, ta, b, tb, inner);
+    double error = 0;
+    const Cubic c = make_cubic(a, ta, b, tb, inner, error);
     const double chord = length(b - a);
-    if (depth >= kMaxDepth || chord == 0.0 || cubic_error(c) <= eps) {
+    if (depth >= kMaxDepth || chord == 0.0 || error <= eps) {
       out.push_back(c);
       return;
     }
@@ -128,12 +172,74 @@ struct Fitter {
     fit(a, ta, m, tm, left, depth + 1);
     fit(m, tm, b, tb, right, depth + 1);
   }
+
+  // The span pts[0] .. pts.back() (curve points, ends included) from ta to tb in as few cubics
+  // as the points allow: each cubic runs from its start to the furthest point it can reach
+  // within eps, with the curve's tangent there. That point is found by doubling the reach and
+  // then bisecting, so a span of n points costs O(n log n) point visits and a logarithmic
+  // number of fits per cubic. Where not even the next point can be reached, that piece is
+  // fitted by splitting (fit).
+  void fit_fewest(const std::vector<Vec2>& pts, const Vec2& ta, const Vec2& tb) {
+    const size_t n = pts.size();
+    const auto tangent_at = [&](size_t k) {
+      if (k == n - 1) return tb;
+      return refine_tangent(pts[k], tangent_mid(pts[k - 1], pts[k], pts[k + 1]),
+                            length(pts[k + 1] - pts[k - 1]));
+    };
+    std::vector<Vec2> inner;
+    size_t s = 0;
+    Vec2 t0 = ta;
+    while (s + 1 < n) {
+      struct Reach {
+        Cubic cubic;
+        Vec2 tangent;
+      };
+      const auto reaches = [&](size_t e, Reach& r) {
+        r.tangent = tangent_at(e);
+        inner.assign(pts.begin() + long(s) + 1, pts.begin() + long(e));
+        double error = 0;
+        r.cubic = make_cubic(pts[s], t0, pts[e], r.tangent, inner, error);
+        return length(pts[e] - pts[s]) == 0.0 || error <= eps;
+      };
+      Reach best;
+      size_t lo = s + 1;
+      if (!reaches(lo, best)) {
+        fit(pts[s], t0, pts[lo], best.tangent, {}, 0);
+        s = lo, t0 = best.tangent;
+        continue;
+      }
+      // Double the reach while it holds, then bisect between the last that held and the first
+      // that did not.
+      size_t hi = n;  // first end known not to hold (n: none known)
+      for (size_t step = 2; lo + 1 < n;) {
+        const size_t e = std::min(n - 1, s + step);
+        Reach r;
+        if (!reaches(e, r)) {
+          hi = e;
+          break;
+        }
+        lo = e, best = r;
+        step *= 2;
+      }
+      while (hi < n && hi - lo > 1) {
+        const size_t mid = lo + (hi - lo) / 2;
+        Reach r;
+        if (reaches(mid, r))
+          lo = mid, best = r;
+        else
+          hi = mid;
+      }
+      out.push_back(best.cubic);
+      s = lo, t0 = best.tangent;
+    }
+  }
 };
 
 }  // namespace
 
 CubicChain fit_cubic_chain(const std::vector<Vec2>& pts, bool closed, double eps,
-                           const ProjectToCurve& project, const std::vector<size_t>& corners_in) {
+                           const ProjectToCurve& project, const std::vector<size_t>& corners_in,
+                           bool fewest) {
   Fitter f{eps, project, {}};
   const size_t n = pts.size();
   if (n < 2) return {};
@@ -203,7 +309,13 @@ CubicChain fit_cubic_chain(const std::vector<Vec2>& pts, bool closed, double eps
     size_t len = closed ? (j + n - i) % n : j - i;
     if (closed && len == 0) len = n;  // a single node: the whole loop
     for (size_t s = 1; s < len; ++s) inner.push_back(pts[(i + s) % n]);
-    f.fit(pts[i], t_out[k], pts[j], t_in[kn], inner, 0);
+    if (fewest) {
+      inner.insert(inner.begin(), pts[i]);
+      inner.push_back(pts[j]);
+      f.fit_fewest(inner, t_out[k], t_in[kn]);
+    } else {
+      f.fit(pts[i], t_out[k], pts[j], t_in[kn], inner, 0);
+    }
   }
   return f.out;
 }

@@ -28,9 +28,16 @@ using ProjectToCurve = std::function<Vec2(Vec2)>;
 // every sample; between samples the error is bounded by the cubic's smoothness (segments are
 // short against their curvature radius), which tests/contour/contour_fit_test.cpp checks with
 // an independent oracle. A closed result joins up: last.p[3] == first.p[0].
+//
+// Each cubic's arms are fitted by least squares to the points between its ends, whose
+// parameters are moved to their nearest points on the cubic by Newton steps (Schneider's
+// reparameterisation). A cubic out of tolerance is split at its middle point (`fewest` false,
+// a few projections per cubic), or (`fewest`) each cubic is taken as far along the points as
+// it can go within eps, which makes about 10% fewer cubics for a logarithmic number of fits
+// per cubic (the forest's shared chains, whose projection is cheap).
 CubicChain fit_cubic_chain(const std::vector<Vec2>& points_on_curve, bool closed, double eps,
                            const ProjectToCurve& project_to_curve,
-                           const std::vector<size_t>& corners = {});
+                           const std::vector<size_t>& corners = {}, bool fewest = false);
 
 // Largest distance from `samples_per_cubic` samples of each cubic to the curve, measured
 // through `project_to_curve` (the error measure fit_cubic_chain controls).

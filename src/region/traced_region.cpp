@@ -47,7 +47,13 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
   out.region = Region(grid);
   if (e.inside.empty() && e.crossings.empty()) return out;
   LevelSetOptions opt;
-  opt.chord_tol = tol / 4;
+  // Chords within tol / 8: the forest fits its cubics to the curve the chords cut short
+  // (methods/ctm/shared_chains.hpp), and the model of that curve is off by a share of the
+  // chords' sagitta. At tol / 4 the small atoms of PyMOL's il2.pdb, drawn flat at their import
+  // size, had 2.5% of their pixels more than 4/255 off `rt --spp 16` at depth 0 (docs/ctm.md,
+  // "Edges of small balls"). The lattice keeps its spacing of tol / 4.
+  opt.chord_tol = tol / 8;
+  opt.lattice_spacing = tol / 4;
   opt.point_tol = 1e-4 * tol;
   opt.lattice_cells = lattice_cells;
   const int sphere = e.sphere;
@@ -77,7 +83,7 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
   if (!pass.problems.empty() && lattice_cells > 0) {
     opt.lattice_only = true;
     std::string why;
-    for (double h = opt.chord_tol; h >= opt.chord_tol / 16; h /= 4) {
+    for (double h = tol / 4; h >= tol / 64; h /= 4) {
       opt.lattice_spacing = h;
       Pass again = trace_pass(f, sign, e, outer, opt);
       if (again.problems.empty()) {

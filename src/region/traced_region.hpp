@@ -32,8 +32,8 @@ struct TracedRegion {
   bool retraced_on_lattice = false;   // the whole region traced again on the lattice
 };
 
-// `tol` is the geometric tolerance (chords within tol / 4 of the outline). `lattice_cells`:
-// LevelSetOptions::lattice_cells (0: no lattice fallback).
+// `tol` is the geometric tolerance (chords within tol / 8 of the outline, the lattice's spacing tol
+// / 4). `lattice_cells`: LevelSetOptions::lattice_cells (0: no lattice fallback).
 TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& evidence,
                           const Box2& window, const Grid& grid, double tol,
                           size_t lattice_cells = kDefaultLatticeCells);

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include "core/bezier_fit.hpp"
 #include "contour/contour_trace.hpp"
@@ -105,6 +107,62 @@ TEST(ContourFit, CircleAndHalfDiscWithExactProjection) {
   const Vec2 in = normalize(c.back().p[3] - c.back().p[2]),
              out = normalize(c.front().p[1] - c.front().p[0]);
   EXPECT_NEAR(dot(in, out), 0.0, 1e-3);
+}
+
+// The fit that takes each cubic as far as it can go (`fewest`, the forest's shared chains)
+// against the one that splits at the middle point: on ellipse arcs (unevenly spaced points on
+// curves of varying curvature, an exact projection by dense search and Newton steps) both stay
+// within eps of the ellipse, measured independently of the fitter's own samples, and the
+// fewest takes fewer cubics in all. (Not on every arc: the furthest reach from each start is not
+// always the fewest in all, since where a cubic ends fixes the next one's tangent.)
+TEST(ContourFit, FewestCubicsStayWithinEpsAndTakeFewer) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  size_t fewest_total = 0, split_total = 0;
+  int more = 0;  // arcs the fewest way took more cubics for
+  for (int trial = 0; trial < 200; ++trial) {
+    const double a = 0.2 + u(rng), b = 0.2 + u(rng), t0 = 2 * M_PI * u(rng),
+                 span = 0.5 + 2.5 * u(rng);
+    const auto at = [&](double t) { return Vec2(a * std::cos(t), b * std::sin(t)); };
+    // The nearest point of the arc's ellipse: the closest of 256 parameters, then Newton on
+    // (E(t) - p) . E'(t).
+    const auto nearest = [&](Vec2 p) {
+      double best = t0, d_best = INFINITY;
+      for (int k = 0; k <= 256; ++k) {
+        const double t = t0 - 0.2 + (span + 0.4) * k / 256, d = length(at(t) - p);
+        if (d < d_best) best = t, d_best = d;
+      }
+      for (int k = 0; k < 8; ++k) {
+        const Vec2 e = at(best) - p, d1(-a * std::sin(best), b * std::cos(best)), d2 = -at(best);
+        const double den = dot(d1, d1) + dot(e, d2);
+        if (den > 0) best -= dot(e, d1) / den;
+      }
+      return at(best);
+    };
+    std::vector<Vec2> pts;
+    for (double t = t0; t < t0 + span; t += (0.2 + u(rng)) * 0.05) pts.push_back(at(t));
+    pts.push_back(at(t0 + span));
+    const double eps = std::pow(10.0, -3 - 3 * u(rng));
+    const CubicChain split = fit_cubic_chain(pts, false, eps, nearest, {}, false);
+    const CubicChain fewest = fit_cubic_chain(pts, false, eps, nearest, {}, true);
+    for (const CubicChain* chain : {&split, &fewest}) {
+      double worst = 0;
+      for (const Cubic& c : *chain)
+        for (int i = 0; i <= 64; ++i)
+          worst = std::max(worst, length(nearest(c.eval(i / 64.0)) - c.eval(i / 64.0)));
+      EXPECT_LE(worst, 1.01 * eps) << trial << (chain == &fewest ? " fewest" : " split");
+      EXPECT_LT(length(chain->front().p[0] - pts.front()), 1e-12) << trial;
+      EXPECT_LT(length(chain->back().p[3] - pts.back()), 1e-12) << trial;
+    }
+    more += fewest.size() > split.size();
+    fewest_total += fewest.size(), split_total += split.size();
+  }
+  std::printf(
+      "  ellipse arcs: %zu cubics fitted the fewest way, %zu split at the middle; %d of 200 arcs "
+      "took more\n",
+      fewest_total, split_total, more);
+  EXPECT_LT(double(fewest_total), 0.9 * double(split_total));
+  EXPECT_LE(more, 10);
 }
 
 }  // namespace

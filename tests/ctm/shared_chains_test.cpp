@@ -125,12 +125,14 @@ double mean_signed_offset(const SharedChains& s, Vec2 c, double r, double y_abov
   return length_sum > 0 ? sum / length_sum : 0;
 }
 
-// Within its tolerance a fitted cubic may still lie on one side of its arc all along: the
-// least-squares arms come out short of a convex arc's, so every outline ran inside its curve,
-// on average by a quarter of the fit tolerance (0.013 px at the default tolerance: a scene of
-// small balls lost 0.6% of their area, and each outline pixel on a dark background showed up to
-// 3/255 too dark). The arms are now scaled to leave no signed area (keep_area): the chain's
-// mean offset from the circle is a small fraction of that.
+// Within its tolerance a fitted cubic may still lie on one side of its arc all along. With the
+// points' parameters by chord length alone the least-squares arms came out short of a convex
+// arc's, so every outline ran inside its curve, on average by a fifth of the fit tolerance
+// (0.013 px at the default tolerance then: a scene of small balls lost 0.6% of their area, and
+// each outline pixel on a dark background showed up to 3/255 too dark). Two things now keep
+// the area, each checked here: the fitter's Newton reparameterisation (core/bezier_fit.hpp),
+// without which the unkept chains' mean offset was -0.21 fit tolerances, and the arms scaled to
+// leave no signed area (keep_area).
 TEST(SharedChains, FittedArcsKeepTheirArea) {
   std::mt19937 rng(11);
   const Grid g(0.5);
@@ -156,7 +158,7 @@ TEST(SharedChains, FittedArcsKeepTheirArea) {
       "%.2f\n",
       offset / fit_tol, offset_unkept / fit_tol, worst / fit_tol);
   EXPECT_LT(std::fabs(offset), 0.05 * fit_tol);
-  EXPECT_LT(offset_unkept, -0.1 * fit_tol);  // what it corrects
+  EXPECT_LT(std::fabs(offset_unkept), 0.05 * fit_tol);  // the reparameterised least squares
   EXPECT_LE(worst, 1.5 * fit_tol + 0.1 * sagitta);
 }
 

@@ -130,14 +130,16 @@ size_t vertex_count(const std::vector<Nested>& sets) {
   return n;
 }
 
-// The shared chains' cubics within a fifth of tol of the curves, their polygons' chords taken
-// as cutting up to a quarter of tol inside them (region/traced_region.cpp: the tracer's chords).
-// Fitted to within a quarter of tol of the chords as they were, the fit was the largest error of
-// an edge pixel's coverage on small atoms: PyMOL's il2.pdb at depth 0 (2 084 atoms 5 to 8 px
-// across, 512 x 359) had 0.68% of its pixels more than 4/255 off `rt --spp 16` (docs/ctm.md,
-// "Accuracy"). A finer fit costs file size: five-balls' PDF at 2048 px is 81.2 KiB fitted to the
-// chords, and bowed 75.4 KiB within tol / 4, 78.5 within tol / 5, 82.2 within tol / 6.
-constexpr double kChainFitTols = 0.2, kTracedChordTols = 0.25;
+// The shared chains' cubics within 0.07 tol of the curves, their polygons' chords taken as
+// cutting up to an eighth of tol inside them (region/traced_region.cpp: the tracer's chords).
+// A cubic off its curve by d darkens or brightens an edge pixel by about d times the contrast
+// across it, so at a fifth of tol (0.05 px at the default quarter pixel) a white atom's outline
+// on a dark background was up to 10/255 off: PyMOL's il2.pdb drawn flat at its import size
+// (2 084 atoms about 10 px across, 800 x 561), at depth 0, had 1.04% of its pixels more than
+// 4/255 off `rt --spp 16`, and 0.35% now (docs/ctm.md, "Edges of small balls"). Fitted with the
+// fewest cubics (core/bezier_fit.hpp), five-balls' PDF at 2048 px is 76.3 KiB at 0.07 tol,
+// where the bisecting fit made 78.2 KiB at 0.2 tol.
+constexpr double kChainFitTols = 0.07, kTracedChordTols = 0.125;
 // Vertices this many grid steps apart, or this near another polygon's edge, are one
 // (weld_loops): Clipper rounds each cut to the grid, so a cut's vertex lies within a step of
 // the edge it cuts.

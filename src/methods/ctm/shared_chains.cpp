@@ -255,7 +255,7 @@ std::vector<forest::Bezier> SharedChains::fit_chain(const std::vector<int>& vert
       const Vec2 left = Vec2(-d.y, d.x) / length(d);
       return at.point + 4 * bows[at.segment] * at.t * (1 - at.t) * left;
     };
-    fit = fit_cubic_chain(pts, false, fit_tol_, project);
+    fit = fit_cubic_chain(pts, false, fit_tol_, project, {}, true);
     if (fit.empty()) continue;
     fit.front().p[0] = pts.front();
     fit.back().p[3] = pts.back();
