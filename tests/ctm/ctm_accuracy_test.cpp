@@ -128,6 +128,23 @@ TEST(CtmAccuracy, ALargeProteinAtImportsDefaults) {
   expect_bar("1tii at depth 1", ctm_against_rt(scene, 512));
 }
 
+// Small atoms at their import size: PyMOL's il2.pdb (2 084 atoms about 10 px across) at import's
+// defaults, 800 x 561. Most pixels of such a picture are on an atom's outline, where an outline
+// d px off changes the pixel by d times the contrast: with the chains fitted within a fifth of
+// the quarter-pixel tolerance and the tracer's chords within a quarter of it, 98.71% of its
+// pixels were within 4/255 (a miss, too dark three to one on the lit side of the outlines);
+// fitted within 0.07 tol with the fewest cubics, from chords within tol / 8, 99.69%
+// (docs/ctm.md, "Edges of small balls").
+TEST(CtmAccuracy, SmallAtomsAtTheirImportSize) {
+  const std::string path = test::pymol_data_file("il2.pdb");  // fails under CI=true if missing
+  if (path.empty())
+    GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
+  const Scene scene = import::load_scene_or_structure(path).scene;
+  ASSERT_EQ(scene.width, 800);
+  ASSERT_EQ(scene.height, 561);
+  expect_bar("il2 at 800 x 561", ctm_against_rt(scene, 800));
+}
+
 // Drawn at 512 x 326, not its scene's aspect (800 x 510): the output pixels are rectangles,
 // and the CTM counts in them (docs/ctm.md, "The output's pixel and the tolerance"), so every
 // limb estimate, a leaf's measured mean, lies inside one output pixel. With square leaves of
