@@ -33,8 +33,9 @@ using ProjectToCurve = std::function<Vec2(Vec2)>;
 // parameters are moved to their nearest points on the cubic by Newton steps (Schneider's
 // reparameterisation). A cubic out of tolerance is split at its middle point (`fewest` false,
 // a few projections per cubic), or (`fewest`) each cubic is taken as far along the points as
-// it can go within eps, which makes about 10% fewer cubics for a logarithmic number of fits
-// per cubic (the forest's shared chains, whose projection is cheap).
+// it can go within eps: a fifth fewer cubics on random ellipse arcs
+// (ContourFit.FewestCubicsStayWithinEpsAndTakeFewer), for a logarithmic number of fits per
+// cubic (the forest's shared chains, whose projection is cheap).
 CubicChain fit_cubic_chain(const std::vector<Vec2>& points_on_curve, bool closed, double eps,
                            const ProjectToCurve& project_to_curve,
                            const std::vector<size_t>& corners = {}, bool fewest = false);
