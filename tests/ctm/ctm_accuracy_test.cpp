@@ -145,6 +145,26 @@ TEST(CtmAccuracy, SmallAtomsAtTheirImportSize) {
   expect_bar("il2 at 800 x 561", ctm_against_rt(scene, 800));
 }
 
+// The same protein imported flat (colour plus reflection, the thesis's shading), where a white
+// atom reflected at K = 0.3 is 76/255 brighter than the background it replaces: most of the
+// pixels still off were limb estimates whose 4 x 4 samples missed a sliver along the limb, and
+// 40% of a flat atom's pixels are limb. Sampling a leaf again where three of its neighbours
+// were (LimbEstimateOptions::beside_refined) takes it over the bar: 98.90% -> 99.13%.
+TEST(CtmAccuracy, AFlatProteinAtItsImportSize) {
+  const std::string path = test::pymol_data_file("il2.pdb");  // fails under CI=true if missing
+  if (path.empty())
+    GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
+  Scene scene = import::load_scene_or_structure(path).scene;
+  scene.shading = Shading::kFlat;  // as `catoptric import --shading flat`: lights unused
+  CtmOptions without = raster_options();
+  without.estimate_beside_refined = 0;
+  const ImageDiff with = ctm_against_rt(scene, 800),
+                  alone = ctm_against_rt(scene, 800, -1, nullptr, without);
+  std::printf("  without the neighbours' rule: %s\n", alone.summary().c_str());
+  expect_bar("flat il2 at 800 x 561", with);
+  EXPECT_GT(with.within_4, alone.within_4 + 1e-3);
+}
+
 // Drawn at 512 x 326, not its scene's aspect (800 x 510): the output pixels are rectangles,
 // and the CTM counts in them (docs/ctm.md, "The output's pixel and the tolerance"), so every
 // limb estimate, a leaf's measured mean, lies inside one output pixel. With square leaves of

@@ -288,6 +288,7 @@ class Builder {
     LimbEstimateOptions eo;
     eo.samples = opt_.estimate_samples;
     eo.settled_change = opt_.estimate_settled_change;
+    eo.beside_refined = opt_.estimate_beside_refined;
     eo.min_spacing = 2 * tol_;
     return limb_estimates(mirrors_, {node.string, node.level, node.weight, spheres}, cell, leaves, shade, eo);
   }

@@ -50,6 +50,9 @@ struct CtmOptions {
   // Their leaves sampled again while a doubling moves the pixel by more than this
   // (LimbEstimateOptions::settled_change; negative: only while the spacing is above 2 tol).
   double estimate_settled_change = kSettledChange;
+  // Leaves the cell's outline crosses sampled again beside this many that were
+  // (LimbEstimateOptions::beside_refined; 0: never).
+  int estimate_beside_refined = kBesideRefined;
   // A reflection whose visible region is under this many output pixels (and that could have
   // reflections of its own) is not searched for them: its region is sampled instead, as the
   // limb estimates sample an open leaf (methods/shared/limb_estimates.hpp), one output pixel at a time. 0:

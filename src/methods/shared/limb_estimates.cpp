@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <set>
 
 #include "methods/shared/nested_samples.hpp"
 #include "region/chain_shading.hpp"
@@ -33,10 +34,13 @@ class LeafSampler {
         grid_(std::max(1, opt.samples), kMostRefinedSamples),
         taken_(size_t(grid_.finest()) * size_t(grid_.finest())) {}
 
+  int coarsest() const { return grid_.coarsest(); }
+
   // `cut`: an edge of the cell meets the leaf, so each sample is tested against the cell.
-  LeafMeasure measure(const Box2& leaf, bool cut) {
+  // `finer`: start at twice the coarsest grid (a leaf sampled again beside varied neighbours).
+  LeafMeasure measure(const Box2& leaf, bool cut, bool finer = false) {
     ++leaf_serial_;
-    LeafMeasure r = take(leaf, cut, grid_.coarsest());
+    LeafMeasure r = take(leaf, cut, finer ? 2 * grid_.coarsest() : grid_.coarsest());
     // Samples that disagree by more than `refine_spread` (a reflection's edge or a sliver
     // through the leaf): the mean again from twice as many per side, which halves the error of
     // an edge's share; again while the spacing is above `min_spacing`, or while the last
@@ -155,6 +159,18 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
   // Which samples lie in the cell: its edges bucketed by rows of leaves.
   const RegionLocator in_cell(cell, leaves.empty() ? 1.0 : leaves.front().hi.y - leaves.front().lo.y);
   LeafSampler sampler(mirrors, node, shading, in_cell, opt);
+  struct Measured {
+    const Box2* leaf;
+    bool cut;
+    LeafMeasure r;
+  };
+  std::vector<Measured> measured;
+  std::set<std::pair<int64_t, int64_t>> refined;  // leaves sampled again, by place on their grid
+  const auto place = [](const Box2& leaf, int dx, int dy) {
+    const double w = leaf.hi.x - leaf.lo.x, h = leaf.hi.y - leaf.lo.y;
+    return std::pair<int64_t, int64_t>{std::llround(leaf.lo.x / w) + dx,
+                                       std::llround(leaf.lo.y / h) + dy};
+  };
   for (const Box2& leaf : leaves) {
     if (leaf.hi.x < cb.x0 || leaf.lo.x > cb.x1 || leaf.hi.y < cb.y0 || leaf.lo.y > cb.y1) continue;
     // A leaf no edge of the cell meets lies wholly inside it or wholly outside: one point tells.
@@ -163,7 +179,27 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
     const double g = cell.grid().unit;
     const bool cut = in_cell.meets_edges({leaf.lo.x - g, leaf.lo.y - g, leaf.hi.x + g, leaf.hi.y + g});
     if (!cut && !in_cell.contains(leaf.center())) continue;
-    const LeafMeasure r = sampler.measure(leaf, cut);
+    measured.push_back({&leaf, cut, sampler.measure(leaf, cut)});
+    if (measured.back().r.m > sampler.coarsest()) refined.insert(place(leaf, 0, 0));
+  }
+  // A sliver along the limb thinner than the coarsest grid's rows can pass between all of a
+  // leaf's samples; it runs on through the leaves along the limb, and where it shows in their
+  // samples they are sampled again. A leaf the cell's outline crosses, not sampled again
+  // itself, with at least `beside_refined` such neighbours (of its eight) is sampled again from
+  // twice the coarsest grid (docs/ctm.md, "Edges of small balls").
+  if (opt.beside_refined > 0)
+    for (Measured& m : measured) {
+      if (!m.cut || m.r.m > sampler.coarsest()) continue;
+      int beside = 0;
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          beside += (dx != 0 || dy != 0) && refined.count(place(*m.leaf, dx, dy));
+      if (beside >= opt.beside_refined) m.r = sampler.measure(*m.leaf, true, true);
+    }
+  for (const Measured& m : measured) {
+    const Box2& leaf = *m.leaf;
+    const bool cut = m.cut;
+    const LeafMeasure& r = m.r;
     if (r.count == 0) continue;
     const Rgb total = r.sum / double(r.count), change = (r.sum - r.shown) / double(r.count);
     // What the estimate changes in the leaf's pixel: the change over the leaf's share in the cell.

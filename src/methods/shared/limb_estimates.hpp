@@ -48,6 +48,11 @@ inline constexpr double kRefineSpread = 16.0 / 255;
 inline constexpr double kSettledChange = 3.0 / 255;
 // The most samples per side a refined leaf takes.
 inline constexpr int kMostRefinedSamples = 16;
+// A leaf the cell's outline crosses with at least this many of its eight neighbours sampled
+// again is sampled again itself (LimbEstimateOptions::beside_refined). PyMOL's il2.pdb imported
+// flat, at 800 x 561: 98.90% of pixels within 4/255 of `rt --spp 16` without, 99.13% with 3,
+// for 1-3% more build time on the molecule (docs/ctm.md, "Edges of small balls").
+inline constexpr int kBesideRefined = 3;
 
 struct LimbEstimateOptions {
   int samples = kEstimateSamples;       // N: N x N samples per leaf
@@ -66,6 +71,10 @@ struct LimbEstimateOptions {
   // share of the samples in the cell) by more than this in a channel: the error left in the
   // mean is about what the doubling moved it by. Negative: never.
   double settled_change = kSettledChange;
+  // A leaf the cell's outline crosses, not sampled again, with at least this many neighbours
+  // that were (a sliver along the limb that passed between its samples) is sampled again from
+  // 2N x 2N. 0: never.
+  int beside_refined = kBesideRefined;
 };
 
 // What a node's cell shows at an image point without estimates: `own`, its chain's own colour,
