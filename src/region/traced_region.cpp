@@ -47,12 +47,10 @@ TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& e
   out.region = Region(grid);
   if (e.inside.empty() && e.crossings.empty()) return out;
   LevelSetOptions opt;
-  // Chords within tol / 8: the forest fits its cubics to the curve the chords cut short
-  // (methods/ctm/shared_chains.hpp), and the model of that curve is off by a share of the
-  // chords' sagitta. At tol / 4 the small atoms of PyMOL's il2.pdb, drawn flat at their import
-  // size, had 2.5% of their pixels more than 4/255 off `rt --spp 16` at depth 0 (docs/ctm.md,
-  // "Edges of small balls"). The lattice keeps its spacing of tol / 4.
-  opt.chord_tol = tol / 8;
+  // The forest fits its cubics to the curve the chords cut short (methods/ctm/shared_chains.hpp),
+  // and its model of that curve is off by a share of the chords' sagitta: finer chords than the
+  // lattice's spacing, which stays tol / 4 (kTracedChordTols above).
+  opt.chord_tol = kTracedChordTols * tol;
   opt.lattice_spacing = tol / 4;
   opt.point_tol = 1e-4 * tol;
   opt.lattice_cells = lattice_cells;

@@ -32,8 +32,17 @@ struct TracedRegion {
   bool retraced_on_lattice = false;   // the whole region traced again on the lattice
 };
 
-// `tol` is the geometric tolerance (chords within tol / 8 of the outline, the lattice's spacing tol
-// / 4). `lattice_cells`: LevelSetOptions::lattice_cells (0: no lattice fallback).
+// How far the traced polygon's chords may lie from the outline, in units of the geometric
+// tolerance (the forest's shared chains bow them back out by up to as much,
+// methods/ctm/forest_convert.cpp). With the chains fitted within 0.05 tol, chords within tol / 4
+// left 0.25% of the pixels of PyMOL's il2.pdb, drawn flat at depth 0 at its import size, more
+// than 4/255 off `rt --spp 16`, and chords within tol / 16 0.14% (docs/ctm.md, "Edges of small
+// balls").
+inline constexpr double kTracedChordTols = 1.0 / 8;
+
+// `tol` is the geometric tolerance (chords within kTracedChordTols * tol of the outline, the
+// lattice's spacing tol / 4). `lattice_cells`: LevelSetOptions::lattice_cells (0: no lattice
+// fallback).
 TracedRegion trace_region(const ExtendedChain& chain, const CandidateEvidence& evidence,
                           const Box2& window, const Grid& grid, double tol,
                           size_t lattice_cells = kDefaultLatticeCells);

@@ -9,6 +9,7 @@
 #include "methods/ctm/loop_weld.hpp"
 #include "methods/ctm/shared_chains.hpp"
 #include "region/chain_shading.hpp"
+#include "region/traced_region.hpp"
 #include "scene/camera.hpp"
 
 namespace catoptric {
@@ -131,7 +132,8 @@ size_t vertex_count(const std::vector<Nested>& sets) {
 }
 
 // The shared chains' cubics within 0.07 tol of the curves, their polygons' chords taken as
-// cutting up to an eighth of tol inside them (region/traced_region.cpp: the tracer's chords).
+// cutting up to kTracedChordTols of tol inside them (region/traced_region.hpp: the tracer's
+// chords).
 // A cubic off its curve by d darkens or brightens an edge pixel by about d times the contrast
 // across it, so at a fifth of tol (0.05 px at the default quarter pixel) a white atom's outline
 // on a dark background was up to 10/255 off: PyMOL's il2.pdb drawn flat at its import size
@@ -139,7 +141,7 @@ size_t vertex_count(const std::vector<Nested>& sets) {
 // 4/255 off `rt --spp 16`, and 0.35% now (docs/ctm.md, "Edges of small balls"). Fitted with the
 // fewest cubics (core/bezier_fit.hpp), five-balls' PDF at 2048 px is 76.3 KiB at 0.07 tol,
 // where the bisecting fit made 78.2 KiB at 0.2 tol.
-constexpr double kChainFitTols = 0.07, kTracedChordTols = 0.125;
+constexpr double kChainFitTols = 0.07;
 // Vertices this many grid steps apart, or this near another polygon's edge, are one
 // (weld_loops): Clipper rounds each cut to the grid, so a cut's vertex lies within a step of
 // the edge it cuts.

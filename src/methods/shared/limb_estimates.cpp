@@ -194,7 +194,7 @@ std::vector<LimbEstimate> limb_estimates(const MirrorSampler& mirrors, const Sam
       for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx)
           beside += (dx != 0 || dy != 0) && refined.count(place(*m.leaf, dx, dy));
-      if (beside >= opt.beside_refined) m.r = sampler.measure(*m.leaf, true, true);
+      if (beside >= opt.beside_refined) m.r = sampler.measure(*m.leaf, m.cut, true);
     }
   for (const Measured& m : measured) {
     const Box2& leaf = *m.leaf;
