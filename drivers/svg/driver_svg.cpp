@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -64,11 +65,12 @@ std::string svg_head(const forest::Forest& f, const VectorPage& page,
 }
 
 // The shapes in painter's order (common/paint_plan.hpp), or in outlines mode every cell's
-// boundary; `fields` is set when phong shapes are painted with their nodes' whole fields.
+// boundary; `fields` is set when phong shapes are painted with their nodes' whole fields, and
+// `over_mirror` when blended estimates lie over their mirrors' shapes (PaintPlan).
 std::vector<PaintShape> svg_shapes(const forest::Forest& f, const VectorPage& page,
-                                   const DriverOptions& options, bool& fields) {
+                                   const DriverOptions& options, bool& fields, bool& over_mirror) {
   std::vector<PaintShape> shapes;
-  fields = false;
+  fields = over_mirror = false;
   if (options.outlines) {
     for (const forest::Patch& cell : f.subdivision) {
       PaintShape o;
@@ -87,6 +89,7 @@ std::vector<PaintShape> svg_shapes(const forest::Forest& f, const VectorPage& pa
     if (options.progress) report_plan(plan);
     shapes = std::move(plan.shapes);
     fields = plan.phong;
+    over_mirror = plan.estimates_over_mirror;
   }
   std::stable_sort(shapes.begin(), shapes.end(), [&](const PaintShape& a, const PaintShape& b) {
     return a.paint_level < b.paint_level;
@@ -120,6 +123,29 @@ void append_cell_pieces(std::string& s, const forest::Forest& f, const VectorPag
   s += "</g>\n</g>\n";
 }
 
+// The blended estimates painted right after the phong shape shapes[mirror], for its masked
+// group (svg_fields.hpp); returns the end of what the group paints. Drawn apart, after the
+// group, each estimate's piece was anti-aliased over its mirror's own anti-aliased outline, and
+// the page showed through both: in an outline pixel of coverage c, c (1 - c) of the mirror's
+// colour against the page's, instead of c (1 - c) of the estimate's change in the group.
+template <typename Tiles>
+size_t grouped_estimates(const forest::Forest& f, const std::vector<PaintShape>& shapes,
+                         size_t mirror, Tiles& tiles, std::set<std::string>& used,
+                         std::vector<GroupedEstimate>& out) {
+  size_t end = mirror + 1;
+  for (; end < shapes.size() && shapes[end].blend && f.is_estimate(shapes[end].node) &&
+         f.cell_owner(shapes[end].node) == shapes[mirror].node;
+       ++end) {
+    GroupedEstimate e;
+    e.id = xml_id(f.node_name(shapes[end].node), used);
+    const std::vector<GradientTile>& t = tiles.at(end);
+    if (!t.empty()) e.tile = t.front();
+    e.loops = &shapes[end].loops;
+    out.push_back(std::move(e));
+  }
+  return end;
+}
+
 }  // namespace
 
 void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out) {
@@ -136,8 +162,8 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   const double flatness = options.outlines ? 0.0 : options.svg_flatness;
   const double tol = path_tolerance(f, page, kSvgPathFloor);
   // The painter's plan grouped by level (one <g> per level).
-  bool fields = false;
-  const std::vector<PaintShape> shapes = svg_shapes(f, page, options, fields);
+  bool fields = false, over_mirror = false;
+  const std::vector<PaintShape> shapes = svg_shapes(f, page, options, fields, over_mirror);
   FieldStats stats;
   std::set<std::string> used = {"picture", "background"};
   // The phong shapes' tiles, fitted on the worker threads.
@@ -158,10 +184,15 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     if (i == 0 || shapes[i - 1].paint_level != level)
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
-    if (is_field(shape) && shape.blend) {
+    if (is_field(shape) && !shape.blend) {
+      // (A copy: the estimates' tiles may lie in the next batch.)
+      const std::vector<GradientTile> own = tiles.at(i);
+      std::vector<GroupedEstimate> inside;
+      const size_t end = over_mirror ? grouped_estimates(f, shapes, i, tiles, used, inside) : i + 1;
+      append_field_shape(s, page, shape, own, id, flatness, tol, used, stats, inside);
+      i = end - 1;
+    } else if (is_field(shape) && shape.blend) {
       append_blended_estimate(s, page, shape, tiles.at(i), id, flatness, tol, used, stats);
-    } else if (is_field(shape)) {
-      append_field_shape(s, page, shape, tiles.at(i), id, flatness, tol, used, stats);
     } else if (options.outlines || !shape.cell || shape.cell->colour.is_constant()) {
       s += "<path id=\"" + id + "\"";
       if (!options.outlines) s += " fill=\"" + hex_colour(shape.colour) + "\"";

@@ -77,8 +77,9 @@ std::string append_gradient(std::string& s, const GradientTile& t, bool user_spa
 }  // namespace
 
 void append_field_shape(std::string& s, const VectorPage& page, const PaintShape& shape,
-                        const std::vector<GradientTile>& tiles, const std::string& id, double flatness,
-                        double tol, std::set<std::string>& used, FieldStats& stats) {
+                        const std::vector<GradientTile>& tiles, const std::string& id,
+                        double flatness, double tol, std::set<std::string>& used, FieldStats& stats,
+                        const std::vector<GroupedEstimate>& estimates) {
   if (tiles.empty()) return;
   double x0 = HUGE_VAL, x1 = -HUGE_VAL, y0 = HUGE_VAL, y1 = -HUGE_VAL;
   for (const GradientTile& t : tiles)
@@ -99,6 +100,14 @@ void append_field_shape(std::string& s, const VectorPage& page, const PaintShape
     attribute(s, "x", bx), attribute(s, "y", by), attribute(s, "width", side),
         attribute(s, "height", side);
     s += " fill=\"url(#" + g + ")\"/>\n";
+  }
+  // The estimates inside the group, over the mirror's field: the mirror's outline, which cuts
+  // them, is then anti-aliased once, by the mask, over what the group shows there.
+  for (const GroupedEstimate& e : estimates) {
+    if (!e.tile) continue;
+    const std::string g = append_gradient(s, *e.tile, true, used, stats);
+    s += "<path id=\"" + e.id + "\" fill=\"url(#" + g + ")\" d=\"" +
+         path_data(page, *e.loops, flatness, tol) + "\"/>\n";
   }
   s += "</g>\n";
 }

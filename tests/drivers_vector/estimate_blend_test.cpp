@@ -8,6 +8,10 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <tuple>
 
 #include "common/field_tiles.hpp"
 #include "common/paint_plan.hpp"
@@ -17,6 +21,7 @@
 #include "import/scene_or_structure.hpp"
 #include "methods/ctm/ctm_build.hpp"
 #include "methods/ctm/forest_convert.hpp"
+#include "svg/driver_svg.hpp"
 
 namespace catoptric::test {
 namespace {
@@ -166,6 +171,61 @@ TEST(EstimateBlend, OpaqueEstimatesAreShapesOfTheirOwnWhereTheyAreDevicePixels) 
     for (size_t i = 0; i < p.shapes.size(); ++i) {
       EXPECT_EQ(p.shapes[i].node, flat_plan.shapes[i].node);
       EXPECT_EQ(p.shapes[i].loops.size(), flat_plan.shapes[i].loops.size());
+    }
+  }
+}
+
+// The svg driver, drawing estimates over their mirrors (a page that is not a whole number of
+// build pixels), paints each one inside its mirror's masked group, so that the mask cuts it at
+// the mirror's outline and that outline is anti-aliased once (docs/drivers.md, "Limb estimates
+// in vector files"); where they are whole device pixels they stay shapes of their own, outside
+// every mask, which leaves them out. Read from the file: each `<g id=M mask=...>` ... `</g>` and
+// the estimates' paths (ids "M.M" for a mirror "M", node_name) inside and outside of them.
+TEST(EstimateBlend, SvgPaintsEstimatesOverTheirMirrorsInsideTheMirrorsMask) {
+  const forest::Forest f = small_protein_forest(200, 128);
+  std::set<std::string> estimate_names;
+  for (uint32_t n = 0; n < f.nodes.size(); ++n)
+    if (f.is_estimate(n)) {
+      std::set<std::string> fresh;  // the name as an id, sanitised but not yet taken
+      estimate_names.insert(drivers::xml_id(f.node_name(n), fresh));
+    }
+  ASSERT_GT(estimate_names.size(), 300u);  // one name for all of a mirror's estimates
+  for (const auto& [w, h, inside_expected] :
+       {std::tuple{600, 384, true}, std::tuple{400, 256, false}}) {
+    drivers::DriverOptions o;
+    o.width_px = w, o.height_px = h;
+    const std::string svg = temp_dir() + "/p.svg";
+    run_driver("svg", f, o, svg);
+    std::istringstream in(read_file(svg));
+    std::string line, group;  // the masked group open, if any
+    size_t inside = 0, outside = 0, elsewhere = 0;
+    while (std::getline(in, line)) {
+      if (line.rfind("<g id=\"", 0) == 0 && line.find(" mask=") != std::string::npos) {
+        group = line.substr(7, line.find('"', 7) - 7);
+        continue;
+      }
+      if (line == "</g>") group.clear();
+      const size_t at = line.find("<path id=\"");  // (after its gradient, on one line)
+      if (at == std::string::npos) continue;
+      std::string id = line.substr(at + 10, line.find('"', at + 10) - at - 10);
+      const size_t dash = id.rfind('-');  // xml_id's suffix for a repeated name
+      if (!estimate_names.count(id) && dash != std::string::npos) id.erase(dash);
+      if (!estimate_names.count(id)) continue;
+      const std::string mirror = id.substr(0, id.size() / 2);  // "M.M" -> "M"
+      if (group.empty())
+        ++outside;
+      else if (group == mirror || group.rfind(mirror + "-", 0) == 0)
+        ++inside;
+      else
+        ++elsewhere;
+    }
+    EXPECT_EQ(elsewhere, 0u) << w << " x " << h;
+    if (inside_expected) {
+      EXPECT_GT(inside, 500u) << w << " x " << h;
+      EXPECT_EQ(outside, 0u) << w << " x " << h;
+    } else {
+      EXPECT_EQ(inside, 0u) << w << " x " << h;
+      EXPECT_GT(outside, 500u) << w << " x " << h;
     }
   }
 }

@@ -319,14 +319,19 @@ TEST(VectorViewers, AProteinDrawnAtItsBuildSizeHasNoSeams) {
 // through its blend; the png driver, the reference, painted it in its one colour until
 // 2026-12-25 and put the files +0.45 % and +0.56 % (pdf), +0.64 % and +0.82 % (pdf-haru) over
 // poppler's and MuPDF's floors. It now blends them too (BandRaster::blend_estimates): -0.13 %,
-// -0.00 %, -0.06 %, +0.09 %. (The svg is still over the bound drawn larger: its estimates are
-// opaque gradients over their mirror, whose outline edge shows under theirs; docs/drivers.md.)
-TEST(VectorViewers, AProteinDrawnLargerThanItsBuildHasNoSeamsInPdf) {
+// -0.00 %, -0.06 %, +0.09 %. The svg's estimates, opaque gradients, were painted over their
+// mirror after it, so at the mirror's outline their anti-aliased edge lay over the mirror's and
+// the page showed through both: rsvg-convert +0.29 %, Chromium +0.26 %. Since 2026-12-25 they are
+// painted inside the mirror's masked group, whose mask cuts them at the outline once:
+// +0.04 %, +0.03 % (docs/drivers.md, "Limb estimates in vector files").
+TEST(VectorViewers, AProteinDrawnLargerThanItsBuildHasNoSeams) {
   expect_protein_seams_within_bound(400, 255, 1024, 653,
                                     {{Viewer::kPoppler, ".pdf"},
                                      {Viewer::kMupdf, ".pdf"},
                                      {Viewer::kPoppler, "-haru.pdf"},
-                                     {Viewer::kMupdf, "-haru.pdf"}});
+                                     {Viewer::kMupdf, "-haru.pdf"},
+                                     {Viewer::kRsvg, ".svg"},
+                                     {Viewer::kChromium, ".svg"}});
 }
 
 // Within a k x k block of device pixels that one build pixel covers, the picture's variation
