@@ -4,6 +4,7 @@
 // open are listed by name below.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -127,7 +128,11 @@ void report(const char* what, const Outcome (&outcome)[4]) {
 class ZoomFamily : public ::testing::TestWithParam<int> {};
 
 TEST_P(ZoomFamily, ViewsMeetTheBarInEveryRegionMethod) {
-  const std::vector<FamilyCase> all = zoom_family(base_scenes(), kCount, 12, kSize);
+  // CATOPTRIC_FAMILY_SEED=N draws another family of views (the suite's is seed 12), to check
+  // that what holds on the suite's views is not particular to them (docs/stability.md).
+  const char* seed = getenv("CATOPTRIC_FAMILY_SEED");
+  const std::vector<FamilyCase> all =
+      zoom_family(base_scenes(), kCount, seed ? std::strtoull(seed, nullptr, 10) : 12, kSize);
   ASSERT_EQ(all.size(), size_t(kCount));
   const int shard = GetParam();
   Outcome outcome[4];
@@ -135,6 +140,21 @@ TEST_P(ZoomFamily, ViewsMeetTheBarInEveryRegionMethod) {
   report("family", outcome);
 }
 INSTANTIATE_TEST_SUITE_P(StabilityFamily, ZoomFamily, ::testing::Range(0, kShards));
+
+// The one miss of thirteen fresh families (CATOPTRIC_FAMILY_SEED, docs/stability.md): a zoom onto
+// the kaleidoscope's deep bands, where mpa and spa had 98.98% and 99.00% of pixels within 4/255
+// (rt --spp 4 97.7%): what the small reflections' mirrors reflect was the mean of 4 x 4 mirror
+// rays per pixel; it is refined to 16 x 16 where they differ (kPixelMeanRefineSpread).
+TEST(ZoomFamilyCases, AFreshFamilysKaleidoscopeBandsMeetTheBar) {
+  const std::string name = "kaleidoscope, contour at (-0.0375, 0.0174), zoom 0.11";
+  const std::vector<FamilyCase> all = zoom_family(base_scenes(), kCount, 202, kSize);
+  const auto it =
+      std::find_if(all.begin(), all.end(), [&](const FamilyCase& c) { return c.name == name; });
+  ASSERT_NE(it, all.end()) << name;
+  Outcome outcome[4];
+  run_case(*it, kSize, outcome);
+  report("fresh", outcome);
+}
 
 // Ten clusters, gaps 1% to 5% of the radius, in two shards of five.
 class ClusterFamily : public ::testing::TestWithParam<int> {};
@@ -145,7 +165,9 @@ TEST_P(ClusterFamily, TightClustersAtDepthEightMeetTheBar) {
     const double gap = 0.01 + 0.04 * k / 9;  // 1% .. 5% of the radius
     char name[64];
     std::snprintf(name, sizeof name, "cluster, gap %.3f, view %d", gap, k);
-    run_case({name, tight_cluster(gap, 90 + k, 200)}, 200, outcome);
+    const char* seed = getenv("CATOPTRIC_FAMILY_SEED");  // as above; the suite's: 90 + k
+    run_case({name, tight_cluster(gap, (seed ? std::strtoull(seed, nullptr, 10) : 90) + k, 200)},
+             200, outcome);
   }
   report("cluster", outcome);
 }

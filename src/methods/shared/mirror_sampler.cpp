@@ -1,5 +1,8 @@
 #include "methods/shared/mirror_sampler.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "region/reflection_children.hpp"
 
 namespace catoptric {
@@ -34,12 +37,21 @@ Rgb MirrorSampler::reflected(const std::vector<int>& string, int level, double w
 
 Rgb MirrorSampler::pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid,
                               int i, int j, const Rgb& fallback) const {
-  Rgb sum(0.0), c;
-  int n = 0;
-  for (int b = 0; b < 4; ++b)
-    for (int a = 0; a < 4; ++a)
-      if (at(string, level, weight, {grid.x_at(i + (a - 1.5) / 4), grid.y_at(j + (b - 1.5) / 4)}, c)) sum += c, ++n;
-  return n > 0 ? sum / double(n) : fallback;
+  auto mean = [&](int m, Rgb* spread) {
+    Rgb sum(0.0), c, lo(INFINITY), hi(-INFINITY);
+    int n = 0;
+    for (int b = 0; b < m; ++b)
+      for (int a = 0; a < m; ++a)
+        if (at(string, level, weight,
+               {grid.x_at(i + (a + 0.5) / m - 0.5), grid.y_at(j + (b + 0.5) / m - 0.5)}, c))
+          sum += c, ++n, lo = glm::min(lo, c), hi = glm::max(hi, c);
+    if (spread) *spread = n > 0 ? hi - lo : Rgb(0.0);
+    return n > 0 ? sum / double(n) : fallback;
+  };
+  Rgb spread;
+  const Rgb coarse = mean(4, &spread);
+  if (std::max({spread.x, spread.y, spread.z}) <= kPixelMeanRefineSpread) return coarse;
+  return mean(16, nullptr);
 }
 
 }  // namespace catoptric

@@ -24,6 +24,12 @@ inline constexpr size_t kMeasureBelowPixels = 4;
 // nothing more, so it is measured up to 16 (docs/ctm.md, "Reflections seen in a few pixels").
 inline constexpr size_t kRasterMeasureBelowPixels = 16;
 
+// A small reflection's pixel whose 4 x 4 mirror rays differ by more than this in a channel is
+// sampled again at 16 x 16, as mzm refines its pixels (kMzmRefineRange): at 4 x 4 alone a
+// zoomed view of the kaleidoscope's deep bands, which rt --spp 4 misses too (97.7%), was under
+// the bar in mpa and spa (98.98% and 99.00% of pixels within 4/255; docs/stability.md).
+inline constexpr double kPixelMeanRefineSpread = 3.0 / 255;
+
 class MirrorSampler {
  public:
   MirrorSampler(const Scene& scene, int max_depth);
@@ -39,7 +45,8 @@ class MirrorSampler {
   bool at_with_chain(const std::vector<int>& string, int level, double weight, Vec2 p, Rgb& out,
                      ChainColour& chain, std::vector<int>* path = nullptr) const;
   // The mean of `at` over 4 x 4 points of pixel (i, j) of `grid` (those where the chain
-  // exists); `fallback` where it exists at none.
+  // exists), or over 16 x 16 where the 4 x 4 differ by more than kPixelMeanRefineSpread in a
+  // channel; `fallback` where it exists at none.
   Rgb pixel_mean(const std::vector<int>& string, int level, double weight, const PixelGrid& grid, int i,
                  int j, const Rgb& fallback) const;
 
