@@ -92,6 +92,11 @@ double ExtendedChain::outline(Vec2 p, int sphere, Vec2& gradient, int* active) c
   const Dual2 g = halfline_gap<Dual2>(o, d, scene_.spheres[sphere]);
   double value = g.v;
   gradient = {g.dx, g.dy};
+  // In image-plane units, as the misses below: the gap is a world distance, and a max of terms
+  // in two units moved the corners between them with the scene's scale (docs/stability.md,
+  // "Scale"). The zero set and the Newton step -f grad f / |grad f|^2 are the same either way.
+  const double lg = length(gradient);
+  if (lg > 0 && std::isfinite(lg)) value /= lg, gradient /= lg;
   if (active) *active = -1;
   for (size_t k = 0; k < n; ++k) {
     const Vec2 mg{miss[k].dx, miss[k].dy};
