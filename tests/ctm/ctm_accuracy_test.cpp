@@ -281,7 +281,7 @@ TEST(CtmAccuracy, RandomScenes) {
     RandomSceneOptions opt;
     opt.spheres = configs[k][0];
     opt.max_depth = configs[k][1];
-    const Scene s = random_scene(1000 + k, opt);
+    const Scene s = random_scene(test::random_seed_base(1000) + k, opt);
     expect_bar("random " + std::to_string(k) + " (" + std::to_string(s.spheres.size()) + " spheres, depth " +
                    std::to_string(opt.max_depth) + ")",
                ctm_against_rt(s, 512));

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -60,6 +62,13 @@ inline Scene sample_scene(const std::string& name) {
   return load_scene_file(source_path("samples/" + name + ".json")).scene;
 }
 
+// The random scenes' seeds start here: 1000, or CATOPTRIC_RANDOM_SEED=N to draw other scenes of
+// the same kinds (docs/stability.md, "Beyond the families").
+inline uint64_t random_seed_base(uint64_t suite) {
+  const char* e = std::getenv("CATOPTRIC_RANDOM_SEED");
+  return e ? std::strtoull(e, nullptr, 10) : suite;
+}
+
 // CtmAccuracy.RandomScenes' set: 2..12 spheres at depths 1..4.
 inline std::vector<std::pair<std::string, Scene>> accuracy_random_scenes() {
   const int configs[][2] = {{2, 1}, {3, 4}, {5, 2}, {7, 3}, {12, 1}, {4, 3}};
@@ -70,7 +79,7 @@ inline std::vector<std::pair<std::string, Scene>> accuracy_random_scenes() {
     opt.max_depth = configs[k][1];
     out.push_back({"random " + std::to_string(k) + " (" + std::to_string(opt.spheres) +
                        " spheres, depth " + std::to_string(opt.max_depth) + ")",
-                   random_scene(1000 + k, opt)});
+                   random_scene(random_seed_base(1000) + k, opt)});
   }
   return out;
 }
