@@ -37,10 +37,9 @@ class ExtendedChain {
   // both terms about image-plane distances, so that it does not depend on the scene's scale:
   // gap_X over its gradient's length, and e how far p lies outside R(S0 .. Sn) (for each
   // sphere of the chain, how far the ray misses it, over that miss's gradient length; the
-  // largest). So
-  // { outline < 0 } is R(X S0 .. Sn) exactly, and its boundary is made of pieces of gap_X = 0
-  // and of the parent's outline. `active` (if given) receives which term is the largest: -1
-  // for gap_X, k for the chain's k-th sphere in the order the ray meets them.
+  // largest). So { outline < 0 } is R(X S0 .. Sn) exactly, and its boundary is made of pieces
+  // of gap_X = 0 and of the parent's outline. `active` (if given) receives which term is the
+  // largest: -1 for gap_X, k for the chain's k-th sphere in the order the ray meets them.
   double outline(Vec2 p, int sphere, Vec2& gradient, int* active = nullptr) const;
   // A value with the sign of outline(p, sphere, ...) (negative exactly where it is), without
   // the gradient: a third of its cost where the chain exists at p, outline() itself elsewhere.
