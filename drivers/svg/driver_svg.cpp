@@ -148,6 +148,13 @@ size_t grouped_estimates(const forest::Forest& f, const std::vector<PaintShape>&
 
 }  // namespace
 
+size_t count_svg_elements(const std::string& text) {
+  size_t n = 0;
+  for (size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i + 1))
+    if (i + 1 < text.size() && text[i + 1] != '/' && text[i + 1] != '!' && text[i + 1] != '?') ++n;
+  return n;
+}
+
 void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out) {
   const forest::Forest& f = source.forest_compact();
   const VectorPage page = vector_page(f, options, {96.0, true, "", 96.0});
@@ -165,6 +172,7 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
   bool fields = false, over_mirror = false;
   const std::vector<PaintShape> shapes = svg_shapes(f, page, options, fields, over_mirror);
   FieldStats stats;
+  size_t elements = 0;  // written so far (count_svg_elements)
   std::set<std::string> used = {"picture", "background"};
   // The phong shapes' tiles, fitted on the worker threads.
   auto is_field = [&](const PaintShape& sh) {
@@ -202,9 +210,17 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
                          used);
     }
     if (i + 1 == shapes.size() || shapes[i + 1].paint_level != level) s += "</g>\n";
-    if (s.size() > (1u << 20)) out.write(s.data(), s.size()), s.clear();
+    if (s.size() > (1u << 20))
+      elements += count_svg_elements(s), out.write(s.data(), s.size()), s.clear();
   }
   s += "</g>\n</svg>\n";
+  elements += count_svg_elements(s);
+  if (elements > kLibrsvgElementLimit)
+    std::fprintf(stderr,
+                 "warning: svg: %zu XML elements: librsvg (rsvg-convert, GNOME's viewers) refuses "
+                 "files of more than %zu; browsers draw it, and the pdf driver draws the same "
+                 "forest\n",
+                 elements, kLibrsvgElementLimit);
   if (options.progress && fields)
     std::fprintf(stderr, "svg: %zu gradient tiles, %zu stops\n", stats.tiles, stats.stops);
   out.write(s.data(), s.size());

@@ -5,6 +5,7 @@
 // Coordinates are px (96 per inch) in hundredths (error <= 0.005 px), relative after each M.
 #pragma once
 
+#include <cstddef>
 #include <set>
 #include <string>
 
@@ -13,6 +14,15 @@
 namespace catoptric::drivers {
 
 void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& out);
+
+// librsvg (rsvg-convert, GNOME's viewers) refuses a file of more than this many XML elements
+// ("cannot load more than 1000000 XML elements"); Chromium draws it. A phong protein of 5 684
+// atoms at depth 1 (PyMOL's 1tii, its limb estimates each a gradient of two stops and a path)
+// writes 1.02 million. The driver warns on stderr when its file has more (docs/drivers.md).
+inline constexpr size_t kLibrsvgElementLimit = 1000000;
+
+// The XML elements that start in `text`: each '<' not followed by '/', '!' or '?'.
+size_t count_svg_elements(const std::string& text);
 
 // A node name as an XML id (NCName): invalid characters become '_', a name that cannot
 // start an NCName gets the prefix "n"; the result is made unique against `used` by

@@ -92,6 +92,19 @@ TEST(VectorSvg, IdsAreUniqueInDenseForest) {
   EXPECT_GE(count, 64u);  // one per patch at least
 }
 
+// The element count the driver warns by (librsvg's limit, kLibrsvgElementLimit) is the count
+// xmllint finds, on every fixture's file, the phong one with its masks and gradients among them.
+TEST(VectorSvg, ElementCountIsXmllints) {
+  const std::string dir = temp_dir();
+  for (const Case& c : kCases) {
+    const std::string path = svg_of(c, dir);
+    const std::string n = xpath(path, "count(//*)");
+    ASSERT_FALSE(n.empty()) << c.name;
+    EXPECT_EQ(drivers::count_svg_elements(read_file(path)), size_t(std::stoull(n))) << c.name;
+  }
+  EXPECT_EQ(drivers::count_svg_elements("<?xml version=\"1.0\"?><!-- x --><a><b/><c></c></a>"), 3u);
+}
+
 TEST(VectorSvg, XmlIdSanitisesAndDeduplicates) {
   std::set<std::string> used;
   EXPECT_EQ(drivers::xml_id("BCA", used), "BCA");
