@@ -72,6 +72,11 @@ std::string temp_dir() {
   return base;
 }
 
+uint64_t seed_from_env(const char* var, uint64_t suite) {
+  const char* e = std::getenv(var);
+  return e ? std::strtoull(e, nullptr, 10) : suite;
+}
+
 bool in_ci() {
   const char* ci = std::getenv("CI");
   return ci && std::string(ci) == "true";

@@ -1,6 +1,7 @@
 // Helpers shared by the tests: sample paths, running the CLI, small scenes built in code.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ bool file_exists(const std::string& path);
 // Whether the environment variable CI is "true": there a missing tool fails a test instead of
 // skipping it.
 bool in_ci();
+// The number in environment variable `var` (a test's random seed drawn afresh, as
+// CATOPTRIC_FAMILY_SEED and CATOPTRIC_RANDOM_SEED, docs/stability.md), else `suite`.
+uint64_t seed_from_env(const char* var, uint64_t suite);
 std::string read_file(const std::string& path);
 void write_file(const std::string& path, const std::string& text);
 

@@ -193,11 +193,16 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
       s += "<g id=\"" + xml_id("level" + std::to_string(level), used) + "\">\n";
     const std::string id = xml_id(f.node_name(shape.node), used);
     if (is_field(shape) && !shape.blend) {
-      // (A copy: the estimates' tiles may lie in the next batch.)
-      const std::vector<GradientTile> own = tiles.at(i);
+      const std::vector<GradientTile>* own = &tiles.at(i);
+      std::vector<GradientTile>
+          kept;  // a copy where estimates follow: theirs may be the next batch
       std::vector<GroupedEstimate> inside;
-      const size_t end = over_mirror ? grouped_estimates(f, shapes, i, tiles, used, inside) : i + 1;
-      append_field_shape(s, page, shape, own, id, flatness, tol, used, stats, inside);
+      size_t end = i + 1;
+      if (over_mirror) {
+        kept = *own, own = &kept;
+        end = grouped_estimates(f, shapes, i, tiles, used, inside);
+      }
+      append_field_shape(s, page, shape, *own, id, flatness, tol, used, stats, inside);
       i = end - 1;
     } else if (is_field(shape) && shape.blend) {
       append_blended_estimate(s, page, shape, tiles.at(i), id, flatness, tol, used, stats);

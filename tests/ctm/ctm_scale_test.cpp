@@ -41,7 +41,7 @@ Built build(const Scene& s) {
   for (const CtmNode& n : r.nodes) nodes.push_back({n.string, n.visible.area() / image});
   std::sort(nodes.begin(), nodes.end());
   Built b;
-  for (const auto& [s, a] : nodes) b.strings.push_back(s), b.areas.push_back(a);
+  for (const auto& [string, area] : nodes) b.strings.push_back(string), b.areas.push_back(area);
   for (const CtmLevelStats& l : r.levels) b.lattice += l.lattice;
   return b;
 }

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
-#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <utility>
@@ -65,8 +64,7 @@ inline Scene sample_scene(const std::string& name) {
 // The random scenes' seeds start here: 1000, or CATOPTRIC_RANDOM_SEED=N to draw other scenes of
 // the same kinds (docs/stability.md, "Beyond the families").
 inline uint64_t random_seed_base(uint64_t suite) {
-  const char* e = std::getenv("CATOPTRIC_RANDOM_SEED");
-  return e ? std::strtoull(e, nullptr, 10) : suite;
+  return seed_from_env("CATOPTRIC_RANDOM_SEED", suite);
 }
 
 // CtmAccuracy.RandomScenes' set: 2..12 spheres at depths 1..4.

@@ -130,9 +130,8 @@ class ZoomFamily : public ::testing::TestWithParam<int> {};
 TEST_P(ZoomFamily, ViewsMeetTheBarInEveryRegionMethod) {
   // CATOPTRIC_FAMILY_SEED=N draws another family of views (the suite's is seed 12), to check
   // that what holds on the suite's views is not particular to them (docs/stability.md).
-  const char* seed = getenv("CATOPTRIC_FAMILY_SEED");
   const std::vector<FamilyCase> all =
-      zoom_family(base_scenes(), kCount, seed ? std::strtoull(seed, nullptr, 10) : 12, kSize);
+      zoom_family(base_scenes(), kCount, seed_from_env("CATOPTRIC_FAMILY_SEED", 12), kSize);
   ASSERT_EQ(all.size(), size_t(kCount));
   const int shard = GetParam();
   Outcome outcome[4];
@@ -165,9 +164,9 @@ TEST_P(ClusterFamily, TightClustersAtDepthEightMeetTheBar) {
     const double gap = 0.01 + 0.04 * k / 9;  // 1% .. 5% of the radius
     char name[64];
     std::snprintf(name, sizeof name, "cluster, gap %.3f, view %d", gap, k);
-    const char* seed = getenv("CATOPTRIC_FAMILY_SEED");  // as above; the suite's: 90 + k
-    run_case({name, tight_cluster(gap, (seed ? std::strtoull(seed, nullptr, 10) : 90) + k, 200)},
-             200, outcome);
+    // As above; the suite's clusters are 90 + k.
+    run_case({name, tight_cluster(gap, seed_from_env("CATOPTRIC_FAMILY_SEED", 90) + k, 200)}, 200,
+             outcome);
   }
   report("cluster", outcome);
 }
