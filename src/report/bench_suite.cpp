@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "import/scene_or_structure.hpp"
 #include "io/output_file.hpp"
 #include "methods/method.hpp"
 #include "raster/png_read.hpp"
@@ -30,7 +31,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A sample scene by name, or a structure file's sample (a name with its extension) imported.
 Scene sample_scene(const std::string& samples, const std::string& name) {
+  if (fs::path(name).has_extension())
+    return import::load_scene_or_structure(samples + "/" + name).scene;
   return load_scene_file(samples + "/" + name + ".json").scene;
 }
 

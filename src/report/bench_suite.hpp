@@ -14,10 +14,12 @@
 
 namespace catoptric::bench {
 
-// The samples the "samples" section times, in the report's order.
-inline constexpr const char* kBenchSamples[] = {"two-spheres", "five-balls",  "orthographic",
-                                                "phong-pair",  "kaleidoscope", "thesis-order-failure",
-                                                "molecule"};
+// The samples the "samples" section times, in the report's order: a scene's name (NAME.json
+// in the samples folder), or a structure file's name with its extension, imported with the
+// importer's defaults as `catoptric render samples/3al1.pdb` does.
+inline constexpr const char* kBenchSamples[] = {
+    "two-spheres",  "five-balls",           "orthographic", "phong-pair",
+    "kaleidoscope", "thesis-order-failure", "molecule",     "3al1.pdb"};
 
 struct BenchConfig {
   std::string out_dir = "docs/bench";
