@@ -16,8 +16,7 @@ bool chain_colour(const Scene& scene, const Camera& cam, const std::vector<int>&
     const double t = ray_sphere_front(ray, s.center, s.radius);
     if (t == kNoHit) return false;
     const Vec3 p = ray.origin + t * ray.dir;
-    const Vec3 n = (p - s.center) / s.radius;
-    const Vec3 m = normalize(reflect_dir(ray.dir, n));
+    const auto [n, m] = mirror_bounce(ray.dir, p, s.center, s.radius);
     last = weight * surface_term(scene, s, n, m);
     total += last;
     if (k > 0) weight *= s.reflectance;

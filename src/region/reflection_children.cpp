@@ -68,8 +68,7 @@ bool forced_mirror_ray(const Scene& scene, const Camera& cam, const std::vector<
     const double t = ray_sphere_front(ray, s.center, s.radius);
     if (t == kNoHit) return false;
     const Vec3 hit = ray.origin + t * ray.dir;
-    const Vec3 n = (hit - s.center) / s.radius;
-    ray = {hit, normalize(reflect_dir(ray.dir, n))};
+    ray = {hit, mirror_bounce(ray.dir, hit, s.center, s.radius).dir};
   }
   out = ray;
   return true;

@@ -26,8 +26,7 @@ Rgb RayTracer::trace(const Ray& eye_ray, long* rays, std::vector<int>* path, int
     if (path) path->push_back(hit.sphere);
     const Sphere& s = scene_.spheres[hit.sphere];
     const Vec3 p = ray.origin + hit.t * ray.dir;
-    const Vec3 n = (p - s.center) / s.radius;
-    const Vec3 m = normalize(reflect_dir(ray.dir, n));
+    const auto [n, m] = mirror_bounce(ray.dir, p, s.center, s.radius);
     colour += weight * surface_term(scene_, s, n, m);
     if (level >= max_depth_ || s.reflectance == 0.0) break;
     weight *= s.reflectance;
@@ -46,10 +45,10 @@ void RayTracer::chain(double x, double y, std::vector<ChainHit>& hits) const {
     if (hit.sphere < 0) return;
     const Sphere& s = scene_.spheres[hit.sphere];
     const Vec3 p = ray.origin + hit.t * ray.dir;
-    const Vec3 n = (p - s.center) / s.radius;
-    hits.push_back({hit.sphere, p, n});
+    const Bounce b = mirror_bounce(ray.dir, p, s.center, s.radius);
+    hits.push_back({hit.sphere, p, b.normal});
     if (s.reflectance == 0.0) return;
-    ray = {p, normalize(reflect_dir(ray.dir, n))};
+    ray = {p, b.dir};
     from = hit.sphere;
   }
 }
