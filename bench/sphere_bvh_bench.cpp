@@ -8,6 +8,7 @@
 #include <random>
 #include <vector>
 
+#include "core/ray.hpp"
 #include "import/scene_or_structure.hpp"
 #include "scene/camera.hpp"
 #include "scene/sphere_bvh.hpp"
@@ -38,8 +39,8 @@ const MirrorRays& protein_mirror_rays() {
       const Hit h = bvh.nearest(eye, -1);
       if (h.sphere < 0) continue;
       const Sphere& s = r.scene.spheres[size_t(h.sphere)];
-      const Vec3 p = eye.origin + h.t * eye.dir, n = normalize(p - s.center);
-      r.rays.push_back({p, eye.dir - 2.0 * dot(eye.dir, n) * n});
+      const Vec3 p = eye.origin + h.t * eye.dir;
+      r.rays.push_back({p, mirror_bounce(eye.dir, p, s.center, s.radius).dir});
       r.from.push_back(h.sphere);
     }
     return r;

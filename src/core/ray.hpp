@@ -39,8 +39,8 @@ inline double ray_sphere_front(const Ray& ray, const Vec3& center, double radius
 
 // A ray of unit direction `d` meeting the sphere (c, r) at p: the unit normal there and the
 // mirror direction. A unit vector reflected about a unit normal is unit to within a few ulps,
-// so the direction is not normalised again: that sqrt and division per bounce were 6% of the
-// CTM's and 7% of `rt --spp 4`'s time on the kaleidoscope at 512 px (docs/ctm.md), and after
+// so the direction is not normalised again: that sqrt and division per bounce were 7% of the
+// CTM's and 10% of `rt --spp 4`'s time on the kaleidoscope at 512 px (docs/ctm.md), and after
 // 16 bounces the length is still within about 1e-14 of 1, which changes ray_sphere_front's
 // distances by as little.
 struct Bounce {
