@@ -3,11 +3,16 @@
 // depth failing where it is wrong, and the point-sample spans it rasterises regions with.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include "method_accuracy.hpp"
+
+#include "import/import_test_support.hpp"
+#include "import/scene_or_structure.hpp"
 #include "methods/mzm/mzm.hpp"
-#include "picture_check.hpp"
 #include "methods/shared/reflection_tree.hpp"
 #include "methods/shared/region_method.hpp"
+#include "picture_check.hpp"
 #include "region/region_samples.hpp"
 #include "scene/camera.hpp"
 
@@ -70,6 +75,26 @@ TEST(MzmSampling, SmallReflectionsAreMarkedAndNotSearched) {
   EXPECT_GT(sampled, 100u);
   EXPECT_GT(searched, 10u);
 }
+// A protein's atoms a few pixels across: PyMOL's il2.pdb (2 084 atoms) as import makes it,
+// seen through a field of view 3.125 times narrower at 96 x 96, so that its atoms are as many
+// pixels across as in a 428 x 300 picture of the whole (about 5). Along every atom's limb the
+// reflections of its neighbours are bands thinner than the child search's samples, and where the
+// search left its leaves open the z-buffer showed the mirror's escape: 98.85% of the pixels within
+// 4/255 (at 300 x 210 98.17%, at the import size 97.26%). Now the samples there follow their mirror
+// rays (TreeOptions::keep_open_leaves; docs/mzm.md, "Open leaves").
+TEST(MzmAccuracy, AProteinsLimbsWhereTheSearchLeftItsLeavesOpen) {
+  const std::string path = test::pymol_data_file("il2.pdb");  // fails under CI=true if missing
+  if (path.empty())
+    GTEST_SKIP() << "pymol-data is not installed (scripts/setup-deps.sh); CI must have it";
+  Scene scene = import::load_scene_or_structure(path).scene;
+  ASSERT_EQ(scene.spheres.size(), 2084u);
+  const double pi = std::numbers::pi;
+  scene.camera.fov_deg =
+      2 * std::atan(std::tan(scene.camera.fov_deg * pi / 360) / 3.125) * 360 / pi;
+  scene.width = scene.height = 96;
+  expect_bar("il2, its atoms 5 px across", mzm("il2-zoomed", scene, 96));
+}
+
 TEST(MzmAccuracy, Orthographic) {
   expect_bar("orthographic", mzm("orthographic", sample_scene("orthographic"), 512));
 }

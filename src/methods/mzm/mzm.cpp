@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "methods/shared/mirror_sampler.hpp"
@@ -38,6 +40,29 @@ struct NodeShape {
   PixelBox box;
 };
 
+// A node's open leaves (TreeNode::open_leaves), found by position: they are the cells of one
+// grid of leaf-sized rectangles.
+class OpenLeaves {
+ public:
+  explicit OpenLeaves(const std::vector<Box2>& leaves) {
+    if (leaves.empty()) return;
+    x0_ = leaves[0].lo.x, y0_ = leaves[0].lo.y;
+    w_ = leaves[0].hi.x - leaves[0].lo.x, h_ = leaves[0].hi.y - leaves[0].lo.y;
+    for (const Box2& l : leaves) keys_.push_back(key(l.center()));
+    std::sort(keys_.begin(), keys_.end());
+  }
+  bool contains(Vec2 p) const {
+    return !keys_.empty() && std::binary_search(keys_.begin(), keys_.end(), key(p));
+  }
+
+ private:
+  std::pair<int64_t, int64_t> key(Vec2 p) const {
+    return {int64_t(std::floor((p.y - y0_) / h_)), int64_t(std::floor((p.x - x0_) / w_))};
+  }
+  double x0_ = 0, y0_ = 0, w_ = 1, h_ = 1;
+  std::vector<std::pair<int64_t, int64_t>> keys_;
+};
+
 // One sample grid to render on: the band's (N x N a pixel) or the refinement's (4N x 4N), with
 // the node shapes taken for it (null: from the regions, per call).
 struct SampleGrid {
@@ -68,7 +93,11 @@ class ZBufferRenderer {
     TreeOptions to = tree_options(setup_, req, false, "mzm: reflections");
     to.sample_below_area = kSampleBelowPixels * setup_.pixel_area();
     to.search_leaf = Vec2(4 * setup_.tol);  // its samples' spacing, at the default tolerance
+    to.keep_open_leaves = true;
     tree_ = build_reflection_tree(scene, to);
+    open_.resize(tree_.bases.size());
+    for (size_t b = 0; b < tree_.bases.size(); ++b)
+      for (const TreeNode& node : tree_.bases[b].nodes) open_[b].emplace_back(node.open_leaves);
     // The refinement renders one pixel at a time: each node's loops and box on the fine grid
     // are taken once here, not per pixel.
     if (adaptive_) {
@@ -200,12 +229,21 @@ class ZBufferRenderer {
       }
     }
     note_peak(live);
-    // Merge: the pair's winners are added to this reflection's own colour.
+    // Merge: the pair's winners are added to this reflection's own colour. Where none won, in
+    // a leaf the child search left open (reflections thinner than its samples, along a
+    // mirror's limb), the sample's mirror ray is traced, as in a sampled node; elsewhere the
+    // search proved that nothing but the escape lies there.
+    const OpenLeaves& open = open_[base][size_t(i)];
     for_samples(out, [&](int r, int c) {
       const size_t k = out.at(r, c);
-      const Rgb below = !z.empty() && z[k] != kNoHit ? out.colour[k] : node.escape;
-      out.colour[k] =
-          own_at(node, grid.x_at(c), grid.y_at(r), fallback, have_fallback) + below;
+      const double x = grid.x_at(c), y = grid.y_at(r);
+      Rgb below = node.escape;
+      if (!z.empty() && z[k] != kNoHit)
+        below = out.colour[k];
+      else if (open.contains({x, y}) &&
+               !mirrors_.at(node.string, node.level, node.weight, {x, y}, below))
+        below = node.escape;
+      out.colour[k] = own_at(node, x, y, fallback, have_fallback) + below;
     });
     return out;
   }
@@ -249,6 +287,7 @@ class ZBufferRenderer {
   PixelGrid samples_;  // the output grid refined N times in each direction
   PixelGrid fine_;     // and kMzmRefineFactor times more, for the pixels refined
   std::vector<std::vector<NodeShape>> fine_shapes_;  // per base subtree, per node
+  std::vector<std::vector<OpenLeaves>> open_;        // per base subtree, per node
   ReflectionTree tree_;
   MirrorSampler mirrors_{scene_, setup_.max_depth};
   mutable std::atomic<size_t> peak_{0};

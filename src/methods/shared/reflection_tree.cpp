@@ -120,6 +120,7 @@ class TreeBuilder {
     }
     if (opt_.estimate_samples > 0 && opt_.exact_siblings && !search.unresolved_leaves.empty())
       add_estimates(st, i, search.unresolved_leaves);
+    if (opt_.keep_open_leaves) st.nodes[i].open_leaves = std::move(search.unresolved_leaves);
     // Copy: expanding a child appends to st.nodes.
     const std::vector<int> children = st.nodes[i].children;
     for (int c : children) expand(st, size_t(c), budget);

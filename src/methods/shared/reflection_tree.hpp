@@ -13,8 +13,9 @@
 
 #include <vector>
 
-#include "region/region.hpp"
+#include "contour/reflection_field.hpp"
 #include "raster/pixel_render.hpp"
+#include "region/region.hpp"
 #include "scene/camera.hpp"
 #include "scene/scene.hpp"
 
@@ -48,6 +49,9 @@ struct TreeOptions {
   // With estimate_samples > 0: a reflection the search sees in at most this many output pixels
   // is measured by the estimates, not traced (CtmOptions::measure_below_px). 0: all traced.
   size_t measure_below_px = 0;
+  // Keep each node's open leaves (TreeNode::open_leaves), for a method that samples them itself
+  // (mzm: the ray tracer along the mirror rays of the samples there).
+  bool keep_open_leaves = false;
   int threads = 0;
   bool progress = false;
   const char* label = "tree";
@@ -69,6 +73,9 @@ struct TreeNode {
   // children.
   bool estimate = false;
   Rgb estimate_change{0.0};
+  // The leaves of its child search that may hold reflections thinner than the search's samples
+  // (TreeOptions::keep_open_leaves; region/child_search.hpp), all of one size.
+  std::vector<Box2> open_leaves;
 };
 
 // One base sphere's reflections; nodes[0] is the base sphere, children after their parents.
