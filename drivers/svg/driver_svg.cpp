@@ -194,8 +194,8 @@ void draw_svg(ForestSource& source, const DriverOptions& options, OutputFile& ou
     const std::string id = xml_id(f.node_name(shape.node), used);
     if (is_field(shape) && !shape.blend) {
       const std::vector<GradientTile>* own = &tiles.at(i);
-      std::vector<GradientTile>
-          kept;  // a copy where estimates follow: theirs may be the next batch
+      // A copy where estimates follow: their tiles may be the next batch.
+      std::vector<GradientTile> kept;
       std::vector<GroupedEstimate> inside;
       size_t end = i + 1;
       if (over_mirror) {

@@ -202,9 +202,8 @@ class ZBufferRenderer {
     if (node.sampled) {
       for_samples(out, [&](int r, int c) {
         const double x = grid.x_at(c), y = grid.y_at(r);
-        Rgb below;
-        if (!mirrors_.at(node.string, node.level, node.weight, {x, y}, below)) below = node.escape;
-        out.colour[out.at(r, c)] = own_at(node, x, y, fallback, have_fallback) + below;
+        out.colour[out.at(r, c)] =
+            own_at(node, x, y, fallback, have_fallback) + traced_below(node, x, y);
       });
       note_peak(live);
       return out;
@@ -237,15 +236,19 @@ class ZBufferRenderer {
     for_samples(out, [&](int r, int c) {
       const size_t k = out.at(r, c);
       const double x = grid.x_at(c), y = grid.y_at(r);
-      Rgb below = node.escape;
-      if (!z.empty() && z[k] != kNoHit)
-        below = out.colour[k];
-      else if (open.contains({x, y}) &&
-               !mirrors_.at(node.string, node.level, node.weight, {x, y}, below))
-        below = node.escape;
+      const Rgb below = !z.empty() && z[k] != kNoHit ? out.colour[k]
+                        : open.contains({x, y})      ? traced_below(node, x, y)
+                                                     : node.escape;
       out.colour[k] = own_at(node, x, y, fallback, have_fallback) + below;
     });
     return out;
+  }
+
+  // What the node's mirror reflects at (x, y), by the ray tracer along the sample's mirror ray
+  // with the levels left; the escape term where the chain misses there.
+  Rgb traced_below(const TreeNode& node, double x, double y) const {
+    Rgb below;
+    return mirrors_.at(node.string, node.level, node.weight, {x, y}, below) ? below : node.escape;
   }
 
   void mirror_rays(const PixelGrid& grid, const TreeNode& node, const Layer& l, std::vector<Ray>& rays,
